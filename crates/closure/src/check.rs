@@ -1,0 +1,85 @@
+//! One call that answers "does this grasp hold?": verdict, epsilon and configuration class.
+
+use crate::configuration::Configuration;
+use crate::epsilon::{epsilon_linf, inner_radius};
+use crate::hull::{self, Verdict, HULL_TOL};
+use crate::{ClosureError, Grasp};
+
+/// Which Ferrari–Canny epsilon to report.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum EpsilonMetric {
+    /// Sum of normal forces bounded by 1 (the hull of the primitive wrenches).
+    #[default]
+    L1,
+    /// Each normal force bounded by 1 (the hull of the Minkowski sum).
+    LInf,
+}
+
+impl EpsilonMetric {
+    /// `"l1"` or `"linf"`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            EpsilonMetric::L1 => "l1",
+            EpsilonMetric::LInf => "linf",
+        }
+    }
+}
+
+/// Options of [`check`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub struct CheckOptions {
+    /// The epsilon to report.
+    pub metric: EpsilonMetric,
+    /// The hull test's band of undecided determinants ([`HULL_TOL`] by default).
+    pub tolerance: f64,
+}
+
+impl Default for CheckOptions {
+    fn default() -> Self {
+        CheckOptions {
+            metric: EpsilonMetric::L1,
+            tolerance: HULL_TOL,
+        }
+    }
+}
+
+impl CheckOptions {
+    /// The defaults with another epsilon metric.
+    pub fn with_metric(metric: EpsilonMetric) -> CheckOptions {
+        CheckOptions {
+            metric,
+            ..CheckOptions::default()
+        }
+    }
+}
+
+/// What [`check`] finds.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CheckReport {
+    /// The three-valued verdict of the hull test.
+    pub verdict: Verdict,
+    /// Ferrari–Canny epsilon in the chosen metric; 0 without closure.
+    pub epsilon: f64,
+    /// The metric of `epsilon`.
+    pub metric: EpsilonMetric,
+    /// The configuration class, for three contacts.
+    pub configuration: Option<Configuration>,
+}
+
+/// Checks a grasp by the hull test and measures it.
+pub fn check(grasp: &Grasp, options: &CheckOptions) -> Result<CheckReport, ClosureError> {
+    let wrenches = grasp.primitive_wrenches();
+    let verdict = hull::verdict(grasp, options.tolerance);
+    let epsilon = match (verdict, options.metric) {
+        (Verdict::NoClosure, _) => 0.0,
+        (_, EpsilonMetric::L1) => inner_radius(wrenches.as_slice()),
+        (_, EpsilonMetric::LInf) => epsilon_linf(grasp)?,
+    };
+    Ok(CheckReport {
+        verdict,
+        epsilon,
+        metric: options.metric,
+        configuration: Configuration::classify(grasp.contacts(), grasp.rho()),
+    })
+}

@@ -1,0 +1,149 @@
+//! The Ferrari–Canny quality `epsilon`: the radius of the largest ball about the origin inside
+//! the grasp wrench space.
+//!
+//! Each frictional contact contributes the friction-cone edges `n ± mu t` (normal component 1),
+//! each frictionless one `n`, with torques divided by the characteristic length `rho` (as
+//! GraspIt! divides by the object's largest radius). In the plane the cone is exactly two edges,
+//! so both values here are exact, not the 8-edge approximation of 3-D tools.
+//!
+//! - **L1**: the hull of the primitive wrenches (the sum of the normal forces bounded by 1);
+//! - **L-inf**: the hull of the Minkowski sum of each contact's `conv{0, primitives}` (each
+//!   normal force bounded by 1).
+//!
+//! Both are 0 without closure.
+
+use crate::wrench::Wrench;
+use crate::{ClosureError, Grasp};
+
+/// Relative tolerance of the facet test: a point within `FACET_TOL * scale` of a plane counts
+/// as on it, `scale` the largest norm among the points.
+pub const FACET_TOL: f64 = 1e-12;
+
+/// The most contacts [`epsilon_linf`] accepts: it enumerates up to `3^m` Minkowski-sum points.
+pub const LINF_MAX_CONTACTS: usize = 4;
+
+/// The distance from the origin to the nearest facet of the convex hull of `points`, or 0 when
+/// the origin is not strictly inside. Brute force over point triples, `O(m^4)`: exact for the
+/// handful of points a grasp has, and free of any hull data structure.
+pub fn inner_radius(points: &[Wrench]) -> f64 {
+    let scale = points.iter().map(|p| p.norm()).fold(0.0, f64::max);
+    if points.len() < 4 || scale == 0.0 {
+        return 0.0;
+    }
+    let tol = FACET_TOL * scale;
+    let mut best = f64::INFINITY;
+    let m = points.len();
+    for a in 0..m {
+        for b in a + 1..m {
+            let ab = points[b] - points[a];
+            for c in b + 1..m {
+                let normal = ab.cross(&(points[c] - points[a]));
+                let len = normal.norm();
+                if len <= tol * scale {
+                    continue;
+                }
+                let normal = normal / len;
+                let offset = normal.dot(&points[a]);
+                let (mut above, mut below) = (false, false);
+                for p in points {
+                    let d = normal.dot(p) - offset;
+                    above |= d > tol;
+                    below |= d < -tol;
+                    if above && below {
+                        break;
+                    }
+                }
+                // A supporting plane: the outward normal points away from the other points, and
+                // the signed offset of the origin's side is the distance (negative when the
+                // origin is outside).
+                if !above && !below {
+                    // Every point on one plane: the hull is flat and has no interior.
+                    return 0.0;
+                } else if !above {
+                    best = best.min(offset);
+                } else if !below {
+                    best = best.min(-offset);
+                }
+            }
+        }
+    }
+    if best.is_finite() {
+        best.max(0.0)
+    } else {
+        0.0
+    }
+}
+
+/// Ferrari–Canny L1 epsilon of a grasp: [`inner_radius`] of its primitive wrenches.
+pub fn epsilon_l1(grasp: &Grasp) -> f64 {
+    inner_radius(grasp.primitive_wrenches().as_slice())
+}
+
+/// Ferrari–Canny L-inf epsilon of a grasp: [`inner_radius`] of the Minkowski sum of each
+/// contact's `conv{0, primitive wrenches}`, whose vertices are among the `prod (k_i + 1)` sums
+/// of one choice per contact. Refuses more than [`LINF_MAX_CONTACTS`] contacts.
+pub fn epsilon_linf(grasp: &Grasp) -> Result<f64, ClosureError> {
+    let contacts = grasp.contacts();
+    if contacts.len() > LINF_MAX_CONTACTS {
+        return Err(ClosureError::TooManyContactsForLinf {
+            max: LINF_MAX_CONTACTS,
+            found: contacts.len(),
+        });
+    }
+    let wrenches = grasp.primitive_wrenches();
+    let all = wrenches.as_slice();
+    // Each contact's choices: zero, or one of its primitives.
+    let mut groups: Vec<&[Wrench]> = Vec::with_capacity(contacts.len());
+    let mut at = 0;
+    for c in contacts {
+        let k = c.model.num_primitives();
+        groups.push(&all[at..at + k]);
+        at += k;
+    }
+    let mut sums = vec![Wrench::zeros()];
+    for g in groups {
+        let mut next = Vec::with_capacity(sums.len() * (g.len() + 1));
+        for s in &sums {
+            next.push(*s);
+            next.extend(g.iter().map(|w| s + w));
+        }
+        sums = next;
+    }
+    Ok(inner_radius(&sums))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_octahedron_has_inner_radius_one_over_root_three() {
+        let p: Vec<Wrench> = [
+            [1.0, 0.0, 0.0],
+            [-1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, -1.0, 0.0],
+            [0.0, 0.0, 1.0],
+            [0.0, 0.0, -1.0],
+        ]
+        .iter()
+        .map(|w| Wrench::new(w[0], w[1], w[2]))
+        .collect();
+        assert!((inner_radius(&p) - 1.0 / 3f64.sqrt()).abs() < 1e-15);
+    }
+
+    #[test]
+    fn a_cube_of_side_two_has_inner_radius_one_and_an_offset_one_has_none() {
+        let mut p = Vec::new();
+        for x in [-1.0, 1.0] {
+            for y in [-1.0, 1.0] {
+                for z in [-1.0, 1.0] {
+                    p.push(Wrench::new(x, y, z));
+                }
+            }
+        }
+        assert!((inner_radius(&p) - 1.0).abs() < 1e-15);
+        let shifted: Vec<Wrench> = p.iter().map(|w| w + Wrench::new(1.5, 0.0, 0.0)).collect();
+        assert_eq!(inner_radius(&shifted), 0.0);
+    }
+}

@@ -1,0 +1,202 @@
+//! Contacts placed on a polygon, and the grasp they make.
+
+use crate::wrench::{Wrench, WrenchSet};
+use crate::{ClosureError, ContactModel};
+use polygrasp_geometry::{check_parameter, cross, Point, Polygon, Vector};
+
+/// A contact as a user states it: an edge, an edge parameter `s` in `(0, 1)`, and a model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Contact {
+    /// The edge, numbered from 0 in counter-clockwise order.
+    pub edge: usize,
+    /// The edge parameter, strictly inside `(0, 1)`.
+    pub s: f64,
+    /// The contact model.
+    pub model: ContactModel,
+}
+
+impl Contact {
+    /// A frictional contact.
+    pub fn frictional(edge: usize, s: f64, mu: f64) -> Contact {
+        Contact {
+            edge,
+            s,
+            model: ContactModel::Frictional { mu },
+        }
+    }
+
+    /// A frictionless contact.
+    pub fn frictionless(edge: usize, s: f64) -> Contact {
+        Contact {
+            edge,
+            s,
+            model: ContactModel::Frictionless,
+        }
+    }
+}
+
+/// A contact resolved on its polygon: its point, inward normal `n` and tangent `t = (n_y, -n_x)`
+/// (eq. 1), and its position `r` measured from the grasp's center (eq. 3.c).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlacedContact {
+    /// The edge.
+    pub edge: usize,
+    /// The edge parameter.
+    pub s: f64,
+    /// The model.
+    pub model: ContactModel,
+    /// The contact point.
+    pub point: Point,
+    /// The inward unit normal `n`.
+    pub normal: Vector,
+    /// The unit tangent `t = (n_y, -n_x)`.
+    pub tangent: Vector,
+    /// `r = point - center`.
+    pub r: Vector,
+    /// The start vertex of the contact's edge (`s = 0`).
+    pub edge_start: Point,
+    /// The end vertex of the contact's edge (`s = 1`).
+    pub edge_end: Point,
+}
+
+impl PlacedContact {
+    /// The moment `r x f` about the center of a unit force `f` at this contact.
+    #[inline]
+    pub fn moment(&self, f: &Vector) -> f64 {
+        cross(&self.r, f)
+    }
+
+    /// The primitive forces of this contact: `n + mu t` and `n - mu t` when frictional (the two
+    /// edges of the planar friction cone, not normalised), `n` when frictionless.
+    pub fn primitive_forces(&self) -> ([Vector; 2], usize) {
+        match self.model {
+            ContactModel::Frictional { mu } => (
+                [
+                    self.normal + self.tangent * mu,
+                    self.normal - self.tangent * mu,
+                ],
+                2,
+            ),
+            ContactModel::Frictionless => ([self.normal, self.normal], 1),
+        }
+    }
+}
+
+/// Contacts on one polygon, with moments taken about `center` and divided by `rho`.
+///
+/// `rho` is the characteristic length: the largest distance from the center to a vertex, so that
+/// a torque over `rho` is a force and tolerances mean the same on every object (DESIGN §3).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Grasp {
+    center: Point,
+    rho: f64,
+    contacts: Vec<PlacedContact>,
+}
+
+impl Grasp {
+    /// Places `contacts` on `polygon`, with moments about `center` (the area centroid when
+    /// `None`). Refuses an edge out of range, an `s` outside `(0, 1)` or at a vertex, and a
+    /// frictional `mu` that is not a finite number above zero.
+    pub fn new(
+        polygon: &Polygon,
+        center: Option<Point>,
+        contacts: &[Contact],
+    ) -> Result<Grasp, ClosureError> {
+        let center = center.unwrap_or_else(|| polygon.centroid());
+        if !(center.x.is_finite() && center.y.is_finite()) {
+            return Err(ClosureError::NonFiniteCenter);
+        }
+        let rho = polygon.max_radius(&center);
+        let placed = contacts
+            .iter()
+            .enumerate()
+            .map(|(index, c)| place(polygon, &center, index, c))
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(Grasp {
+            center,
+            rho,
+            contacts: placed,
+        })
+    }
+
+    /// The grasp with contact `index` moved to `contact` (same polygon and center).
+    pub fn with_contact(
+        &self,
+        polygon: &Polygon,
+        index: usize,
+        contact: &Contact,
+    ) -> Result<Grasp, ClosureError> {
+        let mut g = self.clone();
+        g.contacts[index] = place(polygon, &self.center, index, contact)?;
+        Ok(g)
+    }
+
+    /// Moves contact `index` to parameter `s` of its own edge, without validation: the sweeps'
+    /// inner loop. `s` outside `(0, 1)` gives a point off the edge; callers keep it inside.
+    ///
+    /// # Panics
+    /// If `index` is out of range.
+    pub fn move_contact(&mut self, index: usize, s: f64) {
+        let c = &mut self.contacts[index];
+        c.s = s;
+        c.point = c.edge_start + (c.edge_end - c.edge_start) * s;
+        c.r = c.point - self.center;
+    }
+
+    /// The center about which moments are taken.
+    pub fn center(&self) -> Point {
+        self.center
+    }
+
+    /// The characteristic length: torques are divided by it.
+    pub fn rho(&self) -> f64 {
+        self.rho
+    }
+
+    /// The placed contacts, in the order given (finger 1 first).
+    pub fn contacts(&self) -> &[PlacedContact] {
+        &self.contacts
+    }
+
+    /// The primitive wrenches `(f, r x f / rho)` of every contact, in contact order (a
+    /// frictional contact gives `n + mu t` then `n - mu t`), without allocating for up to
+    /// [`WrenchSet::INLINE`] wrenches.
+    pub fn primitive_wrenches(&self) -> WrenchSet {
+        let mut set = WrenchSet::new();
+        for c in &self.contacts {
+            let (forces, k) = c.primitive_forces();
+            for f in &forces[..k] {
+                set.push(Wrench::new(f.x, f.y, c.moment(f) / self.rho));
+            }
+        }
+        set
+    }
+}
+
+fn place(
+    polygon: &Polygon,
+    center: &Point,
+    index: usize,
+    c: &Contact,
+) -> Result<PlacedContact, ClosureError> {
+    let at = |source| ClosureError::Contact { index, source };
+    let edge = polygon.edge(c.edge).map_err(at)?;
+    check_parameter(c.s).map_err(at)?;
+    if let ContactModel::Frictional { mu } = c.model {
+        if !(mu.is_finite() && mu > 0.0) {
+            return Err(ClosureError::InvalidMu { index, mu });
+        }
+    }
+    let point = edge.point_at(c.s);
+    Ok(PlacedContact {
+        edge: c.edge,
+        s: c.s,
+        model: c.model,
+        point,
+        normal: edge.normal,
+        tangent: edge.tangent,
+        r: point - center,
+        edge_start: edge.a,
+        edge_end: edge.b,
+    })
+}

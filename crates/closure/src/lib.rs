@@ -1,0 +1,33 @@
+//! Contact models, primitive wrenches and the exact closure test of polygrasp.
+//!
+//! The paper says *form-closure*; today's literature calls the same property *force closure*:
+//! the contact forces the models allow (`a_i > 0`, `|d_i| < mu a_i`, `d_i = 0` when frictionless,
+//! eq. 2) can balance any force and moment. This crate says *closure*.
+//!
+//! - [`model`]: frictional (Coulomb, `mu > 0`) and frictionless point contacts;
+//! - [`grasp`]: contacts placed on a polygon, moments about a center (eq. 3);
+//! - [`wrench`]: the primitive wrenches `(n ± mu t, r x (n ± mu t) / rho)` of the planar friction
+//!   cones, torques divided by the characteristic length `rho`;
+//! - [`hull`]: the exact, three-valued closure decision (DESIGN §3), for any number of contacts;
+//! - [`epsilon`]: the Ferrari–Canny quality, L1 and L-inf;
+//! - [`configuration`]: the paper's classes of three-contact grasps (general, normal force focus
+//!   eq. 14, two parallel §4.1, two opposite §4.2, all parallel §5);
+//! - [`check`]: all of the above for one grasp, as a report.
+
+pub mod check;
+pub mod configuration;
+pub mod epsilon;
+mod error;
+pub mod grasp;
+pub mod hull;
+pub mod model;
+pub mod wrench;
+
+pub use check::{check, CheckOptions, CheckReport, EpsilonMetric};
+pub use configuration::Configuration;
+pub use error::ClosureError;
+pub use grasp::{Contact, Grasp, PlacedContact};
+pub use hull::Verdict;
+pub use model::ContactModel;
+pub use polygrasp_geometry as geometry;
+pub use wrench::{Wrench, WrenchSet};

@@ -1,0 +1,71 @@
+//! Wrenches `(f_x, f_y, m_z / rho)` and a small buffer of them.
+
+use polygrasp_geometry::na;
+
+/// A planar wrench: force `(x, y)` and moment `z`, the moment divided by the grasp's
+/// characteristic length `rho` so that all three components are forces.
+pub type Wrench = na::Vector3<f64>;
+
+/// Up to [`WrenchSet::INLINE`] wrenches on the stack, more on the heap: the primitive wrenches
+/// of a grasp, built without allocating in the common case (three or four contacts).
+#[derive(Debug, Clone)]
+pub struct WrenchSet {
+    inline: [Wrench; WrenchSet::INLINE],
+    len: usize,
+    heap: Vec<Wrench>,
+}
+
+impl WrenchSet {
+    /// How many wrenches fit without allocating (six frictional contacts).
+    pub const INLINE: usize = 12;
+
+    /// An empty set.
+    pub fn new() -> WrenchSet {
+        WrenchSet {
+            inline: [Wrench::zeros(); WrenchSet::INLINE],
+            len: 0,
+            heap: Vec::new(),
+        }
+    }
+
+    /// Appends a wrench.
+    #[inline]
+    pub fn push(&mut self, w: Wrench) {
+        if self.len < WrenchSet::INLINE {
+            self.inline[self.len] = w;
+        } else {
+            if self.heap.is_empty() {
+                self.heap.extend_from_slice(&self.inline);
+            }
+            self.heap.push(w);
+        }
+        self.len += 1;
+    }
+
+    /// The wrenches, in the order pushed.
+    #[inline]
+    pub fn as_slice(&self) -> &[Wrench] {
+        if self.len <= WrenchSet::INLINE {
+            &self.inline[..self.len]
+        } else {
+            &self.heap
+        }
+    }
+
+    /// The same wrenches scaled to unit length (a positive scaling changes no positive span),
+    /// the form the closure decision works on. Zero wrenches stay zero.
+    pub fn normalized(&self) -> WrenchSet {
+        let mut out = WrenchSet::new();
+        for w in self.as_slice() {
+            let n = w.norm();
+            out.push(if n > 0.0 { w / n } else { *w });
+        }
+        out
+    }
+}
+
+impl Default for WrenchSet {
+    fn default() -> Self {
+        WrenchSet::new()
+    }
+}

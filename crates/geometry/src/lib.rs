@@ -1,0 +1,36 @@
+//! Planar simple polygons for polygrasp: validation, counter-clockwise normalisation, edges and
+//! their parameterisation, the area centroid, and the projections the closure analysis needs.
+//!
+//! Conventions (the paper's eq. 1, and DESIGN §1):
+//! - vertices are counter-clockwise once a [`Polygon`] is built (a clockwise input is reversed,
+//!   and [`Polygon::was_reversed`] says so); edge `i` runs from vertex `i` to vertex `i + 1 mod n`;
+//! - a point of edge `i` is `v_i + s (v_{i+1} - v_i)`, with the edge parameter `s` in `(0, 1)`;
+//! - the inward normal of an edge with unit direction `u` is `n = (-u_y, u_x)` (the left normal,
+//!   which points into a counter-clockwise polygon), and its tangent is `t = (n_y, -n_x)`, which for
+//!   a counter-clockwise polygon equals `u`.
+//!
+//! One vector type serves the whole workspace: nalgebra's, through parry2d-f64's re-export
+//! [`na`], in `f64`.
+
+mod edge;
+mod error;
+mod polygon;
+mod project;
+mod simple;
+
+pub use edge::Edge;
+pub use error::GeometryError;
+pub use parry2d_f64::na;
+pub use polygon::{check_parameter, Polygon, ZERO_LENGTH_REL};
+pub use project::{line_crosses_segment, normal_foot};
+
+/// A point of the plane.
+pub type Point = na::Point2<f64>;
+/// A vector of the plane.
+pub type Vector = na::Vector2<f64>;
+
+/// The planar cross product `a x b = a_x b_y - a_y b_x` (the paper's `⊗`, eq. 3.c).
+#[inline]
+pub fn cross(a: &Vector, b: &Vector) -> f64 {
+    a.x * b.y - a.y * b.x
+}

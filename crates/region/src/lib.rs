@@ -1,0 +1,1 @@
+//! Sweeps along polygon edges (placeholder until the region issue lands).

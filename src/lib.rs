@@ -1,0 +1,19 @@
+//! polygrasp plans three-fingered grasps of planar polygonal objects whose fingers may be
+//! frictional or frictionless, after "On the Form-Closure of Polygonal Objects with Frictional
+//! and Frictionless Contact Models". It decides closure exactly (the paper's *form-closure*,
+//! today's *force closure*), measures it, and answers where fingers may go.
+//!
+//! The crates, re-exported here:
+//! - [`geometry`]: simple polygons, validated and counter-clockwise; edges, normals, tangents
+//!   (eq. 1), the area centroid, projections onto edges;
+//! - [`closure`]: contact models, primitive wrenches, the exact three-valued closure test, the
+//!   Ferrari–Canny epsilon and the paper's configuration classes;
+//! - [`region`]: sweeps along edges.
+//!
+//! [`scene`] reads the scene JSON of the command line and the batch format.
+
+pub use polygrasp_closure as closure;
+pub use polygrasp_geometry as geometry;
+pub use polygrasp_region as region;
+
+pub mod scene;

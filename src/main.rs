@@ -1,0 +1,2 @@
+//! The polygrasp command line.
+fn main() {}
