@@ -10,10 +10,13 @@
 //!   Ferrari–Canny epsilon and the paper's configuration classes;
 //! - [`region`]: sweeps along edges.
 //!
-//! [`scene`] reads the scene JSON of the command line and the batch format.
+//! [`scene`] reads the scene JSON of the command line and the batch format, [`report`] makes
+//! the records the command line prints, and [`batch`] streams NDJSON scenes through the check.
 
 pub use polygrasp_closure as closure;
 pub use polygrasp_geometry as geometry;
 pub use polygrasp_region as region;
 
+pub mod batch;
+pub mod report;
 pub mod scene;

@@ -1,2 +1,236 @@
-//! The polygrasp command line.
-fn main() {}
+//! The polygrasp command line: parses flags into typed options, calls the library, prints.
+//! Exit codes: 0 success (for `check`, closure holds); 1 for `check` without closure or at the
+//! boundary; 2 for bad input or any error, with one line on stderr naming what was wrong.
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use polygrasp::batch::{self, BatchOptions};
+use polygrasp::closure::{CheckOptions, EpsilonMetric, Verdict};
+use polygrasp::report::{check_scene, Method};
+use polygrasp::scene::{ContactSpec, Scene, SceneOverrides};
+use std::io::{self, IsTerminal, Write};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "polygrasp",
+    version,
+    about = "Exact closure tests for three-fingered grasps of planar polygons, frictional or frictionless"
+)]
+struct Cli {
+    #[command(subcommand)]
+    verb: Verb,
+}
+
+#[derive(Subcommand)]
+enum Verb {
+    /// Does the grasp hold the object against any disturbance? Verdict, epsilon, configuration.
+    Check(CheckArgs),
+    /// NDJSON scenes on stdin, one result line per input line on stdout, in order.
+    Batch(BatchArgs),
+}
+
+#[derive(Args)]
+struct SceneArgs {
+    /// The scene file (JSON: vertices, optional center, mu, contacts).
+    scene: PathBuf,
+    /// A contact added after the file's own: EDGE:S[:MODEL[:MU]], MODEL frictional or
+    /// frictionless (unique prefixes accepted), MU the contact's own coefficient.
+    #[arg(long = "contact", value_name = "EDGE:S[:MODEL[:MU]]")]
+    contacts: Vec<String>,
+    /// The default coefficient of friction, in place of the scene's.
+    #[arg(long, value_name = "MU")]
+    mu: Option<f64>,
+    /// Print one JSON document instead of text.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum MethodArg {
+    /// The exact positive-spanning test on the primitive wrenches.
+    Hull,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum MetricArg {
+    /// Sum of normal forces bounded by 1.
+    L1,
+    /// Each normal force bounded by 1.
+    Linf,
+}
+
+impl From<MetricArg> for EpsilonMetric {
+    fn from(m: MetricArg) -> Self {
+        match m {
+            MetricArg::L1 => EpsilonMetric::L1,
+            MetricArg::Linf => EpsilonMetric::LInf,
+        }
+    }
+}
+
+#[derive(Args)]
+struct CheckArgs {
+    #[command(flatten)]
+    scene: SceneArgs,
+    /// The closure test.
+    #[arg(long, value_enum, default_value = "hull")]
+    method: MethodArg,
+    /// The Ferrari–Canny epsilon to report.
+    #[arg(long, value_enum, default_value = "l1")]
+    epsilon: MetricArg,
+}
+
+#[derive(Args)]
+struct BatchArgs {
+    /// Worker threads (default: one per core).
+    #[arg(long, value_name = "N")]
+    threads: Option<usize>,
+    /// The default coefficient of friction, in place of each scene's.
+    #[arg(long, value_name = "MU")]
+    mu: Option<f64>,
+    /// The Ferrari–Canny epsilon to report.
+    #[arg(long, value_enum, default_value = "l1")]
+    epsilon: MetricArg,
+}
+
+/// A user-facing failure: one line, exit 2.
+struct Fail(String);
+
+fn fail(msg: impl std::fmt::Display) -> Fail {
+    Fail(msg.to_string())
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
+                let _ = e.print();
+                return ExitCode::SUCCESS;
+            }
+            if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
+                let _ = e.print();
+                return ExitCode::from(2);
+            }
+            let text = e.render().to_string();
+            let first = text.lines().next().unwrap_or("invalid arguments");
+            let first = first.strip_prefix("error: ").unwrap_or(first);
+            eprintln!("polygrasp: {first} (see polygrasp --help)");
+            return ExitCode::from(2);
+        }
+    };
+    let result = match cli.verb {
+        Verb::Check(a) => run_check(a),
+        Verb::Batch(a) => run_batch(a),
+    };
+    match result {
+        Ok(code) => code,
+        Err(Fail(msg)) => {
+            eprintln!("polygrasp: {msg}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn load_scene(args: &SceneArgs) -> Result<Scene, Fail> {
+    let path = args.scene.display();
+    let text = std::fs::read_to_string(&args.scene)
+        .map_err(|e| fail(format!("{path}: cannot read: {e}")))?;
+    let contacts = args
+        .contacts
+        .iter()
+        .map(|c| ContactSpec::parse_flag(c))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(fail)?;
+    let overrides = SceneOverrides::new(contacts, args.mu);
+    Scene::from_json(&text, &overrides).map_err(|f| {
+        if f.error.field.starts_with("--") {
+            fail(f.error)
+        } else {
+            fail(format!("{path}: {}", f.error))
+        }
+    })
+}
+
+/// Prints to stdout; a closed pipe is not an error worth a message.
+fn emit(text: &str) -> Result<(), Fail> {
+    let mut out = io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+        Err(e) if e.kind() != io::ErrorKind::BrokenPipe => Err(fail(format!("stdout: {e}"))),
+        _ => Ok(()),
+    }
+}
+
+fn run_check(a: CheckArgs) -> Result<ExitCode, Fail> {
+    let scene = load_scene(&a.scene)?;
+    if scene.contacts.is_empty() {
+        return Err(fail(format!(
+            "{}: contacts: the scene has no contacts: give them in the file or with --contact",
+            a.scene.scene.display()
+        )));
+    }
+    let method = match a.method {
+        MethodArg::Hull => Method::Hull,
+    };
+    let options = CheckOptions::with_metric(a.epsilon.into());
+    let (record, report) = check_scene(&scene, method, &options).map_err(fail)?;
+    if a.scene.json {
+        let mut text = serde_json::to_string_pretty(&record).map_err(fail)?;
+        text.push('\n');
+        emit(&text)?;
+    } else {
+        emit(&record.to_text())?;
+    }
+    Ok(if report.verdict == Verdict::Closure {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
+}
+
+fn run_batch(a: BatchArgs) -> Result<ExitCode, Fail> {
+    if let Some(n) = a.threads {
+        if n == 0 {
+            return Err(fail("--threads: must be at least 1"));
+        }
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build_global()
+            .map_err(|e| fail(format!("--threads: {e}")))?;
+    }
+    let options = BatchOptions::new(
+        SceneOverrides::new(Vec::new(), a.mu),
+        CheckOptions::with_metric(a.epsilon.into()),
+    );
+    if let Some(mu) = a.mu {
+        if !(mu.is_finite() && mu > 0.0) {
+            return Err(fail(format!("--mu: must be a finite number > 0, got {mu}")));
+        }
+    }
+    let bar = io::stderr().is_terminal().then(|| {
+        let bar = indicatif::ProgressBar::new_spinner();
+        bar.set_style(
+            indicatif::ProgressStyle::with_template("{spinner} {pos} lines ({per_sec}) {elapsed}")
+                .expect("a valid template"),
+        );
+        bar
+    });
+    let stdin = io::stdin().lock();
+    let input = io::BufReader::with_capacity(1 << 20, stdin);
+    let output = io::BufWriter::with_capacity(1 << 20, io::stdout().lock());
+    let result = batch::run(input, output, &options, |n| {
+        if let Some(b) = &bar {
+            b.set_position(n);
+        }
+    });
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    match result {
+        Ok(_) => Ok(ExitCode::SUCCESS),
+        Err(e) if e.kind() == io::ErrorKind::BrokenPipe => Ok(ExitCode::SUCCESS),
+        Err(e) => Err(fail(format!("batch: {e}"))),
+    }
+}

@@ -1,1 +1,474 @@
-//! scene
+//! The scene JSON of DESIGN §5: a polygon, an optional center and default `mu`, and contacts.
+//!
+//! ```json
+//! {"name": "wedge-20", "vertices": [[0,0],[4,0],[0,3]], "center": [1.33,1.0], "mu": 0.5,
+//!  "contacts": [{"edge": 0, "s": 0.25, "model": "frictional", "mu": 0.4},
+//!               {"edge": 1, "s": 0.5, "model": "frictionless"},
+//!               {"edge": 2, "s": 0.6}]}
+//! ```
+//!
+//! `center`, `mu`, `contacts`, `name`, `id` and a contact's `model`/`mu` are optional: `model`
+//! defaults to frictional, a contact's `mu` to the default (`--mu`, else the scene's `mu`). Unknown
+//! fields are refused, to catch typos. Edges are numbered in counter-clockwise order: a clockwise
+//! vertex list is reversed first (vertex `i` becomes vertex `n - 1 - i`). Every error names the
+//! field it is about (`contacts[1].s: ...`).
+
+use crate::closure::{ClosureError, Contact, ContactModel, Grasp};
+use crate::geometry::{GeometryError, Point, Polygon};
+use serde::Deserialize;
+use std::fmt;
+use thiserror::Error;
+
+/// An error in a scene: the field (or flag) it is about and what is wrong with it.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[error("{}{message}", if field.is_empty() { String::new() } else { format!("{field}: ") })]
+pub struct SceneError {
+    /// The field path (`contacts[1].s`), the flag (`--contact 0:2`), or empty for the document.
+    pub field: String,
+    /// What is wrong, in lowercase.
+    pub message: String,
+}
+
+impl SceneError {
+    fn new(field: impl Into<String>, message: impl fmt::Display) -> SceneError {
+        SceneError {
+            field: field.into(),
+            message: message.to_string(),
+        }
+    }
+}
+
+/// The raw document, as serde reads it.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawScene {
+    name: Option<String>,
+    id: Option<serde_json::Value>,
+    vertices: Vec<[f64; 2]>,
+    center: Option<[f64; 2]>,
+    mu: Option<f64>,
+    contacts: Option<Vec<RawContact>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawContact {
+    edge: usize,
+    s: f64,
+    model: Option<String>,
+    mu: Option<f64>,
+}
+
+/// A contact before it is placed: where it came from (for messages), and what it says.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ContactSpec {
+    /// Where the contact came from: `contacts[1]` or `--contact 0:0.5`.
+    pub origin: String,
+    /// The edge.
+    pub edge: usize,
+    /// The edge parameter.
+    pub s: f64,
+    /// `Some(true)` frictional, `Some(false)` frictionless, `None` the default (frictional).
+    pub frictional: Option<bool>,
+    /// The contact's own coefficient.
+    pub mu: Option<f64>,
+}
+
+/// Reads a model name: `frictional` or `frictionless`, or with `prefixes` any unique prefix of one.
+pub fn parse_model(text: &str, prefixes: bool) -> Result<bool, String> {
+    let names = [("frictional", true), ("frictionless", false)];
+    if let Some(&(_, f)) = names.iter().find(|(n, _)| *n == text) {
+        return Ok(f);
+    }
+    if prefixes && !text.is_empty() {
+        let hits: Vec<_> = names.iter().filter(|(n, _)| n.starts_with(text)).collect();
+        match hits.as_slice() {
+            [(_, f)] => return Ok(*f),
+            [_, _] => {
+                return Err(format!(
+                    "model '{text}' is ambiguous: frictional or frictionless"
+                ))
+            }
+            _ => {}
+        }
+    }
+    Err(format!(
+        "unknown model '{text}' (frictional or frictionless)"
+    ))
+}
+
+impl ContactSpec {
+    /// Reads a `--contact EDGE:S[:MODEL[:MU]]` flag (MODEL `frictional` or `frictionless`, unique
+    /// prefixes accepted; MU the contact's own coefficient).
+    pub fn parse_flag(text: &str) -> Result<ContactSpec, SceneError> {
+        let origin = format!("--contact {text}");
+        let bad = |m: String| SceneError::new(origin.clone(), m);
+        let parts: Vec<&str> = text.split(':').collect();
+        if !(2..=4).contains(&parts.len()) {
+            return Err(bad(
+                "expected EDGE:S[:MODEL[:MU]], e.g. 0:0.5:frictionless".into()
+            ));
+        }
+        let edge = parts[0].trim().parse::<usize>().map_err(|_| {
+            bad(format!(
+                "EDGE must be a whole number >= 0, got '{}'",
+                parts[0]
+            ))
+        })?;
+        let s = parts[1]
+            .trim()
+            .parse::<f64>()
+            .map_err(|_| bad(format!("S must be a number, got '{}'", parts[1])))?;
+        let frictional = match parts.get(2) {
+            Some(m) => Some(parse_model(m.trim(), true).map_err(bad)?),
+            None => None,
+        };
+        let mu = match parts.get(3) {
+            Some(m) => Some(
+                m.trim()
+                    .parse::<f64>()
+                    .map_err(|_| bad(format!("MU must be a number, got '{m}'")))?,
+            ),
+            None => None,
+        };
+        if frictional == Some(false) && mu.is_some() {
+            return Err(bad("a frictionless contact takes no MU".into()));
+        }
+        Ok(ContactSpec {
+            origin,
+            edge,
+            s,
+            frictional,
+            mu,
+        })
+    }
+}
+
+/// Options that the command line lays over a scene file.
+#[derive(Debug, Clone, Default, PartialEq)]
+#[non_exhaustive]
+pub struct SceneOverrides {
+    /// Contacts added after the file's own (`--contact`).
+    pub contacts: Vec<ContactSpec>,
+    /// The default coefficient of friction (`--mu`), in place of the scene's.
+    pub mu: Option<f64>,
+}
+
+impl SceneOverrides {
+    /// Contacts to add and a default `mu`.
+    pub fn new(contacts: Vec<ContactSpec>, mu: Option<f64>) -> SceneOverrides {
+        SceneOverrides { contacts, mu }
+    }
+}
+
+/// A validated scene: a polygon and a grasp on it.
+#[derive(Debug, Clone)]
+pub struct Scene {
+    /// The scene's name, if it has one.
+    pub name: Option<String>,
+    /// The batch line's `id`, echoed back.
+    pub id: Option<serde_json::Value>,
+    /// The polygon, counter-clockwise.
+    pub polygon: Polygon,
+    /// The contacts with their models resolved, in order (file first, then `--contact`).
+    pub contacts: Vec<Contact>,
+    /// Where each contact came from, for messages.
+    pub origins: Vec<String>,
+    /// The grasp: the contacts placed, moments about the center.
+    pub grasp: Grasp,
+    /// Whether `center` was given (else it is the area centroid).
+    pub center_given: bool,
+}
+
+/// What can go wrong reading a scene before its fields are known: the `id` if it could be read,
+/// for batch records, and the error.
+#[derive(Debug, Clone)]
+pub struct SceneFailure {
+    /// The document's `id`, when the document was JSON enough to have one.
+    pub id: Option<serde_json::Value>,
+    /// What is wrong.
+    pub error: SceneError,
+}
+
+impl Scene {
+    /// Parses and validates a scene document.
+    pub fn from_json(text: &str, overrides: &SceneOverrides) -> Result<Scene, SceneFailure> {
+        let de = &mut serde_json::Deserializer::from_str(text);
+        let raw: RawScene = match serde_path_to_error::deserialize(de) {
+            Ok(raw) => raw,
+            Err(e) => {
+                let path = e.path().to_string();
+                let inner = e.into_inner();
+                let field = if path == "." || path == "?" {
+                    String::new()
+                } else {
+                    path
+                };
+                return Err(SceneFailure {
+                    id: salvage_id(text),
+                    error: SceneError::new(field, json_message(&inner)),
+                });
+            }
+        };
+        let id = raw.id.clone();
+        Scene::from_raw(raw, overrides).map_err(|error| SceneFailure { id, error })
+    }
+
+    fn from_raw(raw: RawScene, overrides: &SceneOverrides) -> Result<Scene, SceneError> {
+        let polygon = Polygon::from_coords(&raw.vertices).map_err(|e| match e {
+            GeometryError::NonFiniteVertex { index } => SceneError::new(
+                format!("vertices[{index}]"),
+                "coordinate is not a finite number",
+            ),
+            other => SceneError::new("vertices", other),
+        })?;
+        let center = match raw.center {
+            Some([x, y]) if x.is_finite() && y.is_finite() => Some(Point::new(x, y)),
+            Some(_) => {
+                return Err(SceneError::new(
+                    "center",
+                    "coordinate is not a finite number",
+                ))
+            }
+            None => None,
+        };
+        if let Some(mu) = raw.mu {
+            check_mu(mu).map_err(|m| SceneError::new("mu", m))?;
+        }
+        if let Some(mu) = overrides.mu {
+            check_mu(mu).map_err(|m| SceneError::new("--mu", m))?;
+        }
+        let default_mu = overrides.mu.or(raw.mu);
+        let mut specs: Vec<ContactSpec> = raw
+            .contacts
+            .unwrap_or_default()
+            .into_iter()
+            .enumerate()
+            .map(|(i, c)| {
+                let frictional = match &c.model {
+                    Some(m) => Some(
+                        parse_model(m, false)
+                            .map_err(|e| SceneError::new(format!("contacts[{i}].model"), e))?,
+                    ),
+                    None => None,
+                };
+                Ok(ContactSpec {
+                    origin: format!("contacts[{i}]"),
+                    edge: c.edge,
+                    s: c.s,
+                    frictional,
+                    mu: c.mu,
+                })
+            })
+            .collect::<Result<_, SceneError>>()?;
+        specs.extend(overrides.contacts.iter().cloned());
+        let mut contacts = Vec::with_capacity(specs.len());
+        for spec in &specs {
+            let field = |f: &str| {
+                if spec.origin.starts_with("--") {
+                    spec.origin.clone()
+                } else {
+                    format!("{}.{f}", spec.origin)
+                }
+            };
+            let model = match (spec.frictional, spec.mu) {
+                (Some(false), Some(_)) => {
+                    return Err(SceneError::new(field("mu"), "a frictionless contact takes no mu"))
+                }
+                (Some(false), None) => ContactModel::Frictionless,
+                (_, Some(mu)) => {
+                    check_mu(mu).map_err(|m| SceneError::new(field("mu"), m))?;
+                    ContactModel::Frictional { mu }
+                }
+                (_, None) => match default_mu {
+                    Some(mu) => ContactModel::Frictional { mu },
+                    None => {
+                        return Err(SceneError::new(
+                            spec.origin.clone(),
+                            "frictional contact has no mu: give the contact's mu, the scene's mu, or --mu",
+                        ))
+                    }
+                },
+            };
+            contacts.push(Contact {
+                edge: spec.edge,
+                s: spec.s,
+                model,
+            });
+        }
+        let grasp = Grasp::new(&polygon, center, &contacts).map_err(|e| match e {
+            ClosureError::Contact { index, source } => {
+                let spec = &specs[index];
+                let f = match source {
+                    GeometryError::EdgeOutOfRange { .. } => "edge",
+                    _ => "s",
+                };
+                let field = if spec.origin.starts_with("--") {
+                    spec.origin.clone()
+                } else {
+                    format!("{}.{f}", spec.origin)
+                };
+                SceneError::new(field, source)
+            }
+            other => SceneError::new("", other),
+        })?;
+        Ok(Scene {
+            name: raw.name,
+            id: raw.id,
+            polygon,
+            contacts,
+            origins: specs.into_iter().map(|s| s.origin).collect(),
+            grasp,
+            center_given: center.is_some(),
+        })
+    }
+}
+
+fn check_mu(mu: f64) -> Result<(), String> {
+    if mu.is_finite() && mu > 0.0 {
+        Ok(())
+    } else {
+        Err(format!("must be a finite number > 0, got {mu}"))
+    }
+}
+
+/// serde_json's message, made one line and lowercase where it is ours to say.
+fn json_message(e: &serde_json::Error) -> String {
+    use serde_json::error::Category;
+    let msg = e.to_string();
+    if msg.starts_with("number out of range") {
+        return format!(
+            "number is not finite (out of the range of f64) {}",
+            &msg[20..]
+        );
+    }
+    match e.classify() {
+        Category::Syntax | Category::Eof => format!("malformed JSON: {msg}"),
+        Category::Io => format!("could not read: {msg}"),
+        Category::Data => msg,
+    }
+}
+
+/// The `id` of a document that failed validation, if it is a JSON object that has one.
+fn salvage_id(text: &str) -> Option<serde_json::Value> {
+    let v: serde_json::Value = serde_json::from_str(text).ok()?;
+    v.get("id").cloned()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn err(text: &str) -> String {
+        Scene::from_json(text, &SceneOverrides::default())
+            .unwrap_err()
+            .error
+            .to_string()
+    }
+
+    const TRI: &str = r#""vertices": [[0,0],[4,0],[0,3]]"#;
+
+    #[test]
+    fn the_design_example_reads_as_documented() {
+        let text = r#"{"name": "wedge-20", "vertices": [[0,0],[4,0],[0,3]], "center": [1.33,1.0], "mu": 0.5,
+            "contacts": [{"edge": 0, "s": 0.25, "model": "frictional", "mu": 0.4},
+                         {"edge": 1, "s": 0.5, "model": "frictionless"},
+                         {"edge": 2, "s": 0.6}]}"#;
+        let s = Scene::from_json(text, &SceneOverrides::default()).unwrap();
+        assert_eq!(s.name.as_deref(), Some("wedge-20"));
+        assert_eq!(s.contacts[0].model, ContactModel::Frictional { mu: 0.4 });
+        assert_eq!(s.contacts[1].model, ContactModel::Frictionless);
+        assert_eq!(s.contacts[2].model, ContactModel::Frictional { mu: 0.5 });
+        assert_eq!(s.grasp.center(), Point::new(1.33, 1.0));
+        // rho: the farthest vertex from (1.33, 1) is (4, 0).
+        assert!((s.grasp.rho() - (2.67f64.powi(2) + 1.0).sqrt()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn overrides_add_contacts_and_replace_the_default_mu() {
+        let o = SceneOverrides {
+            contacts: vec![ContactSpec::parse_flag("1:0.5:frictionl").unwrap()],
+            mu: Some(0.3),
+        };
+        let text = format!(r#"{{{TRI}, "mu": 0.9, "contacts": [{{"edge": 0, "s": 0.5}}]}}"#);
+        let s = Scene::from_json(&text, &o).unwrap();
+        assert_eq!(s.contacts[0].model, ContactModel::Frictional { mu: 0.3 });
+        assert_eq!(s.contacts[1].model, ContactModel::Frictionless);
+        assert_eq!(s.origins[1], "--contact 1:0.5:frictionl");
+    }
+
+    #[test]
+    fn each_bad_field_is_named() {
+        assert!(err("{").starts_with("malformed JSON: EOF while parsing"));
+        assert!(err(r#"{"vertices": [[0,0],[1,0],[0,1]], "colour": 1}"#)
+            .starts_with("colour: unknown field `colour`, expected one of `name`"));
+        assert!(err(r#"{"name": "x"}"#).starts_with("missing field `vertices`"));
+        assert_eq!(
+            err(r#"{"vertices": [[0,0],[1,0]]}"#),
+            "vertices: at least 3 vertices are needed, found 2"
+        );
+        assert_eq!(
+            err(&format!(
+                r#"{{{TRI}, "contacts": [{{"edge": 5, "s": 0.5, "mu": 1}}]}}"#
+            )),
+            "contacts[0].edge: edge 5 is out of range: the polygon has 3 edges (0 to 2)"
+        );
+        assert_eq!(
+            err(&format!(
+                r#"{{{TRI}, "contacts": [{{"edge": 0, "s": 1.5, "mu": 1}}]}}"#
+            )),
+            "contacts[0].s: s = 1.5 is outside (0, 1)"
+        );
+        assert_eq!(
+            err(&format!(
+                r#"{{{TRI}, "contacts": [{{"edge": 0, "s": 0.5, "mu": -1}}]}}"#
+            )),
+            "contacts[0].mu: must be a finite number > 0, got -1"
+        );
+        assert_eq!(
+            err(&format!(r#"{{{TRI}, "contacts": [{{"edge": 0, "s": 0.5}}]}}"#)),
+            "contacts[0]: frictional contact has no mu: give the contact's mu, the scene's mu, or --mu"
+        );
+        assert_eq!(
+            err(&format!(
+                r#"{{{TRI}, "contacts": [{{"edge": 0, "s": 0.5, "model": "sticky"}}]}}"#
+            )),
+            "contacts[0].model: unknown model 'sticky' (frictional or frictionless)"
+        );
+        assert!(err(&format!(
+            r#"{{{TRI}, "contacts": [{{"edge": -1, "s": 0.5}}]}}"#
+        ))
+        .starts_with("contacts[0].edge: invalid value: integer `-1`"));
+        assert_eq!(
+            err(r#"{"vertices": [[0,0],[1,0],[0,1e999]]}"#),
+            "vertices[2][1]: number is not finite (out of the range of f64) at line 1 column 34"
+        );
+    }
+
+    #[test]
+    fn the_contact_flag_is_parsed_strictly() {
+        let c = ContactSpec::parse_flag("2:0.25:frictional:0.4").unwrap();
+        assert_eq!(
+            (c.edge, c.s, c.frictional, c.mu),
+            (2, 0.25, Some(true), Some(0.4))
+        );
+        for (flag, msg) in [
+            ("2", "expected EDGE:S[:MODEL[:MU]], e.g. 0:0.5:frictionless"),
+            ("x:0.5", "EDGE must be a whole number >= 0, got 'x'"),
+            ("1:half", "S must be a number, got 'half'"),
+            (
+                "1:0.5:f",
+                "model 'f' is ambiguous: frictional or frictionless",
+            ),
+            (
+                "1:0.5:glue",
+                "unknown model 'glue' (frictional or frictionless)",
+            ),
+        ] {
+            assert_eq!(
+                ContactSpec::parse_flag(flag).unwrap_err().to_string(),
+                format!("--contact {flag}: {msg}")
+            );
+        }
+    }
+}

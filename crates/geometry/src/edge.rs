@@ -25,8 +25,9 @@ impl Edge {
         let d = b - a;
         let length = d.norm();
         let u = d / length;
-        let normal = Vector::new(-u.y, u.x);
-        let tangent = Vector::new(normal.y, -normal.x);
+        // `+ 0.0` turns a negative zero into zero, so an edge along +x has normal (0, 1).
+        let normal = Vector::new(-u.y + 0.0, u.x + 0.0);
+        let tangent = Vector::new(normal.y, -normal.x + 0.0);
         Edge {
             a,
             b,

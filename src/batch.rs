@@ -1,0 +1,244 @@
+//! `batch`: NDJSON scenes in, one result line per input line out, in input order.
+//!
+//! Lines are read in chunks and checked in parallel (rayon); a chunk is written before the next
+//! is read, so memory stays bounded by the chunk, whatever the input's length. Every input line
+//! gives exactly one output line: a bad line (malformed JSON, invalid scene, empty, not UTF-8,
+//! longer than [`MAX_LINE`]) gives `{"id": ..., "line": N, "error": "..."}` and the run goes on.
+
+use crate::closure::CheckOptions;
+use crate::report::{check_scene, Method};
+use crate::scene::{Scene, SceneOverrides};
+use rayon::prelude::*;
+use serde::Serialize;
+use std::io::{self, BufRead, Write};
+
+/// The longest line read; the rest of a longer line is skipped and the line is an error record.
+pub const MAX_LINE: usize = 16 << 20;
+
+/// Lines per parallel chunk.
+pub const CHUNK_LINES: usize = 8192;
+
+/// Options of [`run`].
+#[derive(Debug, Clone, Default)]
+#[non_exhaustive]
+pub struct BatchOptions {
+    /// Laid over every line's scene (`--mu`).
+    pub overrides: SceneOverrides,
+    /// The check options (epsilon metric).
+    pub check: CheckOptions,
+    /// The closure test.
+    pub method: Method,
+}
+
+impl BatchOptions {
+    /// Overrides for every line and the check options, with the default method.
+    pub fn new(overrides: SceneOverrides, check: CheckOptions) -> BatchOptions {
+        BatchOptions {
+            overrides,
+            check,
+            method: Method::default(),
+        }
+    }
+}
+
+/// What a batch run saw.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct BatchStats {
+    /// Lines read (and written).
+    pub lines: u64,
+    /// Lines that were error records.
+    pub errors: u64,
+}
+
+/// One input line as read.
+enum Line {
+    Text(Vec<u8>),
+    TooLong,
+}
+
+#[derive(Serialize)]
+struct ErrorRecord<'a> {
+    id: Option<serde_json::Value>,
+    line: u64,
+    error: &'a str,
+}
+
+/// Reads one line of at most [`MAX_LINE`] bytes (without its `\n` or `\r\n`), or `None` at the end.
+fn read_line(input: &mut impl BufRead, buf: &mut Vec<u8>) -> io::Result<Option<Line>> {
+    buf.clear();
+    let mut too_long = false;
+    let mut any = false;
+    loop {
+        let available = match input.fill_buf() {
+            Ok(b) => b,
+            Err(e) if e.kind() == io::ErrorKind::Interrupted => continue,
+            Err(e) => return Err(e),
+        };
+        if available.is_empty() {
+            break;
+        }
+        any = true;
+        let (take, done) = match available.iter().position(|&b| b == b'\n') {
+            Some(i) => (i + 1, true),
+            None => (available.len(), false),
+        };
+        if !too_long {
+            let room = MAX_LINE.saturating_sub(buf.len());
+            if take > room + usize::from(done) {
+                too_long = true;
+                buf.clear();
+            } else {
+                buf.extend_from_slice(&available[..take]);
+            }
+        }
+        input.consume(take);
+        if done {
+            break;
+        }
+    }
+    if !any {
+        return Ok(None);
+    }
+    if too_long {
+        return Ok(Some(Line::TooLong));
+    }
+    if buf.last() == Some(&b'\n') {
+        buf.pop();
+        if buf.last() == Some(&b'\r') {
+            buf.pop();
+        }
+    }
+    Ok(Some(Line::Text(std::mem::take(buf))))
+}
+
+/// The output line (without newline) for input line `number`, and whether it is an error.
+fn process(line: &Line, number: u64, options: &BatchOptions) -> (String, bool) {
+    let error = |id: Option<serde_json::Value>, msg: &str| {
+        let rec = ErrorRecord {
+            id,
+            line: number,
+            error: msg,
+        };
+        (
+            serde_json::to_string(&rec).expect("error records serialise"),
+            true,
+        )
+    };
+    let bytes = match line {
+        Line::TooLong => return error(None, &format!("line is longer than {MAX_LINE} bytes")),
+        Line::Text(b) => b,
+    };
+    let Ok(text) = std::str::from_utf8(bytes) else {
+        return error(None, "line is not valid UTF-8");
+    };
+    if text.trim().is_empty() {
+        return error(None, "empty line: expected a scene");
+    }
+    let scene = match Scene::from_json(text, &options.overrides) {
+        Ok(s) => s,
+        Err(f) => return error(f.id, &f.error.to_string()),
+    };
+    if scene.contacts.is_empty() {
+        return error(scene.id, "contacts: the scene has no contacts");
+    }
+    match check_scene(&scene, options.method, &options.check) {
+        Ok((record, _)) => (
+            serde_json::to_string(&record).expect("records serialise"),
+            false,
+        ),
+        Err(e) => error(scene.id, &e.to_string()),
+    }
+}
+
+/// Runs a batch from `input` to `output`, calling `progress` with the running line count after
+/// each chunk. Returns when the input ends; an output error (a closed pipe) is returned as is.
+pub fn run(
+    mut input: impl BufRead,
+    mut output: impl Write,
+    options: &BatchOptions,
+    mut progress: impl FnMut(u64),
+) -> io::Result<BatchStats> {
+    let mut stats = BatchStats::default();
+    let mut buf = Vec::new();
+    let mut chunk: Vec<Line> = Vec::with_capacity(CHUNK_LINES);
+    let mut out = Vec::new();
+    loop {
+        chunk.clear();
+        while chunk.len() < CHUNK_LINES {
+            match read_line(&mut input, &mut buf)? {
+                Some(l) => chunk.push(l),
+                None => break,
+            }
+        }
+        if chunk.is_empty() {
+            break;
+        }
+        let first = stats.lines + 1;
+        let results: Vec<(String, bool)> = chunk
+            .par_iter()
+            .enumerate()
+            .map(|(i, l)| process(l, first + i as u64, options))
+            .collect();
+        out.clear();
+        for (text, is_error) in &results {
+            out.extend_from_slice(text.as_bytes());
+            out.push(b'\n');
+            stats.errors += u64::from(*is_error);
+        }
+        output.write_all(&out)?;
+        stats.lines += chunk.len() as u64;
+        progress(stats.lines);
+        if chunk.len() < CHUNK_LINES {
+            break;
+        }
+    }
+    output.flush()?;
+    Ok(stats)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn lines(input: &[u8]) -> Vec<String> {
+        let mut out = Vec::new();
+        run(input, &mut out, &BatchOptions::default(), |_| {}).unwrap();
+        String::from_utf8(out)
+            .unwrap()
+            .lines()
+            .map(String::from)
+            .collect()
+    }
+
+    #[test]
+    fn every_line_gives_one_line_in_order() {
+        let good = r#"{"id": 7, "vertices": [[0,0],[1,0],[1,1],[0,1]], "mu": 0.5, "contacts": [{"edge": 0, "s": 0.5}, {"edge": 2, "s": 0.5}]}"#;
+        let input = format!("{good}\n\n{{\"id\": \"x\", \"vertices\": 3}}\nnot json\r\n{good}");
+        let out = lines(input.as_bytes());
+        assert_eq!(out.len(), 5);
+        assert!(
+            out[0].starts_with(r#"{"id":7,"status":"closure""#),
+            "{}",
+            out[0]
+        );
+        assert_eq!(
+            out[1],
+            r#"{"id":null,"line":2,"error":"empty line: expected a scene"}"#
+        );
+        assert!(out[2].starts_with(r#"{"id":"x","line":3,"error":"vertices: invalid type"#));
+        assert!(out[3].starts_with(r#"{"id":null,"line":4,"error":"malformed JSON"#));
+        assert!(out[4].starts_with(r#"{"id":7,"status":"closure""#));
+    }
+
+    #[test]
+    fn invalid_utf8_and_overlong_lines_are_records() {
+        let mut input = b"\xff\xfe\n".to_vec();
+        input.extend(std::iter::repeat_n(b'x', MAX_LINE + 10));
+        input.extend_from_slice(b"\n{\"vertices\": []}\n");
+        let out = lines(&input);
+        assert_eq!(out.len(), 3);
+        assert!(out[0].contains("not valid UTF-8"));
+        assert!(out[1].contains("longer than"));
+        assert!(out[2].contains(r#""line":3"#));
+    }
+}
