@@ -1,2 +1,87 @@
-//! bench
-fn main() {}
+//! The closure check's hot path: the hull test, epsilon and the whole `check`, on the
+//! three-contact grasps of the reference cases (a realistic mix of models and verdicts).
+
+// criterion's macros generate undocumented items.
+#![allow(missing_docs)]
+
+use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
+use polygrasp::closure::{check, hull, CheckOptions, Contact, ContactModel, Grasp};
+use polygrasp::geometry::Polygon;
+use serde_json::Value;
+
+fn reference_grasps(file: &str) -> Vec<Grasp> {
+    let path = format!("{}/tests/data/{file}", env!("CARGO_MANIFEST_DIR"));
+    let d: Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let v: Vec<[f64; 2]> = d["polygon"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| [p[0].as_f64().unwrap(), p[1].as_f64().unwrap()])
+        .collect();
+    let polygon = Polygon::from_coords(&v).unwrap();
+    d["grasps"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|g| {
+            let contacts: Vec<Contact> = g["contacts"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|c| Contact {
+                    edge: c["edge"].as_u64().unwrap() as usize,
+                    s: c["s"].as_f64().unwrap(),
+                    model: match c["mu"].as_f64() {
+                        Some(mu) if c["model"] == "frictional" => ContactModel::Frictional { mu },
+                        _ => ContactModel::Frictionless,
+                    },
+                })
+                .collect();
+            Grasp::new(&polygon, None, &contacts).unwrap()
+        })
+        .collect()
+}
+
+fn bench(c: &mut Criterion) {
+    let grasps = reference_grasps("pentagon.json");
+    let n = grasps.len() as u64;
+    let mut group = c.benchmark_group("closure");
+    group.throughput(Throughput::Elements(n));
+    group.bench_function("hull_verdict", |b| {
+        b.iter(|| {
+            for g in &grasps {
+                black_box(hull::verdict(black_box(g), hull::HULL_TOL));
+            }
+        })
+    });
+    let units: Vec<_> = grasps
+        .iter()
+        .map(|g| g.primitive_wrenches().normalized())
+        .collect();
+    group.bench_function("hull_decide_prebuilt_wrenches", |b| {
+        b.iter(|| {
+            for w in &units {
+                black_box(hull::decide(black_box(w.as_slice()), hull::HULL_TOL));
+            }
+        })
+    });
+    group.bench_function("epsilon_l1", |b| {
+        b.iter(|| {
+            for g in &grasps {
+                black_box(polygrasp::closure::epsilon::epsilon_l1(black_box(g)));
+            }
+        })
+    });
+    let options = CheckOptions::default();
+    group.bench_function("check_verdict_epsilon_class", |b| {
+        b.iter(|| {
+            for g in &grasps {
+                black_box(check(black_box(g), &options).unwrap());
+            }
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

@@ -39,7 +39,7 @@ struct SceneArgs {
     #[arg(long = "contact", value_name = "EDGE:S[:MODEL[:MU]]")]
     contacts: Vec<String>,
     /// The default coefficient of friction, in place of the scene's.
-    #[arg(long, value_name = "MU")]
+    #[arg(long, value_name = "MU", allow_negative_numbers = true)]
     mu: Option<f64>,
     /// Print one JSON document instead of text.
     #[arg(long)]
@@ -87,7 +87,7 @@ struct BatchArgs {
     #[arg(long, value_name = "N")]
     threads: Option<usize>,
     /// The default coefficient of friction, in place of each scene's.
-    #[arg(long, value_name = "MU")]
+    #[arg(long, value_name = "MU", allow_negative_numbers = true)]
     mu: Option<f64>,
     /// The Ferrari–Canny epsilon to report.
     #[arg(long, value_enum, default_value = "l1")]

@@ -1,0 +1,344 @@
+//! End-to-end tests of the `polygrasp` command line: verdicts, outputs, exit codes, errors.
+
+mod util;
+
+use serde_json::Value;
+use util::{assert_bad_input, polygrasp, polygrasp_stdin, root, scene_file};
+
+fn asset(rel: &str) -> String {
+    root(&format!("assets/{rel}"))
+        .to_string_lossy()
+        .into_owned()
+}
+
+#[test]
+fn check_prints_the_verdict_and_exits_zero_on_closure() {
+    let r = polygrasp(&["check", &asset("grasps/triangle-midpoints.json")]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(r
+        .stdout
+        .starts_with("equilateral triangle, midpoints, finger 1 frictional: closure\n"));
+    assert!(r
+        .stdout
+        .contains("normal-force-focus, focus (0.500000, 0.288675)"));
+}
+
+#[test]
+fn check_exits_one_without_closure() {
+    let r = polygrasp(&[
+        "check",
+        &asset("grasps/triangle-midpoints-frictionless.json"),
+    ]);
+    assert_eq!(r.code, 1);
+    assert!(r.stdout.contains(": no-closure\n"));
+}
+
+#[test]
+fn check_json_carries_the_contract_fields() {
+    let r = polygrasp(&["check", &asset("grasps/triangle-midpoints.json"), "--json"]);
+    assert_eq!(r.code, 0);
+    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(v["status"], "closure");
+    assert_eq!(v["closure"], true);
+    assert_eq!(v["method"], "hull");
+    assert_eq!(v["configuration"], "normal-force-focus");
+    assert!(v["epsilon"].as_f64().unwrap() > 0.0);
+    let c = &v["contacts"][1];
+    assert_eq!(c["edge"], 1);
+    assert_eq!(c["s"], 0.5);
+    assert_eq!(c["model"], "frictionless");
+    assert_eq!(c["mu"], Value::Null);
+    // Edge 1 runs (1,0) -> (0.5, sqrt3/2): its midpoint and inward normal (-sqrt3/2, -1/2).
+    let h = 3f64.sqrt() / 2.0;
+    let close = |v: &Value, x: f64| (v.as_f64().unwrap() - x).abs() < 1e-12;
+    assert!(close(&c["point"][0], 0.75) && close(&c["point"][1], h / 2.0));
+    assert!(close(&c["normal"][0], -h) && close(&c["normal"][1], -0.5));
+    assert_eq!(v["contacts"][0]["mu"], 0.2);
+}
+
+#[test]
+fn contacts_from_flags_follow_the_files_and_take_prefixes() {
+    // The bare square plus four frictionless fingers given on the command line.
+    let r = polygrasp(&[
+        "check",
+        &asset("objects/unit-square.json"),
+        "--contact",
+        "0:0.25:frictionl",
+        "--contact",
+        "1:0.75:frictionless",
+        "--contact",
+        "2:0.25:frictionle",
+        "--contact",
+        "3:0.75:frictionless",
+        "--json",
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(v["configuration"], Value::Null);
+    assert!((v["epsilon"].as_f64().unwrap() - 1.0 / (2.0 * 3f64.sqrt())).abs() < 1e-12);
+    // --mu supplies the default coefficient for frictional flags.
+    let r = polygrasp(&[
+        "check",
+        &asset("objects/rectangle-2x1.json"),
+        "--contact",
+        "1:0.5",
+        "--contact",
+        "3:0.5",
+        "--mu",
+        "0.3",
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+}
+
+#[test]
+fn linf_epsilon_is_at_least_l1() {
+    let get = |metric: &str| {
+        let r = polygrasp(&[
+            "check",
+            &asset("grasps/hexagon-three.json"),
+            "--json",
+            "--epsilon",
+            metric,
+        ]);
+        let v: Value = serde_json::from_str(&r.stdout).unwrap();
+        assert_eq!(v["epsilon_metric"], metric);
+        v["epsilon"].as_f64().unwrap()
+    };
+    let (l1, linf) = (get("l1"), get("linf"));
+    // The L-inf grasp wrench space contains the L1 one.
+    assert!(linf >= l1 - 1e-12 && l1 > 0.0, "{l1} {linf}");
+}
+
+#[test]
+fn a_clockwise_polygon_is_reported_reversed() {
+    let f = scene_file(
+        "cw.json",
+        r#"{"vertices": [[0,0],[0,1],[1,1],[1,0]], "mu": 0.5, "contacts": [{"edge": 0, "s": 0.5}, {"edge": 2, "s": 0.5}]}"#,
+    );
+    let r = polygrasp(&["check", &f]);
+    assert_eq!(r.code, 0);
+    assert!(r
+        .stdout
+        .contains("vertices were clockwise and were reversed"));
+}
+
+#[test]
+fn every_bad_input_is_one_line_and_exit_two() {
+    let tri = r#""vertices": [[0,0],[4,0],[0,3]]"#;
+    let cases: Vec<(&str, String, &str)> = vec![
+        (
+            "malformed",
+            "{\"vertices\": [[0,0],".into(),
+            "malformed JSON",
+        ),
+        (
+            "unknown",
+            format!("{{{tri}, \"colour\": 3}}"),
+            "colour: unknown field `colour`",
+        ),
+        ("missing", "{\"mu\": 1}".into(), "missing field `vertices`"),
+        (
+            "nan",
+            "{\"vertices\": [[0,0],[NaN,0],[0,1]]}".into(),
+            "malformed JSON",
+        ),
+        (
+            "inf",
+            "{\"vertices\": [[0,0],[1e400,0],[0,1]]}".into(),
+            "vertices[1][0]: number is not finite",
+        ),
+        (
+            "two",
+            "{\"vertices\": [[0,0],[1,0]]}".into(),
+            "vertices: at least 3 vertices are needed, found 2",
+        ),
+        (
+            "bowtie",
+            "{\"vertices\": [[0,0],[1,1],[1,0],[0,1]]}".into(),
+            "vertices: edges 0 and 2 intersect",
+        ),
+        (
+            "zero-edge",
+            "{\"vertices\": [[0,0],[1,0],[1,0],[0,1]]}".into(),
+            "vertices: edge 1 has zero length",
+        ),
+        (
+            "flat",
+            "{\"vertices\": [[0,0],[1,0],[2,0],[1,0.0000000000000000001]]}".into(),
+            "vertices: ",
+        ),
+        (
+            "edge",
+            format!("{{{tri}, \"mu\": 1, \"contacts\": [{{\"edge\": 3, \"s\": 0.5}}]}}"),
+            "contacts[0].edge: edge 3 is out of range",
+        ),
+        (
+            "s-out",
+            format!("{{{tri}, \"mu\": 1, \"contacts\": [{{\"edge\": 0, \"s\": -0.5}}]}}"),
+            "contacts[0].s: s = -0.5 is outside (0, 1)",
+        ),
+        (
+            "s-vertex",
+            format!("{{{tri}, \"mu\": 1, \"contacts\": [{{\"edge\": 0, \"s\": 0}}]}}"),
+            "contacts[0].s: s = 0 is at a vertex",
+        ),
+        (
+            "mu-zero",
+            format!("{{{tri}, \"mu\": 0}}"),
+            "mu: must be a finite number > 0, got 0",
+        ),
+        (
+            "mu-neg",
+            format!("{{{tri}, \"contacts\": [{{\"edge\": 0, \"s\": 0.5, \"mu\": -2}}]}}"),
+            "contacts[0].mu: must be a finite number > 0, got -2",
+        ),
+        (
+            "no-mu",
+            format!("{{{tri}, \"contacts\": [{{\"edge\": 0, \"s\": 0.5}}]}}"),
+            "contacts[0]: frictional contact has no mu",
+        ),
+        (
+            "model",
+            format!(
+                "{{{tri}, \"contacts\": [{{\"edge\": 0, \"s\": 0.5, \"model\": \"rubber\"}}]}}"
+            ),
+            "contacts[0].model: unknown model 'rubber'",
+        ),
+        (
+            "no-contacts",
+            format!("{{{tri}}}"),
+            "the scene has no contacts",
+        ),
+    ];
+    for (name, text, needle) in cases {
+        let f = scene_file(&format!("{name}.json"), &text);
+        let r = polygrasp(&["check", &f]);
+        assert_bad_input(&r, needle);
+        assert!(
+            r.stderr.contains(&f),
+            "{name}: the message names the file: {}",
+            r.stderr
+        );
+    }
+    let tri_file = scene_file("good.json", &format!("{{{tri}, \"mu\": 0.5}}"));
+    for (flags, needle) in [
+        (
+            vec!["--contact", "0"],
+            "--contact 0: expected EDGE:S[:MODEL[:MU]]",
+        ),
+        (
+            vec!["--contact", "0:x"],
+            "--contact 0:x: S must be a number, got 'x'",
+        ),
+        (
+            vec!["--contact", "0:0.5:fr"],
+            "--contact 0:0.5:fr: model 'fr' is ambiguous",
+        ),
+        (
+            vec!["--contact", "7:0.5"],
+            "--contact 7:0.5: edge 7 is out of range",
+        ),
+        (
+            vec!["--contact", "0:1"],
+            "--contact 0:1: s = 1 is at a vertex",
+        ),
+        (
+            vec!["--mu", "-1", "--contact", "0:0.5"],
+            "--mu: must be a finite number > 0, got -1",
+        ),
+        (vec!["--mu", "abc"], "invalid value 'abc' for '--mu <MU>'"),
+        (
+            vec!["--method", "lp"],
+            "invalid value 'lp' for '--method <METHOD>'",
+        ),
+        (vec!["--frobnicate"], "unexpected argument '--frobnicate'"),
+    ] {
+        let mut args = vec!["check", tri_file.as_str()];
+        args.extend(flags);
+        assert_bad_input(&polygrasp(&args), needle);
+    }
+    assert_bad_input(
+        &polygrasp(&["check", "/nonexistent/scene.json"]),
+        "/nonexistent/scene.json: cannot read: No such file or directory",
+    );
+    assert_bad_input(
+        &polygrasp(&["batch", "--threads", "0"]),
+        "--threads: must be at least 1",
+    );
+}
+
+const SQUARE_LINE: &str = r#"{"id": ID, "vertices": [[0,0],[1,0],[1,1],[0,1]], "mu": 0.5, "contacts": [{"edge": 0, "s": 0.5}, {"edge": 2, "s": 0.5}]}"#;
+
+#[test]
+fn batch_answers_every_line_in_order_and_loses_none() {
+    let mut input = String::new();
+    let mut expect_error = Vec::new();
+    for i in 0..20_000 {
+        let line = match i % 7 {
+            3 => "{\"id\": 1, \"vertices\": [[0,0],".to_string(),
+            5 => String::new(),
+            6 => format!("{{\"id\": {i}, \"vertices\": [[0,0],[1,0],[1,1],[0,1]], \"contacts\": [{{\"edge\": 9, \"s\": 0.5, \"mu\": 1}}]}}"),
+            _ => SQUARE_LINE.replace("ID", &i.to_string()),
+        };
+        expect_error.push(matches!(i % 7, 3 | 5 | 6));
+        input.push_str(&line);
+        input.push('\n');
+    }
+    let r = polygrasp_stdin(&["batch", "--threads", "2"], input.as_bytes());
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(r.stderr.is_empty(), "{}", r.stderr);
+    let out: Vec<&str> = r.stdout.lines().collect();
+    assert_eq!(out.len(), 20_000);
+    for (i, line) in out.iter().enumerate() {
+        let v: Value = serde_json::from_str(line).unwrap();
+        if expect_error[i] {
+            assert_eq!(v["line"], i as u64 + 1, "{line}");
+            assert!(v["error"].is_string());
+            if i % 7 == 6 {
+                assert_eq!(v["id"], i as u64);
+                assert_eq!(
+                    v["error"],
+                    "contacts[0].edge: edge 9 is out of range: the polygon has 4 edges (0 to 3)"
+                );
+            }
+        } else {
+            assert_eq!(v["id"], i as u64, "{line}");
+            assert_eq!(v["status"], "closure");
+        }
+    }
+}
+
+#[test]
+fn batch_ends_quietly_when_stdout_closes() {
+    use std::io::{BufRead, BufReader, Write};
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_polygrasp"))
+        .args(["batch"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdin = child.stdin.take().unwrap();
+    let writer = std::thread::spawn(move || {
+        let line = SQUARE_LINE.replace("ID", "0");
+        for _ in 0..200_000 {
+            if writeln!(stdin, "{line}").is_err() {
+                break;
+            }
+        }
+    });
+    let mut stdout = BufReader::new(child.stdout.take().unwrap());
+    let mut first = String::new();
+    stdout.read_line(&mut first).unwrap();
+    assert!(first.contains("\"closure\""));
+    drop(stdout);
+    let out = child.wait_with_output().unwrap();
+    writer.join().unwrap();
+    assert!(
+        out.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_eq!(out.status.code(), Some(0));
+}

@@ -1,0 +1,83 @@
+//! Helpers for driving the real `polygrasp` binary.
+
+#![allow(dead_code)]
+
+use std::io::Write;
+use std::path::PathBuf;
+use std::process::{Command, Output, Stdio};
+
+/// A path under the package root.
+pub fn root(rel: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(rel)
+}
+
+/// What a run printed and how it ended.
+pub struct Run {
+    /// The exit code (-1 when killed by a signal).
+    pub code: i32,
+    /// Everything printed on stdout.
+    pub stdout: String,
+    /// Everything printed on stderr.
+    pub stderr: String,
+}
+
+fn finish(out: Output) -> Run {
+    Run {
+        code: out.status.code().unwrap_or(-1),
+        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
+        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
+    }
+}
+
+/// Runs `polygrasp ARGS`.
+pub fn polygrasp(args: &[&str]) -> Run {
+    finish(
+        Command::new(env!("CARGO_BIN_EXE_polygrasp"))
+            .args(args)
+            .output()
+            .expect("the binary runs"),
+    )
+}
+
+/// Runs `polygrasp ARGS` with `input` on stdin.
+pub fn polygrasp_stdin(args: &[&str], input: &[u8]) -> Run {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_polygrasp"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the binary runs");
+    let mut stdin = child.stdin.take().unwrap();
+    let input = input.to_vec();
+    let writer = std::thread::spawn(move || {
+        let _ = stdin.write_all(&input);
+    });
+    let out = child.wait_with_output().unwrap();
+    writer.join().unwrap();
+    finish(out)
+}
+
+/// Writes `text` to a fresh file in a temporary directory of this test run and returns its path.
+pub fn scene_file(name: &str, text: &str) -> String {
+    let dir = std::env::temp_dir().join(format!("polygrasp-tests-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path.to_string_lossy().into_owned()
+}
+
+/// Asserts a run failed as bad input must: exit 2, one line on stderr that contains `needle`,
+/// nothing on stdout, and no panic.
+pub fn assert_bad_input(run: &Run, needle: &str) {
+    assert_eq!(run.code, 2, "exit code; stderr: {}", run.stderr);
+    assert_eq!(run.stderr.lines().count(), 1, "one line: {:?}", run.stderr);
+    assert!(run.stderr.starts_with("polygrasp: "), "{:?}", run.stderr);
+    assert!(
+        run.stderr.contains(needle),
+        "{:?} lacks {needle:?}",
+        run.stderr
+    );
+    assert!(!run.stderr.contains("panicked"), "{}", run.stderr);
+    assert!(run.stdout.is_empty(), "{}", run.stdout);
+}
