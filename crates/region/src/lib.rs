@@ -1,1 +1,11 @@
-//! Sweeps along polygon edges (placeholder until the region issue lands).
+//! Sweeps along polygon edges.
+//!
+//! - [`slide`]: the exact slide intervals of one finger while the others stay put: the set of
+//!   `s` on its edge where the grasp has closure, a finite union of open intervals found from the
+//!   roots of the affine determinants (DESIGN §3, "the key fact"), with no sampling.
+
+mod error;
+pub mod slide;
+
+pub use error::RegionError;
+pub use slide::{slide, Interval, SlideIntervals};

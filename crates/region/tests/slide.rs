@@ -1,0 +1,62 @@
+//! Slide intervals against dense re-checking: on random grasps, every grid point strictly inside
+//! an interval has closure by the hull test, and every grid point outside has none (points within
+//! 1e-7 of a breakpoint excepted). A missed root or a wrong merge fails this.
+
+use polygrasp_closure::hull::{verdict, Verdict, HULL_TOL};
+use polygrasp_closure::{Contact, ContactModel, Grasp};
+use polygrasp_geometry::Polygon;
+use polygrasp_region::slide;
+use proptest::prelude::*;
+
+fn star(angles: &[f64], radii: &[f64]) -> Option<Polygon> {
+    let mut a = angles.to_vec();
+    a.sort_by(f64::total_cmp);
+    a.dedup_by(|x, y| (*x - *y).abs() < 0.05);
+    if a.len() < 3 || a.last().unwrap() - a[0] > std::f64::consts::TAU - 0.05 {
+        return None;
+    }
+    let v: Vec<[f64; 2]> = a
+        .iter()
+        .zip(radii)
+        .map(|(t, r)| [r * t.cos(), r * t.sin()])
+        .collect();
+    Polygon::from_coords(&v).ok()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    #[test]
+    fn intervals_agree_with_a_dense_grid_of_hull_tests(
+        angles in proptest::collection::vec(0.0f64..std::f64::consts::TAU, 3..8),
+        radii in proptest::collection::vec(0.3f64..1.0, 8),
+        edges in proptest::array::uniform3(0usize..16),
+        s in proptest::array::uniform3(0.02f64..0.98),
+        mus in proptest::array::uniform3(prop_oneof![Just(None), (0.1f64..1.2).prop_map(Some)]),
+        finger in 0usize..3,
+        slide_mu in prop_oneof![Just(None), (0.1f64..1.2).prop_map(Some)],
+    ) {
+        let Some(p) = star(&angles, &radii) else { return Ok(()) };
+        let model = |m: Option<f64>| m.map_or(ContactModel::Frictionless, |mu| ContactModel::Frictional { mu });
+        let contacts: Vec<Contact> = (0..3)
+            .map(|i| Contact { edge: edges[i] % p.num_edges(), s: s[i], model: model(mus[i]) })
+            .collect();
+        let g = Grasp::new(&p, None, &contacts).unwrap();
+        let sliding = model(slide_mu);
+        let r = slide(&p, &g, finger, sliding).unwrap();
+        let mut moved = g.with_contact(&p, finger, &Contact { model: sliding, ..contacts[finger] }).unwrap();
+        for i in 1..400 {
+            let t = i as f64 / 400.0;
+            if r.breakpoints.iter().any(|b| (b - t).abs() < 1e-7) {
+                continue;
+            }
+            moved.move_contact(finger, t);
+            let v = verdict(&moved, HULL_TOL);
+            if v == Verdict::Boundary {
+                continue;
+            }
+            let inside = r.intervals.iter().any(|iv| iv.contains(t));
+            prop_assert_eq!(inside, v == Verdict::Closure, "s = {}: {:?}", t, r.intervals);
+        }
+    }
+}
