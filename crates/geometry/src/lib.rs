@@ -22,7 +22,7 @@ pub use edge::Edge;
 pub use error::GeometryError;
 pub use parry2d_f64::na;
 pub use polygon::{check_parameter, Polygon, ZERO_LENGTH_REL};
-pub use project::{line_crosses_segment, normal_foot};
+pub use project::{line_crosses_line, line_crosses_segment, normal_foot};
 
 /// A point of the plane.
 pub type Point = na::Point2<f64>;

@@ -18,14 +18,19 @@ pub fn normal_foot(edge: &Edge, p: &Point) -> f64 {
 /// (The paper's points B and D of Figure 2.c are where the perpendiculars to edge 1 through
 /// contacts 1 and 2 cross edge 3.)
 pub fn line_crosses_segment(edge: &Edge, origin: &Point, dir: &Vector) -> Option<f64> {
+    line_crosses_line(edge, origin, dir).filter(|s| (0.0..=1.0).contains(s))
+}
+
+/// Where the line through `origin` with direction `dir` crosses the *line* of `edge`, as an edge
+/// parameter (any real), or `None` when the lines are parallel (within `1e-12` of the angle).
+pub fn line_crosses_line(edge: &Edge, origin: &Point, dir: &Vector) -> Option<f64> {
     let e = edge.b - edge.a;
     let denom = cross(dir, &e);
     if denom.abs() <= 1e-12 * dir.norm() * e.norm() {
         return None;
     }
     // origin + t dir = a + s e; crossing both sides with dir leaves s cross(dir, e).
-    let s = cross(dir, &(origin - edge.a)) / denom;
-    (0.0..=1.0).contains(&s).then_some(s)
+    Some(cross(dir, &(origin - edge.a)) / denom)
 }
 
 #[cfg(test)]

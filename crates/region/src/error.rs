@@ -13,6 +13,9 @@ pub enum RegionError {
         /// How many fingers the grasp has.
         count: usize,
     },
+    /// An edge or parameter is invalid.
+    #[error(transparent)]
+    Geometry(#[from] polygrasp_geometry::GeometryError),
     /// The grasp or a moved contact is invalid.
     #[error(transparent)]
     Closure(#[from] ClosureError),

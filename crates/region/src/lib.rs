@@ -2,9 +2,12 @@
 //!
 //! - [`slide`]: the exact slide intervals of one finger while the others stay put: the set of
 //!   `s` on its edge where the grasp has closure, a finite union of open intervals found from the
-//!   roots of the affine determinants (DESIGN §3, "the key fact"), with no sampling.
+//!   roots of the affine determinants (DESIGN §3, "the key fact"), with no sampling;
+//! - [`segments`]: the paper's points A to E' and segments AE, E'C', AC, BD, BC of §4.1, to set
+//!   beside the exact intervals.
 
 mod error;
+pub mod segments;
 pub mod slide;
 
 pub use error::RegionError;

@@ -10,10 +10,11 @@
 //! between consecutive roots (and at a root between two closure pieces, which may be an isolated
 //! point without closure). No sampling.
 
+use crate::segments::{paper_41, Paper41};
 use crate::RegionError;
 use polygrasp_closure::epsilon::epsilon_l1;
 use polygrasp_closure::hull::{self, Verdict, HULL_TOL};
-use polygrasp_closure::{Contact, ContactModel, Grasp, Wrench};
+use polygrasp_closure::{Configuration, Contact, ContactModel, Grasp, Wrench};
 use polygrasp_geometry::Polygon;
 
 /// An open interval `(lo, hi)` of edge parameters.
@@ -58,6 +59,9 @@ pub struct SlideIntervals {
     /// Pieces between breakpoints whose midpoint was `boundary` (a degenerate, identically
     /// near-zero determinant): neither counted as closure nor silently dropped.
     pub undecided: Vec<Interval>,
+    /// The paper's §4.1 points and segments, when the other two fingers lie on one edge with
+    /// parallel normals and this finger is the third.
+    pub paper: Option<Paper41>,
 }
 
 /// The number of points at which the epsilon range of an interval is sampled.
@@ -132,6 +136,12 @@ pub fn slide(
                 })
         })
         .collect();
+    let paper = match Configuration::classify(grasp.contacts(), grasp.rho()) {
+        Some(Configuration::TwoParallel { pair, .. }) if pair.0 != finger && pair.1 != finger => {
+            paper_41(grasp.contacts(), pair, finger, polygon.edge(edge)?, model)
+        }
+        _ => None,
+    };
     Ok(SlideIntervals {
         finger,
         edge,
@@ -140,6 +150,7 @@ pub fn slide(
         breakpoints,
         epsilon_range,
         undecided,
+        paper,
     })
 }
 
