@@ -5,7 +5,9 @@
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use polygrasp::batch::{self, BatchOptions};
 use polygrasp::closure::{CheckOptions, EpsilonMetric, Verdict};
-use polygrasp::report::{check_scene, Method};
+use polygrasp::closure::ContactModel;
+use polygrasp::report::{check_scene, slide_record, Method};
+use polygrasp::scene::parse_model;
 use polygrasp::scene::{ContactSpec, Scene, SceneOverrides};
 use std::io::{self, IsTerminal, Write};
 use std::path::PathBuf;
@@ -26,6 +28,9 @@ struct Cli {
 enum Verb {
     /// Does the grasp hold the object against any disturbance? Verdict, epsilon, configuration.
     Check(CheckArgs),
+    /// Where may one finger slide while the others stay put? Exact intervals, and the paper's
+    /// segments where they apply.
+    Slide(SlideArgs),
     /// NDJSON scenes on stdin, one result line per input line on stdout, in order.
     Batch(BatchArgs),
 }
@@ -82,6 +87,19 @@ struct CheckArgs {
 }
 
 #[derive(Args)]
+struct SlideArgs {
+    #[command(flatten)]
+    scene: SceneArgs,
+    /// The finger that slides: 1, 2 or 3.
+    #[arg(long, value_name = "N")]
+    finger: usize,
+    /// Its model while it slides: frictionless (the paper's sliding finger, the default) or
+    /// frictional (where may a frictional finger be placed?). Unique prefixes accepted.
+    #[arg(long, value_name = "MODEL", default_value = "frictionless")]
+    model: String,
+}
+
+#[derive(Args)]
 struct BatchArgs {
     /// Worker threads (default: one per core).
     #[arg(long, value_name = "N")]
@@ -123,6 +141,7 @@ fn main() -> ExitCode {
     };
     let result = match cli.verb {
         Verb::Check(a) => run_check(a),
+        Verb::Slide(a) => run_slide(a),
         Verb::Batch(a) => run_batch(a),
     };
     match result {
@@ -176,18 +195,59 @@ fn run_check(a: CheckArgs) -> Result<ExitCode, Fail> {
     };
     let options = CheckOptions::with_metric(a.epsilon.into());
     let (record, report) = check_scene(&scene, method, &options).map_err(fail)?;
-    if a.scene.json {
-        let mut text = serde_json::to_string_pretty(&record).map_err(fail)?;
-        text.push('\n');
-        emit(&text)?;
-    } else {
-        emit(&record.to_text())?;
-    }
+    emit_record(a.scene.json, &record, |r| r.to_text())?;
     Ok(if report.verdict == Verdict::Closure {
         ExitCode::SUCCESS
     } else {
         ExitCode::from(1)
     })
+}
+
+/// Loads a scene that must have exactly three contacts, for the verbs that sweep.
+fn load_three(args: &SceneArgs) -> Result<Scene, Fail> {
+    let scene = load_scene(args)?;
+    if scene.contacts.len() != 3 {
+        return Err(fail(format!(
+            "{}: contacts: this verb needs a grasp of exactly three contacts, the scene has {}",
+            args.scene.display(),
+            scene.contacts.len()
+        )));
+    }
+    Ok(scene)
+}
+
+/// Prints a record as pretty JSON or as its text.
+fn emit_record<T: serde::Serialize>(json: bool, record: &T, text: impl FnOnce(&T) -> String) -> Result<(), Fail> {
+    if json {
+        let mut out = serde_json::to_string_pretty(record).map_err(fail)?;
+        out.push('\n');
+        emit(&out)
+    } else {
+        emit(&text(record))
+    }
+}
+
+fn run_slide(a: SlideArgs) -> Result<ExitCode, Fail> {
+    if !(1..=3).contains(&a.finger) {
+        return Err(fail(format!("--finger: must be 1, 2 or 3, got {}", a.finger)));
+    }
+    let frictional = parse_model(&a.model, true).map_err(|e| fail(format!("--model: {e}")))?;
+    let scene = load_three(&a.scene)?;
+    let finger = a.finger - 1;
+    let model = if frictional {
+        let mu = scene.contacts[finger].model.mu().or(scene.default_mu).ok_or_else(|| {
+            fail(format!(
+                "--model frictional: finger {} has no mu: give --mu or the scene's mu",
+                a.finger
+            ))
+        })?;
+        ContactModel::Frictional { mu }
+    } else {
+        ContactModel::Frictionless
+    };
+    let r = polygrasp::region::slide(&scene.polygon, &scene.grasp, finger, model).map_err(fail)?;
+    emit_record(a.scene.json, &slide_record(&scene, &r), |r| r.to_text())?;
+    Ok(ExitCode::SUCCESS)
 }
 
 fn run_batch(a: BatchArgs) -> Result<ExitCode, Fail> {

@@ -178,6 +178,8 @@ pub struct Scene {
     pub grasp: Grasp,
     /// Whether `center` was given (else it is the area centroid).
     pub center_given: bool,
+    /// The default coefficient of friction (`--mu`, else the scene's), if any.
+    pub default_mu: Option<f64>,
 }
 
 /// What can go wrong reading a scene before its fields are known: the `id` if it could be read,
@@ -320,6 +322,7 @@ impl Scene {
             origins: specs.into_iter().map(|s| s.origin).collect(),
             grasp,
             center_given: center.is_some(),
+            default_mu,
         })
     }
 }

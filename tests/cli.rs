@@ -342,3 +342,54 @@ fn batch_ends_quietly_when_stdout_closes() {
     );
     assert_eq!(out.status.code(), Some(0));
 }
+
+#[test]
+fn slide_reports_the_exact_interval_and_the_papers_segment() {
+    let r = polygrasp(&["slide", &asset("grasps/wedge-20-fnn.json"), "--finger", "3", "--json"]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(v["finger"], 3);
+    assert_eq!(v["edge"], 2);
+    assert_eq!(v["model"], "frictionless");
+    // Finger 1 frictional (mu 0.5) at s = 0.3 of the base, finger 2 at 0.7, phi = 20 degrees:
+    // the interval runs from E to A, with |AE| = (1 - tan 20° / 0.5) |AC| (eq. 20), and A, C at
+    // s = 0.7 and 0.3 of edge 2 (edge 2 has length 3 cos 20°, the base 3).
+    let iv = &v["intervals"][0];
+    let tan = 20f64.to_radians().tan();
+    let s_e = 0.7 - (1.0 - tan / 0.5) * 0.4;
+    assert!((iv[0].as_f64().unwrap() - s_e).abs() < 1e-12, "{iv}");
+    assert!((iv[1].as_f64().unwrap() - 0.7).abs() < 1e-12, "{iv}");
+    // The paper's AE, from eq. (20), and the exact interval, from determinant roots, agree.
+    for k in 0..2 {
+        let d = v["segments"]["AE"][k].as_f64().unwrap() - iv[k].as_f64().unwrap();
+        assert!(d.abs() < 1e-12, "{}", v["segments"]);
+    }
+    assert_eq!(v["segments"]["BD"], Value::Null);
+    assert_eq!(v["paper"]["combination"], "FNN");
+    assert_eq!(v["paper"]["region"][0]["verdict"], "exact");
+    // Frictional finger 3 instead: the strip BD between the perpendiculars through the contacts.
+    let r = polygrasp(&["slide", &asset("grasps/wedge-20-fnn.json"), "--finger", "3", "--model", "frictiona", "--json"]);
+    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(v["mu"], 0.5);
+    assert_eq!(v["paper"]["combination"], "FNF");
+    // Text output names the paper's points.
+    let r = polygrasp(&["slide", &asset("grasps/wedge-20-fnn.json"), "--finger", "3"]);
+    assert!(r.stdout.contains("region AE    s 0.591176187 .. 0.700000000  exact"), "{}", r.stdout);
+}
+
+#[test]
+fn slide_refuses_bad_fingers_models_and_grasps() {
+    let g = asset("grasps/wedge-20-fnn.json");
+    assert_bad_input(&polygrasp(&["slide", &g, "--finger", "4"]), "--finger: must be 1, 2 or 3, got 4");
+    assert_bad_input(&polygrasp(&["slide", &g, "--finger", "0"]), "--finger: must be 1, 2 or 3, got 0");
+    assert_bad_input(&polygrasp(&["slide", &g, "--finger", "x"]), "invalid value 'x' for '--finger <N>'");
+    assert_bad_input(&polygrasp(&["slide", &g, "--finger", "1", "--model", "glue"]), "--model: unknown model 'glue'");
+    assert_bad_input(
+        &polygrasp(&["slide", &asset("grasps/square-four-frictionless.json"), "--finger", "1"]),
+        "this verb needs a grasp of exactly three contacts, the scene has 4",
+    );
+    assert_bad_input(
+        &polygrasp(&["slide", &asset("grasps/triangle-midpoints-frictionless.json"), "--finger", "2", "--model", "frictional"]),
+        "--model frictional: finger 2 has no mu",
+    );
+}

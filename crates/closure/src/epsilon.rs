@@ -67,8 +67,9 @@ pub fn inner_radius(points: &[Wrench]) -> f64 {
             }
         }
     }
-    if best.is_finite() {
-        best.max(0.0)
+    // Written so that a negative zero, or no facet at all, gives +0.
+    if best.is_finite() && best > 0.0 {
+        best
     } else {
         0.0
     }
