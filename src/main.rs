@@ -4,8 +4,8 @@
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use polygrasp::batch::{self, BatchOptions};
-use polygrasp::closure::{CheckOptions, EpsilonMetric, Verdict};
 use polygrasp::closure::ContactModel;
+use polygrasp::closure::{CheckOptions, EpsilonMetric, Verdict};
 use polygrasp::report::{check_scene, slide_record, Method};
 use polygrasp::scene::parse_model;
 use polygrasp::scene::{ContactSpec, Scene, SceneOverrides};
@@ -31,6 +31,9 @@ enum Verb {
     /// Where may one finger slide while the others stay put? Exact intervals, and the paper's
     /// segments where they apply.
     Slide(SlideArgs),
+    /// SVG of the grasp: polygon, center, contacts, normals, friction cones, focus, the exact
+    /// safe-slide intervals of each finger, and the paper's points A to E'.
+    Draw(DrawArgs),
     /// NDJSON scenes on stdin, one result line per input line on stdout, in order.
     Batch(BatchArgs),
 }
@@ -100,6 +103,15 @@ struct SlideArgs {
 }
 
 #[derive(Args)]
+struct DrawArgs {
+    #[command(flatten)]
+    scene: SceneArgs,
+    /// Where to write the SVG (default: stdout).
+    #[arg(short = 'o', long = "output", value_name = "FILE.svg")]
+    output: Option<PathBuf>,
+}
+
+#[derive(Args)]
 struct BatchArgs {
     /// Worker threads (default: one per core).
     #[arg(long, value_name = "N")]
@@ -142,6 +154,7 @@ fn main() -> ExitCode {
     let result = match cli.verb {
         Verb::Check(a) => run_check(a),
         Verb::Slide(a) => run_slide(a),
+        Verb::Draw(a) => run_draw(a),
         Verb::Batch(a) => run_batch(a),
     };
     match result {
@@ -217,7 +230,11 @@ fn load_three(args: &SceneArgs) -> Result<Scene, Fail> {
 }
 
 /// Prints a record as pretty JSON or as its text.
-fn emit_record<T: serde::Serialize>(json: bool, record: &T, text: impl FnOnce(&T) -> String) -> Result<(), Fail> {
+fn emit_record<T: serde::Serialize>(
+    json: bool,
+    record: &T,
+    text: impl FnOnce(&T) -> String,
+) -> Result<(), Fail> {
     if json {
         let mut out = serde_json::to_string_pretty(record).map_err(fail)?;
         out.push('\n');
@@ -229,24 +246,83 @@ fn emit_record<T: serde::Serialize>(json: bool, record: &T, text: impl FnOnce(&T
 
 fn run_slide(a: SlideArgs) -> Result<ExitCode, Fail> {
     if !(1..=3).contains(&a.finger) {
-        return Err(fail(format!("--finger: must be 1, 2 or 3, got {}", a.finger)));
+        return Err(fail(format!(
+            "--finger: must be 1, 2 or 3, got {}",
+            a.finger
+        )));
     }
     let frictional = parse_model(&a.model, true).map_err(|e| fail(format!("--model: {e}")))?;
     let scene = load_three(&a.scene)?;
     let finger = a.finger - 1;
     let model = if frictional {
-        let mu = scene.contacts[finger].model.mu().or(scene.default_mu).ok_or_else(|| {
-            fail(format!(
-                "--model frictional: finger {} has no mu: give --mu or the scene's mu",
-                a.finger
-            ))
-        })?;
+        let mu = scene.contacts[finger]
+            .model
+            .mu()
+            .or(scene.default_mu)
+            .ok_or_else(|| {
+                fail(format!(
+                    "--model frictional: finger {} has no mu: give --mu or the scene's mu",
+                    a.finger
+                ))
+            })?;
         ContactModel::Frictional { mu }
     } else {
         ContactModel::Frictionless
     };
     let r = polygrasp::region::slide(&scene.polygon, &scene.grasp, finger, model).map_err(fail)?;
     emit_record(a.scene.json, &slide_record(&scene, &r), |r| r.to_text())?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Writes an SVG document to `-o FILE` or stdout.
+fn write_svg(doc: &polygrasp::region::svg::Document, output: &Option<PathBuf>) -> Result<(), Fail> {
+    match output {
+        Some(path) => {
+            svg::save(path, doc)
+                .map_err(|e| fail(format!("-o {}: cannot write: {e}", path.display())))?;
+            emit(&format!("wrote {}\n", path.display()))
+        }
+        None => emit(&format!("{doc}\n")),
+    }
+}
+
+fn run_draw(a: DrawArgs) -> Result<ExitCode, Fail> {
+    let scene = load_scene(&a.scene)?;
+    if scene.contacts.is_empty() {
+        return Err(fail(format!(
+            "{}: contacts: the scene has no contacts: give them in the file or with --contact",
+            a.scene.scene.display()
+        )));
+    }
+    let report = polygrasp::closure::check(&scene.grasp, &CheckOptions::default()).map_err(fail)?;
+    // Safe-slide intervals (frictionless while sliding, as in the paper) for a three-finger grasp.
+    let slides = if scene.contacts.len() == 3 {
+        (0..3)
+            .map(|f| {
+                polygrasp::region::slide(
+                    &scene.polygon,
+                    &scene.grasp,
+                    f,
+                    ContactModel::Frictionless,
+                )
+            })
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(fail)?
+    } else {
+        Vec::new()
+    };
+    let title = scene
+        .name
+        .clone()
+        .unwrap_or_else(|| a.scene.scene.display().to_string());
+    let doc = polygrasp::region::svg::grasp_figure(
+        &scene.polygon,
+        &scene.grasp,
+        &report,
+        &slides,
+        &title,
+    );
+    write_svg(&doc, &a.output)?;
     Ok(ExitCode::SUCCESS)
 }
 

@@ -260,10 +260,7 @@ pub struct SlideRecord {
 }
 
 /// Makes the record of a slide query.
-pub fn slide_record(
-    scene: &Scene,
-    r: &polygrasp_region::SlideIntervals,
-) -> SlideRecord {
+pub fn slide_record(scene: &Scene, r: &polygrasp_region::SlideIntervals) -> SlideRecord {
     use polygrasp_region::segments::{compare, Comparison};
     let edge = &scene.polygon.edges()[r.edge];
     let pt = |s: f64| {
@@ -289,8 +286,9 @@ pub fn slide_record(
             .map(|s| {
                 (
                     s.name.to_string(),
-                    s.range
-                        .map_or(serde_json::Value::Null, |iv| serde_json::json!([iv.lo, iv.hi])),
+                    s.range.map_or(serde_json::Value::Null, |iv| {
+                        serde_json::json!([iv.lo, iv.hi])
+                    }),
                 )
             })
             .collect()
@@ -374,7 +372,11 @@ impl SlideRecord {
         let _ = writeln!(
             out,
             "  breakpoints    {}",
-            if bp.is_empty() { "none".to_string() } else { bp.join(", ") }
+            if bp.is_empty() {
+                "none".to_string()
+            } else {
+                bp.join(", ")
+            }
         );
         if let Some(p) = &self.paper {
             let _ = writeln!(
@@ -390,16 +392,23 @@ impl SlideRecord {
                 );
             }
             if p.region.is_empty() {
-                let _ = writeln!(out, "  region: none (three frictionless fingers never hold)");
+                let _ = writeln!(
+                    out,
+                    "  region: none (three frictionless fingers never hold)"
+                );
             }
             for c in &p.region {
                 match (c.s, &c.reason) {
                     (Some([lo, hi]), _) => {
                         let how = match c.shortfall {
-                            Some(f) => format!("conservative: leaves out {:.1}% of the exact interval", 100.0 * f),
+                            Some(f) => format!(
+                                "conservative: leaves out {:.1}% of the exact interval",
+                                100.0 * f
+                            ),
                             None => c.verdict.to_string(),
                         };
-                        let _ = writeln!(out, "  region {:<5} s {lo:.9} .. {hi:.9}  {how}", c.segment);
+                        let _ =
+                            writeln!(out, "  region {:<5} s {lo:.9} .. {hi:.9}  {how}", c.segment);
                     }
                     (None, Some(why)) => {
                         let _ = writeln!(out, "  region {:<5} none: {why}", c.segment);

@@ -345,7 +345,13 @@ fn batch_ends_quietly_when_stdout_closes() {
 
 #[test]
 fn slide_reports_the_exact_interval_and_the_papers_segment() {
-    let r = polygrasp(&["slide", &asset("grasps/wedge-20-fnn.json"), "--finger", "3", "--json"]);
+    let r = polygrasp(&[
+        "slide",
+        &asset("grasps/wedge-20-fnn.json"),
+        "--finger",
+        "3",
+        "--json",
+    ]);
     assert_eq!(r.code, 0, "{}", r.stderr);
     let v: Value = serde_json::from_str(&r.stdout).unwrap();
     assert_eq!(v["finger"], 3);
@@ -368,28 +374,65 @@ fn slide_reports_the_exact_interval_and_the_papers_segment() {
     assert_eq!(v["paper"]["combination"], "FNN");
     assert_eq!(v["paper"]["region"][0]["verdict"], "exact");
     // Frictional finger 3 instead: the strip BD between the perpendiculars through the contacts.
-    let r = polygrasp(&["slide", &asset("grasps/wedge-20-fnn.json"), "--finger", "3", "--model", "frictiona", "--json"]);
+    let r = polygrasp(&[
+        "slide",
+        &asset("grasps/wedge-20-fnn.json"),
+        "--finger",
+        "3",
+        "--model",
+        "frictiona",
+        "--json",
+    ]);
     let v: Value = serde_json::from_str(&r.stdout).unwrap();
     assert_eq!(v["mu"], 0.5);
     assert_eq!(v["paper"]["combination"], "FNF");
     // Text output names the paper's points.
     let r = polygrasp(&["slide", &asset("grasps/wedge-20-fnn.json"), "--finger", "3"]);
-    assert!(r.stdout.contains("region AE    s 0.591176187 .. 0.700000000  exact"), "{}", r.stdout);
+    assert!(
+        r.stdout
+            .contains("region AE    s 0.591176187 .. 0.700000000  exact"),
+        "{}",
+        r.stdout
+    );
 }
 
 #[test]
 fn slide_refuses_bad_fingers_models_and_grasps() {
     let g = asset("grasps/wedge-20-fnn.json");
-    assert_bad_input(&polygrasp(&["slide", &g, "--finger", "4"]), "--finger: must be 1, 2 or 3, got 4");
-    assert_bad_input(&polygrasp(&["slide", &g, "--finger", "0"]), "--finger: must be 1, 2 or 3, got 0");
-    assert_bad_input(&polygrasp(&["slide", &g, "--finger", "x"]), "invalid value 'x' for '--finger <N>'");
-    assert_bad_input(&polygrasp(&["slide", &g, "--finger", "1", "--model", "glue"]), "--model: unknown model 'glue'");
     assert_bad_input(
-        &polygrasp(&["slide", &asset("grasps/square-four-frictionless.json"), "--finger", "1"]),
+        &polygrasp(&["slide", &g, "--finger", "4"]),
+        "--finger: must be 1, 2 or 3, got 4",
+    );
+    assert_bad_input(
+        &polygrasp(&["slide", &g, "--finger", "0"]),
+        "--finger: must be 1, 2 or 3, got 0",
+    );
+    assert_bad_input(
+        &polygrasp(&["slide", &g, "--finger", "x"]),
+        "invalid value 'x' for '--finger <N>'",
+    );
+    assert_bad_input(
+        &polygrasp(&["slide", &g, "--finger", "1", "--model", "glue"]),
+        "--model: unknown model 'glue'",
+    );
+    assert_bad_input(
+        &polygrasp(&[
+            "slide",
+            &asset("grasps/square-four-frictionless.json"),
+            "--finger",
+            "1",
+        ]),
         "this verb needs a grasp of exactly three contacts, the scene has 4",
     );
     assert_bad_input(
-        &polygrasp(&["slide", &asset("grasps/triangle-midpoints-frictionless.json"), "--finger", "2", "--model", "frictional"]),
+        &polygrasp(&[
+            "slide",
+            &asset("grasps/triangle-midpoints-frictionless.json"),
+            "--finger",
+            "2",
+            "--model",
+            "frictional",
+        ]),
         "--model frictional: finger 2 has no mu",
     );
 }

@@ -4,11 +4,13 @@
 //!   `s` on its edge where the grasp has closure, a finite union of open intervals found from the
 //!   roots of the affine determinants (DESIGN §3, "the key fact"), with no sampling;
 //! - [`segments`]: the paper's points A to E' and segments AE, E'C', AC, BD, BC of §4.1, to set
-//!   beside the exact intervals.
+//!   beside the exact intervals;
+//! - [`svg`]: figures of grasps, drawn with the `svg` crate.
 
 mod error;
 pub mod segments;
 pub mod slide;
+pub mod svg;
 
 pub use error::RegionError;
 pub use slide::{slide, Interval, SlideIntervals};

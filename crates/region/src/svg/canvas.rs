@@ -1,0 +1,257 @@
+//! A drawing surface in world coordinates: the figure's frame, its y axis pointing up as the
+//! paper's figures do, and the handful of marks every figure uses.
+
+use polygrasp_geometry::{Point, Vector};
+use svg::node::element::path::Data;
+use svg::node::element::{Circle, Group, Line, Path, Rectangle, Text};
+use svg::Document;
+
+/// Finger colours (1, 2, 3, then again), chosen to stay apart for colour-blind readers.
+pub const FINGER_COLOURS: [&str; 3] = ["#d62728", "#1f77b4", "#2ca02c"];
+
+/// The colour of finger `i` (from 0).
+pub fn finger_colour(i: usize) -> &'static str {
+    FINGER_COLOURS[i % FINGER_COLOURS.len()]
+}
+
+/// A figure: world coordinates mapped to pixels, y up, with room above for a title and below
+/// for a legend.
+pub struct Canvas {
+    lo: Point,
+    x0: f64,
+    scale: f64,
+    plot_h: f64,
+    width: f64,
+    top: f64,
+    bottom: f64,
+    items: Vec<Box<dyn svg::Node>>,
+}
+
+impl Canvas {
+    /// A canvas `width` pixels wide showing the box `lo..hi` at one scale in x and y (the plot
+    /// at most `0.9 width` tall, centred), with `top` and `bottom` pixels of margin for the
+    /// title and the legend.
+    pub fn new(lo: Point, hi: Point, width: f64, top: f64, bottom: f64) -> Canvas {
+        let span = (hi - lo).abs();
+        let scale = (width / span.x.max(1e-300)).min(0.9 * width / span.y.max(1e-300));
+        let plot_h = span.y * scale;
+        Canvas {
+            lo,
+            x0: 0.5 * (width - span.x * scale),
+            scale,
+            plot_h,
+            width,
+            top,
+            bottom,
+            items: Vec::new(),
+        }
+    }
+
+    /// Pixels per world unit.
+    pub fn scale(&self) -> f64 {
+        self.scale
+    }
+
+    /// A world point in pixels.
+    pub fn px(&self, p: &Point) -> (f64, f64) {
+        (
+            self.x0 + (p.x - self.lo.x) * self.scale,
+            self.top + self.plot_h - (p.y - self.lo.y) * self.scale,
+        )
+    }
+
+    /// Adds a node as is.
+    pub fn add(&mut self, node: impl svg::Node + 'static) {
+        self.items.push(Box::new(node));
+    }
+
+    /// A closed polygon.
+    pub fn polygon(&mut self, pts: &[Point], fill: &str, stroke: &str, width: f64) {
+        let mut d = Data::new();
+        for (i, p) in pts.iter().enumerate() {
+            let q = self.px(p);
+            d = if i == 0 { d.move_to(q) } else { d.line_to(q) };
+        }
+        self.add(
+            Path::new()
+                .set("d", d.close())
+                .set("fill", fill)
+                .set("stroke", stroke)
+                .set("stroke-width", width)
+                .set("stroke-linejoin", "round"),
+        );
+    }
+
+    /// A segment; `dash` like `"4 3"` or empty.
+    pub fn line(&mut self, a: &Point, b: &Point, stroke: &str, width: f64, dash: &str) {
+        let (pa, pb) = (self.px(a), self.px(b));
+        let mut l = Line::new()
+            .set("x1", pa.0)
+            .set("y1", pa.1)
+            .set("x2", pb.0)
+            .set("y2", pb.1)
+            .set("stroke", stroke)
+            .set("stroke-width", width)
+            .set("stroke-linecap", "round");
+        if !dash.is_empty() {
+            l = l.set("stroke-dasharray", dash);
+        }
+        self.add(l);
+    }
+
+    /// An arrow from `a` to `b`, its head `head` pixels long.
+    pub fn arrow(&mut self, a: &Point, b: &Point, stroke: &str, width: f64, head: f64) {
+        self.line(a, b, stroke, width, "");
+        let dir = (b - a).normalize();
+        let side = Vector::new(-dir.y, dir.x);
+        let h = head / self.scale;
+        let l = b - dir * h + side * (0.45 * h);
+        let r = b - dir * h - side * (0.45 * h);
+        self.polygon(&[*b, l, r], stroke, stroke, 0.5);
+    }
+
+    /// A filled wedge (a planar friction cone): apex, two unit directions, length in world units.
+    pub fn wedge(&mut self, apex: &Point, d1: &Vector, d2: &Vector, length: f64, fill: &str) {
+        let pts = [*apex, apex + d1 * length, apex + d2 * length];
+        let mut d = Data::new().move_to(self.px(&pts[0]));
+        d = d
+            .line_to(self.px(&pts[1]))
+            .line_to(self.px(&pts[2]))
+            .close();
+        self.add(
+            Path::new()
+                .set("d", d)
+                .set("fill", fill)
+                .set("fill-opacity", 0.18)
+                .set("stroke", fill)
+                .set("stroke-opacity", 0.6)
+                .set("stroke-width", 1),
+        );
+    }
+
+    /// A dot of `r` pixels.
+    pub fn dot(&mut self, p: &Point, r: f64, fill: &str, stroke: &str) {
+        let q = self.px(p);
+        self.add(
+            Circle::new()
+                .set("cx", q.0)
+                .set("cy", q.1)
+                .set("r", r)
+                .set("fill", fill)
+                .set("stroke", stroke)
+                .set("stroke-width", 1.2),
+        );
+    }
+
+    /// Text at a world point, offset by `(dx, dy)` pixels; `anchor` `start`, `middle` or `end`.
+    pub fn text(
+        &mut self,
+        p: &Point,
+        dx: f64,
+        dy: f64,
+        s: &str,
+        size: f64,
+        fill: &str,
+        anchor: &str,
+    ) {
+        let q = self.px(p);
+        self.text_px(q.0 + dx, q.1 + dy, s, size, fill, anchor);
+    }
+
+    /// Text at a pixel position.
+    pub fn text_px(&mut self, x: f64, y: f64, s: &str, size: f64, fill: &str, anchor: &str) {
+        self.add(
+            Text::new(s)
+                .set("x", x)
+                .set("y", y)
+                .set("font-size", size)
+                .set("font-family", "Helvetica, Arial, sans-serif")
+                .set("fill", fill)
+                .set("text-anchor", anchor),
+        );
+    }
+
+    /// A legend row at the bottom: a swatch and its meaning, `row` from 0, `col` from 0 (two
+    /// columns).
+    pub fn legend(&mut self, row: usize, col: usize, colour: &str, kind: Swatch, label: &str) {
+        let x = 16.0 + col as f64 * self.width / 2.0;
+        let y = self.top + self.plot_h + 26.0 + row as f64 * 20.0;
+        match kind {
+            Swatch::Line => self.add(
+                Line::new()
+                    .set("x1", x)
+                    .set("y1", y - 4.0)
+                    .set("x2", x + 22.0)
+                    .set("y2", y - 4.0)
+                    .set("stroke", colour)
+                    .set("stroke-width", 5),
+            ),
+            Swatch::Box => self.add(
+                Rectangle::new()
+                    .set("x", x)
+                    .set("y", y - 11.0)
+                    .set("width", 22)
+                    .set("height", 12)
+                    .set("fill", colour)
+                    .set("fill-opacity", 0.35)
+                    .set("stroke", colour),
+            ),
+            Swatch::Dot => self.add(
+                Circle::new()
+                    .set("cx", x + 11.0)
+                    .set("cy", y - 4.0)
+                    .set("r", 5)
+                    .set("fill", colour),
+            ),
+        }
+        self.text_px(x + 30.0, y, label, 12.0, "#222", "start");
+    }
+
+    /// The finished document, with a bold title and a second line under it.
+    pub fn finish(self, title: &str, subtitle: &str) -> Document {
+        let height = self.top + self.plot_h + self.bottom;
+        let mut g = Group::new();
+        for item in self.items {
+            g = g.add(item);
+        }
+        Document::new()
+            .set("viewBox", (0, 0, self.width, height))
+            .set("width", self.width)
+            .set("height", height)
+            .add(
+                Rectangle::new()
+                    .set("width", "100%")
+                    .set("height", "100%")
+                    .set("fill", "white"),
+            )
+            .add(
+                Text::new(title)
+                    .set("x", 16)
+                    .set("y", 24)
+                    .set("font-size", 16)
+                    .set("font-family", "Helvetica, Arial, sans-serif")
+                    .set("font-weight", "bold")
+                    .set("fill", "#111"),
+            )
+            .add(
+                Text::new(subtitle)
+                    .set("x", 16)
+                    .set("y", 44)
+                    .set("font-size", 13)
+                    .set("font-family", "Helvetica, Arial, sans-serif")
+                    .set("fill", "#333"),
+            )
+            .add(g)
+    }
+}
+
+/// The shape of a legend swatch.
+#[derive(Debug, Clone, Copy)]
+pub enum Swatch {
+    /// A thick line.
+    Line,
+    /// A translucent box.
+    Box,
+    /// A dot.
+    Dot,
+}

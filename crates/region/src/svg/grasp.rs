@@ -1,0 +1,174 @@
+//! The figure of one grasp.
+
+use super::canvas::{finger_colour, Canvas, Swatch};
+use crate::SlideIntervals;
+use polygrasp_closure::{CheckReport, Configuration, Grasp};
+use polygrasp_geometry::{Polygon, Vector};
+use svg::Document;
+
+/// Draws a grasp: the polygon with its edge numbers, the center, each numbered contact with its
+/// inward normal and friction cone (half-angle `atan(mu)`), the normal force focus or the modified
+/// one with the normal lines through it, each finger's safe-slide intervals from `slides` (drawn
+/// just inside its edge), and the paper's points A to E' where a slide carries them.
+pub fn grasp_figure(
+    polygon: &Polygon,
+    grasp: &Grasp,
+    report: &CheckReport,
+    slides: &[SlideIntervals],
+    title: &str,
+) -> Document {
+    let v = polygon.vertices();
+    let (mut lo, mut hi) = v
+        .iter()
+        .fold((v[0], v[0]), |(lo, hi), p| (lo.inf(p), hi.sup(p)));
+    let diag = (hi - lo).norm();
+    let focus = report.configuration.and_then(|c| c.focus());
+    if let Some(f) = focus {
+        // Keep a focus in the frame unless it is far away.
+        if (f - lo).norm() < 2.5 * diag && (f - hi).norm() < 2.5 * diag {
+            lo = lo.inf(&f);
+            hi = hi.sup(&f);
+        }
+    }
+    let margin = Vector::new(0.16, 0.16) * (hi - lo).norm();
+    let mut c = Canvas::new(lo - margin, hi + margin, 720.0, 56.0, 110.0);
+    let px = 1.0 / c.scale();
+
+    c.polygon(v, "#f3f3f1", "#333", 1.6);
+    for (i, e) in polygon.edges().iter().enumerate() {
+        // The edge's label where it is farthest from the contacts on it.
+        let on_edge: Vec<f64> = grasp
+            .contacts()
+            .iter()
+            .filter(|k| k.edge == i)
+            .map(|k| k.s)
+            .collect();
+        let at = [0.5, 0.3, 0.7, 0.15, 0.85]
+            .into_iter()
+            .max_by(|a, b| {
+                let gap = |s: f64| on_edge.iter().map(|t| (s - t).abs()).fold(1.0, f64::min);
+                gap(*a).min(0.2).total_cmp(&gap(*b).min(0.2))
+            })
+            .unwrap_or(0.5);
+        let m = e.point_at(at) - e.normal * (14.0 * px);
+        c.text(&m, 0.0, 4.0, &format!("e{i}"), 11.0, "#888", "middle");
+    }
+
+    // Safe-slide intervals first, under the contacts.
+    for sl in slides {
+        let e = &polygon.edges()[sl.edge];
+        for iv in &sl.intervals {
+            let inset = e.normal * (5.0 * px);
+            c.line(
+                &(e.point_at(iv.lo) + inset),
+                &(e.point_at(iv.hi) + inset),
+                finger_colour(sl.finger),
+                6.0,
+                "",
+            );
+        }
+        if let Some(paper) = &sl.paper {
+            for p in paper.points.iter().filter(|p| (0.0..=1.0).contains(&p.s)) {
+                let tick = e.normal * (9.0 * px);
+                c.line(&(p.point - tick), &(p.point + tick), "#555", 1.2, "");
+                let inside = p.point + e.normal * (20.0 * px);
+                c.text(&inside, 0.0, 4.0, p.name, 12.0, "#333", "middle");
+            }
+        }
+    }
+
+    let len = 0.1 * diag;
+    let contacts = grasp.contacts();
+    if let Some(f) = focus {
+        let through: Vec<usize> = match report.configuration {
+            Some(Configuration::NormalForceFocus { .. }) => (0..contacts.len()).collect(),
+            Some(Configuration::TwoParallel { pair, .. })
+            | Some(Configuration::TwoOpposite { pair, .. }) => {
+                vec![3 - pair.0 - pair.1]
+            }
+            _ => vec![],
+        };
+        for i in through {
+            c.line(&contacts[i].point, &f, "#777", 1.0, "5 4");
+        }
+        if let Some(Configuration::TwoParallel { pair, .. }) = report.configuration {
+            c.line(
+                &contacts[pair.0].point,
+                &contacts[pair.1].point,
+                "#777",
+                1.0,
+                "2 3",
+            );
+        }
+        c.dot(&f, 4.5, "#ffcc00", "#7a5c00");
+        let label = match report.configuration {
+            Some(Configuration::NormalForceFocus { .. }) => "focus",
+            _ => "modified focus",
+        };
+        c.text(&f, 8.0, -8.0, label, 12.0, "#7a5c00", "start");
+    }
+    for (i, k) in contacts.iter().enumerate() {
+        let colour = finger_colour(i);
+        if let Some(mu) = k.model.mu() {
+            let a = mu.atan();
+            let d1 = k.normal * a.cos() + k.tangent * a.sin();
+            let d2 = k.normal * a.cos() - k.tangent * a.sin();
+            c.wedge(&k.point, &d1, &d2, 1.25 * len, colour);
+        }
+        c.arrow(&k.point, &(k.point + k.normal * len), colour, 2.0, 9.0);
+        c.dot(&k.point, 5.0, colour, "#fff");
+        let out = k.point - k.normal * (16.0 * px);
+        c.text(
+            &out,
+            0.0,
+            5.0,
+            &format!("{}", i + 1),
+            14.0,
+            colour,
+            "middle",
+        );
+    }
+    c.dot(&grasp.center(), 3.0, "#fff", "#111");
+    c.text(&grasp.center(), 6.0, 14.0, "c", 12.0, "#111", "start");
+
+    for (i, k) in contacts.iter().enumerate().take(6) {
+        let model = match k.model.mu() {
+            Some(mu) => format!(
+                "finger {}: frictional, mu = {mu}, cone half-angle {:.1}°",
+                i + 1,
+                mu.atan().to_degrees()
+            ),
+            None => format!("finger {}: frictionless (normal force only)", i + 1),
+        };
+        c.legend(i % 3, i / 3, finger_colour(i), Swatch::Box, &model);
+    }
+    let mut row = 0;
+    if !slides.is_empty() {
+        c.legend(
+            3,
+            0,
+            "#666",
+            Swatch::Line,
+            "exact safe-slide intervals (finger frictionless while it slides)",
+        );
+        row = 1;
+    }
+    if focus.is_some() {
+        c.legend(
+            3 + row,
+            0,
+            "#ffcc00",
+            Swatch::Dot,
+            "normal force focus (eq. 14) or modified focus (§4)",
+        );
+    }
+    let eps = format!(
+        "epsilon {:.4} ({})",
+        report.epsilon,
+        report.metric.name().to_uppercase()
+    );
+    let class = report
+        .configuration
+        .map_or(String::new(), |c| format!(", {}", c.name()));
+    c.finish(title, &format!("{}, {eps}{class}", report.verdict.as_str()))
+}
