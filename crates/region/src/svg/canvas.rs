@@ -147,8 +147,7 @@ impl Canvas {
     pub fn text(
         &mut self,
         p: &Point,
-        dx: f64,
-        dy: f64,
+        (dx, dy): (f64, f64),
         s: &str,
         size: f64,
         fill: &str,

@@ -51,7 +51,7 @@ pub fn grasp_figure(
             })
             .unwrap_or(0.5);
         let m = e.point_at(at) - e.normal * (14.0 * px);
-        c.text(&m, 0.0, 4.0, &format!("e{i}"), 11.0, "#888", "middle");
+        c.text(&m, (0.0, 4.0), &format!("e{i}"), 11.0, "#888", "middle");
     }
 
     // Safe-slide intervals first, under the contacts.
@@ -72,7 +72,7 @@ pub fn grasp_figure(
                 let tick = e.normal * (9.0 * px);
                 c.line(&(p.point - tick), &(p.point + tick), "#555", 1.2, "");
                 let inside = p.point + e.normal * (20.0 * px);
-                c.text(&inside, 0.0, 4.0, p.name, 12.0, "#333", "middle");
+                c.text(&inside, (0.0, 4.0), p.name, 12.0, "#333", "middle");
             }
         }
     }
@@ -105,7 +105,7 @@ pub fn grasp_figure(
             Some(Configuration::NormalForceFocus { .. }) => "focus",
             _ => "modified focus",
         };
-        c.text(&f, 8.0, -8.0, label, 12.0, "#7a5c00", "start");
+        c.text(&f, (8.0, -8.0), label, 12.0, "#7a5c00", "start");
     }
     for (i, k) in contacts.iter().enumerate() {
         let colour = finger_colour(i);
@@ -120,8 +120,7 @@ pub fn grasp_figure(
         let out = k.point - k.normal * (16.0 * px);
         c.text(
             &out,
-            0.0,
-            5.0,
+            (0.0, 5.0),
             &format!("{}", i + 1),
             14.0,
             colour,
@@ -129,7 +128,7 @@ pub fn grasp_figure(
         );
     }
     c.dot(&grasp.center(), 3.0, "#fff", "#111");
-    c.text(&grasp.center(), 6.0, 14.0, "c", 12.0, "#111", "start");
+    c.text(&grasp.center(), (6.0, 14.0), "c", 12.0, "#111", "start");
 
     for (i, k) in contacts.iter().enumerate().take(6) {
         let model = match k.model.mu() {
