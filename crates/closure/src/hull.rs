@@ -103,24 +103,49 @@ fn exact_det(a: &Wrench, b: &Wrench, c: &Wrench, d: f64) -> f64 {
 /// The wrenches must be scaled to unit length (see
 /// [`WrenchSet::normalized`](crate::WrenchSet::normalized)): the sign filter assumes it.
 pub fn decide(unit: &[Wrench], tol: f64) -> Verdict {
-    let m = unit.len();
+    let verdict = decide_with(
+        unit.len(),
+        |j, k, l| {
+            let (a, b, c) = (&unit[j], &unit[k], &unit[l]);
+            exact_det(a, b, c, a.cross(b).dot(c))
+        },
+        tol,
+    );
+    match verdict {
+        Some(v) => v,
+        None => planar(unit, tol),
+    }
+}
+
+/// The decision of [`decide`] from a determinant oracle: `det(j, k, l)` must return
+/// `det(w_j, w_k, w_l)` of the unit wrenches with its exact sign, for `j < k` and any `l` other
+/// than `j` and `k`. `None` when the wrenches have rank 2 up to the band (all determinants within
+/// `tol`), which needs the wrenches themselves to settle ([`decide`] does).
+///
+/// Sweeps that know their determinants in closed form (affine in a contact's `s`) call this
+/// with a table instead of wrenches.
+#[inline]
+pub fn decide_with(
+    m: usize,
+    det: impl Fn(usize, usize, usize) -> f64,
+    tol: f64,
+) -> Option<Verdict> {
     // Fewer than four vectors never positively span R^3.
     if m < 4 {
-        return Verdict::NoClosure;
+        return Some(Verdict::NoClosure);
     }
     let mut fragile = false;
     let mut largest = 0.0f64;
     for j in 0..m {
         for k in j + 1..m {
-            let c = unit[j].cross(&unit[k]);
             // Any sign at all, a sign beyond the band, and a nonzero value inside it.
             let (mut pos, mut neg, mut firm_pos, mut firm_neg, mut tiny) =
                 (false, false, false, false, false);
-            for (l, w) in unit.iter().enumerate() {
+            for l in 0..m {
                 if l == j || l == k {
                     continue;
                 }
-                let d = exact_det(&unit[j], &unit[k], w, c.dot(w));
+                let d = det(j, k, l);
                 largest = largest.max(d.abs());
                 pos |= d > 0.0;
                 neg |= d < 0.0;
@@ -134,7 +159,7 @@ pub fn decide(unit: &[Wrench], tol: f64) -> Verdict {
             } else if pos || neg {
                 // One closed side: a facet, hence no closure, unless a tiny value might flip.
                 if !tiny {
-                    return Verdict::NoClosure;
+                    return Some(Verdict::NoClosure);
                 }
                 fragile = true;
             }
@@ -143,16 +168,16 @@ pub fn decide(unit: &[Wrench], tol: f64) -> Verdict {
     }
     if largest == 0.0 {
         // Every determinant exactly zero: rank at most 2.
-        return Verdict::NoClosure;
+        return Some(Verdict::NoClosure);
     }
     if largest <= tol {
-        return planar(unit, tol);
+        return None;
     }
-    if fragile {
+    Some(if fragile {
         Verdict::Boundary
     } else {
         Verdict::Closure
-    }
+    })
 }
 
 /// Rank 2 up to the band: all wrenches lie within the tolerance of one plane. They can be

@@ -3,6 +3,7 @@
 //! - [`slide`]: the exact slide intervals of one finger while the others stay put: the set of
 //!   `s` on its edge where the grasp has closure, a finite union of open intervals found from the
 //!   roots of the affine determinants (DESIGN §3, "the key fact"), with no sampling;
+//! - [`sweep`]: the closure set of one finger, the core every sweep shares;
 //! - [`segments`]: the paper's points A to E' and segments AE, E'C', AC, BD, BC of §4.1, to set
 //!   beside the exact intervals;
 //! - [`svg`]: figures of grasps, drawn with the `svg` crate.
@@ -11,6 +12,7 @@ mod error;
 pub mod segments;
 pub mod slide;
 pub mod svg;
+pub mod sweep;
 
 pub use error::RegionError;
 pub use slide::{slide, Interval, SlideIntervals};

@@ -11,10 +11,10 @@
 //! point without closure). No sampling.
 
 use crate::segments::{paper_41, Paper41};
+use crate::sweep::{ClosureSet, Sweeper};
 use crate::RegionError;
 use polygrasp_closure::epsilon::epsilon_l1;
-use polygrasp_closure::hull::{self, Verdict, HULL_TOL};
-use polygrasp_closure::{Configuration, Contact, ContactModel, Grasp, Wrench};
+use polygrasp_closure::{Configuration, Contact, ContactModel, Grasp};
 use polygrasp_geometry::Polygon;
 
 /// An open interval `(lo, hi)` of edge parameters.
@@ -92,34 +92,11 @@ pub fn slide(
             model,
         },
     )?;
-    let breakpoints = breakpoints(&mut g, finger);
-
-    // Pieces between consecutive breakpoints, each decided at its midpoint.
-    let mut cuts = Vec::with_capacity(breakpoints.len() + 2);
-    cuts.push(0.0);
-    cuts.extend_from_slice(&breakpoints);
-    cuts.push(1.0);
-    let mut verdict_at = |s: f64| {
-        g.move_contact(finger, s);
-        hull::verdict(&g, HULL_TOL)
-    };
-    let mut intervals: Vec<Interval> = Vec::new();
-    let mut undecided = Vec::new();
-    for w in cuts.windows(2) {
-        let piece = Interval { lo: w[0], hi: w[1] };
-        match verdict_at(0.5 * (piece.lo + piece.hi)) {
-            Verdict::Closure => match intervals.last_mut() {
-                // Adjacent closure pieces: one interval unless the root between them is an
-                // isolated point without closure.
-                Some(last) if last.hi == piece.lo && verdict_at(piece.lo) == Verdict::Closure => {
-                    last.hi = piece.hi
-                }
-                _ => intervals.push(piece),
-            },
-            Verdict::Boundary => undecided.push(piece),
-            Verdict::NoClosure => {}
-        }
-    }
+    let ClosureSet {
+        intervals,
+        breakpoints,
+        undecided,
+    } = Sweeper::new().closure_set(&mut g, finger);
     let epsilon_range = intervals
         .iter()
         .map(|iv| {
@@ -152,45 +129,4 @@ pub fn slide(
         undecided,
         paper,
     })
-}
-
-/// The roots in `(0, 1)` of every determinant of three primitive wrenches that involves the
-/// moving finger's, sorted and without repeats. Each determinant is affine in `s`, so it is
-/// evaluated at `s = 0` and `s = 1` (the edge's ends, as points of its line) and its root is
-/// `D0 / (D0 - D1)`.
-fn breakpoints(g: &mut Grasp, finger: usize) -> Vec<f64> {
-    let offset: usize = g.contacts()[..finger]
-        .iter()
-        .map(|c| c.model.num_primitives())
-        .sum();
-    let moving = offset..offset + g.contacts()[finger].model.num_primitives();
-    g.move_contact(finger, 0.0);
-    let w0 = g.primitive_wrenches();
-    g.move_contact(finger, 1.0);
-    let w1 = g.primitive_wrenches();
-    let (w0, w1) = (w0.as_slice(), w1.as_slice());
-    let det = |w: &[Wrench], j: usize, k: usize, l: usize| w[j].cross(&w[k]).dot(&w[l]);
-    let m = w0.len();
-    let mut roots = Vec::new();
-    for j in 0..m {
-        for k in j + 1..m {
-            for l in k + 1..m {
-                if !(moving.contains(&j) || moving.contains(&k) || moving.contains(&l)) {
-                    continue;
-                }
-                let (d0, d1) = (det(w0, j, k, l), det(w1, j, k, l));
-                if (d0 > 0.0 && d1 > 0.0) || (d0 < 0.0 && d1 < 0.0) || d0 == d1 {
-                    continue;
-                }
-                let s = d0 / (d0 - d1);
-                if s > 0.0 && s < 1.0 {
-                    roots.push(s);
-                }
-            }
-        }
-    }
-    roots.sort_by(f64::total_cmp);
-    // Roots of different determinants that agree to rounding are one breakpoint.
-    roots.dedup_by(|a, b| (*a - *b).abs() <= 1e-14);
-    roots
 }
