@@ -34,6 +34,9 @@ enum Verb {
     /// SVG of the grasp: polygon, center, contacts, normals, friction cones, focus, the exact
     /// safe-slide intervals of each finger, and the paper's points A to E'.
     Draw(DrawArgs),
+    /// Feasibility map over fingers 2 and 3 for a fixed finger 1 (rows exact), or with --atlas
+    /// the closure fractions of every triple of edges.
+    Map(MapArgs),
     /// NDJSON scenes on stdin, one result line per input line on stdout, in order.
     Batch(BatchArgs),
 }
@@ -112,6 +115,26 @@ struct DrawArgs {
 }
 
 #[derive(Args)]
+struct MapArgs {
+    #[command(flatten)]
+    scene: SceneArgs,
+    /// The edges of fingers 2 and 3 (default: where the scene puts them).
+    #[arg(long, value_name = "J,K")]
+    edges: Option<String>,
+    /// Rows of the map (finger 2 positions), or cells per side of each atlas panel
+    /// (default: 200 for a map, 64 for an atlas).
+    #[arg(long, value_name = "N")]
+    resolution: Option<usize>,
+    /// Every triple of distinct edges instead of one map: fingers 1 and 2 on a grid, finger 3
+    /// exact. Models from the scene's three contacts, else all frictional with the default mu.
+    #[arg(long)]
+    atlas: bool,
+    /// Where to write the SVG.
+    #[arg(short = 'o', long = "output", value_name = "FILE.svg")]
+    output: Option<PathBuf>,
+}
+
+#[derive(Args)]
 struct BatchArgs {
     /// Worker threads (default: one per core).
     #[arg(long, value_name = "N")]
@@ -155,6 +178,7 @@ fn main() -> ExitCode {
         Verb::Check(a) => run_check(a),
         Verb::Slide(a) => run_slide(a),
         Verb::Draw(a) => run_draw(a),
+        Verb::Map(a) => run_map(a),
         Verb::Batch(a) => run_batch(a),
     };
     match result {
@@ -323,6 +347,136 @@ fn run_draw(a: DrawArgs) -> Result<ExitCode, Fail> {
         &title,
     );
     write_svg(&doc, &a.output)?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// A progress bar of `len` steps on stderr when it is a terminal.
+fn progress_bar(len: u64, what: &str) -> Option<indicatif::ProgressBar> {
+    io::stderr().is_terminal().then(|| {
+        let bar = indicatif::ProgressBar::new(len);
+        bar.set_style(
+            indicatif::ProgressStyle::with_template(&format!(
+                "{{bar:40}} {{pos}}/{{len}} {what} {{elapsed}}"
+            ))
+            .expect("a valid template"),
+        );
+        bar
+    })
+}
+
+fn parse_edges(text: &str, count: usize) -> Result<(usize, usize), Fail> {
+    let bad = || {
+        fail(format!(
+            "--edges {text}: expected J,K, two edge numbers, e.g. 1,2"
+        ))
+    };
+    let (j, k) = text.split_once(',').ok_or_else(bad)?;
+    let j: usize = j.trim().parse().map_err(|_| bad())?;
+    let k: usize = k.trim().parse().map_err(|_| bad())?;
+    for e in [j, k] {
+        if e >= count {
+            return Err(fail(format!(
+                "--edges {text}: edge {e} is out of range: the polygon has {count} edges (0 to {})",
+                count - 1
+            )));
+        }
+    }
+    Ok((j, k))
+}
+
+fn run_map(a: MapArgs) -> Result<ExitCode, Fail> {
+    if a.atlas {
+        return run_atlas(a);
+    }
+    let scene = load_three(&a.scene)?;
+    let edges = match &a.edges {
+        Some(t) => parse_edges(t, scene.polygon.num_edges())?,
+        None => (scene.contacts[1].edge, scene.contacts[2].edge),
+    };
+    let rows = a.resolution.unwrap_or(200);
+    let bar = progress_bar(rows as u64, "rows");
+    let map = polygrasp::region::map::feasibility_map(
+        &scene.polygon,
+        &scene.grasp,
+        edges,
+        rows,
+        8,
+        &|n| {
+            if let Some(b) = &bar {
+                b.set_position(n as u64)
+            }
+        },
+    )
+    .map_err(fail)?;
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    let title = scene
+        .name
+        .clone()
+        .unwrap_or_else(|| a.scene.scene.display().to_string());
+    if let Some(path) = &a.output {
+        write_svg(
+            &polygrasp::region::svg::map_figure(&map, &title),
+            &Some(path.clone()),
+        )?;
+    }
+    let record = polygrasp::report::map_record(&map);
+    emit_record(a.scene.json, &record, |r| r.to_text())?;
+    Ok(ExitCode::SUCCESS)
+}
+
+fn run_atlas(a: MapArgs) -> Result<ExitCode, Fail> {
+    let scene = load_scene(&a.scene)?;
+    let models = if scene.contacts.len() == 3 {
+        [
+            scene.contacts[0].model,
+            scene.contacts[1].model,
+            scene.contacts[2].model,
+        ]
+    } else {
+        let mu = scene.default_mu.ok_or_else(|| {
+            fail(format!(
+                "{}: --atlas: the scene has no three contacts to take models from and no mu: give --mu",
+                a.scene.scene.display()
+            ))
+        })?;
+        [ContactModel::Frictional { mu }; 3]
+    };
+    if a.edges.is_some() {
+        return Err(fail(
+            "--edges: an atlas covers every triple of edges; leave --edges out",
+        ));
+    }
+    let grid = a.resolution.unwrap_or(64);
+    let n = scene.polygon.num_edges();
+    let triples = n * (n - 1) * (n - 2) / 6;
+    let bar = progress_bar(triples as u64, "edge triples");
+    let center = scene.center_given.then(|| scene.grasp.center());
+    let atlas = polygrasp::region::map::atlas(&scene.polygon, center, models, grid, &|k| {
+        if let Some(b) = &bar {
+            b.set_position(k as u64)
+        }
+    })
+    .map_err(fail)?;
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    let title = scene
+        .name
+        .clone()
+        .unwrap_or_else(|| a.scene.scene.display().to_string());
+    if let Some(path) = &a.output {
+        write_svg(
+            &polygrasp::region::svg::atlas_figure(&atlas, &title),
+            &Some(path.clone()),
+        )?;
+    }
+    emit_record(
+        a.scene.json,
+        &polygrasp::report::atlas_record(&atlas),
+        |r| r.to_text(),
+    )?;
     Ok(ExitCode::SUCCESS)
 }
 

@@ -422,3 +422,126 @@ impl SlideRecord {
         out
     }
 }
+
+/// One row of a map as reported.
+#[derive(Debug, Clone, Serialize)]
+pub struct MapRowRecord {
+    /// Finger 2's parameter.
+    pub s2: f64,
+    /// Finger 3's exact intervals with closure.
+    pub intervals: Vec<[f64; 2]>,
+}
+
+/// The result of `map`.
+#[derive(Debug, Clone, Serialize)]
+pub struct MapRecord {
+    /// The edges of fingers 1, 2, 3.
+    pub edges: [usize; 3],
+    /// Finger 1's parameter.
+    pub s1: f64,
+    /// The models of fingers 1, 2, 3.
+    pub models: [&'static str; 3],
+    /// The fraction of the `(s2, s3)` square with closure.
+    pub fraction: f64,
+    /// The largest epsilon sampled.
+    pub max_epsilon: f64,
+    /// The rows.
+    pub rows: Vec<MapRowRecord>,
+}
+
+/// Makes the record of a map.
+pub fn map_record(map: &polygrasp_region::map::FeasibilityMap) -> MapRecord {
+    MapRecord {
+        edges: map.edges,
+        s1: map.s1,
+        models: map.models.map(|m| m.name()),
+        fraction: map.fraction,
+        max_epsilon: map.max_epsilon,
+        rows: map
+            .rows
+            .iter()
+            .map(|r| MapRowRecord {
+                s2: r.s2,
+                intervals: r.set.intervals.iter().map(|iv| [iv.lo, iv.hi]).collect(),
+            })
+            .collect(),
+    }
+}
+
+impl MapRecord {
+    /// A summary as text.
+    pub fn to_text(&self) -> String {
+        let with = self.rows.iter().filter(|r| !r.intervals.is_empty()).count();
+        format!(
+            "map: finger 1 on edge {} at s {}, finger 2 over edge {}, finger 3 over edge {} (exact)\n  {} rows, {with} with closure; closure on {:.4}% of the square; largest epsilon {:.6}\n",
+            self.edges[0],
+            self.s1,
+            self.edges[1],
+            self.edges[2],
+            self.rows.len(),
+            100.0 * self.fraction,
+            self.max_epsilon
+        )
+    }
+}
+
+/// One atlas panel as reported.
+#[derive(Debug, Clone, Serialize)]
+pub struct AtlasPanelRecord {
+    /// The edges of fingers 1, 2, 3.
+    pub edges: [usize; 3],
+    /// The fraction of the cube with closure.
+    pub fraction: f64,
+}
+
+/// The result of `map --atlas`.
+#[derive(Debug, Clone, Serialize)]
+pub struct AtlasRecord {
+    /// Cells per side of each panel.
+    pub grid: usize,
+    /// The models of fingers 1, 2, 3.
+    pub models: [&'static str; 3],
+    /// One per triple of distinct edges.
+    pub panels: Vec<AtlasPanelRecord>,
+}
+
+/// Makes the record of an atlas.
+pub fn atlas_record(atlas: &polygrasp_region::map::Atlas) -> AtlasRecord {
+    AtlasRecord {
+        grid: atlas.grid,
+        models: atlas.models.map(|m| m.name()),
+        panels: atlas
+            .panels
+            .iter()
+            .map(|p| AtlasPanelRecord {
+                edges: p.edges,
+                fraction: p.fraction,
+            })
+            .collect(),
+    }
+}
+
+impl AtlasRecord {
+    /// The triples, best first, as text.
+    pub fn to_text(&self) -> String {
+        let mut panels: Vec<&AtlasPanelRecord> = self.panels.iter().collect();
+        panels.sort_by(|a, b| b.fraction.total_cmp(&a.fraction));
+        let mut out = format!(
+            "atlas: {} edge triples, {} x {} grid over fingers 1 and 2, finger 3 exact\n",
+            self.panels.len(),
+            self.grid,
+            self.grid
+        );
+        for p in panels {
+            let _ = writeln!(
+                out,
+                "  edges {},{},{}  closure on {:.4}% of the cube",
+                p.edges[0],
+                p.edges[1],
+                p.edges[2],
+                100.0 * p.fraction
+            );
+        }
+        out
+    }
+}

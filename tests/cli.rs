@@ -436,3 +436,139 @@ fn slide_refuses_bad_fingers_models_and_grasps() {
         "--model frictional: finger 2 has no mu",
     );
 }
+
+#[test]
+fn each_map_row_is_the_exact_slide_set_at_that_position() {
+    let g = asset("grasps/wedge-20-fnn.json");
+    let r = polygrasp(&["map", &g, "--edges", "0,2", "--resolution", "50", "--json"]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let map: Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(map["rows"].as_array().unwrap().len(), 50);
+    assert_eq!(map["edges"], serde_json::json!([0, 0, 2]));
+    let mut measure = 0.0;
+    for i in [0usize, 17, 31, 49] {
+        let row = &map["rows"][i];
+        let s2 = row["s2"].as_f64().unwrap();
+        assert!((s2 - (i as f64 + 0.5) / 50.0).abs() < 1e-15);
+        // The same grasp with finger 2 moved there, finger 3 slid by `slide`.
+        let f = scene_file(
+            &format!("row{i}.json"),
+            &format!(
+                r#"{{"vertices": [[0,0],[3,0],[2.6490666646784, 0.96418141452981]], "mu": 0.5, "contacts": [{{"edge":0,"s":0.3,"model":"frictional"}},{{"edge":0,"s":{s2},"model":"frictionless"}},{{"edge":2,"s":0.6,"model":"frictionless"}}]}}"#
+            ),
+        );
+        let sl: Value =
+            serde_json::from_str(&polygrasp(&["slide", &f, "--finger", "3", "--json"]).stdout)
+                .unwrap();
+        let (a, b) = (
+            row["intervals"].as_array().unwrap(),
+            sl["intervals"].as_array().unwrap(),
+        );
+        assert_eq!(a.len(), b.len(), "row {i}: {a:?} vs {b:?}");
+        for (x, y) in a.iter().zip(b) {
+            for k in 0..2 {
+                assert!(
+                    (x[k].as_f64().unwrap() - y[k].as_f64().unwrap()).abs() < 1e-9,
+                    "row {i}"
+                );
+            }
+        }
+        measure += a
+            .iter()
+            .map(|iv| iv[1].as_f64().unwrap() - iv[0].as_f64().unwrap())
+            .sum::<f64>();
+    }
+    assert!(measure > 0.0);
+    let out = scene_file("map.svg", "");
+    let r = polygrasp(&[
+        "map",
+        &g,
+        "--edges",
+        "0,2",
+        "--resolution",
+        "20",
+        "-o",
+        &out,
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let svg = std::fs::read_to_string(&out).unwrap();
+    assert!(svg.starts_with("<svg") && svg.contains("s3: finger 3 on edge 2 (exact)"));
+}
+
+#[test]
+fn the_atlas_covers_every_edge_triple() {
+    // All frictionless: three frictionless fingers never hold, on any triple.
+    let f = scene_file(
+        "square-nnn.json",
+        r#"{"vertices": [[0,0],[1,0],[1,1],[0,1]], "contacts": [{"edge":0,"s":0.5,"model":"frictionless"},{"edge":1,"s":0.5,"model":"frictionless"},{"edge":2,"s":0.5,"model":"frictionless"}]}"#,
+    );
+    let r = polygrasp(&["map", &f, "--atlas", "--resolution", "8", "--json"]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let panels = v["panels"].as_array().unwrap();
+    assert_eq!(panels.len(), 4);
+    assert!(panels.iter().all(|p| p["fraction"] == 0.0));
+    // The hexagon, frictional: 20 triples, alternate edges (normals at 120 degrees) hold
+    // everywhere with mu 0.4 (three concurrent... at the midpoints, and the cones overlap).
+    let r = polygrasp(&[
+        "map",
+        &asset("objects/hexagon.json"),
+        "--atlas",
+        "--resolution",
+        "8",
+        "--mu",
+        "0.4",
+        "--json",
+    ]);
+    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let panels = v["panels"].as_array().unwrap();
+    assert_eq!(panels.len(), 20);
+    let consecutive = panels
+        .iter()
+        .find(|p| p["edges"] == serde_json::json!([0, 1, 2]))
+        .unwrap();
+    // Normals at 0, 60 and 120 degrees, cones of +-21.8 degrees: all forces lie within 163.6
+    // degrees, so nothing holds.
+    assert_eq!(consecutive["fraction"], 0.0);
+}
+
+#[test]
+fn draw_writes_svg_and_maps_refuse_bad_flags() {
+    let g = asset("grasps/wedge-20-fnn.json");
+    let r = polygrasp(&["draw", &g]);
+    assert_eq!(r.code, 0);
+    assert!(r.stdout.starts_with("<svg") && r.stdout.contains("\nmodified focus\n</text>"));
+    assert!(r.stdout.contains("\nE\n</text>") && r.stdout.contains("\nA\n</text>"));
+    assert_bad_input(
+        &polygrasp(&["draw", &g, "-o", "/nonexistent/dir/x.svg"]),
+        "-o /nonexistent/dir/x.svg: cannot write",
+    );
+    assert_bad_input(
+        &polygrasp(&["map", &g, "--resolution", "0"]),
+        "--resolution: must be from 1 to 100000, got 0",
+    );
+    assert_bad_input(
+        &polygrasp(&["map", &g, "--resolution", "1000000"]),
+        "--resolution: must be from 1 to 100000, got 1000000",
+    );
+    assert_bad_input(
+        &polygrasp(&["map", &g, "--edges", "0,9"]),
+        "--edges 0,9: edge 9 is out of range: the polygon has 3 edges",
+    );
+    assert_bad_input(
+        &polygrasp(&["map", &g, "--edges", "zero"]),
+        "--edges zero: expected J,K",
+    );
+    assert_bad_input(
+        &polygrasp(&["map", &g, "--atlas", "--edges", "0,1"]),
+        "--edges: an atlas covers every triple of edges",
+    );
+    assert_bad_input(
+        &polygrasp(&["map", &asset("grasps/rectangle-antipodal.json")]),
+        "needs a grasp of exactly three contacts, the scene has 2",
+    );
+    assert_bad_input(
+        &polygrasp(&["map", &asset("objects/unit-square.json"), "--atlas"]),
+        "--atlas: the scene has no three contacts to take models from and no mu",
+    );
+}

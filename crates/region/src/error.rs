@@ -13,6 +13,22 @@ pub enum RegionError {
         /// How many fingers the grasp has.
         count: usize,
     },
+    /// A resolution of 0 or beyond the limit.
+    #[error("{what}: must be from 1 to {max}, got {value}")]
+    Resolution {
+        /// The flag or option.
+        what: &'static str,
+        /// The value given.
+        value: usize,
+        /// The limit.
+        max: usize,
+    },
+    /// A verb that needs exactly three contacts got another number.
+    #[error("contacts: this needs a grasp of exactly three contacts, the scene has {found}")]
+    NotThreeContacts {
+        /// How many there are.
+        found: usize,
+    },
     /// An edge or parameter is invalid.
     #[error(transparent)]
     Geometry(#[from] polygrasp_geometry::GeometryError),

@@ -31,7 +31,8 @@ pub struct ClosureSet {
 impl ClosureSet {
     /// The total length of the intervals, in edge parameter.
     pub fn measure(&self) -> f64 {
-        self.intervals.iter().map(Interval::width).sum()
+        // A fold from +0: `sum()` of no intervals would be -0.
+        self.intervals.iter().fold(0.0, |acc, iv| acc + iv.width())
     }
 }
 
@@ -42,8 +43,13 @@ pub struct Sweeper {
     gamma: Vec<f64>,
     w0: Vec<Wrench>,
     dw: Vec<Wrench>,
-    norms: Vec<f64>,
+    inv_norms: Vec<f64>,
+    table: Vec<f64>,
     roots: Vec<f64>,
+    flips: Vec<(f64, usize)>,
+    sign: Vec<i8>,
+    pos: Vec<u8>,
+    neg: Vec<u8>,
 }
 
 impl Sweeper {
@@ -75,7 +81,14 @@ impl Sweeper {
         self.gamma.clear();
         self.gamma.resize(m * m * m, 0.0);
         self.roots.clear();
+        self.flips.clear();
+        let mut structural = false;
         let det = |w: &[Wrench], j: usize, k: usize, l: usize| w[j].cross(&w[k]).dot(&w[l]);
+        let scale: Vec<f64> = a0
+            .iter()
+            .zip(a1)
+            .map(|(x, y)| x.norm().max(y.norm()))
+            .collect();
         for j in 0..m {
             for k in j + 1..m {
                 for l in k + 1..m {
@@ -83,6 +96,10 @@ impl Sweeper {
                     let at = (j * m + k) * m + l;
                     self.alpha[at] = d0;
                     self.gamma[at] = d1 - d0;
+                    // Near zero at both ends, hence everywhere: a structural zero, which the
+                    // sign bookkeeping cannot honour.
+                    let unit = scale[j] * scale[k] * scale[l];
+                    structural |= d0.abs().max(d1.abs()) <= FAST_MARGIN * unit;
                     let involved =
                         moving.contains(&j) || moving.contains(&k) || moving.contains(&l);
                     if !involved || (d0 > 0.0 && d1 > 0.0) || (d0 < 0.0 && d1 < 0.0) || d0 == d1 {
@@ -91,6 +108,7 @@ impl Sweeper {
                     let s = d0 / (d0 - d1);
                     if s > 0.0 && s < 1.0 {
                         self.roots.push(s);
+                        self.flips.push((s, at));
                     }
                 }
             }
@@ -103,6 +121,10 @@ impl Sweeper {
             breakpoints: self.roots.clone(),
             ..ClosureSet::default()
         };
+        if !structural {
+            self.sign_sweep(m, &mut set);
+            return set;
+        }
         let mut lo = 0.0;
         for i in 0..=self.roots.len() {
             let hi = self.roots.get(i).copied().unwrap_or(1.0);
@@ -111,12 +133,7 @@ impl Sweeper {
                 Verdict::Closure => match set.intervals.last_mut() {
                     // Adjacent closure pieces: one interval unless the root between them is an
                     // isolated point without closure.
-                    Some(last)
-                        if last.hi == lo && {
-                            g.move_contact(finger, lo);
-                            hull::verdict(g, HULL_TOL) == Verdict::Closure
-                        } =>
-                    {
+                    Some(last) if last.hi == lo && self.closure_at_root(g, finger, m, lo) => {
                         last.hi = hi
                     }
                     _ => set.intervals.push(piece),
@@ -129,36 +146,171 @@ impl Sweeper {
         set
     }
 
-    /// The verdict with the moving finger at `s`, from the affine table when every determinant is
-    /// clear of zero, else from the exact test.
-    fn verdict_at(&mut self, g: &mut Grasp, finger: usize, m: usize, s: f64) -> Verdict {
-        self.norms.clear();
-        self.norms.extend(
+    /// Whether the grasp has closure exactly at the breakpoint `s`, where the determinants whose
+    /// root it is vanish: those (every table entry within [`FAST_MARGIN`] of zero there) are taken
+    /// as exact zeros, which count as neither sign. Only whether an interval is split at this one
+    /// point depends on it.
+    fn closure_at_root(&mut self, g: &mut Grasp, finger: usize, m: usize, s: f64) -> bool {
+        self.fill_table(m, s, true);
+        let table = &self.table;
+        match hull::decide_with(m, |j, k, l| table[(j * m + k) * m + l], HULL_TOL) {
+            Some(v) => v == Verdict::Closure,
+            None => {
+                g.move_contact(finger, s);
+                hull::verdict(g, HULL_TOL) == Verdict::Closure
+            }
+        }
+    }
+
+    /// The closure set without structural zeros: every determinant is a non-degenerate affine
+    /// function, so its sign is constant between breakpoints and flips at its own root. Keeps,
+    /// for each pair `(j, k)`, how many `det(j, k, l)` are positive and negative; closure holds
+    /// exactly when every pair has both. Each breakpoint updates only the pairs of the
+    /// determinants whose root it is, and closure at the breakpoint itself is read with those
+    /// determinants at zero.
+    fn sign_sweep(&mut self, m: usize, set: &mut ClosureSet) {
+        self.sign.clear();
+        self.sign.resize(m * m * m, 0);
+        self.pos.clear();
+        self.pos.resize(m * m, 0);
+        self.neg.clear();
+        self.neg.resize(m * m, 0);
+        // Signs on the first piece, at its midpoint.
+        let first = 0.5 * self.roots.first().copied().unwrap_or(1.0);
+        let mut bad = m * (m - 1) / 2;
+        let tri = |a: usize, b: usize, c: usize| (a * m + b) * m + c;
+        for a in 0..m {
+            for b in a + 1..m {
+                for c in b + 1..m {
+                    let at = tri(a, b, c);
+                    let v = self.alpha[at] + self.gamma[at] * first;
+                    self.sign[at] = if v > 0.0 { 1 } else { -1 };
+                }
+            }
+        }
+        // A triple (a, b, c) counts for pair (a, b) with its sign, for (a, c) against it (the
+        // odd permutation (a, c, b)) and for (b, c) with it (the even (b, c, a)).
+        let pairs = |at: usize| {
+            let (a, b, c) = (at / (m * m), at / m % m, at % m);
+            [(a * m + b, 1i8), (a * m + c, -1), (b * m + c, 1)]
+        };
+        let ok = |pos: &[u8], neg: &[u8], p: usize| pos[p] > 0 && neg[p] > 0;
+        for a in 0..m {
+            for b in a + 1..m {
+                for c in b + 1..m {
+                    let at = tri(a, b, c);
+                    for (p, dir) in pairs(at) {
+                        if self.sign[at] * dir > 0 {
+                            self.pos[p] += 1;
+                        } else {
+                            self.neg[p] += 1;
+                        }
+                    }
+                }
+            }
+        }
+        for j in 0..m {
+            for k in j + 1..m {
+                bad -= usize::from(ok(&self.pos, &self.neg, j * m + k));
+            }
+        }
+        self.flips.sort_by(|x, y| x.0.total_cmp(&y.0));
+        let mut lo = 0.0;
+        let mut f = 0;
+        let mut closed_before = false;
+        for i in 0..=self.roots.len() {
+            let hi = self.roots.get(i).copied().unwrap_or(1.0);
+            let closure = bad == 0;
+            if closure {
+                match set.intervals.last_mut() {
+                    Some(last) if closed_before && last.hi == lo => last.hi = hi,
+                    _ => set.intervals.push(Interval { lo, hi }),
+                }
+            }
+            if i == self.roots.len() {
+                break;
+            }
+            // Cross the breakpoint: take out the determinants that vanish here, read closure at
+            // the point itself, then put them back with the other sign.
+            let r = hi;
+            let start = f;
+            while f < self.flips.len() && self.flips[f].0 <= r + 1e-14 {
+                for (p, dir) in pairs(self.flips[f].1) {
+                    let was = ok(&self.pos, &self.neg, p);
+                    if self.sign[self.flips[f].1] * dir > 0 {
+                        self.pos[p] -= 1;
+                    } else {
+                        self.neg[p] -= 1;
+                    }
+                    bad += usize::from(was && !ok(&self.pos, &self.neg, p));
+                }
+                f += 1;
+            }
+            closed_before = closure && bad == 0;
+            for &(_, at) in &self.flips[start..f] {
+                self.sign[at] = -self.sign[at];
+                for (p, dir) in pairs(at) {
+                    let was = ok(&self.pos, &self.neg, p);
+                    if self.sign[at] * dir > 0 {
+                        self.pos[p] += 1;
+                    } else {
+                        self.neg[p] += 1;
+                    }
+                    bad -= usize::from(!was && ok(&self.pos, &self.neg, p));
+                }
+            }
+            lo = hi;
+        }
+    }
+
+    /// Fills `table` with every ordered `det(j, k, l)` of unit wrenches at `s` (zero when two
+    /// indices repeat), from the sorted affine coefficients and the sign of the permutation.
+    /// With `snap`, values within [`FAST_MARGIN`] of zero become exact zeros. Returns the
+    /// smallest magnitude among the sorted triples.
+    fn fill_table(&mut self, m: usize, s: f64, snap: bool) -> f64 {
+        self.inv_norms.clear();
+        self.inv_norms.extend(
             self.w0
                 .iter()
                 .zip(&self.dw)
-                .map(|(w, d)| (w + d * s).norm()),
+                .map(|(w, d)| 1.0 / (w + d * s).norm()),
         );
-        let (alpha, gamma, norms) = (&self.alpha, &self.gamma, &self.norms);
-        let sorted = |a: usize, b: usize, c: usize| {
-            let at = (a * m + b) * m + c;
-            (alpha[at] + gamma[at] * s) / (norms[a] * norms[b] * norms[c])
-        };
-        // det(j, k, l) for j < k from the sorted table: (l, j, k) is an even permutation of
-        // (j, k, l), (j, l, k) an odd one.
-        let unit_det = |j: usize, k: usize, l: usize| {
-            if l > k {
-                sorted(j, k, l)
-            } else if l > j {
-                -sorted(j, l, k)
-            } else {
-                sorted(l, j, k)
+        self.table.clear();
+        self.table.resize(m * m * m, 0.0);
+        let mut smallest = f64::INFINITY;
+        let idx = |a: usize, b: usize, c: usize| (a * m + b) * m + c;
+        for a in 0..m {
+            for b in a + 1..m {
+                for c in b + 1..m {
+                    let at = idx(a, b, c);
+                    let mut d = (self.alpha[at] + self.gamma[at] * s)
+                        * (self.inv_norms[a] * self.inv_norms[b] * self.inv_norms[c]);
+                    smallest = smallest.min(d.abs());
+                    if snap && d.abs() <= FAST_MARGIN {
+                        d = 0.0;
+                    }
+                    for (p, q, r, sign) in [
+                        (a, b, c, d),
+                        (b, c, a, d),
+                        (c, a, b, d),
+                        (b, a, c, -d),
+                        (a, c, b, -d),
+                        (c, b, a, -d),
+                    ] {
+                        self.table[idx(p, q, r)] = sign;
+                    }
+                }
             }
-        };
-        let clear = (0..m)
-            .all(|j| (j + 1..m).all(|k| (k + 1..m).all(|l| sorted(j, k, l).abs() > FAST_MARGIN)));
-        if clear {
-            if let Some(v) = hull::decide_with(m, unit_det, HULL_TOL) {
+        }
+        smallest
+    }
+
+    /// The verdict with the moving finger at `s`, from the affine table when every determinant is
+    /// clear of zero, else from the exact test.
+    fn verdict_at(&mut self, g: &mut Grasp, finger: usize, m: usize, s: f64) -> Verdict {
+        if self.fill_table(m, s, false) > FAST_MARGIN {
+            let table = &self.table;
+            if let Some(v) = hull::decide_with(m, |j, k, l| table[(j * m + k) * m + l], HULL_TOL) {
                 return v;
             }
         }

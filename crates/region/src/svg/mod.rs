@@ -1,9 +1,12 @@
 //! SVG figures, drawn with the `svg` crate: a grasp with its cones, normals, focus, safe-slide
-//! intervals and the paper's points ([`grasp_figure`]).
+//! intervals and the paper's points ([`grasp_figure`]); feasibility maps ([`map_figure`]) and
+//! atlases ([`atlas_figure`]).
 
 mod canvas;
 mod grasp;
+mod map;
 
 pub use canvas::{finger_colour, Canvas, Swatch, FINGER_COLOURS};
 pub use grasp::grasp_figure;
+pub use map::{atlas_figure, map_figure};
 pub use svg::Document;
