@@ -143,13 +143,20 @@ pub fn grasp_figure(
     }
     let mut row = 0;
     if !slides.is_empty() {
-        c.legend(
-            3,
-            0,
-            "#666",
-            Swatch::Line,
-            "exact safe-slide intervals (finger frictionless while it slides)",
-        );
+        let frictional: Vec<String> = slides
+            .iter()
+            .filter(|s| s.model.is_frictional() && !s.intervals.is_empty())
+            .map(|s| (s.finger + 1).to_string())
+            .collect();
+        let label = if frictional.is_empty() {
+            "exact safe-slide intervals (each finger frictionless while it slides)".to_string()
+        } else {
+            format!(
+                "exact slide intervals (frictionless while sliding; finger {} kept frictional: where it may be placed)",
+                frictional.join(", ")
+            )
+        };
+        c.legend(3, 0, "#666", Swatch::Line, &label);
         row = 1;
     }
     if focus.is_some() {

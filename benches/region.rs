@@ -1,0 +1,70 @@
+//! Sweeps: one exact slide query, a 1000-row feasibility map, and the atlas of a regular 12-gon
+//! (220 edge triples, 64 x 64 positions of fingers 1 and 2, finger 3 exact).
+
+// criterion's macros generate undocumented items.
+#![allow(missing_docs)]
+
+use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use polygrasp::closure::{Contact, ContactModel, Grasp};
+use polygrasp::geometry::Polygon;
+use polygrasp::region::map::{atlas, feasibility_map};
+use polygrasp::region::slide;
+
+fn wedge() -> (Polygon, Grasp) {
+    let phi = 20f64.to_radians();
+    let p = Polygon::from_coords(&[
+        [0.0, 0.0],
+        [3.0, 0.0],
+        [3.0 * phi.cos() * phi.cos(), 3.0 * phi.cos() * phi.sin()],
+    ])
+    .unwrap();
+    let c = [
+        Contact::frictional(0, 0.3, 0.5),
+        Contact::frictionless(0, 0.7),
+        Contact::frictionless(2, 0.6),
+    ];
+    let g = Grasp::new(&p, None, &c).unwrap();
+    (p, g)
+}
+
+fn bench(c: &mut Criterion) {
+    let (p, g) = wedge();
+    let mut group = c.benchmark_group("region");
+    group.bench_function("slide_query_with_epsilon_and_paper", |b| {
+        b.iter(|| slide(black_box(&p), black_box(&g), 2, ContactModel::Frictionless).unwrap())
+    });
+    let mut sweeper = polygrasp::region::sweep::Sweeper::new();
+    let mut moved = g.clone();
+    group.bench_function("closure_set_alone", |b| {
+        b.iter(|| sweeper.closure_set(black_box(&mut moved), 2))
+    });
+    group.sample_size(20);
+    group.bench_function("map_1000_rows_shaded", |b| {
+        b.iter(|| feasibility_map(&p, &g, (0, 2), 1000, 8, &|_| {}).unwrap())
+    });
+    let n = 12;
+    let v: Vec<[f64; 2]> = (0..n)
+        .map(|k| {
+            let t = std::f64::consts::TAU * k as f64 / n as f64;
+            [t.cos(), t.sin()]
+        })
+        .collect();
+    let dodecagon = Polygon::from_coords(&v).unwrap();
+    group.sample_size(10);
+    group.bench_function("atlas_12gon_64x64", |b| {
+        b.iter(|| {
+            atlas(
+                &dodecagon,
+                None,
+                [ContactModel::Frictional { mu: 0.5 }; 3],
+                64,
+                &|_| {},
+            )
+            .unwrap()
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
