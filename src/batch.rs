@@ -141,7 +141,7 @@ fn process(line: &Line, number: u64, options: &BatchOptions) -> (String, bool) {
     if scene.contacts.is_empty() {
         return error(scene.id, "contacts: the scene has no contacts");
     }
-    match check_scene(&scene, options.method, &options.check) {
+    match check_scene(&scene, options.method, &options.check, false) {
         Ok((record, _)) => (
             serde_json::to_string(&record).expect("records serialise"),
             false,

@@ -61,6 +61,8 @@ struct SceneArgs {
 enum MethodArg {
     /// The exact positive-spanning test on the primitive wrenches.
     Hull,
+    /// The paper's test: rank 3 and an internal force meeting eq. (2), from Appendix A.
+    Paper,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -90,6 +92,10 @@ struct CheckArgs {
     /// The Ferrari–Canny epsilon to report.
     #[arg(long, value_enum, default_value = "l1")]
     epsilon: MetricArg,
+    /// Explain in the paper's terms: the configuration, the equations that apply, each
+    /// inequality of eq. (2) with its numbers, and the witness internal force.
+    #[arg(long)]
+    explain: bool,
 }
 
 #[derive(Args)]
@@ -229,9 +235,10 @@ fn run_check(a: CheckArgs) -> Result<ExitCode, Fail> {
     }
     let method = match a.method {
         MethodArg::Hull => Method::Hull,
+        MethodArg::Paper => Method::Paper,
     };
     let options = CheckOptions::with_metric(a.epsilon.into());
-    let (record, report) = check_scene(&scene, method, &options).map_err(fail)?;
+    let (record, report) = check_scene(&scene, method, &options, a.explain).map_err(fail)?;
     emit_record(a.scene.json, &record, |r| r.to_text())?;
     Ok(if report.verdict == Verdict::Closure {
         ExitCode::SUCCESS

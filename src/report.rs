@@ -12,14 +12,146 @@ pub enum Method {
     /// The exact positive-spanning test on the primitive wrenches (DESIGN §3).
     #[default]
     Hull,
+    /// The paper's test: rank 3 and an internal force meeting eq. (2), from Appendix A.
+    Paper,
 }
 
 impl Method {
-    /// `"hull"`.
+    /// `"hull"` or `"paper"`.
     pub fn name(&self) -> &'static str {
         match self {
             Method::Hull => "hull",
+            Method::Paper => "paper",
         }
+    }
+}
+
+/// The paper's analysis of a grasp, as reported by `--explain`.
+#[derive(Debug, Clone, Serialize)]
+pub struct ExplainRecord {
+    /// The paper's test's own verdict.
+    pub verdict: &'static str,
+    /// The models as the paper's letters (`FNN`, ...).
+    pub combination: String,
+    /// The equations that apply.
+    pub equations: Vec<&'static str>,
+    /// The pivot columns of `W` and the appendix formula they amount to.
+    pub pivots: String,
+    /// The free parameters `k` of the internal forces.
+    pub parameters: usize,
+    /// The best normalised margin of eq. (2) over them.
+    pub margin: f64,
+    /// The witness internal force per finger (`a_h`, `d_h`), largest `a_h` 1.
+    pub witness: Option<Vec<WitnessRecord>>,
+    /// Eq. (2) at the witness, or at the best try.
+    pub inequalities: Vec<InequalityRecord>,
+    /// Why not, when there is no closure.
+    pub reason: Option<String>,
+}
+
+/// One finger's share of the witness internal force.
+#[derive(Debug, Clone, Serialize)]
+pub struct WitnessRecord {
+    /// The finger, from 1.
+    pub finger: usize,
+    /// The normal component `a_h`.
+    pub a_h: f64,
+    /// The tangential component `d_h`.
+    pub d_h: f64,
+}
+
+/// One inequality of eq. (2), evaluated.
+#[derive(Debug, Clone, Serialize)]
+pub struct InequalityRecord {
+    /// In the paper's symbols.
+    pub inequality: String,
+    /// Left side.
+    pub lhs: f64,
+    /// Right side.
+    pub rhs: f64,
+    /// Whether it holds.
+    pub holds: bool,
+}
+
+/// Makes the record of the paper's analysis.
+pub fn explain_record(p: &polygrasp_closure::paper::PaperReport) -> ExplainRecord {
+    ExplainRecord {
+        verdict: p.verdict.as_str(),
+        combination: p.combination.clone(),
+        equations: p.equations.clone(),
+        pivots: p.pivots.clone(),
+        parameters: p.parameters,
+        margin: p.margin,
+        witness: p.witness.as_ref().map(|w| {
+            w.iter()
+                .enumerate()
+                .map(|(i, &(a_h, d_h))| WitnessRecord {
+                    finger: i + 1,
+                    a_h,
+                    d_h,
+                })
+                .collect()
+        }),
+        inequalities: p
+            .inequalities
+            .iter()
+            .map(|q| InequalityRecord {
+                inequality: q.text.clone(),
+                lhs: q.lhs,
+                rhs: q.rhs,
+                holds: q.holds,
+            })
+            .collect(),
+        reason: p.reason.clone(),
+    }
+}
+
+impl ExplainRecord {
+    /// As text, in the paper's terms.
+    pub fn to_text(&self) -> String {
+        let mut out = String::new();
+        let _ = writeln!(
+            out,
+            "explain (the paper's test: {}), models {}",
+            self.verdict, self.combination
+        );
+        for e in &self.equations {
+            let _ = writeln!(out, "  {e}");
+        }
+        let _ = writeln!(
+            out,
+            "  null space of W from pivots {}: {} parameter{} k",
+            self.pivots,
+            self.parameters,
+            if self.parameters == 1 { "" } else { "s" }
+        );
+        let _ = writeln!(out, "  best margin of eq. (2) over k: {:.6e}", self.margin);
+        for q in &self.inequalities {
+            let _ = writeln!(
+                out,
+                "    {:<22} {:>12.6} vs {:>12.6}  {}",
+                q.inequality,
+                q.lhs,
+                q.rhs,
+                if q.holds { "holds" } else { "fails" }
+            );
+        }
+        if let Some(w) = &self.witness {
+            let parts: Vec<String> = w
+                .iter()
+                .map(|f| {
+                    format!(
+                        "(a_h{0}, d_h{0}) = ({1:.6}, {2:.6})",
+                        f.finger, f.a_h, f.d_h
+                    )
+                })
+                .collect();
+            let _ = writeln!(out, "  witness internal force: {}", parts.join(", "));
+        }
+        if let Some(r) = &self.reason {
+            let _ = writeln!(out, "  {r}");
+        }
+        out
     }
 }
 
@@ -73,15 +205,55 @@ pub struct CheckRecord {
     pub reversed: bool,
     /// The contacts, finger 1 first.
     pub contacts: Vec<ContactRecord>,
+    /// The paper's analysis, with `--explain`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub explain: Option<ExplainRecord>,
 }
 
-/// Checks a scene's grasp and makes its record.
+/// What can stop a check.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum ReportError {
+    /// The paper's test was asked of a grasp it does not cover.
+    #[error("the paper's test (--method paper, --explain) covers two or three contacts, the grasp has {found}: use --method hull")]
+    PaperNeedsThreeContacts {
+        /// How many contacts there are.
+        found: usize,
+    },
+    /// The closure crate refused.
+    #[error(transparent)]
+    Closure(#[from] ClosureError),
+}
+
+/// The most contacts the paper's test covers (its families of internal forces have at most
+/// three parameters).
+pub const PAPER_MAX_CONTACTS: usize = 3;
+
+/// Checks a scene's grasp by `method` and makes its record; with `explain`, the paper's analysis
+/// too. The paper's test covers up to [`PAPER_MAX_CONTACTS`] contacts.
 pub fn check_scene(
     scene: &Scene,
     method: Method,
     options: &CheckOptions,
-) -> Result<(CheckRecord, CheckReport), ClosureError> {
-    let report = check(&scene.grasp, options)?;
+    explain: bool,
+) -> Result<(CheckRecord, CheckReport), ReportError> {
+    let m = scene.grasp.contacts().len();
+    if (method == Method::Paper || explain) && m > PAPER_MAX_CONTACTS {
+        return Err(ReportError::PaperNeedsThreeContacts { found: m });
+    }
+    let mut report = check(&scene.grasp, options)?;
+    let paper = (method == Method::Paper || explain)
+        .then(|| polygrasp_closure::paper::paper_check(&scene.grasp));
+    if method == Method::Paper {
+        let v = paper
+            .as_ref()
+            .expect("computed for the paper's method")
+            .verdict;
+        if v == polygrasp_closure::Verdict::NoClosure {
+            report.epsilon = 0.0;
+        }
+        report.verdict = v;
+    }
     let g = &scene.grasp;
     let contacts = g
         .contacts()
@@ -114,6 +286,11 @@ pub fn check_scene(
         rho: g.rho(),
         reversed: scene.polygon.was_reversed(),
         contacts,
+        explain: if explain {
+            paper.as_ref().map(explain_record)
+        } else {
+            None
+        },
     };
     Ok((record, report))
 }
@@ -168,6 +345,9 @@ impl CheckRecord {
                 "    {}  edge {}  s {}  point ({:.6}, {:.6})  normal ({:.6}, {:.6})  {model}",
                 c.finger, c.edge, c.s, c.point[0], c.point[1], c.normal[0], c.normal[1]
             );
+        }
+        if let Some(e) = &self.explain {
+            out.push_str(&e.to_text());
         }
         out
     }

@@ -572,3 +572,73 @@ fn draw_writes_svg_and_maps_refuse_bad_flags() {
         "--atlas: the scene has no three contacts to take models from and no mu",
     );
 }
+
+#[test]
+fn the_paper_method_and_explain_speak_in_the_papers_terms() {
+    for g in [
+        "triangle-midpoints",
+        "triangle-midpoints-frictionless",
+        "wedge-20-fnn",
+        "l-shape-three",
+        "hexagon-three",
+        "rectangle-antipodal",
+    ] {
+        let hull = polygrasp(&["check", &asset(&format!("grasps/{g}.json")), "--json"]);
+        let paper = polygrasp(&[
+            "check",
+            &asset(&format!("grasps/{g}.json")),
+            "--json",
+            "--method",
+            "paper",
+        ]);
+        let (h, p): (Value, Value) = (
+            serde_json::from_str(&hull.stdout).unwrap(),
+            serde_json::from_str(&paper.stdout).unwrap(),
+        );
+        assert_eq!(h["status"], p["status"], "{g}");
+        assert_eq!(hull.code, paper.code);
+        assert_eq!(p["method"], "paper");
+    }
+    let r = polygrasp(&[
+        "check",
+        &asset("grasps/wedge-20-fnn.json"),
+        "--explain",
+        "--json",
+    ]);
+    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let e = &v["explain"];
+    assert_eq!(e["combination"], "FNN");
+    assert_eq!(e["parameters"], 1);
+    assert!(e["equations"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|q| q.as_str().unwrap().starts_with("§4.1")));
+    // The witness internal force meets eq. (2): a_h > 0 everywhere, |d_h1| < mu a_h1.
+    let w = e["witness"].as_array().unwrap();
+    assert!(w.iter().all(|f| f["a_h"].as_f64().unwrap() > 0.0));
+    assert!(w[0]["d_h"].as_f64().unwrap().abs() < 0.5 * w[0]["a_h"].as_f64().unwrap());
+    assert_eq!(w[1]["d_h"], 0.0);
+    assert!(e["inequalities"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .all(|q| q["holds"] == true));
+    // Three frictionless fingers: no internal force, said so.
+    let r = polygrasp(&[
+        "check",
+        &asset("grasps/triangle-midpoints-frictionless.json"),
+        "--explain",
+    ]);
+    assert!(
+        r.stdout.contains("three frictionless contacts"),
+        "{}",
+        r.stdout
+    );
+    assert!(r.stdout.contains("W has 3 columns"), "{}", r.stdout);
+    // Four contacts are beyond the paper.
+    assert_bad_input(
+        &polygrasp(&["check", &asset("grasps/square-four-frictionless.json"), "--method", "paper"]),
+        "the paper's test (--method paper, --explain) covers two or three contacts, the grasp has 4",
+    );
+}

@@ -140,3 +140,44 @@ fn near_boundary_cases_are_never_decided_wrongly() {
         }
     }
 }
+
+/// The paper's test, which shares no decision code with the hull test, decides the same
+/// reference cases the same way.
+#[test]
+fn the_papers_test_agrees_with_the_reference() {
+    use polygrasp::closure::paper::paper_check;
+    let mut undecided = Vec::new();
+    for file in [
+        "wedge_20deg.json",
+        "pentagon.json",
+        "trapezoid.json",
+        "u_shape.json",
+        "convex_7gon.json",
+    ] {
+        let d = data(file);
+        let polygon = Polygon::from_coords(&coords(&d["polygon"])).unwrap();
+        for (i, g) in d["grasps"].as_array().unwrap().iter().enumerate() {
+            if g["boundary"].as_bool().unwrap() {
+                continue;
+            }
+            let contacts: Vec<Contact> = g["contacts"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(contact)
+                .collect();
+            let grasp = Grasp::new(&polygon, None, &contacts).unwrap();
+            let p = paper_check(&grasp);
+            match p.verdict {
+                Verdict::Boundary => undecided.push(format!("{file} {i} {}", g["category"])),
+                v => assert_eq!(
+                    v.is_closure(),
+                    g["closure"].as_bool().unwrap(),
+                    "{file} grasp {i} ({}): {p:?}",
+                    g["category"]
+                ),
+            }
+        }
+    }
+    assert!(undecided.is_empty(), "{undecided:?}");
+}

@@ -12,6 +12,8 @@
 //! - [`epsilon`]: the Ferrari–Canny quality, L1 and L-inf;
 //! - [`configuration`]: the paper's classes of three-contact grasps (general, normal force focus
 //!   eq. 14, two parallel §4.1, two opposite §4.2, all parallel §5);
+//! - [`paper`]: the paper's own test: the null space of the contact matrix in closed form
+//!   (Appendix A) and the squeezing and friction inequalities of eq. (2);
 //! - [`check`]: all of the above for one grasp, as a report.
 
 pub mod check;
@@ -21,6 +23,7 @@ mod error;
 pub mod grasp;
 pub mod hull;
 pub mod model;
+pub mod paper;
 pub mod wrench;
 
 pub use check::{check, CheckOptions, CheckReport, EpsilonMetric};

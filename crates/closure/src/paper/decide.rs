@@ -1,0 +1,379 @@
+//! The paper's closure test: rank 3 and an internal force that squeezes (eq. 2).
+//!
+//! By the Lemma (with its proof P0-P2, where P0's right side reads `mu (a_pi + k a_hi)`: the
+//! printed `k d_hi` is a misprint), a grasp whose contact matrix `W` (eq. 3) has rank 3 and
+//! whose null space holds an internal force with `a_hi > 0` and `|d_hi| < mu_i a_hi` at every
+//! contact (`d_hi = 0` at frictionless ones) has closure; conversely closure needs both (a
+//! wrench outside the column space, or minus any internal force, cannot be balanced).
+//!
+//! The null space comes in closed form from Appendix A: three columns of `W` as pivots and each
+//! remaining column gives one null vector by (A.2). With the three normal columns as pivots
+//! these are the terms of (A.4), eqs. (5)-(9), (16), (30); with the three tangential ones those
+//! of (A.5), eq. (10). Where those pivots are singular (the normals meet in a point, eq. 14, or
+//! two are parallel, §4) the terms become dependent and the paper turns to special forms; here
+//! the best-conditioned pivots are taken instead, which spans the same null space. Then the
+//! family `sum k_j x_j` must meet the strict inequalities of eq. 2: a cone in 1 to 3 parameters
+//! decided exactly by [`best_margin`](super::cone::best_margin). No wrench hull is involved.
+
+use super::appendix::{a2, det3};
+use super::cone::best_margin;
+use crate::configuration::Configuration;
+use crate::hull::{Verdict, BOUNDARY_STEP};
+use crate::wrench::Wrench;
+use crate::{ContactModel, Grasp};
+
+/// The band of the paper's test: a normalised margin within it is `boundary`, and three pivot
+/// columns whose unit determinant is within it make `W` rank-deficient.
+pub const PAPER_TOL: f64 = 1e-9;
+
+/// One inequality of eq. (2) at the witness internal force.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Inequality {
+    /// The inequality, in the paper's symbols (`a_h1 > 0`, `|d_h2| < mu_2 a_h2`).
+    pub text: String,
+    /// Its left side.
+    pub lhs: f64,
+    /// Its right side.
+    pub rhs: f64,
+    /// Whether it holds.
+    pub holds: bool,
+}
+
+/// The paper's test for one grasp, with its reasons.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PaperReport {
+    /// The verdict.
+    pub verdict: Verdict,
+    /// The models as the paper's letters, finger order (`FNN`, ...).
+    pub combination: String,
+    /// The configuration class (three contacts).
+    pub configuration: Option<Configuration>,
+    /// The equations that apply, by number.
+    pub equations: Vec<&'static str>,
+    /// The pivot columns (`t1`, `n2`, ...) and the appendix formula they amount to.
+    pub pivots: String,
+    /// The number of free parameters `k` of the internal forces (the null space's dimension).
+    pub parameters: usize,
+    /// The best margin of the inequalities over the family (positive: feasible): at the best
+    /// direction, the smaller of its margin over unit rows and its depth against the largest
+    /// row; without closure, the (negative) margin over unit rows.
+    pub margin: f64,
+    /// The witness internal force `(a_h, d_h)` per contact, scaled so the largest `a_h` is 1
+    /// (`d_h` is 0 at frictionless contacts), when one exists.
+    pub witness: Option<Vec<(f64, f64)>>,
+    /// The inequalities of eq. (2) at the witness (or at the best try without closure).
+    pub inequalities: Vec<Inequality>,
+    /// Why there is no closure when it is structural (rank, no null space, no squeeze).
+    pub reason: Option<String>,
+    /// Whether some inequality of eq. (2) is zero on the whole family of internal forces.
+    pub dead: bool,
+}
+
+/// One column of `W`: a contact's tangential or normal unit force and its moment over `rho`.
+#[derive(Debug, Clone, Copy)]
+struct Column {
+    contact: usize,
+    tangential: bool,
+    w: Wrench,
+}
+
+fn letters(grasp: &Grasp) -> String {
+    grasp
+        .contacts()
+        .iter()
+        .map(|c| if c.model.is_frictional() { 'F' } else { 'N' })
+        .collect()
+}
+
+fn equations_for(config: Option<Configuration>, combination: &str, m: usize) -> Vec<&'static str> {
+    let friction = combination.chars().filter(|&c| c == 'F').count();
+    let mut eq = vec![
+        "eq. (3): W = [W_p, W_n], moments about the center",
+        "Lemma, (P0)-(P2)",
+    ];
+    if m == 2 {
+        eq.push("eq. (37): two fingers with opposite normals, |r_2y - r_1y| / (r_1x - r_2x) < mu");
+        return eq;
+    }
+    match (config, friction) {
+        (_, 0) => eq.push("§3: three frictionless contacts give W_n alone, 3x3: no internal force"),
+        (Some(Configuration::NormalForceFocus { .. }), _) => {
+            eq.push("eq. (14): normals meet at the normal force focus; internal force along the normals")
+        }
+        (Some(Configuration::TwoParallel { .. }), 1) => {
+            eq.push("§4.1: eqs. (15)-(16); (17)-(19), (20)-(21) one of fingers 1, 2 frictional; (22)-(23) finger 3 frictional")
+        }
+        (Some(Configuration::TwoParallel { .. }), 2) => eq.push("§4.1: eqs. (16), (24): two frictional fingers"),
+        (Some(Configuration::TwoParallel { .. }), _) => eq.push("§4.1: eqs. (25)-(28): three frictional fingers"),
+        (Some(Configuration::TwoOpposite { .. }), 1) => eq.push("§4.2: eqs. (29)-(30), (31)-(33): one frictional finger"),
+        (Some(Configuration::TwoOpposite { .. }), _) => eq.push("§4.2: eqs. (30), (34)-(36): two frictional fingers; (37)"),
+        (Some(Configuration::AllParallel), _) => eq.push("§5: eqs. (38)-(41), (A.7)"),
+        (_, 1) => eq.push("§3: eqs. (5)-(7), one term of (A.4)"),
+        (_, 2) => eq.push("§3: eqs. (8)-(9), two terms of (A.4)"),
+        (_, _) => eq.push("§3: eqs. (10)-(12), (A.5)"),
+    }
+    eq
+}
+
+/// The paper's test of a grasp of two or three contacts (any models), three-valued with
+/// [`PAPER_TOL`].
+///
+/// An undecided first look (a margin in the band, or an inequality that is zero on the whole
+/// family, which floating point cannot tell structural from coincidental) is resolved on the
+/// grasp: the test is repeated with every contact moved by [`BOUNDARY_STEP`] either way (each
+/// corner of that box); if every corner is decided alike, that is the verdict, else `boundary`.
+pub fn paper_check(grasp: &Grasp) -> PaperReport {
+    let mut report = paper_once(grasp);
+    if report.verdict != Verdict::Boundary {
+        return report;
+    }
+    let m = grasp.contacts().len();
+    let mut moved = grasp.clone();
+    let mut seen: Option<Verdict> = None;
+    for corner in 0..(1usize << m) {
+        let mut valid = true;
+        for i in 0..m {
+            let s = grasp.contacts()[i].s;
+            let ds = if (corner >> i) & 1 == 1 {
+                BOUNDARY_STEP
+            } else {
+                -BOUNDARY_STEP
+            };
+            if s + ds <= 0.0 || s + ds >= 1.0 {
+                valid = false;
+            }
+            moved.move_contact(i, s + ds);
+        }
+        if !valid {
+            continue;
+        }
+        let corner_report = paper_once(&moved);
+        // An inequality that stays zero on the whole family at every corner is structural: it
+        // can never hold strictly, so there is no closure there.
+        let v = if corner_report.dead {
+            Verdict::NoClosure
+        } else {
+            corner_report.verdict
+        };
+        if v == Verdict::Boundary || seen.is_some_and(|w| w != v) {
+            return report;
+        }
+        seen = Some(v);
+    }
+    if let Some(v) = seen {
+        report.verdict = v;
+        let why = report.reason.take().unwrap_or_default();
+        report.reason = Some(format!(
+            "{why}; every corner of the fingers moved by {BOUNDARY_STEP:e} decides {}, so the grasp does too",
+            v.as_str()
+        ));
+    }
+    report
+}
+
+/// One evaluation of the paper's test, without resolving the band.
+fn paper_once(grasp: &Grasp) -> PaperReport {
+    let contacts = grasp.contacts();
+    let m = contacts.len();
+    let rho = grasp.rho();
+    let combination = letters(grasp);
+    let configuration = Configuration::classify(contacts, rho);
+    let equations = equations_for(configuration, &combination, m);
+    let mut report = PaperReport {
+        verdict: Verdict::NoClosure,
+        combination,
+        configuration,
+        equations,
+        pivots: String::new(),
+        parameters: 0,
+        margin: f64::NEG_INFINITY,
+        witness: None,
+        inequalities: Vec::new(),
+        reason: None,
+        dead: false,
+    };
+    // The columns of eq. (3): tangential ones of frictional contacts, then every normal one.
+    let mut cols: Vec<Column> = Vec::with_capacity(2 * m);
+    for (i, c) in contacts.iter().enumerate() {
+        if c.model.is_frictional() {
+            cols.push(Column {
+                contact: i,
+                tangential: true,
+                w: Wrench::new(c.tangent.x, c.tangent.y, c.moment(&c.tangent) / rho),
+            });
+        }
+    }
+    for (i, c) in contacts.iter().enumerate() {
+        cols.push(Column {
+            contact: i,
+            tangential: false,
+            w: Wrench::new(c.normal.x, c.normal.y, c.moment(&c.normal) / rho),
+        });
+    }
+    let q = cols.len();
+    let name = |c: &Column| format!("{}{}", if c.tangential { 't' } else { 'n' }, c.contact + 1);
+    if q < 4 {
+        report.reason = Some(format!(
+            "W has {q} columns: no internal force beyond zero exists, so some wrench cannot be balanced"
+        ));
+        return report;
+    }
+    // Pivots: the best-conditioned three columns (unit determinant).
+    let mut pivots = (0, 1, 2);
+    let mut best = -1.0;
+    for a in 0..q {
+        for b in a + 1..q {
+            for c in b + 1..q {
+                let (wa, wb, wc) = (&cols[a].w, &cols[b].w, &cols[c].w);
+                let d = det3(wa, wb, wc).abs() / (wa.norm() * wb.norm() * wc.norm());
+                if d > best {
+                    best = d;
+                    pivots = (a, b, c);
+                }
+            }
+        }
+    }
+    let (pa, pb, pc) = pivots;
+    let all_normals = !cols[pa].tangential && !cols[pb].tangential && !cols[pc].tangential;
+    let all_tangents = cols[pa].tangential && cols[pb].tangential && cols[pc].tangential;
+    report.pivots = format!(
+        "{} {} {}{}",
+        name(&cols[pa]),
+        name(&cols[pb]),
+        name(&cols[pc]),
+        if all_normals {
+            " (A.4)"
+        } else if all_tangents {
+            " (A.5)"
+        } else {
+            " (A.2 on mixed pivots: the paper's special forms)"
+        }
+    );
+    if best <= PAPER_TOL {
+        report.reason = Some(format!(
+            "W has rank below 3 (largest unit 3x3 determinant {best:.3e}): some wrench is outside its column space"
+        ));
+        return report;
+    }
+    // The null basis: (A.2) on the pivots and each other column. basis[j][col] = entry.
+    let others: Vec<usize> = (0..q).filter(|&j| j != pa && j != pb && j != pc).collect();
+    let dim = others.len();
+    report.parameters = dim;
+    let basis: Vec<Vec<f64>> = others
+        .iter()
+        .map(|&j| {
+            let x = a2([&cols[pa].w, &cols[pb].w, &cols[pc].w, &cols[j].w]);
+            let mut v = vec![0.0; q];
+            v[pa] = x[0];
+            v[pb] = x[1];
+            v[pc] = x[2];
+            v[j] = x[3];
+            v
+        })
+        .collect();
+    // Where contact i's a and d sit among the columns.
+    let col_of = |i: usize, tangential: bool| {
+        cols.iter()
+            .position(|c| c.contact == i && c.tangential == tangential)
+    };
+    let row = |coeff: &dyn Fn(&Vec<f64>) -> f64| {
+        let mut r = [0.0; 3];
+        for (j, b) in basis.iter().enumerate() {
+            r[j] = coeff(b);
+        }
+        r
+    };
+    // The strict inequalities of eq. (2) as rows g . k > 0, with their names.
+    let mut rows: Vec<([f64; 3], String)> = Vec::new();
+    for (i, c) in contacts.iter().enumerate() {
+        let ai = col_of(i, false).expect("every contact has a normal column");
+        rows.push((row(&|b| b[ai]), format!("a_h{} > 0", i + 1)));
+        if let ContactModel::Frictional { mu } = c.model {
+            let di = col_of(i, true).expect("a frictional contact has a tangential column");
+            rows.push((
+                row(&|b| mu * b[ai] - b[di]),
+                format!("d_h{0} < mu_{0} a_h{0}", i + 1),
+            ));
+            rows.push((
+                row(&|b| mu * b[ai] + b[di]),
+                format!("-d_h{0} < mu_{0} a_h{0}", i + 1),
+            ));
+        }
+    }
+    let scale = rows
+        .iter()
+        .map(|(g, _)| (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt())
+        .fold(0.0, f64::max);
+    let (direction, k) = best_margin(&rows.iter().map(|(g, _)| *g).collect::<Vec<_>>(), dim);
+    // The unit-row margin finds the best direction (and proves infeasibility); the witness is
+    // judged by its depth against the largest row, which is small when some inequality is
+    // nearly zero however it is scaled (with one parameter every unit row is just +-1).
+    let depth = rows
+        .iter()
+        .map(|(g, _)| (g[0] * k[0] + g[1] * k[1] + g[2] * k[2]) / scale)
+        .fold(f64::INFINITY, f64::min);
+    let margin = if direction > 0.0 {
+        direction.min(depth)
+    } else {
+        direction
+    };
+    report.margin = margin;
+    // The internal force at k.
+    let x: Vec<f64> = (0..q)
+        .map(|col| basis.iter().zip(&k).map(|(b, kj)| b[col] * kj).sum())
+        .collect();
+    let a_max = (0..m)
+        .filter_map(|i| col_of(i, false).map(|c| x[c]))
+        .fold(f64::NEG_INFINITY, f64::max);
+    let norm = if a_max > 0.0 { a_max } else { 1.0 };
+    let force: Vec<(f64, f64)> = (0..m)
+        .map(|i| {
+            let a = x[col_of(i, false).expect("normal column")] / norm;
+            let d = col_of(i, true).map_or(0.0, |c| x[c] / norm);
+            (a, d)
+        })
+        .collect();
+    for (i, c) in contacts.iter().enumerate() {
+        let (a, d) = force[i];
+        report.inequalities.push(Inequality {
+            text: format!("a_h{} > 0", i + 1),
+            lhs: a,
+            rhs: 0.0,
+            holds: a > 0.0,
+        });
+        if let Some(mu) = c.model.mu() {
+            report.inequalities.push(Inequality {
+                text: format!("|d_h{0}| < mu_{0} a_h{0}", i + 1),
+                lhs: d.abs(),
+                rhs: mu * a,
+                holds: d.abs() < mu * a,
+            });
+        }
+    }
+    // A constraint that vanishes on the whole family can never hold strictly.
+    let dead = rows
+        .iter()
+        .find(|(g, _)| (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt() <= 1e-12 * scale);
+    report.dead = dead.is_some();
+    report.verdict = if let Some((_, what)) = dead {
+        report.reason = Some(format!(
+            "{what} is zero on the whole null space, so it cannot hold strictly here"
+        ));
+        Verdict::Boundary
+    } else if margin > PAPER_TOL {
+        report.witness = Some(force);
+        Verdict::Closure
+    } else if margin < -PAPER_TOL {
+        report.reason = Some(
+            "no internal force meets eq. (2): the squeezing and friction inequalities are inconsistent on the null space"
+                .to_string(),
+        );
+        Verdict::NoClosure
+    } else {
+        report.reason = Some(format!(
+            "the best internal force meets eq. (2) only to within {margin:.3e}: within the band of the test"
+        ));
+        Verdict::Boundary
+    };
+    report
+}

@@ -1,0 +1,180 @@
+//! The two exact closure tests, the hull test and the paper's, agree on every grasp that neither
+//! calls `boundary`: 100,000 random grasps on convex and non-convex polygons with random models and
+//! coefficients, and crafted degenerate ones (concurrent normals, parallel and opposite normals,
+//! aligned opposite fingers, two or three contacts on one edge, contacts next to vertices).
+
+use polygrasp_closure::geometry::{normal_foot, Point, Polygon};
+use polygrasp_closure::hull::{verdict, Verdict, HULL_TOL};
+use polygrasp_closure::paper::paper_check;
+use polygrasp_closure::{Contact, ContactModel, Grasp};
+use proptest::prelude::*;
+
+fn star(angles: &[f64], radii: &[f64]) -> Option<Polygon> {
+    let mut a = angles.to_vec();
+    a.sort_by(f64::total_cmp);
+    a.dedup_by(|x, y| (*x - *y).abs() < 0.05);
+    if a.len() < 3 || a.last().unwrap() - a[0] > std::f64::consts::TAU - 0.05 {
+        return None;
+    }
+    let v: Vec<[f64; 2]> = a
+        .iter()
+        .zip(radii)
+        .map(|(t, r)| [r * t.cos(), r * t.sin()])
+        .collect();
+    Polygon::from_coords(&v).ok()
+}
+
+fn model(m: Option<f64>) -> ContactModel {
+    m.map_or(ContactModel::Frictionless, |mu| ContactModel::Frictional {
+        mu,
+    })
+}
+
+/// Both verdicts; a disagreement between decided ones fails.
+fn agree(p: &Polygon, contacts: &[Contact]) -> Result<(Verdict, Verdict), TestCaseError> {
+    let g = Grasp::new(p, None, contacts).unwrap();
+    let h = verdict(&g, HULL_TOL);
+    let q = paper_check(&g).verdict;
+    if h != Verdict::Boundary && q != Verdict::Boundary {
+        prop_assert_eq!(h, q, "contacts {:?}", contacts);
+    }
+    Ok((h, q))
+}
+
+fn models() -> impl Strategy<Value = [Option<f64>; 3]> {
+    proptest::array::uniform3(prop_oneof![Just(None), (0.02f64..2.0).prop_map(Some)])
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(100_000))]
+
+    #[test]
+    fn random_grasps(
+        angles in proptest::collection::vec(0.0f64..std::f64::consts::TAU, 3..9),
+        radii in proptest::collection::vec(0.3f64..1.0, 9),
+        convex in any::<bool>(),
+        edges in proptest::array::uniform3(0usize..64),
+        s in proptest::array::uniform3(0.001f64..0.999),
+        mus in models(),
+    ) {
+        let radii = if convex { vec![1.0; 9] } else { radii };
+        let Some(p) = star(&angles, &radii) else { return Ok(()) };
+        let c: Vec<Contact> = (0..3)
+            .map(|i| Contact { edge: edges[i] % p.num_edges(), s: s[i], model: model(mus[i]) })
+            .collect();
+        agree(&p, &c)?;
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(3_000))]
+
+    /// Fingers at the feet of the perpendiculars from one inner point: the normals meet there.
+    #[test]
+    fn concurrent_normals(
+        n in 3usize..9,
+        q in (-0.4f64..0.4, -0.4f64..0.4),
+        pick in proptest::array::uniform3(0usize..9),
+        mus in models(),
+    ) {
+        let v: Vec<[f64; 2]> = (0..n).map(|k| {
+            let t = std::f64::consts::TAU * k as f64 / n as f64;
+            [t.cos(), t.sin()]
+        }).collect();
+        let p = Polygon::from_coords(&v).unwrap();
+        let q = Point::new(q.0, q.1);
+        let mut c = Vec::new();
+        for (i, &e) in pick.iter().enumerate() {
+            let e = e % n;
+            let s = normal_foot(p.edge(e).unwrap(), &q);
+            if !(0.001..0.999).contains(&s) { return Ok(()) }
+            c.push(Contact { edge: e, s, model: model(mus[i]) });
+        }
+        agree(&p, &c)?;
+    }
+
+    /// Two or three fingers on one edge (parallel normals), the rest anywhere.
+    #[test]
+    fn shared_edges(
+        n in 3usize..8,
+        e in proptest::array::uniform3(0usize..8),
+        same in 2usize..4,
+        s in proptest::array::uniform3(0.001f64..0.999),
+        mus in models(),
+    ) {
+        let v: Vec<[f64; 2]> = (0..n).map(|k| {
+            let t = std::f64::consts::TAU * k as f64 / n as f64 + 0.3;
+            [1.3 * t.cos(), t.sin()]
+        }).collect();
+        let p = Polygon::from_coords(&v).unwrap();
+        let c: Vec<Contact> = (0..3)
+            .map(|i| Contact { edge: if i < same { e[0] % n } else { e[i] % n }, s: s[i], model: model(mus[i]) })
+            .collect();
+        agree(&p, &c)?;
+    }
+
+    /// Opposite normals on rectangles, trapezoids and hexagons, with fingers exactly aligned
+    /// across or offset, and contacts next to vertices.
+    #[test]
+    fn opposite_and_near_vertex(
+        shape in 0usize..3,
+        s in proptest::array::uniform3(0.001f64..0.999),
+        align in any::<bool>(),
+        near in prop_oneof![Just(0.0), Just(1e-9), Just(1e-12), Just(1.0 - 1e-9)],
+        third in 0usize..6,
+        mus in models(),
+    ) {
+        let v: Vec<[f64; 2]> = match shape {
+            0 => vec![[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]],
+            1 => vec![[0.0, 0.0], [3.0, 0.0], [2.2, 1.2], [0.6, 1.2]],
+            _ => (0..6).map(|k| {
+                let t = std::f64::consts::TAU * k as f64 / 6.0;
+                [t.cos(), t.sin()]
+            }).collect(),
+        };
+        let p = Polygon::from_coords(&v).unwrap();
+        let n = p.num_edges();
+        // Edge 0 and its opposite edge (parallel in all three shapes).
+        let opposite = if n == 4 { 2 } else { 3 };
+        let s1 = s[0];
+        let p1 = p.edge(0).unwrap().point_at(s1);
+        let s2 = if align { normal_foot(p.edge(opposite).unwrap(), &p1) } else { s[1] };
+        if !(0.001..0.999).contains(&s2) { return Ok(()) }
+        let s3 = if near > 0.0 { near } else { s[2] };
+        let c = [
+            Contact { edge: 0, s: s1, model: model(mus[0]) },
+            Contact { edge: opposite, s: s2, model: model(mus[1]) },
+            Contact { edge: third % n, s: s3, model: model(mus[2]) },
+        ];
+        agree(&p, &c)?;
+    }
+}
+
+/// Regression: with one parameter every unit inequality is +-1, so the paper's test once decided
+/// a grasp at the end of a slide interval by the sign of rounding. Its depth now says boundary.
+#[test]
+fn a_one_parameter_family_at_its_limit_is_boundary() {
+    let phi = 20f64.to_radians();
+    let p = Polygon::from_coords(&[
+        [0.0, 0.0],
+        [3.0, 0.0],
+        [3.0 * phi.cos() * phi.cos(), 3.0 * phi.cos() * phi.sin()],
+    ])
+    .unwrap();
+    // Finger 1 frictional (mu 0.5) at 0.3, finger 2 at 0.7: finger 3 holds on AE, A at s = 0.7
+    // of edge 2, E at 0.7 - (1 - tan(phi)/mu) 0.4 (eq. 20).
+    let s_e = 0.7 - (1.0 - phi.tan() / 0.5) * 0.4;
+    let at = |s: f64| {
+        let c = [
+            Contact::frictional(0, 0.3, 0.5),
+            Contact::frictionless(0, 0.7),
+            Contact::frictionless(2, s),
+        ];
+        paper_check(&Grasp::new(&p, None, &c).unwrap())
+    };
+    assert_eq!(at(s_e).verdict, Verdict::Boundary, "{:?}", at(s_e));
+    assert_eq!(at(s_e + 1e-4).verdict, Verdict::Closure);
+    assert_eq!(at(s_e - 1e-4).verdict, Verdict::NoClosure);
+    assert_eq!(at(0.7 - 1e-4).verdict, Verdict::Closure);
+    assert_eq!(at(0.7 + 1e-4).verdict, Verdict::NoClosure);
+}
