@@ -72,6 +72,33 @@ fn bench(c: &mut Criterion) {
             }
         })
     });
+    group.bench_function("paper_verdict", |b| {
+        b.iter(|| {
+            for g in &grasps {
+                black_box(polygrasp::closure::paper::paper_verdict(black_box(g)));
+            }
+        })
+    });
+    group.bench_function("paper_check_explained", |b| {
+        b.iter(|| {
+            for g in &grasps {
+                black_box(polygrasp::closure::paper::paper_check(black_box(g)));
+            }
+        })
+    });
+    let closure: Vec<&Grasp> = grasps
+        .iter()
+        .filter(|g| hull::verdict(g, hull::HULL_TOL).is_closure())
+        .collect();
+    group.throughput(Throughput::Elements(closure.len() as u64));
+    group.bench_function("forces_lemma_and_min_squeeze", |b| {
+        b.iter(|| {
+            for g in &closure {
+                black_box(polygrasp::closure::forces::contact_forces(g, [0.3, -1.0, 0.1]).unwrap());
+            }
+        })
+    });
+    group.throughput(Throughput::Elements(n));
     let options = CheckOptions::default();
     group.bench_function("check_verdict_epsilon_class", |b| {
         b.iter(|| {

@@ -31,6 +31,8 @@ enum Verb {
     /// Where may one finger slide while the others stay put? Exact intervals, and the paper's
     /// segments where they apply.
     Slide(SlideArgs),
+    /// Contact forces that apply a wrench, by the paper's Lemma, and the minimum-squeeze ones.
+    Forces(ForcesArgs),
     /// SVG of the grasp: polygon, center, contacts, normals, friction cones, focus, the exact
     /// safe-slide intervals of each finger, and the paper's points A to E'.
     Draw(DrawArgs),
@@ -112,6 +114,16 @@ struct SlideArgs {
 }
 
 #[derive(Args)]
+struct ForcesArgs {
+    #[command(flatten)]
+    scene: SceneArgs,
+    /// The wrench the fingers must apply, FX,FY,MZ (moment about the center); to resist a
+    /// disturbance D, give -D.
+    #[arg(long, value_name = "FX,FY,MZ", allow_hyphen_values = true)]
+    wrench: String,
+}
+
+#[derive(Args)]
 struct DrawArgs {
     #[command(flatten)]
     scene: SceneArgs,
@@ -183,6 +195,7 @@ fn main() -> ExitCode {
     let result = match cli.verb {
         Verb::Check(a) => run_check(a),
         Verb::Slide(a) => run_slide(a),
+        Verb::Forces(a) => run_forces(a),
         Verb::Draw(a) => run_draw(a),
         Verb::Map(a) => run_map(a),
         Verb::Batch(a) => run_batch(a),
@@ -303,6 +316,51 @@ fn run_slide(a: SlideArgs) -> Result<ExitCode, Fail> {
     let r = polygrasp::region::slide(&scene.polygon, &scene.grasp, finger, model).map_err(fail)?;
     emit_record(a.scene.json, &slide_record(&scene, &r), |r| r.to_text())?;
     Ok(ExitCode::SUCCESS)
+}
+
+fn run_forces(a: ForcesArgs) -> Result<ExitCode, Fail> {
+    let parts: Vec<&str> = a.wrench.split(',').collect();
+    let bad = || {
+        fail(format!(
+            "--wrench {}: expected FX,FY,MZ, three numbers, e.g. 0,-1,0.2",
+            a.wrench
+        ))
+    };
+    if parts.len() != 3 {
+        return Err(bad());
+    }
+    let mut w = [0.0; 3];
+    for (x, p) in w.iter_mut().zip(&parts) {
+        *x = p.trim().parse::<f64>().map_err(|_| bad())?;
+        if !x.is_finite() {
+            return Err(fail(format!(
+                "--wrench {}: components must be finite",
+                a.wrench
+            )));
+        }
+    }
+    let scene = load_scene(&a.scene)?;
+    if !(2..=3).contains(&scene.contacts.len()) {
+        return Err(fail(format!(
+            "{}: contacts: forces covers grasps of two or three contacts, the scene has {}",
+            a.scene.scene.display(),
+            scene.contacts.len()
+        )));
+    }
+    match polygrasp::closure::forces::contact_forces(&scene.grasp, w) {
+        Ok(r) => {
+            emit_record(
+                a.scene.json,
+                &polygrasp::report::forces_record(w, &r),
+                |r| r.to_text(),
+            )?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Err(e) => {
+            eprintln!("polygrasp: {e}");
+            Ok(ExitCode::from(1))
+        }
+    }
 }
 
 /// Writes an SVG document to `-o FILE` or stdout.

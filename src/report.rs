@@ -725,3 +725,93 @@ impl AtlasRecord {
         out
     }
 }
+
+/// The result of `forces`.
+#[derive(Debug, Clone, Serialize)]
+pub struct ForcesRecord {
+    /// The wrench asked for, `(F_x, F_y, M_z)` about the center.
+    pub asked: [f64; 3],
+    /// `a_i`, the normal components, finger 1 first.
+    pub normal: Vec<f64>,
+    /// `d_i`, the tangential components (0 at frictionless fingers).
+    pub tangential: Vec<f64>,
+    /// The `k` chosen (eq. 4).
+    pub k: f64,
+    /// The Lemma's bound on `k`: any larger `k` works.
+    pub k_min: f64,
+    /// The wrench the forces apply.
+    pub wrench: [f64; 3],
+    /// The particular solution `(a_pi, d_pi)`.
+    pub particular: ForcesPair,
+    /// The internal force `(a_hi, d_hi)`.
+    pub homogeneous: ForcesPair,
+    /// The forces with the smallest largest normal force (cones closed), for comparison.
+    pub min_squeeze: ForcesPair,
+}
+
+/// Normal and tangential components.
+#[derive(Debug, Clone, Serialize)]
+pub struct ForcesPair {
+    /// Normal components.
+    pub normal: Vec<f64>,
+    /// Tangential components.
+    pub tangential: Vec<f64>,
+}
+
+fn pair(f: &polygrasp_closure::forces::ContactForces) -> ForcesPair {
+    ForcesPair {
+        normal: f.normal.clone(),
+        tangential: f.tangential.clone(),
+    }
+}
+
+/// Makes the record of a forces query.
+pub fn forces_record(asked: [f64; 3], r: &polygrasp_closure::forces::ForcesReport) -> ForcesRecord {
+    ForcesRecord {
+        asked,
+        normal: r.forces.normal.clone(),
+        tangential: r.forces.tangential.clone(),
+        k: r.k,
+        k_min: r.k_min,
+        wrench: r.wrench,
+        particular: pair(&r.particular),
+        homogeneous: pair(&r.homogeneous),
+        min_squeeze: pair(&r.min_squeeze),
+    }
+}
+
+impl ForcesRecord {
+    /// As text.
+    pub fn to_text(&self) -> String {
+        let mut out = String::new();
+        let [fx, fy, mz] = self.asked;
+        let _ = writeln!(
+            out,
+            "contact forces applying F = ({fx}, {fy}), M = {mz} (Lemma, eq. 4)"
+        );
+        let _ = writeln!(out, "  k = {:.6} (any k > {:.6} works)", self.k, self.k_min);
+        let row = |label: &str, p: &ForcesPair| {
+            let cells: Vec<String> = p
+                .normal
+                .iter()
+                .zip(&p.tangential)
+                .enumerate()
+                .map(|(i, (a, d))| format!("{}: a {a:.6} d {d:.6}", i + 1))
+                .collect();
+            format!("  {label:<13} {}\n", cells.join("   "))
+        };
+        out.push_str(&row(
+            "forces",
+            &ForcesPair {
+                normal: self.normal.clone(),
+                tangential: self.tangential.clone(),
+            },
+        ));
+        out.push_str(&row("particular", &self.particular));
+        out.push_str(&row("internal", &self.homogeneous));
+        out.push_str(&row("min squeeze", &self.min_squeeze));
+        let [wx, wy, wm] = self.wrench;
+        let _ = writeln!(out, "  applied wrench ({wx:.9}, {wy:.9}, {wm:.9})");
+        out
+    }
+}

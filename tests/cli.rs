@@ -642,3 +642,66 @@ fn the_paper_method_and_explain_speak_in_the_papers_terms() {
         "the paper's test (--method paper, --explain) covers two or three contacts, the grasp has 4",
     );
 }
+
+#[test]
+fn forces_apply_the_wrench_or_say_which_wrench_is_impossible() {
+    let r = polygrasp(&[
+        "forces",
+        &asset("grasps/triangle-midpoints.json"),
+        "--wrench",
+        "0,-1,0.05",
+        "--json",
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    for (k, want) in [0.0, -1.0, 0.05].iter().enumerate() {
+        assert!(
+            (v["wrench"][k].as_f64().unwrap() - want).abs() < 1e-12,
+            "{}",
+            v["wrench"]
+        );
+    }
+    // Finger 1 alone has friction: its tangential force makes the moment, 0.05 / (sqrt3 / 6).
+    assert!((v["tangential"][0].as_f64().unwrap() - 0.3 / 3f64.sqrt()).abs() < 1e-12);
+    assert!(v["k"].as_f64().unwrap() > v["k_min"].as_f64().unwrap());
+    let top = |x: &Value| {
+        x.as_array()
+            .unwrap()
+            .iter()
+            .map(|a| a.as_f64().unwrap())
+            .fold(0.0, f64::max)
+    };
+    assert!(top(&v["min_squeeze"]["normal"]) <= top(&v["normal"]));
+    let r = polygrasp(&[
+        "forces",
+        &asset("grasps/triangle-midpoints-frictionless.json"),
+        "--wrench",
+        "0,0,1",
+    ]);
+    assert_eq!(r.code, 1);
+    assert!(
+        r.stderr.starts_with(
+            "polygrasp: the grasp has no closure: no contact forces can apply the wrench ("
+        ),
+        "{}",
+        r.stderr
+    );
+    assert_bad_input(
+        &polygrasp(&[
+            "forces",
+            &asset("grasps/triangle-midpoints.json"),
+            "--wrench",
+            "1,2",
+        ]),
+        "--wrench 1,2: expected FX,FY,MZ",
+    );
+    assert_bad_input(
+        &polygrasp(&[
+            "forces",
+            &asset("grasps/square-four-frictionless.json"),
+            "--wrench",
+            "1,2,3",
+        ]),
+        "forces covers grasps of two or three contacts, the scene has 4",
+    );
+}

@@ -14,12 +14,15 @@
 //!   eq. 14, two parallel §4.1, two opposite §4.2, all parallel §5);
 //! - [`paper`]: the paper's own test: the null space of the contact matrix in closed form
 //!   (Appendix A) and the squeezing and friction inequalities of eq. (2);
+//! - [`forces`]: contact forces that apply a wrench, by the paper's Lemma, and the
+//!   minimum-squeeze ones;
 //! - [`check`]: all of the above for one grasp, as a report.
 
 pub mod check;
 pub mod configuration;
 pub mod epsilon;
 mod error;
+pub mod forces;
 pub mod grasp;
 pub mod hull;
 pub mod model;

@@ -5,7 +5,7 @@
 
 use polygrasp_closure::geometry::{normal_foot, Point, Polygon};
 use polygrasp_closure::hull::{verdict, Verdict, HULL_TOL};
-use polygrasp_closure::paper::paper_check;
+use polygrasp_closure::paper::{paper_check, paper_verdict};
 use polygrasp_closure::{Contact, ContactModel, Grasp};
 use proptest::prelude::*;
 
@@ -34,7 +34,7 @@ fn model(m: Option<f64>) -> ContactModel {
 fn agree(p: &Polygon, contacts: &[Contact]) -> Result<(Verdict, Verdict), TestCaseError> {
     let g = Grasp::new(p, None, contacts).unwrap();
     let h = verdict(&g, HULL_TOL);
-    let q = paper_check(&g).verdict;
+    let q = paper_verdict(&g);
     if h != Verdict::Boundary && q != Verdict::Boundary {
         prop_assert_eq!(h, q, "contacts {:?}", contacts);
     }
@@ -94,6 +94,21 @@ proptest! {
     }
 
     /// Two or three fingers on one edge (parallel normals), the rest anywhere.
+    #[test]
+    fn the_explained_and_the_fast_verdicts_are_one(
+        angles in proptest::collection::vec(0.0f64..std::f64::consts::TAU, 3..9),
+        edges in proptest::array::uniform3(0usize..64),
+        s in proptest::array::uniform3(0.001f64..0.999),
+        mus in models(),
+    ) {
+        let Some(p) = star(&angles, &[1.0; 9]) else { return Ok(()) };
+        let c: Vec<Contact> = (0..3)
+            .map(|i| Contact { edge: edges[i] % p.num_edges(), s: s[i], model: model(mus[i]) })
+            .collect();
+        let g = Grasp::new(&p, None, &c).unwrap();
+        prop_assert_eq!(paper_check(&g).verdict, paper_verdict(&g));
+    }
+
     #[test]
     fn shared_edges(
         n in 3usize..8,

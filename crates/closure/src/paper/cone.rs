@@ -7,35 +7,43 @@
 //! such candidate finds it exactly, with no linear programme, for the one to three parameters of
 //! the paper's families of internal forces.
 
+/// The most rows [`best_margin`] takes: three frictional contacts give nine.
+pub const MAX_ROWS: usize = 12;
+
 /// The best margin and a unit `k` attaining it, for rows `g` of dimension `dim` (1 to 3; unused
-/// trailing entries ignored). Rows of zero length make the margin at most 0.
+/// trailing entries ignored). Rows of zero length make the margin at most 0. Allocation-free.
+///
+/// # Panics
+/// If there are more than [`MAX_ROWS`] rows.
 pub fn best_margin(g: &[[f64; 3]], dim: usize) -> (f64, [f64; 3]) {
-    let unit: Vec<[f64; 3]> = g
-        .iter()
-        .map(|r| {
-            let mut r = *r;
-            for x in r.iter_mut().skip(dim) {
-                *x = 0.0;
-            }
-            let n = (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt();
-            if n > 0.0 {
-                [r[0] / n, r[1] / n, r[2] / n]
-            } else {
-                [0.0; 3]
-            }
-        })
-        .collect();
+    assert!(g.len() <= MAX_ROWS, "at most {MAX_ROWS} rows");
+    let mut unit = [[0.0; 3]; MAX_ROWS];
+    for (u, r) in unit.iter_mut().zip(g) {
+        let mut r = *r;
+        for x in r.iter_mut().skip(dim) {
+            *x = 0.0;
+        }
+        let n = (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt();
+        if n > 0.0 {
+            *u = [r[0] / n, r[1] / n, r[2] / n];
+        }
+    }
+    let unit = &unit[..g.len()];
     let dot = |a: &[f64; 3], b: &[f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-    let score = |k: &[f64; 3]| unit.iter().map(|u| dot(u, k)).fold(f64::INFINITY, f64::min);
     let mut best = (f64::NEG_INFINITY, [0.0; 3]);
     let mut consider = |k: [f64; 3]| {
         let n = dot(&k, &k).sqrt();
         if n > 1e-300 {
             let k = [k[0] / n, k[1] / n, k[2] / n];
-            let s = score(&k);
-            if s > best.0 {
-                best = (s, k);
+            // The running minimum; a candidate that cannot beat the best is dropped early.
+            let mut s = f64::INFINITY;
+            for u in unit {
+                s = s.min(dot(u, &k));
+                if s <= best.0 {
+                    return;
+                }
             }
+            best = (s, k);
         }
     };
     match dim {
@@ -44,7 +52,7 @@ pub fn best_margin(g: &[[f64; 3]], dim: usize) -> (f64, [f64; 3]) {
             consider([-1.0, 0.0, 0.0]);
         }
         2 | 3 => {
-            for u in &unit {
+            for u in unit {
                 consider(*u);
             }
             for (i, a) in unit.iter().enumerate() {

@@ -70,11 +70,37 @@ pub struct PaperReport {
 }
 
 /// One column of `W`: a contact's tangential or normal unit force and its moment over `rho`.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, Default)]
 struct Column {
     contact: usize,
     tangential: bool,
     w: Wrench,
+}
+
+/// The most columns: three frictional contacts.
+const MAX_COLS: usize = 6;
+/// The most inequalities of eq. (2): three per frictional contact.
+const MAX_ROWS: usize = 9;
+
+/// Which inequality of eq. (2) a row is.
+#[derive(Debug, Clone, Copy, Default)]
+enum Row {
+    /// `a_hi > 0`.
+    #[default]
+    Squeeze,
+    /// `d_hi < mu_i a_hi`.
+    Upper,
+    /// `-d_hi < mu_i a_hi`.
+    Lower,
+}
+
+fn row_name(contact: usize, row: Row) -> String {
+    let i = contact + 1;
+    match row {
+        Row::Squeeze => format!("a_h{i} > 0"),
+        Row::Upper => format!("d_h{i} < mu_{i} a_h{i}"),
+        Row::Lower => format!("-d_h{i} < mu_{i} a_h{i}"),
+    }
 }
 
 fn letters(grasp: &Grasp) -> String {
@@ -100,13 +126,15 @@ fn equations_for(config: Option<Configuration>, combination: &str, m: usize) -> 
         (Some(Configuration::NormalForceFocus { .. }), _) => {
             eq.push("eq. (14): normals meet at the normal force focus; internal force along the normals")
         }
-        (Some(Configuration::TwoParallel { .. }), 1) => {
-            eq.push("§4.1: eqs. (15)-(16); (17)-(19), (20)-(21) one of fingers 1, 2 frictional; (22)-(23) finger 3 frictional")
-        }
+        (Some(Configuration::TwoParallel { .. }), 1) => eq.push(
+            "§4.1: eqs. (15)-(16); (17)-(19), (20)-(21) one of fingers 1, 2 frictional; (22)-(23) finger 3 frictional",
+        ),
         (Some(Configuration::TwoParallel { .. }), 2) => eq.push("§4.1: eqs. (16), (24): two frictional fingers"),
         (Some(Configuration::TwoParallel { .. }), _) => eq.push("§4.1: eqs. (25)-(28): three frictional fingers"),
         (Some(Configuration::TwoOpposite { .. }), 1) => eq.push("§4.2: eqs. (29)-(30), (31)-(33): one frictional finger"),
-        (Some(Configuration::TwoOpposite { .. }), _) => eq.push("§4.2: eqs. (30), (34)-(36): two frictional fingers; (37)"),
+        (Some(Configuration::TwoOpposite { .. }), _) => {
+            eq.push("§4.2: eqs. (30), (34)-(36): two frictional fingers; (37)")
+        }
         (Some(Configuration::AllParallel), _) => eq.push("§5: eqs. (38)-(41), (A.7)"),
         (_, 1) => eq.push("§3: eqs. (5)-(7), one term of (A.4)"),
         (_, 2) => eq.push("§3: eqs. (8)-(9), two terms of (A.4)"),
@@ -116,17 +144,46 @@ fn equations_for(config: Option<Configuration>, combination: &str, m: usize) -> 
 }
 
 /// The paper's test of a grasp of two or three contacts (any models), three-valued with
-/// [`PAPER_TOL`].
+/// [`PAPER_TOL`], with its reasons in the paper's terms.
 ///
 /// An undecided first look (a margin in the band, or an inequality that is zero on the whole
 /// family, which floating point cannot tell structural from coincidental) is resolved on the
 /// grasp: the test is repeated with every contact moved by [`BOUNDARY_STEP`] either way (each
 /// corner of that box); if every corner is decided alike, that is the verdict, else `boundary`.
+///
+/// # Panics
+/// With more than three contacts (the families of internal forces then have more than three
+/// parameters).
 pub fn paper_check(grasp: &Grasp) -> PaperReport {
-    let mut report = paper_once(grasp);
-    if report.verdict != Verdict::Boundary {
-        return report;
+    let mut report = analyse(grasp, true);
+    if report.verdict == Verdict::Boundary {
+        if let Some(v) = resolve(grasp) {
+            report.verdict = v;
+            let why = report.reason.take().unwrap_or_default();
+            report.reason = Some(format!(
+                "{why}; every corner of the fingers moved by {BOUNDARY_STEP:e} decides {}, so the grasp does too",
+                v.as_str()
+            ));
+        }
     }
+    report
+}
+
+/// The verdict of [`paper_check`] alone, without building its explanation: allocation-free.
+///
+/// # Panics
+/// With more than three contacts.
+pub fn paper_verdict(grasp: &Grasp) -> Verdict {
+    match analyse(grasp, false).verdict {
+        Verdict::Boundary => resolve(grasp).unwrap_or(Verdict::Boundary),
+        v => v,
+    }
+}
+
+/// The common verdict of the corners of the box that moves every contact by [`BOUNDARY_STEP`],
+/// if they all agree and none is in the band. An inequality that stays zero on the whole family
+/// at every corner is structural: it can never hold strictly, so there is no closure there.
+fn resolve(grasp: &Grasp) -> Option<Verdict> {
     let m = grasp.contacts().len();
     let mut moved = grasp.clone();
     let mut seen: Option<Verdict> = None;
@@ -139,51 +196,38 @@ pub fn paper_check(grasp: &Grasp) -> PaperReport {
             } else {
                 -BOUNDARY_STEP
             };
-            if s + ds <= 0.0 || s + ds >= 1.0 {
-                valid = false;
-            }
+            valid &= s + ds > 0.0 && s + ds < 1.0;
             moved.move_contact(i, s + ds);
         }
         if !valid {
             continue;
         }
-        let corner_report = paper_once(&moved);
-        // An inequality that stays zero on the whole family at every corner is structural: it
-        // can never hold strictly, so there is no closure there.
-        let v = if corner_report.dead {
+        let r = analyse(&moved, false);
+        let v = if r.dead {
             Verdict::NoClosure
         } else {
-            corner_report.verdict
+            r.verdict
         };
         if v == Verdict::Boundary || seen.is_some_and(|w| w != v) {
-            return report;
+            return None;
         }
         seen = Some(v);
     }
-    if let Some(v) = seen {
-        report.verdict = v;
-        let why = report.reason.take().unwrap_or_default();
-        report.reason = Some(format!(
-            "{why}; every corner of the fingers moved by {BOUNDARY_STEP:e} decides {}, so the grasp does too",
-            v.as_str()
-        ));
-    }
-    report
+    seen
 }
 
-/// One evaluation of the paper's test, without resolving the band.
-fn paper_once(grasp: &Grasp) -> PaperReport {
+/// One evaluation of the paper's test, without resolving the band; the text fields are filled
+/// only with `explain`.
+fn analyse(grasp: &Grasp, explain: bool) -> PaperReport {
     let contacts = grasp.contacts();
     let m = contacts.len();
+    assert!(m <= 3, "the paper's test covers at most three contacts");
     let rho = grasp.rho();
-    let combination = letters(grasp);
-    let configuration = Configuration::classify(contacts, rho);
-    let equations = equations_for(configuration, &combination, m);
     let mut report = PaperReport {
         verdict: Verdict::NoClosure,
-        combination,
-        configuration,
-        equations,
+        combination: String::new(),
+        configuration: None,
+        equations: Vec::new(),
         pivots: String::new(),
         parameters: 0,
         margin: f64::NEG_INFINITY,
@@ -192,34 +236,43 @@ fn paper_once(grasp: &Grasp) -> PaperReport {
         reason: None,
         dead: false,
     };
+    if explain {
+        report.combination = letters(grasp);
+        report.configuration = Configuration::classify(contacts, rho);
+        report.equations = equations_for(report.configuration, &report.combination, m);
+    }
     // The columns of eq. (3): tangential ones of frictional contacts, then every normal one.
-    let mut cols: Vec<Column> = Vec::with_capacity(2 * m);
+    let mut cols = [Column::default(); MAX_COLS];
+    let mut q = 0;
     for (i, c) in contacts.iter().enumerate() {
         if c.model.is_frictional() {
-            cols.push(Column {
+            cols[q] = Column {
                 contact: i,
                 tangential: true,
                 w: Wrench::new(c.tangent.x, c.tangent.y, c.moment(&c.tangent) / rho),
-            });
+            };
+            q += 1;
         }
     }
     for (i, c) in contacts.iter().enumerate() {
-        cols.push(Column {
+        cols[q] = Column {
             contact: i,
             tangential: false,
             w: Wrench::new(c.normal.x, c.normal.y, c.moment(&c.normal) / rho),
-        });
+        };
+        q += 1;
     }
-    let q = cols.len();
-    let name = |c: &Column| format!("{}{}", if c.tangential { 't' } else { 'n' }, c.contact + 1);
+    let cols = &cols[..q];
     if q < 4 {
-        report.reason = Some(format!(
-            "W has {q} columns: no internal force beyond zero exists, so some wrench cannot be balanced"
-        ));
+        if explain {
+            report.reason = Some(format!(
+                "W has {q} columns: no internal force beyond zero exists, so some wrench cannot be balanced"
+            ));
+        }
         return report;
     }
     // Pivots: the best-conditioned three columns (unit determinant).
-    let mut pivots = (0, 1, 2);
+    let mut pivots = [0, 1, 2];
     let mut best = -1.0;
     for a in 0..q {
         for b in a + 1..q {
@@ -228,89 +281,86 @@ fn paper_once(grasp: &Grasp) -> PaperReport {
                 let d = det3(wa, wb, wc).abs() / (wa.norm() * wb.norm() * wc.norm());
                 if d > best {
                     best = d;
-                    pivots = (a, b, c);
+                    pivots = [a, b, c];
                 }
             }
         }
     }
-    let (pa, pb, pc) = pivots;
-    let all_normals = !cols[pa].tangential && !cols[pb].tangential && !cols[pc].tangential;
-    let all_tangents = cols[pa].tangential && cols[pb].tangential && cols[pc].tangential;
-    report.pivots = format!(
-        "{} {} {}{}",
-        name(&cols[pa]),
-        name(&cols[pb]),
-        name(&cols[pc]),
-        if all_normals {
-            " (A.4)"
-        } else if all_tangents {
-            " (A.5)"
-        } else {
-            " (A.2 on mixed pivots: the paper's special forms)"
-        }
-    );
+    let [pa, pb, pc] = pivots;
+    if explain {
+        let name =
+            |c: &Column| format!("{}{}", if c.tangential { 't' } else { 'n' }, c.contact + 1);
+        let all = |t: bool| pivots.iter().all(|&p| cols[p].tangential == t);
+        report.pivots = format!(
+            "{} {} {}{}",
+            name(&cols[pa]),
+            name(&cols[pb]),
+            name(&cols[pc]),
+            if all(false) {
+                " (A.4)"
+            } else if all(true) {
+                " (A.5)"
+            } else {
+                " (A.2 on mixed pivots: the paper's special forms)"
+            }
+        );
+    }
     if best <= PAPER_TOL {
-        report.reason = Some(format!(
-            "W has rank below 3 (largest unit 3x3 determinant {best:.3e}): some wrench is outside its column space"
-        ));
+        if explain {
+            report.reason = Some(format!(
+                "W has rank below 3 (largest unit 3x3 determinant {best:.3e}): some wrench is outside its column space"
+            ));
+        }
         return report;
     }
-    // The null basis: (A.2) on the pivots and each other column. basis[j][col] = entry.
-    let others: Vec<usize> = (0..q).filter(|&j| j != pa && j != pb && j != pc).collect();
-    let dim = others.len();
+    // The null basis: (A.2) on the pivots and each other column; basis[j][col].
+    let mut basis = [[0.0; MAX_COLS]; 3];
+    let mut dim = 0;
+    for j in (0..q).filter(|j| !pivots.contains(j)) {
+        let x = a2([&cols[pa].w, &cols[pb].w, &cols[pc].w, &cols[j].w]);
+        basis[dim][pa] = x[0];
+        basis[dim][pb] = x[1];
+        basis[dim][pc] = x[2];
+        basis[dim][j] = x[3];
+        dim += 1;
+    }
     report.parameters = dim;
-    let basis: Vec<Vec<f64>> = others
-        .iter()
-        .map(|&j| {
-            let x = a2([&cols[pa].w, &cols[pb].w, &cols[pc].w, &cols[j].w]);
-            let mut v = vec![0.0; q];
-            v[pa] = x[0];
-            v[pb] = x[1];
-            v[pc] = x[2];
-            v[j] = x[3];
-            v
-        })
-        .collect();
-    // Where contact i's a and d sit among the columns.
     let col_of = |i: usize, tangential: bool| {
         cols.iter()
             .position(|c| c.contact == i && c.tangential == tangential)
     };
-    let row = |coeff: &dyn Fn(&Vec<f64>) -> f64| {
-        let mut r = [0.0; 3];
-        for (j, b) in basis.iter().enumerate() {
-            r[j] = coeff(b);
-        }
-        r
-    };
-    // The strict inequalities of eq. (2) as rows g . k > 0, with their names.
-    let mut rows: Vec<([f64; 3], String)> = Vec::new();
+    // The strict inequalities of eq. (2) as rows g . k > 0.
+    let mut rows = [[0.0; 3]; MAX_ROWS];
+    let mut kinds = [(0usize, Row::Squeeze); MAX_ROWS];
+    let mut n = 0;
     for (i, c) in contacts.iter().enumerate() {
         let ai = col_of(i, false).expect("every contact has a normal column");
-        rows.push((row(&|b| b[ai]), format!("a_h{} > 0", i + 1)));
+        for j in 0..dim {
+            rows[n][j] = basis[j][ai];
+        }
+        kinds[n] = (i, Row::Squeeze);
+        n += 1;
         if let ContactModel::Frictional { mu } = c.model {
             let di = col_of(i, true).expect("a frictional contact has a tangential column");
-            rows.push((
-                row(&|b| mu * b[ai] - b[di]),
-                format!("d_h{0} < mu_{0} a_h{0}", i + 1),
-            ));
-            rows.push((
-                row(&|b| mu * b[ai] + b[di]),
-                format!("-d_h{0} < mu_{0} a_h{0}", i + 1),
-            ));
+            for (sign, kind) in [(-1.0, Row::Upper), (1.0, Row::Lower)] {
+                for j in 0..dim {
+                    rows[n][j] = mu * basis[j][ai] + sign * basis[j][di];
+                }
+                kinds[n] = (i, kind);
+                n += 1;
+            }
         }
     }
-    let scale = rows
-        .iter()
-        .map(|(g, _)| (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt())
-        .fold(0.0, f64::max);
-    let (direction, k) = best_margin(&rows.iter().map(|(g, _)| *g).collect::<Vec<_>>(), dim);
+    let rows = &rows[..n];
+    let len = |g: &[f64; 3]| (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt();
+    let scale = rows.iter().map(len).fold(0.0, f64::max);
+    let (direction, k) = best_margin(rows, dim);
     // The unit-row margin finds the best direction (and proves infeasibility); the witness is
     // judged by its depth against the largest row, which is small when some inequality is
     // nearly zero however it is scaled (with one parameter every unit row is just +-1).
     let depth = rows
         .iter()
-        .map(|(g, _)| (g[0] * k[0] + g[1] * k[1] + g[2] * k[2]) / scale)
+        .map(|g| (g[0] * k[0] + g[1] * k[1] + g[2] * k[2]) / scale)
         .fold(f64::INFINITY, f64::min);
     let margin = if direction > 0.0 {
         direction.min(depth)
@@ -318,18 +368,31 @@ fn paper_once(grasp: &Grasp) -> PaperReport {
         direction
     };
     report.margin = margin;
-    // The internal force at k.
-    let x: Vec<f64> = (0..q)
-        .map(|col| basis.iter().zip(&k).map(|(b, kj)| b[col] * kj).sum())
-        .collect();
+    // A constraint that vanishes on the whole family can never hold strictly.
+    let dead = rows.iter().position(|g| len(g) <= 1e-12 * scale);
+    report.dead = dead.is_some();
+    report.verdict = if dead.is_some() {
+        Verdict::Boundary
+    } else if margin > PAPER_TOL {
+        Verdict::Closure
+    } else if margin < -PAPER_TOL {
+        Verdict::NoClosure
+    } else {
+        Verdict::Boundary
+    };
+    if !explain {
+        return report;
+    }
+    // The internal force at k, scaled so that the largest a_h is 1.
+    let x = |col: usize| (0..dim).map(|j| basis[j][col] * k[j]).sum::<f64>();
     let a_max = (0..m)
-        .filter_map(|i| col_of(i, false).map(|c| x[c]))
+        .filter_map(|i| col_of(i, false).map(x))
         .fold(f64::NEG_INFINITY, f64::max);
     let norm = if a_max > 0.0 { a_max } else { 1.0 };
     let force: Vec<(f64, f64)> = (0..m)
         .map(|i| {
-            let a = x[col_of(i, false).expect("normal column")] / norm;
-            let d = col_of(i, true).map_or(0.0, |c| x[c] / norm);
+            let a = x(col_of(i, false).expect("normal column")) / norm;
+            let d = col_of(i, true).map_or(0.0, x) / norm;
             (a, d)
         })
         .collect();
@@ -350,30 +413,22 @@ fn paper_once(grasp: &Grasp) -> PaperReport {
             });
         }
     }
-    // A constraint that vanishes on the whole family can never hold strictly.
-    let dead = rows
-        .iter()
-        .find(|(g, _)| (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt() <= 1e-12 * scale);
-    report.dead = dead.is_some();
-    report.verdict = if let Some((_, what)) = dead {
-        report.reason = Some(format!(
-            "{what} is zero on the whole null space, so it cannot hold strictly here"
-        ));
-        Verdict::Boundary
-    } else if margin > PAPER_TOL {
-        report.witness = Some(force);
-        Verdict::Closure
-    } else if margin < -PAPER_TOL {
-        report.reason = Some(
+    report.reason = match (dead, report.verdict) {
+        (Some(r), _) => Some(format!(
+            "{} is zero on the whole null space, so it cannot hold strictly here",
+            row_name(kinds[r].0, kinds[r].1)
+        )),
+        (None, Verdict::NoClosure) => Some(
             "no internal force meets eq. (2): the squeezing and friction inequalities are inconsistent on the null space"
                 .to_string(),
-        );
-        Verdict::NoClosure
-    } else {
-        report.reason = Some(format!(
+        ),
+        (None, Verdict::Boundary) => Some(format!(
             "the best internal force meets eq. (2) only to within {margin:.3e}: within the band of the test"
-        ));
-        Verdict::Boundary
+        )),
+        _ => None,
     };
+    if report.verdict == Verdict::Closure {
+        report.witness = Some(force);
+    }
     report
 }

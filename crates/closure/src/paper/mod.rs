@@ -6,4 +6,4 @@ pub mod appendix;
 pub mod cone;
 mod decide;
 
-pub use decide::{paper_check, Inequality, PaperReport, PAPER_TOL};
+pub use decide::{paper_check, paper_verdict, Inequality, PaperReport, PAPER_TOL};
