@@ -88,7 +88,7 @@ fn bench(c: &mut Criterion) {
     });
     let closure: Vec<&Grasp> = grasps
         .iter()
-        .filter(|g| hull::verdict(g, hull::HULL_TOL).is_closure())
+        .filter(|g| polygrasp::closure::forces::contact_forces(g, [0.3, -1.0, 0.1]).is_ok())
         .collect();
     group.throughput(Throughput::Elements(closure.len() as u64));
     group.bench_function("forces_lemma_and_min_squeeze", |b| {
