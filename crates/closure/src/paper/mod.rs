@@ -5,5 +5,6 @@
 pub mod appendix;
 pub mod cone;
 mod decide;
+pub mod forms;
 
 pub use decide::{paper_check, paper_verdict, Inequality, PaperReport, PAPER_TOL};
