@@ -8,6 +8,8 @@
 //!   polygon's edge triples;
 //! - [`segments`]: the paper's points A to E' and segments AE, E'C', AC, BD, BC of §4.1, to set
 //!   beside the exact intervals;
+//! - [`terms`]: the paper's one-internal-force regions (§3, §4.1, §4.2, (37), §5) as exact
+//!   intervals;
 //! - [`svg`]: figures of grasps, drawn with the `svg` crate.
 
 mod error;
@@ -16,6 +18,7 @@ pub mod segments;
 pub mod slide;
 pub mod svg;
 pub mod sweep;
+pub mod terms;
 
 pub use error::RegionError;
 pub use slide::{slide, Interval, SlideIntervals};

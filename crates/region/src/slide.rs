@@ -12,6 +12,7 @@
 
 use crate::segments::{paper_41, Paper41};
 use crate::sweep::{ClosureSet, Sweeper};
+use crate::terms::{term_regions, TermRegion};
 use crate::RegionError;
 use polygrasp_closure::epsilon::epsilon_l1;
 use polygrasp_closure::{Configuration, Contact, ContactModel, Grasp};
@@ -62,6 +63,8 @@ pub struct SlideIntervals {
     /// The paper's §4.1 points and segments, when the other two fingers lie on one edge with
     /// parallel normals and this finger is the third.
     pub paper: Option<Paper41>,
+    /// The paper's one-internal-force regions in any configuration (§3, §4.1, §4.2, (37), §5).
+    pub terms: Vec<TermRegion>,
 }
 
 /// The number of points at which the epsilon range of an interval is sampled.
@@ -113,7 +116,13 @@ pub fn slide(
                 })
         })
         .collect();
-    let paper = match Configuration::classify(grasp.contacts(), grasp.rho()) {
+    let class = Configuration::classify(grasp.contacts(), grasp.rho());
+    let terms = term_regions(
+        &g,
+        finger,
+        matches!(class, Some(Configuration::AllParallel)),
+    );
+    let paper = match class {
         Some(Configuration::TwoParallel { pair, .. }) if pair.0 != finger && pair.1 != finger => {
             paper_41(grasp.contacts(), pair, finger, polygon.edge(edge)?, model)
         }
@@ -128,5 +137,6 @@ pub fn slide(
         epsilon_range,
         undecided,
         paper,
+        terms,
     })
 }

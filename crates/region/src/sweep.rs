@@ -122,7 +122,7 @@ impl Sweeper {
             ..ClosureSet::default()
         };
         if !structural {
-            self.sign_sweep(m, &mut set);
+            self.sign_sweep(g, finger, m, &mut set);
             return set;
         }
         let mut lo = 0.0;
@@ -167,8 +167,8 @@ impl Sweeper {
     /// for each pair `(j, k)`, how many `det(j, k, l)` are positive and negative; closure holds
     /// exactly when every pair has both. Each breakpoint updates only the pairs of the
     /// determinants whose root it is, and closure at the breakpoint itself is read with those
-    /// determinants at zero.
-    fn sign_sweep(&mut self, m: usize, set: &mut ClosureSet) {
+    /// determinants at zero (by the exact test when a pair turns parallel there).
+    fn sign_sweep(&mut self, g: &mut Grasp, finger: usize, m: usize, set: &mut ClosureSet) {
         self.sign.clear();
         self.sign.resize(m * m * m, 0);
         self.pos.clear();
@@ -247,6 +247,18 @@ impl Sweeper {
                 f += 1;
             }
             closed_before = closure && bad == 0;
+            if closure && bad > 0 {
+                // A pair with no nonzero determinant left is two wrenches that turn parallel
+                // here: it spans no plane and constrains nothing, which the counts cannot tell
+                // from a failing pair. The exact test decides such a point.
+                let silent = (0..m).any(|j| {
+                    (j + 1..m).any(|k| self.pos[j * m + k] == 0 && self.neg[j * m + k] == 0)
+                });
+                if silent {
+                    g.move_contact(finger, r);
+                    closed_before = hull::verdict(g, HULL_TOL) == Verdict::Closure;
+                }
+            }
             for &(_, at) in &self.flips[start..f] {
                 self.sign[at] = -self.sign[at];
                 for (p, dir) in pairs(at) {

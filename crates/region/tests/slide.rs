@@ -60,3 +60,39 @@ proptest! {
         }
     }
 }
+
+/// Regression: two primitive wrenches turn parallel at s = 0.83125 (a cone edge of finger 1 along
+/// one of finger 2), which once split the interval there as if that point had no closure; it has.
+#[test]
+fn a_root_where_two_wrenches_turn_parallel_does_not_split_the_interval() {
+    let p = Polygon::from_coords(&[[0.0, 0.0], [3.0, 0.0], [2.2, 1.2], [0.6, 1.2]]).unwrap();
+    let f = ContactModel::Frictional { mu: 0.4 };
+    let c = [
+        Contact {
+            edge: 2,
+            s: 0.7,
+            model: f,
+        },
+        Contact {
+            edge: 0,
+            s: 0.45,
+            model: f,
+        },
+        Contact {
+            edge: 1,
+            s: 0.5,
+            model: ContactModel::Frictionless,
+        },
+    ];
+    let g = Grasp::new(&p, None, &c).unwrap();
+    let r = slide(&p, &g, 0, f).unwrap();
+    assert!(r.breakpoints.iter().any(|b| (b - 0.83125).abs() < 1e-12));
+    assert!(
+        r.intervals.iter().any(|iv| iv.contains(0.83125)),
+        "{:?}",
+        r.intervals
+    );
+    let mut at = g.clone();
+    at.move_contact(0, 0.83125);
+    assert_eq!(verdict(&at, HULL_TOL), Verdict::Closure);
+}
