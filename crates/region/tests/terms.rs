@@ -82,11 +82,14 @@ fn in_section_4_1_the_one_term_regions_are_the_geometric_segments() {
     }
 }
 
+/// A polygon, the three fingers' edges and parameters.
+type Shape = (Vec<[f64; 2]>, [usize; 3], [f64; 3]);
+
 /// Trapezoid (opposite normals on edges 0 and 2), rectangle (all parallel), an irregular
 /// quadrilateral (general): each sliding finger, every model combination.
 #[test]
 fn one_frictional_finger_is_exact_and_more_is_sufficient() {
-    let shapes: Vec<(Vec<[f64; 2]>, [usize; 3], [f64; 3])> = vec![
+    let shapes: Vec<Shape> = vec![
         (
             vec![[0.0, 0.0], [3.0, 0.0], [2.2, 1.2], [0.6, 1.2]],
             [2, 0, 1],
@@ -123,8 +126,8 @@ fn one_frictional_finger_is_exact_and_more_is_sufficient() {
                     })
                     .collect();
                 let g = Grasp::new(&p, None, &c).unwrap();
-                for finger in 0..3 {
-                    let r = slide(&p, &g, finger, m[finger]).unwrap();
+                for (finger, &model) in m.iter().enumerate() {
+                    let r = slide(&p, &g, finger, model).unwrap();
                     for t in &r.terms {
                         for iv in &t.intervals {
                             assert_ne!(
