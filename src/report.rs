@@ -437,6 +437,20 @@ pub struct SlideRecord {
     pub segments: Option<serde_json::Map<String, serde_json::Value>>,
     /// The paper's construction and how its region compares with the exact intervals.
     pub paper: Option<PaperRecord>,
+    /// The paper's one-internal-force regions in any configuration (§3 eqs. 6-7, §4.1, §4.2
+    /// eqs. 31-33, the two-finger grasp 37, §5 eq. 39), each compared with the exact intervals.
+    pub terms: Vec<TermRecord>,
+}
+
+/// One of the paper's one-internal-force regions, compared with the exact intervals.
+#[derive(Debug, Clone, Serialize)]
+pub struct TermRecord {
+    /// Which internal force, by the paper's equations.
+    pub name: String,
+    /// Where it meets eq. (2), `[s_lo, s_hi]`.
+    pub intervals: Vec<[f64; 2]>,
+    /// For each: `exact`, `conservative` or `outside`.
+    pub verdicts: Vec<&'static str>,
 }
 
 /// Makes the record of a slide query.
@@ -508,6 +522,23 @@ pub fn slide_record(scene: &Scene, r: &polygrasp_region::SlideIntervals) -> Slid
             })
             .collect(),
     });
+    let terms = r
+        .terms
+        .iter()
+        .map(|t| TermRecord {
+            name: t.name.clone(),
+            intervals: t.intervals.iter().map(|iv| [iv.lo, iv.hi]).collect(),
+            verdicts: t
+                .intervals
+                .iter()
+                .map(|iv| match compare(iv, &r.intervals) {
+                    Comparison::Exact => "exact",
+                    Comparison::Conservative(_) => "conservative",
+                    Comparison::Outside => "outside",
+                })
+                .collect(),
+        })
+        .collect();
     SlideRecord {
         finger: r.finger + 1,
         edge: r.edge,
@@ -519,6 +550,7 @@ pub fn slide_record(scene: &Scene, r: &polygrasp_region::SlideIntervals) -> Slid
         undecided: r.undecided.iter().map(|iv| [iv.lo, iv.hi]).collect(),
         segments,
         paper,
+        terms,
     }
 }
 
@@ -558,6 +590,23 @@ impl SlideRecord {
                 bp.join(", ")
             }
         );
+        if !self.terms.is_empty() {
+            let _ = writeln!(out, "paper, one internal force at a time:");
+        }
+        for t in &self.terms {
+            let parts: Vec<String> = t
+                .intervals
+                .iter()
+                .zip(&t.verdicts)
+                .map(|(iv, v)| format!("s {:.9} .. {:.9} {v}", iv[0], iv[1]))
+                .collect();
+            let shown = if parts.is_empty() {
+                "none".to_string()
+            } else {
+                parts.join("; ")
+            };
+            let _ = writeln!(out, "  {}: {shown}", t.name);
+        }
         if let Some(p) = &self.paper {
             let _ = writeln!(
                 out,

@@ -397,6 +397,32 @@ fn slide_reports_the_exact_interval_and_the_papers_segment() {
 }
 
 #[test]
+fn slide_sets_the_papers_one_force_regions_beside_the_exact_set() {
+    // L-shape: fingers 1 and 2 frictional and aligned across (opposite normals), finger 3
+    // frictionless on the right edge. No single term of (A.4) holds, but the two-finger grasp of
+    // eq. (37) does, wherever finger 3 is: the exact set is the whole edge.
+    let r = polygrasp(&[
+        "slide",
+        &asset("grasps/l-shape-three.json"),
+        "--finger",
+        "3",
+        "--json",
+    ]);
+    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(v["intervals"], serde_json::json!([[0.0, 1.0]]));
+    let terms = v["terms"].as_array().unwrap();
+    let two = terms
+        .iter()
+        .find(|t| t["name"] == "two-finger grasp (37), fingers 1 and 2")
+        .unwrap();
+    assert_eq!(two["verdicts"], serde_json::json!(["exact"]));
+    assert!(terms
+        .iter()
+        .filter(|t| t["name"].as_str().unwrap().starts_with("one term"))
+        .all(|t| t["intervals"] == serde_json::json!([])));
+}
+
+#[test]
 fn slide_refuses_bad_fingers_models_and_grasps() {
     let g = asset("grasps/wedge-20-fnn.json");
     assert_bad_input(

@@ -126,11 +126,10 @@ pub fn term_regions(g: &Grasp, finger: usize, all_parallel: bool) -> Vec<TermReg
             intervals: region(&g, &v),
         });
     }
-    // The two-finger grasp (37): the two fingers other than the sliding one, both frictional,
-    // hold alone; or the sliding finger with one other.
+    // The two-finger grasp (37): two frictional fingers hold alone, the third released. When
+    // the sliding finger is not one of them the region is the whole edge or nothing.
     for (i, j) in [(0, 1), (0, 2), (1, 2)] {
-        let both = frictional.contains(&i) && frictional.contains(&j);
-        if both && (i == finger || j == finger) {
+        if frictional.contains(&i) && frictional.contains(&j) {
             let v = affine(
                 &mut g,
                 finger,
