@@ -731,3 +731,48 @@ fn forces_apply_the_wrench_or_say_which_wrench_is_impossible() {
         "forces covers grasps of two or three contacts, the scene has 4",
     );
 }
+
+/// The rest of the README's error catalogue, through the binary: each one line, exit 2.
+#[test]
+fn the_rest_of_the_error_catalogue() {
+    let tri = r#""vertices": [[0,0],[4,0],[0,3]]"#;
+    for (name, text, needle) in [
+        ("type", format!("{{{tri}, \"contacts\": [{{\"edge\": \"a\", \"s\": 0.5}}]}}"), "contacts[0].edge: invalid type: string \"a\", expected usize"),
+        ("nomu", format!("{{{tri}, \"contacts\": [{{\"edge\": 0, \"s\": 0.5, \"model\": \"frictionless\", \"mu\": 0.3}}]}}"), "contacts[0].mu: a frictionless contact takes no mu"),
+        ("cmu", format!("{{{tri}, \"center\": [0, 1e999]}}"), "center[1]: number is not finite"),
+    ] {
+        let f = scene_file(&format!("cat-{name}.json"), &text);
+        assert_bad_input(&polygrasp(&["check", &f]), needle);
+    }
+    let f = scene_file("cat-good.json", &format!("{{{tri}, \"mu\": 0.5}}"));
+    for (args, needle) in [
+        (
+            vec!["check", &f, "--contact", "0:0.5:frictional:x"],
+            "--contact 0:0.5:frictional:x: MU must be a number, got 'x'",
+        ),
+        (
+            vec!["check", &f, "--contact", "0:0.5:frictionless:0.3"],
+            "--contact 0:0.5:frictionless:0.3: a frictionless contact takes no MU",
+        ),
+        (
+            vec!["check", &f, "--contact", "0:0.5", "--epsilon", "l2"],
+            "invalid value 'l2' for '--epsilon <EPSILON>'",
+        ),
+        (
+            vec![
+                "forces",
+                &f,
+                "--contact",
+                "0:0.5",
+                "--contact",
+                "1:0.5",
+                "--wrench",
+                "1e999,0,0",
+            ],
+            "--wrench 1e999,0,0: components must be finite",
+        ),
+        (vec!["draw", &f], "the scene has no contacts"),
+    ] {
+        assert_bad_input(&polygrasp(&args), needle);
+    }
+}
