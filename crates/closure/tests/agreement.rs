@@ -3,32 +3,14 @@
 //! coefficients, and crafted degenerate ones (concurrent normals, parallel and opposite normals,
 //! aligned opposite fingers, two or three contacts on one edge, contacts next to vertices).
 
+mod support;
+use support::{model, star};
+
 use polygrasp_closure::geometry::{normal_foot, Point, Polygon};
 use polygrasp_closure::hull::{verdict, Verdict, HULL_TOL};
 use polygrasp_closure::paper::{paper_check, paper_verdict};
-use polygrasp_closure::{Contact, ContactModel, Grasp};
+use polygrasp_closure::{Contact, Grasp};
 use proptest::prelude::*;
-
-fn star(angles: &[f64], radii: &[f64]) -> Option<Polygon> {
-    let mut a = angles.to_vec();
-    a.sort_by(f64::total_cmp);
-    a.dedup_by(|x, y| (*x - *y).abs() < 0.05);
-    if a.len() < 3 || a.last().unwrap() - a[0] > std::f64::consts::TAU - 0.05 {
-        return None;
-    }
-    let v: Vec<[f64; 2]> = a
-        .iter()
-        .zip(radii)
-        .map(|(t, r)| [r * t.cos(), r * t.sin()])
-        .collect();
-    Polygon::from_coords(&v).ok()
-}
-
-fn model(m: Option<f64>) -> ContactModel {
-    m.map_or(ContactModel::Frictionless, |mu| ContactModel::Frictional {
-        mu,
-    })
-}
 
 /// Both verdicts; a disagreement between decided ones fails.
 fn agree(p: &Polygon, contacts: &[Contact]) -> Result<(Verdict, Verdict), TestCaseError> {

@@ -1,5 +1,8 @@
 //! The closure test on the cases the mathematics settles, and its invariances (proptest).
 
+mod support;
+use support::star;
+
 use polygrasp_closure::geometry::{na, Point, Polygon, Vector};
 use polygrasp_closure::{
     check, CheckOptions, Configuration, Contact, ContactModel, Grasp, Verdict,
@@ -103,22 +106,6 @@ fn nguyen(p1: Point, n1: Vector, mu1: f64, p2: Point, n2: Vector, mu2: f64) -> O
         return None;
     }
     Some(m1 > 0.0 && m2 > 0.0)
-}
-
-/// A star-shaped polygon around the origin: convex when `radii` are all equal.
-fn star(angles: &[f64], radii: &[f64]) -> Option<Polygon> {
-    let mut a: Vec<f64> = angles.to_vec();
-    a.sort_by(f64::total_cmp);
-    a.dedup_by(|x, y| (*x - *y).abs() < 0.05);
-    if a.len() < 3 || a.last().unwrap() - a[0] > std::f64::consts::TAU - 0.05 {
-        return None;
-    }
-    let v: Vec<[f64; 2]> = a
-        .iter()
-        .zip(radii)
-        .map(|(t, r)| [r * t.cos(), r * t.sin()])
-        .collect();
-    Polygon::from_coords(&v).ok()
 }
 
 fn polygon_strategy() -> impl Strategy<Value = Polygon> {

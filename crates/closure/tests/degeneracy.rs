@@ -2,10 +2,13 @@
 //! vertex, and polygons of 100,000 vertices. The verdict stays three-valued, the two exact tests
 //! agree wherever neither says `boundary`, and scaling changes nothing.
 
+mod support;
+use support::model;
+
 use polygrasp_closure::geometry::{Point, Polygon};
 use polygrasp_closure::hull::{verdict, Verdict, HULL_TOL};
 use polygrasp_closure::paper::paper_verdict;
-use polygrasp_closure::{check, CheckOptions, Contact, ContactModel, Grasp};
+use polygrasp_closure::{check, CheckOptions, Contact, Grasp};
 use proptest::prelude::*;
 
 fn agree(g: &Grasp) -> Result<Verdict, TestCaseError> {
@@ -14,12 +17,6 @@ fn agree(g: &Grasp) -> Result<Verdict, TestCaseError> {
         prop_assert_eq!(h, p);
     }
     Ok(h)
-}
-
-fn model(m: Option<f64>) -> ContactModel {
-    m.map_or(ContactModel::Frictionless, |mu| ContactModel::Frictional {
-        mu,
-    })
 }
 
 proptest! {

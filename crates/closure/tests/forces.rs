@@ -3,27 +3,15 @@
 //! it too, within closed cones, never squeezing harder than the Lemma's. Without closure, the
 //! wrench named in the error is one no contact forces can apply.
 
+mod support;
+use support::star;
+
 use polygrasp_closure::forces::{contact_forces, ForcesError};
 use polygrasp_closure::geometry::Polygon;
 use polygrasp_closure::hull::{verdict, Verdict, HULL_TOL};
 use polygrasp_closure::wrench::Wrench;
 use polygrasp_closure::{Contact, ContactModel, Grasp};
 use proptest::prelude::*;
-
-fn star(angles: &[f64], radii: &[f64]) -> Option<Polygon> {
-    let mut a = angles.to_vec();
-    a.sort_by(f64::total_cmp);
-    a.dedup_by(|x, y| (*x - *y).abs() < 0.05);
-    if a.len() < 3 || a.last().unwrap() - a[0] > std::f64::consts::TAU - 0.05 {
-        return None;
-    }
-    let v: Vec<[f64; 2]> = a
-        .iter()
-        .zip(radii)
-        .map(|(t, r)| [r * t.cos(), r * t.sin()])
-        .collect();
-    Polygon::from_coords(&v).ok()
-}
 
 /// The wrench `(F, M)` that forces `(a_i, d_i)` apply, computed from the contacts directly.
 fn applied(g: &Grasp, a: &[f64], d: &[f64]) -> [f64; 3] {

@@ -1,7 +1,11 @@
 //! The paper's §4.1 segments against the exact slide intervals, on wedges of several angles and
 //! coefficients: fingers 1 and 2 on edge 0 at s = 0.25 and 0.65, finger 3 sliding on edge 2.
 
-use polygrasp_closure::{Contact, ContactModel, Grasp};
+#[path = "../../closure/tests/support/mod.rs"]
+mod support;
+use support::models;
+
+use polygrasp_closure::{Contact, Grasp};
 use polygrasp_geometry::{normal_foot, Polygon};
 use polygrasp_region::segments::{compare, Comparison, Paper41};
 use polygrasp_region::{slide, Interval, SlideIntervals};
@@ -17,16 +21,7 @@ fn wedge(phi_deg: f64) -> Polygon {
 /// Slides finger 3 with the combination `combo` ("FNN", ...) and the same mu at every frictional
 /// finger.
 fn run(p: &Polygon, combo: &str, mu: f64) -> SlideIntervals {
-    let m: Vec<ContactModel> = combo
-        .chars()
-        .map(|c| {
-            if c == 'F' {
-                ContactModel::Frictional { mu }
-            } else {
-                ContactModel::Frictionless
-            }
-        })
-        .collect();
+    let m = models(combo, mu);
     let c = [
         Contact {
             edge: 0,

@@ -2,26 +2,15 @@
 //! an interval has closure by the hull test, and every grid point outside has none (points within
 //! 1e-7 of a breakpoint excepted). A missed root or a wrong merge fails this.
 
+#[path = "../../closure/tests/support/mod.rs"]
+mod support;
+use support::star;
+
 use polygrasp_closure::hull::{verdict, Verdict, HULL_TOL};
 use polygrasp_closure::{Contact, ContactModel, Grasp};
 use polygrasp_geometry::Polygon;
 use polygrasp_region::slide;
 use proptest::prelude::*;
-
-fn star(angles: &[f64], radii: &[f64]) -> Option<Polygon> {
-    let mut a = angles.to_vec();
-    a.sort_by(f64::total_cmp);
-    a.dedup_by(|x, y| (*x - *y).abs() < 0.05);
-    if a.len() < 3 || a.last().unwrap() - a[0] > std::f64::consts::TAU - 0.05 {
-        return None;
-    }
-    let v: Vec<[f64; 2]> = a
-        .iter()
-        .zip(radii)
-        .map(|(t, r)| [r * t.cos(), r * t.sin()])
-        .collect();
-    Polygon::from_coords(&v).ok()
-}
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(200))]

@@ -1,23 +1,14 @@
 //! The paper's one-internal-force regions against the exact slide intervals and against the
 //! geometric segments of §4.1: two derivations of AE, E'C', BD that must agree.
 
-use polygrasp_closure::{Contact, ContactModel, Grasp};
+#[path = "../../closure/tests/support/mod.rs"]
+mod support;
+use support::models;
+
+use polygrasp_closure::{Contact, Grasp};
 use polygrasp_geometry::Polygon;
 use polygrasp_region::segments::{compare, Comparison};
 use polygrasp_region::{slide, Interval};
-
-fn models(combo: &str, mu: f64) -> Vec<ContactModel> {
-    combo
-        .chars()
-        .map(|c| {
-            if c == 'F' {
-                ContactModel::Frictional { mu }
-            } else {
-                ContactModel::Frictionless
-            }
-        })
-        .collect()
-}
 
 fn close(a: &Interval, b: &Interval) -> bool {
     (a.lo - b.lo).abs() < 1e-9 && (a.hi - b.hi).abs() < 1e-9

@@ -1,0 +1,41 @@
+//! Helpers shared by the property tests of the closure and region crates (the region crate's
+//! tests include this file by path).
+
+// Each test binary uses some of these.
+#![allow(dead_code)]
+
+use polygrasp_closure::geometry::Polygon;
+use polygrasp_closure::ContactModel;
+
+/// A star-shaped polygon around the origin from polar samples: the angles sorted, those closer
+/// than 0.05 merged, vertex `i` at `radii[i]`. Convex when the radii are equal. `None` when fewer
+/// than three angles remain or they wrap around.
+pub fn star(angles: &[f64], radii: &[f64]) -> Option<Polygon> {
+    let mut a = angles.to_vec();
+    a.sort_by(f64::total_cmp);
+    a.dedup_by(|x, y| (*x - *y).abs() < 0.05);
+    if a.len() < 3 || a.last().unwrap() - a[0] > std::f64::consts::TAU - 0.05 {
+        return None;
+    }
+    let v: Vec<[f64; 2]> = a
+        .iter()
+        .zip(radii)
+        .map(|(t, r)| [r * t.cos(), r * t.sin()])
+        .collect();
+    Polygon::from_coords(&v).ok()
+}
+
+/// Frictional with `mu`, or frictionless for `None`.
+pub fn model(mu: Option<f64>) -> ContactModel {
+    mu.map_or(ContactModel::Frictionless, |mu| ContactModel::Frictional {
+        mu,
+    })
+}
+
+/// The models of a combination in the paper's letters (`"FNF"`), one `mu` for every `F`.
+pub fn models(combo: &str, mu: f64) -> Vec<ContactModel> {
+    combo
+        .chars()
+        .map(|c| model((c == 'F').then_some(mu)))
+        .collect()
+}
