@@ -10,7 +10,7 @@ use polygrasp::report::{check_scene, slide_record, Method};
 use polygrasp::scene::parse_model;
 use polygrasp::scene::{ContactSpec, Scene, SceneOverrides};
 use std::io::{self, IsTerminal, Write};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -364,7 +364,7 @@ fn run_forces(a: ForcesArgs) -> Result<ExitCode, Fail> {
 }
 
 /// Writes an SVG document to `-o FILE` or stdout.
-fn write_svg(doc: &polygrasp::region::svg::Document, output: &Option<PathBuf>) -> Result<(), Fail> {
+fn write_svg(doc: &polygrasp::region::svg::Document, output: Option<&Path>) -> Result<(), Fail> {
     match output {
         Some(path) => {
             svg::save(path, doc)
@@ -400,10 +400,7 @@ fn run_draw(a: DrawArgs) -> Result<ExitCode, Fail> {
     } else {
         Vec::new()
     };
-    let title = scene
-        .name
-        .clone()
-        .unwrap_or_else(|| a.scene.scene.display().to_string());
+    let title = scene_title(&scene, &a.scene);
     let doc = polygrasp::region::svg::grasp_figure(
         &scene.polygon,
         &scene.grasp,
@@ -411,13 +408,14 @@ fn run_draw(a: DrawArgs) -> Result<ExitCode, Fail> {
         &slides,
         &title,
     );
-    write_svg(&doc, &a.output)?;
+    write_svg(&doc, a.output.as_deref())?;
     Ok(ExitCode::SUCCESS)
 }
 
-/// A progress bar of `len` steps on stderr when it is a terminal.
-fn progress_bar(len: u64, what: &str) -> Option<indicatif::ProgressBar> {
-    io::stderr().is_terminal().then(|| {
+/// Runs `work` with a progress callback that drives a bar of `len` steps on stderr when stderr is
+/// a terminal (and does nothing otherwise), then clears the bar.
+fn with_progress<T>(len: u64, what: &str, work: impl FnOnce(&(dyn Fn(usize) + Sync)) -> T) -> T {
+    let bar = io::stderr().is_terminal().then(|| {
         let bar = indicatif::ProgressBar::new(len);
         bar.set_style(
             indicatif::ProgressStyle::with_template(&format!(
@@ -426,7 +424,24 @@ fn progress_bar(len: u64, what: &str) -> Option<indicatif::ProgressBar> {
             .expect("a valid template"),
         );
         bar
-    })
+    });
+    let out = work(&|n| {
+        if let Some(b) = &bar {
+            b.set_position(n as u64)
+        }
+    });
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    out
+}
+
+/// The scene's name, or its file's.
+fn scene_title(scene: &Scene, args: &SceneArgs) -> String {
+    scene
+        .name
+        .clone()
+        .unwrap_or_else(|| args.scene.display().to_string())
 }
 
 fn parse_edges(text: &str, count: usize) -> Result<(usize, usize), Fail> {
@@ -459,35 +474,27 @@ fn run_map(a: MapArgs) -> Result<ExitCode, Fail> {
         None => (scene.contacts[1].edge, scene.contacts[2].edge),
     };
     let rows = a.resolution.unwrap_or(200);
-    let bar = progress_bar(rows as u64, "rows");
-    let map = polygrasp::region::map::feasibility_map(
-        &scene.polygon,
-        &scene.grasp,
-        edges,
-        rows,
-        8,
-        &|n| {
-            if let Some(b) = &bar {
-                b.set_position(n as u64)
-            }
-        },
-    )
+    let map = with_progress(rows as u64, "rows", |progress| {
+        polygrasp::region::map::feasibility_map(
+            &scene.polygon,
+            &scene.grasp,
+            edges,
+            rows,
+            8,
+            progress,
+        )
+    })
     .map_err(fail)?;
-    if let Some(b) = bar {
-        b.finish_and_clear();
-    }
-    let title = scene
-        .name
-        .clone()
-        .unwrap_or_else(|| a.scene.scene.display().to_string());
     if let Some(path) = &a.output {
+        let title = scene_title(&scene, &a.scene);
         write_svg(
             &polygrasp::region::svg::map_figure(&map, &title),
-            &Some(path.clone()),
+            Some(path),
         )?;
     }
-    let record = polygrasp::report::map_record(&map);
-    emit_record(a.scene.json, &record, |r| r.to_text())?;
+    emit_record(a.scene.json, &polygrasp::report::map_record(&map), |r| {
+        r.to_text()
+    })?;
     Ok(ExitCode::SUCCESS)
 }
 
@@ -516,25 +523,16 @@ fn run_atlas(a: MapArgs) -> Result<ExitCode, Fail> {
     let grid = a.resolution.unwrap_or(64);
     let n = scene.polygon.num_edges();
     let triples = n * (n - 1) * (n - 2) / 6;
-    let bar = progress_bar(triples as u64, "edge triples");
     let center = scene.center_given.then(|| scene.grasp.center());
-    let atlas = polygrasp::region::map::atlas(&scene.polygon, center, models, grid, &|k| {
-        if let Some(b) = &bar {
-            b.set_position(k as u64)
-        }
+    let atlas = with_progress(triples as u64, "edge triples", |progress| {
+        polygrasp::region::map::atlas(&scene.polygon, center, models, grid, progress)
     })
     .map_err(fail)?;
-    if let Some(b) = bar {
-        b.finish_and_clear();
-    }
-    let title = scene
-        .name
-        .clone()
-        .unwrap_or_else(|| a.scene.scene.display().to_string());
     if let Some(path) = &a.output {
+        let title = scene_title(&scene, &a.scene);
         write_svg(
             &polygrasp::region::svg::atlas_figure(&atlas, &title),
-            &Some(path.clone()),
+            Some(path),
         )?;
     }
     emit_record(
