@@ -1,13 +1,28 @@
 //! Every reference case of `tests/data/` (computed by an independent exact implementation) gets
-//! the verdict and the epsilon recorded there; cases flagged `boundary` are skipped.
+//! the verdict and the epsilon recorded there, by the hull test and by the paper's test; cases
+//! flagged `boundary` (within 1e-5 of a verdict change) may be `boundary` here, but are never
+//! decided the other way.
 
+use polygrasp::closure::paper::paper_check;
 use polygrasp::closure::{check, CheckOptions, Contact, ContactModel, Grasp, Verdict};
 use polygrasp::geometry::{Point, Polygon};
 use serde_json::Value;
 
-fn data(name: &str) -> Value {
-    let path = format!("{}/tests/data/{name}", env!("CARGO_MANIFEST_DIR"));
-    serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap()
+const FILES: [&str; 5] = [
+    "wedge_20deg.json",
+    "pentagon.json",
+    "trapezoid.json",
+    "u_shape.json",
+    "convex_7gon.json",
+];
+
+/// One reference grasp, placed.
+struct Case {
+    label: String,
+    grasp: Grasp,
+    closure: bool,
+    epsilon: f64,
+    boundary: bool,
 }
 
 fn coords(v: &Value) -> Vec<[f64; 2]> {
@@ -31,8 +46,10 @@ fn contact(c: &Value) -> Contact {
     }
 }
 
-fn run(file: &str) {
-    let d = data(file);
+/// The grasps of one reference file, after checking its polygon's centroid and `rho`.
+fn cases(file: &str) -> Vec<Case> {
+    let path = format!("{}/tests/data/{file}", env!("CARGO_MANIFEST_DIR"));
+    let d: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
     let polygon = Polygon::from_coords(&coords(&d["polygon"])).unwrap();
     let center = Point::new(
         d["center"][0].as_f64().unwrap(),
@@ -42,31 +59,45 @@ fn run(file: &str) {
         (polygon.centroid() - center).norm() < 1e-12,
         "{file}: centroid"
     );
+    d["grasps"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .enumerate()
+        .map(|(i, g)| {
+            let contacts: Vec<Contact> = g["contacts"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(contact)
+                .collect();
+            let grasp = Grasp::new(&polygon, None, &contacts).unwrap();
+            assert!((grasp.rho() - d["rho"].as_f64().unwrap()).abs() < 1e-12);
+            Case {
+                label: format!("{file} grasp {i} ({})", g["category"]),
+                grasp,
+                closure: g["closure"].as_bool().unwrap(),
+                epsilon: g["epsilon"].as_f64().unwrap(),
+                boundary: g["boundary"].as_bool().unwrap(),
+            }
+        })
+        .collect()
+}
+
+fn run(file: &str) {
     let mut checked = 0;
     let mut failures = Vec::new();
-    for (i, g) in d["grasps"].as_array().unwrap().iter().enumerate() {
-        if g["boundary"].as_bool().unwrap() {
-            continue;
-        }
-        let contacts: Vec<Contact> = g["contacts"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(contact)
-            .collect();
-        let grasp = Grasp::new(&polygon, Some(center), &contacts).unwrap();
-        assert!((grasp.rho() - d["rho"].as_f64().unwrap()).abs() < 1e-12);
-        let report = check(&grasp, &CheckOptions::default()).unwrap();
-        let want = if g["closure"].as_bool().unwrap() {
+    for case in cases(file).iter().filter(|c| !c.boundary) {
+        let report = check(&case.grasp, &CheckOptions::default()).unwrap();
+        let want = if case.closure {
             Verdict::Closure
         } else {
             Verdict::NoClosure
         };
-        let eps = g["epsilon"].as_f64().unwrap();
-        if report.verdict != want || (report.epsilon - eps).abs() > 1e-9 {
+        if report.verdict != want || (report.epsilon - case.epsilon).abs() > 1e-9 {
             failures.push(format!(
-                "{file} grasp {i} ({}): got {:?} eps {}, want {:?} eps {eps}",
-                g["category"], report.verdict, report.epsilon, want
+                "{}: got {:?} eps {}, want {want:?} eps {}",
+                case.label, report.verdict, report.epsilon, case.epsilon
             ));
         }
         checked += 1;
@@ -109,74 +140,26 @@ fn convex_7gon() {
 /// `boundary`, but when it decides one it must decide it as the reference does.
 #[test]
 fn near_boundary_cases_are_never_decided_wrongly() {
-    for file in [
-        "wedge_20deg.json",
-        "pentagon.json",
-        "trapezoid.json",
-        "u_shape.json",
-        "convex_7gon.json",
-    ] {
-        let d = data(file);
-        let polygon = Polygon::from_coords(&coords(&d["polygon"])).unwrap();
-        for g in d["grasps"].as_array().unwrap() {
-            if !g["boundary"].as_bool().unwrap() {
-                continue;
-            }
-            let contacts: Vec<Contact> = g["contacts"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(contact)
-                .collect();
-            let grasp = Grasp::new(&polygon, None, &contacts).unwrap();
-            let v = check(&grasp, &CheckOptions::default()).unwrap().verdict;
-            if v != Verdict::Boundary {
-                assert_eq!(
-                    v.is_closure(),
-                    g["closure"].as_bool().unwrap(),
-                    "{file}: {g}"
-                );
-            }
+    for case in FILES.iter().flat_map(|f| cases(f)).filter(|c| c.boundary) {
+        let v = check(&case.grasp, &CheckOptions::default())
+            .unwrap()
+            .verdict;
+        if v != Verdict::Boundary {
+            assert_eq!(v.is_closure(), case.closure, "{}", case.label);
         }
     }
 }
 
-/// The paper's test, which shares no decision code with the hull test, decides the same
-/// reference cases the same way.
+/// The paper's test, which shares no decision code with the hull test, decides every
+/// non-boundary reference case, the same way.
 #[test]
 fn the_papers_test_agrees_with_the_reference() {
-    use polygrasp::closure::paper::paper_check;
     let mut undecided = Vec::new();
-    for file in [
-        "wedge_20deg.json",
-        "pentagon.json",
-        "trapezoid.json",
-        "u_shape.json",
-        "convex_7gon.json",
-    ] {
-        let d = data(file);
-        let polygon = Polygon::from_coords(&coords(&d["polygon"])).unwrap();
-        for (i, g) in d["grasps"].as_array().unwrap().iter().enumerate() {
-            if g["boundary"].as_bool().unwrap() {
-                continue;
-            }
-            let contacts: Vec<Contact> = g["contacts"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(contact)
-                .collect();
-            let grasp = Grasp::new(&polygon, None, &contacts).unwrap();
-            let p = paper_check(&grasp);
-            match p.verdict {
-                Verdict::Boundary => undecided.push(format!("{file} {i} {}", g["category"])),
-                v => assert_eq!(
-                    v.is_closure(),
-                    g["closure"].as_bool().unwrap(),
-                    "{file} grasp {i} ({}): {p:?}",
-                    g["category"]
-                ),
-            }
+    for case in FILES.iter().flat_map(|f| cases(f)).filter(|c| !c.boundary) {
+        let p = paper_check(&case.grasp);
+        match p.verdict {
+            Verdict::Boundary => undecided.push(case.label.clone()),
+            v => assert_eq!(v.is_closure(), case.closure, "{}: {p:?}", case.label),
         }
     }
     assert!(undecided.is_empty(), "{undecided:?}");
