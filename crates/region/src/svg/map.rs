@@ -36,6 +36,22 @@ fn model_letters(models: &[polygrasp_closure::ContactModel; 3]) -> String {
         .collect()
 }
 
+/// A white page `width x height` with a bold title and a subtitle of `size` points.
+fn page(width: f64, height: f64, title: &str, subtitle: &str, size: f64) -> Document {
+    Document::new()
+        .set("viewBox", (0, 0, width, height))
+        .set("width", width)
+        .set("height", height)
+        .add(
+            Rectangle::new()
+                .set("width", "100%")
+                .set("height", "100%")
+                .set("fill", "white"),
+        )
+        .add(text(16.0, 24.0, title, 16.0, "start").set("font-weight", "bold"))
+        .add(text(16.0, 44.0, subtitle, size, "start"))
+}
+
 /// Draws a feasibility map: `s3` across, `s2` up; each row a strip, each exact interval of it a
 /// band, shaded by L1 epsilon; axes with ticks and labels, and a colour bar.
 pub fn map_figure(map: &FeasibilityMap, title: &str) -> Document {
@@ -148,24 +164,13 @@ pub fn map_figure(map: &FeasibilityMap, title: &str) -> Document {
         .add(text(bx, by + bh + 38.0, "white: no closure", 12.0, "start"));
     let width = left + size + 160.0;
     let height = top + size + 60.0;
-    Document::new()
-        .set("viewBox", (0, 0, width, height))
-        .set("width", width)
-        .set("height", height)
-        .add(Rectangle::new().set("width", "100%").set("height", "100%").set("fill", "white"))
-        .add(text(16.0, 24.0, title, 16.0, "start").set("font-weight", "bold"))
-        .add(text(
-            16.0,
-            44.0,
-            &format!(
-                "finger 1 fixed on edge {e1} at s1 = {}; models {}; closure on {:.2}% of the square",
-                map.s1,
-                model_letters(&map.models),
-                100.0 * map.fraction
-            ),
-            13.0,
-            "start",
-        ))
+    let subtitle = format!(
+        "finger 1 fixed on edge {e1} at s1 = {}; models {}; closure on {:.2}% of the square",
+        map.s1,
+        model_letters(&map.models),
+        100.0 * map.fraction
+    );
+    page(width, height, title, &subtitle, 13.0)
         .add(bands)
         .add(axes)
         .add(bar)
@@ -242,23 +247,11 @@ pub fn atlas_figure(atlas: &Atlas, title: &str) -> Document {
     }
     let width = (left * 2.0 + cols as f64 * (panel + gap)).max(520.0);
     let height = top + rows as f64 * (panel + gap) + 30.0;
-    Document::new()
-        .set("viewBox", (0, 0, width, height))
-        .set("width", width)
-        .set("height", height)
-        .add(Rectangle::new().set("width", "100%").set("height", "100%").set("fill", "white"))
-        .add(text(16.0, 24.0, title, 16.0, "start").set("font-weight", "bold"))
-        .add(text(
-            16.0,
-            44.0,
-            &format!(
-                "edges of fingers 1,2,3 and the closure fraction of the (s1, s2, s3) cube; models {}; in each panel s1 across, s2 up, shade = fraction of edge 3 with closure ({} x {} grid, s3 exact)",
-                model_letters(&atlas.models),
-                atlas.grid,
-                atlas.grid
-            ),
-            11.0,
-            "start",
-        ))
-        .add(g)
+    let subtitle = format!(
+        "edges of fingers 1,2,3 and the closure fraction of the (s1, s2, s3) cube; models {}; in each panel s1 across, s2 up, shade = fraction of edge 3 with closure ({} x {} grid, s3 exact)",
+        model_letters(&atlas.models),
+        atlas.grid,
+        atlas.grid
+    );
+    page(width, height, title, &subtitle, 11.0).add(g)
 }
