@@ -16,6 +16,12 @@ use polygrasp_closure::{Grasp, Wrench};
 /// exact test.
 pub const FAST_MARGIN: f64 = 1e-9;
 
+/// The resolution of a sweep, in edge parameter: breakpoints closer than this are one, and a
+/// root this close to an end of the edge is the vertex itself, where no contact can be (rounding
+/// turns a root at the vertex into one at `1e-16`, and a sliver of that width means nothing; the
+/// fuzzer found one).
+pub const RESOLUTION: f64 = 1e-12;
+
 /// The closure set of one finger: exact open intervals, the breakpoints, and pieces that could
 /// not be decided.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -106,7 +112,7 @@ impl Sweeper {
                         continue;
                     }
                     let s = d0 / (d0 - d1);
-                    if s > 0.0 && s < 1.0 {
+                    if s > RESOLUTION && s < 1.0 - RESOLUTION {
                         self.roots.push(s);
                         self.flips.push((s, at));
                     }
@@ -114,8 +120,8 @@ impl Sweeper {
             }
         }
         self.roots.sort_by(f64::total_cmp);
-        // Roots of different determinants that agree to rounding are one breakpoint.
-        self.roots.dedup_by(|a, b| (*a - *b).abs() <= 1e-14);
+        // Roots closer than the resolution are one breakpoint.
+        self.roots.dedup_by(|a, b| (*a - *b).abs() <= RESOLUTION);
 
         let mut set = ClosureSet {
             breakpoints: self.roots.clone(),
@@ -234,7 +240,7 @@ impl Sweeper {
             // the point itself, then put them back with the other sign.
             let r = hi;
             let start = f;
-            while f < self.flips.len() && self.flips[f].0 <= r + 1e-14 {
+            while f < self.flips.len() && self.flips[f].0 <= r + RESOLUTION {
                 for (p, dir) in pairs(self.flips[f].1) {
                     let was = ok(&self.pos, &self.neg, p);
                     if self.sign[self.flips[f].1] * dir > 0 {

@@ -85,3 +85,60 @@ fn a_root_where_two_wrenches_turn_parallel_does_not_split_the_interval() {
     at.move_contact(0, 0.83125);
     assert_eq!(verdict(&at, HULL_TOL), Verdict::Closure);
 }
+
+/// Regression (found by the `slide` fuzzer): on this near-hexagon a determinant's root at the
+/// vertex came out as s = 9e-17 and made the interval (0, 9e-17), whose midpoint has no closure.
+/// Breakpoints within the sweep's resolution of the edge's ends are the vertices themselves.
+#[test]
+fn a_root_rounded_off_the_vertex_makes_no_sliver() {
+    let p = Polygon::from_coords(&[
+        [0.0, 0.0],
+        [0.5000000000000001, 0.8660254037844386],
+        [-0.4999999999999998, 0.8660254037844387],
+        [-1.0, 1.2e-16],
+        [-0.5000000000000004, -0.8660254037844384],
+        [1.4999999999949996, -0.866025403784439],
+    ])
+    .unwrap();
+    let f = ContactModel::Frictional { mu: 0.4 };
+    let c = [
+        Contact {
+            edge: 0,
+            s: 0.5,
+            model: f,
+        },
+        Contact {
+            edge: 2,
+            s: 0.5,
+            model: f,
+        },
+        Contact {
+            edge: 4,
+            s: 0.5,
+            model: f,
+        },
+    ];
+    let g = Grasp::new(&p, None, &c).unwrap();
+    for (finger, contact) in c.iter().enumerate() {
+        for model in [ContactModel::Frictionless, f] {
+            let r = slide(&p, &g, finger, model).unwrap();
+            let mut moved = g
+                .with_contact(&p, finger, &Contact { model, ..*contact })
+                .unwrap();
+            for iv in &r.intervals {
+                assert!(
+                    iv.width() > polygrasp_region::sweep::RESOLUTION,
+                    "{:?}",
+                    r.intervals
+                );
+                moved.move_contact(finger, 0.5 * (iv.lo + iv.hi));
+                assert_ne!(
+                    verdict(&moved, HULL_TOL),
+                    Verdict::NoClosure,
+                    "finger {finger}: {:?}",
+                    r.intervals
+                );
+            }
+        }
+    }
+}
