@@ -558,9 +558,7 @@ fn run_batch(a: BatchArgs) -> Result<ExitCode, Fail> {
         CheckOptions::with_metric(a.epsilon.into()),
     );
     if let Some(mu) = a.mu {
-        if !(mu.is_finite() && mu > 0.0) {
-            return Err(fail(format!("--mu: must be a finite number > 0, got {mu}")));
-        }
+        polygrasp::closure::model::check_mu(mu).map_err(|e| fail(format!("--mu: {e}")))?;
     }
     let bar = io::stderr().is_terminal().then(|| {
         let bar = indicatif::ProgressBar::new_spinner();

@@ -13,6 +13,7 @@
 //! vertex list is reversed first (vertex `i` becomes vertex `n - 1 - i`). Every error names the
 //! field it is about (`contacts[1].s: ...`).
 
+use crate::closure::model::check_mu;
 use crate::closure::{ClosureError, Contact, ContactModel, Grasp};
 use crate::geometry::{GeometryError, Point, Polygon};
 use serde::Deserialize;
@@ -327,14 +328,6 @@ impl Scene {
     }
 }
 
-fn check_mu(mu: f64) -> Result<(), String> {
-    if mu.is_finite() && mu > 0.0 {
-        Ok(())
-    } else {
-        Err(format!("must be a finite number > 0, got {mu}"))
-    }
-}
-
 /// serde_json's message, made one line and lowercase where it is ours to say.
 fn json_message(e: &serde_json::Error) -> String {
     use serde_json::error::Category;
@@ -426,7 +419,7 @@ mod tests {
             err(&format!(
                 r#"{{{TRI}, "contacts": [{{"edge": 0, "s": 0.5, "mu": -1}}]}}"#
             )),
-            "contacts[0].mu: must be a finite number > 0, got -1"
+            "contacts[0].mu: must be a finite number from 1e-6 to 1e6, got -1"
         );
         assert_eq!(
             err(&format!(r#"{{{TRI}, "contacts": [{{"edge": 0, "s": 0.5}}]}}"#)),

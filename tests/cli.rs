@@ -185,12 +185,12 @@ fn every_bad_input_is_one_line_and_exit_two() {
         (
             "mu-zero",
             format!("{{{tri}, \"mu\": 0}}"),
-            "mu: must be a finite number > 0, got 0",
+            "mu: must be a finite number from 1e-6 to 1e6, got 0",
         ),
         (
             "mu-neg",
             format!("{{{tri}, \"contacts\": [{{\"edge\": 0, \"s\": 0.5, \"mu\": -2}}]}}"),
-            "contacts[0].mu: must be a finite number > 0, got -2",
+            "contacts[0].mu: must be a finite number from 1e-6 to 1e6, got -2",
         ),
         (
             "no-mu",
@@ -244,7 +244,7 @@ fn every_bad_input_is_one_line_and_exit_two() {
         ),
         (
             vec!["--mu", "-1", "--contact", "0:0.5"],
-            "--mu: must be a finite number > 0, got -1",
+            "--mu: must be a finite number from 1e-6 to 1e6, got -1",
         ),
         (vec!["--mu", "abc"], "invalid value 'abc' for '--mu <MU>'"),
         (
@@ -740,6 +740,9 @@ fn the_rest_of_the_error_catalogue() {
         ("type", format!("{{{tri}, \"contacts\": [{{\"edge\": \"a\", \"s\": 0.5}}]}}"), "contacts[0].edge: invalid type: string \"a\", expected usize"),
         ("nomu", format!("{{{tri}, \"contacts\": [{{\"edge\": 0, \"s\": 0.5, \"model\": \"frictionless\", \"mu\": 0.3}}]}}"), "contacts[0].mu: a frictionless contact takes no mu"),
         ("cmu", format!("{{{tri}, \"center\": [0, 1e999]}}"), "center[1]: number is not finite"),
+        // Found by the check fuzzer: at mu = 4e97 rounding loses the normal part of n +- mu t.
+        ("bigmu", format!("{{{tri}, \"mu\": 44444444444444444444444444444444444444444444444444444444444444444444444444444444444444444444444440.4}}"), "mu: must be a finite number from 1e-6 to 1e6, got 444444444444444"),
+        ("tinymu", format!("{{{tri}, \"contacts\": [{{\"edge\": 0, \"s\": 0.5, \"mu\": 1e-9}}]}}"), "contacts[0].mu: must be a finite number from 1e-6 to 1e6, got 0.000000001"),
     ] {
         let f = scene_file(&format!("cat-{name}.json"), &text);
         assert_bad_input(&polygrasp(&["check", &f]), needle);

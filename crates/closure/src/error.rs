@@ -13,8 +13,8 @@ pub enum ClosureError {
         /// What is wrong with its place.
         source: GeometryError,
     },
-    /// A frictional contact's coefficient is not a finite number above zero.
-    #[error("contact {index}: mu = {mu} must be a finite number > 0")]
+    /// A frictional contact's coefficient is outside `MU_MIN..=MU_MAX` or not finite.
+    #[error("contact {index}: mu {}", crate::model::check_mu(*mu).err().unwrap_or_default())]
     InvalidMu {
         /// The contact, counted from 0.
         index: usize,

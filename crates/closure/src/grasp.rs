@@ -96,7 +96,8 @@ pub struct Grasp {
 impl Grasp {
     /// Places `contacts` on `polygon`, with moments about `center` (the area centroid when
     /// `None`). Refuses an edge out of range, an `s` outside `(0, 1)` or at a vertex, and a
-    /// frictional `mu` that is not a finite number above zero.
+    /// frictional `mu` outside [`MU_MIN`](crate::model::MU_MIN) to
+    /// [`MU_MAX`](crate::model::MU_MAX).
     pub fn new(
         polygon: &Polygon,
         center: Option<Point>,
@@ -183,7 +184,7 @@ fn place(
     let edge = polygon.edge(c.edge).map_err(at)?;
     check_parameter(c.s).map_err(at)?;
     if let ContactModel::Frictional { mu } = c.model {
-        if !(mu.is_finite() && mu > 0.0) {
+        if crate::model::check_mu(mu).is_err() {
             return Err(ClosureError::InvalidMu { index, mu });
         }
     }
