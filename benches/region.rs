@@ -1,5 +1,6 @@
-//! Sweeps: one exact slide query, a 1000-row feasibility map, and the atlas of a regular 12-gon
-//! (220 edge triples, 64 x 64 positions of fingers 1 and 2, finger 3 exact).
+//! Sweeps: one exact slide query, a 1000-row feasibility map, the atlas of a regular 12-gon
+//! (220 edge triples, 64 x 64 positions of fingers 1 and 2, finger 3 exact), and certified
+//! regions on one edge triple of the hexagon.
 
 // criterion's macros generate undocumented items.
 #![allow(missing_docs)]
@@ -50,6 +51,25 @@ fn bench(c: &mut Criterion) {
         })
         .collect();
     let dodecagon = Polygon::from_coords(&v).unwrap();
+    let hexagon: Vec<[f64; 2]> = (0..6)
+        .map(|k| {
+            let t = std::f64::consts::TAU * k as f64 / 6.0;
+            [t.cos(), t.sin()]
+        })
+        .collect();
+    let hexagon = Polygon::from_coords(&hexagon).unwrap();
+    let setup = polygrasp::region::certify::Setup {
+        polygon: &hexagon,
+        center: None,
+        edges: [0, 2, 4],
+        models: [ContactModel::Frictional { mu: 0.4 }; 3],
+    };
+    group.bench_function("regions_one_triple_from_a_seed", |b| {
+        b.iter(|| polygrasp::region::certify::grow(&setup, [0.5; 3]).unwrap())
+    });
+    group.bench_function("regions_one_triple_best_seed_searched", |b| {
+        b.iter(|| polygrasp::region::certify::best_on_edges(&setup, 7, 5).unwrap())
+    });
     group.sample_size(10);
     group.bench_function("atlas_12gon_64x64", |b| {
         b.iter(|| {

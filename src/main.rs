@@ -39,6 +39,8 @@ enum Verb {
     /// Feasibility map over fingers 2 and 3 for a fixed finger 1 (rows exact), or with --atlas
     /// the closure fractions of every triple of edges.
     Map(MapArgs),
+    /// Certified independent contact regions: one segment per finger, every choice inside holds.
+    Regions(RegionsArgs),
     /// NDJSON scenes on stdin, one result line per input line on stdout, in order.
     Batch(BatchArgs),
 }
@@ -153,6 +155,18 @@ struct MapArgs {
 }
 
 #[derive(Args)]
+struct RegionsArgs {
+    #[command(flatten)]
+    scene: SceneArgs,
+    /// The edges of fingers 1, 2, 3 (default: the best region of every triple of edges).
+    #[arg(long, value_name = "I,J,K")]
+    edges: Option<String>,
+    /// Where to write the SVG of the best region.
+    #[arg(short = 'o', long = "output", value_name = "FILE.svg")]
+    output: Option<PathBuf>,
+}
+
+#[derive(Args)]
 struct BatchArgs {
     /// Worker threads (default: one per core).
     #[arg(long, value_name = "N")]
@@ -198,6 +212,7 @@ fn main() -> ExitCode {
         Verb::Forces(a) => run_forces(a),
         Verb::Draw(a) => run_draw(a),
         Verb::Map(a) => run_map(a),
+        Verb::Regions(a) => run_regions(a),
         Verb::Batch(a) => run_batch(a),
     };
     match result {
@@ -500,21 +515,7 @@ fn run_map(a: MapArgs) -> Result<ExitCode, Fail> {
 
 fn run_atlas(a: MapArgs) -> Result<ExitCode, Fail> {
     let scene = load_scene(&a.scene)?;
-    let models = if scene.contacts.len() == 3 {
-        [
-            scene.contacts[0].model,
-            scene.contacts[1].model,
-            scene.contacts[2].model,
-        ]
-    } else {
-        let mu = scene.default_mu.ok_or_else(|| {
-            fail(format!(
-                "{}: --atlas: the scene has no three contacts to take models from and no mu: give --mu",
-                a.scene.scene.display()
-            ))
-        })?;
-        [ContactModel::Frictional { mu }; 3]
-    };
+    let models = three_models(&scene, &a.scene, "--atlas")?;
     if a.edges.is_some() {
         return Err(fail(
             "--edges: an atlas covers every triple of edges; leave --edges out",
@@ -540,6 +541,106 @@ fn run_atlas(a: MapArgs) -> Result<ExitCode, Fail> {
         &polygrasp::report::atlas_record(&atlas),
         |r| r.to_text(),
     )?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The models of three fingers: the scene's three contacts', else all frictional with the
+/// default mu.
+fn three_models(scene: &Scene, args: &SceneArgs, flag: &str) -> Result<[ContactModel; 3], Fail> {
+    if scene.contacts.len() == 3 {
+        return Ok([
+            scene.contacts[0].model,
+            scene.contacts[1].model,
+            scene.contacts[2].model,
+        ]);
+    }
+    let mu = scene.default_mu.ok_or_else(|| {
+        fail(format!(
+            "{}: {flag}: the scene has no three contacts to take models from and no mu: give --mu",
+            args.scene.display()
+        ))
+    })?;
+    Ok([ContactModel::Frictional { mu }; 3])
+}
+
+fn run_regions(a: RegionsArgs) -> Result<ExitCode, Fail> {
+    use polygrasp::region::certify::{best_on_edges, grow, shortest, Setup};
+    let scene = load_scene(&a.scene)?;
+    let models = three_models(&scene, &a.scene, "regions")?;
+    let n = scene.polygon.num_edges();
+    let center = scene.center_given.then(|| scene.grasp.center());
+    let setup = |edges: [usize; 3]| Setup {
+        polygon: &scene.polygon,
+        center,
+        edges,
+        models,
+    };
+    let mut found: Vec<(polygrasp::region::certify::Region, &'static str)> = Vec::new();
+    match &a.edges {
+        Some(text) => {
+            let bad = || {
+                fail(format!(
+                    "--edges {text}: expected I,J,K, three edge numbers, e.g. 0,2,4"
+                ))
+            };
+            let parts: Vec<&str> = text.split(',').collect();
+            if parts.len() != 3 {
+                return Err(bad());
+            }
+            let mut edges = [0; 3];
+            for (e, p) in edges.iter_mut().zip(&parts) {
+                *e = p.trim().parse().map_err(|_| bad())?;
+                if *e >= n {
+                    return Err(fail(format!(
+                        "--edges {text}: edge {e} is out of range: the polygon has {n} edges (0 to {})",
+                        n - 1
+                    )));
+                }
+            }
+            let st = setup(edges);
+            let from_grasp = (scene.contacts.len() == 3
+                && (0..3).all(|i| scene.contacts[i].edge == edges[i]))
+            .then(|| grow(&st, [0, 1, 2].map(|i| scene.contacts[i].s)))
+            .flatten();
+            match from_grasp {
+                Some(r) => found.push((r, "grasp")),
+                None => found.extend(best_on_edges(&st, 7, 5).map(|r| (r, "search"))),
+            }
+        }
+        None => {
+            let mut triples = Vec::new();
+            for i in 0..n {
+                for j in i + 1..n {
+                    for k in j + 1..n {
+                        triples.push([i, j, k]);
+                    }
+                }
+            }
+            let done = std::sync::atomic::AtomicUsize::new(0);
+            let regions: Vec<_> = with_progress(triples.len() as u64, "edge triples", |progress| {
+                use rayon::prelude::*;
+                triples
+                    .par_iter()
+                    .filter_map(|&t| {
+                        let r = best_on_edges(&setup(t), 5, 3);
+                        progress(done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1);
+                        r
+                    })
+                    .collect()
+            });
+            found.extend(regions.into_iter().map(|r| (r, "search")));
+        }
+    }
+    found.sort_by(|x, y| shortest(&y.0, &scene.polygon).total_cmp(&shortest(&x.0, &scene.polygon)));
+    if let (Some(path), Some((best, _))) = (&a.output, found.first()) {
+        let title = scene_title(&scene, &a.scene);
+        write_svg(
+            &polygrasp::region::svg::regions_figure(&scene.polygon, best, &title),
+            Some(path),
+        )?;
+    }
+    let record = polygrasp::report::regions_record(&scene.polygon, &found);
+    emit_record(a.scene.json, &record, |r| r.to_text())?;
     Ok(ExitCode::SUCCESS)
 }
 

@@ -864,3 +864,121 @@ impl ForcesRecord {
         out
     }
 }
+
+/// One certified region as reported.
+#[derive(Debug, Clone, Serialize)]
+pub struct RegionSegment {
+    /// The edge.
+    pub edge: usize,
+    /// `[s_lo, s_hi]`.
+    pub s: [f64; 2],
+}
+
+/// The details of one certified region.
+#[derive(Debug, Clone, Serialize)]
+pub struct RegionDetail {
+    /// Arc lengths of the three segments.
+    pub lengths: [f64; 3],
+    /// The shortest of them (what is maximised).
+    pub shortest: f64,
+    /// L1 epsilon at the box's worst corner.
+    pub epsilon_worst_corner: f64,
+    /// The seed grasp's edge parameters.
+    pub seed: [f64; 3],
+    /// `grasp` (the scene's contacts) or `search` (the best seed found on the edges).
+    pub seeded_from: &'static str,
+    /// For each pair of primitive wrenches `[j, k]`, the witnesses `[l, smallest unit
+    /// determinant]` positive and `[l', largest]` negative on the whole box.
+    pub certificate: Vec<CertificateRecord>,
+}
+
+/// The witnesses of one pair.
+#[derive(Debug, Clone, Serialize)]
+pub struct CertificateRecord {
+    /// The pair of primitive wrenches.
+    pub pair: [usize; 2],
+    /// `[l, min over corners of det]`, positive.
+    pub positive: (usize, f64),
+    /// `[l', max over corners of det]`, negative.
+    pub negative: (usize, f64),
+}
+
+/// The result of `regions`.
+#[derive(Debug, Clone, Serialize)]
+pub struct RegionsRecord {
+    /// Each region: three `{"edge", "s": [lo, hi]}`, best (longest shortest segment) first.
+    pub regions: Vec<[RegionSegment; 3]>,
+    /// The same regions' lengths, epsilon and certificates.
+    pub details: Vec<RegionDetail>,
+}
+
+/// Makes the record of certified regions, each with where its seed came from.
+pub fn regions_record(
+    polygon: &polygrasp_geometry::Polygon,
+    regions: &[(polygrasp_region::certify::Region, &'static str)],
+) -> RegionsRecord {
+    RegionsRecord {
+        regions: regions
+            .iter()
+            .map(|(r, _)| {
+                r.segments.map(|s| RegionSegment {
+                    edge: s.edge,
+                    s: [s.lo, s.hi],
+                })
+            })
+            .collect(),
+        details: regions
+            .iter()
+            .map(|(r, from)| RegionDetail {
+                lengths: r.lengths(polygon),
+                shortest: polygrasp_region::certify::shortest(r, polygon),
+                epsilon_worst_corner: r.epsilon_worst_corner,
+                seed: r.seed,
+                seeded_from: from,
+                certificate: r
+                    .certificate
+                    .iter()
+                    .map(|w| CertificateRecord {
+                        pair: [w.pair.0, w.pair.1],
+                        positive: w.positive,
+                        negative: w.negative,
+                    })
+                    .collect(),
+            })
+            .collect(),
+    }
+}
+
+impl RegionsRecord {
+    /// As text.
+    pub fn to_text(&self) -> String {
+        let mut out = String::new();
+        if self.regions.is_empty() {
+            out.push_str(
+                "no certified region: no grasp on these edges has closure with a margin\n",
+            );
+        }
+        for (r, d) in self.regions.iter().zip(&self.details) {
+            let segs: Vec<String> = r
+                .iter()
+                .enumerate()
+                .map(|(i, s)| {
+                    format!(
+                        "{}: edge {} s {:.6} .. {:.6}",
+                        i + 1,
+                        s.edge,
+                        s.s[0],
+                        s.s[1]
+                    )
+                })
+                .collect();
+            let _ = writeln!(out, "region  {}", segs.join("   "));
+            let _ = writeln!(
+                out,
+                "        lengths {:.6} {:.6} {:.6} (shortest {:.6}), epsilon at the worst corner {:.6}, seed from {}, certificate of {} pairs",
+                d.lengths[0], d.lengths[1], d.lengths[2], d.shortest, d.epsilon_worst_corner, d.seeded_from, d.certificate.len()
+            );
+        }
+        out
+    }
+}

@@ -779,3 +779,78 @@ fn the_rest_of_the_error_catalogue() {
         assert_bad_input(&polygrasp(&args), needle);
     }
 }
+
+#[test]
+fn regions_are_certified_and_drawn() {
+    let r = polygrasp(&[
+        "regions",
+        &asset("grasps/hexagon-three.json"),
+        "--edges",
+        "0,2,4",
+        "--json",
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let region = &v["regions"][0];
+    assert_eq!(region.as_array().unwrap().len(), 3);
+    assert_eq!(v["details"][0]["seeded_from"], "grasp");
+    // The symmetric grasp grows a symmetric region about s = 0.5 on each edge.
+    for seg in region.as_array().unwrap() {
+        let (lo, hi) = (seg["s"][0].as_f64().unwrap(), seg["s"][1].as_f64().unwrap());
+        assert!(
+            lo < 0.5 && hi > 0.5 && ((lo + hi) / 2.0 - 0.5).abs() < 1e-3,
+            "{seg}"
+        );
+    }
+    // Every pair of the six primitive wrenches has its two witnesses.
+    assert_eq!(v["details"][0]["certificate"].as_array().unwrap().len(), 15);
+    // Without --edges: every triple of the hexagon's edges that has a region, best first.
+    let r = polygrasp(&[
+        "regions",
+        &asset("objects/hexagon.json"),
+        "--mu",
+        "0.4",
+        "--json",
+    ]);
+    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let d = v["details"].as_array().unwrap();
+    assert!(d.len() >= 2);
+    assert!(d
+        .windows(2)
+        .all(|w| w[0]["shortest"].as_f64() >= w[1]["shortest"].as_f64()));
+    let out = scene_file("regions.svg", "");
+    let r = polygrasp(&[
+        "regions",
+        &asset("grasps/hexagon-three.json"),
+        "--edges",
+        "0,2,4",
+        "-o",
+        &out,
+    ]);
+    assert_eq!(r.code, 0);
+    assert!(std::fs::read_to_string(&out)
+        .unwrap()
+        .contains("certified independent regions"));
+    assert_bad_input(
+        &polygrasp(&[
+            "regions",
+            &asset("grasps/hexagon-three.json"),
+            "--edges",
+            "0,2",
+        ]),
+        "--edges 0,2: expected I,J,K",
+    );
+    assert_bad_input(
+        &polygrasp(&[
+            "regions",
+            &asset("grasps/hexagon-three.json"),
+            "--edges",
+            "0,2,6",
+        ]),
+        "--edges 0,2,6: edge 6 is out of range",
+    );
+    assert_bad_input(
+        &polygrasp(&["regions", &asset("objects/unit-square.json")]),
+        "regions: the scene has no three contacts to take models from and no mu",
+    );
+}

@@ -4,6 +4,7 @@
 //!   `s` on its edge where the grasp has closure, a finite union of open intervals found from the
 //!   roots of the affine determinants (DESIGN §3, "the key fact"), with no sampling;
 //! - [`sweep`]: the closure set of one finger, the core every sweep shares;
+//! - [`certify`]: certified independent contact regions, grown maximal from a seed;
 //! - [`map`]: feasibility maps over two fingers' positions, rows exact, and the atlas of a
 //!   polygon's edge triples;
 //! - [`segments`]: the paper's points A to E' and segments AE, E'C', AC, BD, BC of §4.1, to set
@@ -12,6 +13,7 @@
 //!   intervals;
 //! - [`svg`]: figures of grasps, drawn with the `svg` crate.
 
+pub mod certify;
 mod error;
 pub mod map;
 pub mod segments;

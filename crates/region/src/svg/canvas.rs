@@ -1,7 +1,7 @@
 //! A drawing surface in world coordinates: the figure's frame, its y axis pointing up as the
 //! paper's figures do, and the handful of marks every figure uses.
 
-use polygrasp_geometry::{Point, Vector};
+use polygrasp_geometry::{Point, Polygon, Vector};
 use svg::node::element::path::Data;
 use svg::node::element::{Circle, Group, Line, Path, Rectangle, Text};
 use svg::Document;
@@ -168,6 +168,29 @@ impl Canvas {
                 .set("fill", fill)
                 .set("text-anchor", anchor),
         );
+    }
+
+    /// Labels `e0`, `e1`, ... just outside each edge, each where it is farthest from the
+    /// `(edge, s)` places in `taken` (contacts, whose own labels sit there).
+    pub fn edge_labels(&mut self, polygon: &Polygon, taken: &[(usize, f64)]) {
+        let px = 1.0 / self.scale;
+        for (i, e) in polygon.edges().iter().enumerate() {
+            let gap = |s: f64| {
+                taken
+                    .iter()
+                    .filter(|t| t.0 == i)
+                    .map(|t| (s - t.1).abs())
+                    .fold(1.0, f64::min)
+                    .min(0.2)
+            };
+            // max_by keeps the last of equals: the middle, listed last, wins ties.
+            let at = [0.85, 0.15, 0.7, 0.3, 0.5]
+                .into_iter()
+                .max_by(|a, b| gap(*a).total_cmp(&gap(*b)))
+                .unwrap_or(0.5);
+            let m = e.point_at(at) - e.normal * (14.0 * px);
+            self.text(&m, (0.0, 4.0), &format!("e{i}"), 11.0, "#888", "middle");
+        }
     }
 
     /// A legend row at the bottom: a swatch and its meaning, `row` from 0, `col` from 0 (two

@@ -35,24 +35,8 @@ pub fn grasp_figure(
     let px = 1.0 / c.scale();
 
     c.polygon(v, "#f3f3f1", "#333", 1.6);
-    for (i, e) in polygon.edges().iter().enumerate() {
-        // The edge's label where it is farthest from the contacts on it.
-        let on_edge: Vec<f64> = grasp
-            .contacts()
-            .iter()
-            .filter(|k| k.edge == i)
-            .map(|k| k.s)
-            .collect();
-        let at = [0.5, 0.3, 0.7, 0.15, 0.85]
-            .into_iter()
-            .max_by(|a, b| {
-                let gap = |s: f64| on_edge.iter().map(|t| (s - t).abs()).fold(1.0, f64::min);
-                gap(*a).min(0.2).total_cmp(&gap(*b).min(0.2))
-            })
-            .unwrap_or(0.5);
-        let m = e.point_at(at) - e.normal * (14.0 * px);
-        c.text(&m, (0.0, 4.0), &format!("e{i}"), 11.0, "#888", "middle");
-    }
+    let taken: Vec<(usize, f64)> = grasp.contacts().iter().map(|k| (k.edge, k.s)).collect();
+    c.edge_labels(polygon, &taken);
 
     // Safe-slide intervals first, under the contacts.
     for sl in slides {

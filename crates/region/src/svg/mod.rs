@@ -5,8 +5,10 @@
 mod canvas;
 mod grasp;
 mod map;
+mod regions;
 
 pub use canvas::{finger_colour, Canvas, Swatch, FINGER_COLOURS};
 pub use grasp::grasp_figure;
 pub use map::{atlas_figure, map_figure};
+pub use regions::regions_figure;
 pub use svg::Document;

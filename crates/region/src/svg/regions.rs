@@ -1,0 +1,69 @@
+//! The figure of certified regions.
+
+use super::canvas::{finger_colour, Canvas, Swatch};
+use crate::certify::Region;
+use polygrasp_geometry::{Polygon, Vector};
+use svg::Document;
+
+/// Draws a region on its polygon: each finger's certified segment as a thick band just inside
+/// its edge, the seed contacts, and a legend with the lengths and the worst-corner epsilon.
+pub fn regions_figure(polygon: &Polygon, region: &Region, title: &str) -> Document {
+    let v = polygon.vertices();
+    let (lo, hi) = v
+        .iter()
+        .fold((v[0], v[0]), |(lo, hi), p| (lo.inf(p), hi.sup(p)));
+    let margin = Vector::new(0.12, 0.12) * (hi - lo).norm();
+    let mut c = Canvas::new(lo - margin, hi + margin, 720.0, 56.0, 90.0);
+    let px = 1.0 / c.scale();
+    c.polygon(v, "#f3f3f1", "#333", 1.6);
+    let taken: Vec<(usize, f64)> = region
+        .segments
+        .iter()
+        .zip(region.seed)
+        .map(|(g, s)| (g.edge, s))
+        .collect();
+    c.edge_labels(polygon, &taken);
+    let lengths = region.lengths(polygon);
+    for (i, seg) in region.segments.iter().enumerate() {
+        let e = &polygon.edges()[seg.edge];
+        let inset = e.normal * ((5.0 + 4.0 * i as f64) * px);
+        c.line(
+            &(e.point_at(seg.lo) + inset),
+            &(e.point_at(seg.hi) + inset),
+            finger_colour(i),
+            7.0,
+            "",
+        );
+        c.dot(&e.point_at(region.seed[i]), 4.5, finger_colour(i), "#fff");
+        let out = e.point_at(region.seed[i]) - e.normal * (16.0 * px);
+        c.text(
+            &out,
+            (0.0, 5.0),
+            &format!("{}", i + 1),
+            14.0,
+            finger_colour(i),
+            "middle",
+        );
+        c.legend(
+            i,
+            0,
+            finger_colour(i),
+            Swatch::Line,
+            &format!(
+                "finger {}: edge {}, s {:.4} .. {:.4}, length {:.4}",
+                i + 1,
+                seg.edge,
+                seg.lo,
+                seg.hi,
+                lengths[i]
+            ),
+        );
+    }
+    c.finish(
+        title,
+        &format!(
+            "certified independent regions: every choice of the three contacts holds; epsilon at the worst corner {:.4}",
+            region.epsilon_worst_corner
+        ),
+    )
+}
