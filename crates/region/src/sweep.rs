@@ -16,6 +16,10 @@ use polygrasp_closure::{Grasp, Wrench};
 /// exact test.
 pub const FAST_MARGIN: f64 = 1e-9;
 
+/// The rounding of a determinant's end values, relative to the product of its wrenches' norms:
+/// a value within it is taken as zero.
+pub const ROUNDING: f64 = 1e-14;
+
 /// The resolution of a sweep, in edge parameter: breakpoints closer than this are one, and a
 /// root this close to an end of the edge is the vertex itself, where no contact can be (rounding
 /// turns a root at the vertex into one at `1e-16`, and a sliver of that width means nothing; the
@@ -98,13 +102,22 @@ impl Sweeper {
         for j in 0..m {
             for k in j + 1..m {
                 for l in k + 1..m {
-                    let (d0, d1) = (det(a0, j, k, l), det(a1, j, k, l));
+                    let (mut d0, mut d1) = (det(a0, j, k, l), det(a1, j, k, l));
+                    // An end value within rounding of zero is zero: its root is the vertex
+                    // itself. (On a thin edge of a large polygon a determinant moves by only
+                    // L / rho per unit s, so a rounded zero would make a root at 1e-11.)
+                    let unit = scale[j] * scale[k] * scale[l];
+                    if d0.abs() <= ROUNDING * unit {
+                        d0 = 0.0;
+                    }
+                    if d1.abs() <= ROUNDING * unit {
+                        d1 = 0.0;
+                    }
                     let at = (j * m + k) * m + l;
                     self.alpha[at] = d0;
                     self.gamma[at] = d1 - d0;
                     // Near zero at both ends, hence everywhere: a structural zero, which the
                     // sign bookkeeping cannot honour.
-                    let unit = scale[j] * scale[k] * scale[l];
                     structural |= d0.abs().max(d1.abs()) <= FAST_MARGIN * unit;
                     let involved =
                         moving.contains(&j) || moving.contains(&k) || moving.contains(&l);
