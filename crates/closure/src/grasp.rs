@@ -161,16 +161,52 @@ impl Grasp {
 
     /// The primitive wrenches `(f, r x f / rho)` of every contact, in contact order (a
     /// frictional contact gives `n + mu t` then `n - mu t`), without allocating for up to
-    /// [`WrenchSet::INLINE`] wrenches.
+    /// [`WrenchSet::INLINE`] wrenches. Moments about the grasp's center: what epsilon needs.
     pub fn primitive_wrenches(&self) -> WrenchSet {
+        self.primitive_wrenches_about(&self.center, self.rho)
+    }
+
+    /// The primitive wrenches with moments about `origin`, divided by `scale`.
+    ///
+    /// The closure verdict does not depend on this frame: moving the moment reference maps each
+    /// wrench `(f, m)` to `(f, m + d x f)`, a shear of determinant 1, and a positive `scale`
+    /// multiplies every 3x3 determinant by a positive number, so every sign the tests read is
+    /// the same. Rounding is not: about a center far from the contacts (a polygon with a long
+    /// spike) every moment is dominated by one huge lever, so the tests decide in
+    /// [`local_frame`](Grasp::local_frame) instead.
+    pub fn primitive_wrenches_about(&self, origin: &Point, scale: f64) -> WrenchSet {
         let mut set = WrenchSet::new();
         for c in &self.contacts {
+            let r = c.point - origin;
             let (forces, k) = c.primitive_forces();
             for f in &forces[..k] {
-                set.push(Wrench::new(f.x, f.y, c.moment(f) / self.rho));
+                set.push(Wrench::new(f.x, f.y, cross(&r, f) / scale));
             }
         }
         set
+    }
+
+    /// The frame the closure tests decide in: moments about the mean of the contact points,
+    /// divided by the largest distance from it to a contact (the center and `rho` when the
+    /// contacts coincide).
+    pub fn local_frame(&self) -> (Point, f64) {
+        let n = self.contacts.len().max(1) as f64;
+        let origin = Point::from(
+            self.contacts
+                .iter()
+                .fold(Vector::zeros(), |acc, c| acc + c.point.coords)
+                / n,
+        );
+        let scale = self
+            .contacts
+            .iter()
+            .map(|c| (c.point - origin).norm())
+            .fold(0.0, f64::max);
+        if scale > 0.0 && scale.is_finite() {
+            (origin, scale)
+        } else {
+            (self.center, self.rho)
+        }
     }
 }
 

@@ -233,11 +233,14 @@ pub const BOUNDARY_STEP: f64 = 1e-9;
 /// frictionless fingers on one normal line, say, whose determinants flip together); otherwise
 /// the grasp is within `BOUNDARY_STEP` of a verdict change and is `boundary`.
 pub fn verdict(grasp: &crate::Grasp, tol: f64) -> Verdict {
-    let first = decide(grasp.primitive_wrenches().normalized().as_slice(), tol);
+    // Decided in the grasp's local frame (same signs as about the center, better rounding).
+    let (origin, scale) = grasp.local_frame();
+    let unit = |g: &crate::Grasp| g.primitive_wrenches_about(&origin, scale).normalized();
+    let first = decide(unit(grasp).as_slice(), tol);
     if first != Verdict::Boundary {
         return first;
     }
-    let exact = |g: &crate::Grasp| decide(g.primitive_wrenches().normalized().as_slice(), 0.0);
+    let exact = |g: &crate::Grasp| decide(unit(g).as_slice(), 0.0);
     let at = exact(grasp);
     let m = grasp.contacts().len();
     let mut moved = grasp.clone();

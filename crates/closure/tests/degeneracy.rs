@@ -119,3 +119,33 @@ fn a_polygon_of_100000_vertices() {
         Err(polygrasp_closure::geometry::GeometryError::SelfIntersecting { .. })
     ));
 }
+
+/// Regression (found by the `check` fuzzer): a vertex 4e9 away puts the centroid far from the
+/// contacts, every moment about it is dominated by one lever, and the two tests, rounding
+/// differently, parted ways (the paper's saw rank 2). Both now decide in the contacts' local
+/// frame, which changes no sign and restores the precision.
+#[test]
+fn a_center_far_from_the_contacts_costs_no_precision() {
+    let p = Polygon::from_coords(&[
+        [0.0, 0.0],
+        [0.5000000000000002, 0.8660254037844387],
+        [-0.49990000001, 4037844387.0],
+        [-1.0, 1.2e-16],
+        [-0.5000000000000004, -0.28660254037844384],
+        [0.49999999999999933, -0.8620254037849],
+    ])
+    .unwrap();
+    let c = [
+        Contact::frictional(0, 0.5, 5.4),
+        Contact::frictional(3, 0.5, 5.4),
+        Contact::frictional(4, 0.5, 5.4),
+    ];
+    let g = Grasp::new(&p, None, &c).unwrap();
+    assert!(g.rho() > 1e9);
+    let h = verdict(&g, HULL_TOL);
+    assert_eq!(h, Verdict::Closure);
+    assert_eq!(paper_verdict(&g), h);
+    // The same contacts about a center next to them: the same verdict.
+    let near = Grasp::new(&p, Some(Point::new(0.0, 0.0)), &c).unwrap();
+    assert_eq!(verdict(&near, HULL_TOL), h);
+}

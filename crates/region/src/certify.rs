@@ -121,14 +121,15 @@ impl Setup<'_> {
 
 /// The certificate of the box `lo..hi` (edge parameters of fingers 1, 2, 3), if it has one.
 pub fn certify(setup: &Setup, lo: [f64; 3], hi: [f64; 3]) -> Option<Vec<Witness>> {
-    let base = setup.grasp([0.5; 3])?;
+    // One frame for the eight corners, that of the box's middle (the signs are the same in any).
+    let mut g = setup.grasp([0, 1, 2].map(|i| 0.5 * (lo[i] + hi[i])))?;
+    let (origin, scale) = g.local_frame();
     let mut corners = Vec::with_capacity(8);
-    let mut g = base;
     for corner in 0..8 {
         for i in 0..3 {
             g.move_contact(i, if (corner >> i) & 1 == 1 { hi[i] } else { lo[i] });
         }
-        corners.push(g.primitive_wrenches().normalized());
+        corners.push(g.primitive_wrenches_about(&origin, scale).normalized());
     }
     let m = corners[0].as_slice().len();
     let mut witnesses = Vec::new();

@@ -11,6 +11,7 @@
 use crate::Interval;
 use polygrasp_closure::hull::{self, Verdict, HULL_TOL};
 use polygrasp_closure::{Grasp, Wrench};
+use polygrasp_geometry::{Point, Vector};
 
 /// Below this, a determinant of unit wrenches evaluated from its affine form is left to the
 /// exact test.
@@ -25,6 +26,31 @@ pub const ROUNDING: f64 = 1e-14;
 /// turns a root at the vertex into one at `1e-16`, and a sliver of that width means nothing; the
 /// fuzzer found one).
 pub const RESOLUTION: f64 = 1e-12;
+
+/// The frame a sweep of `finger` decides in: moments about the mean of the other contacts and
+/// the ends of the finger's edge, divided by the largest distance from it to one of them. Fixed
+/// for the whole sweep (so the determinants stay affine in `s`), near the contacts (so a center
+/// far away, as on a polygon with a long spike, costs no precision), and with the same signs as
+/// about the center (see [`Grasp::primitive_wrenches_about`]).
+pub fn sweep_frame(g: &Grasp, finger: usize) -> (Point, f64) {
+    let c = g.contacts();
+    let mut pts: Vec<Point> = c
+        .iter()
+        .enumerate()
+        .filter(|&(i, _)| i != finger)
+        .map(|(_, k)| k.point)
+        .collect();
+    pts.push(c[finger].edge_start);
+    pts.push(c[finger].edge_end);
+    let origin =
+        Point::from(pts.iter().fold(Vector::zeros(), |a, p| a + p.coords) / pts.len() as f64);
+    let scale = pts.iter().map(|p| (p - origin).norm()).fold(0.0, f64::max);
+    if scale > 0.0 && scale.is_finite() {
+        (origin, scale)
+    } else {
+        (g.center(), g.rho())
+    }
+}
 
 /// The closure set of one finger: exact open intervals, the breakpoints, and pieces that could
 /// not be decided.
@@ -76,10 +102,11 @@ impl Sweeper {
             .map(|c| c.model.num_primitives())
             .sum();
         let moving = offset..offset + g.contacts()[finger].model.num_primitives();
+        let (origin, scale) = sweep_frame(g, finger);
         g.move_contact(finger, 0.0);
-        let at0 = g.primitive_wrenches();
+        let at0 = g.primitive_wrenches_about(&origin, scale);
         g.move_contact(finger, 1.0);
-        let at1 = g.primitive_wrenches();
+        let at1 = g.primitive_wrenches_about(&origin, scale);
         let (a0, a1) = (at0.as_slice(), at1.as_slice());
         let m = a0.len();
         self.w0.clear();

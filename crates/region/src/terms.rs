@@ -13,10 +13,11 @@
 //! `s`. The region is then exactly an intersection of half-lines, one per inequality, for either
 //! sign of the internal force: at most two intervals, with no sampling.
 
+use crate::sweep::sweep_frame;
 use crate::Interval;
 use polygrasp_closure::paper::appendix::{a2, a7};
 use polygrasp_closure::{ContactModel, Grasp, Wrench};
-use polygrasp_geometry::Vector;
+use polygrasp_geometry::{cross, Point, Vector};
 
 /// One of the paper's single-internal-force regions on the sliding finger's edge.
 #[derive(Debug, Clone, PartialEq)]
@@ -34,16 +35,18 @@ struct Affine {
     slope: [f64; 4],
 }
 
-fn column(g: &Grasp, contact: usize, tangential: bool) -> Wrench {
+/// A column of `W` in the frame `(origin, scale)`.
+fn column(g: &Grasp, contact: usize, tangential: bool, (origin, scale): (Point, f64)) -> Wrench {
     let c = &g.contacts()[contact];
     let f = if tangential { c.tangent } else { c.normal };
-    Wrench::new(f.x, f.y, c.moment(&f) / g.rho())
+    Wrench::new(f.x, f.y, cross(&(c.point - origin), &f) / scale)
 }
 
 /// The (A.2) null vector of four columns, as affine functions of the sliding finger's `s`.
 fn affine(g: &mut Grasp, finger: usize, cols: [(usize, bool); 4]) -> Affine {
+    let frame = sweep_frame(g, finger);
     let eval = |g: &Grasp| {
-        let w = cols.map(|(c, t)| column(g, c, t));
+        let w = cols.map(|(c, t)| column(g, c, t, frame));
         a2([&w[0], &w[1], &w[2], &w[3]])
     };
     g.move_contact(finger, 0.0);
@@ -147,11 +150,15 @@ pub fn term_regions(g: &Grasp, finger: usize, all_parallel: bool) -> Vec<TermReg
         // (41)). Closure also needs the tangential columns to reach F_x and M_z: two frictional
         // fingers, as (40) shows.
         let nu = g.contacts()[0].normal;
+        let (origin, scale) = sweep_frame(&g, finger);
         let planar = |g: &Grasp| {
             let u: Vec<Vector> = (0..3)
                 .map(|i| {
                     let c = &g.contacts()[i];
-                    Vector::new(c.normal.dot(&nu), c.moment(&c.normal) / g.rho())
+                    Vector::new(
+                        c.normal.dot(&nu),
+                        cross(&(c.point - origin), &c.normal) / scale,
+                    )
                 })
                 .collect();
             a7([&u[0], &u[1], &u[2]])

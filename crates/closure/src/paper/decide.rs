@@ -69,7 +69,7 @@ pub struct PaperReport {
     pub dead: bool,
 }
 
-/// One column of `W`: a contact's tangential or normal unit force and its moment over `rho`.
+/// One column of `W`: a contact's tangential or normal unit force and its moment in the local frame.
 #[derive(Debug, Clone, Copy, Default)]
 struct Column {
     contact: usize,
@@ -222,7 +222,13 @@ fn analyse(grasp: &Grasp, explain: bool) -> PaperReport {
     let contacts = grasp.contacts();
     let m = contacts.len();
     assert!(m <= 3, "the paper's test covers at most three contacts");
-    let rho = grasp.rho();
+    // The columns' moments in the grasp's local frame: the null space of W is the same about any
+    // reference point (moving it multiplies W on the left by an invertible matrix), and the
+    // rounding is better near the contacts.
+    let (origin, scale) = grasp.local_frame();
+    let moment = |c: &crate::PlacedContact, f: &polygrasp_geometry::Vector| {
+        polygrasp_geometry::cross(&(c.point - origin), f) / scale
+    };
     let mut report = PaperReport {
         verdict: Verdict::NoClosure,
         combination: String::new(),
@@ -238,7 +244,7 @@ fn analyse(grasp: &Grasp, explain: bool) -> PaperReport {
     };
     if explain {
         report.combination = letters(grasp);
-        report.configuration = Configuration::classify(contacts, rho);
+        report.configuration = Configuration::classify(contacts, grasp.rho());
         report.equations = equations_for(report.configuration, &report.combination, m);
     }
     // The columns of eq. (3): tangential ones of frictional contacts, then every normal one.
@@ -249,7 +255,7 @@ fn analyse(grasp: &Grasp, explain: bool) -> PaperReport {
             cols[q] = Column {
                 contact: i,
                 tangential: true,
-                w: Wrench::new(c.tangent.x, c.tangent.y, c.moment(&c.tangent) / rho),
+                w: Wrench::new(c.tangent.x, c.tangent.y, moment(c, &c.tangent)),
             };
             q += 1;
         }
@@ -258,7 +264,7 @@ fn analyse(grasp: &Grasp, explain: bool) -> PaperReport {
         cols[q] = Column {
             contact: i,
             tangential: false,
-            w: Wrench::new(c.normal.x, c.normal.y, c.moment(&c.normal) / rho),
+            w: Wrench::new(c.normal.x, c.normal.y, moment(c, &c.normal)),
         };
         q += 1;
     }
