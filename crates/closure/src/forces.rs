@@ -37,6 +37,12 @@ pub enum ForcesError {
     /// A wrench component is not finite.
     #[error("the wrench has a component that is not a finite number")]
     NonFinite,
+    /// The Lemma here takes its internal force from the paper's test: two or three contacts.
+    #[error("contact forces cover grasps of two or three contacts, the grasp has {found}")]
+    ContactCount {
+        /// How many contacts there are.
+        found: usize,
+    },
 }
 
 /// Normal and tangential components per contact (`d` is 0 at frictionless ones).
@@ -129,6 +135,10 @@ fn unreachable_wrench(grasp: &Grasp) -> Option<Wrench> {
 pub fn contact_forces(grasp: &Grasp, wrench: [f64; 3]) -> Result<ForcesReport, ForcesError> {
     if wrench.iter().any(|v| !v.is_finite()) {
         return Err(ForcesError::NonFinite);
+    }
+    let found = grasp.contacts().len();
+    if !(2..=3).contains(&found) {
+        return Err(ForcesError::ContactCount { found });
     }
     let rho = grasp.rho();
     let paper = paper_check(grasp);

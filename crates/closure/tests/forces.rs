@@ -164,3 +164,19 @@ fn the_lemmas_k_is_positive() {
     assert!(r.k_min >= 0.0 && r.k > r.k_min);
     assert!(r.forces.tangential[0].abs() < 1.2167747754102471 * r.forces.normal[0]);
 }
+
+#[test]
+fn other_contact_counts_are_an_error_not_a_panic() {
+    let p = Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+    let four: Vec<Contact> = (0..4).map(|e| Contact::frictional(e, 0.5, 0.5)).collect();
+    let g = Grasp::new(&p, None, &four).unwrap();
+    assert_eq!(
+        contact_forces(&g, [0.0, 1.0, 0.0]),
+        Err(ForcesError::ContactCount { found: 4 })
+    );
+    let one = Grasp::new(&p, None, &four[..1]).unwrap();
+    assert_eq!(
+        contact_forces(&one, [0.0, 1.0, 0.0]),
+        Err(ForcesError::ContactCount { found: 1 })
+    );
+}
