@@ -20,6 +20,10 @@ use serde::Deserialize;
 use std::fmt;
 use thiserror::Error;
 
+/// The most contacts a scene may have: the hull test is `O(m^3)` and the epsilon `O(m^4)` in the
+/// primitive wrenches, and a three-fingered planner needs few.
+pub const MAX_CONTACTS: usize = 32;
+
 /// An error in a scene: the field (or flag) it is about and what is wrong with it.
 #[derive(Debug, Clone, PartialEq, Error)]
 #[error("{}{message}", if field.is_empty() { String::new() } else { format!("{field}: ") })]
@@ -265,6 +269,15 @@ impl Scene {
             })
             .collect::<Result<_, SceneError>>()?;
         specs.extend(overrides.contacts.iter().cloned());
+        if specs.len() > MAX_CONTACTS {
+            return Err(SceneError::new(
+                "contacts",
+                format!(
+                    "at most {MAX_CONTACTS} contacts are supported, found {}",
+                    specs.len()
+                ),
+            ));
+        }
         let mut contacts = Vec::with_capacity(specs.len());
         for spec in &specs {
             let field = |f: &str| {

@@ -742,6 +742,7 @@ fn the_rest_of_the_error_catalogue() {
         ("cmu", format!("{{{tri}, \"center\": [0, 1e999]}}"), "center[1]: number is not finite"),
         // Found by the check fuzzer: at mu = 4e97 rounding loses the normal part of n +- mu t.
         ("bigmu", format!("{{{tri}, \"mu\": 44444444444444444444444444444444444444444444444444444444444444444444444444444444444444444444444440.4}}"), "mu: must be a finite number from 1e-6 to 1e6, got 444444444444444"),
+        ("many", format!("{{{tri}, \"mu\": 1, \"contacts\": [{}]}}", vec!["{\"edge\": 0, \"s\": 0.5}"; 40].join(",")), "contacts: at most 32 contacts are supported, found 40"),
         ("tinymu", format!("{{{tri}, \"contacts\": [{{\"edge\": 0, \"s\": 0.5, \"mu\": 1e-9}}]}}"), "contacts[0].mu: must be a finite number from 1e-6 to 1e6, got 0.000000001"),
     ] {
         let f = scene_file(&format!("cat-{name}.json"), &text);
