@@ -114,7 +114,7 @@ fn letters(grasp: &Grasp) -> String {
 fn equations_for(config: Option<Configuration>, combination: &str, m: usize) -> Vec<&'static str> {
     let friction = combination.chars().filter(|&c| c == 'F').count();
     let mut eq = vec![
-        "eq. (3): W = [W_p, W_n], moments about the center",
+        "eq. (3): W = [W_p, W_n], moments about the contacts' mean point (any point gives the same null space)",
         "Lemma, (P0)-(P2)",
     ];
     if m == 2 {
