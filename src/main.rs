@@ -522,8 +522,7 @@ fn run_atlas(a: MapArgs) -> Result<ExitCode, Fail> {
         ));
     }
     let grid = a.resolution.unwrap_or(64);
-    let n = scene.polygon.num_edges();
-    let triples = n * (n - 1) * (n - 2) / 6;
+    let triples = polygrasp::region::map::edge_triples(scene.polygon.num_edges()).len();
     let center = scene.center_given.then(|| scene.grasp.center());
     let atlas = with_progress(triples as u64, "edge triples", |progress| {
         polygrasp::region::map::atlas(&scene.polygon, center, models, grid, progress)
@@ -608,14 +607,7 @@ fn run_regions(a: RegionsArgs) -> Result<ExitCode, Fail> {
             }
         }
         None => {
-            let mut triples = Vec::new();
-            for i in 0..n {
-                for j in i + 1..n {
-                    for k in j + 1..n {
-                        triples.push([i, j, k]);
-                    }
-                }
-            }
+            let triples = polygrasp::region::map::edge_triples(n);
             let done = std::sync::atomic::AtomicUsize::new(0);
             let regions: Vec<_> = with_progress(triples.len() as u64, "edge triples", |progress| {
                 use rayon::prelude::*;

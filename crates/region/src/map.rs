@@ -140,6 +140,19 @@ pub fn feasibility_map(
     })
 }
 
+/// Every triple of distinct edges `i < j < k` of an `n`-gon, in lexicographic order.
+pub fn edge_triples(n: usize) -> Vec<[usize; 3]> {
+    let mut triples = Vec::with_capacity(n * n.saturating_sub(1) * n.saturating_sub(2) / 6);
+    for i in 0..n {
+        for j in i + 1..n {
+            for k in j + 1..n {
+                triples.push([i, j, k]);
+            }
+        }
+    }
+    triples
+}
+
 /// One panel of an atlas: fingers on edges `edges`, the measure of finger 3's closure set at each
 /// cell center of a `grid x grid` grid over `(s1, s2)`.
 #[derive(Debug, Clone, PartialEq)]
@@ -174,15 +187,7 @@ pub fn atlas(
     progress: &(dyn Fn(usize) + Sync),
 ) -> Result<Atlas, RegionError> {
     check_resolution(grid, "--resolution")?;
-    let n = polygon.num_edges();
-    let mut triples = Vec::new();
-    for i in 0..n {
-        for j in i + 1..n {
-            for k in j + 1..n {
-                triples.push([i, j, k]);
-            }
-        }
-    }
+    let triples = edge_triples(polygon.num_edges());
     let done = std::sync::atomic::AtomicUsize::new(0);
     let cells_of = |edges: [usize; 3]| -> Result<Vec<f64>, RegionError> {
         let contacts: Vec<Contact> = (0..3)

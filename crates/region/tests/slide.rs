@@ -86,38 +86,13 @@ fn a_root_where_two_wrenches_turn_parallel_does_not_split_the_interval() {
     assert_eq!(verdict(&at, HULL_TOL), Verdict::Closure);
 }
 
-/// Regression (found by the `slide` fuzzer): on this near-hexagon a determinant's root at the
-/// vertex came out as s = 9e-17 and made the interval (0, 9e-17), whose midpoint has no closure.
-/// Breakpoints within the sweep's resolution of the edge's ends are the vertices themselves.
-#[test]
-fn a_root_rounded_off_the_vertex_makes_no_sliver() {
-    let p = Polygon::from_coords(&[
-        [0.0, 0.0],
-        [0.5000000000000001, 0.8660254037844386],
-        [-0.4999999999999998, 0.8660254037844387],
-        [-1.0, 1.2e-16],
-        [-0.5000000000000004, -0.8660254037844384],
-        [1.4999999999949996, -0.866025403784439],
-    ])
-    .unwrap();
+/// Slides every finger of three frictional contacts `(edge, s)` (mu 0.4) on `vertices`, with
+/// either model, and asserts that every interval is wider than the sweep's resolution and has
+/// closure at its midpoint by the hull test.
+fn every_interval_holds(vertices: &[[f64; 2]], at: [(usize, f64); 3]) {
+    let p = Polygon::from_coords(vertices).unwrap();
     let f = ContactModel::Frictional { mu: 0.4 };
-    let c = [
-        Contact {
-            edge: 0,
-            s: 0.5,
-            model: f,
-        },
-        Contact {
-            edge: 2,
-            s: 0.5,
-            model: f,
-        },
-        Contact {
-            edge: 4,
-            s: 0.5,
-            model: f,
-        },
-    ];
+    let c = at.map(|(edge, s)| Contact { edge, s, model: f });
     let g = Grasp::new(&p, None, &c).unwrap();
     for (finger, contact) in c.iter().enumerate() {
         for model in [ContactModel::Frictionless, f] {
@@ -143,54 +118,38 @@ fn a_root_rounded_off_the_vertex_makes_no_sliver() {
     }
 }
 
+/// Regression (found by the `slide` fuzzer): on this near-hexagon a determinant's root at the
+/// vertex came out as s = 9e-17 and made the interval (0, 9e-17), whose midpoint has no closure.
+/// Breakpoints within the sweep's resolution of the edge's ends are the vertices themselves.
+#[test]
+fn a_root_rounded_off_the_vertex_makes_no_sliver() {
+    every_interval_holds(
+        &[
+            [0.0, 0.0],
+            [0.5000000000000001, 0.8660254037844386],
+            [-0.4999999999999998, 0.8660254037844387],
+            [-1.0, 1.2e-16],
+            [-0.5000000000000004, -0.8660254037844384],
+            [1.4999999999949996, -0.866025403784439],
+        ],
+        [(0, 0.5), (2, 0.5), (4, 0.5)],
+    );
+}
+
 /// Regression (found by the `slide` fuzzer): a vertex 826,506 away makes rho huge, so on a unit
 /// edge a determinant moves by 1e-6 per unit s and its rounded zero at the vertex became a root
 /// at 3.8e-11, with the sliver (0, 3.8e-11) reported as closure.
 #[test]
 fn a_rounded_zero_on_a_thin_edge_of_a_huge_polygon_is_the_vertex() {
-    let p = Polygon::from_coords(&[
-        [0.0, 0.0],
-        [0.5, 0.8660254037844386],
-        [-0.4999999999999998, 0.8660254037888774],
-        [-1.0, 1.2e-16],
-        [-0.5004000000000004, -826506.0403784638],
-        [0.49999999999999933, -0.800000395401558],
-    ])
-    .unwrap();
-    let f = ContactModel::Frictional { mu: 0.4 };
-    let c = [
-        Contact {
-            edge: 0,
-            s: 0.5,
-            model: f,
-        },
-        Contact {
-            edge: 2,
-            s: 0.5,
-            model: f,
-        },
-        Contact {
-            edge: 2,
-            s: 0.5,
-            model: f,
-        },
-    ];
-    let g = Grasp::new(&p, None, &c).unwrap();
-    for (finger, contact) in c.iter().enumerate() {
-        for model in [ContactModel::Frictionless, f] {
-            let r = slide(&p, &g, finger, model).unwrap();
-            let mut moved = g
-                .with_contact(&p, finger, &Contact { model, ..*contact })
-                .unwrap();
-            for iv in &r.intervals {
-                moved.move_contact(finger, 0.5 * (iv.lo + iv.hi));
-                assert_ne!(
-                    verdict(&moved, HULL_TOL),
-                    Verdict::NoClosure,
-                    "finger {finger}: {:?}",
-                    r.intervals
-                );
-            }
-        }
-    }
+    every_interval_holds(
+        &[
+            [0.0, 0.0],
+            [0.5, 0.8660254037844386],
+            [-0.4999999999999998, 0.8660254037888774],
+            [-1.0, 1.2e-16],
+            [-0.5004000000000004, -826506.0403784638],
+            [0.49999999999999933, -0.800000395401558],
+        ],
+        [(0, 0.5), (2, 0.5), (2, 0.5)],
+    );
 }
