@@ -4,7 +4,7 @@
 //! The general solution is `x = x_p + k x_h` (eq. 4): `x_p` solves eq. (3.a) with all but three
 //! of the `d_i, a_i` set to zero (the proof's particular solution, on the best-conditioned three
 //! columns of `W`), `x_h` is an internal force with `a_hi > 0`, `|d_hi| < mu_i a_hi` (the witness
-//! of [`paper_check`](crate::paper::paper_check)). With `delta_i = mu_i a_hi - |d_hi|`, any
+//! of [`paper_check`]). With `delta_i = mu_i a_hi - |d_hi|`, any
 //! `k > max_i (|d_pi| - mu_i a_pi) / delta_i` meets friction (P2; P0's right side is
 //! `mu (a_pi + k a_hi)`, misprinted `k d_hi`), and `k > max_i -a_pi / a_hi` keeps every finger
 //! pushing, frictionless ones included.

@@ -16,7 +16,7 @@
 //!   (Appendix A) and the squeezing and friction inequalities of eq. (2);
 //! - [`forces`]: contact forces that apply a wrench, by the paper's Lemma, and the
 //!   minimum-squeeze ones;
-//! - [`check`]: all of the above for one grasp, as a report.
+//! - [`check`](mod@check): all of the above for one grasp, as a report.
 
 pub mod check;
 pub mod configuration;

@@ -2,7 +2,7 @@
 //! three contacts inside them has closure.
 //!
 //! Every 3x3 determinant of primitive wrenches is multi-affine in `(s1, s2, s3)`: affine in each
-//! finger's `s` (see [`crate::slide`]; a finger's two cone edges move by the same vector, so even
+//! finger's `s` (see [`crate::slide`](mod@crate::slide); a finger's two cone edges move by the same vector, so even
 //! the determinant that holds both is affine in its `s`). Its extremes over a box of three
 //! segments are at the box's eight corners. A box is **certified** when, for every pair `(j, k)`
 //! of primitive wrenches, some `l` gives a determinant positive at all eight corners (hence on

@@ -1,6 +1,6 @@
 //! Sweeps along polygon edges.
 //!
-//! - [`slide`]: the exact slide intervals of one finger while the others stay put: the set of
+//! - [`slide`](mod@slide): the exact slide intervals of one finger while the others stay put: the set of
 //!   `s` on its edge where the grasp has closure, a finite union of open intervals found from the
 //!   roots of the affine determinants (DESIGN §3, "the key fact"), with no sampling;
 //! - [`sweep`]: the closure set of one finger, the core every sweep shares;

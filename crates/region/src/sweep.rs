@@ -1,7 +1,7 @@
 //! The closure set of one finger along its edge, from the affine determinants.
 //!
 //! Every determinant `D(s)` of three primitive wrenches is affine in the moving finger's `s` (see
-//! [`crate::slide`]), so it is known everywhere from its values at `s = 0` and `s = 1`. The
+//! [`crate::slide`](mod@crate::slide)), so it is known everywhere from its values at `s = 0` and `s = 1`. The
 //! verdict can change only at the roots of those that involve the moving finger; between two
 //! roots it is decided once, at the midpoint, from the table of all determinants evaluated there
 //! and scaled to unit wrenches ([`hull::decide_with`]). When any of them is within
