@@ -93,19 +93,26 @@ fn triangle_midpoints_hold_as_soon_as_one_finger_has_friction() {
     }
 }
 
-/// Nguyen's condition for two frictional fingers (the paper's eq. 37): the segment between the
-/// contacts lies strictly inside both friction cones.
+/// The two-finger condition: two frictional contacts hold exactly when the line through them lies
+/// strictly inside both friction cones with one orientation: squeezing (each force toward the other
+/// finger, the paper's eq. 37 and Nguyen's condition) or, on a non-convex polygon, pushing apart
+/// (each force away from the other). Four primitive wrenches positively span only through a
+/// positive null combination, whose two contact forces must cancel with no moment: along that line.
 fn nguyen(p1: Point, n1: Vector, mu1: f64, p2: Point, n2: Vector, mu2: f64) -> Option<bool> {
     let d = (p2 - p1).normalize();
     let a1 = d.dot(&n1).clamp(-1.0, 1.0).acos();
     let a2 = (-d).dot(&n2).clamp(-1.0, 1.0).acos();
-    let m1 = mu1.atan() - a1;
-    let m2 = mu2.atan() - a2;
-    // Too close to the cone edge to call.
-    if m1.abs() < 1e-6 || m2.abs() < 1e-6 {
+    let pi = std::f64::consts::PI;
+    let squeeze = (mu1.atan() - a1, mu2.atan() - a2);
+    let apart = (mu1.atan() - (pi - a1), mu2.atan() - (pi - a2));
+    // Too close to a cone edge to call.
+    if [squeeze.0, squeeze.1, apart.0, apart.1]
+        .iter()
+        .any(|m| m.abs() < 1e-6)
+    {
         return None;
     }
-    Some(m1 > 0.0 && m2 > 0.0)
+    Some((squeeze.0 > 0.0 && squeeze.1 > 0.0) || (apart.0 > 0.0 && apart.1 > 0.0))
 }
 
 fn polygon_strategy() -> impl Strategy<Value = Polygon> {
@@ -166,6 +173,44 @@ fn same(
         );
     }
     Ok(())
+}
+
+/// Regression: the fingers on two facing inner walls of a non-convex polygon hold by pushing
+/// apart, which the squeeze-only form of the condition missed (the library was right).
+#[test]
+fn two_fingers_can_hold_by_pushing_apart() {
+    let v = [
+        [0.3, 0.0],
+        [-0.29866374804218887, 0.028283663224411677],
+        [-0.2108685674435829, -0.21338802043294539],
+        [-0.47077890255485355, -0.5460153093553208],
+        [-0.16143979015896429, -0.252858051391348],
+        [-0.06758557288503411, -0.2922878552690853],
+        [-0.05520311775980719, -0.7520013697269606],
+    ];
+    let p = Polygon::from_coords(&v).unwrap();
+    let c = [
+        Contact::frictional(5, 0.945062779876516, 1.2534950911854936),
+        Contact::frictional(3, 0.01, 1.0876920891408433),
+    ];
+    let g = Grasp::new(&p, None, &c).unwrap();
+    let (a, b) = (g.contacts()[0], g.contacts()[1]);
+    let d = (b.point - a.point).normalize();
+    // Each finger's force points away from the other, inside its cone.
+    assert!((-d).dot(&a.normal).acos() < 1.2534950911854936f64.atan());
+    assert!(d.dot(&b.normal).acos() < 1.0876920891408433f64.atan());
+    assert_eq!(
+        nguyen(
+            a.point,
+            a.normal,
+            1.2534950911854936,
+            b.point,
+            b.normal,
+            1.0876920891408433
+        ),
+        Some(true)
+    );
+    assert_eq!(verdict(&p, &c), Verdict::Closure);
 }
 
 proptest! {
