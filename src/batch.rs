@@ -111,18 +111,18 @@ fn read_line(input: &mut impl BufRead, buf: &mut Vec<u8>) -> io::Result<Option<L
     Ok(Some(Line::Text(std::mem::take(buf))))
 }
 
-/// The output line (without newline) for input line `number`, and whether it is an error.
-fn process(line: &Line, number: u64, options: &BatchOptions) -> (String, bool) {
-    let error = |id: Option<serde_json::Value>, msg: &str| {
+/// Appends the output line (with its newline) for input line `number` to `out`; returns whether
+/// it is an error record.
+fn process(line: &Line, number: u64, options: &BatchOptions, out: &mut Vec<u8>) -> bool {
+    let mut error = |id: Option<serde_json::Value>, msg: &str| {
         let rec = ErrorRecord {
             id,
             line: number,
             error: msg,
         };
-        (
-            serde_json::to_string(&rec).expect("error records serialise"),
-            true,
-        )
+        serde_json::to_writer(&mut *out, &rec).expect("error records serialise");
+        out.push(b'\n');
+        true
     };
     let bytes = match line {
         Line::TooLong => return error(None, &format!("line is longer than {MAX_LINE} bytes")),
@@ -142,13 +142,17 @@ fn process(line: &Line, number: u64, options: &BatchOptions) -> (String, bool) {
         return error(scene.id, "contacts: the scene has no contacts");
     }
     match check_scene(&scene, options.method, &options.check, false) {
-        Ok((record, _)) => (
-            serde_json::to_string(&record).expect("records serialise"),
-            false,
-        ),
+        Ok((record, _)) => {
+            serde_json::to_writer(&mut *out, &record).expect("records serialise");
+            out.push(b'\n');
+            false
+        }
         Err(e) => error(scene.id, &e.to_string()),
     }
 }
+
+/// Lines per parallel task: each writes its lines into one buffer.
+const TASK_LINES: usize = 256;
 
 /// Runs a batch from `input` to `output`, calling `progress` with the running line count after
 /// each chunk. Returns when the input ends; an output error (a closed pipe) is returned as is.
@@ -161,7 +165,6 @@ pub fn run(
     let mut stats = BatchStats::default();
     let mut buf = Vec::new();
     let mut chunk: Vec<Line> = Vec::with_capacity(CHUNK_LINES);
-    let mut out = Vec::new();
     loop {
         chunk.clear();
         while chunk.len() < CHUNK_LINES {
@@ -174,18 +177,23 @@ pub fn run(
             break;
         }
         let first = stats.lines + 1;
-        let results: Vec<(String, bool)> = chunk
-            .par_iter()
+        let results: Vec<(Vec<u8>, u64)> = chunk
+            .par_chunks(TASK_LINES)
             .enumerate()
-            .map(|(i, l)| process(l, first + i as u64, options))
+            .map(|(t, lines)| {
+                let mut buf = Vec::with_capacity(lines.len() * 512);
+                let mut errors = 0;
+                for (i, l) in lines.iter().enumerate() {
+                    let number = first + (t * TASK_LINES + i) as u64;
+                    errors += u64::from(process(l, number, options, &mut buf));
+                }
+                (buf, errors)
+            })
             .collect();
-        out.clear();
-        for (text, is_error) in &results {
-            out.extend_from_slice(text.as_bytes());
-            out.push(b'\n');
-            stats.errors += u64::from(*is_error);
+        for (buf, errors) in &results {
+            output.write_all(buf)?;
+            stats.errors += errors;
         }
-        output.write_all(&out)?;
         stats.lines += chunk.len() as u64;
         progress(stats.lines);
         if chunk.len() < CHUNK_LINES {

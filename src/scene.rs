@@ -200,6 +200,12 @@ pub struct SceneFailure {
 impl Scene {
     /// Parses and validates a scene document.
     pub fn from_json(text: &str, overrides: &SceneOverrides) -> Result<Scene, SceneFailure> {
+        // The plain parse first; the path-tracking one only to word an error (it costs on every
+        // field, and batches are mostly good lines).
+        if let Ok(raw) = serde_json::from_str::<RawScene>(text) {
+            let id = raw.id.clone();
+            return Scene::from_raw(raw, overrides).map_err(|error| SceneFailure { id, error });
+        }
         let de = &mut serde_json::Deserializer::from_str(text);
         let raw: RawScene = match serde_path_to_error::deserialize(de) {
             Ok(raw) => raw,
