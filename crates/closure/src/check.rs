@@ -69,11 +69,11 @@ pub struct CheckReport {
 
 /// Checks a grasp by the hull test and measures it.
 pub fn check(grasp: &Grasp, options: &CheckOptions) -> Result<CheckReport, ClosureError> {
-    let wrenches = grasp.primitive_wrenches();
     let verdict = hull::verdict(grasp, options.tolerance);
     let epsilon = match (verdict, options.metric) {
         (Verdict::NoClosure, _) => 0.0,
-        (_, EpsilonMetric::L1) => inner_radius(wrenches.as_slice()),
+        // Epsilon's wrenches are about the center (the verdict's were in the local frame).
+        (_, EpsilonMetric::L1) => inner_radius(grasp.primitive_wrenches().as_slice()),
         (_, EpsilonMetric::LInf) => epsilon_linf(grasp)?,
     };
     Ok(CheckReport {
