@@ -1,47 +1,15 @@
 //! The paper's §4.1 segments against the exact slide intervals, on wedges of several angles and
 //! coefficients: fingers 1 and 2 on edge 0 at s = 0.25 and 0.65, finger 3 sliding on edge 2.
 
-#[path = "../../closure/tests/support/mod.rs"]
-mod support;
-use support::models;
+mod paper41;
+use paper41::{run, wedge};
 
-use polygrasp_closure::{Contact, Grasp};
-use polygrasp_geometry::{normal_foot, Polygon};
+use polygrasp_geometry::normal_foot;
 use polygrasp_region::segments::{compare, Comparison, Paper41};
-use polygrasp_region::{slide, Interval, SlideIntervals};
+use polygrasp_region::Interval;
 
 const ANGLES: [f64; 6] = [10.0, 20.0, 25.0, 30.0, 40.0, 55.0];
 const MUS: [f64; 4] = [0.3, 0.6, 1.0, 1.6];
-
-fn wedge(phi_deg: f64) -> Polygon {
-    let phi = phi_deg.to_radians();
-    Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [phi.cos(), phi.sin()]]).unwrap()
-}
-
-/// Slides finger 3 with the combination `combo` ("FNN", ...) and the same mu at every frictional
-/// finger.
-fn run(p: &Polygon, combo: &str, mu: f64) -> SlideIntervals {
-    let m = models(combo, mu);
-    let c = [
-        Contact {
-            edge: 0,
-            s: 0.25,
-            model: m[0],
-        },
-        Contact {
-            edge: 0,
-            s: 0.65,
-            model: m[1],
-        },
-        Contact {
-            edge: 2,
-            s: 0.5,
-            model: m[2],
-        },
-    ];
-    let g = Grasp::new(p, None, &c).unwrap();
-    slide(p, &g, 2, m[2]).unwrap()
-}
 
 fn segment(paper: &Paper41, name: &str) -> Option<Interval> {
     paper

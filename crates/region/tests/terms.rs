@@ -1,9 +1,8 @@
 //! The paper's one-internal-force regions against the exact slide intervals and against the
 //! geometric segments of §4.1: two derivations of AE, E'C', BD that must agree.
 
-#[path = "../../closure/tests/support/mod.rs"]
-mod support;
-use support::models;
+mod paper41;
+use paper41::models;
 
 use polygrasp_closure::{Contact, Grasp};
 use polygrasp_geometry::Polygon;
@@ -17,30 +16,10 @@ fn close(a: &Interval, b: &Interval) -> bool {
 #[test]
 fn in_section_4_1_the_one_term_regions_are_the_geometric_segments() {
     for phi in [10.0f64, 20.0, 25.0, 30.0] {
-        let t = phi.to_radians();
-        let p = Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [t.cos(), t.sin()]]).unwrap();
+        let p = paper41::wedge(phi);
         for mu in [0.6, 1.0] {
             for (combo, seg, term) in [("FNN", "AE", 1), ("NFN", "E'C'", 2), ("NNF", "BD", 3)] {
-                let m = models(combo, mu);
-                let c = [
-                    Contact {
-                        edge: 0,
-                        s: 0.25,
-                        model: m[0],
-                    },
-                    Contact {
-                        edge: 0,
-                        s: 0.65,
-                        model: m[1],
-                    },
-                    Contact {
-                        edge: 2,
-                        s: 0.5,
-                        model: m[2],
-                    },
-                ];
-                let g = Grasp::new(&p, None, &c).unwrap();
-                let r = slide(&p, &g, 2, m[2]).unwrap();
+                let r = paper41::run(&p, combo, mu);
                 let geometric = r
                     .paper
                     .as_ref()
