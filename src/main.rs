@@ -41,6 +41,10 @@ enum Verb {
     Map(MapArgs),
     /// Certified independent contact regions: one segment per finger, every choice inside holds.
     Regions(RegionsArgs),
+    /// Regrasp plan from the scene's three contacts to --to, keeping closure (or, with --wrench,
+    /// that wrench) at every instant: slides, lifts and places, fewest moves then shortest
+    /// swept length. Exit 1 when there is none.
+    Plan(PlanArgs),
     /// NDJSON scenes on stdin, one result line per input line on stdout, in order.
     Batch(BatchArgs),
 }
@@ -167,6 +171,26 @@ struct RegionsArgs {
 }
 
 #[derive(Args)]
+struct PlanArgs {
+    #[command(flatten)]
+    scene: SceneArgs,
+    /// The goal: each finger's edge and parameter, in finger order.
+    #[arg(long, value_name = "E:S,E:S,E:S")]
+    to: String,
+    /// Keep this wrench applied instead of closure: FX,FY,MZ (moment about the center), the
+    /// wrench the fingers must be able to apply at every instant, as for `forces` (to hold
+    /// against gravity, give the opposite of the weight).
+    #[arg(long, value_name = "FX,FY,MZ", allow_hyphen_values = true)]
+    wrench: Option<String>,
+    /// The largest number of moves to search (a lift and its place are two).
+    #[arg(long, value_name = "N", default_value_t = polygrasp::region::plan::DEFAULT_MAX_MOVES)]
+    max_moves: usize,
+    /// Where to write the SVG storyboard (one panel per move).
+    #[arg(short = 'o', long = "output", value_name = "FILE.svg")]
+    output: Option<PathBuf>,
+}
+
+#[derive(Args)]
 struct BatchArgs {
     /// Worker threads (default: one per core).
     #[arg(long, value_name = "N")]
@@ -213,6 +237,7 @@ fn main() -> ExitCode {
         Verb::Draw(a) => run_draw(a),
         Verb::Map(a) => run_map(a),
         Verb::Regions(a) => run_regions(a),
+        Verb::Plan(a) => run_plan(a),
         Verb::Batch(a) => run_batch(a),
     };
     match result {
@@ -333,12 +358,12 @@ fn run_slide(a: SlideArgs) -> Result<ExitCode, Fail> {
     Ok(ExitCode::SUCCESS)
 }
 
-fn run_forces(a: ForcesArgs) -> Result<ExitCode, Fail> {
-    let parts: Vec<&str> = a.wrench.split(',').collect();
+/// Parses `--wrench FX,FY,MZ`.
+fn parse_wrench(text: &str) -> Result<[f64; 3], Fail> {
+    let parts: Vec<&str> = text.split(',').collect();
     let bad = || {
         fail(format!(
-            "--wrench {}: expected FX,FY,MZ, three numbers, e.g. 0,-1,0.2",
-            a.wrench
+            "--wrench {text}: expected FX,FY,MZ, three numbers, e.g. 0,-1,0.2"
         ))
     };
     if parts.len() != 3 {
@@ -348,12 +373,14 @@ fn run_forces(a: ForcesArgs) -> Result<ExitCode, Fail> {
     for (x, p) in w.iter_mut().zip(&parts) {
         *x = p.trim().parse::<f64>().map_err(|_| bad())?;
         if !x.is_finite() {
-            return Err(fail(format!(
-                "--wrench {}: components must be finite",
-                a.wrench
-            )));
+            return Err(fail(format!("--wrench {text}: components must be finite")));
         }
     }
+    Ok(w)
+}
+
+fn run_forces(a: ForcesArgs) -> Result<ExitCode, Fail> {
+    let w = parse_wrench(&a.wrench)?;
     let scene = load_scene(&a.scene)?;
     if !(2..=3).contains(&scene.contacts.len()) {
         return Err(fail(format!(
@@ -634,6 +661,71 @@ fn run_regions(a: RegionsArgs) -> Result<ExitCode, Fail> {
     let record = polygrasp::report::regions_record(&scene.polygon, &found);
     emit_record(a.scene.json, &record, |r| r.to_text())?;
     Ok(ExitCode::SUCCESS)
+}
+
+/// Parses `--to E:S,E:S,E:S` (the values are checked by the planner, which names the finger).
+fn parse_goal(text: &str) -> Result<[polygrasp::region::plan::Stop; 3], Fail> {
+    let bad = || {
+        fail(format!(
+            "--to {text}: expected E:S,E:S,E:S, an edge and a parameter per finger, e.g. 0:0.5,2:0.5,4:0.5"
+        ))
+    };
+    let parts: Vec<&str> = text.split(',').collect();
+    if parts.len() != 3 {
+        return Err(bad());
+    }
+    let mut goal = [polygrasp::region::plan::Stop { edge: 0, s: 0.5 }; 3];
+    for (g, p) in goal.iter_mut().zip(&parts) {
+        let (e, s) = p.split_once(':').ok_or_else(bad)?;
+        g.edge = e.trim().parse().map_err(|_| bad())?;
+        g.s = s.trim().parse().map_err(|_| bad())?;
+    }
+    Ok(goal)
+}
+
+fn run_plan(a: PlanArgs) -> Result<ExitCode, Fail> {
+    use polygrasp::region::plan::{plan, Problem};
+    use polygrasp::region::RegionError;
+    let goal = parse_goal(&a.to)?;
+    let wrench = a.wrench.as_deref().map(parse_wrench).transpose()?;
+    if a.max_moves == 0 || a.max_moves > 64 {
+        return Err(fail(format!(
+            "--max-moves: must be from 1 to 64, got {}",
+            a.max_moves
+        )));
+    }
+    let scene = load_three(&a.scene)?;
+    let c = &scene.contacts;
+    let problem = Problem {
+        polygon: &scene.polygon,
+        center: Some(scene.grasp.center()),
+        start: [c[0], c[1], c[2]],
+        goal,
+        demand: wrench.map(|w| polygrasp::closure::Demand {
+            fx: w[0],
+            fy: w[1],
+            mz: w[2],
+        }),
+        max_moves: a.max_moves,
+    };
+    let found = plan(&problem).map_err(|e| match e {
+        RegionError::Goal { .. } => fail(format!("--to {}: {e}", a.to)),
+        e => fail(format!("{}: {e}", a.scene.scene.display())),
+    })?;
+    if let Some(path) = &a.output {
+        let title = scene_title(&scene, &a.scene);
+        write_svg(
+            &polygrasp::region::svg::plan_figure(&scene.polygon, &found, &goal, &title),
+            Some(path),
+        )?;
+    }
+    let record = polygrasp::report::plan_record(&found, &goal, wrench);
+    emit_record(a.scene.json, &record, |r| r.to_text())?;
+    Ok(if found.found() {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
 }
 
 fn run_batch(a: BatchArgs) -> Result<ExitCode, Fail> {

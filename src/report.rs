@@ -982,3 +982,152 @@ impl RegionsRecord {
         out
     }
 }
+
+/// A finger's place in a plan record.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct StopRecord {
+    /// The edge.
+    pub edge: usize,
+    /// The edge parameter.
+    pub s: f64,
+}
+
+impl From<polygrasp_region::plan::Stop> for StopRecord {
+    fn from(s: polygrasp_region::plan::Stop) -> Self {
+        StopRecord {
+            edge: s.edge,
+            s: s.s,
+        }
+    }
+}
+
+/// One move of a plan record (the contract's `kind`, `finger`, `from`, `to`).
+#[derive(Debug, Clone, Serialize)]
+pub struct MoveRecord {
+    /// `slide`, `lift` or `place`.
+    pub kind: &'static str,
+    /// The finger, from 1.
+    pub finger: usize,
+    /// Where the finger was.
+    pub from: StopRecord,
+    /// Where it is after the move.
+    pub to: StopRecord,
+    /// The arc length swept (0 for a lift or a place).
+    pub swept: f64,
+    /// The exact interval licensing the move: the slide set's interval holding the whole
+    /// segment, or the closure set's interval holding the placed contact; null for a lift.
+    pub interval: Option<[f64; 2]>,
+}
+
+/// What `plan` prints.
+#[derive(Debug, Clone, Serialize)]
+pub struct PlanRecord {
+    /// Whether a plan was found.
+    pub found: bool,
+    /// Why not, when none was.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reason: Option<String>,
+    /// The moves, in order.
+    pub moves: Vec<MoveRecord>,
+    /// The total arc length swept.
+    pub swept: f64,
+    /// The start places.
+    pub start: [StopRecord; 3],
+    /// The goal places.
+    pub goal: [StopRecord; 3],
+    /// The wrench every instant applies, when asked for (else closure is kept).
+    pub wrench: Option<[f64; 3]>,
+    /// How many grasps the search expanded.
+    pub expanded: usize,
+}
+
+/// Makes the record of a plan.
+pub fn plan_record(
+    plan: &polygrasp_region::plan::Plan,
+    goal: &[polygrasp_region::plan::Stop; 3],
+    wrench: Option<[f64; 3]>,
+) -> PlanRecord {
+    PlanRecord {
+        found: plan.found(),
+        reason: plan.reason.as_ref().map(|r| r.to_string()),
+        moves: plan
+            .moves
+            .iter()
+            .map(|m| MoveRecord {
+                kind: m.kind.as_str(),
+                finger: m.finger + 1,
+                from: m.from.into(),
+                to: m.to.into(),
+                swept: m.swept,
+                interval: m.interval.map(|iv| [iv.lo, iv.hi]),
+            })
+            .collect(),
+        swept: plan.swept,
+        start: plan.states[0].map(StopRecord::from),
+        goal: goal.map(StopRecord::from),
+        wrench,
+        expanded: plan.expanded,
+    }
+}
+
+impl PlanRecord {
+    /// As text.
+    pub fn to_text(&self) -> String {
+        let places = |p: &[StopRecord; 3]| {
+            p.iter()
+                .enumerate()
+                .map(|(i, s)| format!("{}: edge {} s {:.6}", i + 1, s.edge, s.s))
+                .collect::<Vec<_>>()
+                .join("  ")
+        };
+        let mut out = String::new();
+        let _ = writeln!(out, "from  {}", places(&self.start));
+        let _ = writeln!(out, "to    {}", places(&self.goal));
+        let keep = match self.wrench {
+            Some(w) => format!("the wrench ({}, {}, {}) applied", w[0], w[1], w[2]),
+            None => "closure".to_string(),
+        };
+        if !self.found {
+            let _ = writeln!(
+                out,
+                "no plan: {}",
+                self.reason.as_deref().unwrap_or("unknown")
+            );
+            return out;
+        }
+        let _ = writeln!(
+            out,
+            "plan: {} moves, swept length {:.6}, {keep} at every instant",
+            self.moves.len(),
+            self.swept
+        );
+        for (n, m) in self.moves.iter().enumerate() {
+            let what = match m.kind {
+                "slide" => format!(
+                    "slide finger {} along edge {} from s {:.6} to {:.6} (length {:.6}; exact slide interval {:.6} .. {:.6})",
+                    m.finger,
+                    m.from.edge,
+                    m.from.s,
+                    m.to.s,
+                    m.swept,
+                    m.interval.map_or(f64::NAN, |i| i[0]),
+                    m.interval.map_or(f64::NAN, |i| i[1]),
+                ),
+                "lift" => format!(
+                    "lift  finger {} off edge {} at s {:.6} (the other two hold)",
+                    m.finger, m.from.edge, m.from.s
+                ),
+                _ => format!(
+                    "place finger {} on edge {} at s {:.6} (closure interval {:.6} .. {:.6})",
+                    m.finger,
+                    m.to.edge,
+                    m.to.s,
+                    m.interval.map_or(f64::NAN, |i| i[0]),
+                    m.interval.map_or(f64::NAN, |i| i[1]),
+                ),
+            };
+            let _ = writeln!(out, "  {:>2}. {what}", n + 1);
+        }
+        out
+    }
+}

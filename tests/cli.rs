@@ -855,3 +855,106 @@ fn regions_are_certified_and_drawn() {
         "regions: the scene has no three contacts to take models from and no mu",
     );
 }
+
+#[test]
+fn plan_prints_the_moves_and_draws_the_storyboard() {
+    let svg = std::env::temp_dir().join(format!("polygrasp-plan-{}.svg", std::process::id()));
+    let r = polygrasp(&[
+        "plan",
+        &asset("grasps/hexagon-antipodal.json"),
+        "--to",
+        "0:0.5,4:0.5,3:0.3",
+        "-o",
+        svg.to_str().unwrap(),
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(r
+        .stdout
+        .contains("plan: 4 moves, swept length 0.000000, closure at every instant"));
+    assert!(r
+        .stdout
+        .contains("1. lift  finger 3 off edge 1 at s 0.500000 (the other two hold)"));
+    let doc = std::fs::read_to_string(&svg).unwrap();
+    let _ = std::fs::remove_file(&svg);
+    assert!(doc.starts_with("<svg") && doc.contains("4. place finger 2"));
+    // JSON: the contract's moves, found, and each move's licence.
+    let r = polygrasp(&[
+        "plan",
+        &asset("grasps/hexagon-three.json"),
+        "--to",
+        "0:0.2,2:0.8,4:0.3",
+        "--json",
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(v["found"], true);
+    assert!(v.get("reason").is_none());
+    let moves = v["moves"].as_array().unwrap();
+    assert_eq!(moves.len(), 3);
+    for m in moves {
+        assert_eq!(m["kind"], "slide");
+        assert_eq!(m["from"]["edge"], m["to"]["edge"]);
+        let (lo, hi) = (
+            m["interval"][0].as_f64().unwrap(),
+            m["interval"][1].as_f64().unwrap(),
+        );
+        for end in ["from", "to"] {
+            let s = m[end]["s"].as_f64().unwrap();
+            assert!(lo < s && s < hi);
+        }
+    }
+    // Hexagon side 1: the swept length is 0.3 + 0.3 + 0.2.
+    assert!((v["swept"].as_f64().unwrap() - 0.8).abs() < 1e-12);
+}
+
+#[test]
+fn plan_exits_one_with_the_reason_and_two_on_bad_flags() {
+    let hex = asset("grasps/hexagon-three.json");
+    let r = polygrasp(&["plan", &hex, "--to", "1:0.5,3:0.5,5:0.5", "--json"]);
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(v["found"], false);
+    assert_eq!(v["moves"].as_array().unwrap().len(), 0);
+    assert!(v["reason"]
+        .as_str()
+        .unwrap()
+        .starts_with("finger 1 must go from edge 0 to edge 1: sliding never leaves an edge"));
+    let r = polygrasp(&["plan", &hex, "--to", "0:0.5,1:0.5,2:0.5"]);
+    assert_eq!(r.code, 1);
+    assert!(r.stdout.contains("no plan: the goal grasp has no closure"));
+    for (args, needle) in [
+        (
+            vec!["--to", "0:0.5,2:0.5"],
+            "--to 0:0.5,2:0.5: expected E:S,E:S,E:S",
+        ),
+        (
+            vec!["--to", "0:0.5,2:x,4:0.5"],
+            "--to 0:0.5,2:x,4:0.5: expected E:S,E:S,E:S",
+        ),
+        (
+            vec!["--to", "0:0.5,9:0.5,4:0.5"],
+            "--to 0:0.5,9:0.5,4:0.5: goal of finger 2: edge 9 is out of range",
+        ),
+        (
+            vec!["--to", "0:0.5,2:1,4:0.5"],
+            "--to 0:0.5,2:1,4:0.5: goal of finger 2: s = 1 is at a vertex",
+        ),
+        (
+            vec!["--to", "0:0.5,2:0.5,4:0.5", "--wrench", "0,1"],
+            "--wrench 0,1: expected FX,FY,MZ",
+        ),
+        (
+            vec!["--to", "0:0.5,2:0.5,4:0.5", "--max-moves", "0"],
+            "--max-moves: must be from 1 to 64, got 0",
+        ),
+    ] {
+        let mut all = vec!["plan", hex.as_str()];
+        all.extend(args);
+        assert_bad_input(&polygrasp(&all), needle);
+    }
+    let two = asset("grasps/rectangle-antipodal.json");
+    assert_bad_input(
+        &polygrasp(&["plan", &two, "--to", "0:0.5,2:0.5,4:0.5"]),
+        "this verb needs a grasp of exactly three contacts, the scene has 2",
+    );
+}

@@ -91,6 +91,27 @@ pub struct Grasp {
     center: Point,
     rho: f64,
     contacts: Vec<PlacedContact>,
+    demand: Option<Demand>,
+}
+
+/// A wrench the contacts must be able to apply: force `(fx, fy)` and moment `mz` about the
+/// grasp's center, in the units of `forces --wrench` (the moment not divided by `rho`).
+///
+/// With a demand `w`, the hull verdict (and every sweep built on it) asks whether `w` lies in the
+/// interior of the cone of the primitive wrenches, which holds exactly when they and `-w`
+/// together positively span R^3: if `w` is interior, `v + t w` is in the cone for any `v` and a
+/// large `t`, so `v = (v + t w) + t (-w)`; if it is not, a plane through the origin supports the
+/// cone with `w` on its far side or on it, and no vector beyond it is spanned. So the demand is
+/// one more primitive wrench, `-w`, and the determinants stay affine in each `s` (its moment is
+/// constant). Only the magnitude-free direction of `w` matters. Closure is the demand `None`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Demand {
+    /// Force, x.
+    pub fx: f64,
+    /// Force, y.
+    pub fy: f64,
+    /// Moment about the center.
+    pub mz: f64,
 }
 
 impl Grasp {
@@ -117,7 +138,21 @@ impl Grasp {
             center,
             rho,
             contacts: placed,
+            demand: None,
         })
+    }
+
+    /// The same grasp asked to apply `demand` at every verdict (see [`Demand`]); `None`, or a
+    /// zero wrench, asks for closure. Only the hull verdict and the sweeps honour a demand:
+    /// epsilon, the paper's test and the forces are defined for closure and ignore it.
+    pub fn with_demand(mut self, demand: Option<Demand>) -> Grasp {
+        self.demand = demand.filter(|d| d.fx != 0.0 || d.fy != 0.0 || d.mz != 0.0);
+        self
+    }
+
+    /// The demand, if any.
+    pub fn demand(&self) -> Option<Demand> {
+        self.demand
     }
 
     /// The grasp with contact `index` moved to `contact` (same polygon and center).
@@ -162,8 +197,9 @@ impl Grasp {
     /// The primitive wrenches `(f, r x f / rho)` of every contact, in contact order (a
     /// frictional contact gives `n + mu t` then `n - mu t`), without allocating for up to
     /// [`WrenchSet::INLINE`] wrenches. Moments about the grasp's center: what epsilon needs.
+    /// Never the [`Demand`]: epsilon and the forces are about the contacts alone.
     pub fn primitive_wrenches(&self) -> WrenchSet {
-        self.primitive_wrenches_about(&self.center, self.rho)
+        self.contact_wrenches_about(&self.center, self.rho)
     }
 
     /// The primitive wrenches with moments about `origin`, divided by `scale`.
@@ -174,7 +210,20 @@ impl Grasp {
     /// the same. Rounding is not: about a center far from the contacts (a polygon with a long
     /// spike) every moment is dominated by one huge lever, so the tests decide in
     /// [`local_frame`](Grasp::local_frame) instead.
+    ///
+    /// With a [`Demand`] `w`, `-w` follows the contacts' wrenches, in the same frame.
     pub fn primitive_wrenches_about(&self, origin: &Point, scale: f64) -> WrenchSet {
+        let mut set = self.contact_wrenches_about(origin, scale);
+        if let Some(d) = self.demand {
+            // The moment about `origin` of `(f, m)` given about the center: `m + (c - o) x f`.
+            let f = Vector::new(d.fx, d.fy);
+            let m = d.mz + cross(&(self.center - origin), &f);
+            set.push(-Wrench::new(f.x, f.y, m / scale));
+        }
+        set
+    }
+
+    fn contact_wrenches_about(&self, origin: &Point, scale: f64) -> WrenchSet {
         let mut set = WrenchSet::new();
         for c in &self.contacts {
             let r = c.point - origin;

@@ -32,7 +32,7 @@ pub mod wrench;
 pub use check::{check, CheckOptions, CheckReport, EpsilonMetric};
 pub use configuration::Configuration;
 pub use error::ClosureError;
-pub use grasp::{Contact, Grasp, PlacedContact};
+pub use grasp::{Contact, Demand, Grasp, PlacedContact};
 pub use hull::Verdict;
 pub use model::ContactModel;
 pub use polygrasp_geometry as geometry;

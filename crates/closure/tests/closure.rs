@@ -294,3 +294,48 @@ proptest! {
         same(report(&p, &c), report(&m, &cm))?;
     }
 }
+
+/// A demand is decided as "the wrench lies inside the cone of the primitive wrenches" (see
+/// `Demand`). Two frictionless fingers under the unit square at x = 0.3 and 0.7 and a frictional
+/// one (mu 0.5) on the left side at y = 0.5: about the center (0.5, 0.5) the primitive wrenches
+/// are (0, 1, -0.2), (0, 1, 0.2) and (1, +-0.5, -+0.25) (moments unscaled). (0.2, 1, 0) is
+/// 0.5 + 0.5 of the first two plus 0.1 + 0.1 of the cone edges: strictly positive weights on
+/// generators spanning R^3, so interior. (-0.2, 1, 0) needs a negative x push: outside. (0, 1, 0)
+/// gives the left finger nothing: on a face of the cone, not inside.
+#[test]
+fn a_demand_is_held_exactly_when_it_lies_inside_the_cone() {
+    use polygrasp_closure::hull::{verdict, HULL_TOL};
+    use polygrasp_closure::Demand;
+    let contacts = [
+        Contact::frictionless(0, 0.3),
+        Contact::frictionless(0, 0.7),
+        Contact::frictional(3, 0.5, 0.5),
+    ];
+    let g = Grasp::new(&square(), None, &contacts).unwrap();
+    assert_eq!(verdict(&g, HULL_TOL), Verdict::NoClosure);
+    let with = |fx: f64, fy: f64, mz: f64| {
+        verdict(
+            &g.clone().with_demand(Some(Demand { fx, fy, mz })),
+            HULL_TOL,
+        )
+    };
+    assert_eq!(with(0.2, 1.0, 0.0), Verdict::Closure);
+    // Only the direction matters.
+    assert_eq!(with(2.0, 10.0, 0.0), Verdict::Closure);
+    assert_eq!(with(-0.2, 1.0, 0.0), Verdict::NoClosure);
+    assert_ne!(with(0.0, 1.0, 0.0), Verdict::Closure);
+    // A moment the two bottom fingers cannot balance within the cone: 0.5 a1 = 0.5 a2 + ... fails
+    // once |m| exceeds what 0.2 (a1 - a2) and 0.25 (b- - b+) reach with x = 0.2 and y = 1.
+    assert_eq!(with(0.2, 1.0, 0.5), Verdict::NoClosure);
+    // A zero demand is closure again; epsilon and the primitive wrenches ignore a demand.
+    assert_eq!(with(0.0, 0.0, 0.0), Verdict::NoClosure);
+    let d = g.clone().with_demand(Some(Demand {
+        fx: 0.2,
+        fy: 1.0,
+        mz: 0.0,
+    }));
+    assert_eq!(
+        d.primitive_wrenches().as_slice(),
+        g.primitive_wrenches().as_slice()
+    );
+}

@@ -29,6 +29,14 @@ pub enum RegionError {
         /// How many there are.
         found: usize,
     },
+    /// A goal place is invalid.
+    #[error("goal of finger {finger}: {source}")]
+    Goal {
+        /// The finger, from 1.
+        finger: usize,
+        /// What is wrong.
+        source: polygrasp_geometry::GeometryError,
+    },
     /// An edge or parameter is invalid.
     #[error(transparent)]
     Geometry(#[from] polygrasp_geometry::GeometryError),

@@ -11,11 +11,14 @@
 //!   beside the exact intervals;
 //! - [`terms`]: the paper's one-internal-force regions (§3, §4.1, §4.2, (37), §5) as exact
 //!   intervals;
+//! - [`plan`](mod@plan): regrasp plans, shortest in moves then swept length, over the exact
+//!   slide sets, two-finger holds and closure sets;
 //! - [`svg`]: figures of grasps, drawn with the `svg` crate.
 
 pub mod certify;
 mod error;
 pub mod map;
+pub mod plan;
 pub mod segments;
 pub mod slide;
 pub mod svg;

@@ -1,0 +1,787 @@
+//! Regrasp planning: from one three-finger grasp to another without ever letting go (DESIGN §3).
+//!
+//! A state is three contacts. The moves:
+//!
+//! - **slide** one finger along its edge. It is frictionless while it slides (the paper's sliding
+//!   finger, §3), so the whole closed segment it sweeps must lie in one open interval of its
+//!   exact slide set with that model, the others fixed ([`Sweeper::closure_set`]). A frictionless
+//!   finger's set lies inside the frictional one's (its one wrench is a positive combination of the
+//!   two cone edges), so the grasp keeps closure with the finger's own model at both ends too;
+//! - **lift** a finger when the other two hold the object by themselves (two frictional fingers
+//!   whose connecting line lies inside both cones, the paper's (37), or any pair the hull test
+//!   passes), then **place** it anywhere, on any edge, where the three have closure again with its
+//!   own model. A lift and its place are two moves.
+//!
+//! With a [`Demand`] every instant must apply that wrench instead of having closure (one more
+//! primitive wrench, see [`Demand`]); everything else is the same.
+//!
+//! **Optimality.** Plans are shortest in moves, then in swept length (the arc length the fingers
+//! slide; a lifted finger sweeps nothing). Positions are continuous, so the search runs over a
+//! graph built from the exact sets as it goes: a finger stops only at its goal, or a clearance
+//! ([`CLEARANCE`], or a quarter of the piece when that is narrower) inside a *cut* of its edge.
+//! The cuts of finger `i` on an edge, with the other two at their current places or their goals,
+//! are the ends of every exact set that finger `i`'s position decides: the closure set (where the
+//! others may be placed), the slide sets of the other two (where they may slide) and the
+//! two-finger holds with each of them (where they may be lifted). Between two consecutive cuts
+//! nothing that a next move of another finger depends on changes, so each piece is represented by
+//! its two ends, the stops nearest to where a finger comes from and goes to. The search is A* on
+//! (moves, swept length) with the admissible count of moves still needed (one for a finger on its
+//! goal's edge, two for a finger that must change edges), so the first plan it completes is
+//! optimal over that graph. Intervals and cuts are exact; only the stops are chosen.
+
+use crate::sweep::Sweeper;
+use crate::{Interval, RegionError};
+use polygrasp_closure::hull::{self, Verdict, HULL_TOL};
+use polygrasp_closure::{ClosureError, Contact, ContactModel, Demand, Grasp};
+use polygrasp_geometry::{check_parameter, Point, Polygon};
+use std::cmp::Ordering;
+use std::collections::{BinaryHeap, HashMap};
+use std::rc::Rc;
+use thiserror::Error;
+
+/// How far inside a cut a finger stops, in edge parameter (a quarter of the piece when that is
+/// narrower): plans stay clear of the boundaries of the exact sets by this much.
+pub const CLEARANCE: f64 = 1e-3;
+
+/// The default bound on the number of moves.
+pub const DEFAULT_MAX_MOVES: usize = 10;
+
+/// The search gives up after expanding this many grasps.
+pub const MAX_EXPANSIONS: usize = 20_000;
+
+/// Where a finger is: an edge and an edge parameter.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stop {
+    /// The edge.
+    pub edge: usize,
+    /// The edge parameter, in `(0, 1)`.
+    pub s: f64,
+}
+
+/// What a move does.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MoveKind {
+    /// The finger slides along its edge, frictionless.
+    Slide,
+    /// The finger leaves the object; the other two hold it.
+    Lift,
+    /// The lifted finger touches the object again.
+    Place,
+}
+
+impl MoveKind {
+    /// `slide`, `lift` or `place`, as the JSON output names it.
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            MoveKind::Slide => "slide",
+            MoveKind::Lift => "lift",
+            MoveKind::Place => "place",
+        }
+    }
+}
+
+/// One move of a plan.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Move {
+    /// What it does.
+    pub kind: MoveKind,
+    /// The finger, from 0.
+    pub finger: usize,
+    /// Where the finger was (for a lift, where it leaves the object).
+    pub from: Stop,
+    /// Where it is after the move (for a lift, the same place: it is in the air).
+    pub to: Stop,
+    /// The arc length swept on the object: the slide's length, 0 for a lift or a place.
+    pub swept: f64,
+    /// The exact open interval that licenses the move: for a slide, the interval of the finger's
+    /// frictionless slide set holding the whole segment; for a place, the interval of the closure
+    /// set (the finger's own model) holding the new contact; `None` for a lift.
+    pub interval: Option<Interval>,
+}
+
+/// Why no plan was found.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum NoPlan {
+    /// The starting grasp does not hold.
+    #[error(
+        "the start grasp has no closure (or cannot apply the wrench): there is nothing to keep"
+    )]
+    StartNotHeld,
+    /// The goal does not hold.
+    #[error("the goal grasp has no closure (or cannot apply the wrench): no plan can end there")]
+    GoalNotHeld,
+    /// A finger must change edges, and no lift is ever possible.
+    #[error("finger {finger} must go from edge {from} to edge {to}: sliding never leaves an edge, and no two fingers hold the object in any grasp reached, so no finger can be lifted")]
+    NoLift {
+        /// The finger, from 1.
+        finger: usize,
+        /// Its start edge.
+        from: usize,
+        /// Its goal edge.
+        to: usize,
+    },
+    /// Every finger may stay on its edge, but slides cannot connect the grasps and nothing lifts.
+    #[error("the fingers' slide sets do not connect the start to the goal, and no two fingers hold the object in any grasp reached, so no finger can be lifted")]
+    Disconnected,
+    /// No plan within the move bound.
+    #[error(
+        "no plan of at most {max_moves} moves keeps the object held from the start to the goal"
+    )]
+    TooManyMoves {
+        /// The bound.
+        max_moves: usize,
+    },
+    /// The search gave up.
+    #[error("the search stopped after {expanded} grasps without reaching the goal")]
+    SearchLimit {
+        /// How many grasps were expanded.
+        expanded: usize,
+    },
+}
+
+/// A planning problem.
+#[derive(Debug, Clone)]
+pub struct Problem<'a> {
+    /// The object.
+    pub polygon: &'a Polygon,
+    /// The center moments are taken about (the area centroid when `None`); it matters only to a
+    /// demand's moment.
+    pub center: Option<Point>,
+    /// The three fingers where they start, with their models (kept throughout, but for the
+    /// frictionless slides).
+    pub start: [Contact; 3],
+    /// Where the three fingers should end, in the same order.
+    pub goal: [Stop; 3],
+    /// A wrench every instant must apply, instead of closure.
+    pub demand: Option<Demand>,
+    /// The largest number of moves to consider.
+    pub max_moves: usize,
+}
+
+/// A plan, or why there is none.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plan {
+    /// The moves, in order (empty when the start is the goal, or when none was found).
+    pub moves: Vec<Move>,
+    /// The three fingers' places before the first move and after each (a lifted finger is shown
+    /// where it left the object).
+    pub states: Vec<[Stop; 3]>,
+    /// The total arc length swept.
+    pub swept: f64,
+    /// Why there is no plan; `None` when one was found.
+    pub reason: Option<NoPlan>,
+    /// How many grasps the search expanded.
+    pub expanded: usize,
+}
+
+impl Plan {
+    /// Whether a plan was found.
+    pub fn found(&self) -> bool {
+        self.reason.is_none()
+    }
+}
+
+/// A finger's place, quantised, for recognising a grasp met before.
+type Key = (usize, i64);
+
+fn key(p: &Stop) -> Key {
+    (p.edge, (p.s * 1e10).round() as i64)
+}
+
+fn state_key(st: &[Stop; 3]) -> [Key; 3] {
+    [key(&st[0]), key(&st[1]), key(&st[2])]
+}
+
+/// The sets a finger's place decides for the others (see [`Planner::context`]).
+type Context = Rc<Vec<Vec<Interval>>>;
+
+/// Which exact set of finger `i`'s position to compute.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+enum Mode {
+    /// All three, own models: the closure set.
+    Static,
+    /// All three, finger `j` frictionless: a slide set (of `i` itself when `j == i`).
+    Sliding(usize),
+    /// Fingers `i` and `k` alone, own models: the two-finger hold.
+    Pair(usize),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+struct SetKey {
+    finger: usize,
+    edge: usize,
+    mode: Mode,
+    others: [Key; 2],
+}
+
+struct Planner<'a> {
+    polygon: &'a Polygon,
+    center: Point,
+    models: [ContactModel; 3],
+    demand: Option<Demand>,
+    goal: [Stop; 3],
+    sweeper: Sweeper,
+    sets: HashMap<SetKey, Vec<Interval>>,
+    contexts: HashMap<(usize, usize, Key, Key), Context>,
+    holds: HashMap<(usize, [Key; 2]), bool>,
+    lifted: bool,
+}
+
+/// The other two fingers, in order.
+fn others(i: usize) -> [usize; 2] {
+    match i {
+        0 => [1, 2],
+        1 => [0, 2],
+        _ => [0, 1],
+    }
+}
+
+impl Planner<'_> {
+    fn grasp(&self, contacts: &[Contact]) -> Result<Grasp, ClosureError> {
+        Ok(Grasp::new(self.polygon, Some(self.center), contacts)?.with_demand(self.demand))
+    }
+
+    fn verdict(&self, contacts: &[Contact]) -> bool {
+        self.grasp(contacts)
+            .map(|g| hull::verdict(&g, HULL_TOL) == Verdict::Closure)
+            .unwrap_or(false)
+    }
+
+    fn contacts(&self, st: &[Stop; 3]) -> [Contact; 3] {
+        std::array::from_fn(|f| Contact {
+            edge: st[f].edge,
+            s: st[f].s,
+            model: self.models[f],
+        })
+    }
+
+    /// The exact set of finger `i` on `edge` in `mode`, the others at `st`: open intervals
+    /// (undecided pieces count as outside).
+    fn set(&mut self, i: usize, edge: usize, mode: Mode, st: &[Stop; 3]) -> Vec<Interval> {
+        let [j, k] = others(i);
+        let others_key = match mode {
+            Mode::Pair(k) => [key(&st[k]), (usize::MAX, 0)],
+            _ => [key(&st[j]), key(&st[k])],
+        };
+        let at = SetKey {
+            finger: i,
+            edge,
+            mode,
+            others: others_key,
+        };
+        if let Some(v) = self.sets.get(&at) {
+            return v.clone();
+        }
+        let mut contacts: Vec<Contact> = Vec::with_capacity(3);
+        let moving;
+        match mode {
+            Mode::Pair(k) => {
+                contacts.push(Contact {
+                    edge,
+                    s: 0.5,
+                    model: self.models[i],
+                });
+                contacts.push(self.contacts(st)[k]);
+                moving = 0;
+            }
+            Mode::Static | Mode::Sliding(_) => {
+                contacts.extend(self.contacts(st));
+                contacts[i].edge = edge;
+                contacts[i].s = 0.5;
+                if let Mode::Sliding(j) = mode {
+                    contacts[j].model = ContactModel::Frictionless;
+                }
+                moving = i;
+            }
+        }
+        let intervals = match self.grasp(&contacts) {
+            Ok(mut g) => self.sweeper.closure_set(&mut g, moving).intervals,
+            Err(_) => Vec::new(),
+        };
+        self.sets.insert(at, intervals.clone());
+        intervals
+    }
+
+    /// The sets finger `i`'s place on `edge` decides for the others, with them at `st` or at
+    /// their goals (see the module's doc): the closure set (where the others may be placed), the
+    /// slide sets of the other two, and the two-finger holds with each.
+    fn context(&mut self, i: usize, edge: usize, st: &[Stop; 3]) -> Context {
+        let [j, k] = others(i);
+        let at = (i, edge, key(&st[j]), key(&st[k]));
+        if let Some(v) = self.contexts.get(&at) {
+            return Rc::clone(v);
+        }
+        let mut places_j = vec![st[j]];
+        if key(&self.goal[j]) != key(&st[j]) {
+            places_j.push(self.goal[j]);
+        }
+        let mut places_k = vec![st[k]];
+        if key(&self.goal[k]) != key(&st[k]) {
+            places_k.push(self.goal[k]);
+        }
+        let mut out = Vec::new();
+        for pj in &places_j {
+            for pk in &places_k {
+                let mut combo = *st;
+                combo[j] = *pj;
+                combo[k] = *pk;
+                out.push(self.set(i, edge, Mode::Static, &combo));
+                out.push(self.set(i, edge, Mode::Sliding(j), &combo));
+                out.push(self.set(i, edge, Mode::Sliding(k), &combo));
+            }
+        }
+        for (other, places) in [(k, &places_k), (j, &places_j)] {
+            for p in places {
+                let mut combo = *st;
+                combo[other] = *p;
+                out.push(self.set(i, edge, Mode::Pair(other), &combo));
+            }
+        }
+        let out = Rc::new(out);
+        self.contexts.insert(at, Rc::clone(&out));
+        out
+    }
+
+    /// The stops of finger `i` inside the open interval `within` of `edge`: its goal when there,
+    /// and one stop for each distinct *signature* among the pieces between consecutive cuts
+    /// (which of the [`context`](Planner::context) sets hold the piece): pieces with one
+    /// signature offer the other fingers the same next moves. The stop of a signature is the
+    /// point, a clearance inside its pieces, nearest to the span from `near.0` to `near.1` (the
+    /// finger's place and its goal; the piece's middle when neither is on this edge). A slide
+    /// (`from` given) skips the signature of the piece it starts in: going there changes nothing.
+    fn stops(
+        &mut self,
+        i: usize,
+        edge: usize,
+        within: Interval,
+        st: &[Stop; 3],
+        from: Option<f64>,
+    ) -> Vec<f64> {
+        let sets = self.context(i, edge, st);
+        let mut bounds = vec![within.lo];
+        for set in sets.iter() {
+            for iv in set {
+                for c in [iv.lo, iv.hi] {
+                    if within.contains(c) {
+                        bounds.push(c);
+                    }
+                }
+            }
+        }
+        bounds.push(within.hi);
+        bounds.sort_by(f64::total_cmp);
+        bounds.dedup_by(|a, b| (*a - *b).abs() <= 1e-12);
+        let signature = |s: f64| -> u64 {
+            sets.iter()
+                .enumerate()
+                .filter(|(_, set)| set.iter().any(|iv| iv.contains(s)))
+                .fold(0, |acc, (n, _)| acc | (1 << n))
+        };
+        let mut span: Vec<f64> = Vec::new();
+        if st[i].edge == edge {
+            span.push(st[i].s);
+        }
+        if self.goal[i].edge == edge {
+            span.push(self.goal[i].s);
+        }
+        let (lo, hi) = match span.as_slice() {
+            [] => (f64::NAN, f64::NAN),
+            _ => (
+                span.iter().copied().fold(f64::INFINITY, f64::min),
+                span.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            ),
+        };
+        let skip = from.map(signature);
+        // Per signature: the stop and its distance to the span.
+        let mut best: Vec<(u64, f64, f64)> = Vec::new();
+        for w in bounds.windows(2) {
+            let d = CLEARANCE.min(0.25 * (w[1] - w[0]));
+            if d <= 0.0 {
+                continue;
+            }
+            let (a, b) = (w[0] + d, w[1] - d);
+            let sig = signature(0.5 * (w[0] + w[1]));
+            if Some(sig) == skip {
+                continue;
+            }
+            let (t, dist) = if lo.is_nan() {
+                (0.5 * (a + b), 0.0)
+            } else {
+                let t = lo.max(a).min(hi.min(b).max(a));
+                let t = t.clamp(a, b);
+                (
+                    t,
+                    if t < lo {
+                        lo - t
+                    } else if t > hi {
+                        t - hi
+                    } else {
+                        0.0
+                    },
+                )
+            };
+            match best.iter_mut().find(|e| e.0 == sig) {
+                Some(e) if dist < e.2 => *e = (sig, t, dist),
+                Some(_) => {}
+                None => best.push((sig, t, dist)),
+            }
+        }
+        let mut out = Vec::new();
+        if self.goal[i].edge == edge && within.contains(self.goal[i].s) {
+            out.push(self.goal[i].s);
+        }
+        out.extend(best.into_iter().map(|e| e.1));
+        let mut seen: Vec<i64> = Vec::new();
+        out.retain(|&s| {
+            let q = key(&Stop { edge, s }).1;
+            let new = s > 0.0
+                && s < 1.0
+                && !seen.contains(&q)
+                && from.map(|f| key(&Stop { edge, s: f }).1) != Some(q);
+            seen.push(q);
+            new
+        });
+        out
+    }
+
+    /// Whether the two fingers other than `i` hold the object by themselves.
+    fn pair_holds(&mut self, i: usize, st: &[Stop; 3]) -> bool {
+        let [j, k] = others(i);
+        let at = (i, [key(&st[j]), key(&st[k])]);
+        if let Some(&v) = self.holds.get(&at) {
+            return v;
+        }
+        let c = self.contacts(st);
+        let v = self.verdict(&[c[j], c[k]]);
+        self.holds.insert(at, v);
+        v
+    }
+
+    fn edge_length(&self, edge: usize) -> f64 {
+        let e = &self.polygon.edges()[edge];
+        (e.b - e.a).norm()
+    }
+
+    /// The part of `within` on finger `i`'s side of the other fingers on the same edge: fingers
+    /// never pass through or land on each other.
+    fn clip(&self, i: usize, edge: usize, s: f64, within: Interval, st: &[Stop; 3]) -> Interval {
+        let mut out = within;
+        for j in others(i) {
+            if st[j].edge == edge {
+                if st[j].s > s {
+                    out.hi = out.hi.min(st[j].s);
+                } else {
+                    out.lo = out.lo.max(st[j].s);
+                }
+            }
+        }
+        out
+    }
+
+    /// The pieces of `within` free of the other fingers on `edge`.
+    fn free(&self, i: usize, edge: usize, within: Interval, st: &[Stop; 3]) -> Vec<Interval> {
+        let mut ends = vec![within.lo];
+        let mut inside: Vec<f64> = others(i)
+            .iter()
+            .filter(|&&j| st[j].edge == edge && within.contains(st[j].s))
+            .map(|&j| st[j].s)
+            .collect();
+        inside.sort_by(f64::total_cmp);
+        ends.extend(inside);
+        ends.push(within.hi);
+        ends.windows(2)
+            .filter(|w| w[1] > w[0])
+            .map(|w| Interval { lo: w[0], hi: w[1] })
+            .collect()
+    }
+
+    /// Every move (or lift and place) out of `st`, but of finger `last`: moving the finger that
+    /// moved last again is never needed (two slides in a row are one slide, since the others
+    /// and so the slide set are the same; a slide after a place could have been the place; a
+    /// lift after a slide could have lifted from where the slide began).
+    fn successors(&mut self, st: &[Stop; 3], last: Option<usize>) -> Vec<(Vec<Move>, [Stop; 3])> {
+        let mut out = Vec::new();
+        for i in 0..3 {
+            if last == Some(i) {
+                continue;
+            }
+            let here = st[i];
+            let slide = self.set(i, here.edge, Mode::Sliding(i), st);
+            if let Some(&within) = slide.iter().find(|iv| iv.contains(here.s)) {
+                let within = self.clip(i, here.edge, here.s, within, st);
+                let length = self.edge_length(here.edge);
+                for t in self.stops(i, here.edge, within, st, Some(here.s)) {
+                    if key(&Stop {
+                        edge: here.edge,
+                        s: t,
+                    }) == key(&here)
+                    {
+                        continue;
+                    }
+                    let to = Stop {
+                        edge: here.edge,
+                        s: t,
+                    };
+                    let mut next = *st;
+                    next[i] = to;
+                    let m = Move {
+                        kind: MoveKind::Slide,
+                        finger: i,
+                        from: here,
+                        to,
+                        swept: (t - here.s).abs() * length,
+                        interval: Some(within),
+                    };
+                    out.push((vec![m], next));
+                }
+            }
+            if !self.pair_holds(i, st) {
+                continue;
+            }
+            self.lifted = true;
+            for edge in 0..self.polygon.num_edges() {
+                let sets = self.set(i, edge, Mode::Static, st);
+                let free: Vec<Interval> = sets
+                    .iter()
+                    .flat_map(|&iv| self.free(i, edge, iv, st))
+                    .collect();
+                for within in free {
+                    for t in self.stops(i, edge, within, st, None) {
+                        let to = Stop { edge, s: t };
+                        if key(&to) == key(&here) {
+                            continue;
+                        }
+                        let mut next = *st;
+                        next[i] = to;
+                        let lift = Move {
+                            kind: MoveKind::Lift,
+                            finger: i,
+                            from: here,
+                            to: here,
+                            swept: 0.0,
+                            interval: None,
+                        };
+                        let place = Move {
+                            kind: MoveKind::Place,
+                            finger: i,
+                            from: here,
+                            to,
+                            swept: 0.0,
+                            interval: Some(within),
+                        };
+                        out.push((vec![lift, place], next));
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// The admissible count of moves still needed.
+    fn moves_needed(&self, st: &[Stop; 3]) -> usize {
+        (0..3)
+            .map(|f| {
+                if key(&st[f]) == key(&self.goal[f]) {
+                    0
+                } else if st[f].edge == self.goal[f].edge {
+                    1
+                } else {
+                    2
+                }
+            })
+            .sum()
+    }
+}
+
+/// A node of the search: its priority is (moves + moves still needed, swept length), then the
+/// deeper first.
+struct Open {
+    f: usize,
+    moves: usize,
+    swept: f64,
+    node: usize,
+}
+
+impl PartialEq for Open {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+impl Eq for Open {}
+impl PartialOrd for Open {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for Open {
+    fn cmp(&self, other: &Self) -> Ordering {
+        // Reversed: the heap pops the smallest.
+        other
+            .f
+            .cmp(&self.f)
+            .then(other.swept.total_cmp(&self.swept))
+            .then(self.moves.cmp(&other.moves))
+            .then(other.node.cmp(&self.node))
+    }
+}
+
+struct Node {
+    state: [Stop; 3],
+    parent: Option<usize>,
+    via: Vec<Move>,
+    moves: usize,
+    swept: f64,
+}
+
+/// Plans a regrasp (see the module's doc). Errors are bad input: a start contact or goal place
+/// that is invalid, or a frictional finger without a valid `mu`.
+pub fn plan(problem: &Problem) -> Result<Plan, RegionError> {
+    let polygon = problem.polygon;
+    let center = problem.center.unwrap_or_else(|| polygon.centroid());
+    // Validates the start contacts (edge, s, mu) with the messages every verb uses.
+    Grasp::new(polygon, Some(center), &problem.start)?;
+    for (f, g) in problem.goal.iter().enumerate() {
+        polygon
+            .edge(g.edge)
+            .and_then(|_| check_parameter(g.s))
+            .map_err(|source| RegionError::Goal {
+                finger: f + 1,
+                source,
+            })?;
+    }
+    let mut planner = Planner {
+        polygon,
+        center,
+        models: std::array::from_fn(|f| problem.start[f].model),
+        demand: problem.demand,
+        goal: problem.goal,
+        sweeper: Sweeper::new(),
+        sets: HashMap::new(),
+        contexts: HashMap::new(),
+        holds: HashMap::new(),
+        lifted: false,
+    };
+    let start: [Stop; 3] = std::array::from_fn(|f| Stop {
+        edge: problem.start[f].edge,
+        s: problem.start[f].s,
+    });
+    let fail = |reason: NoPlan, expanded: usize| Plan {
+        moves: Vec::new(),
+        states: vec![start],
+        swept: 0.0,
+        reason: Some(reason),
+        expanded,
+    };
+    if !planner.verdict(&planner.contacts(&start)) {
+        return Ok(fail(NoPlan::StartNotHeld, 0));
+    }
+    if !planner.verdict(&planner.contacts(&problem.goal)) {
+        return Ok(fail(NoPlan::GoalNotHeld, 0));
+    }
+    let goal_key = state_key(&problem.goal);
+    let mut nodes = vec![Node {
+        state: start,
+        parent: None,
+        via: Vec::new(),
+        moves: 0,
+        swept: 0.0,
+    }];
+    let mut best: HashMap<[Key; 3], (usize, f64)> = HashMap::new();
+    best.insert(state_key(&start), (0, 0.0));
+    let mut open = BinaryHeap::new();
+    open.push(Open {
+        f: planner.moves_needed(&start),
+        moves: 0,
+        swept: 0.0,
+        node: 0,
+    });
+    let mut closed: std::collections::HashSet<[Key; 3]> = std::collections::HashSet::new();
+    let mut expanded = 0;
+    while let Some(Open { node, .. }) = open.pop() {
+        let st = nodes[node].state;
+        let k = state_key(&st);
+        if !closed.insert(k) {
+            continue;
+        }
+        if k == goal_key {
+            return Ok(finish(&nodes, node, expanded));
+        }
+        expanded += 1;
+        if expanded > MAX_EXPANSIONS {
+            return Ok(fail(NoPlan::SearchLimit { expanded }, expanded));
+        }
+        let (moves, swept) = (nodes[node].moves, nodes[node].swept);
+        let last = nodes[node].via.last().map(|m| m.finger);
+        for (via, next) in planner.successors(&st, last) {
+            let nk = state_key(&next);
+            if closed.contains(&nk) {
+                continue;
+            }
+            let m = moves + via.len();
+            let f = m + planner.moves_needed(&next);
+            if f > problem.max_moves {
+                continue;
+            }
+            let w = swept + via.iter().map(|v| v.swept).sum::<f64>();
+            if let Some(&(bm, bw)) = best.get(&nk) {
+                if (bm, bw) <= (m, w) {
+                    continue;
+                }
+            }
+            best.insert(nk, (m, w));
+            nodes.push(Node {
+                state: next,
+                parent: Some(node),
+                via,
+                moves: m,
+                swept: w,
+            });
+            open.push(Open {
+                f,
+                moves: m,
+                swept: w,
+                node: nodes.len() - 1,
+            });
+        }
+    }
+    let reason = match (0..3).find(|&f| start[f].edge != problem.goal[f].edge) {
+        Some(f) if !planner.lifted => NoPlan::NoLift {
+            finger: f + 1,
+            from: start[f].edge,
+            to: problem.goal[f].edge,
+        },
+        None if !planner.lifted => NoPlan::Disconnected,
+        _ => NoPlan::TooManyMoves {
+            max_moves: problem.max_moves,
+        },
+    };
+    Ok(fail(reason, expanded))
+}
+
+fn finish(nodes: &[Node], last: usize, expanded: usize) -> Plan {
+    let mut chain = vec![last];
+    let mut n = last;
+    while let Some(p) = nodes[n].parent {
+        chain.push(p);
+        n = p;
+    }
+    chain.reverse();
+    let mut moves = Vec::new();
+    let mut states = vec![nodes[chain[0]].state];
+    for &n in &chain[1..] {
+        let mut st = states[states.len() - 1];
+        for m in &nodes[n].via {
+            st[m.finger] = m.to;
+            moves.push(*m);
+            states.push(st);
+        }
+    }
+    Plan {
+        swept: moves.iter().map(|m| m.swept).sum(),
+        moves,
+        states,
+        reason: None,
+        expanded,
+    }
+}

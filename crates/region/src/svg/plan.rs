@@ -1,0 +1,134 @@
+//! The storyboard of a regrasp plan: one panel for the start, then one per move.
+
+use super::canvas::{finger_colour, Canvas, Swatch};
+use crate::plan::{MoveKind, Plan, Stop};
+use polygrasp_geometry::{Point, Polygon, Vector};
+use svg::Document;
+
+/// Panels per row.
+const COLUMNS: usize = 4;
+
+/// Draws `plan` on `polygon`: the start, then each move in its own panel with the moving finger
+/// and what it sweeps highlighted (a slide's segment as a thick band with an arrow, a lift as a
+/// hollow finger and an arrow off the edge, a place as a dashed jump to the new contact). The
+/// goal's places are small grey rings in every panel.
+pub fn plan_figure(polygon: &Polygon, plan: &Plan, goal: &[Stop; 3], title: &str) -> Document {
+    let v = polygon.vertices();
+    let (lo, hi) = v
+        .iter()
+        .fold((v[0], v[0]), |(lo, hi), p| (lo.inf(p), hi.sup(p)));
+    let size = hi - lo;
+    let pad = 0.22 * size.x.max(size.y);
+    let cell = Vector::new(size.x + 2.0 * pad, size.y + 2.6 * pad);
+    let panels = plan.moves.len() + 1;
+    let cols = panels.min(COLUMNS);
+    let rows = panels.div_ceil(COLUMNS);
+    let world_lo = Point::new(lo.x - pad, hi.y + pad - rows as f64 * cell.y);
+    let world_hi = Point::new(lo.x - pad + cols as f64 * cell.x, hi.y + pad);
+    let mut c = Canvas::new(world_lo, world_hi, 260.0 * cols as f64, 56.0, 50.0);
+    let px = 1.0 / c.scale();
+    let point = |s: &Stop| polygon.edges()[s.edge].point_at(s.s);
+    for panel in 0..panels {
+        let shift = Vector::new(
+            (panel % COLUMNS) as f64 * cell.x,
+            -((panel / COLUMNS) as f64) * cell.y,
+        );
+        let at = |p: Point| p + shift;
+        let moved: Vec<Point> = v.iter().map(|p| at(*p)).collect();
+        c.polygon(&moved, "#f3f3f1", "#333", 1.4);
+        for g in goal {
+            c.dot(&at(point(g)), 5.5, "none", "#999");
+        }
+        let before = plan.states[panel.saturating_sub(1)];
+        let step = panel.checked_sub(1).map(|k| plan.moves[k]);
+        for (f, s) in before.iter().enumerate() {
+            if step.is_some_and(|m| m.finger == f) {
+                continue;
+            }
+            finger(&mut c, polygon, f, &at(point(s)), s, false, px);
+        }
+        let caption: (String, String) = match step {
+            None => ("start".to_string(), String::new()),
+            Some(m) => {
+                let (from, to) = (at(point(&m.from)), at(point(&m.to)));
+                let e = &polygon.edges()[m.to.edge];
+                let colour = finger_colour(m.finger);
+                match m.kind {
+                    MoveKind::Slide => {
+                        let inset = e.normal * (7.0 * px);
+                        c.line(&(from + inset), &(to + inset), colour, 6.0, "");
+                        c.arrow(&(from + inset * 2.2), &(to + inset * 2.2), colour, 1.4, 8.0);
+                        finger(&mut c, polygon, m.finger, &from, &m.from, true, px);
+                        finger(&mut c, polygon, m.finger, &to, &m.to, false, px);
+                    }
+                    MoveKind::Lift => {
+                        let out = polygon.edges()[m.from.edge].normal * (-28.0 * px);
+                        c.arrow(&from, &(from + out), colour, 1.6, 8.0);
+                        finger(&mut c, polygon, m.finger, &from, &m.from, true, px);
+                    }
+                    MoveKind::Place => {
+                        c.line(&from, &to, colour, 1.4, "4 3");
+                        finger(&mut c, polygon, m.finger, &from, &m.from, true, px);
+                        finger(&mut c, polygon, m.finger, &to, &m.to, false, px);
+                    }
+                }
+                (
+                    format!("{}. {} finger {}", panel, m.kind.as_str(), m.finger + 1),
+                    match m.kind {
+                        MoveKind::Slide => format!(
+                            "e{}: s {:.3} to {:.3}, length {:.3}",
+                            m.from.edge, m.from.s, m.to.s, m.swept
+                        ),
+                        MoveKind::Lift => format!("off e{} at s {:.3}", m.from.edge, m.from.s),
+                        MoveKind::Place => format!("on e{} at s {:.3}", m.to.edge, m.to.s),
+                    },
+                )
+            }
+        };
+        let label = Point::new(lo.x - pad + 0.5 * cell.x, lo.y - 1.3 * pad) + shift;
+        c.text(&label, (0.0, 0.0), &caption.0, 12.0, "#222", "middle");
+        c.text(&label, (0.0, 15.0), &caption.1, 11.0, "#555", "middle");
+    }
+    c.legend(
+        0,
+        0,
+        "#999",
+        Swatch::Dot,
+        "goal places: grey rings; a hollow dot is where the moving finger was",
+    );
+    let subtitle = if plan.found() {
+        format!(
+            "regrasp plan: {} moves, swept length {:.4}; closure kept at every instant",
+            plan.moves.len(),
+            plan.swept
+        )
+    } else {
+        format!(
+            "no plan: {}",
+            plan.reason
+                .as_ref()
+                .map_or(String::new(), |r| r.to_string())
+        )
+    };
+    c.finish(title, &subtitle)
+}
+
+/// A finger: a dot at its contact (hollow where it was or is lifted) and its number outside.
+fn finger(c: &mut Canvas, polygon: &Polygon, f: usize, p: &Point, s: &Stop, hollow: bool, px: f64) {
+    let colour = finger_colour(f);
+    if hollow {
+        // Where the finger was: no number, the filled dot carries it.
+        c.dot(p, 4.0, "#fff", colour);
+        return;
+    }
+    c.dot(p, 4.5, colour, "#fff");
+    let out = p - polygon.edges()[s.edge].normal * (14.0 * px);
+    c.text(
+        &out,
+        (0.0, 4.0),
+        &format!("{}", f + 1),
+        12.0,
+        colour,
+        "middle",
+    );
+}

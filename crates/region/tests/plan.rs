@@ -1,0 +1,368 @@
+//! Regrasp plans: every move re-checked densely and independently with the hull test (not the
+//! sweeps the planner uses), plans whose shortest length is known by hand, the reasons for no
+//! plan, and invariance under rigid motion, scaling and relabelling the fingers.
+
+use polygrasp_closure::geometry::{Point, Polygon};
+use polygrasp_closure::hull::{verdict, HULL_TOL};
+use polygrasp_closure::{Contact, ContactModel, Demand, Grasp, Verdict};
+use polygrasp_region::plan::{plan, MoveKind, NoPlan, Plan, Problem, Stop, DEFAULT_MAX_MOVES};
+
+/// Points per unit of edge parameter at which a slide is re-checked.
+const DENSITY: f64 = 4000.0;
+
+fn square() -> Polygon {
+    Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap()
+}
+
+fn hexagon() -> Polygon {
+    let v: Vec<[f64; 2]> = (0..6)
+        .map(|i| {
+            let t = i as f64 * std::f64::consts::PI / 3.0;
+            [t.cos(), t.sin()]
+        })
+        .collect();
+    Polygon::from_coords(&v).unwrap()
+}
+
+fn stops(places: [(usize, f64); 3]) -> [Stop; 3] {
+    places.map(|(edge, s)| Stop { edge, s })
+}
+
+fn frictional(places: [(usize, f64); 3], mu: f64) -> [Contact; 3] {
+    places.map(|(e, s)| Contact::frictional(e, s, mu))
+}
+
+fn solve(polygon: &Polygon, start: [Contact; 3], goal: [Stop; 3]) -> Plan {
+    solve_with(polygon, start, goal, None, DEFAULT_MAX_MOVES)
+}
+
+fn solve_with(
+    polygon: &Polygon,
+    start: [Contact; 3],
+    goal: [Stop; 3],
+    demand: Option<Demand>,
+    max_moves: usize,
+) -> Plan {
+    plan(&Problem {
+        polygon,
+        center: None,
+        start,
+        goal,
+        demand,
+        max_moves,
+    })
+    .unwrap()
+}
+
+fn holds(polygon: &Polygon, contacts: &[Contact], demand: Option<Demand>) -> bool {
+    let g = Grasp::new(polygon, None, contacts)
+        .unwrap()
+        .with_demand(demand);
+    verdict(&g, HULL_TOL) == Verdict::Closure
+}
+
+/// Re-checks a plan move by move, independently of the planner: the places chain from the start
+/// to the goal; a slide stays on its edge, never passes another finger, and holds (the sliding
+/// finger frictionless) at both ends and at `DENSITY` points per unit of `s` between them; a
+/// lift leaves two fingers that hold by themselves and is followed by the place of the same
+/// finger; a place restores a three-finger hold. Returns the swept length recomputed.
+fn recheck(
+    polygon: &Polygon,
+    start: &[Contact; 3],
+    goal: &[Stop; 3],
+    demand: Option<Demand>,
+    p: &Plan,
+) -> f64 {
+    assert!(p.found(), "no plan: {:?}", p.reason);
+    let models: [ContactModel; 3] = start.map(|c| c.model);
+    let contacts = |st: &[Stop; 3]| -> Vec<Contact> {
+        (0..3)
+            .map(|f| Contact {
+                edge: st[f].edge,
+                s: st[f].s,
+                model: models[f],
+            })
+            .collect()
+    };
+    let mut st: [Stop; 3] = start.map(|c| Stop {
+        edge: c.edge,
+        s: c.s,
+    });
+    assert!(holds(polygon, &contacts(&st), demand));
+    assert_eq!(p.states.len(), p.moves.len() + 1);
+    let mut swept = 0.0;
+    for (n, m) in p.moves.iter().enumerate() {
+        assert_eq!(m.from, st[m.finger], "move {n} starts where the finger is");
+        match m.kind {
+            MoveKind::Slide => {
+                assert_eq!(m.from.edge, m.to.edge);
+                let e = &polygon.edges()[m.from.edge];
+                let (lo, hi) = (m.from.s.min(m.to.s), m.from.s.max(m.to.s));
+                for (f, other) in st.iter().enumerate() {
+                    if f != m.finger && other.edge == m.from.edge {
+                        assert!(
+                            !(lo..=hi).contains(&other.s),
+                            "move {n} passes finger {}",
+                            f + 1
+                        );
+                    }
+                }
+                let samples = ((hi - lo) * DENSITY).ceil() as usize + 1;
+                for k in 0..=samples {
+                    let s = lo + (hi - lo) * k as f64 / samples as f64;
+                    let mut c = contacts(&st);
+                    c[m.finger].s = s;
+                    c[m.finger].model = ContactModel::Frictionless;
+                    assert!(holds(polygon, &c, demand), "move {n}: no hold at s = {s}");
+                }
+                let length = (e.b - e.a).norm() * (hi - lo);
+                assert!((m.swept - length).abs() < 1e-12);
+                swept += length;
+            }
+            MoveKind::Lift => {
+                assert_eq!(m.to, m.from);
+                let next = p.moves.get(n + 1).expect("a lift is followed by a place");
+                assert_eq!((next.kind, next.finger), (MoveKind::Place, m.finger));
+                let c = contacts(&st);
+                let pair: Vec<Contact> = (0..3).filter(|&f| f != m.finger).map(|f| c[f]).collect();
+                assert!(
+                    holds(polygon, &pair, demand),
+                    "move {n}: the other two do not hold"
+                );
+                assert_eq!(m.swept, 0.0);
+            }
+            MoveKind::Place => {
+                assert_eq!(p.moves[n - 1].kind, MoveKind::Lift);
+                let mut next = st;
+                next[m.finger] = m.to;
+                assert!(
+                    holds(polygon, &contacts(&next), demand),
+                    "move {n}: the place does not hold"
+                );
+            }
+        }
+        st[m.finger] = m.to;
+        assert_eq!(p.states[n + 1], st);
+    }
+    assert_eq!(&st, goal);
+    assert!((p.swept - swept).abs() < 1e-12);
+    swept
+}
+
+/// The shipped hexagon grasp (`assets/grasps/hexagon-three.json`: fingers at the middles of
+/// edges 0, 2, 4, mu 0.4) to other places on the same edges. Each finger must move, so at least
+/// three moves; with three, each moves once and, staying on its edge, by a slide (a lift and
+/// its place are two moves), so the swept length is at least the sum of |ds| L with L = 1:
+/// 0.3 + 0.3 + 0.2 = 0.8. The planner meets both bounds.
+#[test]
+fn the_hexagon_grasp_slides_each_finger_once() {
+    let hex = hexagon();
+    let start = frictional([(0, 0.5), (2, 0.5), (4, 0.5)], 0.4);
+    let goal = stops([(0, 0.2), (2, 0.8), (4, 0.3)]);
+    let p = solve(&hex, start, goal);
+    assert_eq!(p.moves.len(), 3);
+    assert!(p.moves.iter().all(|m| m.kind == MoveKind::Slide));
+    let swept = recheck(&hex, &start, &goal, None, &p);
+    assert!((swept - 0.8).abs() < 1e-9, "{swept}");
+}
+
+/// Fingers on opposite hexagon edges 0 and 3 hold by themselves when their connecting line lies
+/// in both cones (here it is the common normal), so the third finger can be lifted and placed.
+/// Moving finger 3 from edge 1 to edge 5 takes a lift and a place (two moves, none fewer: a
+/// slide never leaves its edge) and sweeps nothing.
+#[test]
+fn a_lift_and_a_place_move_a_finger_to_another_edge() {
+    let hex = hexagon();
+    let start = frictional([(0, 0.5), (3, 0.5), (1, 0.5)], 0.4);
+    let goal = stops([(0, 0.5), (3, 0.5), (5, 0.5)]);
+    let p = solve(&hex, start, goal);
+    let kinds: Vec<MoveKind> = p.moves.iter().map(|m| m.kind).collect();
+    assert_eq!(kinds, [MoveKind::Lift, MoveKind::Place]);
+    assert_eq!(recheck(&hex, &start, &goal, None, &p), 0.0);
+}
+
+/// Two fingers must change edges, so at least four moves. Finger 2 (edge 3) can be lifted only
+/// while fingers 1 and 3 hold, which on the hexagon with mu 0.4 needs them on opposite edges
+/// (normals 60 degrees from anti-parallel leave no line inside both 21.8-degree cones): finger 3
+/// must first reach edge 3 (opposite finger 1's edge 0), which its own lift allows since 1 and 2
+/// hold. Four moves, and with max_moves 3 there is no plan.
+#[test]
+fn two_fingers_change_edges_in_four_moves_and_not_in_three() {
+    let hex = hexagon();
+    let start = frictional([(0, 0.5), (3, 0.5), (1, 0.5)], 0.4);
+    let goal = stops([(0, 0.5), (4, 0.5), (3, 0.3)]);
+    let p = solve(&hex, start, goal);
+    assert_eq!(p.moves.len(), 4, "{:?}", p.moves);
+    assert_eq!((p.moves[0].kind, p.moves[0].finger), (MoveKind::Lift, 2));
+    recheck(&hex, &start, &goal, None, &p);
+    let none = solve_with(&hex, start, goal, None, 3);
+    assert_eq!(none.reason, Some(NoPlan::TooManyMoves { max_moves: 3 }));
+    assert!(none.moves.is_empty());
+}
+
+/// The square with three frictional fingers (mu 0.5) at the bottom (x = 0.4), right (y = 0.5)
+/// and top (x = 0.5); finger 1 should go to x = 0.6, the others stay. Fewer than three moves
+/// cannot do it: a move of finger 2 or 3 must be undone by another, so a plan of one or two moves
+/// moves finger 1 alone, by one slide (two in a row are one), which fails on the way (finger 1
+/// frictionless at x = 0.5 does not hold: checked below), or by a lift and a place, which needs
+/// fingers 2 and 3, on adjacent sides, to hold by themselves (they do not: checked below). The
+/// planner moves finger 2 out of the way, slides finger 1, and moves finger 2 back: three.
+#[test]
+fn a_detour_makes_room_for_a_slide() {
+    let sq = square();
+    let start = frictional([(0, 0.4), (1, 0.5), (2, 0.5)], 0.5);
+    let goal = stops([(0, 0.6), (1, 0.5), (2, 0.5)]);
+    let p = solve(&sq, start, goal);
+    assert_eq!(p.moves.len(), 3, "{:?}", p.moves);
+    assert_eq!(p.moves[0].finger, p.moves[2].finger);
+    assert_eq!(p.moves[1].finger, 0);
+    recheck(&sq, &start, &goal, None, &p);
+    let mut c = start.to_vec();
+    c[0] = Contact::frictionless(0, 0.5);
+    assert!(!holds(&sq, &c, None));
+    assert!(!holds(&sq, &start[1..], None));
+}
+
+#[test]
+fn the_start_is_a_plan_of_no_moves() {
+    let hex = hexagon();
+    let start = frictional([(0, 0.5), (2, 0.5), (4, 0.5)], 0.4);
+    let p = solve(&hex, start, stops([(0, 0.5), (2, 0.5), (4, 0.5)]));
+    assert!(p.found());
+    assert!(p.moves.is_empty());
+    assert_eq!(p.swept, 0.0);
+}
+
+/// Why there is no plan: the goal or the start without closure, and a finger that must change
+/// edges on an object where, from the start's edges, no two fingers ever hold (hexagon edges 0,
+/// 2, 4 are pairwise 120 degrees apart: no line lies in two 21.8-degree cones).
+#[test]
+fn no_plan_says_why() {
+    let hex = hexagon();
+    let start = frictional([(0, 0.5), (2, 0.5), (4, 0.5)], 0.4);
+    // Three fingers on edges 0, 1, 2 of the hexagon push into a half-plane: no closure.
+    let p = solve(&hex, start, stops([(0, 0.5), (1, 0.5), (2, 0.5)]));
+    assert_eq!(p.reason, Some(NoPlan::GoalNotHeld));
+    let bad = frictional([(0, 0.5), (1, 0.5), (2, 0.5)], 0.4);
+    let p = solve(&hex, bad, stops([(0, 0.5), (2, 0.5), (4, 0.5)]));
+    assert_eq!(p.reason, Some(NoPlan::StartNotHeld));
+    let p = solve(&hex, start, stops([(1, 0.5), (3, 0.5), (5, 0.5)]));
+    assert_eq!(
+        p.reason,
+        Some(NoPlan::NoLift {
+            finger: 1,
+            from: 0,
+            to: 1
+        })
+    );
+    assert!(p
+        .reason
+        .unwrap()
+        .to_string()
+        .contains("no two fingers hold"));
+}
+
+/// With a demand the plan keeps that wrench applied instead of closure. Two frictionless fingers
+/// under the square and a frictional one on its left side (mu 0.5) never have closure (nothing
+/// pushes left), but they apply (0.2, 1, 0): hold the object up against gravity and a push to
+/// the left. Sliding finger 1 from x = 0.3 to x = 0.2 keeps it (re-checked densely with the
+/// demand), and without the demand there is nothing to keep.
+#[test]
+fn a_plan_can_keep_a_wrench_instead_of_closure() {
+    let sq = square();
+    let start = [
+        Contact::frictionless(0, 0.3),
+        Contact::frictionless(0, 0.7),
+        Contact::frictional(3, 0.5, 0.5),
+    ];
+    let goal = stops([(0, 0.2), (0, 0.7), (3, 0.5)]);
+    let demand = Some(Demand {
+        fx: 0.2,
+        fy: 1.0,
+        mz: 0.0,
+    });
+    let p = solve_with(&sq, start, goal, demand, DEFAULT_MAX_MOVES);
+    assert_eq!(p.moves.len(), 1);
+    let swept = recheck(&sq, &start, &goal, demand, &p);
+    assert!((swept - 0.1).abs() < 1e-12);
+    let p = solve(&sq, start, goal);
+    assert_eq!(p.reason, Some(NoPlan::StartNotHeld));
+}
+
+/// Rigid motion and uniform scaling change no move and scale the swept length; relabelling the
+/// fingers relabels the moves and changes neither count nor length.
+#[test]
+fn plans_are_invariant_under_similarity_and_relabelling() {
+    let sq = square();
+    let start = frictional([(0, 0.4), (1, 0.5), (2, 0.5)], 0.5);
+    let goal = stops([(0, 0.6), (1, 0.5), (2, 0.5)]);
+    let base = solve(&sq, start, goal);
+    let (angle, scale, shift) = (0.7f64, 3.5, Point::new(-2.0, 5.0));
+    let moved: Vec<[f64; 2]> = sq
+        .vertices()
+        .iter()
+        .map(|p| {
+            let (c, s) = (angle.cos(), angle.sin());
+            [
+                scale * (c * p.x - s * p.y) + shift.x,
+                scale * (s * p.x + c * p.y) + shift.y,
+            ]
+        })
+        .collect();
+    let moved = Polygon::from_coords(&moved).unwrap();
+    let p = solve(&moved, start, goal);
+    assert_eq!(p.moves.len(), base.moves.len());
+    assert!((p.swept - scale * base.swept).abs() < 1e-9);
+    recheck(&moved, &start, &goal, None, &p);
+    // Fingers in the order 3, 1, 2.
+    let order = [2, 0, 1];
+    let start_r = order.map(|f| start[f]);
+    let goal_r = order.map(|f| goal[f]);
+    let p = solve(&sq, start_r, goal_r);
+    assert_eq!(p.moves.len(), base.moves.len());
+    assert!((p.swept - base.swept).abs() < 1e-9);
+    recheck(&sq, &start_r, &goal_r, None, &p);
+}
+
+/// Plans between random closure grasps on the hexagon, re-checked move by move.
+#[test]
+fn random_plans_recheck() {
+    let hex = hexagon();
+    let mut seed = 0x2545_f491_4f6c_dd1du64;
+    let mut next = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut found = 0;
+    let mut tried = 0;
+    let mut attempts = 0;
+    while tried < 40 && attempts < 100_000 {
+        attempts += 1;
+        let edges = [(0, 2, 4), (0, 3, 1), (1, 4, 2), (0, 3, 2)][tried % 4];
+        let pick = |e, next: &mut dyn FnMut() -> f64| (e, 0.1 + 0.8 * next());
+        let places = [
+            pick(edges.0, &mut next),
+            pick(edges.1, &mut next),
+            pick(edges.2, &mut next),
+        ];
+        let start = frictional(places, 0.4);
+        let goal_places = [
+            pick(edges.0, &mut next),
+            pick(edges.1, &mut next),
+            pick(edges.2, &mut next),
+        ];
+        let goal = stops(goal_places);
+        if !holds(&hex, &start, None) || !holds(&hex, &frictional(goal_places, 0.4), None) {
+            continue;
+        }
+        tried += 1;
+        let p = solve(&hex, start, goal);
+        if p.found() {
+            found += 1;
+            recheck(&hex, &start, &goal, None, &p);
+        }
+    }
+    assert!(found >= 20, "{found} of 40");
+}
