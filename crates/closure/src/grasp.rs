@@ -214,13 +214,52 @@ impl Grasp {
     /// With a [`Demand`] `w`, `-w` follows the contacts' wrenches, in the same frame.
     pub fn primitive_wrenches_about(&self, origin: &Point, scale: f64) -> WrenchSet {
         let mut set = self.contact_wrenches_about(origin, scale);
-        if let Some(d) = self.demand {
+        if let Some(w) = self.demand_about(origin, scale) {
+            set.push(w);
+        }
+        set
+    }
+
+    /// [`primitive_wrenches_about`](Grasp::primitive_wrenches_about) scaled to unit length in
+    /// the same pass: what the hull test decides on.
+    pub fn unit_wrenches_about(&self, origin: &Point, scale: f64) -> WrenchSet {
+        let mut set = WrenchSet::new();
+        self.unit_wrenches_into(origin, scale, &mut set);
+        set
+    }
+
+    /// [`unit_wrenches_about`](Grasp::unit_wrenches_about) into a set the caller owns (cleared
+    /// first): the hot path, with no set moved on return.
+    pub fn unit_wrenches_into(&self, origin: &Point, scale: f64, set: &mut WrenchSet) {
+        set.clear();
+        let unit = |w: Wrench| {
+            let n = w.norm();
+            if n > 0.0 {
+                w * (1.0 / n)
+            } else {
+                w
+            }
+        };
+        for c in &self.contacts {
+            let r = c.point - origin;
+            let (forces, k) = c.primitive_forces();
+            for f in &forces[..k] {
+                set.push(unit(Wrench::new(f.x, f.y, cross(&r, f) / scale)));
+            }
+        }
+        if let Some(w) = self.demand_about(origin, scale) {
+            set.push(unit(w));
+        }
+    }
+
+    /// The negated demand as a wrench about `origin`, divided by `scale`.
+    fn demand_about(&self, origin: &Point, scale: f64) -> Option<Wrench> {
+        self.demand.map(|d| {
             // The moment about `origin` of `(f, m)` given about the center: `m + (c - o) x f`.
             let f = Vector::new(d.fx, d.fy);
             let m = d.mz + cross(&(self.center - origin), &f);
-            set.push(-Wrench::new(f.x, f.y, m / scale));
-        }
-        set
+            -Wrench::new(f.x, f.y, m / scale)
+        })
     }
 
     fn contact_wrenches_about(&self, origin: &Point, scale: f64) -> WrenchSet {
@@ -246,11 +285,14 @@ impl Grasp {
                 .fold(Vector::zeros(), |acc, c| acc + c.point.coords)
                 / n,
         );
+        // One square root: the largest squared distance first (sqrt is monotone and correctly
+        // rounded, so this is the largest distance exactly).
         let scale = self
             .contacts
             .iter()
-            .map(|c| (c.point - origin).norm())
-            .fold(0.0, f64::max);
+            .map(|c| (c.point - origin).norm_squared())
+            .fold(0.0, f64::max)
+            .sqrt();
         if scale > 0.0 && scale.is_finite() {
             (origin, scale)
         } else {

@@ -103,6 +103,9 @@ fn exact_det(a: &Wrench, b: &Wrench, c: &Wrench, d: f64) -> f64 {
 /// The wrenches must be scaled to unit length (see
 /// [`WrenchSet::normalized`](crate::WrenchSet::normalized)): the sign filter assumes it.
 pub fn decide(unit: &[Wrench], tol: f64) -> Verdict {
+    if let Some(v) = decide_firm(unit, tol) {
+        return v;
+    }
     let verdict = decide_with(
         unit.len(),
         |j, k, l| {
@@ -115,6 +118,99 @@ pub fn decide(unit: &[Wrench], tol: f64) -> Verdict {
         Some(v) => v,
         None => planar(unit, tol),
     }
+}
+
+/// The most wrenches [`decide_firm`] handles (four frictional contacts): `C(8, 3) = 56`
+/// determinants fit one `u64` of signs.
+const FIRM_MAX: usize = 8;
+
+/// `C(n, 2)` and `C(n, 3)` for `n < FIRM_MAX`: the combinatorial number of a sorted triple
+/// `a < b < c` is `C(c, 3) + C(b, 2) + a`, a dense index from 0.
+const C2: [usize; FIRM_MAX] = [0, 0, 1, 3, 6, 10, 15, 21];
+const C3: [usize; FIRM_MAX] = [0, 0, 0, 1, 4, 10, 20, 35];
+
+/// For each pair `(j, k)`, `j < k < FIRM_MAX`, the sorted triples holding it: `same` those where
+/// `det(j, k, l)` equals the sorted triple's determinant (`l > k`, or `l < j`: an even
+/// permutation), `flip` those where it is its negative (`j < l < k`). Indexed `j * FIRM_MAX + k`.
+/// A triple with an index `>= C(m, 3)` never occurs for `m` wrenches, so one table serves every
+/// `m`.
+const PAIR_MASKS: [(u64, u64); FIRM_MAX * FIRM_MAX] = pair_masks();
+
+const fn pair_masks() -> [(u64, u64); FIRM_MAX * FIRM_MAX] {
+    let mut out = [(0u64, 0u64); FIRM_MAX * FIRM_MAX];
+    let mut j = 0;
+    while j < FIRM_MAX {
+        let mut k = j + 1;
+        while k < FIRM_MAX {
+            let mut l = 0;
+            while l < FIRM_MAX {
+                if l != j && l != k {
+                    let (a, b, c, flip) = if l > k {
+                        (j, k, l, false)
+                    } else if l > j {
+                        (j, l, k, true)
+                    } else {
+                        (l, j, k, false)
+                    };
+                    let bit = 1u64 << (C3[c] + C2[b] + a);
+                    if flip {
+                        out[j * FIRM_MAX + k].1 |= bit;
+                    } else {
+                        out[j * FIRM_MAX + k].0 |= bit;
+                    }
+                }
+                l += 1;
+            }
+            k += 1;
+        }
+        j += 1;
+    }
+    out
+}
+
+/// The common case of [`decide`], fast: from 4 to [`FIRM_MAX`] wrenches whose every determinant
+/// is beyond `tol` (and so beyond [`SIGN_FILTER`]: its float sign is exact). Each of the
+/// `C(m, 3)` determinants is computed once, as `w_a . (w_b x w_c)` with one cross product per
+/// `(b, c)`, its sign kept as a bit; a pair `(j, k)` then has both signs when
+/// `(pos & same) | (neg & flip)` and `(neg & same) | (pos & flip)` are both nonzero. With no
+/// determinant in the band the verdict of [`decide_with`] is exactly this: closure when every
+/// pair has both signs, else a firm facet. `None` when some determinant is in the band (the
+/// full test decides).
+#[inline]
+fn decide_firm(unit: &[Wrench], tol: f64) -> Option<Verdict> {
+    let m = unit.len();
+    if !(4..=FIRM_MAX).contains(&m) || tol < SIGN_FILTER {
+        return None;
+    }
+    let (mut pos, mut neg) = (0u64, 0u64);
+    let mut t = 0;
+    let mut weak = false;
+    for c in 2..m {
+        for b in 1..c {
+            let bc = unit[b].cross(&unit[c]);
+            for w in &unit[..b] {
+                let d = w.dot(&bc);
+                weak |= d.abs() <= tol;
+                pos |= u64::from(d > 0.0) << t;
+                neg |= u64::from(d < 0.0) << t;
+                t += 1;
+            }
+        }
+    }
+    if weak {
+        return None;
+    }
+    for j in 0..m {
+        for k in j + 1..m {
+            let (same, flip) = PAIR_MASKS[j * FIRM_MAX + k];
+            let has_pos = (pos & same) | (neg & flip) != 0;
+            let has_neg = (neg & same) | (pos & flip) != 0;
+            if !(has_pos && has_neg) {
+                return Some(Verdict::NoClosure);
+            }
+        }
+    }
+    Some(Verdict::Closure)
 }
 
 /// The decision of [`decide`] from a determinant oracle: `det(j, k, l)` must return
@@ -235,8 +331,10 @@ pub const BOUNDARY_STEP: f64 = 1e-9;
 pub fn verdict(grasp: &crate::Grasp, tol: f64) -> Verdict {
     // Decided in the grasp's local frame (same signs as about the center, better rounding).
     let (origin, scale) = grasp.local_frame();
-    let unit = |g: &crate::Grasp| g.primitive_wrenches_about(&origin, scale).normalized();
-    let first = decide(unit(grasp).as_slice(), tol);
+    let unit = |g: &crate::Grasp| g.unit_wrenches_about(&origin, scale);
+    let mut set = crate::WrenchSet::new();
+    grasp.unit_wrenches_into(&origin, scale, &mut set);
+    let first = decide(set.as_slice(), tol);
     if first != Verdict::Boundary {
         return first;
     }

@@ -28,6 +28,13 @@ impl WrenchSet {
         }
     }
 
+    /// Empties the set (keeping any heap buffer).
+    #[inline]
+    pub fn clear(&mut self) {
+        self.len = 0;
+        self.heap.clear();
+    }
+
     /// Appends a wrench.
     #[inline]
     pub fn push(&mut self, w: Wrench) {
@@ -53,14 +60,20 @@ impl WrenchSet {
     }
 
     /// The same wrenches scaled to unit length (a positive scaling changes no positive span),
-    /// the form the closure decision works on. Zero wrenches stay zero.
-    pub fn normalized(&self) -> WrenchSet {
-        let mut out = WrenchSet::new();
-        for w in self.as_slice() {
+    /// the form the closure decision works on, in place. Zero wrenches stay zero.
+    pub fn normalized(mut self) -> WrenchSet {
+        let slice: &mut [Wrench] = if self.len <= WrenchSet::INLINE {
+            &mut self.inline[..self.len]
+        } else {
+            &mut self.heap
+        };
+        for w in slice {
             let n = w.norm();
-            out.push(if n > 0.0 { w / n } else { *w });
+            if n > 0.0 {
+                *w *= 1.0 / n;
+            }
         }
-        out
+        self
     }
 }
 

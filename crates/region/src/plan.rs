@@ -12,6 +12,9 @@
 //!   passes), then **place** it anywhere, on any edge, where the three have closure again with its
 //!   own model. A lift and its place are two moves.
 //!
+//! Fingers are points that never pass through or land on each other: a slide stops short of
+//! another finger on its edge, and a place keeps off the others.
+//!
 //! With a [`Demand`] every instant must apply that wrench instead of having closure (one more
 //! primitive wrench, see [`Demand`]); everything else is the same.
 //!
@@ -27,7 +30,12 @@
 //! its two ends, the stops nearest to where a finger comes from and goes to. The search is A* on
 //! (moves, swept length) with the admissible count of moves still needed (one for a finger on its
 //! goal's edge, two for a finger that must change edges), so the first plan it completes is
-//! optimal over that graph. Intervals and cuts are exact; only the stops are chosen.
+//! optimal over that graph. Intervals and cuts are exact; only the stops are chosen. The finger
+//! that moved last is not moved next (see [`Planner::successors`]): that loses no plan.
+//!
+//! What this does not promise: a detour whose use appears only after a chain of several other
+//! moves (a stop that matters for a finger two moves later, not the next) may be missed, since
+//! the cuts are taken with the others where they are or at their goals.
 
 use crate::sweep::Sweeper;
 use crate::{Interval, RegionError};
@@ -95,7 +103,8 @@ pub struct Move {
     pub swept: f64,
     /// The exact open interval that licenses the move: for a slide, the interval of the finger's
     /// frictionless slide set holding the whole segment; for a place, the interval of the closure
-    /// set (the finger's own model) holding the new contact; `None` for a lift.
+    /// set (the finger's own model) holding the new contact; either cut short at another finger
+    /// on the same edge, which no finger passes or lands on. `None` for a lift.
     pub interval: Option<Interval>,
 }
 

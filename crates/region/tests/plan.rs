@@ -366,3 +366,180 @@ fn random_plans_recheck() {
     }
     assert!(found >= 20, "{found} of 40");
 }
+
+/// The fewest moves by breadth-first search over a grid of `grid` places per edge (`(k + 0.37) /
+/// grid`: off the symmetric places where, on the square, one finger would sit exactly on the
+/// boundary of another's set and rounding alone would decide), every move validated exactly: a slide by the exact slide set (the sweep),
+/// a lift by the hull test on the other two, a place by the hull test on the three; no finger
+/// passes or lands on another. `None` when none within `max_moves`.
+fn grid_moves(
+    polygon: &Polygon,
+    models: [ContactModel; 3],
+    start: [(usize, usize); 3],
+    goal: [(usize, usize); 3],
+    grid: usize,
+    max_moves: usize,
+) -> Option<usize> {
+    use polygrasp_region::sweep::Sweeper;
+    use std::collections::HashMap;
+    type State = [(usize, usize); 3];
+    let at = |k: usize| (k as f64 + 0.37) / grid as f64;
+    let contacts = |st: &State| -> Vec<Contact> {
+        (0..3)
+            .map(|f| Contact {
+                edge: st[f].0,
+                s: at(st[f].1),
+                model: models[f],
+            })
+            .collect()
+    };
+    let mut best: HashMap<State, usize> = HashMap::from([(start, 0)]);
+    // Buckets by move count: a lift and its place are two moves.
+    let mut buckets: Vec<Vec<State>> = vec![Vec::new(); max_moves + 3];
+    buckets[0].push(start);
+    let mut sweeper = Sweeper::new();
+    for d in 0..=max_moves {
+        for st in std::mem::take(&mut buckets[d]) {
+            if best[&st] != d {
+                continue;
+            }
+            if st == goal {
+                return Some(d);
+            }
+            if d == max_moves {
+                continue;
+            }
+            let mut reach = |next: State, cost: usize, buckets: &mut Vec<Vec<State>>| {
+                if d + cost <= max_moves && best.get(&next).is_none_or(|&b| b > d + cost) {
+                    best.insert(next, d + cost);
+                    buckets[d + cost].push(next);
+                }
+            };
+            for i in 0..3 {
+                let mut c = contacts(&st);
+                c[i].model = ContactModel::Frictionless;
+                let mut g = Grasp::new(polygon, None, &c).unwrap();
+                let set = sweeper.closure_set(&mut g, i).intervals;
+                let from = at(st[i].1);
+                if let Some(iv) = set.iter().find(|iv| iv.contains(from)) {
+                    for k in 0..grid {
+                        let (lo, hi) = (from.min(at(k)), from.max(at(k)));
+                        let blocked = (0..3).any(|j| {
+                            j != i && st[j].0 == st[i].0 && (lo..=hi).contains(&at(st[j].1))
+                        });
+                        if k != st[i].1 && iv.contains(at(k)) && !blocked {
+                            let mut next = st;
+                            next[i].1 = k;
+                            reach(next, 1, &mut buckets);
+                        }
+                    }
+                }
+                let all = contacts(&st);
+                let pair: Vec<Contact> = (0..3).filter(|&f| f != i).map(|f| all[f]).collect();
+                if d + 2 > max_moves || !holds(polygon, &pair, None) {
+                    continue;
+                }
+                for e in 0..polygon.num_edges() {
+                    for k in 0..grid {
+                        let mut next = st;
+                        next[i] = (e, k);
+                        let taken = (0..3).any(|j| j != i && st[j] == (e, k));
+                        if next != st && !taken && holds(polygon, &contacts(&next), None) {
+                            reach(next, 2, &mut buckets);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    None
+}
+
+/// The planner never needs more moves than a breadth-first search over a grid of places (whose
+/// plans are valid continuous plans too), on random problems on the square and the L-shape with
+/// mixed models; and whatever it returns re-checks.
+#[test]
+fn never_more_moves_than_a_grid_search() {
+    const GRID: usize = 8;
+    const MAX_MOVES: usize = 5;
+    const PROBLEMS: usize = 40;
+    let objects = [
+        square(),
+        Polygon::from_coords(&[
+            [0.0, 0.0],
+            [2.0, 0.0],
+            [2.0, 1.0],
+            [1.0, 1.0],
+            [1.0, 2.0],
+            [0.0, 2.0],
+        ])
+        .unwrap(),
+    ];
+    let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+    let mut next = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        seed
+    };
+    let (mut solved, mut compared) = (0, 0);
+    while compared < PROBLEMS {
+        let polygon = &objects[compared % objects.len()];
+        let n = polygon.num_edges() as u64;
+        let mu = [0.3, 0.5, 1.0][(next() % 3) as usize];
+        let models: [ContactModel; 3] = std::array::from_fn(|_| {
+            if next() % 4 == 0 {
+                ContactModel::Frictionless
+            } else {
+                ContactModel::Frictional { mu }
+            }
+        });
+        let start: [(usize, usize); 3] =
+            std::array::from_fn(|_| ((next() % n) as usize, (next() % GRID as u64) as usize));
+        let mut goal: [(usize, usize); 3] =
+            std::array::from_fn(|_| ((next() % n) as usize, (next() % GRID as u64) as usize));
+        for f in 0..3 {
+            // Mostly the same edges: plans within reach of the move bound.
+            if next() % 10 < 7 {
+                goal[f].0 = start[f].0;
+            }
+        }
+        let at = |k: usize| (k as f64 + 0.37) / GRID as f64;
+        let place = |st: &[(usize, usize); 3]| -> [Contact; 3] {
+            std::array::from_fn(|f| Contact {
+                edge: st[f].0,
+                s: at(st[f].1),
+                model: models[f],
+            })
+        };
+        let distinct =
+            |st: &[(usize, usize); 3]| st[0] != st[1] && st[1] != st[2] && st[0] != st[2];
+        if !(distinct(&start)
+            && distinct(&goal)
+            && holds(polygon, &place(&start), None)
+            && holds(polygon, &place(&goal), None))
+        {
+            continue;
+        }
+        compared += 1;
+        let start_c = place(&start);
+        let goal_s: [Stop; 3] = std::array::from_fn(|f| Stop {
+            edge: goal[f].0,
+            s: at(goal[f].1),
+        });
+        let p = solve_with(polygon, start_c, goal_s, None, MAX_MOVES);
+        let grid = grid_moves(polygon, models, start, goal, GRID, MAX_MOVES);
+        if let Some(g) = grid {
+            assert!(p.found(), "the grid finds {g} moves, the planner none: {start:?} -> {goal:?} on {} edges, {models:?}: {:?}", polygon.num_edges(), p.reason);
+            assert!(p.moves.len() <= g, "grid {g} < planner {}", p.moves.len());
+        }
+        if p.found() {
+            solved += 1;
+            recheck(polygon, &start_c, &goal_s, None, &p);
+        }
+    }
+    assert!(
+        solved >= PROBLEMS / 4,
+        "only {solved} of {PROBLEMS} problems had plans"
+    );
+}
