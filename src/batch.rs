@@ -1,7 +1,7 @@
 //! `batch`: NDJSON scenes in, one result line per input line out, in input order.
 //!
-//! Lines are read in chunks and checked in parallel (rayon); a chunk is written before the next
-//! is read, so memory stays bounded by the chunk, whatever the input's length. Every input line
+//! Lines are read in chunks and checked in parallel (rayon) while the next chunk is read and the
+//! last one written, so memory stays bounded by a few chunks, whatever the input's length. Every input line
 //! gives exactly one output line: a bad line (malformed JSON, invalid scene, empty, not UTF-8,
 //! longer than [`MAX_LINE`]) gives `{"id": ..., "line": N, "error": "..."}` and the run goes on.
 
@@ -16,7 +16,7 @@ use std::io::{self, BufRead, Write};
 pub const MAX_LINE: usize = 16 << 20;
 
 /// Lines per parallel chunk.
-pub const CHUNK_LINES: usize = 8192;
+pub const CHUNK_LINES: usize = 4096;
 
 /// Options of [`run`].
 #[derive(Debug, Clone, Default)]
@@ -156,52 +156,107 @@ const TASK_LINES: usize = 256;
 
 /// Runs a batch from `input` to `output`, calling `progress` with the running line count after
 /// each chunk. Returns when the input ends; an output error (a closed pipe) is returned as is.
-pub fn run(
-    mut input: impl BufRead,
-    mut output: impl Write,
+///
+/// Three stages overlap: a thread reads chunks of [`CHUNK_LINES`] lines, the calling thread
+/// checks each chunk in parallel (rayon), and a thread writes the results, each stage handing
+/// the next at most one chunk ahead (bounded channels), so memory stays a few chunks whatever
+/// the input's length, and reading and writing no longer leave the cores idle.
+pub fn run<R, W>(
+    input: R,
+    output: W,
     options: &BatchOptions,
     mut progress: impl FnMut(u64),
-) -> io::Result<BatchStats> {
-    let mut stats = BatchStats::default();
-    let mut buf = Vec::new();
-    let mut chunk: Vec<Line> = Vec::with_capacity(CHUNK_LINES);
-    loop {
-        chunk.clear();
-        while chunk.len() < CHUNK_LINES {
-            match read_line(&mut input, &mut buf)? {
-                Some(l) => chunk.push(l),
-                None => break,
-            }
-        }
-        if chunk.is_empty() {
-            break;
-        }
-        let first = stats.lines + 1;
-        let results: Vec<(Vec<u8>, u64)> = chunk
-            .par_chunks(TASK_LINES)
-            .enumerate()
-            .map(|(t, lines)| {
-                let mut buf = Vec::with_capacity(lines.len() * 512);
-                let mut errors = 0;
-                for (i, l) in lines.iter().enumerate() {
-                    let number = first + (t * TASK_LINES + i) as u64;
-                    errors += u64::from(process(l, number, options, &mut buf));
+) -> io::Result<BatchStats>
+where
+    R: BufRead + Send,
+    W: Write + Send,
+{
+    use std::sync::mpsc::sync_channel;
+    let (to_check, chunks) = sync_channel::<io::Result<Vec<Line>>>(1);
+    let (to_write, results) = sync_channel::<Vec<Vec<u8>>>(1);
+    std::thread::scope(|scope| {
+        let reader = scope.spawn(move || {
+            let mut input = input;
+            let mut buf = Vec::new();
+            loop {
+                let mut chunk: Vec<Line> = Vec::with_capacity(CHUNK_LINES);
+                let mut failed = None;
+                while chunk.len() < CHUNK_LINES {
+                    match read_line(&mut input, &mut buf) {
+                        Ok(Some(l)) => chunk.push(l),
+                        Ok(None) => break,
+                        Err(e) => {
+                            failed = Some(e);
+                            break;
+                        }
+                    }
                 }
-                (buf, errors)
-            })
-            .collect();
-        for (buf, errors) in &results {
-            output.write_all(buf)?;
-            stats.errors += errors;
+                let last = chunk.len() < CHUNK_LINES || failed.is_some();
+                if !chunk.is_empty() && to_check.send(Ok(chunk)).is_err() {
+                    return;
+                }
+                if let Some(e) = failed {
+                    let _ = to_check.send(Err(e));
+                    return;
+                }
+                if last {
+                    return;
+                }
+            }
+        });
+        let writer = scope.spawn(move || -> io::Result<()> {
+            let mut output = output;
+            for bufs in results {
+                for buf in &bufs {
+                    output.write_all(buf)?;
+                }
+            }
+            output.flush()
+        });
+        let mut stats = BatchStats::default();
+        let mut read_error = None;
+        for chunk in chunks {
+            let chunk = match chunk {
+                Ok(c) => c,
+                Err(e) => {
+                    read_error = Some(e);
+                    break;
+                }
+            };
+            let first = stats.lines + 1;
+            let (bufs, errors): (Vec<Vec<u8>>, Vec<u64>) = chunk
+                .par_chunks(TASK_LINES)
+                .enumerate()
+                .map(|(t, lines)| {
+                    let mut buf = Vec::with_capacity(lines.len() * 1024);
+                    let mut errors = 0;
+                    for (i, l) in lines.iter().enumerate() {
+                        let number = first + (t * TASK_LINES + i) as u64;
+                        errors += u64::from(process(l, number, options, &mut buf));
+                    }
+                    (buf, errors)
+                })
+                .unzip();
+            stats.errors += errors.iter().sum::<u64>();
+            stats.lines += chunk.len() as u64;
+            // The writer is gone only after an output error, which its join reports.
+            if to_write.send(bufs).is_err() {
+                break;
+            }
+            progress(stats.lines);
         }
-        stats.lines += chunk.len() as u64;
-        progress(stats.lines);
-        if chunk.len() < CHUNK_LINES {
-            break;
+        drop(to_write);
+        // The reader stops at the end of the input or when this side stops listening.
+        let written = writer
+            .join()
+            .unwrap_or_else(|_| Err(io::Error::other("the batch writer thread panicked")));
+        let _ = reader.join();
+        written?;
+        match read_error {
+            Some(e) => Err(e),
+            None => Ok(stats),
         }
-    }
-    output.flush()?;
-    Ok(stats)
+    })
 }
 
 #[cfg(test)]

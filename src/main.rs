@@ -753,9 +753,11 @@ fn run_batch(a: BatchArgs) -> Result<ExitCode, Fail> {
         );
         bar
     });
-    let stdin = io::stdin().lock();
-    let input = io::BufReader::with_capacity(1 << 20, stdin);
-    let output = io::BufWriter::with_capacity(1 << 20, io::stdout().lock());
+    // Unlocked handles: the reading and writing stages run on their own threads.
+    let input = io::BufReader::with_capacity(1 << 20, io::stdin());
+    // No buffer of our own: each write is a whole task's lines (ending in a newline), which the
+    // standard output's line buffering passes straight through.
+    let output = io::stdout();
     let result = batch::run(input, output, &options, |n| {
         if let Some(b) = &bar {
             b.set_position(n);

@@ -166,6 +166,45 @@ impl SceneOverrides {
     }
 }
 
+/// How many validated polygons each thread remembers.
+const POLYGON_CACHE: usize = 16;
+
+thread_local! {
+    /// The polygons this thread validated last, most recent first, by their exact coordinates.
+    static POLYGONS: std::cell::RefCell<Vec<(Vec<[f64; 2]>, Polygon)>> =
+        const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// [`Polygon::from_coords`], remembering the last [`POLYGON_CACHE`] polygons validated on this
+/// thread: a batch of grasps on a few parts validates each part once, not once per line (the
+/// validation, an `O(n log n)` sweep with exact predicates and the centroid, was a tenth of a
+/// batch line's time). Coordinates are compared bit for bit, so a hit is the very same input;
+/// errors are not remembered.
+fn validated_polygon(coords: &[[f64; 2]]) -> Result<Polygon, GeometryError> {
+    let same = |a: &[[f64; 2]]| {
+        a.len() == coords.len()
+            && a.iter()
+                .zip(coords)
+                .all(|(p, q)| p[0].to_bits() == q[0].to_bits() && p[1].to_bits() == q[1].to_bits())
+    };
+    let hit = POLYGONS.with_borrow_mut(|cache| {
+        let at = cache.iter().position(|(c, _)| same(c))?;
+        let entry = cache.remove(at);
+        let polygon = entry.1.clone();
+        cache.insert(0, entry);
+        Some(polygon)
+    });
+    if let Some(p) = hit {
+        return Ok(p);
+    }
+    let polygon = Polygon::from_coords(coords)?;
+    POLYGONS.with_borrow_mut(|cache| {
+        cache.truncate(POLYGON_CACHE - 1);
+        cache.insert(0, (coords.to_vec(), polygon.clone()));
+    });
+    Ok(polygon)
+}
+
 /// A validated scene: a polygon and a grasp on it.
 #[derive(Debug, Clone)]
 pub struct Scene {
@@ -228,7 +267,7 @@ impl Scene {
     }
 
     fn from_raw(raw: RawScene, overrides: &SceneOverrides) -> Result<Scene, SceneError> {
-        let polygon = Polygon::from_coords(&raw.vertices).map_err(|e| match e {
+        let polygon = validated_polygon(&raw.vertices).map_err(|e| match e {
             GeometryError::NonFiniteVertex { index } => SceneError::new(
                 format!("vertices[{index}]"),
                 "coordinate is not a finite number",
@@ -382,6 +421,35 @@ mod tests {
     }
 
     const TRI: &str = r#""vertices": [[0,0],[4,0],[0,3]]"#;
+
+    /// The polygon cache returns the polygon of the very coordinates given: a repeat is the
+    /// same polygon, a near copy (one coordinate an ulp off, or -0 for 0) is validated afresh,
+    /// and an invalid polygon after a valid one of the same length is still refused.
+    #[test]
+    fn remembered_polygons_are_those_of_the_same_coordinates() {
+        let parse = |v: &str| {
+            Scene::from_json(
+                &format!(r#"{{"vertices": {v}}}"#),
+                &SceneOverrides::default(),
+            )
+        };
+        let a = parse("[[0,0],[4,0],[0,3]]").unwrap().polygon;
+        assert_eq!(parse("[[0,0],[4,0],[0,3]]").unwrap().polygon, a);
+        let b = parse("[[0,0],[4.000000000000001,0],[0,3]]")
+            .unwrap()
+            .polygon;
+        assert_eq!(b.vertices()[1].x, 4.000000000000001);
+        let c = parse("[[-0.0,0],[4,0],[0,3]]").unwrap().polygon;
+        assert!(c.vertices()[0].x.is_sign_negative());
+        // Clockwise: reversed, and reported so, even after the counter-clockwise one.
+        assert!(parse("[[0,0],[0,3],[4,0]]").unwrap().polygon.was_reversed());
+        assert!(parse("[[0,0],[4,0],[8,0]]").is_err());
+        for i in 0..40 {
+            let v = format!("[[0,0],[{},0],[0,3]]", 1 + i);
+            assert_eq!(parse(&v).unwrap().polygon.vertices()[1].x, (1 + i) as f64);
+        }
+        assert_eq!(parse("[[0,0],[4,0],[0,3]]").unwrap().polygon, a);
+    }
 
     #[test]
     fn the_design_example_reads_as_documented() {
