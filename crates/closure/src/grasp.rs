@@ -252,6 +252,32 @@ impl Grasp {
         }
     }
 
+    /// [`primitive_wrenches_about`](Grasp::primitive_wrenches_about) into `out`, returning how
+    /// many, or `None` (and `out` partly written) when they do not fit: the hot path of the hull
+    /// test, on the stack.
+    #[inline]
+    pub fn primitive_wrenches_into(
+        &self,
+        origin: &Point,
+        scale: f64,
+        out: &mut [Wrench],
+    ) -> Option<usize> {
+        let mut n = 0;
+        for c in &self.contacts {
+            let r = c.point - origin;
+            let (forces, k) = c.primitive_forces();
+            for f in &forces[..k] {
+                *out.get_mut(n)? = Wrench::new(f.x, f.y, cross(&r, f) / scale);
+                n += 1;
+            }
+        }
+        if let Some(w) = self.demand_about(origin, scale) {
+            *out.get_mut(n)? = w;
+            n += 1;
+        }
+        Some(n)
+    }
+
     /// The negated demand as a wrench about `origin`, divided by `scale`.
     fn demand_about(&self, origin: &Point, scale: f64) -> Option<Wrench> {
         self.demand.map(|d| {

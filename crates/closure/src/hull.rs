@@ -169,28 +169,36 @@ const fn pair_masks() -> [(u64, u64); FIRM_MAX * FIRM_MAX] {
 }
 
 /// The common case of [`decide`], fast: from 4 to [`FIRM_MAX`] wrenches whose every determinant
-/// is beyond `tol` (and so beyond [`SIGN_FILTER`]: its float sign is exact). Each of the
-/// `C(m, 3)` determinants is computed once, as `w_a . (w_b x w_c)` with one cross product per
-/// `(b, c)`, its sign kept as a bit; a pair `(j, k)` then has both signs when
-/// `(pos & same) | (neg & flip)` and `(neg & same) | (pos & flip)` are both nonzero. With no
-/// determinant in the band the verdict of [`decide_with`] is exactly this: closure when every
-/// pair has both signs, else a firm facet. `None` when some determinant is in the band (the
-/// full test decides).
+/// is beyond `tol` relative to its wrenches' lengths (`|det(a, b, c)| > tol |a| |b| |c|`, so
+/// beyond [`SIGN_FILTER`] for unit wrenches: its float sign is exact). The wrenches need not be
+/// unit: the test is on squares, `det^2 > tol^2 |a|^2 |b|^2 |c|^2`, so the hot path takes no
+/// square root and no division. Each of the `C(m, 3)` determinants is computed once, as
+/// `w_a . (w_b x w_c)` with one cross product per `(b, c)`, its sign kept as a bit; a pair
+/// `(j, k)` then has both signs when `(pos & same) | (neg & flip)` and `(neg & same) | (pos &
+/// flip)` are both nonzero. With no determinant in the band the verdict of [`decide_with`] is
+/// exactly this: closure when every pair has both signs, else a firm facet. `None` when some
+/// determinant is in the band (the full test decides).
 #[inline]
-fn decide_firm(unit: &[Wrench], tol: f64) -> Option<Verdict> {
-    let m = unit.len();
+fn decide_firm(w: &[Wrench], tol: f64) -> Option<Verdict> {
+    let m = w.len();
     if !(4..=FIRM_MAX).contains(&m) || tol < SIGN_FILTER {
         return None;
     }
+    let mut q = [0.0f64; FIRM_MAX];
+    for (q, w) in q.iter_mut().zip(w) {
+        *q = w.norm_squared();
+    }
+    let tol2 = tol * tol;
     let (mut pos, mut neg) = (0u64, 0u64);
     let mut t = 0;
     let mut weak = false;
     for c in 2..m {
         for b in 1..c {
-            let bc = unit[b].cross(&unit[c]);
-            for w in &unit[..b] {
-                let d = w.dot(&bc);
-                weak |= d.abs() <= tol;
+            let bc = w[b].cross(&w[c]);
+            let band = tol2 * q[b] * q[c];
+            for a in 0..b {
+                let d = w[a].dot(&bc);
+                weak |= d * d <= band * q[a];
                 pos |= u64::from(d > 0.0) << t;
                 neg |= u64::from(d < 0.0) << t;
                 t += 1;
@@ -331,6 +339,13 @@ pub const BOUNDARY_STEP: f64 = 1e-9;
 pub fn verdict(grasp: &crate::Grasp, tol: f64) -> Verdict {
     // Decided in the grasp's local frame (same signs as about the center, better rounding).
     let (origin, scale) = grasp.local_frame();
+    // The common case straight from the wrenches, unscaled, on the stack.
+    let mut raw = [Wrench::zeros(); FIRM_MAX];
+    if let Some(m) = grasp.primitive_wrenches_into(&origin, scale, &mut raw) {
+        if let Some(v) = decide_firm(&raw[..m], tol) {
+            return v;
+        }
+    }
     let unit = |g: &crate::Grasp| g.unit_wrenches_about(&origin, scale);
     let mut set = crate::WrenchSet::new();
     grasp.unit_wrenches_into(&origin, scale, &mut set);
