@@ -50,10 +50,27 @@ pub struct BatchStats {
     pub errors: u64,
 }
 
-/// One input line as read.
+/// One input line as read: its bytes in the chunk's buffer, or too long to keep.
+#[derive(Clone)]
 enum Line {
-    Text(Vec<u8>),
+    Text(std::ops::Range<usize>),
     TooLong,
+}
+
+/// A chunk of input lines, their bytes in one buffer (no allocation per line).
+#[derive(Default)]
+struct Chunk {
+    data: Vec<u8>,
+    lines: Vec<Line>,
+}
+
+impl Chunk {
+    fn bytes(&self, line: &Line) -> Option<&[u8]> {
+        match line {
+            Line::Text(r) => Some(&self.data[r.clone()]),
+            Line::TooLong => None,
+        }
+    }
 }
 
 #[derive(Serialize)]
@@ -63,9 +80,10 @@ struct ErrorRecord<'a> {
     error: &'a str,
 }
 
-/// Reads one line of at most [`MAX_LINE`] bytes (without its `\n` or `\r\n`), or `None` at the end.
-fn read_line(input: &mut impl BufRead, buf: &mut Vec<u8>) -> io::Result<Option<Line>> {
-    buf.clear();
+/// Reads one line of at most [`MAX_LINE`] bytes (without its `\n` or `\r\n`) onto the end of
+/// `data`, or `None` at the end.
+fn read_line(input: &mut impl BufRead, data: &mut Vec<u8>) -> io::Result<Option<Line>> {
+    let start = data.len();
     let mut too_long = false;
     let mut any = false;
     loop {
@@ -83,12 +101,12 @@ fn read_line(input: &mut impl BufRead, buf: &mut Vec<u8>) -> io::Result<Option<L
             None => (available.len(), false),
         };
         if !too_long {
-            let room = MAX_LINE.saturating_sub(buf.len());
+            let room = MAX_LINE.saturating_sub(data.len() - start);
             if take > room + usize::from(done) {
                 too_long = true;
-                buf.clear();
+                data.truncate(start);
             } else {
-                buf.extend_from_slice(&available[..take]);
+                data.extend_from_slice(&available[..take]);
             }
         }
         input.consume(take);
@@ -102,18 +120,18 @@ fn read_line(input: &mut impl BufRead, buf: &mut Vec<u8>) -> io::Result<Option<L
     if too_long {
         return Ok(Some(Line::TooLong));
     }
-    if buf.last() == Some(&b'\n') {
-        buf.pop();
-        if buf.last() == Some(&b'\r') {
-            buf.pop();
+    if data.len() > start && data.last() == Some(&b'\n') {
+        data.pop();
+        if data.len() > start && data.last() == Some(&b'\r') {
+            data.pop();
         }
     }
-    Ok(Some(Line::Text(std::mem::take(buf))))
+    Ok(Some(Line::Text(start..data.len())))
 }
 
 /// Appends the output line (with its newline) for input line `number` to `out`; returns whether
 /// it is an error record.
-fn process(line: &Line, number: u64, options: &BatchOptions, out: &mut Vec<u8>) -> bool {
+fn process(line: Option<&[u8]>, number: u64, options: &BatchOptions, out: &mut Vec<u8>) -> bool {
     let mut error = |id: Option<serde_json::Value>, msg: &str| {
         let rec = ErrorRecord {
             id,
@@ -124,9 +142,8 @@ fn process(line: &Line, number: u64, options: &BatchOptions, out: &mut Vec<u8>) 
         out.push(b'\n');
         true
     };
-    let bytes = match line {
-        Line::TooLong => return error(None, &format!("line is longer than {MAX_LINE} bytes")),
-        Line::Text(b) => b,
+    let Some(bytes) = line else {
+        return error(None, &format!("line is longer than {MAX_LINE} bytes"));
     };
     let Ok(text) = std::str::from_utf8(bytes) else {
         return error(None, "line is not valid UTF-8");
@@ -172,18 +189,22 @@ where
     W: Write + Send,
 {
     use std::sync::mpsc::sync_channel;
-    let (to_check, chunks) = sync_channel::<io::Result<Vec<Line>>>(1);
-    let (to_write, results) = sync_channel::<Vec<Vec<u8>>>(1);
+    let (to_check, chunks) = sync_channel::<io::Result<Chunk>>(0);
+    let (to_write, results) = sync_channel::<Vec<Vec<u8>>>(0);
+    // Checked chunks go back to the reader, whose buffers they reuse: fresh multi-megabyte
+    // buffers for every chunk would cost a page fault per page.
+    let (recycle, recycled) = sync_channel::<Chunk>(2);
     std::thread::scope(|scope| {
         let reader = scope.spawn(move || {
             let mut input = input;
-            let mut buf = Vec::new();
             loop {
-                let mut chunk: Vec<Line> = Vec::with_capacity(CHUNK_LINES);
+                let mut chunk = recycled.try_recv().unwrap_or_default();
+                chunk.data.clear();
+                chunk.lines.clear();
                 let mut failed = None;
-                while chunk.len() < CHUNK_LINES {
-                    match read_line(&mut input, &mut buf) {
-                        Ok(Some(l)) => chunk.push(l),
+                while chunk.lines.len() < CHUNK_LINES {
+                    match read_line(&mut input, &mut chunk.data) {
+                        Ok(Some(l)) => chunk.lines.push(l),
                         Ok(None) => break,
                         Err(e) => {
                             failed = Some(e);
@@ -191,8 +212,8 @@ where
                         }
                     }
                 }
-                let last = chunk.len() < CHUNK_LINES || failed.is_some();
-                if !chunk.is_empty() && to_check.send(Ok(chunk)).is_err() {
+                let last = chunk.lines.len() < CHUNK_LINES || failed.is_some();
+                if !chunk.lines.is_empty() && to_check.send(Ok(chunk)).is_err() {
                     return;
                 }
                 if let Some(e) = failed {
@@ -225,6 +246,7 @@ where
             };
             let first = stats.lines + 1;
             let (bufs, errors): (Vec<Vec<u8>>, Vec<u64>) = chunk
+                .lines
                 .par_chunks(TASK_LINES)
                 .enumerate()
                 .map(|(t, lines)| {
@@ -232,13 +254,14 @@ where
                     let mut errors = 0;
                     for (i, l) in lines.iter().enumerate() {
                         let number = first + (t * TASK_LINES + i) as u64;
-                        errors += u64::from(process(l, number, options, &mut buf));
+                        errors += u64::from(process(chunk.bytes(l), number, options, &mut buf));
                     }
                     (buf, errors)
                 })
                 .unzip();
             stats.errors += errors.iter().sum::<u64>();
-            stats.lines += chunk.len() as u64;
+            stats.lines += chunk.lines.len() as u64;
+            let _ = recycle.try_send(chunk);
             // The writer is gone only after an output error, which its join reports.
             if to_write.send(bufs).is_err() {
                 break;
