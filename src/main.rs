@@ -709,7 +709,9 @@ fn run_plan(a: PlanArgs) -> Result<ExitCode, Fail> {
         max_moves: a.max_moves,
     };
     let found = plan(&problem).map_err(|e| match e {
-        RegionError::Goal { .. } => fail(format!("--to {}: {e}", a.to)),
+        RegionError::Goal { .. } | RegionError::SharedPlace { which: "goal", .. } => {
+            fail(format!("--to {}: {e}", a.to))
+        }
         e => fail(format!("{}: {e}", a.scene.scene.display())),
     })?;
     if let Some(path) = &a.output {

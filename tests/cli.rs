@@ -944,6 +944,10 @@ fn plan_exits_one_with_the_reason_and_two_on_bad_flags() {
             "--wrench 0,1: expected FX,FY,MZ",
         ),
         (
+            vec!["--to", "0:0.5,2:0.5,0:0.5"],
+            "--to 0:0.5,2:0.5,0:0.5: goal: fingers 1 and 3 are at the same place (edge 0, s 0.5)",
+        ),
+        (
             vec!["--to", "0:0.5,2:0.5,4:0.5", "--max-moves", "0"],
             "--max-moves: must be from 1 to 64, got 0",
         ),

@@ -37,6 +37,21 @@ pub enum RegionError {
         /// What is wrong.
         source: polygrasp_geometry::GeometryError,
     },
+    /// Two fingers of a plan's start or goal at one place (fingers are points that never
+    /// coincide).
+    #[error("{which}: fingers {a} and {b} are at the same place (edge {edge}, s {s})")]
+    SharedPlace {
+        /// `start` or `goal`.
+        which: &'static str,
+        /// The first finger, from 1.
+        a: usize,
+        /// The second finger, from 1.
+        b: usize,
+        /// The edge.
+        edge: usize,
+        /// The parameter.
+        s: f64,
+    },
     /// An edge or parameter is invalid.
     #[error(transparent)]
     Geometry(#[from] polygrasp_geometry::GeometryError),

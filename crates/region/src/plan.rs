@@ -191,7 +191,8 @@ impl Plan {
     }
 }
 
-/// A finger's place, quantised, for recognising a grasp met before.
+/// A finger's place, quantised, for recognising a grasp met before: places less than `1e-10`
+/// apart in `s` are one place (a start that close to its goal is at its goal).
 type Key = (usize, i64);
 
 fn key(p: &Stop) -> Key {
@@ -441,13 +442,18 @@ impl Planner<'_> {
             out.push(self.goal[i].s);
         }
         out.extend(best.into_iter().map(|e| e.1));
+        // Distinct by key, and never the goal's key but at the goal itself: a grasp is known by
+        // its key, so a stop a rounding away from the goal would pass for it (the fuzzer found
+        // a plan ending 1e-11 off its goal).
+        let goal = (self.goal[i].edge == edge).then(|| key(&self.goal[i]).1);
         let mut seen: Vec<i64> = Vec::new();
         out.retain(|&s| {
             let q = key(&Stop { edge, s }).1;
             let new = s > 0.0
                 && s < 1.0
                 && !seen.contains(&q)
-                && from.map(|f| key(&Stop { edge, s: f }).1) != Some(q);
+                && from.map(|f| key(&Stop { edge, s: f }).1) != Some(q)
+                && (goal != Some(q) || s == self.goal[i].s);
             seen.push(q);
             new
         });
@@ -644,7 +650,8 @@ struct Node {
 }
 
 /// Plans a regrasp (see the module's doc). Errors are bad input: a start contact or goal place
-/// that is invalid, or a frictional finger without a valid `mu`.
+/// that is invalid, a frictional finger without a valid `mu`, or two fingers of the start or the
+/// goal at one place.
 pub fn plan(problem: &Problem) -> Result<Plan, RegionError> {
     let polygon = problem.polygon;
     let center = problem.center.unwrap_or_else(|| polygon.centroid());
@@ -658,6 +665,25 @@ pub fn plan(problem: &Problem) -> Result<Plan, RegionError> {
                 finger: f + 1,
                 source,
             })?;
+    }
+    let start_places: [Stop; 3] = std::array::from_fn(|f| Stop {
+        edge: problem.start[f].edge,
+        s: problem.start[f].s,
+    });
+    for (which, places) in [("start", &start_places), ("goal", &problem.goal)] {
+        for a in 0..3 {
+            for b in a + 1..3 {
+                if key(&places[a]) == key(&places[b]) {
+                    return Err(RegionError::SharedPlace {
+                        which,
+                        a: a + 1,
+                        b: b + 1,
+                        edge: places[a].edge,
+                        s: places[a].s,
+                    });
+                }
+            }
+        }
     }
     let mut planner = Planner {
         polygon,

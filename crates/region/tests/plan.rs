@@ -543,3 +543,40 @@ fn never_more_moves_than_a_grid_search() {
         "only {solved} of {PROBLEMS} problems had plans"
     );
 }
+
+/// Found by the fuzzer: on a hexagon with vertices perturbed in the 12th digit, the goal put
+/// finger 3 where finger 1 is, and the plan ended with finger 3 placed 1e-12 beside it, which
+/// the planner took for the goal. Two fingers at one place are now refused, and no stop but the
+/// goal itself passes for the goal.
+#[test]
+fn a_plan_ends_exactly_at_its_goal() {
+    let hex = Polygon::from_coords(&[
+        [1.0, 0.0],
+        [0.5000000000000001, 0.8660234507844386],
+        [-0.4999999999999998, 0.8660254037822193],
+        [-1.0, 1.2e-16],
+        [-0.5000000000000004, -0.8660254037844384],
+        [0.499_999_999_999_199_3, -0.866025403784439],
+    ])
+    .unwrap();
+    let start = frictional([(5, 0.5), (2, 0.5), (4, 0.6)], 0.4);
+    // Finger 3 to the middle of edge 5, a rounding away from where finger 1 is: the same place.
+    let goal = stops([(5, 0.5), (2, 0.5), (5, 0.5000000000001)]);
+    let problem = Problem {
+        polygon: &hex,
+        center: None,
+        start,
+        goal,
+        demand: None,
+        max_moves: 4,
+    };
+    let e = plan(&problem).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "goal: fingers 1 and 3 are at the same place (edge 5, s 0.5)"
+    );
+    let goal = stops([(5, 0.5), (2, 0.5), (4, 0.4)]);
+    let p = solve_with(&hex, start, goal, None, 4);
+    assert!(p.found());
+    recheck(&hex, &start, &goal, None, &p);
+}
