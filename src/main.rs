@@ -358,20 +358,26 @@ fn run_slide(a: SlideArgs) -> Result<ExitCode, Fail> {
     Ok(ExitCode::SUCCESS)
 }
 
+/// The three comma-separated fields of a flag's value, or `bad()`.
+fn three_fields(text: &str, bad: impl Fn() -> Fail) -> Result<[&str; 3], Fail> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    match parts.as_slice() {
+        [a, b, c] => Ok([a, b, c]),
+        _ => Err(bad()),
+    }
+}
+
 /// Parses `--wrench FX,FY,MZ`.
 fn parse_wrench(text: &str) -> Result<[f64; 3], Fail> {
-    let parts: Vec<&str> = text.split(',').collect();
     let bad = || {
         fail(format!(
             "--wrench {text}: expected FX,FY,MZ, three numbers, e.g. 0,-1,0.2"
         ))
     };
-    if parts.len() != 3 {
-        return Err(bad());
-    }
+    let parts = three_fields(text, bad)?;
     let mut w = [0.0; 3];
-    for (x, p) in w.iter_mut().zip(&parts) {
-        *x = p.trim().parse::<f64>().map_err(|_| bad())?;
+    for (x, p) in w.iter_mut().zip(parts) {
+        *x = p.parse::<f64>().map_err(|_| bad())?;
         if !x.is_finite() {
             return Err(fail(format!("--wrench {text}: components must be finite")));
         }
@@ -609,13 +615,10 @@ fn run_regions(a: RegionsArgs) -> Result<ExitCode, Fail> {
                     "--edges {text}: expected I,J,K, three edge numbers, e.g. 0,2,4"
                 ))
             };
-            let parts: Vec<&str> = text.split(',').collect();
-            if parts.len() != 3 {
-                return Err(bad());
-            }
+            let parts = three_fields(text, bad)?;
             let mut edges = [0; 3];
-            for (e, p) in edges.iter_mut().zip(&parts) {
-                *e = p.trim().parse().map_err(|_| bad())?;
+            for (e, p) in edges.iter_mut().zip(parts) {
+                *e = p.parse().map_err(|_| bad())?;
                 if *e >= n {
                     return Err(fail(format!(
                         "--edges {text}: edge {e} is out of range: the polygon has {n} edges (0 to {})",
@@ -670,12 +673,9 @@ fn parse_goal(text: &str) -> Result<[polygrasp::region::plan::Stop; 3], Fail> {
             "--to {text}: expected E:S,E:S,E:S, an edge and a parameter per finger, e.g. 0:0.5,2:0.5,4:0.5"
         ))
     };
-    let parts: Vec<&str> = text.split(',').collect();
-    if parts.len() != 3 {
-        return Err(bad());
-    }
+    let parts = three_fields(text, bad)?;
     let mut goal = [polygrasp::region::plan::Stop { edge: 0, s: 0.5 }; 3];
-    for (g, p) in goal.iter_mut().zip(&parts) {
+    for (g, p) in goal.iter_mut().zip(parts) {
         let (e, s) = p.split_once(':').ok_or_else(bad)?;
         g.edge = e.trim().parse().map_err(|_| bad())?;
         g.s = s.trim().parse().map_err(|_| bad())?;
