@@ -26,12 +26,16 @@
 //! are the ends of every exact set that finger `i`'s position decides: the closure set (where the
 //! others may be placed), the slide sets of the other two (where they may slide) and the
 //! two-finger holds with each of them (where they may be lifted). Between two consecutive cuts
-//! nothing that a next move of another finger depends on changes, so each piece is represented by
-//! its two ends, the stops nearest to where a finger comes from and goes to. The search is A* on
-//! (moves, swept length) with the admissible count of moves still needed (one for a finger on its
-//! goal's edge, two for a finger that must change edges), so the first plan it completes is
-//! optimal over that graph. Intervals and cuts are exact; only the stops are chosen. The finger
-//! that moved last is not moved next (see [`Planner::successors`]): that loses no plan.
+//! nothing that a next move of another finger depends on changes. Pieces in which the same of
+//! those sets hold (the same *signature*) offer the others the same next moves, so each signature
+//! is one stop: the point of its pieces, a clearance in, nearest to the finger's way from where it
+//! is to its goal; a slide skips the signature it starts in (going there changes nothing). The
+//! search is A* on (moves, swept length) with the admissible count of moves still needed (one for
+//! a finger on its goal's edge, two for a finger that must change edges), so the first plan it
+//! completes is optimal over that graph. Intervals and cuts are exact; only the stops are chosen.
+//! The finger that moved last is not moved next: two slides in a row are one slide (the others,
+//! and so the slide set, are the same), a slide after a place could have been the place, and a
+//! lift after a slide could have lifted from where the slide began; so that loses no plan.
 //!
 //! What this does not promise: a detour whose use appears only after a chain of several other
 //! moves (a stop that matters for a finger two moves later, not the next) may be missed, since
