@@ -1097,8 +1097,9 @@ impl PlanRecord {
         }
         let _ = writeln!(
             out,
-            "plan: {} moves, swept length {:.6}, {keep} at every instant",
+            "plan: {} move{}, swept length {:.6}, {keep} at every instant",
             self.moves.len(),
+            if self.moves.len() == 1 { "" } else { "s" },
             self.swept
         );
         for (n, m) in self.moves.iter().enumerate() {

@@ -962,3 +962,51 @@ fn plan_exits_one_with_the_reason_and_two_on_bad_flags() {
         "this verb needs a grasp of exactly three contacts, the scene has 2",
     );
 }
+
+/// `--wrench`: two frictionless fingers under the unit square (x = 0.3, 0.7) and a frictional one
+/// on its left side (mu 0.5, y = 0.5) never have closure, but apply (0.2, 1, 0). By hand, with
+/// the left finger's cone edges b+, b- (b+ + b- = 0.2, d = b+ - b- in (-0.2, 0.2)), forces a1, a2
+/// of the bottom fingers and moments about the center (0.5, 0.5): a1 + a2 = 1 - d/2 and
+/// a1 (x1 - 0.5) + 0.2 a2 - d/4 = 0, so a1 = (0.2 - 0.35 d) / (0.7 - x1), and a2 > 0 needs
+/// 0.7 - x1 > (0.2 - 0.35 d) / (1 - d/2), decreasing in d: its infimum at d = 0.2 is 13/90. So
+/// finger 1 may slide over x1 in (0, 5/9), and the plan's slide interval ends at 5/9.
+#[test]
+fn plan_keeps_a_wrench_instead_of_closure() {
+    let f = scene_file(
+        "plan-wrench.json",
+        r#"{"vertices": [[0,0],[1,0],[1,1],[0,1]], "contacts": [{"edge": 0, "s": 0.3, "model": "frictionless"}, {"edge": 0, "s": 0.7, "model": "frictionless"}, {"edge": 3, "s": 0.5, "mu": 0.5}]}"#,
+    );
+    let r = polygrasp(&[
+        "plan",
+        &f,
+        "--to",
+        "0:0.2,0:0.7,3:0.5",
+        "--wrench",
+        "0.2,1,0",
+        "--json",
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(v["wrench"][1], 1.0);
+    let m = &v["moves"][0];
+    assert_eq!(
+        (m["kind"].as_str(), m["finger"].as_u64()),
+        (Some("slide"), Some(1))
+    );
+    let hi = m["interval"][1].as_f64().unwrap();
+    assert!((hi - 5.0 / 9.0).abs() < 1e-9, "{hi}");
+    let r = polygrasp(&["plan", &f, "--to", "0:0.2,0:0.7,3:0.5"]);
+    assert_eq!(r.code, 1);
+    assert!(r.stdout.contains("no plan: the start grasp has no closure"));
+    let r = polygrasp(&[
+        "plan",
+        &f,
+        "--to",
+        "0:0.2,0:0.7,3:0.5",
+        "--wrench",
+        "0.2,1,0",
+    ]);
+    assert!(r.stdout.contains(
+        "plan: 1 move, swept length 0.100000, the wrench (0.2, 1, 0) applied at every instant"
+    ));
+}

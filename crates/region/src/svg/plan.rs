@@ -98,8 +98,9 @@ pub fn plan_figure(polygon: &Polygon, plan: &Plan, goal: &[Stop; 3], title: &str
     );
     let subtitle = if plan.found() {
         format!(
-            "regrasp plan: {} moves, swept length {:.4}; closure kept at every instant",
+            "regrasp plan: {} move{}, swept length {:.4}; closure (or the wrench) kept at every instant",
             plan.moves.len(),
+            if plan.moves.len() == 1 { "" } else { "s" },
             plan.swept
         )
     } else {
