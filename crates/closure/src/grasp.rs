@@ -60,6 +60,19 @@ pub struct PlacedContact {
 }
 
 impl PlacedContact {
+    /// A filler for unused inline slots, never read.
+    const UNSET: PlacedContact = PlacedContact {
+        edge: 0,
+        s: 0.0,
+        model: ContactModel::Frictionless,
+        point: Point::new(0.0, 0.0),
+        normal: Vector::new(0.0, 0.0),
+        tangent: Vector::new(0.0, 0.0),
+        r: Vector::new(0.0, 0.0),
+        edge_start: Point::new(0.0, 0.0),
+        edge_end: Point::new(0.0, 0.0),
+    };
+
     /// The moment `r x f` about the center of a unit force `f` at this contact.
     #[inline]
     pub fn moment(&self, f: &Vector) -> f64 {
@@ -90,8 +103,69 @@ impl PlacedContact {
 pub struct Grasp {
     center: Point,
     rho: f64,
-    contacts: Vec<PlacedContact>,
+    contacts: Placed,
     demand: Option<Demand>,
+}
+
+/// How many placed contacts a grasp keeps inline.
+const INLINE_CONTACTS: usize = 4;
+
+/// A grasp's placed contacts: up to [`INLINE_CONTACTS`] inside the grasp itself, more on the heap.
+/// Inline, a sequence of grasps in memory is one stride the processor prefetches: a heap list
+/// per grasp cost the hull verdict a cache miss on its first read (a third of its time over
+/// 5,000 scenes).
+#[derive(Debug, Clone)]
+#[expect(
+    clippy::large_enum_variant,
+    reason = "the contacts are inline on purpose: that is the point"
+)]
+enum Placed {
+    Inline {
+        len: usize,
+        items: [PlacedContact; INLINE_CONTACTS],
+    },
+    Heap(Vec<PlacedContact>),
+}
+
+impl Placed {
+    fn new(all: Vec<PlacedContact>) -> Placed {
+        if all.len() > INLINE_CONTACTS {
+            return Placed::Heap(all);
+        }
+        let mut items = [PlacedContact::UNSET; INLINE_CONTACTS];
+        items[..all.len()].copy_from_slice(&all);
+        Placed::Inline {
+            len: all.len(),
+            items,
+        }
+    }
+}
+
+impl std::ops::Deref for Placed {
+    type Target = [PlacedContact];
+    #[inline]
+    fn deref(&self) -> &[PlacedContact] {
+        match self {
+            Placed::Inline { len, items } => &items[..*len],
+            Placed::Heap(v) => v,
+        }
+    }
+}
+
+impl std::ops::DerefMut for Placed {
+    #[inline]
+    fn deref_mut(&mut self) -> &mut [PlacedContact] {
+        match self {
+            Placed::Inline { len, items } => &mut items[..*len],
+            Placed::Heap(v) => v,
+        }
+    }
+}
+
+impl PartialEq for Placed {
+    fn eq(&self, other: &Placed) -> bool {
+        **self == **other
+    }
 }
 
 /// A wrench the contacts must be able to apply: force `(fx, fy)` and moment `mz` about the
@@ -137,7 +211,7 @@ impl Grasp {
         Ok(Grasp {
             center,
             rho,
-            contacts: placed,
+            contacts: Placed::new(placed),
             demand: None,
         })
     }
@@ -240,7 +314,7 @@ impl Grasp {
                 w
             }
         };
-        for c in &self.contacts {
+        for c in self.contacts.iter() {
             let r = c.point - origin;
             let (forces, k) = c.primitive_forces();
             for f in &forces[..k] {
@@ -263,7 +337,7 @@ impl Grasp {
         out: &mut [Wrench],
     ) -> Option<usize> {
         let mut n = 0;
-        for c in &self.contacts {
+        for c in self.contacts.iter() {
             let r = c.point - origin;
             let (forces, k) = c.primitive_forces();
             for f in &forces[..k] {
@@ -290,7 +364,7 @@ impl Grasp {
 
     fn contact_wrenches_about(&self, origin: &Point, scale: f64) -> WrenchSet {
         let mut set = WrenchSet::new();
-        for c in &self.contacts {
+        for c in self.contacts.iter() {
             let r = c.point - origin;
             let (forces, k) = c.primitive_forces();
             for f in &forces[..k] {

@@ -1,8 +1,8 @@
 //! The closure check's hot path allocates nothing: an instrumented global allocator
 //! (`stats_alloc`) around the hull verdict, the decision and the whole `check` (verdict, epsilon,
-//! class) of placed grasps. Only a decision resting on a determinant in the band, which the
-//! verdict resolves by moving the fingers (see `hull::verdict`), clones the grasp: one
-//! allocation.
+//! class) of placed grasps, including a decision resting on determinants in the band, which the
+//! verdict resolves by moving the fingers on a copy of the grasp (see `hull::verdict`): up to
+//! four contacts live inside the grasp.
 
 use polygrasp_closure::geometry::Polygon;
 use polygrasp_closure::hull::{decide, verdict, HULL_TOL};
@@ -81,5 +81,6 @@ fn the_check_of_a_placed_grasp_allocates_nothing() {
     assert_eq!(closures, 900);
     let region = Region::new(GLOBAL);
     let _ = verdict(&degenerate, HULL_TOL);
-    assert_eq!(region.change().allocations, 1);
+    let _ = check(&degenerate, &options).unwrap();
+    assert_eq!(region.change().allocations, 0);
 }
