@@ -55,6 +55,10 @@ use thiserror::Error;
 /// narrower): plans stay clear of the boundaries of the exact sets by this much.
 pub const CLEARANCE: f64 = 1e-3;
 
+/// Within this of an end of the exact interval licensing a move, the move's end is confirmed by
+/// the hull test at the point itself (see `Planner::firm`).
+pub const EDGE_CHECK: f64 = 1e-9;
+
 /// The default bound on the number of moves.
 pub const DEFAULT_MAX_MOVES: usize = 10;
 
@@ -482,6 +486,32 @@ impl Planner<'_> {
         (e.b - e.a).norm()
     }
 
+    /// Whether finger `i` at `s` on `edge` is firmly inside the exact interval `within`: beyond
+    /// [`EDGE_CHECK`] of its ends, or else confirmed by the hull test at that very point
+    /// (frictionless when `sliding`). An interval's ends are roots found in floating point, so a
+    /// start or a goal exactly on the boundary of a set may round to either side of it (the
+    /// fuzzer found a start at `s = 0.25` with the interval starting at `0.24999999999999997`).
+    fn firm(
+        &self,
+        i: usize,
+        edge: usize,
+        s: f64,
+        within: Interval,
+        st: &[Stop; 3],
+        sliding: bool,
+    ) -> bool {
+        if s - within.lo > EDGE_CHECK && within.hi - s > EDGE_CHECK {
+            return true;
+        }
+        let mut c = self.contacts(st);
+        c[i].edge = edge;
+        c[i].s = s;
+        if sliding {
+            c[i].model = ContactModel::Frictionless;
+        }
+        self.verdict(&c)
+    }
+
     /// The part of `within` on finger `i`'s side of the other fingers on the same edge: fingers
     /// never pass through or land on each other.
     fn clip(&self, i: usize, edge: usize, s: f64, within: Interval, st: &[Stop; 3]) -> Interval {
@@ -527,7 +557,9 @@ impl Planner<'_> {
             }
             let here = st[i];
             let slide = self.set(i, here.edge, Mode::Sliding(i), st);
-            if let Some(&within) = slide.iter().find(|iv| iv.contains(here.s)) {
+            let found = slide.iter().find(|iv| iv.contains(here.s)).copied();
+            if let Some(within) = found.filter(|&iv| self.firm(i, here.edge, here.s, iv, st, true))
+            {
                 let within = self.clip(i, here.edge, here.s, within, st);
                 let length = self.edge_length(here.edge);
                 for t in self.stops(i, here.edge, within, st, Some(here.s)) {
@@ -535,6 +567,7 @@ impl Planner<'_> {
                         edge: here.edge,
                         s: t,
                     }) == key(&here)
+                        || !self.firm(i, here.edge, t, within, st, true)
                     {
                         continue;
                     }
@@ -568,7 +601,7 @@ impl Planner<'_> {
                 for within in free {
                     for t in self.stops(i, edge, within, st, None) {
                         let to = Stop { edge, s: t };
-                        if key(&to) == key(&here) {
+                        if key(&to) == key(&here) || !self.firm(i, edge, t, within, st, false) {
                             continue;
                         }
                         let mut next = *st;

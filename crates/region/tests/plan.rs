@@ -580,3 +580,37 @@ fn a_plan_ends_exactly_at_its_goal() {
     assert!(p.found());
     recheck(&hex, &start, &goal, None, &p);
 }
+
+/// Found by the fuzzer: finger 1 starts exactly on the boundary of its frictionless slide set
+/// (the interval's end rounded to 0.24999999999999997, the start is 0.25), and the plan slid it
+/// from a place where, frictionless, it does not hold. Ends that close to a set's boundary are
+/// now confirmed by the hull test at the point itself.
+#[test]
+fn a_slide_never_starts_on_the_boundary_of_its_set() {
+    let p = Polygon::from_coords(&[
+        [0.0, 0.0],
+        [2.0, 0.0],
+        [6.0, 1.0],
+        [1.0, 1.0],
+        [1.0, 2.0],
+        [0.0, 2.0],
+    ])
+    .unwrap();
+    let start = [
+        Contact::frictional(0, 0.25, 0.5),
+        Contact::frictional(4, 0.5, 0.5),
+        Contact::frictionless(2, 0.5),
+    ];
+    let mut c = start;
+    c[0].model = ContactModel::Frictionless;
+    assert!(
+        !holds(&p, &c, None),
+        "finger 1 frictionless does not hold at its start"
+    );
+    let goal = stops([(0, 0.75), (4, 0.5), (2, 0.5)]);
+    let plan = solve_with(&p, start, goal, None, 4);
+    if plan.found() {
+        recheck(&p, &start, &goal, None, &plan);
+        assert!(plan.moves[0].finger != 0 || plan.moves[0].kind != MoveKind::Slide);
+    }
+}
