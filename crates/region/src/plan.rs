@@ -452,7 +452,7 @@ impl Planner<'_> {
         out.extend(best.into_iter().map(|e| e.1));
         // Distinct by key, and never the goal's key but at the goal itself: a grasp is known by
         // its key, so a stop a rounding away from the goal would pass for it (the fuzzer found
-        // a plan ending 1e-11 off its goal).
+        // a plan ending 1e-12 off its goal).
         let goal = (self.goal[i].edge == edge).then(|| key(&self.goal[i]).1);
         let mut seen: Vec<i64> = Vec::new();
         out.retain(|&s| {
