@@ -614,3 +614,64 @@ fn a_slide_never_starts_on_the_boundary_of_its_set() {
         assert!(plan.moves[0].finger != 0 || plan.moves[0].kind != MoveKind::Slide);
     }
 }
+
+/// Plans that keep a wrench instead of closure, between random grasps on the hexagon that apply
+/// it (half of them without closure), re-checked move by move with the same demand.
+#[test]
+fn random_plans_with_a_demand_recheck() {
+    let hex = hexagon();
+    let demand = Some(Demand {
+        fx: 0.0,
+        fy: 1.0,
+        mz: 0.05,
+    });
+    let mut seed = 0x1234_5678_9abc_def1u64;
+    let mut next = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let (mut tried, mut found, mut without_closure, mut attempts) = (0, 0, 0, 0);
+    while tried < 30 && attempts < 100_000 {
+        attempts += 1;
+        let models: [ContactModel; 3] = std::array::from_fn(|_| {
+            if next() < 0.4 {
+                ContactModel::Frictionless
+            } else {
+                ContactModel::Frictional { mu: 0.3 }
+            }
+        });
+        let edges = [(4, 5, 3), (4, 0, 2), (3, 5, 1), (4, 4, 1)][attempts % 4];
+        let edges = [edges.0, edges.1, edges.2];
+        let place = |e: usize, next: &mut dyn FnMut() -> f64| (e, 0.1 + 0.8 * next());
+        let a: [(usize, f64); 3] = std::array::from_fn(|f| place(edges[f], &mut next));
+        let b: [(usize, f64); 3] = std::array::from_fn(|f| place(edges[f], &mut next));
+        let contacts = |p: &[(usize, f64); 3]| -> [Contact; 3] {
+            std::array::from_fn(|f| Contact {
+                edge: p[f].0,
+                s: p[f].1,
+                model: models[f],
+            })
+        };
+        let (start, goal_c) = (contacts(&a), contacts(&b));
+        if (a[0] == a[1] || b[0] == b[1])
+            || !holds(&hex, &start, demand)
+            || !holds(&hex, &goal_c, demand)
+        {
+            continue;
+        }
+        tried += 1;
+        without_closure += usize::from(!holds(&hex, &start, None));
+        let goal = stops(b);
+        let p = solve_with(&hex, start, goal, demand, 6);
+        if p.found() {
+            found += 1;
+            recheck(&hex, &start, &goal, demand, &p);
+        }
+    }
+    assert!(
+        found >= 10 && without_closure >= 5,
+        "{found} found, {without_closure} without closure"
+    );
+}
