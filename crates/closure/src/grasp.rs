@@ -303,7 +303,8 @@ impl Grasp {
     }
 
     /// [`unit_wrenches_about`](Grasp::unit_wrenches_about) into a set the caller owns (cleared
-    /// first): the hot path, with no set moved on return.
+    /// first), with no set moved on return: the input of the full hull test once its fast path
+    /// ([`primitive_wrenches_into`](Grasp::primitive_wrenches_into)) cannot decide.
     pub fn unit_wrenches_into(&self, origin: &Point, scale: f64, set: &mut WrenchSet) {
         set.clear();
         let unit = |w: Wrench| {

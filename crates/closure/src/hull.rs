@@ -103,9 +103,12 @@ fn exact_det(a: &Wrench, b: &Wrench, c: &Wrench, d: f64) -> f64 {
 /// The wrenches must be scaled to unit length (see
 /// [`WrenchSet::normalized`](crate::WrenchSet::normalized)): the sign filter assumes it.
 pub fn decide(unit: &[Wrench], tol: f64) -> Verdict {
-    if let Some(v) = decide_firm(unit, tol) {
-        return v;
-    }
+    decide_firm(unit, tol).unwrap_or_else(|| decide_full(unit, tol))
+}
+
+/// [`decide`] without its fast path: every pair, each determinant with its exact sign, and the
+/// band honoured.
+fn decide_full(unit: &[Wrench], tol: f64) -> Verdict {
     let verdict = decide_with(
         unit.len(),
         |j, k, l| {
@@ -347,13 +350,15 @@ pub fn verdict(grasp: &crate::Grasp, tol: f64) -> Verdict {
         }
     }
     let unit = |g: &crate::Grasp| g.unit_wrenches_about(&origin, scale);
+    // The firm path has had its say: the full test decides what is left. (The fallback's set is
+    // filled in place: building it any other way here measurably slowed the fast path above.)
     let mut set = crate::WrenchSet::new();
     grasp.unit_wrenches_into(&origin, scale, &mut set);
-    let first = decide(set.as_slice(), tol);
+    let first = decide_full(set.as_slice(), tol);
     if first != Verdict::Boundary {
         return first;
     }
-    let exact = |g: &crate::Grasp| decide(unit(g).as_slice(), 0.0);
+    let exact = |g: &crate::Grasp| decide_full(unit(g).as_slice(), 0.0);
     let at = exact(grasp);
     let m = grasp.contacts().len();
     let mut moved = grasp.clone();
