@@ -512,23 +512,8 @@ impl Planner<'_> {
         self.verdict(&c)
     }
 
-    /// The part of `within` on finger `i`'s side of the other fingers on the same edge: fingers
-    /// never pass through or land on each other.
-    fn clip(&self, i: usize, edge: usize, s: f64, within: Interval, st: &[Stop; 3]) -> Interval {
-        let mut out = within;
-        for j in others(i) {
-            if st[j].edge == edge {
-                if st[j].s > s {
-                    out.hi = out.hi.min(st[j].s);
-                } else {
-                    out.lo = out.lo.max(st[j].s);
-                }
-            }
-        }
-        out
-    }
-
-    /// The pieces of `within` free of the other fingers on `edge`.
+    /// The pieces of `within` free of the other fingers on `edge`: fingers never pass through or
+    /// land on each other.
     fn free(&self, i: usize, edge: usize, within: Interval, st: &[Stop; 3]) -> Vec<Interval> {
         let mut ends = vec![within.lo];
         let mut inside: Vec<f64> = others(i)
@@ -557,10 +542,16 @@ impl Planner<'_> {
             }
             let here = st[i];
             let slide = self.set(i, here.edge, Mode::Sliding(i), st);
-            let found = slide.iter().find(|iv| iv.contains(here.s)).copied();
-            if let Some(within) = found.filter(|&iv| self.firm(i, here.edge, here.s, iv, st, true))
-            {
-                let within = self.clip(i, here.edge, here.s, within, st);
+            // The interval holding the finger, firmly, cut short at the fingers beside it.
+            let within = slide
+                .iter()
+                .find(|iv| iv.contains(here.s))
+                .filter(|&&iv| self.firm(i, here.edge, here.s, iv, st, true))
+                .and_then(|&iv| {
+                    let pieces = self.free(i, here.edge, iv, st);
+                    pieces.into_iter().find(|p| p.contains(here.s))
+                });
+            if let Some(within) = within {
                 let length = self.edge_length(here.edge);
                 for t in self.stops(i, here.edge, within, st, Some(here.s)) {
                     if key(&Stop {
