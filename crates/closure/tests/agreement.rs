@@ -4,7 +4,7 @@
 //! aligned opposite fingers, two or three contacts on one edge, contacts next to vertices).
 
 mod support;
-use support::{model, star};
+use support::{fig2b_wedge, model, star};
 
 use polygrasp_closure::geometry::{normal_foot, Point, Polygon};
 use polygrasp_closure::hull::{verdict, Verdict, HULL_TOL};
@@ -152,12 +152,7 @@ proptest! {
 #[test]
 fn a_one_parameter_family_at_its_limit_is_boundary() {
     let phi = 20f64.to_radians();
-    let p = Polygon::from_coords(&[
-        [0.0, 0.0],
-        [3.0, 0.0],
-        [3.0 * phi.cos() * phi.cos(), 3.0 * phi.cos() * phi.sin()],
-    ])
-    .unwrap();
+    let p = fig2b_wedge(20.0);
     // Finger 1 frictional (mu 0.5) at 0.3, finger 2 at 0.7: finger 3 holds on AE, A at s = 0.7
     // of edge 2, E at 0.7 - (1 - tan(phi)/mu) 0.4 (eq. 20).
     let s_e = 0.7 - (1.0 - phi.tan() / 0.5) * 0.4;

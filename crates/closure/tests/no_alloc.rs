@@ -4,7 +4,9 @@
 //! verdict resolves by moving the fingers on a copy of the grasp (see `hull::verdict`): up to
 //! four contacts live inside the grasp.
 
-use polygrasp_closure::geometry::Polygon;
+mod support;
+use support::regular;
+
 use polygrasp_closure::hull::{decide, verdict, HULL_TOL};
 use polygrasp_closure::{check, CheckOptions, Contact, Grasp};
 use stats_alloc::{Region, StatsAlloc, INSTRUMENTED_SYSTEM};
@@ -15,13 +17,7 @@ static GLOBAL: &StatsAlloc<System> = &INSTRUMENTED_SYSTEM;
 
 #[test]
 fn the_check_of_a_placed_grasp_allocates_nothing() {
-    let hexagon: Vec<[f64; 2]> = (0..6)
-        .map(|i| {
-            let t = i as f64 * std::f64::consts::PI / 3.0;
-            [t.cos(), t.sin()]
-        })
-        .collect();
-    let hexagon = Polygon::from_coords(&hexagon).unwrap();
+    let hexagon = regular(6);
     // Closure and no closure, all frictional, mixed, two contacts; then four frictionless
     // fingers at the middles of two pairs of opposite edges, whose wrenches come in exactly
     // opposite pairs: zero determinants, which the corner resolution settles.

@@ -2,6 +2,10 @@
 //! face can be pushed out by the growth step without losing the certificate, and on the paper's
 //! §4.1 configuration the certified segment of finger 3 covers the paper's exact segments.
 
+#[path = "../../closure/tests/support/mod.rs"]
+mod support;
+use support::fig2b_wedge;
+
 use polygrasp_closure::hull::{verdict, Verdict, HULL_TOL};
 use polygrasp_closure::paper::paper_verdict;
 use polygrasp_closure::{Contact, ContactModel, Grasp};
@@ -124,12 +128,7 @@ fn regions_on_the_hexagon_and_a_triangle_hold_everywhere_and_are_maximal() {
 #[test]
 fn on_the_paper_configuration_the_certified_segment_covers_the_exact_ones() {
     let phi = 20f64.to_radians();
-    let p = Polygon::from_coords(&[
-        [0.0, 0.0],
-        [3.0, 0.0],
-        [3.0 * phi.cos() * phi.cos(), 3.0 * phi.cos() * phi.sin()],
-    ])
-    .unwrap();
+    let p = fig2b_wedge(20.0);
     let (f, n) = (
         ContactModel::Frictional { mu: 0.5 },
         ContactModel::Frictionless,

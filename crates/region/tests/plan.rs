@@ -2,6 +2,10 @@
 //! sweeps the planner uses), plans whose shortest length is known by hand, the reasons for no
 //! plan, and invariance under rigid motion, scaling and relabelling the fingers.
 
+#[path = "../../closure/tests/support/mod.rs"]
+mod support;
+use support::regular;
+
 use polygrasp_closure::geometry::{Point, Polygon};
 use polygrasp_closure::hull::{verdict, HULL_TOL};
 use polygrasp_closure::{Contact, ContactModel, Demand, Grasp, Verdict};
@@ -15,13 +19,7 @@ fn square() -> Polygon {
 }
 
 fn hexagon() -> Polygon {
-    let v: Vec<[f64; 2]> = (0..6)
-        .map(|i| {
-            let t = i as f64 * std::f64::consts::PI / 3.0;
-            [t.cos(), t.sin()]
-        })
-        .collect();
-    Polygon::from_coords(&v).unwrap()
+    regular(6)
 }
 
 fn stops(places: [(usize, f64); 3]) -> [Stop; 3] {

@@ -25,6 +25,29 @@ pub fn star(angles: &[f64], radii: &[f64]) -> Option<Polygon> {
     Polygon::from_coords(&v).ok()
 }
 
+/// The paper's Fig. 2.b wedge of angle `phi_deg` at vertex 0: `(0, 0)`, `(3, 0)` and the foot of
+/// the perpendicular from `(3, 0)` onto the line at `phi`, so edge 2 meets edge 0 at `phi`.
+pub fn fig2b_wedge(phi_deg: f64) -> Polygon {
+    let phi = phi_deg.to_radians();
+    Polygon::from_coords(&[
+        [0.0, 0.0],
+        [3.0, 0.0],
+        [3.0 * phi.cos() * phi.cos(), 3.0 * phi.cos() * phi.sin()],
+    ])
+    .unwrap()
+}
+
+/// The regular polygon of `n` sides inscribed in the unit circle, vertex 0 at `(1, 0)`.
+pub fn regular(n: usize) -> Polygon {
+    let v: Vec<[f64; 2]> = (0..n)
+        .map(|i| {
+            let t = i as f64 * std::f64::consts::TAU / n as f64;
+            [t.cos(), t.sin()]
+        })
+        .collect();
+    Polygon::from_coords(&v).unwrap()
+}
+
 /// Frictional with `mu`, or frictionless for `None`.
 pub fn model(mu: Option<f64>) -> ContactModel {
     mu.map_or(ContactModel::Frictionless, |mu| ContactModel::Frictional {
