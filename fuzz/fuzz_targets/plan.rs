@@ -5,19 +5,19 @@
 //! three), the plan ending at the goal.
 #![no_main]
 
+mod common;
+
 use libfuzzer_sys::fuzz_target;
 use polygrasp::closure::hull::{verdict, Verdict, HULL_TOL};
 use polygrasp::closure::{Contact, ContactModel, Grasp};
 use polygrasp::region::plan::{plan, MoveKind, Problem, Stop};
 use polygrasp::region::RegionError;
-use polygrasp::scene::{Scene, SceneOverrides};
 
 fuzz_target!(|data: &[u8]| {
-    let text = String::from_utf8_lossy(data);
-    let Ok(scene) = Scene::from_json(&text, &SceneOverrides::default()) else {
+    let Some((text, scene)) = common::three_contact_scene(data) else {
         return;
     };
-    if scene.contacts.len() != 3 || scene.polygon.num_edges() > 64 {
+    if scene.polygon.num_edges() > 64 {
         return;
     }
     let c = &scene.contacts;

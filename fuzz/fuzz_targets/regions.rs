@@ -3,19 +3,16 @@
 //! seed inside the edges.
 #![no_main]
 
+mod common;
+
 use libfuzzer_sys::fuzz_target;
 use polygrasp::closure::hull::{verdict, Verdict, HULL_TOL};
 use polygrasp::region::certify::{grow, Setup};
-use polygrasp::scene::{Scene, SceneOverrides};
 
 fuzz_target!(|data: &[u8]| {
-    let text = String::from_utf8_lossy(data);
-    let Ok(scene) = Scene::from_json(&text, &SceneOverrides::default()) else {
+    let Some((text, scene)) = common::three_contact_scene(data) else {
         return;
     };
-    if scene.contacts.len() != 3 {
-        return;
-    }
     let c = &scene.contacts;
     let setup = Setup {
         polygon: &scene.polygon,

@@ -2,20 +2,17 @@
 //! inside (0, 1), and every interval's midpoint has closure by the hull test.
 #![no_main]
 
+mod common;
+
 use libfuzzer_sys::fuzz_target;
 use polygrasp::closure::hull::{verdict, Verdict, HULL_TOL};
 use polygrasp::closure::ContactModel;
 use polygrasp::region::slide;
-use polygrasp::scene::{Scene, SceneOverrides};
 
 fuzz_target!(|data: &[u8]| {
-    let text = String::from_utf8_lossy(data);
-    let Ok(scene) = Scene::from_json(&text, &SceneOverrides::default()) else {
+    let Some((text, scene)) = common::three_contact_scene(data) else {
         return;
     };
-    if scene.contacts.len() != 3 {
-        return;
-    }
     for finger in 0..3 {
         for model in [ContactModel::Frictionless, ContactModel::Frictional { mu: 0.5 }] {
             let r = slide(&scene.polygon, &scene.grasp, finger, model).expect("a valid grasp slides");
