@@ -23,15 +23,31 @@ fuzz_target!(|data: &[u8]| {
     let c = &scene.contacts;
     let start = [c[0], c[1], c[2]];
     let n = scene.polygon.num_edges();
-    let mirrored = start.map(|c| Stop { edge: c.edge, s: 1.0 - c.s });
-    let mut moved = start.map(|c| Stop { edge: c.edge, s: c.s });
-    moved[2] = Stop { edge: (c[2].edge + 1) % n, s: 0.5 };
+    let mirrored = start.map(|c| Stop {
+        edge: c.edge,
+        s: 1.0 - c.s,
+    });
+    let mut moved = start.map(|c| Stop {
+        edge: c.edge,
+        s: c.s,
+    });
+    moved[2] = Stop {
+        edge: (c[2].edge + 1) % n,
+        s: 0.5,
+    };
     let center = Some(scene.grasp.center());
     for goal in [mirrored, moved] {
         if goal.iter().any(|g| !(g.s > 0.0 && g.s < 1.0)) {
             continue;
         }
-        let problem = Problem { polygon: &scene.polygon, center, start, goal, demand: None, max_moves: 4 };
+        let problem = Problem {
+            polygon: &scene.polygon,
+            center,
+            start,
+            goal,
+            demand: None,
+            max_moves: 4,
+        };
         let p = match plan(&problem) {
             Ok(p) => p,
             // Two fingers at one place (the start or this goal): refused, as documented.
@@ -48,7 +64,11 @@ fuzz_target!(|data: &[u8]| {
         };
         let mut st = start;
         for (k, m) in p.moves.iter().enumerate() {
-            assert_eq!((m.from.edge, m.from.s), (st[m.finger].edge, st[m.finger].s), "{text}");
+            assert_eq!(
+                (m.from.edge, m.from.s),
+                (st[m.finger].edge, st[m.finger].s),
+                "{text}"
+            );
             match m.kind {
                 MoveKind::Slide => {
                     for t in [0.0, 0.5, 1.0] {
@@ -59,7 +79,8 @@ fuzz_target!(|data: &[u8]| {
                     }
                 }
                 MoveKind::Lift => {
-                    let pair: Vec<Contact> = (0..3).filter(|&f| f != m.finger).map(|f| st[f]).collect();
+                    let pair: Vec<Contact> =
+                        (0..3).filter(|&f| f != m.finger).map(|f| st[f]).collect();
                     assert!(holds(&pair), "{text}: move {k} {m:?}");
                 }
                 MoveKind::Place => {
@@ -74,7 +95,9 @@ fuzz_target!(|data: &[u8]| {
         }
         // Places within 1e-10 in s are one place to the planner (see `plan`'s docs).
         assert!(
-            st.iter().zip(&goal).all(|(c, g)| c.edge == g.edge && (c.s - g.s).abs() <= 1e-10),
+            st.iter()
+                .zip(&goal)
+                .all(|(c, g)| c.edge == g.edge && (c.s - g.s).abs() <= 1e-10),
             "{text}"
         );
     }

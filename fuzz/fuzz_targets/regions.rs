@@ -36,6 +36,11 @@ fuzz_target!(|data: &[u8]| {
             };
             g.move_contact(i, s);
         }
-        assert_eq!(verdict(&g, HULL_TOL), Verdict::Closure, "{text}: {:?}", r.segments);
+        assert_eq!(
+            verdict(&g, HULL_TOL),
+            Verdict::Closure,
+            "{text}: {:?}",
+            r.segments
+        );
     }
 });
