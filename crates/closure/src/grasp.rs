@@ -1,5 +1,6 @@
 //! Contacts placed on a polygon, and the grasp they make.
 
+use crate::pow2;
 use crate::wrench::{Wrench, WrenchSet};
 use crate::{ClosureError, ContactModel};
 use polygrasp_geometry::{check_parameter, cross, Point, Polygon, Vector};
@@ -328,8 +329,13 @@ impl Grasp {
     }
 
     /// [`primitive_wrenches_about`](Grasp::primitive_wrenches_about) into `out`, returning how
-    /// many, or `None` (and `out` partly written) when they do not fit: the hot path of the hull
-    /// test, on the stack.
+    /// many, or `None` (and `out` partly written) when they may not fit (each contact is given
+    /// two slots while it is written): the hot path of the hull test, on the stack.
+    ///
+    /// Branch-free over the contact models: a frictionless contact is written as a frictional
+    /// one with `mu = 0` (both forces exactly `n`), and only its first wrench is kept, so a batch
+    /// of mixed models costs no mispredicted branch per contact. A demand's wrench is scaled by a
+    /// power of two to a length in `[1, 2)` (the cone, and so the verdict, is the same).
     #[inline]
     pub fn primitive_wrenches_into(
         &self,
@@ -337,17 +343,24 @@ impl Grasp {
         scale: f64,
         out: &mut [Wrench],
     ) -> Option<usize> {
+        let inv = pow2::reciprocal(scale);
         let mut n = 0;
         for c in self.contacts.iter() {
             let r = c.point - origin;
-            let (forces, k) = c.primitive_forces();
-            for f in &forces[..k] {
-                *out.get_mut(n)? = Wrench::new(f.x, f.y, cross(&r, f) / scale);
-                n += 1;
-            }
+            let (mu, k) = match c.model {
+                ContactModel::Frictional { mu } => (mu, 2),
+                ContactModel::Frictionless => (0.0, 1),
+            };
+            let slots = out.get_mut(n..n + 2)?;
+            let (a, b) = (c.normal + c.tangent * mu, c.normal - c.tangent * mu);
+            slots[0] = Wrench::new(a.x, a.y, cross(&r, &a) * inv);
+            slots[1] = Wrench::new(b.x, b.y, cross(&r, &b) * inv);
+            n += k;
         }
         if let Some(w) = self.demand_about(origin, scale) {
-            *out.get_mut(n)? = w;
+            // Scaled by a power of two (exactly, and positively: the cone is the same) to the
+            // contacts' lengths, so that the fast path's one band fits it too.
+            *out.get_mut(n)? = w * pow2::unit_factor(w.norm_squared());
             n += 1;
         }
         Some(n)
@@ -398,6 +411,41 @@ impl Grasp {
             (origin, scale)
         } else {
             (self.center, self.rho)
+        }
+    }
+
+    /// The frame of the hull test's fast path, close to [`local_frame`](Grasp::local_frame) and
+    /// cheaper: moments about the middle of the contacts' bounding box, divided by the smallest
+    /// power of two `2^k` above the largest distance `d` from it to a contact (`d < 2^k <= 2 d`),
+    /// so that every moment over the scale is within its force's length (the center and `rho`
+    /// when the contacts coincide, or when `2^k` would leave the normal range of `f64`).
+    ///
+    /// The box's middle needs no division and is the same point whatever the order of the
+    /// contacts; the scale needs no square root (its exponent is read off the squared
+    /// distance's), and dividing by it is exact.
+    #[inline]
+    pub(crate) fn fast_frame(&self) -> (Point, f64) {
+        let contacts = &*self.contacts;
+        let Some(first) = contacts.first() else {
+            return (self.center, self.rho);
+        };
+        let (mut lo, mut hi) = (first.point, first.point);
+        for c in &contacts[1..] {
+            lo = lo.inf(&c.point);
+            hi = hi.sup(&c.point);
+        }
+        let origin = Point::from((lo.coords + hi.coords) * 0.5);
+        // A plain comparison: it skips a NaN as `f64::max` does, in one instruction, not three.
+        let mut far = 0.0;
+        for c in contacts {
+            let d = (c.point - origin).norm_squared();
+            if d > far {
+                far = d;
+            }
+        }
+        match pow2::above_sqrt(far) {
+            Some(scale) => (origin, scale),
+            None => (self.center, self.rho),
         }
     }
 }

@@ -123,87 +123,80 @@ fn decide_full(unit: &[Wrench], tol: f64) -> Verdict {
     }
 }
 
-/// The most wrenches [`decide_firm`] handles (four frictional contacts): `C(8, 3) = 56`
-/// determinants fit one `u64` of signs.
-const FIRM_MAX: usize = 8;
-
-/// `C(n, 2)` and `C(n, 3)` for `n < FIRM_MAX`: the combinatorial number of a sorted triple
-/// `a < b < c` is `C(c, 3) + C(b, 2) + a`, a dense index from 0.
-const C2: [usize; FIRM_MAX] = [0, 0, 1, 3, 6, 10, 15, 21];
-const C3: [usize; FIRM_MAX] = [0, 0, 0, 1, 4, 10, 20, 35];
-
-/// For each pair `(j, k)`, `j < k < FIRM_MAX`, the sorted triples holding it: `same` those where
-/// `det(j, k, l)` equals the sorted triple's determinant (`l > k`, or `l < j`: an even
-/// permutation), `flip` those where it is its negative (`j < l < k`). Indexed `j * FIRM_MAX + k`.
-/// A triple with an index `>= C(m, 3)` never occurs for `m` wrenches, so one table serves every
-/// `m`.
-const PAIR_MASKS: [(u64, u64); FIRM_MAX * FIRM_MAX] = pair_masks();
-
-const fn pair_masks() -> [(u64, u64); FIRM_MAX * FIRM_MAX] {
-    let mut out = [(0u64, 0u64); FIRM_MAX * FIRM_MAX];
-    let mut j = 0;
-    while j < FIRM_MAX {
-        let mut k = j + 1;
-        while k < FIRM_MAX {
-            let mut l = 0;
-            while l < FIRM_MAX {
-                if l != j && l != k {
-                    let (a, b, c, flip) = if l > k {
-                        (j, k, l, false)
-                    } else if l > j {
-                        (j, l, k, true)
-                    } else {
-                        (l, j, k, false)
-                    };
-                    let bit = 1u64 << (C3[c] + C2[b] + a);
-                    if flip {
-                        out[j * FIRM_MAX + k].1 |= bit;
-                    } else {
-                        out[j * FIRM_MAX + k].0 |= bit;
-                    }
-                }
-                l += 1;
-            }
-            k += 1;
-        }
-        j += 1;
-    }
-    out
-}
+use crate::signs::{spans_by_pairs, FIRM_MAX};
 
 /// The common case of [`decide`], fast: from 4 to [`FIRM_MAX`] wrenches whose every determinant
-/// is beyond `tol` relative to its wrenches' lengths (`|det(a, b, c)| > tol |a| |b| |c|`, so
-/// beyond [`SIGN_FILTER`] for unit wrenches: its float sign is exact). The wrenches need not be
-/// unit: the test is on squares, `det^2 > tol^2 |a|^2 |b|^2 |c|^2`, so the hot path takes no
-/// square root and no division. Each of the `C(m, 3)` determinants is computed once, as
-/// `w_a . (w_b x w_c)` with one cross product per `(b, c)`, its sign kept as a bit; a pair
-/// `(j, k)` then has both signs when `(pos & same) | (neg & flip)` and `(neg & same) | (pos &
-/// flip)` are both nonzero. With no determinant in the band the verdict of [`decide_with`] is
-/// exactly this: closure when every pair has both signs, else a firm facet. `None` when some
-/// determinant is in the band (the full test decides).
+/// is beyond `tol q^(3/2)`, `q` the largest squared length among them. That is at least
+/// `tol |a| |b| |c|`, so beyond [`SIGN_FILTER`] relative to the determinant's own wrenches: its
+/// float sign is exact. The wrenches need not be unit, and the band takes no square root (`q^(1/2)`
+/// is bounded by a power of two read off `q`'s exponent) and no division.
+///
+/// Each of the `C(m, 3)` determinants is its expansion along the moment row,
+/// `tau_a D_bc - tau_b D_ac + tau_c D_ab` with `D_bc = f_b x f_c` the planar cross of the force
+/// parts (one per pair, reused by `m - 2` determinants); its sign is kept as a bit. With every
+/// sign firm, the verdict of [`decide_with`] is a function of the sign pattern alone (closure
+/// when every pair has both signs, else a firm facet), read from a table for four to six
+/// wrenches ([`spans_from_signs`]). `None` when some determinant is in the band (the full test
+/// decides).
 #[inline]
 fn decide_firm(w: &[Wrench], tol: f64) -> Option<Verdict> {
-    let m = w.len();
-    if !(4..=FIRM_MAX).contains(&m) || tol < SIGN_FILTER {
+    if tol < SIGN_FILTER {
         return None;
     }
-    let mut q = [0.0f64; FIRM_MAX];
-    for (q, w) in q.iter_mut().zip(w) {
-        *q = w.norm_squared();
+    // One body per count, so that every loop below has constant bounds (unrolled, with its
+    // masks constant) and the only branch on the count is this one.
+    match w.len() {
+        // Fewer than four vectors never positively span R^3.
+        0..=3 => Some(Verdict::NoClosure),
+        4 => decide_firm_of::<4>(w, tol),
+        5 => decide_firm_of::<5>(w, tol),
+        6 => decide_firm_of::<6>(w, tol),
+        7 => decide_firm_of::<7>(w, tol),
+        8 => decide_firm_of::<8>(w, tol),
+        _ => None,
     }
-    let tol2 = tol * tol;
-    let (mut pos, mut neg) = (0u64, 0u64);
-    let mut t = 0;
+}
+
+/// [`decide_firm`] for exactly `M` wrenches (`4 <= M <= FIRM_MAX`), with no branch on the data
+/// but the band's: a batch of grasps whose verdicts vary costs no mispredicted early exit.
+#[inline]
+#[expect(
+    clippy::neg_cmp_op_on_partial_ord,
+    reason = "`!(|d| > bound)` holds for a NaN, which must count as within the band"
+)]
+fn decide_firm_of<const M: usize>(w: &[Wrench], tol: f64) -> Option<Verdict> {
+    let w: &[Wrench; M] = w.try_into().ok()?;
+    // One band for all: `|a| |b| |c| <= q^(3/2)` with `q` the largest squared length, so a
+    // determinant beyond `tol q^(3/2)` is beyond its own band (a NaN makes the bound NaN: no
+    // determinant is then beyond it, and the full test decides).
+    let mut q = 0.0f64;
+    for w in w {
+        let n = w.norm_squared();
+        if n > q {
+            q = n;
+        }
+    }
+    let bound = tol * q * crate::pow2::above_sqrt(q)?;
+    // The force parts' planar crosses `D_bc = f_b x f_c`, once per pair: each determinant is then
+    // its expansion along the moment row, `tau_a D_bc - tau_b D_ac + tau_c D_ab` (five
+    // operations, and no cross product of wrenches).
+    let mut cross = [[0.0f64; M]; M];
+    for b in 0..M {
+        for c in b + 1..M {
+            cross[b][c] = w[b].x * w[c].y - w[b].y * w[c].x;
+        }
+    }
+    // The sign bits (bit `C(c, 3) + C(b, 2) + a`, the loops' order), and whether any magnitude
+    // is within the bound or NaN.
+    let mut negative = 0u64;
     let mut weak = false;
-    for c in 2..m {
+    let mut t = 0;
+    for c in 2..M {
         for b in 1..c {
-            let bc = w[b].cross(&w[c]);
-            let band = tol2 * q[b] * q[c];
             for a in 0..b {
-                let d = w[a].dot(&bc);
-                weak |= d * d <= band * q[a];
-                pos |= u64::from(d > 0.0) << t;
-                neg |= u64::from(d < 0.0) << t;
+                let d = w[a].z * cross[b][c] - w[b].z * cross[a][c] + w[c].z * cross[a][b];
+                negative |= (d.to_bits() >> 63) << t;
+                weak |= !(d.abs() > bound);
                 t += 1;
             }
         }
@@ -211,18 +204,53 @@ fn decide_firm(w: &[Wrench], tol: f64) -> Option<Verdict> {
     if weak {
         return None;
     }
-    for j in 0..m {
-        for k in j + 1..m {
-            let (same, flip) = PAIR_MASKS[j * FIRM_MAX + k];
-            let has_pos = (pos & same) | (neg & flip) != 0;
-            let has_neg = (neg & same) | (pos & flip) != 0;
-            if !(has_pos && has_neg) {
-                return Some(Verdict::NoClosure);
-            }
-        }
-    }
-    Some(Verdict::Closure)
+    Some(if spans_from_signs(M, negative) {
+        Verdict::Closure
+    } else {
+        Verdict::NoClosure
+    })
 }
+
+/// [`spans_by_pairs`], tabulated for four to six wrenches (one bit per sign pattern).
+#[inline]
+fn spans_from_signs(m: usize, negative: u64) -> bool {
+    match m {
+        4 => SPANS_4 >> negative & 1 == 1,
+        5 => SPANS_5[(negative >> 6) as usize] >> (negative & 63) & 1 == 1,
+        6 => SPANS_6[(negative >> 6) as usize] >> (negative & 63) & 1 == 1,
+        _ => spans_by_pairs(m, negative),
+    }
+}
+
+/// [`spans_by_pairs`] for four wrenches, for each of the 16 sign patterns: bit `negative`.
+const SPANS_4: u64 = {
+    let mut out = 0u64;
+    let mut negative = 0;
+    while negative < 16 {
+        if spans_by_pairs(4, negative) {
+            out |= 1 << negative;
+        }
+        negative += 1;
+    }
+    out
+};
+
+/// [`spans_by_pairs`] for five wrenches, for each of the 1024 sign patterns.
+const SPANS_5: [u64; 16] = {
+    let mut out = [0u64; 16];
+    let mut negative = 0;
+    while negative < 1024 {
+        if spans_by_pairs(5, negative) {
+            out[(negative >> 6) as usize] |= 1 << (negative & 63);
+        }
+        negative += 1;
+    }
+    out
+};
+
+/// [`spans_by_pairs`] for six wrenches, for each of the `2^20` sign patterns, from the build
+/// script (`build.rs`).
+static SPANS_6: [u64; 1 << 14] = include!(concat!(env!("OUT_DIR"), "/spans_6.rs"));
 
 /// The decision of [`decide`] from a determinant oracle: `det(j, k, l)` must return
 /// `det(w_j, w_k, w_l)` of the unit wrenches with its exact sign, for `j < k` and any `l` other
@@ -340,18 +368,25 @@ pub const BOUNDARY_STEP: f64 = 1e-9;
 /// frictionless fingers on one normal line, say, whose determinants flip together); otherwise
 /// the grasp is within `BOUNDARY_STEP` of a verdict change and is `boundary`.
 pub fn verdict(grasp: &crate::Grasp, tol: f64) -> Verdict {
-    // Decided in the grasp's local frame (same signs as about the center, better rounding).
-    let (origin, scale) = grasp.local_frame();
-    // The common case straight from the wrenches, unscaled, on the stack.
+    // The common case straight from the wrenches, unscaled, on the stack, in a frame that costs
+    // nothing to find: every determinant the fast path decides on is far beyond the rounding,
+    // so its sign is the same in any frame.
+    let (origin, scale) = grasp.fast_frame();
     let mut raw = [Wrench::zeros(); FIRM_MAX];
     if let Some(m) = grasp.primitive_wrenches_into(&origin, scale, &mut raw) {
         if let Some(v) = decide_firm(&raw[..m], tol) {
             return v;
         }
     }
+    verdict_full(grasp, tol)
+}
+
+/// [`verdict`] without its fast path: the full test in the grasp's local frame (same signs as
+/// about the center, better rounding), and the band resolved on the grasp.
+fn verdict_full(grasp: &crate::Grasp, tol: f64) -> Verdict {
+    let (origin, scale) = grasp.local_frame();
     let unit = |g: &crate::Grasp| g.unit_wrenches_about(&origin, scale);
-    // The firm path has had its say: the full test decides what is left. (The fallback's set is
-    // filled in place: building it any other way here measurably slowed the fast path above.)
+    // (The set is filled in place: building it any other way measurably slowed the fast path.)
     let mut set = crate::WrenchSet::new();
     grasp.unit_wrenches_into(&origin, scale, &mut set);
     let first = decide_full(set.as_slice(), tol);
@@ -497,5 +532,140 @@ mod tests {
             [0.5, 0.5, 1e-14],
         ]);
         assert_eq!(decide(&half, HULL_TOL), Verdict::NoClosure);
+    }
+
+    #[test]
+    fn the_tables_hold_the_pairwise_rule_for_every_sign_pattern() {
+        for m in 4..=6 {
+            for negative in 0..1u64 << crate::signs::C3[m] {
+                assert_eq!(
+                    spans_from_signs(m, negative),
+                    spans_by_pairs(m, negative),
+                    "m = {m}, pattern {negative:#b}"
+                );
+            }
+        }
+        // Four vectors span only as a simplex around the origin: w_3 = -(l_0 w_0 + l_1 w_1 +
+        // l_2 w_2) with every l > 0 fixes each sign given det(w_0, w_1, w_2)'s, so two patterns:
+        // det(012) = D, det(013) = -l_2 D, det(023) = l_1 D, det(123) = -l_0 D.
+        assert_eq!(SPANS_4.count_ones(), 2);
+        assert!(spans_from_signs(4, 0b1010) && spans_from_signs(4, 0b0101));
+    }
+
+    /// A deterministic stream in `[-1, 1)`.
+    fn stream(seed: u64) -> impl FnMut() -> f64 {
+        let mut x = seed;
+        move || {
+            x = x
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (x >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+        }
+    }
+
+    #[test]
+    fn the_fast_path_agrees_with_the_full_test_on_random_wrenches() {
+        let mut next = stream(11);
+        // Lengths within a factor 4, as a grasp's are (`1 <= |f|^2 <= 1 + mu^2`, `|tau| <= |f|`),
+        // then within a factor 4096, where the one band sends more to the full test.
+        for (spread, least) in [(1.0, 99), (6.0, 30)] {
+            let (mut decided, mut closures, mut total) = (0, 0, 0);
+            for _ in 0..20_000 {
+                let m = 4 + ((next() + 1.0) * 2.5) as usize;
+                let raw: Vec<Wrench> = (0..m)
+                    .map(|_| {
+                        let length = 2f64.powf(spread * next());
+                        Wrench::new(next(), next(), next()) * length
+                    })
+                    .collect();
+                let unit: Vec<Wrench> = raw.iter().map(|w| w.normalize()).collect();
+                let full = decide_full(&unit, HULL_TOL);
+                total += 1;
+                if let Some(fast) = decide_firm(&raw, HULL_TOL) {
+                    assert_eq!(fast, full, "{raw:?}");
+                    decided += 1;
+                    closures += usize::from(fast == Verdict::Closure);
+                }
+            }
+            assert!(decided > total * least / 100, "{decided} of {total}");
+            assert!(
+                closures > total / 10 && closures < total * 9 / 10,
+                "{closures}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_fast_path_never_changes_a_grasp_verdict() {
+        use crate::{Contact, Demand, Grasp};
+        use polygrasp_geometry::{Point, Polygon};
+        let mut next = stream(5);
+        let regular = |n: usize, radius: f64, at: (f64, f64), turn: f64| {
+            let v: Vec<Point> = (0..n)
+                .map(|k| {
+                    let a = turn + std::f64::consts::TAU * k as f64 / n as f64;
+                    Point::new(at.0 + radius * a.cos(), at.1 + radius * a.sin())
+                })
+                .collect();
+            Polygon::new(v).unwrap()
+        };
+        let mut polygons = vec![
+            // Exact coincidences: a square with a vertex mid-edge, antipodal sides.
+            Polygon::from_coords(&[[0., 0.], [2., 0.], [2., 2.], [1., 2.], [0., 2.]]).unwrap(),
+            // A needle beside a vertex 4e9 away (found by the fuzzer, where a frame's rounding
+            // alone decides).
+            Polygon::from_coords(&[
+                [0.0, 0.0],
+                [0.5000000000000001, 4037844387.0],
+                [-5.499999999998, 0.866025403787],
+                [-0.0, 1.0e-16],
+                [-0.00050003, -0.866072837405686],
+            ])
+            .unwrap(),
+        ];
+        for n in 3..=8 {
+            let r = 10f64.powf(2.0 * next());
+            let at = (1e6 * next(), 1e6 * next());
+            polygons.push(regular(n, r, at, next()));
+        }
+        let (mut closures, mut others, mut total) = (0, 0, 0);
+        for polygon in &polygons {
+            let edges = polygon.edges().len();
+            for round in 0..400 {
+                let contacts: Vec<Contact> = (0..3)
+                    .map(|_| {
+                        let edge = ((next() + 1.0) * 0.5 * edges as f64) as usize % edges;
+                        // Every fourth grasp on exact halves and quarters.
+                        let s = if round % 4 == 0 {
+                            [0.25, 0.5, 0.75][((next() + 1.0) * 1.5) as usize % 3]
+                        } else {
+                            0.5 + 0.49 * next()
+                        };
+                        if next() < 0.2 {
+                            Contact::frictionless(edge, s)
+                        } else {
+                            Contact::frictional(edge, s, 0.1 + 0.5 * (next() + 1.0))
+                        }
+                    })
+                    .collect();
+                let Ok(g) = Grasp::new(polygon, None, &contacts) else {
+                    continue;
+                };
+                let demand = (round % 5 == 1).then(|| Demand {
+                    fx: 3.0 * next(),
+                    fy: 3.0 * next(),
+                    mz: 3.0 * next(),
+                });
+                let g = g.with_demand(demand);
+                let v = verdict(&g, HULL_TOL);
+                assert_eq!(v, verdict_full(&g, HULL_TOL), "{:?}", g.contacts());
+                total += 1;
+                match v {
+                    Verdict::Closure => closures += 1,
+                    _ => others += 1,
+                }
+            }
+        }
+        assert!(total > 3000 && closures > total / 10 && others > total / 10);
     }
 }

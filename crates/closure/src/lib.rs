@@ -27,6 +27,8 @@ pub mod grasp;
 pub mod hull;
 pub mod model;
 pub mod paper;
+mod pow2;
+mod signs;
 pub mod wrench;
 
 pub use check::{check, CheckOptions, CheckReport, EpsilonMetric};

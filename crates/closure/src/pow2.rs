@@ -1,0 +1,105 @@
+//! Powers of two read off and written into the bits of an `f64`: scales that cost no square
+//! root and whose products and quotients are exact.
+
+/// `1 / x`, read off the bits when `x` is a normal power of two (as the scale of
+/// [`Grasp::local_frame`](crate::Grasp::local_frame) is, so that the hot path waits on no
+/// division), else divided.
+#[inline]
+pub(crate) fn reciprocal(x: f64) -> f64 {
+    let bits = x.to_bits();
+    let exponent = (bits >> 52) & 0x7ff;
+    if bits & ((1 << 52) - 1) == 0 && (1..=2045).contains(&exponent) && x > 0.0 {
+        f64::from_bits((2046 - exponent) << 52)
+    } else {
+        1.0 / x
+    }
+}
+
+/// The smallest `2^k` with `4^k > q`, for `q` positive and normal, while `2^k` and `2^-k` are
+/// both normal; else `None`. So `sqrt(q) < 2^k <= 2 sqrt(q)`, and no square root is taken:
+/// with `q = f 2^e` (`1 <= f < 2`), `k = floor((e + 2) / 2)`.
+#[inline]
+pub(crate) fn above_sqrt(q: f64) -> Option<f64> {
+    if !(q.is_normal() && q > 0.0) {
+        return None;
+    }
+    let e = ((q.to_bits() >> 52) & 0x7ff) as i64 - 1023;
+    let k = (e + 2).div_euclid(2);
+    (-1022..=1022)
+        .contains(&k)
+        .then(|| f64::from_bits(((k + 1023) as u64) << 52))
+}
+
+/// The power of two `2^-j` that brings a positive normal `q` into `[1, 4)` (`q 4^-j`), so that a
+/// vector of squared length `q` scaled by it has a length in `[1, 2)`; `1` when `q` is not
+/// positive and normal or the factor would not be normal.
+#[inline]
+pub(crate) fn unit_factor(q: f64) -> f64 {
+    if !(q.is_normal() && q > 0.0) {
+        return 1.0;
+    }
+    let e = ((q.to_bits() >> 52) & 0x7ff) as i64 - 1023;
+    let j = e.div_euclid(2);
+    if (-1022..=1022).contains(&j) {
+        f64::from_bits(((1023 - j) as u64) << 52)
+    } else {
+        1.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn above_sqrt_is_the_next_power_of_two_past_the_root() {
+        for &(q, want) in &[
+            (1.0, 2.0),
+            (0.999, 1.0),
+            (0.25, 1.0),
+            (0.2499, 0.5),
+            (3.99, 2.0),
+            (4.0, 4.0),
+            (1e6, 1024.0),
+        ] {
+            assert_eq!(above_sqrt(q), Some(want), "q = {q}");
+        }
+        for q in [0.0, -1.0, f64::INFINITY, f64::NAN, 1e-310] {
+            assert_eq!(above_sqrt(q), None, "q = {q}");
+        }
+        // Every normal q in a wide range: sqrt(q) < 2^k <= 2 sqrt(q).
+        let mut q = 1e-300;
+        while q < 1e300 {
+            let k = above_sqrt(q).unwrap();
+            assert!(k * k > q && k * k <= 4.0 * q, "q = {q}, 2^k = {k}");
+            q *= 1.37;
+        }
+    }
+
+    #[test]
+    fn unit_factor_brings_a_square_into_one_to_four() {
+        let mut q = 1e-300;
+        while q < 1e300 {
+            let f = unit_factor(q);
+            let scaled = q * f * f;
+            assert!((1.0..4.0).contains(&scaled), "q = {q}: {scaled}");
+            assert_eq!(f.to_bits() & ((1 << 52) - 1), 0, "a power of two");
+            q *= 1.37;
+        }
+        for q in [0.0, -1.0, f64::INFINITY, f64::NAN] {
+            assert_eq!(unit_factor(q), 1.0, "q = {q}");
+        }
+    }
+
+    #[test]
+    fn reciprocal_is_exact_on_powers_of_two_and_divides_otherwise() {
+        for e in -1021..=1021 {
+            let x = 2f64.powi(e);
+            assert_eq!(reciprocal(x), 1.0 / x, "2^{e}");
+            assert_eq!(reciprocal(x) * x, 1.0);
+        }
+        for x in [3.0, 0.7, -2.0, 1e-310, f64::MAX] {
+            assert_eq!(reciprocal(x).to_bits(), (1.0 / x).to_bits(), "x = {x}");
+        }
+    }
+}
