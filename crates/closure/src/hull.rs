@@ -366,7 +366,10 @@ pub const BOUNDARY_STEP: f64 = 1e-9;
 /// each contact by [`BOUNDARY_STEP`] along its edge (one-sided next to a vertex). If all agree,
 /// that is the verdict: the tiny determinants were coupled and cannot change it (two
 /// frictionless fingers on one normal line, say, whose determinants flip together); otherwise
-/// the grasp is within `BOUNDARY_STEP` of a verdict change and is `boundary`.
+/// the grasp is within `BOUNDARY_STEP` of a verdict change and is `boundary`. It is `boundary`
+/// too when the step moves some contact less than the band beside the grasp (`BOUNDARY_STEP`
+/// times its edge's length below `tol` times the contacts' spread): such a step shows only what
+/// the rounding of the wrenches does.
 pub fn verdict(grasp: &crate::Grasp, tol: f64) -> Verdict {
     // The common case straight from the wrenches, unscaled, on the stack, in a frame that costs
     // nothing to find: every determinant the fast path decides on is far beyond the rounding,
@@ -392,6 +395,12 @@ fn verdict_full(grasp: &crate::Grasp, tol: f64) -> Verdict {
     let first = decide_full(set.as_slice(), tol);
     if first != Verdict::Boundary {
         return first;
+    }
+    // A step that moves a contact less than the band beside the grasp's size (an edge tiny
+    // beside the contacts' spread) shows only what the rounding does: it cannot resolve.
+    let reach = |c: &crate::PlacedContact| BOUNDARY_STEP * (c.edge_end - c.edge_start).norm();
+    if grasp.contacts().iter().any(|c| reach(c) < tol * scale) {
+        return Verdict::Boundary;
     }
     let exact = |g: &crate::Grasp| decide_full(unit(g).as_slice(), 0.0);
     let at = exact(grasp);

@@ -149,3 +149,26 @@ fn a_center_far_from_the_contacts_costs_no_precision() {
     let near = Grasp::new(&p, Some(Point::new(0.0, 0.0)), &c).unwrap();
     assert_eq!(verdict(&near, HULL_TOL), h);
 }
+
+/// A needle of unit length beside a vertex 4e9 away, two fingers at the needle's middle on its
+/// two sides (found by the fuzzer): the band's resolution would move them by 1e-9 of the needle,
+/// 1e-18 of the grasp, which only the rounding sees; the hull and the paper's test disagreed on
+/// the verdict the rounding gave. Now `boundary` (that a band on ordinary polygons still
+/// resolves is `tests/reference.rs`'s concurrent cases).
+#[test]
+fn a_step_too_small_beside_the_grasp_resolves_nothing() {
+    for tip in [-0.00050003, -0.00012003] {
+        let polygon = Polygon::from_coords(&[
+            [0.0, 0.0],
+            [0.5000000000000001, 4037844387.0],
+            [-5.499999999998, 0.866025403787],
+            [-0.0, 1.0e-16],
+            [tip, -0.866072837405686],
+        ])
+        .unwrap();
+        let contacts =
+            [(0, 0.305), (3, 0.5), (4, 0.5)].map(|(e, s)| Contact::frictional(e, s, 5.4));
+        let g = Grasp::new(&polygon, None, &contacts).unwrap();
+        assert_eq!(verdict(&g, HULL_TOL), Verdict::Boundary, "tip {tip}");
+    }
+}
