@@ -177,7 +177,8 @@ const TASK_LINES: usize = 256;
 /// Three stages overlap: a thread reads chunks of [`CHUNK_LINES`] lines, the calling thread
 /// checks each chunk in parallel (rayon), and a thread writes the results, each stage handing
 /// the next at most one chunk ahead (bounded channels), so memory stays a few chunks whatever
-/// the input's length, and reading and writing no longer leave the cores idle.
+/// the input's length, and reading and writing no longer leave the cores idle. Input and output
+/// buffers go round (a fresh buffer of a megabyte per chunk costs a page fault per page).
 pub fn run<R, W>(
     input: R,
     output: W,
@@ -194,6 +195,8 @@ where
     // Checked chunks go back to the reader, whose buffers they reuse: fresh multi-megabyte
     // buffers for every chunk would cost a page fault per page.
     let (recycle, recycled) = sync_channel::<Chunk>(2);
+    // Written output buffers go back to the checker likewise.
+    let (give_back, given_back) = sync_channel::<Vec<Vec<u8>>>(2);
     std::thread::scope(|scope| {
         let reader = scope.spawn(move || {
             let mut input = input;
@@ -227,10 +230,12 @@ where
         });
         let writer = scope.spawn(move || -> io::Result<()> {
             let mut output = output;
-            for bufs in results {
-                for buf in &bufs {
+            for mut bufs in results {
+                for buf in &mut bufs {
                     output.write_all(buf)?;
+                    buf.clear();
                 }
+                let _ = give_back.try_send(bufs);
             }
             output.flush()
         });
@@ -245,21 +250,24 @@ where
                 }
             };
             let first = stats.lines + 1;
-            let (bufs, errors): (Vec<Vec<u8>>, Vec<u64>) = chunk
+            let tasks = chunk.lines.len().div_ceil(TASK_LINES);
+            let mut bufs = given_back.try_recv().unwrap_or_default();
+            bufs.resize_with(tasks, || Vec::with_capacity(TASK_LINES * 1024));
+            let errors: u64 = chunk
                 .lines
                 .par_chunks(TASK_LINES)
+                .zip(bufs.par_iter_mut())
                 .enumerate()
-                .map(|(t, lines)| {
-                    let mut buf = Vec::with_capacity(lines.len() * 1024);
+                .map(|(t, (lines, buf))| {
                     let mut errors = 0;
                     for (i, l) in lines.iter().enumerate() {
                         let number = first + (t * TASK_LINES + i) as u64;
-                        errors += u64::from(process(chunk.bytes(l), number, options, &mut buf));
+                        errors += u64::from(process(chunk.bytes(l), number, options, buf));
                     }
-                    (buf, errors)
+                    errors
                 })
-                .unzip();
-            stats.errors += errors.iter().sum::<u64>();
+                .sum();
+            stats.errors += errors;
             stats.lines += chunk.lines.len() as u64;
             let _ = recycle.try_send(chunk);
             // The writer is gone only after an output error, which its join reports.
