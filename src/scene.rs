@@ -216,8 +216,6 @@ pub struct Scene {
     pub polygon: Polygon,
     /// The contacts with their models resolved, in order (file first, then `--contact`).
     pub contacts: Vec<Contact>,
-    /// Where each contact came from, for messages.
-    pub origins: Vec<String>,
     /// The grasp: the contacts placed, moments about the center.
     pub grasp: Grasp,
     /// Whether `center` was given (else it is the area centroid).
@@ -234,6 +232,42 @@ pub struct SceneFailure {
     pub id: Option<serde_json::Value>,
     /// What is wrong.
     pub error: SceneError,
+}
+
+/// Where a contact came from, named only when a message needs it (a batch line names none).
+#[derive(Debug, Clone, Copy)]
+enum Source<'a> {
+    /// `contacts[i]` of the document.
+    File(usize),
+    /// A `--contact` flag, as typed.
+    Flag(&'a str),
+}
+
+impl Source<'_> {
+    /// The contact as messages name it: `contacts[1]`, or the flag.
+    fn name(&self) -> String {
+        match self {
+            Source::File(i) => format!("contacts[{i}]"),
+            Source::Flag(flag) => (*flag).to_string(),
+        }
+    }
+
+    /// One of the contact's fields: `contacts[1].mu`, or the flag (named whole).
+    fn field(&self, f: &str) -> String {
+        match self {
+            Source::File(i) => format!("contacts[{i}].{f}"),
+            Source::Flag(flag) => (*flag).to_string(),
+        }
+    }
+}
+
+/// A contact as read, before its model is resolved.
+struct Spec<'a> {
+    source: Source<'a>,
+    edge: usize,
+    s: f64,
+    frictional: Option<bool>,
+    mu: Option<f64>,
 }
 
 impl Scene {
@@ -291,47 +325,43 @@ impl Scene {
             check_mu(mu).map_err(|m| SceneError::new("--mu", m))?;
         }
         let default_mu = overrides.mu.or(raw.mu);
-        let mut specs: Vec<ContactSpec> = raw
-            .contacts
-            .unwrap_or_default()
-            .into_iter()
-            .enumerate()
-            .map(|(i, c)| {
-                let frictional = match &c.model {
-                    Some(m) => Some(
-                        parse_model(m, false)
-                            .map_err(|e| SceneError::new(format!("contacts[{i}].model"), e))?,
-                    ),
-                    None => None,
-                };
-                Ok(ContactSpec {
-                    origin: format!("contacts[{i}]"),
-                    edge: c.edge,
-                    s: c.s,
-                    frictional,
-                    mu: c.mu,
-                })
-            })
-            .collect::<Result<_, SceneError>>()?;
-        specs.extend(overrides.contacts.iter().cloned());
-        if specs.len() > MAX_CONTACTS {
+        let file = raw.contacts.unwrap_or_default();
+        if file.len() + overrides.contacts.len() > MAX_CONTACTS {
             return Err(SceneError::new(
                 "contacts",
                 format!(
                     "at most {MAX_CONTACTS} contacts are supported, found {}",
-                    specs.len()
+                    file.len() + overrides.contacts.len()
                 ),
             ));
         }
+        let mut specs = Vec::with_capacity(file.len() + overrides.contacts.len());
+        for (i, c) in file.iter().enumerate() {
+            let frictional = match &c.model {
+                Some(m) => Some(
+                    parse_model(m, false)
+                        .map_err(|e| SceneError::new(Source::File(i).field("model"), e))?,
+                ),
+                None => None,
+            };
+            specs.push(Spec {
+                source: Source::File(i),
+                edge: c.edge,
+                s: c.s,
+                frictional,
+                mu: c.mu,
+            });
+        }
+        specs.extend(overrides.contacts.iter().map(|c| Spec {
+            source: Source::Flag(&c.origin),
+            edge: c.edge,
+            s: c.s,
+            frictional: c.frictional,
+            mu: c.mu,
+        }));
         let mut contacts = Vec::with_capacity(specs.len());
         for spec in &specs {
-            let field = |f: &str| {
-                if spec.origin.starts_with("--") {
-                    spec.origin.clone()
-                } else {
-                    format!("{}.{f}", spec.origin)
-                }
-            };
+            let field = |f: &str| spec.source.field(f);
             let model = match (spec.frictional, spec.mu) {
                 (Some(false), Some(_)) => {
                     return Err(SceneError::new(field("mu"), "a frictionless contact takes no mu"))
@@ -345,7 +375,7 @@ impl Scene {
                     Some(mu) => ContactModel::Frictional { mu },
                     None => {
                         return Err(SceneError::new(
-                            spec.origin.clone(),
+                            spec.source.name(),
                             "frictional contact has no mu: give the contact's mu, the scene's mu, or --mu",
                         ))
                     }
@@ -359,17 +389,11 @@ impl Scene {
         }
         let grasp = Grasp::new(&polygon, center, &contacts).map_err(|e| match e {
             ClosureError::Contact { index, source } => {
-                let spec = &specs[index];
                 let f = match source {
                     GeometryError::EdgeOutOfRange { .. } => "edge",
                     _ => "s",
                 };
-                let field = if spec.origin.starts_with("--") {
-                    spec.origin.clone()
-                } else {
-                    format!("{}.{f}", spec.origin)
-                };
-                SceneError::new(field, source)
+                SceneError::new(specs[index].source.field(f), source)
             }
             other => SceneError::new("", other),
         })?;
@@ -378,7 +402,6 @@ impl Scene {
             id: raw.id,
             polygon,
             contacts,
-            origins: specs.into_iter().map(|s| s.origin).collect(),
             grasp,
             center_given: center.is_some(),
             default_mu,
@@ -477,7 +500,14 @@ mod tests {
         let s = Scene::from_json(&text, &o).unwrap();
         assert_eq!(s.contacts[0].model, ContactModel::Frictional { mu: 0.3 });
         assert_eq!(s.contacts[1].model, ContactModel::Frictionless);
-        assert_eq!(s.origins[1], "--contact 1:0.5:frictionl");
+        // A flag's contact is named by the flag.
+        let o = SceneOverrides {
+            contacts: vec![ContactSpec::parse_flag("7:0.5").unwrap()],
+            mu: None,
+        };
+        let e = Scene::from_json(&text, &o).unwrap_err().error;
+        assert_eq!(e.field, "--contact 7:0.5");
+        assert!(e.message.contains("edge"), "{e}");
     }
 
     #[test]
