@@ -25,6 +25,7 @@
 //! whose determinants are all of one sign (zeros allowed) with none in that band proves no
 //! closure whatever else is undecided.
 
+use crate::signs::{spans_by_pairs, FIRM_MAX};
 use crate::wrench::Wrench;
 use robust::{orient3d, Coord3D};
 
@@ -122,8 +123,6 @@ fn decide_full(unit: &[Wrench], tol: f64) -> Verdict {
         None => planar(unit, tol),
     }
 }
-
-use crate::signs::{spans_by_pairs, FIRM_MAX};
 
 /// The common case of [`decide`], fast: from 4 to [`FIRM_MAX`] wrenches whose every determinant
 /// is beyond `tol q^(3/2)`, `q` the largest squared length among them. That is at least
