@@ -42,17 +42,23 @@ pub fn inner_radius(points: &[Wrench]) -> f64 {
                 if len <= tol * scale {
                     continue;
                 }
-                let normal = normal / len;
-                let offset = normal.dot(&points[a]);
+                // Sides first with the normal as it is (the tolerance scaled by its length, no
+                // division); the unit normal and the offset only for a supporting plane.
+                let (raw_offset, raw_tol) = (normal.dot(&points[a]), tol * len);
                 let (mut above, mut below) = (false, false);
                 for p in points {
-                    let d = normal.dot(p) - offset;
-                    above |= d > tol;
-                    below |= d < -tol;
+                    let d = normal.dot(p) - raw_offset;
+                    above |= d > raw_tol;
+                    below |= d < -raw_tol;
                     if above && below {
                         break;
                     }
                 }
+                if above && below {
+                    continue;
+                }
+                let normal = normal / len;
+                let offset = normal.dot(&points[a]);
                 // A supporting plane: the outward normal points away from the other points, and
                 // the signed offset of the origin's side is the distance (negative when the
                 // origin is outside).
