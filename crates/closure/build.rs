@@ -11,12 +11,7 @@ use std::fmt::Write as _;
 fn main() {
     println!("cargo::rerun-if-changed=src/signs.rs");
     println!("cargo::rerun-if-changed=build.rs");
-    let mut words = vec![0u64; 1 << 14];
-    for negative in 0..1u64 << 20 {
-        if signs::spans_by_pairs(6, negative) {
-            words[(negative >> 6) as usize] |= 1 << (negative & 63);
-        }
-    }
+    let words = signs::tabulate::<{ 1 << 14 }>(6);
     let mut text = String::from("[");
     for w in &words {
         write!(text, "{w:#x},").expect("writing to a String");

@@ -25,7 +25,7 @@
 //! whose determinants are all of one sign (zeros allowed) with none in that band proves no
 //! closure whatever else is undecided.
 
-use crate::signs::{spans_by_pairs, FIRM_MAX};
+use crate::signs::{lookup, spans_by_pairs, tabulate, FIRM_MAX};
 use crate::wrench::Wrench;
 use robust::{orient3d, Coord3D};
 
@@ -214,38 +214,18 @@ fn decide_firm_of<const M: usize>(w: &[Wrench], tol: f64) -> Option<Verdict> {
 #[inline]
 fn spans_from_signs(m: usize, negative: u64) -> bool {
     match m {
-        4 => SPANS_4 >> negative & 1 == 1,
-        5 => SPANS_5[(negative >> 6) as usize] >> (negative & 63) & 1 == 1,
-        6 => SPANS_6[(negative >> 6) as usize] >> (negative & 63) & 1 == 1,
+        4 => lookup(&SPANS_4, negative),
+        5 => lookup(&SPANS_5, negative),
+        6 => lookup(&SPANS_6, negative),
         _ => spans_by_pairs(m, negative),
     }
 }
 
-/// [`spans_by_pairs`] for four wrenches, for each of the 16 sign patterns: bit `negative`.
-const SPANS_4: u64 = {
-    let mut out = 0u64;
-    let mut negative = 0;
-    while negative < 16 {
-        if spans_by_pairs(4, negative) {
-            out |= 1 << negative;
-        }
-        negative += 1;
-    }
-    out
-};
+/// [`spans_by_pairs`] for four wrenches, for each of the 16 sign patterns.
+const SPANS_4: [u64; 1] = tabulate(4);
 
 /// [`spans_by_pairs`] for five wrenches, for each of the 1024 sign patterns.
-const SPANS_5: [u64; 16] = {
-    let mut out = [0u64; 16];
-    let mut negative = 0;
-    while negative < 1024 {
-        if spans_by_pairs(5, negative) {
-            out[(negative >> 6) as usize] |= 1 << (negative & 63);
-        }
-        negative += 1;
-    }
-    out
-};
+const SPANS_5: [u64; 16] = tabulate(5);
 
 /// [`spans_by_pairs`] for six wrenches, for each of the `2^20` sign patterns, from the build
 /// script (`build.rs`).
@@ -556,7 +536,7 @@ mod tests {
         // Four vectors span only as a simplex around the origin: w_3 = -(l_0 w_0 + l_1 w_1 +
         // l_2 w_2) with every l > 0 fixes each sign given det(w_0, w_1, w_2)'s, so two patterns:
         // det(012) = D, det(013) = -l_2 D, det(023) = l_1 D, det(123) = -l_0 D.
-        assert_eq!(SPANS_4.count_ones(), 2);
+        assert_eq!(SPANS_4[0].count_ones(), 2);
         assert!(spans_from_signs(4, 0b1010) && spans_from_signs(4, 0b0101));
     }
 

@@ -1,50 +1,47 @@
 //! Powers of two read off and written into the bits of an `f64`: scales that cost no square
 //! root and whose products and quotients are exact.
 
-/// `1 / x`, read off the bits when `x` is a normal power of two (as the scale of
-/// [`Grasp::local_frame`](crate::Grasp::local_frame) is, so that the hot path waits on no
-/// division), else divided.
+/// The exponent `e` of a positive normal `q = f 2^e` (`1 <= f < 2`), read off its bits.
 #[inline]
-pub(crate) fn reciprocal(x: f64) -> f64 {
-    let bits = x.to_bits();
-    let exponent = (bits >> 52) & 0x7ff;
-    if bits & ((1 << 52) - 1) == 0 && (1..=2045).contains(&exponent) && x > 0.0 {
-        f64::from_bits((2046 - exponent) << 52)
-    } else {
-        1.0 / x
-    }
+fn exponent(q: f64) -> Option<i64> {
+    (q.is_normal() && q > 0.0).then(|| ((q.to_bits() >> 52) & 0x7ff) as i64 - 1023)
 }
 
-/// The smallest `2^k` with `4^k > q`, for `q` positive and normal, while `2^k` and `2^-k` are
-/// both normal; else `None`. So `sqrt(q) < 2^k <= 2 sqrt(q)`, and no square root is taken:
-/// with `q = f 2^e` (`1 <= f < 2`), `k = floor((e + 2) / 2)`.
+/// `2^k`, written into the bits, while it is normal.
 #[inline]
-pub(crate) fn above_sqrt(q: f64) -> Option<f64> {
-    if !(q.is_normal() && q > 0.0) {
-        return None;
-    }
-    let e = ((q.to_bits() >> 52) & 0x7ff) as i64 - 1023;
-    let k = (e + 2).div_euclid(2);
-    (-1022..=1022)
+fn power(k: i64) -> Option<f64> {
+    (-1022..=1023)
         .contains(&k)
         .then(|| f64::from_bits(((k + 1023) as u64) << 52))
 }
 
+/// `1 / x`, read off the bits when `x` is a normal power of two whose reciprocal is normal (as
+/// the scale of the hull test's fast frame is, so that its hot path waits on no division), else
+/// divided.
+#[inline]
+pub(crate) fn reciprocal(x: f64) -> f64 {
+    let exact = (x.to_bits() & ((1 << 52) - 1) == 0)
+        .then(|| exponent(x).and_then(|e| power(-e)))
+        .flatten();
+    exact.unwrap_or_else(|| 1.0 / x)
+}
+
+/// The smallest `2^k` with `4^k > q`, for `q` positive and normal; else `None`. So
+/// `sqrt(q) < 2^k <= 2 sqrt(q)`, and no square root is taken: with `q = f 2^e` (`1 <= f < 2`),
+/// `k = floor((e + 2) / 2)` (from -510 to 512: `2^k` and `2^-k` are normal).
+#[inline]
+pub(crate) fn above_sqrt(q: f64) -> Option<f64> {
+    power((exponent(q)? + 2).div_euclid(2))
+}
+
 /// The power of two `2^-j` that brings a positive normal `q` into `[1, 4)` (`q 4^-j`), so that a
 /// vector of squared length `q` scaled by it has a length in `[1, 2)`; `1` when `q` is not
-/// positive and normal or the factor would not be normal.
+/// positive and normal.
 #[inline]
 pub(crate) fn unit_factor(q: f64) -> f64 {
-    if !(q.is_normal() && q > 0.0) {
-        return 1.0;
-    }
-    let e = ((q.to_bits() >> 52) & 0x7ff) as i64 - 1023;
-    let j = e.div_euclid(2);
-    if (-1022..=1022).contains(&j) {
-        f64::from_bits(((1023 - j) as u64) << 52)
-    } else {
-        1.0
-    }
+    exponent(q)
+        .and_then(|e| power(-e.div_euclid(2)))
+        .unwrap_or(1.0)
 }
 
 #[cfg(test)]

@@ -1,8 +1,8 @@
 //! Sign patterns of the determinants of up to [`FIRM_MAX`] wrenches: which determinants hold
 //! each pair of wrenches, and whether a pattern of signs positively spans `R^3`.
 //!
-//! Shared, as it is, with the crate's build script, which tabulates [`spans_by_pairs`] for six
-//! wrenches (`2^20` patterns: a minute of constant evaluation, milliseconds compiled).
+//! Shared, as it is, with the crate's build script, which [`tabulate`]s six wrenches (`2^20`
+//! patterns: a minute of constant evaluation, milliseconds compiled).
 
 /// The most wrenches the hull test's fast path handles (four frictional contacts): `C(8, 3) = 56`
 /// determinants fit one `u64` of signs.
@@ -74,4 +74,24 @@ pub(crate) const fn spans_by_pairs(m: usize, negative: u64) -> bool {
         j += 1;
     }
     spans
+}
+
+/// [`spans_by_pairs`] for `m` wrenches as a table, one bit per sign pattern: bit `negative % 64`
+/// of word `negative / 64`, for all `2^C(m, 3)` patterns (`W` words, at least one).
+pub(crate) const fn tabulate<const W: usize>(m: usize) -> [u64; W] {
+    let mut out = [0u64; W];
+    let mut negative = 0u64;
+    while negative < 1 << C3[m] {
+        if spans_by_pairs(m, negative) {
+            out[(negative >> 6) as usize] |= 1 << (negative & 63);
+        }
+        negative += 1;
+    }
+    out
+}
+
+/// Bit `negative` of a table of [`tabulate`].
+#[inline]
+pub(crate) const fn lookup(table: &[u64], negative: u64) -> bool {
+    table[(negative >> 6) as usize] >> (negative & 63) & 1 == 1
 }
