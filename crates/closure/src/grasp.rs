@@ -295,37 +295,10 @@ impl Grasp {
         set
     }
 
-    /// [`primitive_wrenches_about`](Grasp::primitive_wrenches_about) scaled to unit length in
-    /// the same pass: what the hull test decides on.
+    /// [`primitive_wrenches_about`](Grasp::primitive_wrenches_about) scaled to unit length: what
+    /// the full hull test decides on.
     pub fn unit_wrenches_about(&self, origin: &Point, scale: f64) -> WrenchSet {
-        let mut set = WrenchSet::new();
-        self.unit_wrenches_into(origin, scale, &mut set);
-        set
-    }
-
-    /// [`unit_wrenches_about`](Grasp::unit_wrenches_about) into a set the caller owns (cleared
-    /// first), with no set moved on return: the input of the full hull test once its fast path
-    /// ([`primitive_wrenches_into`](Grasp::primitive_wrenches_into)) cannot decide.
-    pub fn unit_wrenches_into(&self, origin: &Point, scale: f64, set: &mut WrenchSet) {
-        set.clear();
-        let unit = |w: Wrench| {
-            let n = w.norm();
-            if n > 0.0 {
-                w * (1.0 / n)
-            } else {
-                w
-            }
-        };
-        for c in self.contacts.iter() {
-            let r = c.point - origin;
-            let (forces, k) = c.primitive_forces();
-            for f in &forces[..k] {
-                set.push(unit(Wrench::new(f.x, f.y, cross(&r, f) / scale)));
-            }
-        }
-        if let Some(w) = self.demand_about(origin, scale) {
-            set.push(unit(w));
-        }
+        self.primitive_wrenches_about(origin, scale).normalized()
     }
 
     /// [`primitive_wrenches_about`](Grasp::primitive_wrenches_about) into `out`, returning how

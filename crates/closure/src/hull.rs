@@ -368,10 +368,7 @@ pub fn verdict(grasp: &crate::Grasp, tol: f64) -> Verdict {
 fn verdict_full(grasp: &crate::Grasp, tol: f64) -> Verdict {
     let (origin, scale) = grasp.local_frame();
     let unit = |g: &crate::Grasp| g.unit_wrenches_about(&origin, scale);
-    // (The set is filled in place: building it any other way measurably slowed the fast path.)
-    let mut set = crate::WrenchSet::new();
-    grasp.unit_wrenches_into(&origin, scale, &mut set);
-    let first = decide_full(set.as_slice(), tol);
+    let first = decide_full(unit(grasp).as_slice(), tol);
     if first != Verdict::Boundary {
         return first;
     }
