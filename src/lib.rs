@@ -8,7 +8,9 @@
 //!   (eq. 1), the area centroid, projections onto edges;
 //! - [`closure`]: contact models, primitive wrenches, the exact three-valued closure test, the
 //!   Ferrari–Canny epsilon and the paper's configuration classes;
-//! - [`region`]: sweeps along edges.
+//! - [`region`]: sweeps along edges;
+//! - [`synthesis`]: where the fingers should go: exactly uniform feasible placements, the best
+//!   grasp with a certified bound, fingers with a size.
 //!
 //! [`scene`] reads the scene JSON of the command line and the batch format, [`report`] makes
 //! the records the command line prints, and [`batch`] streams NDJSON scenes through the check.
@@ -16,6 +18,7 @@
 pub use polygrasp_closure as closure;
 pub use polygrasp_geometry as geometry;
 pub use polygrasp_region as region;
+pub use polygrasp_synthesis as synthesis;
 
 pub mod batch;
 pub mod report;

@@ -13,6 +13,8 @@ use std::io::{self, IsTerminal, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+mod verbs;
+
 #[derive(Parser)]
 #[command(
     name = "polygrasp",
@@ -47,6 +49,12 @@ enum Verb {
     Plan(PlanArgs),
     /// NDJSON scenes on stdin, one result line per input line on stdout, in order.
     Batch(BatchArgs),
+    /// Feasible finger placements drawn exactly uniformly: by arc length, fingers independent,
+    /// conditioned on closure and the constraints. Exit 1 when the feasible set is empty or too
+    /// thin to sample.
+    Sample(verbs::sample::SampleArgs),
+    /// The grasp of largest epsilon, with a certified upper bound over every placement.
+    Best(verbs::best::BestArgs),
 }
 
 #[derive(Args)]
@@ -104,6 +112,13 @@ struct CheckArgs {
     /// inequality of eq. (2) with its numbers, and the witness internal force.
     #[arg(long)]
     explain: bool,
+    /// Also say whether disc fingers of this radius can touch the contacts from outside, clear of
+    /// the object and of each other.
+    #[arg(long, value_name = "R", allow_negative_numbers = true)]
+    finger_radius: Option<f64>,
+    /// Also say whether the contact points are at least this far apart.
+    #[arg(long, value_name = "D", allow_negative_numbers = true)]
+    min_spacing: Option<f64>,
 }
 
 #[derive(Args)]
@@ -239,6 +254,8 @@ fn main() -> ExitCode {
         Verb::Regions(a) => run_regions(a),
         Verb::Plan(a) => run_plan(a),
         Verb::Batch(a) => run_batch(a),
+        Verb::Sample(a) => verbs::sample::run(a),
+        Verb::Best(a) => verbs::best::run(a),
     };
     match result {
         Ok(code) => code,
@@ -249,10 +266,14 @@ fn main() -> ExitCode {
     }
 }
 
+/// A scene file's text, or a one-line error naming it.
+fn read_scene_file(path: &Path) -> Result<String, Fail> {
+    std::fs::read_to_string(path).map_err(|e| fail(format!("{}: cannot read: {e}", path.display())))
+}
+
 fn load_scene(args: &SceneArgs) -> Result<Scene, Fail> {
     let path = args.scene.display();
-    let text = std::fs::read_to_string(&args.scene)
-        .map_err(|e| fail(format!("{path}: cannot read: {e}")))?;
+    let text = read_scene_file(&args.scene)?;
     let contacts = args
         .contacts
         .iter()
@@ -291,7 +312,20 @@ fn run_check(a: CheckArgs) -> Result<ExitCode, Fail> {
         MethodArg::Paper => Method::Paper,
     };
     let options = CheckOptions::with_metric(a.epsilon.into());
-    let (record, report) = check_scene(&scene, method, &options, a.explain).map_err(fail)?;
+    let (mut record, report) = check_scene(&scene, method, &options, a.explain).map_err(fail)?;
+    if a.finger_radius.is_some() || a.min_spacing.is_some() {
+        let (radius, spacing) = (a.finger_radius.unwrap_or(0.0), a.min_spacing.unwrap_or(0.0));
+        let reach = polygrasp::synthesis::Reach::new(&scene.polygon, radius, spacing).map_err(
+            |e| match e {
+                polygrasp::synthesis::SynthesisError::Spacing { .. } => {
+                    fail(format!("--min-spacing {spacing}: {e}"))
+                }
+                e => fail(format!("--finger-radius {radius}: {e}")),
+            },
+        )?;
+        let places: Vec<(usize, f64)> = scene.contacts.iter().map(|c| (c.edge, c.s)).collect();
+        record.reach = Some(polygrasp::report::ReachRecord::new(&reach, &places));
+    }
     emit_record(a.scene.json, &record, |r| r.to_text())?;
     Ok(if report.verdict == Verdict::Closure {
         ExitCode::SUCCESS
@@ -417,7 +451,9 @@ fn write_svg(doc: &polygrasp::region::svg::Document, output: Option<&Path>) -> R
         Some(path) => {
             svg::save(path, doc)
                 .map_err(|e| fail(format!("-o {}: cannot write: {e}", path.display())))?;
-            emit(&format!("wrote {}\n", path.display()))
+            // A note, on stderr: standard output carries only the document (JSON or text).
+            eprintln!("polygrasp: wrote {}", path.display());
+            Ok(())
         }
         None => emit(&format!("{doc}\n")),
     }
@@ -431,33 +467,31 @@ fn run_draw(a: DrawArgs) -> Result<ExitCode, Fail> {
             a.scene.scene.display()
         )));
     }
-    let report = polygrasp::closure::check(&scene.grasp, &CheckOptions::default()).map_err(fail)?;
-    // Safe-slide intervals (frictionless while sliding, as in the paper) for a three-finger grasp.
-    let slides = if scene.contacts.len() == 3 {
+    let title = scene_title(&scene, &a.scene);
+    let doc = grasp_document(&scene.polygon, &scene.grasp, &title)?;
+    write_svg(&doc, a.output.as_deref())?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The figure of a grasp: its check, and for three fingers each one's safe-slide intervals
+/// (frictionless while sliding, as in the paper).
+fn grasp_document(
+    polygon: &polygrasp::geometry::Polygon,
+    grasp: &polygrasp::closure::Grasp,
+    title: &str,
+) -> Result<polygrasp::region::svg::Document, Fail> {
+    let report = polygrasp::closure::check(grasp, &CheckOptions::default()).map_err(fail)?;
+    let slides = if grasp.contacts().len() == 3 {
         (0..3)
-            .map(|f| {
-                polygrasp::region::slide(
-                    &scene.polygon,
-                    &scene.grasp,
-                    f,
-                    ContactModel::Frictionless,
-                )
-            })
+            .map(|f| polygrasp::region::slide(polygon, grasp, f, ContactModel::Frictionless))
             .collect::<Result<Vec<_>, _>>()
             .map_err(fail)?
     } else {
         Vec::new()
     };
-    let title = scene_title(&scene, &a.scene);
-    let doc = polygrasp::region::svg::grasp_figure(
-        &scene.polygon,
-        &scene.grasp,
-        &report,
-        &slides,
-        &title,
-    );
-    write_svg(&doc, a.output.as_deref())?;
-    Ok(ExitCode::SUCCESS)
+    Ok(polygrasp::region::svg::grasp_figure(
+        polygon, grasp, &report, &slides, title,
+    ))
 }
 
 /// Runs `work` with a progress callback that drives a bar of `len` steps on stderr when stderr is

@@ -208,6 +208,82 @@ pub struct CheckRecord {
     /// The paper's analysis, with `--explain`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub explain: Option<ExplainRecord>,
+    /// Whether disc fingers (`--finger-radius`) and a spacing (`--min-spacing`) can be placed
+    /// so, when asked.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reach: Option<ReachRecord>,
+}
+
+/// Whether the contacts are reachable by disc fingers of a radius, spaced at least so far.
+#[derive(Debug, Clone, Serialize)]
+pub struct ReachRecord {
+    /// The finger radius.
+    pub finger_radius: f64,
+    /// The smallest spacing of the contact points.
+    pub min_spacing: f64,
+    /// Whether every condition holds.
+    pub reachable: bool,
+    /// Fingers (from 1) whose disc overlaps the object.
+    pub blocked: Vec<usize>,
+    /// Pairs of fingers whose discs overlap.
+    pub overlapping: Vec<(usize, usize)>,
+    /// Pairs of fingers closer than the spacing.
+    pub too_close: Vec<(usize, usize)>,
+}
+
+impl ReachRecord {
+    /// The reachability of `places` by `reach`.
+    pub fn new(reach: &polygrasp_synthesis::Reach, places: &[(usize, f64)]) -> ReachRecord {
+        let r = reach.check(places);
+        ReachRecord {
+            finger_radius: reach.radius(),
+            min_spacing: reach.spacing(),
+            reachable: r.reachable,
+            blocked: r.blocked,
+            overlapping: r.overlapping,
+            too_close: r.too_close,
+        }
+    }
+
+    /// One line of text.
+    pub fn to_text(&self) -> String {
+        let mut why = Vec::new();
+        let pairs = |v: &[(usize, usize)]| {
+            v.iter()
+                .map(|(a, b)| format!("{a} and {b}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        if !self.blocked.is_empty() {
+            let f: Vec<String> = self.blocked.iter().map(|f| f.to_string()).collect();
+            why.push(format!(
+                "the disc of finger {} overlaps the object",
+                f.join(", ")
+            ));
+        }
+        if !self.overlapping.is_empty() {
+            why.push(format!(
+                "the discs of fingers {} overlap",
+                pairs(&self.overlapping)
+            ));
+        }
+        if !self.too_close.is_empty() {
+            why.push(format!(
+                "fingers {} are closer than {}",
+                pairs(&self.too_close),
+                self.min_spacing
+            ));
+        }
+        let verdict = if self.reachable {
+            "reachable".to_string()
+        } else {
+            format!("not reachable: {}", why.join("; "))
+        };
+        format!(
+            "  reach          {verdict} (finger radius {}, spacing {})\n",
+            self.finger_radius, self.min_spacing
+        )
+    }
 }
 
 /// What can stop a check.
@@ -291,6 +367,7 @@ pub fn check_scene(
         } else {
             None
         },
+        reach: None,
     };
     Ok((record, report))
 }
@@ -345,6 +422,9 @@ impl CheckRecord {
                 "    {}  edge {}  s {}  point ({:.6}, {:.6})  normal ({:.6}, {:.6})  {model}",
                 c.finger, c.edge, c.s, c.point[0], c.point[1], c.normal[0], c.normal[1]
             );
+        }
+        if let Some(r) = &self.reach {
+            out.push_str(&r.to_text());
         }
         if let Some(e) = &self.explain {
             out.push_str(&e.to_text());

@@ -22,16 +22,31 @@ pub const FACET_TOL: f64 = 1e-12;
 /// The most contacts [`epsilon_linf`] accepts: it enumerates up to `3^m` Minkowski-sum points.
 pub const LINF_MAX_CONTACTS: usize = 4;
 
-/// The distance from the origin to the nearest facet of the convex hull of `points`, or 0 when
-/// the origin is not strictly inside. Brute force over point triples, `O(m^4)`: exact for the
-/// handful of points a grasp has, and free of any hull data structure.
-pub fn inner_radius(points: &[Wrench]) -> f64 {
+/// A supporting plane of a point set's convex hull, through three of its points: every point is
+/// on the plane or on the side away from `normal`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SupportingPlane {
+    /// The outward unit normal `u`.
+    pub normal: Wrench,
+    /// The support value `h(u) = max_p u . p`: the signed distance from the origin to the plane,
+    /// positive when the origin is on the inner side.
+    pub offset: f64,
+}
+
+/// Visits every supporting plane through a triple of `points` (brute force over triples,
+/// `O(m^4)`) and returns `false` when the points are flat (all on one plane, so the hull has no
+/// interior) or fewer than four, `true` otherwise. A point within `FACET_TOL * scale` of a plane
+/// (`scale` the largest norm among the points) counts as on it.
+///
+/// The facets of the hull are among these planes, so `min h(u)` over them is the inner radius
+/// when the origin is interior ([`inner_radius`]); any unit `u` gives an upper bound `h(u)` of
+/// it, which is what the synthesis crate's certified bounds use.
+pub fn supporting_planes(points: &[Wrench], mut visit: impl FnMut(SupportingPlane)) -> bool {
     let scale = points.iter().map(|p| p.norm()).fold(0.0, f64::max);
     if points.len() < 4 || scale == 0.0 {
-        return 0.0;
+        return false;
     }
     let tol = FACET_TOL * scale;
-    let mut best = f64::INFINITY;
     let m = points.len();
     for a in 0..m {
         for b in a + 1..m {
@@ -59,19 +74,32 @@ pub fn inner_radius(points: &[Wrench]) -> f64 {
                 }
                 let normal = normal / len;
                 let offset = normal.dot(&points[a]);
-                // A supporting plane: the outward normal points away from the other points, and
-                // the signed offset of the origin's side is the distance (negative when the
-                // origin is outside).
+                // A supporting plane: the outward normal points away from the other points.
                 if !above && !below {
                     // Every point on one plane: the hull is flat and has no interior.
-                    return 0.0;
+                    return false;
                 } else if !above {
-                    best = best.min(offset);
-                } else if !below {
-                    best = best.min(-offset);
+                    visit(SupportingPlane { normal, offset });
+                } else {
+                    visit(SupportingPlane {
+                        normal: -normal,
+                        offset: -offset,
+                    });
                 }
             }
         }
+    }
+    true
+}
+
+/// The distance from the origin to the nearest facet of the convex hull of `points`, or 0 when
+/// the origin is not strictly inside: the smallest offset of the [`supporting_planes`]. Brute
+/// force over point triples, `O(m^4)`: exact for the handful of points a grasp has, and free of
+/// any hull data structure.
+pub fn inner_radius(points: &[Wrench]) -> f64 {
+    let mut best = f64::INFINITY;
+    if !supporting_planes(points, |plane| best = best.min(plane.offset)) {
+        return 0.0;
     }
     // Written so that a negative zero, or no facet at all, gives +0.
     if best.is_finite() && best > 0.0 {

@@ -86,12 +86,26 @@ pub struct Sweeper {
     sign: Vec<i8>,
     pos: Vec<u8>,
     neg: Vec<u8>,
+    /// Leave undecided whether an isolated breakpoint between two closure pieces has closure
+    /// (the pieces are then two intervals either way).
+    pieces_only: bool,
 }
 
 impl Sweeper {
     /// Fresh buffers.
     pub fn new() -> Sweeper {
         Sweeper::default()
+    }
+
+    /// Fresh buffers for sweeps that need the closure set only up to single points, as a
+    /// measure (the sampler's): where two closure pieces meet at a breakpoint, they are kept as
+    /// two intervals, without deciding by the exact test whether the point itself has closure.
+    /// The intervals' union differs from [`Sweeper::new`]'s by finitely many points.
+    pub fn pieces_only() -> Sweeper {
+        Sweeper {
+            pieces_only: true,
+            ..Sweeper::default()
+        }
     }
 
     /// The closure set of contact `finger` of `g` along its edge, with its current model. `g`'s
@@ -179,7 +193,11 @@ impl Sweeper {
                 Verdict::Closure => match set.intervals.last_mut() {
                     // Adjacent closure pieces: one interval unless the root between them is an
                     // isolated point without closure.
-                    Some(last) if last.hi == lo && self.closure_at_root(g, finger, m, lo) => {
+                    Some(last)
+                        if last.hi == lo
+                            && !self.pieces_only
+                            && self.closure_at_root(g, finger, m, lo) =>
+                    {
                         last.hi = hi
                     }
                     _ => set.intervals.push(piece),
@@ -293,7 +311,7 @@ impl Sweeper {
                 f += 1;
             }
             closed_before = closure && bad == 0;
-            if closure && bad > 0 {
+            if closure && bad > 0 && !self.pieces_only {
                 // A pair with no nonzero determinant left is two wrenches that turn parallel
                 // here: it spans no plane and constrains nothing, which the counts cannot tell
                 // from a failing pair. The exact test decides such a point.

@@ -229,6 +229,36 @@ impl Canvas {
         self.text_px(x + 30.0, y, label, 12.0, "#222", "start");
     }
 
+    /// A colour bar as a legend row: `colour(t)` for `t` from 0 to 1 left to right, labelled with
+    /// `low` and `high` at its ends and `label` after it.
+    pub fn colour_bar(
+        &mut self,
+        row: usize,
+        col: usize,
+        colour: impl Fn(f64) -> String,
+        (low, high): (&str, &str),
+        label: &str,
+    ) {
+        let x = 16.0 + col as f64 * self.width / 2.0;
+        let y = self.top + self.plot_h + 26.0 + row as f64 * 20.0;
+        let (steps, w) = (48, 2.5);
+        self.text_px(x, y, low, 11.0, "#222", "start");
+        let x = x + 8.0 + 7.0 * low.len() as f64;
+        for k in 0..steps {
+            let t = (k as f64 + 0.5) / steps as f64;
+            self.add(
+                Rectangle::new()
+                    .set("x", x + w * k as f64)
+                    .set("y", y - 10.0)
+                    .set("width", w + 0.3)
+                    .set("height", 10)
+                    .set("fill", colour(t)),
+            );
+        }
+        let end = x + w * steps as f64 + 4.0;
+        self.text_px(end, y, &format!("{high}  {label}"), 11.0, "#222", "start");
+    }
+
     /// The finished document, with a bold title and a second line under it.
     pub fn finish(self, title: &str, subtitle: &str) -> Document {
         let height = self.top + self.plot_h + self.bottom;

@@ -1,0 +1,75 @@
+//! Grasp synthesis for polygrasp: where should the fingers go?
+//!
+//! - [`hand`]: two to five fingers, each frictional or frictionless, in the paper's letters
+//!   (`FNN`);
+//! - [`reach`]: fingers with a size (discs that must stay clear of the object and of each other)
+//!   and a smallest contact spacing, as exact sets of allowed edge parameters;
+//! - [`problem`]: an object, a hand, each finger's domain (the boundary, or its own edge);
+//! - [`sample`](mod@sample): feasible placements drawn *exactly* uniformly (arc length, fingers
+//!   independent, conditioned on closure and the constraints) from the exact closure sets;
+//! - [`best`](mod@best): the placement of largest L1 epsilon by branch and bound, with a
+//!   certified upper bound over every placement;
+//! - [`bound`]: the certified bounds of epsilon over a box of finger positions that both use.
+
+pub mod best;
+pub mod bound;
+mod error;
+pub mod hand;
+pub mod problem;
+pub mod reach;
+pub mod sample;
+pub mod set;
+
+pub use best::{best, Best, BestOptions};
+pub use error::SynthesisError;
+pub use hand::Hand;
+pub use problem::Problem;
+pub use reach::{Reach, Reachability};
+pub use sample::{sample, Sample, SampleOptions, SampleSummary, Sampler, Shortfall};
+
+/// Contacts as the scene JSON writes them: `{"edge", "s", "model", "mu"}` (no `mu` for a
+/// frictionless one, as a scene requires).
+#[cfg(feature = "serde")]
+pub(crate) struct ContactsJson<'a>(pub &'a [polygrasp_closure::Contact]);
+
+#[cfg(feature = "serde")]
+impl serde::Serialize for ContactsJson<'_> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::{SerializeMap, SerializeSeq};
+        let mut seq = serializer.serialize_seq(Some(self.0.len()))?;
+        for c in self.0 {
+            struct One<'b>(&'b polygrasp_closure::Contact);
+            impl serde::Serialize for One<'_> {
+                fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+                    let c = self.0;
+                    let mut m = s.serialize_map(None)?;
+                    m.serialize_entry("edge", &c.edge)?;
+                    m.serialize_entry("s", &c.s)?;
+                    m.serialize_entry("model", c.model.name())?;
+                    if let Some(mu) = c.model.mu() {
+                        m.serialize_entry("mu", &mu)?;
+                    }
+                    m.end()
+                }
+            }
+            seq.serialize_element(&One(c))?;
+        }
+        seq.end()
+    }
+}
+
+#[cfg(feature = "serde")]
+impl serde::Serialize for Best {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut st = serializer.serialize_struct("Best", 7)?;
+        st.serialize_field("contacts", &self.contacts.as_deref().map(ContactsJson))?;
+        st.serialize_field("epsilon", &self.epsilon)?;
+        st.serialize_field("upper_bound", &self.upper_bound)?;
+        st.serialize_field("gap", &(self.upper_bound - self.epsilon))?;
+        st.serialize_field("boxes", &self.boxes)?;
+        st.serialize_field("assignments", &self.assignments)?;
+        st.serialize_field("complete", &self.complete)?;
+        st.end()
+    }
+}

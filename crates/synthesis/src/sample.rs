@@ -1,0 +1,379 @@
+//! Feasible placements drawn exactly uniformly.
+//!
+//! # The distribution
+//!
+//! Each finger's contact point is uniform by arc length over its domain (the whole boundary, or
+//! its own edge), the fingers independent, *conditioned on* closure and on every constraint of
+//! the [`Problem`] (disc fingers clear of the object and of each other, contact spacing, a
+//! smallest epsilon). That is what rejection from the product measure gives; it is produced
+//! exactly, with less waste, as follows.
+//!
+//! # How (one try)
+//!
+//! 1. Fingers `1..k-1` are drawn independently, uniformly by arc length over their domains
+//!    (one uniform number picks the edge in proportion to its length and the place on it). If
+//!    one of them violates a constraint that does not involve finger `k` (its disc, a pair), the
+//!    try is rejected.
+//! 2. Given them, finger `k`'s feasible set `F` is computed exactly on every edge of its domain:
+//!    its closure set (the exact sweep of `polygrasp-region`: every determinant is affine in its
+//!    `s`, so the set is a union of intervals between their roots), intersected with the places
+//!    its disc can reach and minus the places too close to the other fingers (each an interval;
+//!    [`Reach`](crate::Reach)).
+//! 3. A uniform `v` in `[0, |D_k|)` (`|D_k|` the length of finger `k`'s domain) is drawn; the
+//!    try is accepted when `v < |F|` (so with probability `|F| / |D_k|`, which is exactly the
+//!    conditional probability that a uniform finger `k` would have been feasible), and then
+//!    finger `k` is the point at arc length `v` along `F`, which, given acceptance, is uniform on
+//!    `F`. Edges of the domain are swept only until `v` is reached.
+//! 4. The accepted placement is confirmed by the exact hull test (a place within rounding of the
+//!    set's end is rejected, a null event) and, with a required epsilon, rejected when its L1
+//!    epsilon is below it: a rejection on the drawn point itself, which keeps the distribution
+//!    exact.
+//!
+//! The joint density of an accepted try is then the product measure restricted to the feasible
+//! placements, times a constant: the conditional distribution, exactly, with no grid and no
+//! approximation beyond the floating-point roots of the sweep.
+//!
+//! # Reproducibility
+//!
+//! Tries run in chunks; chunk `c` draws from `ChaCha8Rng::seed_from_u64(seed)` on stream `c`
+//! (`set_stream`), and keeps trying until it has [`CHUNK_SAMPLES`] accepted placements or has
+//! made [`CHUNK_TRIES`] tries. Chunks are computed in parallel and consumed in order, so the
+//! output depends on the seed alone, byte for byte, on every machine and thread count. Each
+//! chunk's accepted placements are independent draws from the distribution, whatever the number
+//! of tries they took.
+//!
+//! # When there is too little to sample
+//!
+//! After [`FLOOR_TRIES`] tries, a run whose acceptance (accepted over tried) is below
+//! [`FLOOR_ACCEPTANCE`] stops: the feasible set is empty (nothing accepted) or too thin to sample.
+//! A run also stops when it has made `max_tries` tries.
+
+use crate::problem::Problem;
+use crate::set;
+use polygrasp_closure::epsilon::epsilon_l1;
+use polygrasp_closure::hull::{self, Verdict, HULL_TOL};
+use polygrasp_closure::{Contact, Grasp};
+use polygrasp_region::sweep::Sweeper;
+use polygrasp_region::Interval;
+use rand_chacha::rand_core::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
+
+/// Accepted placements per chunk of tries.
+pub const CHUNK_SAMPLES: usize = 256;
+/// The most tries one chunk makes.
+pub const CHUNK_TRIES: u64 = 20_000;
+/// The tries after which a low acceptance stops a run.
+pub const FLOOR_TRIES: u64 = 1_000_000;
+/// The lowest acceptance a run goes on with after [`FLOOR_TRIES`] tries.
+pub const FLOOR_ACCEPTANCE: f64 = 1e-5;
+/// The default largest number of tries.
+pub const DEFAULT_MAX_TRIES: u64 = 1_000_000_000;
+
+/// How many placements to draw, from which seed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub struct SampleOptions {
+    /// How many accepted placements are wanted.
+    pub count: usize,
+    /// The seed of the generator.
+    pub seed: u64,
+    /// The most tries to make.
+    pub max_tries: u64,
+}
+
+impl SampleOptions {
+    /// `count` placements from `seed`, at most [`DEFAULT_MAX_TRIES`] tries.
+    pub fn new(count: usize, seed: u64) -> SampleOptions {
+        SampleOptions {
+            count,
+            seed,
+            max_tries: DEFAULT_MAX_TRIES,
+        }
+    }
+}
+
+/// One accepted placement.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sample {
+    /// The contacts, finger 1 first, with the hand's models.
+    pub contacts: Vec<Contact>,
+    /// Its L1 epsilon (as `check` computes it).
+    pub epsilon: f64,
+}
+
+/// Why a run stopped before it had every placement asked for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
+pub enum Shortfall {
+    /// Nothing was accepted in [`FLOOR_TRIES`] tries.
+    Empty,
+    /// The acceptance was below [`FLOOR_ACCEPTANCE`] after [`FLOOR_TRIES`] tries.
+    Thin,
+    /// `max_tries` tries were made.
+    Budget,
+}
+
+/// What a run did.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub struct SampleSummary {
+    /// Tries made (draws of the first `k - 1` fingers).
+    pub tried: u64,
+    /// Placements accepted (and passed to the sink).
+    pub accepted: u64,
+    /// `accepted / tried`: an unbiased estimate of the fraction of placements (under the product
+    /// measure) that are feasible.
+    pub acceptance: f64,
+    /// Why the run stopped early, if it did.
+    pub shortfall: Option<Shortfall>,
+}
+
+/// Draws `options.count` feasible placements of `problem` (see the module's doc for the
+/// distribution and how), passing each to `sink` in order, and says how it went.
+///
+/// ```
+/// use polygrasp_geometry::Polygon;
+/// use polygrasp_closure::hull::{verdict, HULL_TOL};
+/// use polygrasp_synthesis::{sample, Hand, Problem, SampleOptions};
+/// let square = Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// let problem = Problem::new(square.clone(), None, Hand::parse("FFF", Some(0.5)).unwrap());
+/// let mut got = Vec::new();
+/// let summary = sample(&problem, &SampleOptions::new(100, 7), |s| got.push(s.clone()));
+/// assert_eq!((summary.accepted, got.len()), (100, 100));
+/// for s in &got {
+///     let g = polygrasp_closure::Grasp::new(&square, None, &s.contacts).unwrap();
+///     assert!(verdict(&g, HULL_TOL).is_closure());
+/// }
+/// ```
+pub fn sample(
+    problem: &Problem,
+    options: &SampleOptions,
+    mut sink: impl FnMut(&Sample),
+) -> SampleSummary {
+    let mut summary = SampleSummary {
+        tried: 0,
+        accepted: 0,
+        acceptance: 0.0,
+        shortfall: None,
+    };
+    let wanted = options.count as u64;
+    let per_round = 2 * rayon::current_num_threads().max(1);
+    let mut next = 0u64;
+    'rounds: while summary.accepted < wanted {
+        // Enough chunks for what is left (at the acceptance so far), at least one per thread.
+        let left = wanted - summary.accepted;
+        let chunks = (left.div_ceil(CHUNK_SAMPLES as u64) as usize).clamp(1, per_round);
+        let done: Vec<Chunk> = (next..next + chunks as u64)
+            .into_par_iter()
+            .map(|c| run_chunk(problem, options.seed, c))
+            .collect();
+        next += chunks as u64;
+        for chunk in done {
+            for (s, tries) in chunk.samples {
+                summary.tried += tries;
+                summary.accepted += 1;
+                sink(&s);
+                if summary.accepted == wanted {
+                    break 'rounds;
+                }
+            }
+            summary.tried += chunk.tail_tries;
+            if summary.tried >= options.max_tries {
+                summary.shortfall = Some(Shortfall::Budget);
+                break 'rounds;
+            }
+            if summary.tried >= FLOOR_TRIES
+                && (summary.accepted as f64) < FLOOR_ACCEPTANCE * summary.tried as f64
+            {
+                summary.shortfall = Some(if summary.accepted == 0 {
+                    Shortfall::Empty
+                } else {
+                    Shortfall::Thin
+                });
+                break 'rounds;
+            }
+        }
+    }
+    summary.acceptance = if summary.tried > 0 {
+        summary.accepted as f64 / summary.tried as f64
+    } else {
+        0.0
+    };
+    summary
+}
+
+/// A chunk's accepted placements, each with the tries it took, and the tries after the last.
+struct Chunk {
+    samples: Vec<(Sample, u64)>,
+    tail_tries: u64,
+}
+
+fn run_chunk(problem: &Problem, seed: u64, index: u64) -> Chunk {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    rng.set_stream(index);
+    let mut sampler = Sampler::new(problem);
+    let mut samples = Vec::with_capacity(CHUNK_SAMPLES);
+    let mut tries = 0;
+    let mut total = 0;
+    while samples.len() < CHUNK_SAMPLES && total < CHUNK_TRIES {
+        tries += 1;
+        total += 1;
+        if let Some(s) = sampler.try_once(&mut rng) {
+            samples.push((s, tries));
+            tries = 0;
+        }
+    }
+    Chunk {
+        samples,
+        tail_tries: tries,
+    }
+}
+
+/// A uniform number in `[0, 1)`: the top 53 bits of one 64-bit draw (portable and exact).
+pub fn uniform(rng: &mut impl Rng) -> f64 {
+    (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+}
+
+/// Draws placements one try at a time (see the module's doc), reusing its buffers.
+///
+/// ```
+/// use polygrasp_geometry::Polygon;
+/// use polygrasp_synthesis::{Hand, Problem, Sampler};
+/// use rand_chacha::{rand_core::SeedableRng, ChaCha8Rng};
+/// let square = Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// let problem = Problem::new(square, None, Hand::parse("FF", Some(0.5)).unwrap());
+/// let mut sampler = Sampler::new(&problem);
+/// let mut rng = ChaCha8Rng::seed_from_u64(1);
+/// let first = (0..1000).find_map(|_| sampler.try_once(&mut rng)).unwrap();
+/// assert_eq!(first.contacts.len(), 2);
+/// ```
+pub struct Sampler<'a> {
+    problem: &'a Problem,
+    sweeper: Sweeper,
+    places: Vec<(usize, f64)>,
+}
+
+impl<'a> Sampler<'a> {
+    /// A sampler for `problem`.
+    pub fn new(problem: &'a Problem) -> Sampler<'a> {
+        Sampler {
+            problem,
+            sweeper: Sweeper::pieces_only(),
+            places: Vec::with_capacity(problem.hand().fingers()),
+        }
+    }
+
+    /// One try: an accepted placement, or `None` when the try is rejected.
+    pub fn try_once(&mut self, rng: &mut impl Rng) -> Option<Sample> {
+        let p = self.problem;
+        let k = p.hand().fingers();
+        let reach = p.reach();
+        self.places.clear();
+        for i in 0..k - 1 {
+            let (e, s) = draw_on(p, i, uniform(rng))?;
+            if !reach.is_clear(e, s) {
+                return None;
+            }
+            if reach.constrains_pairs() && self.places.iter().any(|&q| !reach.pair_ok(q, (e, s))) {
+                return None;
+            }
+            self.places.push((e, s));
+        }
+        let last = k - 1;
+        let domain = p.domain(last);
+        let v = uniform(rng) * p.domain_length(last);
+        self.places.push((domain[0], 0.5));
+        let base = p.grasp(&self.places)?;
+        let model = p.hand().models()[last];
+        let mut walked = 0.0;
+        for &e in domain {
+            let length = p.polygon().edges()[e].length;
+            let mut g = base
+                .with_contact(
+                    p.polygon(),
+                    last,
+                    &Contact {
+                        edge: e,
+                        s: 0.5,
+                        model,
+                    },
+                )
+                .ok()?;
+            let feasible = self.feasible_on(&mut g, e);
+            let arc = set::measure(&feasible) * length;
+            if v < walked + arc {
+                let s = set::point_at(&feasible, (v - walked) / length);
+                return self.confirm(&mut g, s);
+            }
+            walked += arc;
+        }
+        None
+    }
+
+    /// Finger `k`'s feasible set on edge `e`, the others at their places: its closure set, where
+    /// its disc is clear, away from the other fingers.
+    fn feasible_on(&mut self, g: &mut Grasp, e: usize) -> Vec<Interval> {
+        let reach = self.problem.reach();
+        let last = self.places.len() - 1;
+        let closure = self.sweeper.closure_set(g, last).intervals;
+        let mut feasible = set::intersect(&closure, reach.allowed(e));
+        if reach.constrains_pairs() {
+            for &(oe, os) in &self.places[..last] {
+                feasible = set::subtract(&feasible, &reach.excluded_by(e, oe, os));
+            }
+        }
+        feasible
+    }
+
+    /// The placement with finger `k` at `s` of its edge, confirmed by the exact test and the
+    /// required epsilon.
+    fn confirm(&mut self, g: &mut Grasp, s: f64) -> Option<Sample> {
+        if !(s > 0.0 && s < 1.0) {
+            return None;
+        }
+        let last = self.places.len() - 1;
+        g.move_contact(last, s);
+        if hull::verdict(g, HULL_TOL) != Verdict::Closure {
+            return None;
+        }
+        let epsilon = epsilon_l1(g);
+        if epsilon < self.problem.min_epsilon() {
+            return None;
+        }
+        self.places[last].0 = g.contacts()[last].edge;
+        self.places[last].1 = s;
+        Some(Sample {
+            contacts: self.problem.contacts(&self.places),
+            epsilon,
+        })
+    }
+}
+
+/// The place at arc length `u |D|` along finger `finger`'s domain (`u` uniform in `[0, 1)`), or
+/// `None` for the null event of a vertex.
+fn draw_on(p: &Problem, finger: usize, u: f64) -> Option<(usize, f64)> {
+    let domain = p.domain(finger);
+    let mut t = u * p.domain_length(finger);
+    for &e in domain {
+        let length = p.polygon().edges()[e].length;
+        if t < length {
+            let s = t / length;
+            return (s > 0.0 && s < 1.0).then_some((e, s));
+        }
+        t -= length;
+    }
+    None
+}
+
+#[cfg(feature = "serde")]
+impl serde::Serialize for Sample {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut st = serializer.serialize_struct("Sample", 2)?;
+        st.serialize_field("contacts", &crate::ContactsJson(&self.contacts))?;
+        st.serialize_field("epsilon", &self.epsilon)?;
+        st.end()
+    }
+}

@@ -1,0 +1,119 @@
+//! The synthesis verbs, `sample` and `best`, each in its own file, and what they share: the
+//! object file, the hand (`--models`), where the fingers may go (`--edges`) and their size
+//! (`--finger-radius`, `--min-spacing`).
+
+pub mod best;
+pub mod sample;
+
+use crate::{fail, Fail};
+use clap::Args;
+use polygrasp::scene::{Scene, SceneOverrides};
+use polygrasp::synthesis::{Hand, Problem};
+use std::path::PathBuf;
+
+/// The object and how to print.
+#[derive(Args)]
+pub struct ObjectArgs {
+    /// The object file (JSON: vertices, optional center and mu). Contacts in it are ignored.
+    pub object: PathBuf,
+    /// The coefficient of friction of the frictional fingers, in place of the file's mu.
+    #[arg(long, value_name = "MU", allow_negative_numbers = true)]
+    pub mu: Option<f64>,
+}
+
+/// The hand, where it may go, and how big its fingers are.
+#[derive(Args)]
+pub struct HandArgs {
+    /// The fingers' models, one letter per finger in the paper's notation: F frictional, N
+    /// frictionless (2 to 5 fingers).
+    #[arg(long, value_name = "LETTERS", default_value = "FFF")]
+    pub models: String,
+    /// One edge per finger, in finger order, e.g. 0,2,4 (default: every finger anywhere on the
+    /// boundary).
+    #[arg(long, value_name = "I,J,K")]
+    pub edges: Option<String>,
+    /// Fingers are discs of this radius touching from outside, clear of the object and of each
+    /// other (default 0: points).
+    #[arg(long, value_name = "R", allow_negative_numbers = true)]
+    pub finger_radius: Option<f64>,
+    /// Contact points at least this far apart (default 0).
+    #[arg(long, value_name = "D", allow_negative_numbers = true)]
+    pub min_spacing: Option<f64>,
+}
+
+/// Reads an object file (its contacts, if any, are not used), with a note on stderr when it
+/// holds contacts.
+pub fn load_object(args: &ObjectArgs, verb: &str) -> Result<Scene, Fail> {
+    let path = args.object.display();
+    let text = crate::read_scene_file(&args.object)?;
+    let scene =
+        Scene::from_json(&text, &SceneOverrides::new(Vec::new(), args.mu)).map_err(|f| {
+            if f.error.field.starts_with("--") {
+                fail(f.error)
+            } else {
+                fail(format!("{path}: {}", f.error))
+            }
+        })?;
+    if !scene.contacts.is_empty() {
+        eprintln!(
+            "polygrasp: note: {verb} ignores the {} contacts of {path}: it places the fingers itself",
+            scene.contacts.len()
+        );
+    }
+    Ok(scene)
+}
+
+/// The synthesis problem the flags describe.
+pub fn problem(scene: &Scene, hand: &HandArgs) -> Result<Problem, Fail> {
+    let models = Hand::parse(&hand.models, scene.default_mu)
+        .map_err(|e| fail(format!("--models {}: {e}", hand.models)))?;
+    let center = scene.center_given.then(|| scene.grasp.center());
+    let mut problem = Problem::new(scene.polygon.clone(), center, models);
+    if let Some(text) = &hand.edges {
+        let bad = || {
+            fail(format!(
+                "--edges {text}: expected one edge number per finger, e.g. 0,2,4"
+            ))
+        };
+        let edges = text
+            .split(',')
+            .map(|p| p.trim().parse::<usize>().map_err(|_| bad()))
+            .collect::<Result<Vec<_>, _>>()?;
+        problem = problem
+            .on_edges(&edges)
+            .map_err(|e| fail(format!("--edges {text}: {e}")))?;
+    }
+    let radius = hand.finger_radius.unwrap_or(0.0);
+    let spacing = hand.min_spacing.unwrap_or(0.0);
+    problem.with_reach(radius, spacing).map_err(|e| match e {
+        polygrasp::synthesis::SynthesisError::Spacing { .. } => {
+            fail(format!("--min-spacing {spacing}: {e}"))
+        }
+        e => fail(format!("--finger-radius {radius}: {e}")),
+    })
+}
+
+/// The hand in words: `FFN (mu 0.5)`.
+pub fn hand_words(problem: &Problem) -> String {
+    let mu = problem.hand().models().iter().find_map(|m| m.mu());
+    match mu {
+        Some(mu) => format!("{} (mu {mu})", problem.hand().letters()),
+        None => problem.hand().letters(),
+    }
+}
+
+/// The places of the fingers' discs, for a figure or a message: what a finger cannot reach, edge
+/// by edge.
+pub fn blocked(problem: &Problem) -> Vec<(usize, polygrasp::region::Interval)> {
+    let reach = problem.reach();
+    (0..problem.polygon().num_edges())
+        .flat_map(|e| {
+            polygrasp::synthesis::set::subtract(
+                &[polygrasp::synthesis::set::WHOLE],
+                reach.allowed(e),
+            )
+            .into_iter()
+            .map(move |iv| (e, iv))
+        })
+        .collect()
+}

@@ -1,0 +1,268 @@
+//! `polygrasp sample`: feasible placements, exactly uniform.
+
+use super::{hand_words, load_object, problem, HandArgs, ObjectArgs};
+use crate::{fail, write_svg, Fail};
+use clap::Args;
+use polygrasp::synthesis::sample::{sample, Sample, SampleOptions, Shortfall};
+use polygrasp::synthesis::sample::{FLOOR_ACCEPTANCE, FLOOR_TRIES};
+use std::io::{self, IsTerminal, Write};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// The most placements one run may ask for.
+pub const MAX_SAMPLES: usize = 10_000_000;
+/// The most placements drawn in a figure (the first ones).
+pub const FIGURE_SAMPLES: usize = 20_000;
+
+/// Flags of `sample`.
+#[derive(Args)]
+pub struct SampleArgs {
+    #[command(flatten)]
+    object: ObjectArgs,
+    #[command(flatten)]
+    hand: HandArgs,
+    /// How many placements.
+    #[arg(short = 'n', value_name = "N")]
+    count: usize,
+    /// The seed: the same seed gives the same placements on every machine and thread count.
+    #[arg(long, value_name = "S", default_value_t = 0)]
+    seed: u64,
+    /// Only placements whose L1 epsilon is at least E.
+    #[arg(long, value_name = "E", allow_negative_numbers = true)]
+    min_epsilon: Option<f64>,
+    /// Stop after this many tries.
+    #[arg(long, value_name = "N", default_value_t = polygrasp::synthesis::sample::DEFAULT_MAX_TRIES)]
+    max_tries: u64,
+    /// Print one JSON document: samples, tried, accepted, acceptance.
+    #[arg(long, conflicts_with = "scenes")]
+    json: bool,
+    /// Print one complete scene per line (NDJSON), valid input for check, batch and plan.
+    #[arg(long)]
+    scenes: bool,
+    /// Draw the object with the placements' contacts, coloured by epsilon (the first 20,000).
+    #[arg(short = 'o', long = "output", value_name = "FILE.svg")]
+    output: Option<PathBuf>,
+}
+
+/// Runs `sample`: exit 0 with every placement asked for, 1 when the feasible set is empty, too
+/// thin, or the tries ran out (the placements found are still printed).
+pub fn run(a: SampleArgs) -> Result<ExitCode, Fail> {
+    if !(1..=MAX_SAMPLES).contains(&a.count) {
+        return Err(fail(format!(
+            "-n: must be from 1 to {MAX_SAMPLES}, got {}",
+            a.count
+        )));
+    }
+    if a.max_tries == 0 {
+        return Err(fail("--max-tries: must be at least 1"));
+    }
+    let scene = load_object(&a.object, "sample")?;
+    let mut problem = problem(&scene, &a.hand)?;
+    if let Some(e) = a.min_epsilon {
+        problem = problem
+            .with_min_epsilon(e)
+            .map_err(|err| fail(format!("--min-epsilon {e}: {err}")))?;
+    }
+    let name = scene
+        .name
+        .clone()
+        .unwrap_or_else(|| a.object.object.display().to_string());
+    let mut options = SampleOptions::new(a.count, a.seed);
+    options.max_tries = a.max_tries;
+
+    let stdout = io::stdout();
+    let mut out = io::BufWriter::with_capacity(1 << 16, stdout.lock());
+    let mut broken = false;
+    let mut write = |out: &mut io::BufWriter<io::StdoutLock>, text: &str| {
+        if !broken && out.write_all(text.as_bytes()).is_err() {
+            broken = true;
+        }
+    };
+    let words = hand_words(&problem);
+    if a.json {
+        write(
+            &mut out,
+            &format!(
+                "{{\n  \"name\": {},\n  \"models\": \"{}\",\n  \"seed\": {},\n  \"samples\": [",
+                serde_json::to_string(&name).map_err(fail)?,
+                problem.hand().letters(),
+                a.seed
+            ),
+        );
+    } else if !a.scenes {
+        write(
+            &mut out,
+            &format!(
+                "{} placements of {words} on {name}, uniform by arc length given closure{}\n",
+                a.count,
+                constraints(&problem)
+            ),
+        );
+        let mut head = String::from("       #");
+        for f in 1..=problem.hand().fingers() {
+            head.push_str(&format!("  finger {f}         "));
+        }
+        head.push_str("  epsilon\n");
+        write(&mut out, &head);
+    }
+    let bar = io::stderr().is_terminal().then(|| {
+        let bar = indicatif::ProgressBar::new(a.count as u64);
+        bar.set_style(
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} placements {elapsed}")
+                .expect("a valid template"),
+        );
+        bar
+    });
+    let mut figure: Vec<(Vec<polygrasp::geometry::Point>, f64)> = Vec::new();
+    let mut index = 0usize;
+    let vertices: Vec<[f64; 2]> = problem
+        .polygon()
+        .vertices()
+        .iter()
+        .map(|p| [p.x, p.y])
+        .collect();
+    let summary = sample(&problem, &options, |s: &Sample| {
+        index += 1;
+        let line = if a.json {
+            let mut l = if index == 1 { "\n    " } else { ",\n    " }.to_string();
+            l.push_str(&serde_json::to_string(s).unwrap_or_default());
+            l
+        } else if a.scenes {
+            scene_line(
+                index,
+                &name,
+                &vertices,
+                problem.center_given().then(|| problem.center()),
+                s,
+            )
+        } else {
+            let mut l = format!("{index:>8}");
+            for c in &s.contacts {
+                l.push_str(&format!("  e{:<3} s {:.9}", c.edge, c.s));
+            }
+            l.push_str(&format!("  {:.6}\n", s.epsilon));
+            l
+        };
+        write(&mut out, &line);
+        if a.output.is_some() && figure.len() < FIGURE_SAMPLES {
+            let points = s
+                .contacts
+                .iter()
+                .map(|c| problem.polygon().edges()[c.edge].point_at(c.s))
+                .collect();
+            figure.push((points, s.epsilon));
+        }
+        if let Some(b) = &bar {
+            if index % 1024 == 0 {
+                b.set_position(index as u64);
+            }
+        }
+    });
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    let complete = summary.shortfall.is_none();
+    if a.json {
+        let shortfall = serde_json::to_string(&summary.shortfall).map_err(fail)?;
+        write(
+            &mut out,
+            &format!(
+                "\n  ],\n  \"tried\": {},\n  \"accepted\": {},\n  \"acceptance\": {},\n  \"complete\": {complete},\n  \"shortfall\": {shortfall}\n}}\n",
+                summary.tried,
+                summary.accepted,
+                serde_json::to_string(&summary.acceptance).map_err(fail)?
+            ),
+        );
+    } else if !a.scenes {
+        write(
+            &mut out,
+            &format!(
+                "accepted {} of {} tried (acceptance {:.6}: the fraction of placements, uniform by arc length, that are feasible)\n",
+                summary.accepted, summary.tried, summary.acceptance
+            ),
+        );
+    }
+    let _ = out.flush();
+    drop(out);
+    if let Some(path) = &a.output {
+        let doc = polygrasp::region::svg::samples_figure(
+            problem.polygon(),
+            &figure,
+            &super::blocked(&problem),
+            &format!("{name}: {} feasible placements of {words}", figure.len()),
+            &format!(
+                "uniform by arc length given closure{}; seed {}",
+                constraints(&problem),
+                a.seed
+            ),
+        );
+        write_svg(&doc, Some(path))?;
+    }
+    if let Some(why) = summary.shortfall {
+        let tried = summary.tried;
+        let got = summary.accepted;
+        eprintln!(
+            "polygrasp: {}",
+            match why {
+                Shortfall::Empty => format!(
+                    "no feasible placement in {tried} tries: the feasible set is empty or thinner than {FLOOR_ACCEPTANCE:e} of the placements"
+                ),
+                Shortfall::Thin => format!(
+                    "the feasible set is too thin to sample: {got} accepted of {tried} tried, below the floor of {FLOOR_ACCEPTANCE:e} after {FLOOR_TRIES} tries"
+                ),
+                Shortfall::Budget => format!(
+                    "--max-tries {}: the tries ran out with {got} of {} placements ({tried} tried)",
+                    a.max_tries, a.count
+                ),
+            }
+        );
+        return Ok(ExitCode::from(1));
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The constraints besides closure, in words.
+fn constraints(problem: &polygrasp::synthesis::Problem) -> String {
+    let mut parts = Vec::new();
+    let reach = problem.reach();
+    if reach.radius() > 0.0 {
+        parts.push(format!("disc fingers of radius {}", reach.radius()));
+    }
+    if reach.spacing() > 0.0 {
+        parts.push(format!("contacts at least {} apart", reach.spacing()));
+    }
+    if problem.min_epsilon() > 0.0 {
+        parts.push(format!("epsilon at least {}", problem.min_epsilon()));
+    }
+    if parts.is_empty() {
+        String::new()
+    } else {
+        format!(", {}", parts.join(", "))
+    }
+}
+
+/// One placement as a complete scene line: the object (counter-clockwise, so the edge numbers
+/// are the ones printed), the center when the file gave one, the contacts, and the sample's
+/// number as `id`.
+fn scene_line(
+    index: usize,
+    name: &str,
+    vertices: &[[f64; 2]],
+    center: Option<polygrasp::geometry::Point>,
+    s: &Sample,
+) -> String {
+    let mut doc = serde_json::json!({
+        "id": index,
+        "name": name,
+        "vertices": vertices,
+    });
+    if let Some(c) = center {
+        doc["center"] = serde_json::json!([c.x, c.y]);
+    }
+    doc["contacts"] = serde_json::to_value(s)
+        .map(|v| v["contacts"].clone())
+        .unwrap_or_default();
+    let mut line = doc.to_string();
+    line.push('\n');
+    line
+}
