@@ -30,6 +30,12 @@ use parry2d_f64::shape::{Ball, Cuboid};
 use polygrasp_geometry::{Point, Polygon, Vector};
 use polygrasp_region::Interval;
 
+/// Relative tolerance of touching: a disc that comes within `radius (1 - TOUCH)` of the object
+/// (or of another disc, or contacts within `spacing (1 - TOUCH)`) overlaps; closer to touching
+/// than that is touching, which is allowed (two walls exactly `2R` apart admit a disc between
+/// them, as they should, whatever the rounding of the walls' coordinates).
+pub const TOUCH: f64 = 1e-9;
+
 /// The size of the fingers and the spacing of their contacts.
 ///
 /// ```
@@ -125,7 +131,8 @@ impl Reach {
                 if radius == 0.0 {
                     vec![WHOLE]
                 } else {
-                    set::subtract(&[WHOLE], &blocked_by_object(polygon, &edges, i, radius))
+                    let shrunk = radius * (1.0 - TOUCH);
+                    set::subtract(&[WHOLE], &blocked_by_object(polygon, &edges, i, shrunk))
                 }
             })
             .collect();
@@ -182,22 +189,30 @@ impl Reach {
         let mut cut = Vec::with_capacity(2);
         if self.radius > 0.0 {
             let c = self.centre(other_edge, other_s);
-            cut.extend(inside_ball(&e.centre_a, &e.centre_b, &c, 2.0 * self.radius));
+            let apart = 2.0 * self.radius * (1.0 - TOUCH);
+            cut.extend(inside_ball(&e.centre_a, &e.centre_b, &c, apart));
         }
         if self.spacing > 0.0 {
             let p = self.point(other_edge, other_s);
-            cut.extend(inside_ball(&e.a, &e.b, &p, self.spacing));
+            cut.extend(inside_ball(&e.a, &e.b, &p, self.spacing * (1.0 - TOUCH)));
         }
         set::union(cut)
     }
 
     /// Whether two fingers at these places respect each other: discs apart and contacts spaced.
     pub fn pair_ok(&self, (e1, s1): (usize, f64), (e2, s2): (usize, f64)) -> bool {
-        let discs = self.radius == 0.0
-            || (self.centre(e1, s1) - self.centre(e2, s2)).norm() >= 2.0 * self.radius;
-        let spaced =
-            self.spacing == 0.0 || (self.point(e1, s1) - self.point(e2, s2)).norm() >= self.spacing;
-        discs && spaced
+        !self.discs_overlap((e1, s1), (e2, s2)) && !self.too_close((e1, s1), (e2, s2))
+    }
+
+    fn discs_overlap(&self, (e1, s1): (usize, f64), (e2, s2): (usize, f64)) -> bool {
+        self.radius > 0.0
+            && (self.centre(e1, s1) - self.centre(e2, s2)).norm()
+                < 2.0 * self.radius * (1.0 - TOUCH)
+    }
+
+    fn too_close(&self, (e1, s1): (usize, f64), (e2, s2): (usize, f64)) -> bool {
+        self.spacing > 0.0
+            && (self.point(e1, s1) - self.point(e2, s2)).norm() < self.spacing * (1.0 - TOUCH)
     }
 
     /// Whether no pair of placements in the boxes `s1 in [lo1, hi1]` on `e1` and `s2 in [lo2,
@@ -213,8 +228,8 @@ impl Reach {
             }
             d
         };
-        (self.radius > 0.0 && far(&|e, s| self.centre(e, s)) < 2.0 * self.radius)
-            || (self.spacing > 0.0 && far(&|e, s| self.point(e, s)) < self.spacing)
+        (self.radius > 0.0 && far(&|e, s| self.centre(e, s)) < 2.0 * self.radius * (1.0 - TOUCH))
+            || (self.spacing > 0.0 && far(&|e, s| self.point(e, s)) < self.spacing * (1.0 - TOUCH))
     }
 
     /// Whether fingers at `places` (edge and `s` each, finger 1 first) are reachable.
@@ -225,14 +240,10 @@ impl Reach {
                 r.blocked.push(i + 1);
             }
             for (j, &q) in places.iter().enumerate().skip(i + 1) {
-                if self.radius > 0.0
-                    && (self.centre(e, s) - self.centre(q.0, q.1)).norm() < 2.0 * self.radius
-                {
+                if self.discs_overlap((e, s), q) {
                     r.overlapping.push((i + 1, j + 1));
                 }
-                if self.spacing > 0.0
-                    && (self.point(e, s) - self.point(q.0, q.1)).norm() < self.spacing
-                {
+                if self.too_close((e, s), q) {
                     r.too_close.push((i + 1, j + 1));
                 }
             }

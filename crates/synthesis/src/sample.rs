@@ -159,6 +159,17 @@ pub fn sample(
         shortfall: None,
     };
     let wanted = options.count as u64;
+    // Fewer than four primitive wrenches never positively span R^3: provably empty.
+    let primitives: usize = problem
+        .hand()
+        .models()
+        .iter()
+        .map(|m| m.num_primitives())
+        .sum();
+    if primitives < 4 {
+        summary.shortfall = Some(Shortfall::Empty);
+        return summary;
+    }
     let per_round = 2 * rayon::current_num_threads().max(1);
     let mut next = 0u64;
     'rounds: while summary.accepted < wanted {

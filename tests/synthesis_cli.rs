@@ -1,0 +1,312 @@
+//! End-to-end tests of `sample` and `best` through the real binary: outputs, the scene lines
+//! that `batch` takes back, exit codes, and every bad flag as one line with exit 2.
+
+mod util;
+
+use serde_json::Value;
+use util::{assert_bad_input, polygrasp, polygrasp_stdin, root, scene_file};
+
+fn asset(rel: &str) -> String {
+    root(&format!("assets/{rel}"))
+        .to_string_lossy()
+        .into_owned()
+}
+
+#[test]
+fn sampled_scenes_are_valid_batch_input_and_every_one_has_closure() {
+    let hexagon = asset("objects/hexagon.json");
+    let r = polygrasp(&[
+        "sample", &hexagon, "-n", "300", "--mu", "0.5", "--scenes", "--seed", "3",
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert_eq!(r.stdout.lines().count(), 300);
+    let checked = polygrasp_stdin(&["batch"], r.stdout.as_bytes());
+    assert_eq!(checked.code, 0, "{}", checked.stderr);
+    for (i, (line, scene)) in checked.stdout.lines().zip(r.stdout.lines()).enumerate() {
+        let v: Value = serde_json::from_str(line).unwrap();
+        assert_eq!(v["id"], i + 1);
+        assert_eq!(v["status"], "closure", "{scene}");
+        // Every scene is also valid input for check.
+        if i < 3 {
+            let f = scene_file(&format!("sampled-{i}.json"), scene);
+            assert_eq!(polygrasp(&["check", &f]).code, 0);
+        }
+    }
+}
+
+#[test]
+fn the_same_seed_gives_the_same_bytes_and_json_counts_what_was_tried() {
+    let l = asset("objects/l-shape.json");
+    let args = [
+        "sample", &l, "-n", "700", "--mu", "0.3", "--models", "FNF", "--json", "--seed", "11",
+    ];
+    let a = polygrasp(&args);
+    let b = polygrasp(&args);
+    assert_eq!(a.code, 0, "{}", a.stderr);
+    assert_eq!(a.stdout, b.stdout);
+    let v: Value = serde_json::from_str(&a.stdout).unwrap();
+    assert_eq!(v["samples"].as_array().unwrap().len(), 700);
+    assert_eq!(v["accepted"], 700);
+    let tried = v["tried"].as_u64().unwrap();
+    assert!(tried >= 700);
+    assert!((v["acceptance"].as_f64().unwrap() - 700.0 / tried as f64).abs() < 1e-15);
+    let c = &v["samples"][0]["contacts"];
+    assert_eq!(c[1]["model"], "frictionless");
+    assert!(c[1].get("mu").is_none());
+    assert_eq!(c[0]["mu"], 0.3);
+}
+
+#[test]
+fn an_empty_feasible_set_exits_one_and_says_so() {
+    let square = asset("objects/unit-square.json");
+    // Three frictionless fingers never hold: refused at once.
+    let r = polygrasp(&["sample", &square, "-n", "5", "--models", "NNN", "--json"]);
+    assert_eq!(r.code, 1);
+    assert!(
+        r.stderr.contains("no feasible placement in 0 tries"),
+        "{}",
+        r.stderr
+    );
+    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(v["complete"], false);
+    assert_eq!(v["shortfall"], "empty");
+    // A budget of tries.
+    let r = polygrasp(&[
+        "sample",
+        &square,
+        "-n",
+        "100000",
+        "--mu",
+        "0.2",
+        "--max-tries",
+        "50",
+    ]);
+    assert_eq!(r.code, 1);
+    assert!(
+        r.stderr.contains("--max-tries 50: the tries ran out"),
+        "{}",
+        r.stderr
+    );
+}
+
+#[test]
+fn sample_draws_a_figure_with_json_alone_on_stdout() {
+    let svg = std::env::temp_dir().join(format!("polygrasp-sample-{}.svg", std::process::id()));
+    let r = polygrasp(&[
+        "sample",
+        &asset("objects/l-shape.json"),
+        "-n",
+        "50",
+        "--mu",
+        "0.3",
+        "--finger-radius",
+        "0.3",
+        "--json",
+        "-o",
+        svg.to_str().unwrap(),
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    serde_json::from_str::<Value>(&r.stdout).expect("stdout is the JSON document alone");
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.contains("out of a finger's reach") && text.contains("<circle"));
+}
+
+#[test]
+fn best_reports_a_certified_bound_within_the_gap() {
+    let r = polygrasp(&[
+        "best",
+        &asset("objects/hexagon.json"),
+        "--mu",
+        "0.5",
+        "--json",
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let eps = v["epsilon"].as_f64().unwrap();
+    let ub = v["upper_bound"].as_f64().unwrap();
+    assert_eq!(v["complete"], true);
+    assert!(ub >= eps && ub - eps <= 1e-3, "{eps} {ub}");
+    // The epsilon is check's: run check on the contacts returned.
+    let contacts: Vec<String> = v["contacts"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| format!("{}:{}", c["edge"], c["s"]))
+        .collect();
+    let mut args = vec!["check", "--json", "--mu", "0.5"];
+    let hexagon = asset("objects/hexagon.json");
+    args.push(&hexagon);
+    for c in &contacts {
+        args.push("--contact");
+        args.push(c);
+    }
+    let checked: Value = serde_json::from_str(&polygrasp(&args).stdout).unwrap();
+    assert_eq!(checked["epsilon"].as_f64().unwrap(), eps);
+    // Three frictionless fingers: no grasp, exit 1, a bound of 0.
+    let r = polygrasp(&["best", &asset("objects/hexagon.json"), "--models", "NNN"]);
+    assert_eq!(r.code, 1);
+    assert!(
+        r.stdout
+            .contains("has closure: certified upper bound of epsilon 0.000000"),
+        "{}",
+        r.stdout
+    );
+}
+
+#[test]
+fn check_says_whether_disc_fingers_reach_the_contacts() {
+    let l = asset("objects/l-shape.json");
+    // Edge 2 runs (2,1) -> (1,1), edge 3 (1,1) -> (1,2): the reflex corner at (1,1).
+    let near = [
+        "check",
+        &l,
+        "--mu",
+        "0.5",
+        "--contact",
+        "0:0.5",
+        "--contact",
+        "2:0.9",
+        "--contact",
+        "3:0.5",
+    ];
+    let mut args = near.to_vec();
+    args.extend(["--finger-radius", "0.3", "--json"]);
+    let v: Value = serde_json::from_str(&polygrasp(&args).stdout).unwrap();
+    assert_eq!(v["reach"]["reachable"], false);
+    assert_eq!(v["reach"]["blocked"], serde_json::json!([2]));
+    let mut args = near.to_vec();
+    args.extend(["--finger-radius", "0.05"]);
+    let r = polygrasp(&args);
+    assert!(
+        r.stdout
+            .contains("  reach          reachable (finger radius 0.05, spacing 0)"),
+        "{}",
+        r.stdout
+    );
+}
+
+#[test]
+fn every_bad_synthesis_flag_is_one_line_and_exit_two() {
+    let hexagon = asset("objects/hexagon.json");
+    let h = hexagon.as_str();
+    for (args, needle) in [
+        (
+            vec!["sample", h, "-n", "0", "--mu", "0.5"],
+            "-n: must be from 1 to 10000000, got 0",
+        ),
+        (
+            vec![
+                "sample",
+                h,
+                "-n",
+                "5",
+                "--mu",
+                "0.5",
+                "--finger-radius",
+                "-1",
+            ],
+            "--finger-radius -1: must be a finite number >= 0, got -1",
+        ),
+        (
+            vec![
+                "sample",
+                h,
+                "-n",
+                "5",
+                "--mu",
+                "0.5",
+                "--finger-radius",
+                "9",
+            ],
+            "--finger-radius 9: 9 is larger than the object (its bounding box's diagonal is 2",
+        ),
+        (
+            vec![
+                "sample",
+                h,
+                "-n",
+                "5",
+                "--mu",
+                "0.5",
+                "--min-spacing",
+                "-0.1",
+            ],
+            "--min-spacing -0.1: must be a finite number >= 0, got -0.1",
+        ),
+        (
+            vec!["sample", h, "-n", "5", "--mu", "0.5", "--models", "FXF"],
+            "--models FXF: unknown letter 'X' for finger 2: use F (frictional) or N (frictionless)",
+        ),
+        (
+            vec!["sample", h, "-n", "5", "--mu", "0.5", "--models", "FFFFFF"],
+            "--models FFFFFF: a hand has 2 to 5 fingers, got 6",
+        ),
+        (
+            vec!["sample", h, "-n", "5", "--mu", "0.5", "--models", "F"],
+            "--models F: a hand has 2 to 5 fingers, got 1",
+        ),
+        (
+            vec!["sample", h, "-n", "5"],
+            "--models FFF: frictional fingers need a mu: give --mu or the file's mu",
+        ),
+        (
+            vec!["sample", h, "-n", "5", "--mu", "0.5", "--edges", "0,2"],
+            "--edges 0,2: one edge per finger: the hand has 3 fingers, 2 edges were given",
+        ),
+        (
+            vec!["sample", h, "-n", "5", "--mu", "0.5", "--edges", "0,2,9"],
+            "--edges 0,2,9: edge 9 is out of range: the polygon has 6 edges (0 to 5)",
+        ),
+        (
+            vec!["sample", h, "-n", "5", "--mu", "0.5", "--edges", "0,x,1"],
+            "--edges 0,x,1: expected one edge number per finger",
+        ),
+        (
+            vec!["sample", h, "-n", "5", "--mu", "0.5", "--min-epsilon", "-1"],
+            "--min-epsilon -1: must be a finite number >= 0, got -1",
+        ),
+        (
+            vec!["sample", h, "-n", "5", "--mu", "0.5", "--max-tries", "0"],
+            "--max-tries: must be at least 1",
+        ),
+        (
+            vec!["sample", h, "-n", "5", "--mu", "0.5", "--json", "--scenes"],
+            "cannot be used with",
+        ),
+        (
+            vec!["sample", h, "-n", "5", "--mu", "-2"],
+            "--mu: must be a finite number from 1e-6 to 1e6, got -2",
+        ),
+        (
+            vec!["best", h, "--mu", "0.5", "--gap", "0"],
+            "--gap: must be a finite number > 0, got 0",
+        ),
+        (
+            vec!["best", h, "--mu", "0.5", "--max-boxes", "0"],
+            "--max-boxes: must be from 1 to 50000000, got 0",
+        ),
+        (
+            vec!["best", h, "--mu", "0.5", "--models", "FF", "--edges", "1"],
+            "--edges 1: one edge per finger: the hand has 2 fingers, 1 edges were given",
+        ),
+        (
+            vec!["best", "/nonexistent.json", "--mu", "0.5"],
+            "/nonexistent.json: cannot read",
+        ),
+        (
+            vec![
+                "check",
+                h,
+                "--mu",
+                "0.5",
+                "--contact",
+                "0:0.5",
+                "--finger-radius",
+                "-3",
+            ],
+            "--finger-radius -3: must be a finite number >= 0",
+        ),
+    ] {
+        assert_bad_input(&polygrasp(&args), needle);
+    }
+}
