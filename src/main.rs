@@ -180,6 +180,18 @@ struct RegionsArgs {
     /// The edges of fingers 1, 2, 3 (default: the best region of every triple of edges).
     #[arg(long, value_name = "I,J,K")]
     edges: Option<String>,
+    /// Only regions in which every grasp has L1 epsilon at least E (certified).
+    #[arg(long, value_name = "E", allow_negative_numbers = true)]
+    min_epsilon: Option<f64>,
+    /// Show the K best regions (default 10 in text, all with --json).
+    #[arg(long, value_name = "K")]
+    top: Option<usize>,
+    /// Fingers are discs of this radius: every place of a region is reachable by them.
+    #[arg(long, value_name = "R", allow_negative_numbers = true)]
+    finger_radius: Option<f64>,
+    /// Contacts at least this far apart everywhere in a region.
+    #[arg(long, value_name = "D", allow_negative_numbers = true)]
+    min_spacing: Option<f64>,
     /// Where to write the SVG of the best region.
     #[arg(short = 'o', long = "output", value_name = "FILE.svg")]
     output: Option<PathBuf>,
@@ -315,14 +327,8 @@ fn run_check(a: CheckArgs) -> Result<ExitCode, Fail> {
     let (mut record, report) = check_scene(&scene, method, &options, a.explain).map_err(fail)?;
     if a.finger_radius.is_some() || a.min_spacing.is_some() {
         let (radius, spacing) = (a.finger_radius.unwrap_or(0.0), a.min_spacing.unwrap_or(0.0));
-        let reach = polygrasp::synthesis::Reach::new(&scene.polygon, radius, spacing).map_err(
-            |e| match e {
-                polygrasp::synthesis::SynthesisError::Spacing { .. } => {
-                    fail(format!("--min-spacing {spacing}: {e}"))
-                }
-                e => fail(format!("--finger-radius {radius}: {e}")),
-            },
-        )?;
+        let reach = polygrasp::synthesis::Reach::new(&scene.polygon, radius, spacing)
+            .map_err(|e| verbs::reach_error(radius, spacing, &e))?;
         let places: Vec<(usize, f64)> = scene.contacts.iter().map(|c| (c.edge, c.s)).collect();
         record.reach = Some(polygrasp::report::ReachRecord::new(&reach, &places));
     }
@@ -630,7 +636,8 @@ fn three_models(scene: &Scene, args: &SceneArgs, flag: &str) -> Result<[ContactM
 }
 
 fn run_regions(a: RegionsArgs) -> Result<ExitCode, Fail> {
-    use polygrasp::region::certify::{best_on_edges, grow, shortest, Setup};
+    use polygrasp::region::certify::Setup;
+    use polygrasp::synthesis::regions::{best_seed, quality_region, rank, QualityRegion};
     let scene = load_scene(&a.scene)?;
     let models = three_models(&scene, &a.scene, "regions")?;
     let n = scene.polygon.num_edges();
@@ -641,7 +648,19 @@ fn run_regions(a: RegionsArgs) -> Result<ExitCode, Fail> {
         edges,
         models,
     };
-    let mut found: Vec<(polygrasp::region::certify::Region, &'static str)> = Vec::new();
+    let min_epsilon = a.min_epsilon.unwrap_or(0.0);
+    if !(min_epsilon.is_finite() && min_epsilon >= 0.0) {
+        return Err(fail(format!(
+            "--min-epsilon {min_epsilon}: must be a finite number >= 0"
+        )));
+    }
+    if a.top == Some(0) {
+        return Err(fail("--top: must be at least 1"));
+    }
+    let (radius, spacing) = (a.finger_radius.unwrap_or(0.0), a.min_spacing.unwrap_or(0.0));
+    let reach = polygrasp::synthesis::Reach::new(&scene.polygon, radius, spacing)
+        .map_err(|e| verbs::reach_error(radius, spacing, &e))?;
+    let mut found: Vec<(QualityRegion, &'static str)> = Vec::new();
     match &a.edges {
         Some(text) => {
             let bad = || {
@@ -663,14 +682,32 @@ fn run_regions(a: RegionsArgs) -> Result<ExitCode, Fail> {
             let st = setup(edges);
             let from_grasp = (scene.contacts.len() == 3
                 && (0..3).all(|i| scene.contacts[i].edge == edges[i]))
-            .then(|| grow(&st, [0, 1, 2].map(|i| scene.contacts[i].s)))
+            .then(|| {
+                quality_region(
+                    &st,
+                    [0, 1, 2].map(|i| scene.contacts[i].s),
+                    min_epsilon,
+                    &reach,
+                )
+            })
             .flatten();
             match from_grasp {
                 Some(r) => found.push((r, "grasp")),
-                None => found.extend(best_on_edges(&st, 7, 5).map(|r| (r, "search"))),
+                None => found.extend(
+                    best_seed(&st, &reach)
+                        .and_then(|(seed, _)| quality_region(&st, seed, min_epsilon, &reach))
+                        .map(|r| (r, "best grasp")),
+                ),
             }
         }
         None => {
+            let count = n * n.saturating_sub(1) * n.saturating_sub(2) / 6;
+            let max = polygrasp::synthesis::regions::MAX_TRIPLES;
+            if count > max {
+                return Err(fail(format!(
+                    "regions: the polygon's {n} edges make {count} edge triples, more than {max}: give one with --edges"
+                )));
+            }
             let triples = polygrasp::region::map::edge_triples(n);
             let done = std::sync::atomic::AtomicUsize::new(0);
             let regions: Vec<_> = with_progress(triples.len() as u64, "edge triples", |progress| {
@@ -678,24 +715,47 @@ fn run_regions(a: RegionsArgs) -> Result<ExitCode, Fail> {
                 triples
                     .par_iter()
                     .filter_map(|&t| {
-                        let r = best_on_edges(&setup(t), 5, 3);
+                        let st = setup(t);
+                        let r = best_seed(&st, &reach)
+                            .and_then(|(seed, _)| quality_region(&st, seed, min_epsilon, &reach));
                         progress(done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1);
                         r
                     })
                     .collect()
             });
-            found.extend(regions.into_iter().map(|r| (r, "search")));
+            found.extend(regions.into_iter().map(|r| (r, "best grasp")));
         }
     }
-    found.sort_by(|x, y| shortest(&y.0, &scene.polygon).total_cmp(&shortest(&x.0, &scene.polygon)));
+    let total = found.len();
+    {
+        let mut ranked: Vec<QualityRegion> = found.iter().map(|(r, _)| r.clone()).collect();
+        rank(&mut ranked, &scene.polygon);
+        let from = |r: &QualityRegion| {
+            found
+                .iter()
+                .find(|(q, _)| q == r)
+                .map_or("best grasp", |(_, f)| *f)
+        };
+        found = ranked
+            .into_iter()
+            .map(|r| {
+                let f = from(&r);
+                (r, f)
+            })
+            .collect();
+    }
+    let shown = a.top.unwrap_or(if a.scene.json { usize::MAX } else { 10 });
+    found.truncate(shown);
     if let (Some(path), Some((best, _))) = (&a.output, found.first()) {
         let title = scene_title(&scene, &a.scene);
         write_svg(
-            &polygrasp::region::svg::regions_figure(&scene.polygon, best, &title),
+            &polygrasp::region::svg::regions_figure(&scene.polygon, &best.region, &title),
             Some(path),
         )?;
     }
-    let record = polygrasp::report::regions_record(&scene.polygon, &found);
+    let mut record = polygrasp::report::regions_record(&scene.polygon, &found);
+    record.found = total;
+    record.min_epsilon = min_epsilon;
     emit_record(a.scene.json, &record, |r| r.to_text())?;
     Ok(ExitCode::SUCCESS)
 }

@@ -965,8 +965,12 @@ pub struct RegionDetail {
     pub epsilon_worst_corner: f64,
     /// The seed grasp's edge parameters.
     pub seed: [f64; 3],
-    /// `grasp` (the scene's contacts) or `search` (the best seed found on the edges).
+    /// `grasp` (the scene's contacts) or `best grasp` (the best grasp of the edges).
     pub seeded_from: &'static str,
+    /// A certified lower bound of L1 epsilon over every grasp of the region: the ranking's key.
+    pub epsilon_lower_bound: f64,
+    /// The seed grasp's L1 epsilon.
+    pub seed_epsilon: f64,
     /// For each pair of primitive wrenches `[j, k]`, the witnesses `[l, smallest unit
     /// determinant]` positive and `[l', largest]` negative on the whole box.
     pub certificate: Vec<CertificateRecord>,
@@ -986,21 +990,29 @@ pub struct CertificateRecord {
 /// The result of `regions`.
 #[derive(Debug, Clone, Serialize)]
 pub struct RegionsRecord {
-    /// Each region: three `{"edge", "s": [lo, hi]}`, best (longest shortest segment) first.
+    /// Each region: three `{"edge", "s": [lo, hi]}`, best first: by the certified lower bound of
+    /// epsilon over the region, then by the shortest segment.
     pub regions: Vec<[RegionSegment; 3]>,
-    /// The same regions' lengths, epsilon and certificates.
+    /// The same regions' lengths, epsilon bounds and certificates.
     pub details: Vec<RegionDetail>,
+    /// How many regions were found (more than listed with `--top`).
+    pub found: usize,
+    /// The epsilon every grasp of every region has at least (`--min-epsilon`, 0 for closure).
+    pub min_epsilon: f64,
 }
 
 /// Makes the record of certified regions, each with where its seed came from.
 pub fn regions_record(
     polygon: &polygrasp_geometry::Polygon,
-    regions: &[(polygrasp_region::certify::Region, &'static str)],
+    regions: &[(polygrasp_synthesis::regions::QualityRegion, &'static str)],
 ) -> RegionsRecord {
     RegionsRecord {
+        found: regions.len(),
+        min_epsilon: 0.0,
         regions: regions
             .iter()
-            .map(|(r, _)| {
+            .map(|(q, _)| {
+                let r = &q.region;
                 r.segments.map(|s| RegionSegment {
                     edge: s.edge,
                     s: [s.lo, s.hi],
@@ -1009,7 +1021,10 @@ pub fn regions_record(
             .collect(),
         details: regions
             .iter()
-            .map(|(r, from)| RegionDetail {
+            .map(|(q, from)| (&q.region, q, from))
+            .map(|(r, q, from)| RegionDetail {
+                epsilon_lower_bound: q.epsilon_lower_bound,
+                seed_epsilon: q.seed_epsilon,
                 lengths: r.lengths(polygon),
                 shortest: polygrasp_region::certify::shortest(r, polygon),
                 epsilon_worst_corner: r.epsilon_worst_corner,
@@ -1033,18 +1048,31 @@ impl RegionsRecord {
     /// As text.
     pub fn to_text(&self) -> String {
         let mut out = String::new();
+        let quality = if self.min_epsilon > 0.0 {
+            format!(" and epsilon at least {}", self.min_epsilon)
+        } else {
+            String::new()
+        };
         if self.regions.is_empty() {
-            out.push_str(
-                "no certified region: no grasp on these edges has closure with a margin\n",
+            let _ = writeln!(
+                out,
+                "no certified region: no grasp on these edges has closure{quality} with a margin"
+            );
+        } else {
+            let _ = writeln!(
+                out,
+                "{} of {} certified regions (every grasp inside has closure{quality}), ranked by the certified lower bound of epsilon over the region, then by the shortest segment",
+                self.regions.len(),
+                self.found
             );
         }
-        for (r, d) in self.regions.iter().zip(&self.details) {
+        for (k, (r, d)) in self.regions.iter().zip(&self.details).enumerate() {
             let segs: Vec<String> = r
                 .iter()
                 .enumerate()
                 .map(|(i, s)| {
                     format!(
-                        "{}: edge {} s {:.6} .. {:.6}",
+                        "finger {}: edge {} s {:.6} .. {:.6}",
                         i + 1,
                         s.edge,
                         s.s[0],
@@ -1052,11 +1080,11 @@ impl RegionsRecord {
                     )
                 })
                 .collect();
-            let _ = writeln!(out, "region  {}", segs.join("   "));
+            let _ = writeln!(out, "region {:>2}  {}", k + 1, segs.join("   "));
             let _ = writeln!(
                 out,
-                "        lengths {:.6} {:.6} {:.6} (shortest {:.6}), epsilon at the worst corner {:.6}, seed from {}, certificate of {} pairs",
-                d.lengths[0], d.lengths[1], d.lengths[2], d.shortest, d.epsilon_worst_corner, d.seeded_from, d.certificate.len()
+                "        lengths {:.6} {:.6} {:.6} (shortest {:.6}), epsilon >= {:.6} everywhere (certified; {:.6} at the worst corner), seed from {} (epsilon {:.6}), certificate of {} pairs",
+                d.lengths[0], d.lengths[1], d.lengths[2], d.shortest, d.epsilon_lower_bound, d.epsilon_worst_corner, d.seeded_from, d.seed_epsilon, d.certificate.len()
             );
         }
         out

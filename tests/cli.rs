@@ -816,9 +816,16 @@ fn regions_are_certified_and_drawn() {
     let v: Value = serde_json::from_str(&r.stdout).unwrap();
     let d = v["details"].as_array().unwrap();
     assert!(d.len() >= 2);
-    assert!(d
-        .windows(2)
-        .all(|w| w[0]["shortest"].as_f64() >= w[1]["shortest"].as_f64()));
+    assert_eq!(v["found"].as_u64().unwrap() as usize, d.len());
+    // Ranked by the certified epsilon lower bound, then by the shortest segment.
+    let key = |x: &Value| {
+        (
+            x["epsilon_lower_bound"].as_f64().unwrap(),
+            x["shortest"].as_f64().unwrap(),
+        )
+    };
+    assert!(d.windows(2).all(|w| key(&w[0]) >= key(&w[1])));
+    assert!(d.iter().all(|x| x["seeded_from"] == "best grasp"));
     let out = scene_file("regions.svg", "");
     let r = polygrasp(&[
         "regions",

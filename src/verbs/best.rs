@@ -51,9 +51,7 @@ pub fn run(a: BestArgs) -> Result<ExitCode, Fail> {
         .name
         .clone()
         .unwrap_or_else(|| a.object.object.display().to_string());
-    let mut options = BestOptions::default();
-    options.gap = a.gap;
-    options.max_boxes = a.max_boxes;
+    let options = BestOptions::new(a.gap, a.max_boxes);
     let found = best(&problem, &options).map_err(|e| fail(format!("best: {e}")))?;
     if let (Some(path), Some(contacts)) = (&a.output, &found.contacts) {
         let g = polygrasp::closure::Grasp::new(problem.polygon(), Some(problem.center()), contacts)

@@ -86,11 +86,19 @@ pub fn problem(scene: &Scene, hand: &HandArgs) -> Result<Problem, Fail> {
     let radius = hand.finger_radius.unwrap_or(0.0);
     let spacing = hand.min_spacing.unwrap_or(0.0);
     problem.with_reach(radius, spacing).map_err(|e| match e {
-        polygrasp::synthesis::SynthesisError::Spacing { .. } => {
+        polygrasp::synthesis::SynthesisError::Reach(e) => reach_error(radius, spacing, &e),
+        e => fail(format!("--finger-radius {radius}: {e}")),
+    })
+}
+
+/// The one-line error of `--finger-radius` or `--min-spacing`.
+pub fn reach_error(radius: f64, spacing: f64, e: &polygrasp::region::RegionError) -> Fail {
+    match e {
+        polygrasp::region::RegionError::Spacing { .. } => {
             fail(format!("--min-spacing {spacing}: {e}"))
         }
         e => fail(format!("--finger-radius {radius}: {e}")),
-    })
+    }
 }
 
 /// The hand in words: `FFN (mu 0.5)`.

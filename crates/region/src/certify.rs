@@ -183,11 +183,26 @@ fn bisect(t_max: f64, step: f64, ok: impl Fn(f64) -> bool) -> f64 {
 /// Grows the maximal certified region about `seed` (see the module's documentation), or `None`
 /// when the seed itself has no certified closure.
 pub fn grow(setup: &Setup, seed: [f64; 3]) -> Option<Region> {
+    grow_where(setup, seed, &|_, _| true)
+}
+
+/// A condition a region must meet besides its certificate: `accept(lo, hi)` for the box
+/// `lo..hi`, holding for every box inside one it holds for (a required epsilon everywhere,
+/// fingers that can reach every place of their segments).
+pub type Accept<'a> = dyn Fn(&[f64; 3], &[f64; 3]) -> bool + Sync + 'a;
+
+/// [`grow`], keeping `accept` as well as the certificate at every step: the region is maximal
+/// (in the module's sense) among the certified boxes `accept` takes.
+pub fn grow_where(setup: &Setup, seed: [f64; 3], accept: &Accept) -> Option<Region> {
     let (lo_lim, hi_lim) = (VERTEX_GAP, 1.0 - VERTEX_GAP);
     if seed.iter().any(|&s| s <= lo_lim || s >= hi_lim) {
         return None;
     }
     certify(setup, seed, seed)?;
+    if !accept(&seed, &seed) {
+        return None;
+    }
+    let ok = |lo: [f64; 3], hi: [f64; 3]| accept(&lo, &hi) && certify(setup, lo, hi).is_some();
     let len = [0, 1, 2].map(|i| setup.length(i));
     // The largest cube in arc length, clipped to the edges.
     let cube = |r: f64| {
@@ -199,7 +214,7 @@ pub fn grow(setup: &Setup, seed: [f64; 3]) -> Option<Region> {
     let step = GROW_STEP * (0..3).map(|i| len[i]).fold(f64::INFINITY, f64::min);
     let r = bisect(r_max, step, |r| {
         let (lo, hi) = cube(r);
-        certify(setup, lo, hi).is_some()
+        ok(lo, hi)
     });
     let (mut lo, mut hi) = cube(r);
     // Each face outward while certified; twice round, as a face may free another.
@@ -209,14 +224,14 @@ pub fn grow(setup: &Setup, seed: [f64; 3]) -> Option<Region> {
             let t = bisect(room, GROW_STEP, |t| {
                 let mut l = lo;
                 l[i] -= t;
-                certify(setup, l, hi).is_some()
+                ok(l, hi)
             });
             lo[i] -= t;
             let room = hi_lim - hi[i];
             let t = bisect(room, GROW_STEP, |t| {
                 let mut h = hi;
                 h[i] += t;
-                certify(setup, lo, h).is_some()
+                ok(lo, h)
             });
             hi[i] += t;
         }

@@ -5,6 +5,18 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
 pub enum RegionError {
+    /// A finger radius that is negative, not finite, or larger than the object.
+    #[error("{message}")]
+    Radius {
+        /// What is wrong with it.
+        message: String,
+    },
+    /// A contact spacing that is negative or not finite.
+    #[error("must be a finite number >= 0, got {value}")]
+    Spacing {
+        /// The value.
+        value: f64,
+    },
     /// A finger number outside the grasp.
     #[error("finger {finger} does not exist: the grasp has fingers 1 to {count}")]
     FingerOutOfRange {

@@ -13,13 +13,17 @@
 //!   intervals;
 //! - [`plan`](mod@plan): regrasp plans, shortest in moves then swept length, over the exact
 //!   slide sets, two-finger holds and closure sets;
+//! - [`reach`]: fingers with a size (discs clear of the object and of each other) and a contact
+//!   spacing, as exact sets of allowed edge parameters; [`set`]: unions of open intervals;
 //! - [`svg`]: figures of grasps, drawn with the `svg` crate.
 
 pub mod certify;
 mod error;
 pub mod map;
 pub mod plan;
+pub mod reach;
 pub mod segments;
+pub mod set;
 pub mod slide;
 pub mod svg;
 pub mod sweep;

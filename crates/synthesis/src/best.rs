@@ -19,10 +19,11 @@
 use crate::bound::{box_bound, force_bound};
 use crate::hand::MAX_FINGERS;
 use crate::problem::Problem;
-use crate::{set, SynthesisError};
+use crate::SynthesisError;
 use polygrasp_closure::epsilon::epsilon_l1;
 use polygrasp_closure::{Contact, Grasp};
 use polygrasp_geometry::Vector;
+use polygrasp_region::set;
 use rayon::prelude::*;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -46,6 +47,13 @@ pub struct BestOptions {
     pub gap: f64,
     /// Stop after evaluating this many boxes.
     pub max_boxes: u64,
+}
+
+impl BestOptions {
+    /// Stop at `gap`, or after `max_boxes` boxes.
+    pub fn new(gap: f64, max_boxes: u64) -> BestOptions {
+        BestOptions { gap, max_boxes }
+    }
 }
 
 impl Default for BestOptions {

@@ -45,18 +45,9 @@ pub enum SynthesisError {
         /// How many edges the polygon has.
         count: usize,
     },
-    /// A finger radius that is negative, not finite, or larger than the object.
-    #[error("{message}")]
-    Radius {
-        /// What is wrong with it.
-        message: String,
-    },
-    /// A spacing that is negative or not finite.
-    #[error("must be a finite number >= 0, got {value}")]
-    Spacing {
-        /// The value.
-        value: f64,
-    },
+    /// A finger radius or a spacing that cannot be used.
+    #[error(transparent)]
+    Reach(#[from] polygrasp_region::RegionError),
     /// A required epsilon that is negative or not finite.
     #[error("must be a finite number >= 0, got {value}")]
     MinEpsilon {

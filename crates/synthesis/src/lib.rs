@@ -2,13 +2,16 @@
 //!
 //! - [`hand`]: two to five fingers, each frictional or frictionless, in the paper's letters
 //!   (`FNN`);
-//! - [`reach`]: fingers with a size (discs that must stay clear of the object and of each other)
-//!   and a smallest contact spacing, as exact sets of allowed edge parameters;
+//! - [`reach`] (from `polygrasp-region`, where the planner uses it too): fingers with a size
+//!   (discs clear of the object and of each other) and a smallest contact spacing, as exact sets
+//!   of allowed edge parameters;
 //! - [`problem`]: an object, a hand, each finger's domain (the boundary, or its own edge);
 //! - [`sample`](mod@sample): feasible placements drawn *exactly* uniformly (arc length, fingers
 //!   independent, conditioned on closure and the constraints) from the exact closure sets;
 //! - [`best`](mod@best): the placement of largest L1 epsilon by branch and bound, with a
 //!   certified upper bound over every placement;
+//! - [`regions`]: certified independent regions ranked by quality: every grasp in them has
+//!   epsilon at least a required value, seeded from the best grasp of their edges;
 //! - [`bound`]: the certified bounds of epsilon over a box of finger positions that both use.
 
 pub mod best;
@@ -16,15 +19,15 @@ pub mod bound;
 mod error;
 pub mod hand;
 pub mod problem;
-pub mod reach;
+pub mod regions;
 pub mod sample;
-pub mod set;
 
 pub use best::{best, Best, BestOptions};
 pub use error::SynthesisError;
 pub use hand::Hand;
+pub use polygrasp_region::reach::{self, Reach, Reachability};
+pub use polygrasp_region::set;
 pub use problem::Problem;
-pub use reach::{Reach, Reachability};
 pub use sample::{sample, Sample, SampleOptions, SampleSummary, Sampler, Shortfall};
 
 /// Contacts as the scene JSON writes them: `{"edge", "s", "model", "mu"}` (no `mu` for a

@@ -1,9 +1,10 @@
 //! A synthesis problem: an object, a hand, where each finger may go, and how big the fingers
 //! are.
 
-use crate::{Hand, Reach, SynthesisError};
+use crate::{Hand, SynthesisError};
 use polygrasp_closure::{Contact, Grasp};
 use polygrasp_geometry::{Point, Polygon};
+use polygrasp_region::reach::Reach;
 
 /// Where a hand may be placed on an object, and what a placement must satisfy besides closure.
 ///
@@ -79,6 +80,13 @@ impl Problem {
     pub fn with_reach(mut self, radius: f64, spacing: f64) -> Result<Problem, SynthesisError> {
         self.reach = Reach::new(&self.polygon, radius, spacing)?;
         Ok(self)
+    }
+
+    /// Fingers of the size and spacing of `reach`, built on this problem's polygon (the same
+    /// vertices; see [`with_reach`](Problem::with_reach)): a way to share one.
+    pub fn with_given_reach(mut self, reach: Reach) -> Problem {
+        self.reach = reach;
+        self
     }
 
     /// Only placements whose L1 epsilon is at least `min_epsilon`.

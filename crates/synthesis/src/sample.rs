@@ -49,10 +49,10 @@
 //! A run also stops when it has made `max_tries` tries.
 
 use crate::problem::Problem;
-use crate::set;
 use polygrasp_closure::epsilon::epsilon_l1;
 use polygrasp_closure::hull::{self, Verdict, HULL_TOL};
 use polygrasp_closure::{Contact, Grasp};
+use polygrasp_region::set;
 use polygrasp_region::sweep::Sweeper;
 use polygrasp_region::Interval;
 use rand_chacha::rand_core::{Rng, SeedableRng};

@@ -3,7 +3,7 @@
 //! independent implementation (`tests/data/accessibility.json`, 300 placements on a U).
 
 use polygrasp_geometry::{Point, Polygon};
-use polygrasp_synthesis::Reach;
+use polygrasp_region::reach::Reach;
 
 fn segment_distance(p: &Point, a: &Point, b: &Point) -> f64 {
     let ab = b - a;

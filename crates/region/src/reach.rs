@@ -24,11 +24,11 @@
 //! edge forbidden per other finger and condition.
 
 use crate::set::{self, WHOLE};
-use crate::SynthesisError;
+use crate::Interval;
+use crate::RegionError;
 use parry2d_f64::query::{Ray, RayCast};
 use parry2d_f64::shape::{Ball, Cuboid};
 use polygrasp_geometry::{Point, Polygon, Vector};
-use polygrasp_region::Interval;
 
 /// Relative tolerance of touching: a disc that comes within `radius (1 - TOUCH)` of the object
 /// (or of another disc, or contacts within `spacing (1 - TOUCH)`) overlaps; closer to touching
@@ -40,7 +40,7 @@ pub const TOUCH: f64 = 1e-9;
 ///
 /// ```
 /// use polygrasp_geometry::Polygon;
-/// use polygrasp_synthesis::Reach;
+/// use polygrasp_region::reach::Reach;
 /// // A U: a notch of width 1 between two prongs.
 /// let u = Polygon::from_coords(&[[0.0, 0.0], [3.0, 0.0], [3.0, 2.0], [2.0, 2.0],
 ///     [2.0, 1.0], [1.0, 1.0], [1.0, 2.0], [0.0, 2.0]]).unwrap();
@@ -93,14 +93,14 @@ impl Reach {
     /// Discs of radius `radius` (0 for point fingers) and a smallest contact spacing `spacing`
     /// (0 for none). Refuses a negative or non-finite value, and a radius larger than the
     /// object's bounding-box diagonal.
-    pub fn new(polygon: &Polygon, radius: f64, spacing: f64) -> Result<Reach, SynthesisError> {
+    pub fn new(polygon: &Polygon, radius: f64, spacing: f64) -> Result<Reach, RegionError> {
         if !(radius.is_finite() && radius >= 0.0) {
-            return Err(SynthesisError::Radius {
+            return Err(RegionError::Radius {
                 message: format!("must be a finite number >= 0, got {radius}"),
             });
         }
         if !(spacing.is_finite() && spacing >= 0.0) {
-            return Err(SynthesisError::Spacing { value: spacing });
+            return Err(RegionError::Spacing { value: spacing });
         }
         let v = polygon.vertices();
         let (mut lo, mut hi) = (v[0], v[0]);
@@ -110,7 +110,7 @@ impl Reach {
         }
         let diagonal = (hi - lo).norm();
         if radius > diagonal {
-            return Err(SynthesisError::Radius {
+            return Err(RegionError::Radius {
                 message: format!(
                     "{radius} is larger than the object (its bounding box's diagonal is {diagonal})"
                 ),
@@ -230,6 +230,39 @@ impl Reach {
         };
         (self.radius > 0.0 && far(&|e, s| self.centre(e, s)) < 2.0 * self.radius * (1.0 - TOUCH))
             || (self.spacing > 0.0 && far(&|e, s| self.point(e, s)) < self.spacing * (1.0 - TOUCH))
+    }
+
+    /// Whether every placement in the box `lo..hi` of edge parameters (one range per finger, on
+    /// `edges`) is allowed: each finger's range inside one interval of its reachable set, and
+    /// each pair of ranges apart everywhere (the distance between the two segments, by
+    /// parry2d-f64, at least `2R` between the discs' centres and `D` between the contacts).
+    pub fn box_ok(&self, edges: &[usize], lo: &[f64], hi: &[f64]) -> bool {
+        let inside = (0..edges.len()).all(|i| {
+            self.allowed[edges[i]]
+                .iter()
+                .any(|iv| iv.lo <= lo[i] && hi[i] <= iv.hi)
+        });
+        if !inside || !self.constrains_pairs() {
+            return inside;
+        }
+        let seg = |f: &dyn Fn(usize, f64) -> Point, i: usize| {
+            parry2d_f64::shape::Segment::new(f(edges[i], lo[i]), f(edges[i], hi[i]))
+        };
+        let apart = |f: &dyn Fn(usize, f64) -> Point, i: usize, j: usize| {
+            parry2d_f64::query::details::distance_segment_segment(
+                &parry2d_f64::math::Isometry::identity(),
+                &seg(f, i),
+                &seg(f, j),
+            )
+        };
+        (0..edges.len()).all(|j| {
+            (0..j).all(|i| {
+                (self.radius == 0.0
+                    || apart(&|e, s| self.centre(e, s), i, j) >= 2.0 * self.radius * (1.0 - TOUCH))
+                    && (self.spacing == 0.0
+                        || apart(&|e, s| self.point(e, s), i, j) >= self.spacing * (1.0 - TOUCH))
+            })
+        })
     }
 
     /// Whether fingers at `places` (edge and `s` each, finger 1 first) are reachable.

@@ -3,7 +3,7 @@
 //! Every set here is a sorted list of disjoint open intervals ([`Interval`]); end points carry
 //! no measure, so whether an end belongs to the set never matters to the sampler or the bounds.
 
-use polygrasp_region::Interval;
+use crate::Interval;
 
 /// The whole open edge `(0, 1)`.
 pub const WHOLE: Interval = Interval { lo: 0.0, hi: 1.0 };

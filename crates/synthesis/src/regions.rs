@@ -1,0 +1,210 @@
+//! Certified regions ranked by quality: independent contact regions in which every grasp has
+//! closure *and* an epsilon of at least a required value, grown from the best grasp of their
+//! edges, with a certified lower bound of epsilon over the whole region.
+//!
+//! A region is a box of three segments (see `polygrasp_region::certify`). Its epsilon lower
+//! bound comes from [`crate::bound::lower_bound`] (epsilon is 1-Lipschitz in how far the fingers'
+//! moments move) on a cover of the box: boxes are split, smallest bound first, until the
+//! smallest bound is within [`LOWER_RESOLUTION`] of the smallest epsilon seen at a box's middle
+//! (so the bound is certified and nearly tight) or [`LOWER_BUDGET`] boxes have been evaluated
+//! (then it is certified and looser). The growth keeps "every grasp has epsilon >= E" by the
+//! same cover, stopped as soon as it is decided either way.
+//!
+//! Seeds are the best grasps of their edges ([`crate::best()`] on each edge triple, to a gap of
+//! [`SEED_GAP`]), not the longest regions: the region about the best grasp is where grasps are
+//! good. Regions are ranked by their certified epsilon lower bound, then by their shortest
+//! segment.
+
+use crate::bound::{lower_bound, SLACK};
+use crate::{best, BestOptions, Hand, Problem};
+use polygrasp_closure::epsilon::epsilon_l1;
+use polygrasp_closure::{Contact, Grasp};
+use polygrasp_region::certify::{grow_where, shortest, Region, Setup};
+use polygrasp_region::reach::Reach;
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+/// How close the certified lower bound of a region's epsilon gets to the smallest epsilon found
+/// in it.
+pub const LOWER_RESOLUTION: f64 = 1e-3;
+/// The most boxes one lower bound evaluates.
+pub const LOWER_BUDGET: usize = 4096;
+/// The gap to which a seed is the best grasp of its edges.
+pub const SEED_GAP: f64 = 1e-2;
+/// The most edge triples a search of every triple takes on (beyond, give `--edges`).
+pub const MAX_TRIPLES: usize = 200_000;
+/// The box budget of a seed's search.
+pub const SEED_BOXES: u64 = 20_000;
+
+/// A certified region with its quality.
+#[derive(Debug, Clone, PartialEq)]
+pub struct QualityRegion {
+    /// The region and its certificate.
+    pub region: Region,
+    /// A certified lower bound of L1 epsilon over every grasp in it.
+    pub epsilon_lower_bound: f64,
+    /// The seed grasp's L1 epsilon.
+    pub seed_epsilon: f64,
+}
+
+/// The smallest L1 epsilon over the box `lo..hi` of the setup's three fingers, bounded: a
+/// certified lower bound and an upper one (an epsilon attained in the box). With `stop_below`
+/// the search ends as soon as the answer to "is epsilon at least this everywhere" is known.
+pub fn epsilon_range(
+    setup: &Setup,
+    lo: &[f64; 3],
+    hi: &[f64; 3],
+    stop_below: Option<f64>,
+) -> (f64, f64) {
+    let rho = setup
+        .polygon
+        .max_radius(&setup.center.unwrap_or_else(|| setup.polygon.centroid()));
+    let lengths = setup.edges.map(|e| setup.polygon.edges()[e].length);
+    let eval = |lo: [f64; 3], hi: [f64; 3]| -> Option<Cell> {
+        let s = [0, 1, 2].map(|i| 0.5 * (lo[i] + hi[i]));
+        let contacts: Vec<Contact> = (0..3)
+            .map(|i| Contact {
+                edge: setup.edges[i],
+                s: s[i],
+                model: setup.models[i],
+            })
+            .collect();
+        let g = Grasp::new(setup.polygon, setup.center, &contacts).ok()?;
+        let eps = epsilon_l1(&g);
+        let widest = (0..3)
+            .map(|i| lengths[i] * 0.5 * (hi[i] - lo[i]) / rho)
+            .fold(0.0, f64::max);
+        Some(Cell {
+            lower: lower_bound(eps, widest),
+            eps,
+            widest,
+            lo,
+            hi,
+        })
+    };
+    let Some(first) = eval(*lo, *hi) else {
+        return (0.0, 0.0);
+    };
+    let mut upper = first.eps;
+    let mut heap = BinaryHeap::from([first]);
+    let mut evaluated = 1;
+    while let Some(cell) = heap.peek() {
+        let smallest = cell.lower;
+        if let Some(e) = stop_below {
+            if smallest >= e || upper < e {
+                return (smallest, upper);
+            }
+        }
+        if smallest >= upper - LOWER_RESOLUTION || evaluated >= LOWER_BUDGET || cell.widest <= SLACK
+        {
+            return (smallest, upper);
+        }
+        let cell = heap.pop().expect("peeked");
+        let i = (0..3)
+            .max_by(|&a, &b| {
+                (lengths[a] * (cell.hi[a] - cell.lo[a]))
+                    .total_cmp(&(lengths[b] * (cell.hi[b] - cell.lo[b])))
+            })
+            .expect("three fingers");
+        let mid = 0.5 * (cell.lo[i] + cell.hi[i]);
+        let (mut hi_a, mut lo_b) = (cell.hi, cell.lo);
+        hi_a[i] = mid;
+        lo_b[i] = mid;
+        for (l, h) in [(cell.lo, hi_a), (lo_b, cell.hi)] {
+            evaluated += 1;
+            match eval(l, h) {
+                Some(c) => {
+                    upper = upper.min(c.eps);
+                    heap.push(c);
+                }
+                None => return (0.0, upper),
+            }
+        }
+    }
+    (0.0, upper)
+}
+
+/// A box of the cover, smallest lower bound first out of the heap.
+struct Cell {
+    lower: f64,
+    eps: f64,
+    widest: f64,
+    lo: [f64; 3],
+    hi: [f64; 3],
+}
+
+impl PartialEq for Cell {
+    fn eq(&self, other: &Cell) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+impl Eq for Cell {}
+impl PartialOrd for Cell {
+    fn partial_cmp(&self, other: &Cell) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for Cell {
+    fn cmp(&self, other: &Cell) -> Ordering {
+        other.lower.total_cmp(&self.lower)
+    }
+}
+
+/// The best grasp on the setup's edges within `reach` (to [`SEED_GAP`]), as a seed: its edge
+/// parameters and epsilon.
+pub fn best_seed(setup: &Setup, reach: &Reach) -> Option<([f64; 3], f64)> {
+    let hand = Hand::new(setup.models.to_vec()).ok()?;
+    let problem = Problem::new(setup.polygon.clone(), setup.center, hand)
+        .on_edges(&setup.edges)
+        .ok()?
+        .with_given_reach(reach.clone());
+    let options = BestOptions::new(SEED_GAP, SEED_BOXES);
+    let found = best(&problem, &options).ok()?;
+    let contacts = found.contacts?;
+    Some(([0, 1, 2].map(|i| contacts[i].s), found.epsilon))
+}
+
+/// The maximal certified region about `seed` in which every grasp has epsilon at least
+/// `min_epsilon` and every place is within `reach`, with its certified epsilon lower bound.
+pub fn quality_region(
+    setup: &Setup,
+    seed: [f64; 3],
+    min_epsilon: f64,
+    reach: &Reach,
+) -> Option<QualityRegion> {
+    let accept = |lo: &[f64; 3], hi: &[f64; 3]| {
+        reach.box_ok(&setup.edges, lo, hi)
+            && (min_epsilon <= 0.0
+                || epsilon_range(setup, lo, hi, Some(min_epsilon)).0 >= min_epsilon)
+    };
+    let region = grow_where(setup, seed, &accept)?;
+    let lo = region.segments.map(|s| s.lo);
+    let hi = region.segments.map(|s| s.hi);
+    let (mut lower, _) = epsilon_range(setup, &lo, &hi, None);
+    if min_epsilon > 0.0 {
+        // The growth certified `min_epsilon` on this very box (its last step accepted it), a
+        // bound the search to a resolution may not reach again: keep the better of the two.
+        let (at_least, _) = epsilon_range(setup, &lo, &hi, Some(min_epsilon));
+        if at_least < min_epsilon {
+            return None;
+        }
+        lower = lower.max(at_least);
+    }
+    let seed_epsilon = epsilon_range(setup, &seed, &seed, None).1;
+    Some(QualityRegion {
+        region,
+        epsilon_lower_bound: lower,
+        seed_epsilon,
+    })
+}
+
+/// Sorts regions best first: by certified epsilon lower bound, then by shortest segment.
+pub fn rank(regions: &mut [QualityRegion], setup_polygon: &polygrasp_geometry::Polygon) {
+    regions.sort_by(|a, b| {
+        b.epsilon_lower_bound
+            .total_cmp(&a.epsilon_lower_bound)
+            .then_with(|| {
+                shortest(&b.region, setup_polygon).total_cmp(&shortest(&a.region, setup_polygon))
+            })
+    });
+}
