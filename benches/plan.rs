@@ -62,6 +62,7 @@ fn bench(c: &mut Criterion) {
             goal,
             demand: None,
             max_moves: DEFAULT_MAX_MOVES,
+            reach: None,
         };
         group.bench_function(name, |b| b.iter(|| plan(black_box(&problem)).unwrap()));
     }

@@ -168,6 +168,13 @@ struct MapArgs {
     /// exact. Models from the scene's three contacts, else all frictional with the default mu.
     #[arg(long)]
     atlas: bool,
+    /// Fingers are discs of this radius: places out of their reach are left out of the map and
+    /// drawn as such (not with --atlas).
+    #[arg(long, value_name = "R", allow_negative_numbers = true)]
+    finger_radius: Option<f64>,
+    /// Contacts at least this far apart (not with --atlas).
+    #[arg(long, value_name = "D", allow_negative_numbers = true)]
+    min_spacing: Option<f64>,
     /// Where to write the SVG.
     #[arg(short = 'o', long = "output", value_name = "FILE.svg")]
     output: Option<PathBuf>,
@@ -212,6 +219,13 @@ struct PlanArgs {
     /// The largest number of moves to search (a lift and its place are two).
     #[arg(long, value_name = "N", default_value_t = polygrasp::region::plan::DEFAULT_MAX_MOVES)]
     max_moves: usize,
+    /// Fingers are discs of this radius: no slide passes, and no finger stops, where its disc
+    /// would overlap the object or a finger on the object.
+    #[arg(long, value_name = "R", allow_negative_numbers = true)]
+    finger_radius: Option<f64>,
+    /// Contacts at least this far apart at every instant.
+    #[arg(long, value_name = "D", allow_negative_numbers = true)]
+    min_spacing: Option<f64>,
     /// Where to write the SVG storyboard (one panel per move).
     #[arg(short = 'o', long = "output", value_name = "FILE.svg")]
     output: Option<PathBuf>,
@@ -562,13 +576,21 @@ fn run_map(a: MapArgs) -> Result<ExitCode, Fail> {
         None => (scene.contacts[1].edge, scene.contacts[2].edge),
     };
     let rows = a.resolution.unwrap_or(200);
+    let reach = (a.finger_radius.is_some() || a.min_spacing.is_some())
+        .then(|| {
+            let (radius, spacing) = (a.finger_radius.unwrap_or(0.0), a.min_spacing.unwrap_or(0.0));
+            polygrasp::region::reach::Reach::new(&scene.polygon, radius, spacing)
+                .map_err(|e| verbs::reach_error(radius, spacing, &e))
+        })
+        .transpose()?;
     let map = with_progress(rows as u64, "rows", |progress| {
-        polygrasp::region::map::feasibility_map(
+        polygrasp::region::map::feasibility_map_within(
             &scene.polygon,
             &scene.grasp,
             edges,
             rows,
             8,
+            reach.as_ref(),
             progress,
         )
     })
@@ -587,6 +609,11 @@ fn run_map(a: MapArgs) -> Result<ExitCode, Fail> {
 }
 
 fn run_atlas(a: MapArgs) -> Result<ExitCode, Fail> {
+    if a.finger_radius.is_some() || a.min_spacing.is_some() {
+        return Err(fail(
+            "--atlas: fingers with a size are not drawn in an atlas; map one triple with --edges",
+        ));
+    }
     let scene = load_scene(&a.scene)?;
     let models = three_models(&scene, &a.scene, "--atlas")?;
     if a.edges.is_some() {
@@ -789,6 +816,13 @@ fn run_plan(a: PlanArgs) -> Result<ExitCode, Fail> {
         )));
     }
     let scene = load_three(&a.scene)?;
+    let reach = (a.finger_radius.is_some() || a.min_spacing.is_some())
+        .then(|| {
+            let (radius, spacing) = (a.finger_radius.unwrap_or(0.0), a.min_spacing.unwrap_or(0.0));
+            polygrasp::region::reach::Reach::new(&scene.polygon, radius, spacing)
+                .map_err(|e| verbs::reach_error(radius, spacing, &e))
+        })
+        .transpose()?;
     let c = &scene.contacts;
     let problem = Problem {
         polygon: &scene.polygon,
@@ -801,11 +835,12 @@ fn run_plan(a: PlanArgs) -> Result<ExitCode, Fail> {
             mz: w[2],
         }),
         max_moves: a.max_moves,
+        reach: reach.as_ref(),
     };
     let found = plan(&problem).map_err(|e| match e {
-        RegionError::Goal { .. } | RegionError::SharedPlace { which: "goal", .. } => {
-            fail(format!("--to {}: {e}", a.to))
-        }
+        RegionError::Goal { .. }
+        | RegionError::SharedPlace { which: "goal", .. }
+        | RegionError::Unreachable { which: "goal", .. } => fail(format!("--to {}: {e}", a.to)),
         e => fail(format!("{}: {e}", a.scene.scene.display())),
     })?;
     if let Some(path) = &a.output {

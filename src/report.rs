@@ -221,67 +221,31 @@ pub struct ReachRecord {
     pub finger_radius: f64,
     /// The smallest spacing of the contact points.
     pub min_spacing: f64,
-    /// Whether every condition holds.
-    pub reachable: bool,
-    /// Fingers (from 1) whose disc overlaps the object.
-    pub blocked: Vec<usize>,
-    /// Pairs of fingers whose discs overlap.
-    pub overlapping: Vec<(usize, usize)>,
-    /// Pairs of fingers closer than the spacing.
-    pub too_close: Vec<(usize, usize)>,
+    /// Whether every condition holds, and which fail.
+    #[serde(flatten)]
+    pub reachability: polygrasp_region::reach::Reachability,
+    /// The same in words.
+    #[serde(skip)]
+    pub words: String,
 }
 
 impl ReachRecord {
     /// The reachability of `places` by `reach`.
-    pub fn new(reach: &polygrasp_synthesis::Reach, places: &[(usize, f64)]) -> ReachRecord {
-        let r = reach.check(places);
+    pub fn new(reach: &polygrasp_region::reach::Reach, places: &[(usize, f64)]) -> ReachRecord {
+        let reachability = reach.check(places);
         ReachRecord {
             finger_radius: reach.radius(),
             min_spacing: reach.spacing(),
-            reachable: r.reachable,
-            blocked: r.blocked,
-            overlapping: r.overlapping,
-            too_close: r.too_close,
+            words: reachability.describe(reach),
+            reachability,
         }
     }
 
     /// One line of text.
     pub fn to_text(&self) -> String {
-        let mut why = Vec::new();
-        let pairs = |v: &[(usize, usize)]| {
-            v.iter()
-                .map(|(a, b)| format!("{a} and {b}"))
-                .collect::<Vec<_>>()
-                .join(", ")
-        };
-        if !self.blocked.is_empty() {
-            let f: Vec<String> = self.blocked.iter().map(|f| f.to_string()).collect();
-            why.push(format!(
-                "the disc of finger {} overlaps the object",
-                f.join(", ")
-            ));
-        }
-        if !self.overlapping.is_empty() {
-            why.push(format!(
-                "the discs of fingers {} overlap",
-                pairs(&self.overlapping)
-            ));
-        }
-        if !self.too_close.is_empty() {
-            why.push(format!(
-                "fingers {} are closer than {}",
-                pairs(&self.too_close),
-                self.min_spacing
-            ));
-        }
-        let verdict = if self.reachable {
-            "reachable".to_string()
-        } else {
-            format!("not reachable: {}", why.join("; "))
-        };
         format!(
-            "  reach          {verdict} (finger radius {}, spacing {})\n",
-            self.finger_radius, self.min_spacing
+            "  reach          {} (finger radius {}, spacing {})\n",
+            self.words, self.finger_radius, self.min_spacing
         )
     }
 }
@@ -739,6 +703,10 @@ pub struct MapRowRecord {
     pub s2: f64,
     /// Finger 3's exact intervals with closure.
     pub intervals: Vec<[f64; 2]>,
+    /// Pieces of finger 3's edge out of the fingers' reach (only with `--finger-radius` or
+    /// `--min-spacing`).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub blocked: Vec<[f64; 2]>,
 }
 
 /// The result of `map`.
@@ -772,6 +740,7 @@ pub fn map_record(map: &polygrasp_region::map::FeasibilityMap) -> MapRecord {
             .map(|r| MapRowRecord {
                 s2: r.s2,
                 intervals: r.set.intervals.iter().map(|iv| [iv.lo, iv.hi]).collect(),
+                blocked: r.blocked.iter().map(|iv| [iv.lo, iv.hi]).collect(),
             })
             .collect(),
     }

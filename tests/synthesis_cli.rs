@@ -310,3 +310,96 @@ fn every_bad_synthesis_flag_is_one_line_and_exit_two() {
         assert_bad_input(&polygrasp(&args), needle);
     }
 }
+
+#[test]
+fn map_and_plan_honour_disc_fingers() {
+    let l = asset("grasps/l-shape-three.json");
+    let r = polygrasp(&[
+        "map",
+        &l,
+        "--edges",
+        "2,3",
+        "--finger-radius",
+        "0.25",
+        "--resolution",
+        "40",
+        "--json",
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    for row in v["rows"].as_array().unwrap() {
+        let s2 = row["s2"].as_f64().unwrap();
+        // Edge 2 ends at the reflex corner (1, 1): within 0.25 of it finger 2 has no place.
+        if s2 > 0.75 {
+            assert!(row["intervals"].as_array().unwrap().is_empty());
+            assert_eq!(row["blocked"], serde_json::json!([[0.0, 1.0]]));
+        }
+        // Edge 3 starts there: finger 3 is never below s 0.25.
+        for iv in row["intervals"].as_array().unwrap() {
+            assert!(iv[0].as_f64().unwrap() >= 0.25 - 1e-9, "{row}");
+        }
+    }
+    assert_bad_input(
+        &polygrasp(&[
+            "map",
+            &asset("objects/hexagon.json"),
+            "--atlas",
+            "--mu",
+            "0.5",
+            "--finger-radius",
+            "0.1",
+        ]),
+        "--atlas: fingers with a size are not drawn in an atlas",
+    );
+    let hex = asset("grasps/hexagon-antipodal.json");
+    let points = polygrasp(&["plan", &hex, "--to", "0:0.5,4:0.5,3:0.3", "--json"]);
+    let discs = polygrasp(&[
+        "plan",
+        &hex,
+        "--to",
+        "0:0.5,4:0.5,3:0.3",
+        "--json",
+        "--finger-radius",
+        "0.2",
+    ]);
+    let n = |r: &util::Run| {
+        serde_json::from_str::<Value>(&r.stdout).unwrap()["moves"]
+            .as_array()
+            .unwrap()
+            .len()
+    };
+    assert_eq!((points.code, discs.code), (0, 0));
+    assert!(n(&discs) > n(&points), "{} {}", n(&discs), n(&points));
+    assert_bad_input(
+        &polygrasp(&[
+            "plan",
+            &l,
+            "--to",
+            "0:0.5,2:0.95,4:0.5",
+            "--finger-radius",
+            "0.3",
+        ]),
+        "--to 0:0.5,2:0.95,4:0.5: goal: not reachable: the disc of finger 2 overlaps the object",
+    );
+    // Regions reachable by discs everywhere.
+    let r = polygrasp(&[
+        "regions",
+        &l,
+        "--edges",
+        "0,2,3",
+        "--finger-radius",
+        "0.2",
+        "--json",
+    ]);
+    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let regions = v["regions"].as_array().unwrap();
+    assert_eq!(regions.len(), 1);
+    for region in regions {
+        // Discs of radius 0.2 stay 0.2 from the reflex corner on edges 2 and 3.
+        assert!(
+            region[1]["s"][1].as_f64().unwrap() <= 0.8 + 1e-9
+                && region[2]["s"][0].as_f64().unwrap() >= 0.2 - 1e-9,
+            "{region}"
+        );
+    }
+}

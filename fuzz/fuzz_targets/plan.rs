@@ -47,6 +47,7 @@ fuzz_target!(|data: &[u8]| {
             goal,
             demand: None,
             max_moves: 4,
+            reach: None,
         };
         let p = match plan(&problem) {
             Ok(p) => p,

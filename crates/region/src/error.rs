@@ -49,6 +49,14 @@ pub enum RegionError {
         /// What is wrong.
         source: polygrasp_geometry::GeometryError,
     },
+    /// A plan's start or goal that disc fingers cannot reach.
+    #[error("{which}: {why}")]
+    Unreachable {
+        /// `start` or `goal`.
+        which: &'static str,
+        /// Which fingers, and why.
+        why: String,
+    },
     /// Two fingers of a plan's start or goal at one place (fingers are points that never
     /// coincide).
     #[error("{which}: fingers {a} and {b} are at the same place (edge {edge}, s {s})")]

@@ -2,8 +2,10 @@
 //! row's closure set computed exactly as intervals; and the atlas over the edge triples of a
 //! polygon.
 
+use crate::reach::Reach;
+use crate::set::{self, WHOLE};
 use crate::sweep::{ClosureSet, Sweeper};
-use crate::RegionError;
+use crate::{Interval, RegionError};
 use polygrasp_closure::epsilon::epsilon_l1;
 use polygrasp_closure::{Contact, ContactModel, Grasp};
 use polygrasp_geometry::{Point, Polygon};
@@ -21,6 +23,9 @@ pub struct MapRow {
     pub set: ClosureSet,
     /// For each interval, L1 epsilon at the centers of `shade` equal cells across it.
     pub epsilon: Vec<Vec<f64>>,
+    /// Pieces of finger 3's edge out of the fingers' reach in this row (all of it when finger 2
+    /// itself cannot be at `s2`); empty for point fingers. `set` leaves them out.
+    pub blocked: Vec<Interval>,
 }
 
 /// A feasibility map over fingers 2 and 3 for a fixed finger 1.
@@ -80,9 +85,25 @@ fn on_edges(polygon: &Polygon, grasp: &Grasp, j: usize, k: usize) -> Result<Gras
 pub fn feasibility_map(
     polygon: &Polygon,
     grasp: &Grasp,
+    edges: (usize, usize),
+    rows: usize,
+    shade: usize,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<FeasibilityMap, RegionError> {
+    feasibility_map_within(polygon, grasp, edges, rows, shade, None, progress)
+}
+
+/// [`feasibility_map`] for fingers with a size: each row's set is cut to the places finger 3
+/// can reach (its disc clear of the object and of fingers 1 and 2, its contact spaced from
+/// theirs: exact intervals, [`Reach`]), a row where finger 2 itself cannot be is empty, and the
+/// places cut are kept in each row's `blocked`, to be drawn as such.
+pub fn feasibility_map_within(
+    polygon: &Polygon,
+    grasp: &Grasp,
     (j, k): (usize, usize),
     rows: usize,
     shade: usize,
+    reach: Option<&Reach>,
     progress: &(dyn Fn(usize) + Sync),
 ) -> Result<FeasibilityMap, RegionError> {
     check_resolution(rows, "--resolution")?;
@@ -100,7 +121,27 @@ pub fn feasibility_map(
             |(sweeper, g), i| {
                 let s2 = (i as f64 + 0.5) / rows as f64;
                 g.move_contact(1, s2);
-                let set = sweeper.closure_set(g, 2);
+                let mut set = sweeper.closure_set(g, 2);
+                let mut blocked = Vec::new();
+                if let Some(reach) = reach {
+                    let c = g.contacts();
+                    let (first, second) = ((c[0].edge, c[0].s), (j, s2));
+                    let free = if reach.is_clear(first.0, first.1)
+                        && reach.is_clear(j, s2)
+                        && reach.pair_ok(first, second)
+                    {
+                        let cut = set::subtract(
+                            reach.allowed(k),
+                            &reach.excluded_by(k, first.0, first.1),
+                        );
+                        set::subtract(&cut, &reach.excluded_by(k, j, s2))
+                    } else {
+                        Vec::new()
+                    };
+                    blocked = set::subtract(&[WHOLE], &free);
+                    set.intervals = set::intersect(&set.intervals, &free);
+                    set.undecided = set::intersect(&set.undecided, &free);
+                }
                 let epsilon = set
                     .intervals
                     .iter()
@@ -120,7 +161,12 @@ pub fn feasibility_map(
                 if n % 64 == 0 || n == rows {
                     progress(n);
                 }
-                MapRow { s2, set, epsilon }
+                MapRow {
+                    s2,
+                    set,
+                    epsilon,
+                    blocked,
+                }
             },
         )
         .collect();

@@ -41,6 +41,8 @@
 //! moves (a stop that matters for a finger two moves later, not the next) may be missed, since
 //! the cuts are taken with the others where they are or at their goals.
 
+use crate::reach::Reach;
+use crate::set;
 use crate::sweep::Sweeper;
 use crate::{Interval, RegionError};
 use polygrasp_closure::hull::{self, Verdict, HULL_TOL};
@@ -174,6 +176,10 @@ pub struct Problem<'a> {
     pub demand: Option<Demand>,
     /// The largest number of moves to consider.
     pub max_moves: usize,
+    /// The fingers' size and spacing, when they have one: every place a finger stops at or
+    /// slides through is then reachable (its disc clear of the object and of the fingers on the
+    /// object, its contact spaced from theirs). `None`: point fingers.
+    pub reach: Option<&'a Reach>,
 }
 
 /// A plan, or why there is none.
@@ -235,6 +241,7 @@ struct SetKey {
 
 struct Planner<'a> {
     polygon: &'a Polygon,
+    reach: Option<&'a Reach>,
     center: Point,
     models: [ContactModel; 3],
     demand: Option<Demand>,
@@ -313,10 +320,23 @@ impl Planner<'_> {
                 moving = i;
             }
         }
-        let intervals = match self.grasp(&contacts) {
+        let mut intervals = match self.grasp(&contacts) {
             Ok(mut g) => self.sweeper.closure_set(&mut g, moving).intervals,
             Err(_) => Vec::new(),
         };
+        if let Some(reach) = self.reach {
+            // Only where the finger can be: its disc clear of the object and of the fingers on
+            // the object (all but a lifted one), its contact spaced from theirs. Exact intervals.
+            intervals = set::intersect(&intervals, reach.allowed(edge));
+            let present: Vec<usize> = match mode {
+                Mode::Pair(k) => vec![k],
+                _ => vec![j, k],
+            };
+            for o in present {
+                intervals =
+                    set::subtract(&intervals, &reach.excluded_by(edge, st[o].edge, st[o].s));
+            }
+        }
         self.sets.insert(at, intervals.clone());
         intervals
     }
@@ -713,8 +733,21 @@ pub fn plan(problem: &Problem) -> Result<Plan, RegionError> {
             }
         }
     }
+    if let Some(reach) = problem.reach {
+        for (which, places) in [("start", &start_places), ("goal", &problem.goal)] {
+            let p: Vec<(usize, f64)> = places.iter().map(|st| (st.edge, st.s)).collect();
+            let r = reach.check(&p);
+            if !r.reachable {
+                return Err(RegionError::Unreachable {
+                    which,
+                    why: r.describe(reach),
+                });
+            }
+        }
+    }
     let mut planner = Planner {
         polygon,
+        reach: problem.reach,
         center,
         models: std::array::from_fn(|f| problem.start[f].model),
         demand: problem.demand,

@@ -84,6 +84,43 @@ pub struct Reachability {
     pub too_close: Vec<(usize, usize)>,
 }
 
+impl Reachability {
+    /// What keeps the fingers from their places, in words (`reachable` when nothing does).
+    pub fn describe(&self, reach: &Reach) -> String {
+        if self.reachable {
+            return "reachable".to_string();
+        }
+        let pairs = |v: &[(usize, usize)]| {
+            v.iter()
+                .map(|(a, b)| format!("{a} and {b}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        let mut why = Vec::new();
+        if !self.blocked.is_empty() {
+            let f: Vec<String> = self.blocked.iter().map(|f| f.to_string()).collect();
+            why.push(format!(
+                "the disc of finger {} overlaps the object",
+                f.join(", ")
+            ));
+        }
+        if !self.overlapping.is_empty() {
+            why.push(format!(
+                "the discs of fingers {} overlap",
+                pairs(&self.overlapping)
+            ));
+        }
+        if !self.too_close.is_empty() {
+            why.push(format!(
+                "fingers {} are closer than {}",
+                pairs(&self.too_close),
+                reach.spacing()
+            ));
+        }
+        format!("not reachable: {}", why.join("; "))
+    }
+}
+
 impl Reach {
     /// Point fingers with no spacing: every placement is allowed.
     pub fn points(polygon: &Polygon) -> Reach {

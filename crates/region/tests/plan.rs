@@ -48,6 +48,7 @@ fn solve_with(
         goal,
         demand,
         max_moves,
+        reach: None,
     })
     .unwrap()
 }
@@ -567,6 +568,7 @@ fn a_plan_ends_exactly_at_its_goal() {
         goal,
         demand: None,
         max_moves: 4,
+        reach: None,
     };
     let e = plan(&problem).unwrap_err();
     assert_eq!(

@@ -64,8 +64,20 @@ pub fn map_figure(map: &FeasibilityMap, title: &str) -> Document {
     } else {
         1.0
     };
+    let any_blocked = map.rows.iter().any(|r| !r.blocked.is_empty());
     for (r, row) in map.rows.iter().enumerate() {
         let y = top + size - (r + 1) as f64 * h;
+        for iv in &row.blocked {
+            bands = bands.add(
+                Rectangle::new()
+                    .set("x", left + iv.lo * size)
+                    .set("y", y)
+                    .set("width", iv.width() * size)
+                    .set("height", h)
+                    .set("fill", "#e8c3d8")
+                    .set("shape-rendering", "crispEdges"),
+            );
+        }
         for (iv, eps) in row.set.intervals.iter().zip(&row.epsilon) {
             let cells = eps.len().max(1);
             let w = iv.width() / cells as f64;
@@ -162,6 +174,24 @@ pub fn map_figure(map: &FeasibilityMap, title: &str) -> Document {
         .add(text(bx + 24.0, by + bh, "0", 11.0, "start"))
         .add(text(bx, by + bh + 20.0, "epsilon (L1)", 12.0, "start"))
         .add(text(bx, by + bh + 38.0, "white: no closure", 12.0, "start"));
+    if any_blocked {
+        bar = bar
+            .add(
+                Rectangle::new()
+                    .set("x", bx)
+                    .set("y", by + bh + 48.0)
+                    .set("width", 18)
+                    .set("height", 12)
+                    .set("fill", "#e8c3d8"),
+            )
+            .add(text(
+                bx + 24.0,
+                by + bh + 58.0,
+                "out of reach",
+                12.0,
+                "start",
+            ));
+    }
     let width = left + size + 160.0;
     let height = top + size + 60.0;
     let subtitle = format!(
