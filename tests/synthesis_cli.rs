@@ -218,7 +218,7 @@ fn every_bad_synthesis_flag_is_one_line_and_exit_two() {
                 "--finger-radius",
                 "9",
             ],
-            "--finger-radius 9: 9 is larger than the object (its bounding box's diagonal is 2",
+            "--finger-radius 9: 9 is larger than the object (its bounding box's diagonal is 2.645751)",
         ),
         (
             vec![
@@ -309,6 +309,21 @@ fn every_bad_synthesis_flag_is_one_line_and_exit_two() {
     ] {
         assert_bad_input(&polygrasp(&args), needle);
     }
+    // Work too large is refused before it starts, with the estimate and the flag that bounds it.
+    let ring: Vec<String> = (0..200)
+        .map(|i| {
+            let a = i as f64 * std::f64::consts::TAU / 200.0;
+            format!("[{}, {}]", a.cos(), a.sin())
+        })
+        .collect();
+    let big = scene_file(
+        "ring-200.json",
+        &format!("{{\"vertices\": [{}], \"mu\": 0.5}}", ring.join(",")),
+    );
+    assert_bad_input(
+        &polygrasp(&["regions", &big]),
+        "regions: the polygon's 200 edges make 1313400 edge triples, more than 200000: give one with --edges",
+    );
 }
 
 #[test]

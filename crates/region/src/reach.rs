@@ -149,7 +149,7 @@ impl Reach {
         if radius > diagonal {
             return Err(RegionError::Radius {
                 message: format!(
-                    "{radius} is larger than the object (its bounding box's diagonal is {diagonal})"
+                    "{radius} is larger than the object (its bounding box's diagonal is {diagonal:.6})"
                 ),
             });
         }

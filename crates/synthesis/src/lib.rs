@@ -13,6 +13,21 @@
 //! - [`regions`]: certified independent regions ranked by quality: every grasp in them has
 //!   epsilon at least a required value, seeded from the best grasp of their edges;
 //! - [`bound`]: the certified bounds of epsilon over a box of finger positions that both use.
+//!
+//! ```
+//! use polygrasp_geometry::Polygon;
+//! use polygrasp_synthesis::{best, sample, BestOptions, Hand, Problem, SampleOptions};
+//!
+//! let l = Polygon::from_coords(&[[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [1.0, 1.0], [1.0, 2.0], [0.0, 2.0]])?;
+//! // Frictional, frictionless, frictional; discs of radius 0.1, contacts 0.2 apart.
+//! let problem = Problem::new(l, None, Hand::parse("FNF", Some(0.3))?).with_reach(0.1, 0.2)?;
+//! let mut placements = Vec::new();
+//! let summary = sample(&problem, &SampleOptions::new(100, 42), |s| placements.push(s.clone()));
+//! assert_eq!(summary.accepted, 100);
+//! let found = best(&problem, &BestOptions::default())?;
+//! assert!(found.upper_bound - found.epsilon <= 1e-3);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 pub mod best;
 pub mod bound;

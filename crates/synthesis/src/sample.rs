@@ -16,7 +16,9 @@
 //!    try is rejected.
 //! 2. Given them, finger `k`'s feasible set `F` is computed exactly on every edge of its domain:
 //!    its closure set (the exact sweep of `polygrasp-region`: every determinant is affine in its
-//!    `s`, so the set is a union of intervals between their roots), intersected with the places
+//!    `s`, so the set is a union of intervals between their roots; skipped, as empty, on an edge
+//!    where the fingers' force directions leave a gap of more than a half turn, since then no
+//!    placement there can have closure), intersected with the places
 //!    its disc can reach and minus the places too close to the other fingers (each an interval;
 //!    [`Reach`](crate::Reach)).
 //! 3. A uniform `v` in `[0, |D_k|)` (`|D_k|` the length of finger `k`'s domain) is drawn; the
@@ -264,16 +266,60 @@ pub struct Sampler<'a> {
     problem: &'a Problem,
     sweeper: Sweeper,
     places: Vec<(usize, f64)>,
+    /// The directions of the fixed fingers' primitive forces.
+    angles: Vec<f64>,
+    /// Per edge, the directions of the last finger's primitive forces there.
+    edge_angles: Vec<Vec<f64>>,
+    /// A buffer.
+    all: Vec<f64>,
 }
 
 impl<'a> Sampler<'a> {
     /// A sampler for `problem`.
     pub fn new(problem: &'a Problem) -> Sampler<'a> {
+        let last = problem.hand().fingers() - 1;
+        let model = problem.hand().models()[last];
+        let edge_angles = problem
+            .polygon()
+            .edges()
+            .iter()
+            .map(|e| {
+                let (n, t) = (e.normal, e.tangent);
+                match model.mu() {
+                    Some(mu) => [n + t * mu, n - t * mu]
+                        .iter()
+                        .map(|f| f.y.atan2(f.x))
+                        .collect(),
+                    None => vec![n.y.atan2(n.x)],
+                }
+            })
+            .collect();
         Sampler {
             problem,
             sweeper: Sweeper::pieces_only(),
             places: Vec::with_capacity(problem.hand().fingers()),
+            angles: Vec::new(),
+            edge_angles,
+            all: Vec::new(),
         }
+    }
+
+    /// A necessary condition for closure with the last finger on edge `e`, cheap to test: the
+    /// primitive forces (the wrenches' force parts, which do not depend on where on its edge a
+    /// finger is) must positively span the plane, so no gap between their directions may exceed
+    /// a half turn. A gap within `1e-9` of a half turn does not count against it (the sweep
+    /// decides), so only edges where closure is impossible are skipped.
+    fn may_span(&mut self, e: usize) -> bool {
+        self.all.clear();
+        self.all.extend_from_slice(&self.angles);
+        self.all.extend_from_slice(&self.edge_angles[e]);
+        self.all.sort_by(f64::total_cmp);
+        let (first, last) = (self.all[0], self.all[self.all.len() - 1]);
+        let mut widest = first + std::f64::consts::TAU - last;
+        for w in self.all.windows(2) {
+            widest = widest.max(w[1] - w[0]);
+        }
+        widest <= std::f64::consts::PI + 1e-9
     }
 
     /// One try: an accepted placement, or `None` when the try is rejected.
@@ -298,9 +344,20 @@ impl<'a> Sampler<'a> {
         self.places.push((domain[0], 0.5));
         let base = p.grasp(&self.places)?;
         let model = p.hand().models()[last];
+        // The force directions of the fixed fingers, for the cheap necessary condition below.
+        self.angles.clear();
+        for c in &base.contacts()[..last] {
+            let (forces, n) = c.primitive_forces();
+            self.angles
+                .extend(forces[..n].iter().map(|f| f.y.atan2(f.x)));
+        }
         let mut walked = 0.0;
         for &e in domain {
             let length = p.polygon().edges()[e].length;
+            if !self.may_span(e) {
+                // No closure anywhere on this edge: its set is empty, exactly.
+                continue;
+            }
             let mut g = base
                 .with_contact(
                     p.polygon(),
@@ -386,5 +443,76 @@ impl serde::Serialize for Sample {
         st.serialize_field("contacts", &crate::ContactsJson(&self.contacts))?;
         st.serialize_field("epsilon", &self.epsilon)?;
         st.end()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Hand;
+    use polygrasp_geometry::Polygon;
+
+    /// The force-direction test skips only edges whose exact closure set is empty.
+    #[test]
+    fn the_half_turn_test_never_skips_an_edge_with_closure() {
+        let l = Polygon::from_coords(&[
+            [0.0, 0.0],
+            [2.0, 0.0],
+            [2.0, 1.0],
+            [1.0, 1.0],
+            [1.0, 2.0],
+            [0.0, 2.0],
+        ])
+        .unwrap();
+        let (mut skipped, mut kept) = (0, 0);
+        for letters in ["FFF", "FNN", "NNF", "FF", "NNNF"] {
+            let problem = Problem::new(l.clone(), None, Hand::parse(letters, Some(0.3)).unwrap());
+            let mut sampler = Sampler::new(&problem);
+            let mut rng = ChaCha8Rng::seed_from_u64(3);
+            let k = problem.hand().fingers();
+            for _ in 0..400 {
+                let places: Vec<(usize, f64)> = (0..k)
+                    .map(|_| {
+                        (
+                            (rng.next_u64() % 6) as usize,
+                            0.05 + 0.9 * uniform(&mut rng),
+                        )
+                    })
+                    .collect();
+                let base = problem.grasp(&places).unwrap();
+                sampler.angles.clear();
+                for c in &base.contacts()[..k - 1] {
+                    let (forces, n) = c.primitive_forces();
+                    sampler
+                        .angles
+                        .extend(forces[..n].iter().map(|f| f.y.atan2(f.x)));
+                }
+                for e in 0..6 {
+                    let model = problem.hand().models()[k - 1];
+                    let mut g = base
+                        .with_contact(
+                            &l,
+                            k - 1,
+                            &Contact {
+                                edge: e,
+                                s: 0.5,
+                                model,
+                            },
+                        )
+                        .unwrap();
+                    let set = Sweeper::new().closure_set(&mut g, k - 1);
+                    if sampler.may_span(e) {
+                        kept += 1;
+                    } else {
+                        skipped += 1;
+                        assert!(
+                            set.intervals.is_empty(),
+                            "{letters} {places:?} edge {e}: {set:?}"
+                        );
+                    }
+                }
+            }
+        }
+        assert!(skipped > 1000 && kept > 1000, "{skipped} {kept}");
     }
 }
