@@ -225,3 +225,16 @@ fn best_is_invariant_under_rigid_motion_scaling_and_reversal() {
         );
     }
 }
+
+#[test]
+fn four_fingers_on_the_square_beat_a_grid() {
+    let (_, square) = shapes().remove(0);
+    let problem = Problem::new(square, None, Hand::parse("FNNN", Some(0.3)).unwrap());
+    let found = best(&problem, &BestOptions::default()).unwrap();
+    let grid = grid_max(&problem, 6, |_| true);
+    assert!(found.complete);
+    assert!(
+        found.upper_bound >= grid && found.epsilon >= grid - 1e-3,
+        "{found:?} {grid}"
+    );
+}

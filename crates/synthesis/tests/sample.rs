@@ -252,3 +252,69 @@ fn the_same_seed_gives_the_same_samples_on_one_thread_and_on_two() {
     assert_eq!(run(1), run(2));
     assert_ne!(run(2), draw(&problem, 2000, 43));
 }
+
+#[test]
+fn a_rigid_motion_and_a_scaling_give_the_same_samples_from_the_same_seed() {
+    let coords = [
+        [0.0, 0.0],
+        [2.0, 0.0],
+        [2.0, 1.0],
+        [1.0, 1.0],
+        [1.0, 2.0],
+        [0.0, 2.0],
+    ];
+    let (c, s, k) = (0.7f64.cos(), 0.7f64.sin(), 2.5);
+    let moved: Vec<[f64; 2]> = coords
+        .iter()
+        .map(|p| {
+            [
+                k * (c * p[0] - s * p[1]) + 3.0,
+                k * (s * p[0] + c * p[1]) - 1.0,
+            ]
+        })
+        .collect();
+    let hand = Hand::parse("FNF", Some(0.4)).unwrap();
+    let a = Problem::new(l_shape(), None, hand.clone())
+        .with_reach(0.1, 0.2)
+        .unwrap();
+    let b = Problem::new(Polygon::from_coords(&moved).unwrap(), None, hand)
+        .with_reach(0.1 * k, 0.2 * k)
+        .unwrap();
+    let (sa, sb) = (draw(&a, 2000, 4), draw(&b, 2000, 4));
+    let same = sa
+        .iter()
+        .zip(&sb)
+        .filter(|(x, y)| {
+            x.contacts
+                .iter()
+                .zip(&y.contacts)
+                .all(|(p, q)| p.edge == q.edge && (p.s - q.s).abs() < 1e-9)
+                && (x.epsilon - y.epsilon).abs() < 1e-9
+        })
+        .count();
+    // Rounding may flip a draw that lands within 1e-15 of a set's end, and then the streams part.
+    assert!(same >= 1900, "{same} of 2000 the same");
+}
+
+#[test]
+fn four_and_five_fingers_sample_grasps_that_hold() {
+    let hexagon: Vec<[f64; 2]> = (0..6)
+        .map(|i| {
+            let a = i as f64 * std::f64::consts::PI / 3.0;
+            [a.cos(), a.sin()]
+        })
+        .collect();
+    let polygon = Polygon::from_coords(&hexagon).unwrap();
+    for letters in ["FFNN", "NNNNN", "FNNNN"] {
+        let hand = Hand::parse(letters, Some(0.3)).unwrap();
+        let problem = Problem::new(polygon.clone(), None, hand.clone())
+            .with_reach(0.05, 0.0)
+            .unwrap();
+        for s in draw(&problem, 300, 1) {
+            let g = Grasp::new(&polygon, None, &s.contacts).unwrap();
+            assert_eq!(verdict(&g, HULL_TOL), Verdict::Closure, "{letters}");
+            let places: Vec<(usize, f64)> = s.contacts.iter().map(|c| (c.edge, c.s)).collect();
+            assert!(closes(&polygon, &hand, &places) && problem.reach().check(&places).reachable);
+        }
+    }
+}
