@@ -15,8 +15,33 @@ use std::io::{self, BufRead, Write};
 /// The longest line read; the rest of a longer line is skipped and the line is an error record.
 pub const MAX_LINE: usize = 16 << 20;
 
-/// Lines per parallel chunk.
+/// Lines per parallel chunk, at most.
 pub const CHUNK_LINES: usize = 4096;
+
+/// Bytes of input per chunk, at most (a chunk ends after the line that reaches it): with three
+/// chunks in flight, memory stays about `3 (CHUNK_BYTES + MAX_LINE)` for the input, 100 MB,
+/// whatever the lines' lengths.
+pub const CHUNK_BYTES: usize = 16 << 20;
+
+/// Input that can tell whether more of it is at hand without blocking, so that a batch answers
+/// what it has read when its input pauses (a script writing one scene and waiting for its
+/// answer), instead of waiting for a full chunk.
+pub trait Input: BufRead {
+    /// Whether bytes are buffered: reading them will not block.
+    fn has_buffered(&self) -> bool;
+}
+
+impl<R: io::Read> Input for io::BufReader<R> {
+    fn has_buffered(&self) -> bool {
+        !self.buffer().is_empty()
+    }
+}
+
+impl Input for &[u8] {
+    fn has_buffered(&self) -> bool {
+        !self.is_empty()
+    }
+}
 
 /// Options of [`run`].
 #[derive(Debug, Clone, Default)]
@@ -75,7 +100,7 @@ impl Chunk {
 
 #[derive(Serialize)]
 struct ErrorRecord<'a> {
-    id: Option<serde_json::Value>,
+    id: Option<Box<serde_json::value::RawValue>>,
     line: u64,
     error: &'a str,
 }
@@ -132,7 +157,7 @@ fn read_line(input: &mut impl BufRead, data: &mut Vec<u8>) -> io::Result<Option<
 /// Appends the output line (with its newline) for input line `number` to `out`; returns whether
 /// it is an error record.
 fn process(line: Option<&[u8]>, number: u64, options: &BatchOptions, out: &mut Vec<u8>) -> bool {
-    let mut error = |id: Option<serde_json::Value>, msg: &str| {
+    let mut error = |id: Option<Box<serde_json::value::RawValue>>, msg: &str| {
         let rec = ErrorRecord {
             id,
             line: number,
@@ -174,7 +199,8 @@ const TASK_LINES: usize = 256;
 /// Runs a batch from `input` to `output`, calling `progress` with the running line count after
 /// each chunk. Returns when the input ends; an output error (a closed pipe) is returned as is.
 ///
-/// Three stages overlap: a thread reads chunks of [`CHUNK_LINES`] lines, the calling thread
+/// Three stages overlap: a thread reads chunks of up to [`CHUNK_LINES`] lines and
+/// [`CHUNK_BYTES`] bytes (fewer when the input pauses: what has arrived is answered at once), the calling thread
 /// checks each chunk in parallel (rayon), and a thread writes the results, each stage handing
 /// the next at most one chunk ahead (bounded channels), so memory stays a few chunks whatever
 /// the input's length, and reading and writing no longer leave the cores idle. Input and output
@@ -186,7 +212,7 @@ pub fn run<R, W>(
     mut progress: impl FnMut(u64),
 ) -> io::Result<BatchStats>
 where
-    R: BufRead + Send,
+    R: Input + Send,
     W: Write + Send,
 {
     use std::sync::mpsc::sync_channel;
@@ -205,17 +231,25 @@ where
                 chunk.data.clear();
                 chunk.lines.clear();
                 let mut failed = None;
-                while chunk.lines.len() < CHUNK_LINES {
+                let mut ended = false;
+                while chunk.lines.len() < CHUNK_LINES && chunk.data.len() < CHUNK_BYTES {
                     match read_line(&mut input, &mut chunk.data) {
                         Ok(Some(l)) => chunk.lines.push(l),
-                        Ok(None) => break,
+                        Ok(None) => {
+                            ended = true;
+                            break;
+                        }
                         Err(e) => {
                             failed = Some(e);
                             break;
                         }
                     }
+                    // The input paused: answer what is here before waiting for more.
+                    if !input.has_buffered() {
+                        break;
+                    }
                 }
-                let last = chunk.lines.len() < CHUNK_LINES || failed.is_some();
+                let last = ended || failed.is_some();
                 if !chunk.lines.is_empty() && to_check.send(Ok(chunk)).is_err() {
                     return;
                 }

@@ -244,6 +244,58 @@ struct BatchArgs {
     epsilon: MetricArg,
 }
 
+/// Standard output for `batch`, written a whole buffer of lines at a time under a lock that a
+/// signal's handler takes before it ends the process: SIGINT, SIGTERM or SIGHUP end a run
+/// between two writes, never inside a line, with the conventional exit code `128 + signal`
+/// (130, 143, 129).
+struct WholeLines<W> {
+    inner: W,
+    lock: std::sync::Arc<std::sync::Mutex<()>>,
+}
+
+impl<W: Write> WholeLines<W> {
+    fn guard(inner: W) -> WholeLines<W> {
+        let lock = std::sync::Arc::new(std::sync::Mutex::new(()));
+        #[cfg(unix)]
+        {
+            use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
+            if let Ok(mut signals) = signal_hook::iterator::Signals::new([SIGINT, SIGTERM, SIGHUP])
+            {
+                let held = lock.clone();
+                std::thread::spawn(move || {
+                    if let Some(signal) = signals.forever().next() {
+                        // Wait for the write under way, then end before the next one.
+                        let _whole = held.lock().unwrap_or_else(|e| e.into_inner());
+                        let _ = io::stdout().flush();
+                        std::process::exit(128 + signal);
+                    }
+                });
+            }
+        }
+        WholeLines { inner, lock }
+    }
+}
+
+impl<W: Write> Write for WholeLines<W> {
+    fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+        let _whole = self.lock.lock().unwrap_or_else(|e| e.into_inner());
+        self.inner.write(buf)
+    }
+
+    fn write_all(&mut self, buf: &[u8]) -> io::Result<()> {
+        let _whole = self.lock.lock().unwrap_or_else(|e| e.into_inner());
+        self.inner.write_all(buf)
+    }
+
+    fn flush(&mut self) -> io::Result<()> {
+        let _whole = self.lock.lock().unwrap_or_else(|e| e.into_inner());
+        self.inner.flush()
+    }
+}
+
+/// The most worker threads `batch --threads` starts.
+const MAX_THREADS: usize = 256;
+
 /// A user-facing failure: one line, exit 2.
 struct Fail(String);
 
@@ -292,9 +344,23 @@ fn main() -> ExitCode {
     }
 }
 
-/// A scene file's text, or a one-line error naming it.
+/// A scene file's text, or a one-line error naming it: at most [`batch::MAX_LINE`] bytes (the
+/// limit of a batch line too), read no further than that.
 fn read_scene_file(path: &Path) -> Result<String, Fail> {
-    std::fs::read_to_string(path).map_err(|e| fail(format!("{}: cannot read: {e}", path.display())))
+    use std::io::Read;
+    let name = path.display();
+    let file = std::fs::File::open(path).map_err(|e| fail(format!("{name}: cannot read: {e}")))?;
+    let mut bytes = Vec::new();
+    file.take(batch::MAX_LINE as u64 + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| fail(format!("{name}: cannot read: {e}")))?;
+    if bytes.len() > batch::MAX_LINE {
+        return Err(fail(format!(
+            "{name}: cannot read: the file is larger than {} bytes (16 MiB), the most a scene may be",
+            batch::MAX_LINE
+        )));
+    }
+    String::from_utf8(bytes).map_err(|e| fail(format!("{name}: cannot read: not UTF-8 ({e})")))
 }
 
 fn load_scene(args: &SceneArgs) -> Result<Scene, Fail> {
@@ -338,7 +404,13 @@ fn run_check(a: CheckArgs) -> Result<ExitCode, Fail> {
         MethodArg::Paper => Method::Paper,
     };
     let options = CheckOptions::with_metric(a.epsilon.into());
-    let (mut record, report) = check_scene(&scene, method, &options, a.explain).map_err(fail)?;
+    let (mut record, report) =
+        check_scene(&scene, method, &options, a.explain).map_err(|e| match e {
+            polygrasp::report::ReportError::Closure(
+                polygrasp::closure::ClosureError::TooManyContactsForLinf { .. },
+            ) => fail(format!("{}: --epsilon linf: {e}", a.scene.scene.display())),
+            e => fail(e),
+        })?;
     if a.finger_radius.is_some() || a.min_spacing.is_some() {
         let (radius, spacing) = (a.finger_radius.unwrap_or(0.0), a.min_spacing.unwrap_or(0.0));
         let reach = polygrasp::synthesis::Reach::new(&scene.polygon, radius, spacing)
@@ -432,8 +504,10 @@ fn parse_wrench(text: &str) -> Result<[f64; 3], Fail> {
     let mut w = [0.0; 3];
     for (x, p) in w.iter_mut().zip(parts) {
         *x = p.parse::<f64>().map_err(|_| bad())?;
-        if !x.is_finite() {
-            return Err(fail(format!("--wrench {text}: components must be finite")));
+        if !(x.is_finite() && x.abs() <= polygrasp::geometry::COORD_MAX) {
+            return Err(fail(format!(
+                "--wrench {text}: components must be finite, at most 1e100 in magnitude"
+            )));
         }
     }
     Ok(w)
@@ -861,8 +935,10 @@ fn run_plan(a: PlanArgs) -> Result<ExitCode, Fail> {
 
 fn run_batch(a: BatchArgs) -> Result<ExitCode, Fail> {
     if let Some(n) = a.threads {
-        if n == 0 {
-            return Err(fail("--threads: must be at least 1"));
+        if n == 0 || n > MAX_THREADS {
+            return Err(fail(format!(
+                "--threads: must be from 1 to {MAX_THREADS}, got {n}"
+            )));
         }
         rayon::ThreadPoolBuilder::new()
             .num_threads(n)
@@ -887,8 +963,9 @@ fn run_batch(a: BatchArgs) -> Result<ExitCode, Fail> {
     // Unlocked handles: the reading and writing stages run on their own threads.
     let input = io::BufReader::with_capacity(1 << 20, io::stdin());
     // No buffer of our own: each write is a whole task's lines (ending in a newline), which the
-    // standard output's line buffering passes straight through.
-    let output = io::stdout();
+    // standard output's line buffering passes straight through. The writes are guarded, so that
+    // a signal ends the run between two of them: the output is always whole lines.
+    let output = WholeLines::guard(io::stdout());
     let result = batch::run(input, output, &options, |n| {
         if let Some(b) = &bar {
             b.set_position(n);

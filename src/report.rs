@@ -179,7 +179,7 @@ pub struct ContactRecord {
 pub struct CheckRecord {
     /// The batch line's `id`, echoed.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub id: Option<serde_json::Value>,
+    pub id: Option<Box<serde_json::value::RawValue>>,
     /// The scene's name.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub name: Option<String>,
@@ -247,6 +247,21 @@ impl ReachRecord {
             "  reach          {} (finger radius {}, spacing {})\n",
             self.words, self.finger_radius, self.min_spacing
         )
+    }
+}
+
+/// An edge parameter as text: as given (the shortest form that reads back exactly), in
+/// scientific notation when it is tiny (a subnormal `s` would otherwise print 330 digits).
+pub struct Param(pub f64);
+
+impl std::fmt::Display for Param {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let s = self.0;
+        if s != 0.0 && s.abs() < 1e-6 {
+            write!(f, "{s:e}")
+        } else {
+            write!(f, "{s}")
+        }
     }
 }
 
@@ -384,7 +399,13 @@ impl CheckRecord {
             let _ = writeln!(
                 out,
                 "    {}  edge {}  s {}  point ({:.6}, {:.6})  normal ({:.6}, {:.6})  {model}",
-                c.finger, c.edge, c.s, c.point[0], c.point[1], c.normal[0], c.normal[1]
+                c.finger,
+                c.edge,
+                Param(c.s),
+                c.point[0],
+                c.point[1],
+                c.normal[0],
+                c.normal[1]
             );
         }
         if let Some(r) = &self.reach {

@@ -15,14 +15,19 @@
 
 use crate::closure::model::check_mu;
 use crate::closure::{ClosureError, Contact, ContactModel, Grasp};
-use crate::geometry::{GeometryError, Point, Polygon};
+use crate::geometry::{GeometryError, Point, Polygon, COORD_MAX};
 use serde::Deserialize;
+use serde_json::value::RawValue;
 use std::fmt;
 use thiserror::Error;
 
 /// The most contacts a scene may have: the hull test is `O(m^3)` and the epsilon `O(m^4)` in the
 /// primitive wrenches, and a three-fingered planner needs few.
 pub const MAX_CONTACTS: usize = 32;
+
+/// The range polygrasp works in, as messages state it.
+pub const RANGE: &str =
+    "polygrasp works with coordinates up to 1e100 and polygons from 1e-100 to 1e100 across";
 
 /// An error in a scene: the field (or flag) it is about and what is wrong with it.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -48,7 +53,7 @@ impl SceneError {
 #[serde(deny_unknown_fields)]
 struct RawScene {
     name: Option<String>,
-    id: Option<serde_json::Value>,
+    id: Option<Box<RawValue>>,
     vertices: Vec<[f64; 2]>,
     center: Option<[f64; 2]>,
     mu: Option<f64>,
@@ -210,8 +215,8 @@ fn validated_polygon(coords: &[[f64; 2]]) -> Result<Polygon, GeometryError> {
 pub struct Scene {
     /// The scene's name, if it has one.
     pub name: Option<String>,
-    /// The batch line's `id`, echoed back.
-    pub id: Option<serde_json::Value>,
+    /// The batch line's `id`, echoed back as it was written (the JSON text of the value).
+    pub id: Option<Box<RawValue>>,
     /// The polygon, counter-clockwise.
     pub polygon: Polygon,
     /// The contacts with their models resolved, in order (file first, then `--contact`).
@@ -228,8 +233,8 @@ pub struct Scene {
 /// for batch records, and the error.
 #[derive(Debug, Clone)]
 pub struct SceneFailure {
-    /// The document's `id`, when the document was JSON enough to have one.
-    pub id: Option<serde_json::Value>,
+    /// The document's `id`, when the document was JSON enough to have one, as written.
+    pub id: Option<Box<RawValue>>,
     /// What is wrong.
     pub error: SceneError,
 }
@@ -271,16 +276,44 @@ struct Spec<'a> {
 }
 
 impl Scene {
-    /// Parses and validates a scene document.
+    /// Parses and validates a scene document: one JSON object (a UTF-8 byte-order mark before
+    /// it is allowed; anything after it but white space is refused), numbers read exactly
+    /// (correctly rounded to the nearest `f64`).
     pub fn from_json(text: &str, overrides: &SceneOverrides) -> Result<Scene, SceneFailure> {
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        let document = |message: String| SceneFailure {
+            id: None,
+            error: SceneError::new("", message),
+        };
+        match text.trim_start().as_bytes().first() {
+            Some(b'{') => {}
+            None => {
+                return Err(document(
+                    "empty document: expected a scene, a JSON object".into(),
+                ))
+            }
+            Some(_) => {
+                let found = match serde_json::from_str::<serde_json::Value>(text) {
+                    Ok(serde_json::Value::Array(_)) => "an array",
+                    Ok(serde_json::Value::String(_)) => "a string",
+                    Ok(serde_json::Value::Bool(_)) => "a boolean",
+                    Ok(serde_json::Value::Null) => "null",
+                    Ok(_) => "a number",
+                    Err(e) => return Err(document(json_message(&e))),
+                };
+                return Err(document(format!(
+                    "a scene is a JSON object {{\"vertices\": ...}}, found {found}"
+                )));
+            }
+        }
         // The plain parse first; the path-tracking one only to word an error (it costs on every
         // field, and batches are mostly good lines).
         if let Ok(raw) = serde_json::from_str::<RawScene>(text) {
             let id = raw.id.clone();
             return Scene::from_raw(raw, overrides).map_err(|error| SceneFailure { id, error });
         }
-        let de = &mut serde_json::Deserializer::from_str(text);
-        let raw: RawScene = match serde_path_to_error::deserialize(de) {
+        let mut de = serde_json::Deserializer::from_str(text);
+        let raw: RawScene = match serde_path_to_error::deserialize(&mut de) {
             Ok(raw) => raw,
             Err(e) => {
                 let path = e.path().to_string();
@@ -290,12 +323,35 @@ impl Scene {
                 } else {
                     path
                 };
+                let pair =
+                    field == "center" || (field.starts_with("vertices[") && !field.contains("]["));
+                let message = if pair && inner.to_string().starts_with("trailing characters") {
+                    format!(
+                        "expected [x, y], two numbers, {}",
+                        inner.to_string().trim_start_matches("trailing characters ")
+                    )
+                } else {
+                    json_message(&inner)
+                };
                 return Err(SceneFailure {
                     id: salvage_id(text),
-                    error: SceneError::new(field, json_message(&inner)),
+                    error: SceneError::new(field, message),
                 });
             }
         };
+        // Only white space may follow the document (the plain parse refused what did).
+        if let Err(e) = de.end() {
+            return Err(SceneFailure {
+                id: raw.id,
+                error: SceneError::new(
+                    "",
+                    format!(
+                        "trailing characters after the scene: {}",
+                        e.to_string().trim_start_matches("trailing characters ")
+                    ),
+                ),
+            });
+        }
         let id = raw.id.clone();
         Scene::from_raw(raw, overrides).map_err(|error| SceneFailure { id, error })
     }
@@ -306,9 +362,20 @@ impl Scene {
                 format!("vertices[{index}]"),
                 "coordinate is not a finite number",
             ),
+            GeometryError::CoordinateOutOfRange { index, value } => SceneError::new(
+                format!("vertices[{index}]"),
+                format!("coordinate {value:e} is beyond 1e100 in magnitude: {RANGE}"),
+            ),
             other => SceneError::new("vertices", other),
         })?;
         let center = match raw.center {
+            Some([x, y]) if x.abs() > COORD_MAX || y.abs() > COORD_MAX => {
+                let value = if x.abs() > COORD_MAX { x } else { y };
+                return Err(SceneError::new(
+                    "center",
+                    format!("coordinate {value:e} is beyond 1e100 in magnitude: {RANGE}"),
+                ));
+            }
             Some([x, y]) if x.is_finite() && y.is_finite() => Some(Point::new(x, y)),
             Some(_) => {
                 return Err(SceneError::new(
@@ -427,9 +494,12 @@ fn json_message(e: &serde_json::Error) -> String {
 }
 
 /// The `id` of a document that failed validation, if it is a JSON object that has one.
-fn salvage_id(text: &str) -> Option<serde_json::Value> {
-    let v: serde_json::Value = serde_json::from_str(text).ok()?;
-    v.get("id").cloned()
+fn salvage_id(text: &str) -> Option<Box<RawValue>> {
+    #[derive(Deserialize)]
+    struct IdOnly {
+        id: Option<Box<RawValue>>,
+    }
+    serde_json::from_str::<IdOnly>(text).ok()?.id
 }
 
 #[cfg(test)]

@@ -263,7 +263,7 @@ fn every_bad_input_is_one_line_and_exit_two() {
     );
     assert_bad_input(
         &polygrasp(&["batch", "--threads", "0"]),
-        "--threads: must be at least 1",
+        "--threads: must be from 1 to 256, got 0",
     );
 }
 

@@ -16,6 +16,20 @@ pub enum GeometryError {
         /// The offending vertex, as given.
         index: usize,
     },
+    /// A coordinate beyond [`COORD_MAX`](crate::COORD_MAX) in magnitude.
+    #[error("vertex {index} has a coordinate of magnitude {value:e}, beyond 1e100: polygrasp works with coordinates up to 1e100 and polygons from 1e-100 to 1e100 across")]
+    CoordinateOutOfRange {
+        /// The offending vertex, as given.
+        index: usize,
+        /// The coordinate.
+        value: f64,
+    },
+    /// A polygon smaller than [`SIZE_MIN`](crate::SIZE_MIN) across.
+    #[error("the polygon is {size:e} across, below 1e-100: polygrasp works with polygons from 1e-100 to 1e100 across (scale the coordinates: every verdict is scale-free)")]
+    TooSmall {
+        /// Its bounding box's diagonal.
+        size: f64,
+    },
     /// Two consecutive vertices coincide (relative to the polygon's size).
     #[error("edge {edge} has zero length (vertices {edge} and {next} coincide)")]
     ZeroLengthEdge {

@@ -21,7 +21,7 @@ mod simple;
 pub use edge::Edge;
 pub use error::GeometryError;
 pub use parry2d_f64::na;
-pub use polygon::{check_parameter, Polygon, ZERO_LENGTH_REL};
+pub use polygon::{check_parameter, Polygon, COORD_MAX, SIZE_MIN, ZERO_LENGTH_REL};
 pub use project::{line_crosses_line, line_crosses_segment, normal_foot};
 
 /// A point of the plane.

@@ -23,8 +23,17 @@ pub struct Polygon {
     convex: bool,
 }
 
+/// The largest magnitude of a coordinate (of a vertex, a center, a wrench): squares and
+/// products of coordinates stay far inside the range of `f64`, so no length overflows.
+pub const COORD_MAX: f64 = 1e100;
+
+/// The smallest polygon, across (its bounding box's diagonal): squared lengths stay far above
+/// the subnormals, so no length underflows and every normal has unit length.
+pub const SIZE_MIN: f64 = 1e-100;
+
 impl Polygon {
-    /// Validates and normalises a vertex list: at least 3 finite vertices, no zero-length edge,
+    /// Validates and normalises a vertex list: at least 3 finite vertices within
+    /// [`COORD_MAX`], at least [`SIZE_MIN`] across, no zero-length edge,
     /// no two edges that meet other than neighbours at their shared vertex (decided with exact
     /// predicates), non-zero area. Collinear consecutive vertices are allowed.
     pub fn new(mut vertices: Vec<Point>) -> Result<Polygon, GeometryError> {
@@ -38,12 +47,25 @@ impl Polygon {
         {
             return Err(GeometryError::NonFiniteVertex { index });
         }
+        if let Some(index) = vertices
+            .iter()
+            .position(|p| p.x.abs() > COORD_MAX || p.y.abs() > COORD_MAX)
+        {
+            let p = vertices[index];
+            return Err(GeometryError::CoordinateOutOfRange {
+                index,
+                value: if p.x.abs() > COORD_MAX { p.x } else { p.y },
+            });
+        }
         let (lo, hi) = vertices
             .iter()
             .fold((vertices[0], vertices[0]), |(lo, hi), p| {
                 (lo.inf(p), hi.sup(p))
             });
         let diag = (hi - lo).norm();
+        if diag < SIZE_MIN {
+            return Err(GeometryError::TooSmall { size: diag });
+        }
         for i in 0..n {
             let next = (i + 1) % n;
             if (vertices[next] - vertices[i]).norm() <= ZERO_LENGTH_REL * diag {

@@ -1,9 +1,13 @@
-//! Is a closed vertex chain a simple polygon? A sweep over the edges' x-extents with exact
-//! orientation predicates (Shewchuk's adaptive `orient2d`, through the `robust` crate), so that
+//! Is a closed vertex chain a simple polygon? A Shamos–Hoey sweep with exact orientation
+//! predicates (Shewchuk's adaptive `orient2d`, through the `robust` crate), so that
 //! touching and crossing are decided exactly on the given coordinates.
 
 use crate::Point;
 use robust::{orient2d, Coord};
+use std::cell::RefCell;
+use std::cmp::Ordering;
+use std::collections::BTreeSet;
+use std::ops::Bound::{Excluded, Unbounded};
 
 fn coord(p: &Point) -> Coord<f64> {
     Coord { x: p.x, y: p.y }
@@ -42,51 +46,199 @@ fn folds_back(a: &Point, b: &Point, c: &Point) -> bool {
     orient(a, b, c) == 0.0 && (a - b).dot(&(c - b)) > 0.0
 }
 
-/// The first pair of edges `(i, j)`, `i < j`, of the closed chain that meet other than at a shared
-/// vertex of neighbours, or `None` for a simple polygon. Edge `i` runs from `v[i]` to `v[i+1]`.
+/// A pair of edges `(i, j)`, `i < j`, of the closed chain that meet other than at a shared vertex
+/// of neighbours, or `None` for a simple polygon. Edge `i` runs from `v[i]` to `v[i+1]`.
 ///
-/// Edges are sorted by their smallest x and compared only with those whose x-extent overlaps, so
-/// the cost is `O(n log n + k)` for `k` overlapping pairs (small for any reasonable polygon).
+/// A Shamos–Hoey sweep, `O(n log n)` on every input: edges enter an ordered set of the edges
+/// crossing a vertical sweep line at their left end and leave it at their right end (ends sorted
+/// by x, then y; at one point, entries first), and each edge is tested exactly
+/// ([`segments_meet`]) against its neighbours in the set when it enters, and its two neighbours
+/// against each other when it leaves. Until the first meeting the edges are disjoint, so their
+/// order along the sweep line is a consistent order, decided by exact orientations; the first
+/// meeting is always between two edges that are neighbours at some event before the sweep
+/// passes it, which is why no other pair needs a test. Edges through one point (a vertex
+/// shared by more than two edges, a vertex on another edge) are ordered there by their other
+/// ends, so two of them that are not neighbours in the chain become neighbours in the set.
 pub(crate) fn first_crossing(v: &[Point]) -> Option<(usize, usize)> {
     let n = v.len();
-    let seg = |i: usize| (&v[i], &v[(i + 1) % n]);
     for i in 0..n {
-        let (a, b) = seg(i);
+        let (a, b) = (&v[i], &v[(i + 1) % n]);
         let c = &v[(i + 2) % n];
         if n > 2 && folds_back(a, b, c) {
             let j = (i + 1) % n;
             return Some((i.min(j), i.max(j)));
         }
     }
-    let mut order: Vec<usize> = (0..n).collect();
-    let xmin = |i: usize| v[i].x.min(v[(i + 1) % n].x);
-    let xmax = |i: usize| v[i].x.max(v[(i + 1) % n].x);
-    order.sort_by(|&p, &q| xmin(p).total_cmp(&xmin(q)));
-    let mut found: Option<(usize, usize)> = None;
-    for (pos, &i) in order.iter().enumerate() {
-        let hi = xmax(i);
-        for &j in &order[pos + 1..] {
-            if xmin(j) > hi {
+    let ends: Vec<(Point, Point)> = (0..n)
+        .map(|i| {
+            let (a, b) = (v[i], v[(i + 1) % n]);
+            if (a.x, a.y) <= (b.x, b.y) {
+                (a, b)
+            } else {
+                (b, a)
+            }
+        })
+        .collect();
+    // Events: (edge, entering), ordered by point, entries before exits at one point.
+    let mut events: Vec<(usize, bool)> = (0..n).flat_map(|i| [(i, true), (i, false)]).collect();
+    let at = |&(i, enter): &(usize, bool)| if enter { ends[i].0 } else { ends[i].1 };
+    events.sort_by(|x, y| {
+        let (p, q) = (at(x), at(y));
+        p.x.total_cmp(&q.x)
+            .then(p.y.total_cmp(&q.y))
+            .then(y.1.cmp(&x.1))
+            .then(x.0.cmp(&y.0))
+    });
+    let meet = |i: usize, j: usize| {
+        let adjacent = (i + 1) % n == j || (j + 1) % n == i;
+        !adjacent && segments_meet(&ends[i].0, &ends[i].1, &ends[j].0, &ends[j].1)
+    };
+    let pair = |i: usize, j: usize| Some((i.min(j), i.max(j)));
+    // The ordered set's comparisons read the edges from this thread's sweep.
+    let saved = SWEEP.replace(ends.clone());
+    let mut active: BTreeSet<Active> = BTreeSet::new();
+    let mut found = None;
+    for &(edge, enter) in &events {
+        let me = Active(edge);
+        let below = active.range(..me).next_back().map(|a| a.0);
+        let above = active.range((Excluded(me), Unbounded)).next().map(|a| a.0);
+        if enter {
+            if let Some(other) = [below, above]
+                .into_iter()
+                .flatten()
+                .find(|&o| meet(edge, o))
+            {
+                found = pair(edge, other);
                 break;
             }
-            let adjacent = (i + 1) % n == j || (j + 1) % n == i;
-            if adjacent {
-                continue;
-            }
-            let (a, b) = seg(i);
-            let (c, d) = seg(j);
-            if segments_meet(a, b, c, d) {
-                let pair = (i.min(j), i.max(j));
-                found = Some(found.map_or(pair, |f| f.min(pair)));
+            active.insert(me);
+        } else {
+            active.remove(&me);
+            if let (Some(b), Some(a)) = (below, above) {
+                if meet(a, b) {
+                    found = pair(a, b);
+                    break;
+                }
             }
         }
     }
+    SWEEP.set(saved);
     found
+}
+
+thread_local! {
+    /// The edges of the sweep under way on this thread (left end first), for [`Active`]'s order.
+    static SWEEP: RefCell<Vec<(Point, Point)>> = const { RefCell::new(Vec::new()) };
+}
+
+/// An edge in the sweep's ordered set, ordered along the sweep line (see [`order`]).
+#[derive(Clone, Copy, PartialEq, Eq)]
+struct Active(usize);
+
+impl PartialOrd for Active {
+    fn partial_cmp(&self, other: &Active) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for Active {
+    fn cmp(&self, other: &Active) -> Ordering {
+        SWEEP.with_borrow(|ends| order(ends, self.0, other.0))
+    }
+}
+
+/// The order of edges `i` and `j` along the sweep line where both cross it, `Less` when `i` is
+/// below: valid while they do not meet, which is all the sweep needs. The edge that starts later
+/// is judged against the other's line, by the exact orientation of its left end (of its right
+/// end when the left one is on that line).
+fn order(ends: &[(Point, Point)], i: usize, j: usize) -> Ordering {
+    if i == j {
+        return Ordering::Equal;
+    }
+    let (a, b) = (ends[i], ends[j]);
+    let j_later = (b.0.x, b.0.y) >= (a.0.x, a.0.y);
+    let ((p0, p1), (q0, q1)) = if j_later { (a, b) } else { (b, a) };
+    // (A vertical edge has left the set before an edge starting above it on its line enters:
+    // events at one x come in order of y.)
+    let mut o = orient(&p0, &p1, &q0);
+    if o == 0.0 {
+        o = orient(&p0, &p1, &q1);
+    }
+    if o == 0.0 {
+        // Collinear and touching: neighbours either way, and their test reports them.
+        return i.cmp(&j);
+    }
+    // `o > 0`: the later edge is above the earlier one.
+    let later_above = o > 0.0;
+    if j_later == later_above {
+        Ordering::Less
+    } else {
+        Ordering::Greater
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Every pair of non-neighbouring edges tested: the quadratic oracle.
+    fn brute(v: &[Point]) -> bool {
+        let n = v.len();
+        for i in 0..n {
+            if n > 2 && folds_back(&v[i], &v[(i + 1) % n], &v[(i + 2) % n]) {
+                return true;
+            }
+        }
+        (0..n).any(|i| {
+            (i + 1..n).any(|j| {
+                let adjacent = (i + 1) % n == j || (j + 1) % n == i;
+                !adjacent && segments_meet(&v[i], &v[(i + 1) % n], &v[j], &v[(j + 1) % n])
+            })
+        })
+    }
+
+    /// On small integer grids, where collinear edges, vertical edges, vertices on edges and
+    /// repeated vertices are common, the sweep finds a meeting exactly when the oracle does, and
+    /// the pair it names does meet.
+    #[test]
+    fn the_sweep_agrees_with_every_pair_on_degenerate_grid_polygons() {
+        let mut seed = 0x9e3779b97f4a7c15u64;
+        let mut next = |m: u64| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed % m
+        };
+        let (mut simple, mut not) = (0, 0);
+        for trial in 0..200_000 {
+            let n = 3 + next(8) as usize;
+            let side = if trial % 2 == 0 { 4 } else { 9 };
+            let v: Vec<Point> = (0..n)
+                .map(|_| Point::new(next(side) as f64, next(side) as f64))
+                .collect();
+            // Repeated consecutive vertices are refused before the sweep; skip them here.
+            if (0..n).any(|i| v[i] == v[(i + 1) % n]) {
+                continue;
+            }
+            let expected = brute(&v);
+            let got = first_crossing(&v);
+            assert_eq!(got.is_some(), expected, "{v:?}: sweep {got:?}");
+            if let Some((i, j)) = got {
+                let adjacent = (i + 1) % n == j || (j + 1) % n == i;
+                let fold = adjacent
+                    && (folds_back(&v[i], &v[(i + 1) % n], &v[(i + 2) % n])
+                        || folds_back(&v[j], &v[(j + 1) % n], &v[(j + 2) % n]));
+                assert!(
+                    fold || segments_meet(&v[i], &v[(i + 1) % n], &v[j], &v[(j + 1) % n]),
+                    "{v:?}: {i} {j}"
+                );
+                not += 1;
+            } else {
+                simple += 1;
+            }
+        }
+        assert!(simple > 5_000 && not > 50_000, "{simple} {not}");
+    }
 
     fn pts(c: &[(f64, f64)]) -> Vec<Point> {
         c.iter().map(|&(x, y)| Point::new(x, y)).collect()

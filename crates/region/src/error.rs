@@ -11,6 +11,12 @@ pub enum RegionError {
         /// What is wrong with it.
         message: String,
     },
+    /// Work too large to do, refused before it starts.
+    #[error("{message}")]
+    TooLarge {
+        /// What, the estimate, and the flag that bounds it.
+        message: String,
+    },
     /// A contact spacing that is negative or not finite.
     #[error("must be a finite number >= 0, got {value}")]
     Spacing {

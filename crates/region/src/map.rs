@@ -14,6 +14,10 @@ use rayon::prelude::*;
 /// The most rows (or atlas grid cells per side) a map accepts.
 pub const MAX_RESOLUTION: usize = 100_000;
 
+/// The most cells an atlas computes (edge triples times cells per panel): each is one exact
+/// sweep and 8 bytes, so this bounds an atlas to about 20 seconds on one core and 160 MB.
+pub const MAX_ATLAS_CELLS: u128 = 20_000_000;
+
 /// One row of a map: finger 2 at `s2`, finger 3's exact closure set on its edge.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MapRow {
@@ -233,6 +237,17 @@ pub fn atlas(
     progress: &(dyn Fn(usize) + Sync),
 ) -> Result<Atlas, RegionError> {
     check_resolution(grid, "--resolution")?;
+    // The work, estimated before anything is allocated.
+    let n = polygon.num_edges() as u128;
+    let count = n * n.saturating_sub(1) * n.saturating_sub(2) / 6;
+    let cells = count * (grid as u128) * (grid as u128);
+    if cells > MAX_ATLAS_CELLS {
+        return Err(RegionError::TooLarge {
+            message: format!(
+                "--atlas: {count} edge triples of {grid} x {grid} cells are {cells} exact sweeps, more than {MAX_ATLAS_CELLS}: lower --resolution, or map one triple with --edges"
+            ),
+        });
+    }
     let triples = edge_triples(polygon.num_edges());
     let done = std::sync::atomic::AtomicUsize::new(0);
     let cells_of = |edges: [usize; 3]| -> Result<Vec<f64>, RegionError> {

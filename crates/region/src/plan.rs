@@ -67,6 +67,14 @@ pub const DEFAULT_MAX_MOVES: usize = 10;
 /// The search gives up after expanding this many grasps.
 pub const MAX_EXPANSIONS: usize = 20_000;
 
+/// The most exact sweeps (closure and slide sets computed, not recalled) a search makes: on a
+/// polygon of many edges every grasp expanded sweeps every edge, so this, not the expansions,
+/// bounds the time (about a second) and the memory (the sets recalled) of a search.
+pub const MAX_SWEEPS: usize = 1_000_000;
+
+/// The most grasps a search keeps (about 100 bytes each).
+pub const MAX_NODES: usize = 2_000_000;
+
 /// Where a finger is: an edge and an edge parameter.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Stop {
@@ -155,6 +163,20 @@ pub enum NoPlan {
     #[error("the search stopped after {expanded} grasps without reaching the goal")]
     SearchLimit {
         /// How many grasps were expanded.
+        expanded: usize,
+    },
+    /// The search used up its budget of work.
+    #[error("the search stopped at its budget ({sweeps} exact sweeps, {nodes} grasps kept, at most {max_sweeps} and {max_nodes}) after expanding {expanded} grasps, without reaching the goal")]
+    WorkLimit {
+        /// Sweeps made.
+        sweeps: usize,
+        /// Grasps kept.
+        nodes: usize,
+        /// The sweep budget, [`MAX_SWEEPS`].
+        max_sweeps: usize,
+        /// The node budget, [`MAX_NODES`].
+        max_nodes: usize,
+        /// Grasps expanded.
         expanded: usize,
     },
 }
@@ -251,6 +273,8 @@ struct Planner<'a> {
     contexts: HashMap<(usize, usize, Key, Key), Context>,
     holds: HashMap<(usize, [Key; 2]), bool>,
     lifted: bool,
+    /// Exact sweeps made (sets computed, not recalled).
+    sweeps: usize,
 }
 
 /// The other two fingers, in order.
@@ -320,6 +344,7 @@ impl Planner<'_> {
                 moving = i;
             }
         }
+        self.sweeps += 1;
         let mut intervals = match self.grasp(&contacts) {
             Ok(mut g) => self.sweeper.closure_set(&mut g, moving).intervals,
             Err(_) => Vec::new(),
@@ -757,6 +782,7 @@ pub fn plan(problem: &Problem) -> Result<Plan, RegionError> {
         contexts: HashMap::new(),
         holds: HashMap::new(),
         lifted: false,
+        sweeps: 0,
     };
     let start: [Stop; 3] = std::array::from_fn(|f| Stop {
         edge: problem.start[f].edge,
@@ -839,6 +865,16 @@ pub fn plan(problem: &Problem) -> Result<Plan, RegionError> {
                 swept: w,
                 node: nodes.len() - 1,
             });
+        }
+        if planner.sweeps > MAX_SWEEPS || nodes.len() > MAX_NODES {
+            let reason = NoPlan::WorkLimit {
+                sweeps: planner.sweeps,
+                nodes: nodes.len(),
+                max_sweeps: MAX_SWEEPS,
+                max_nodes: MAX_NODES,
+                expanded,
+            };
+            return Ok(fail(reason, expanded));
         }
     }
     let reason = match (0..3).find(|&f| start[f].edge != problem.goal[f].edge) {
