@@ -696,7 +696,9 @@ fn run_atlas(a: MapArgs) -> Result<ExitCode, Fail> {
         ));
     }
     let grid = a.resolution.unwrap_or(64);
-    let triples = polygrasp::region::map::edge_triples(scene.polygon.num_edges()).len();
+    // Counted, not listed: the library refuses an atlas too large before listing anything.
+    let n = scene.polygon.num_edges();
+    let triples = n * n.saturating_sub(1) * n.saturating_sub(2) / 6;
     let center = scene.center_given.then(|| scene.grasp.center());
     let atlas = with_progress(triples as u64, "edge triples", |progress| {
         polygrasp::region::map::atlas(&scene.polygon, center, models, grid, progress)

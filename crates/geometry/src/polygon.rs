@@ -62,7 +62,8 @@ impl Polygon {
             .fold((vertices[0], vertices[0]), |(lo, hi), p| {
                 (lo.inf(p), hi.sup(p))
             });
-        let diag = (hi - lo).norm();
+        // hypot: a plain norm would square a size of 1e-162 into the subnormals.
+        let diag = (hi - lo).x.hypot((hi - lo).y);
         if diag < SIZE_MIN {
             return Err(GeometryError::TooSmall { size: diag });
         }

@@ -69,8 +69,9 @@ pub const MAX_EXPANSIONS: usize = 20_000;
 
 /// The most exact sweeps (closure and slide sets computed, not recalled) a search makes: on a
 /// polygon of many edges every grasp expanded sweeps every edge, so this, not the expansions,
-/// bounds the time (about a second) and the memory (the sets recalled) of a search.
-pub const MAX_SWEEPS: usize = 1_000_000;
+/// bounds the time (about two seconds) and the memory (the sets recalled, about 250 MB) of a
+/// search.
+pub const MAX_SWEEPS: usize = 500_000;
 
 /// The most grasps a search keeps (about 100 bytes each).
 pub const MAX_NODES: usize = 2_000_000;
