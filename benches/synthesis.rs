@@ -5,31 +5,13 @@
 // criterion's macros generate undocumented items.
 #![allow(missing_docs)]
 
+#[path = "../crates/closure/tests/support/mod.rs"]
+mod support;
+use support::{l_shape, regular};
+
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use polygrasp::geometry::Polygon;
 use polygrasp::synthesis::{best, sample, BestOptions, Hand, Problem, SampleOptions};
-
-fn regular(n: usize) -> Polygon {
-    let v: Vec<[f64; 2]> = (0..n)
-        .map(|i| {
-            let a = i as f64 * std::f64::consts::TAU / n as f64;
-            [a.cos(), a.sin()]
-        })
-        .collect();
-    Polygon::from_coords(&v).unwrap()
-}
-
-fn l_shape() -> Polygon {
-    Polygon::from_coords(&[
-        [0.0, 0.0],
-        [2.0, 0.0],
-        [2.0, 1.0],
-        [1.0, 1.0],
-        [1.0, 2.0],
-        [0.0, 2.0],
-    ])
-    .unwrap()
-}
 
 /// Eight teeth, four edges each: 32 edges, non-convex.
 pub fn gear() -> Polygon {

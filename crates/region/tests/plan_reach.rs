@@ -118,15 +118,7 @@ fn discs_make_a_hexagon_regrasp_longer_and_every_instant_stays_reachable() {
 
 #[test]
 fn an_unreachable_start_or_goal_is_refused_with_the_reason() {
-    let l = Polygon::from_coords(&[
-        [0.0, 0.0],
-        [2.0, 0.0],
-        [2.0, 1.0],
-        [1.0, 1.0],
-        [1.0, 2.0],
-        [0.0, 2.0],
-    ])
-    .unwrap();
+    let l = support::l_shape();
     let start = [(0, 0.5), (2, 0.5), (4, 0.5)].map(|(e, s)| Contact::frictional(e, s, 0.5));
     // Edge 2 runs (2,1) -> (1,1): s 0.95 is 0.05 from the reflex corner, out of a 0.3 disc's reach.
     let goal = [(0, 0.5), (2, 0.95), (4, 0.5)].map(|(edge, s)| Stop { edge, s });

@@ -2,6 +2,9 @@
 //! each disc centre to every other edge) on non-convex shapes, and the reference cases of an
 //! independent implementation (`tests/data/accessibility.json`, 300 placements on a U).
 
+#[path = "../../closure/tests/support/mod.rs"]
+mod support;
+
 use polygrasp_geometry::{Point, Polygon};
 use polygrasp_region::reach::Reach;
 
@@ -25,15 +28,7 @@ fn clearance(polygon: &Polygon, radius: f64, edge: usize, s: f64) -> f64 {
 }
 
 fn shapes() -> Vec<(&'static str, Polygon)> {
-    let l = Polygon::from_coords(&[
-        [0.0, 0.0],
-        [2.0, 0.0],
-        [2.0, 1.0],
-        [1.0, 1.0],
-        [1.0, 2.0],
-        [0.0, 2.0],
-    ])
-    .unwrap();
+    let l = support::l_shape();
     // A comb: four teeth 0.3 wide, gaps of 0.2 between them, 0.6 deep.
     let comb = Polygon::from_coords(&[
         [0.0, 0.0],
@@ -54,17 +49,10 @@ fn shapes() -> Vec<(&'static str, Polygon)> {
         [0.0, 1.0],
     ])
     .unwrap();
-    let star: Vec<[f64; 2]> = (0..10)
-        .map(|i| {
-            let a = i as f64 * std::f64::consts::PI / 5.0;
-            let r = if i % 2 == 0 { 1.0 } else { 0.4 };
-            [r * a.cos(), r * a.sin()]
-        })
-        .collect();
     vec![
         ("L", l),
         ("comb", comb),
-        ("star", Polygon::from_coords(&star).unwrap()),
+        ("star", support::pointed_star(5, 0.4)),
     ]
 }
 

@@ -110,15 +110,7 @@ pub fn best(problem: &Problem, options: &BestOptions) -> Result<Best, SynthesisE
     }
     let assignments = assignments(problem)?;
     let k = problem.hand().fingers();
-    // Fewer than four primitive wrenches never positively span R^3 (three frictionless fingers,
-    // or one frictional and one frictionless): nothing to search.
-    let primitives: usize = problem
-        .hand()
-        .models()
-        .iter()
-        .map(|m| m.num_primitives())
-        .sum();
-    if primitives < 4 {
+    if !problem.hand().can_hold() {
         return Ok(Best {
             contacts: None,
             epsilon: 0.0,

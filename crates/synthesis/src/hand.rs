@@ -77,6 +77,23 @@ impl Hand {
         self.models.len()
     }
 
+    /// Whether any placement of this hand can have closure at all: it needs at least four
+    /// primitive wrenches (two per frictional finger, one per frictionless), as fewer vectors
+    /// never positively span R^3. Three frictionless fingers, or one of each model, cannot.
+    ///
+    /// ```
+    /// use polygrasp_synthesis::Hand;
+    /// assert!(!Hand::parse("NNN", None).unwrap().can_hold());
+    /// assert!(Hand::parse("FF", Some(0.3)).unwrap().can_hold());
+    /// ```
+    pub fn can_hold(&self) -> bool {
+        self.models
+            .iter()
+            .map(|m| m.num_primitives())
+            .sum::<usize>()
+            >= 4
+    }
+
     /// The paper's letters: `F` frictional, `N` frictionless.
     pub fn letters(&self) -> String {
         self.models

@@ -161,14 +161,7 @@ pub fn sample(
         shortfall: None,
     };
     let wanted = options.count as u64;
-    // Fewer than four primitive wrenches never positively span R^3: provably empty.
-    let primitives: usize = problem
-        .hand()
-        .models()
-        .iter()
-        .map(|m| m.num_primitives())
-        .sum();
-    if primitives < 4 {
+    if !problem.hand().can_hold() {
         summary.shortfall = Some(Shortfall::Empty);
         return summary;
     }

@@ -2,6 +2,10 @@
 //! never below the grid's maximum), the certified bounds against epsilon at random points of
 //! random boxes, and invariance under rigid motion, scaling and relabelling.
 
+#[path = "../../closure/tests/support/mod.rs"]
+mod support;
+use support::{l_shape, regular, square};
+
 use polygrasp_closure::epsilon::epsilon_l1;
 use polygrasp_closure::{Contact, Grasp};
 use polygrasp_geometry::{Polygon, Vector};
@@ -15,24 +19,10 @@ fn poly(c: &[[f64; 2]]) -> Polygon {
 }
 
 fn shapes() -> Vec<(&'static str, Polygon)> {
-    let h = 3f64.sqrt() / 2.0;
     vec![
-        (
-            "square",
-            poly(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]),
-        ),
-        ("triangle", poly(&[[0.0, 0.0], [1.0, 0.0], [0.5, h]])),
-        (
-            "L",
-            poly(&[
-                [0.0, 0.0],
-                [2.0, 0.0],
-                [2.0, 1.0],
-                [1.0, 1.0],
-                [1.0, 2.0],
-                [0.0, 2.0],
-            ]),
-        ),
+        ("square", square()),
+        ("triangle", regular(3)),
+        ("L", l_shape()),
     ]
 }
 

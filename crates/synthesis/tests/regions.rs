@@ -2,40 +2,20 @@
 //! closure and check's epsilon is at least the region's certified lower bound (and the required
 //! epsilon); disc fingers reach every place; the growth is maximal under the required epsilon.
 
+#[path = "../../closure/tests/support/mod.rs"]
+mod support;
+use support::{l_shape, pointed_star};
+
 use polygrasp_closure::epsilon::epsilon_l1;
 use polygrasp_closure::hull::{verdict, HULL_TOL};
 use polygrasp_closure::paper::paper_verdict;
 use polygrasp_closure::{Contact, ContactModel, Grasp, Verdict};
-use polygrasp_geometry::Polygon;
 use polygrasp_region::certify::Setup;
 use polygrasp_region::map::edge_triples;
 use polygrasp_region::reach::Reach;
 use polygrasp_synthesis::regions::{best_seed, epsilon_range, quality_region, QualityRegion};
 use rand_chacha::rand_core::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-
-fn star() -> Polygon {
-    let c: Vec<[f64; 2]> = (0..10)
-        .map(|i| {
-            let a = i as f64 * std::f64::consts::PI / 5.0;
-            let r = if i % 2 == 0 { 1.0 } else { 0.45 };
-            [r * a.cos(), r * a.sin()]
-        })
-        .collect();
-    Polygon::from_coords(&c).unwrap()
-}
-
-fn l_shape() -> Polygon {
-    Polygon::from_coords(&[
-        [0.0, 0.0],
-        [2.0, 0.0],
-        [2.0, 1.0],
-        [1.0, 1.0],
-        [1.0, 2.0],
-        [0.0, 2.0],
-    ])
-    .unwrap()
-}
 
 fn check_points(setup: &Setup, q: &QualityRegion, reach: &Reach, rng: &mut ChaCha8Rng) {
     let mut u = || (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
@@ -68,7 +48,7 @@ fn check_points(setup: &Setup, q: &QualityRegion, reach: &Reach, rng: &mut ChaCh
 fn every_grasp_of_a_quality_region_holds_with_the_certified_epsilon() {
     let mut rng = ChaCha8Rng::seed_from_u64(8);
     let mut regions = 0;
-    for (polygon, mu, radius) in [(star(), 0.3, 0.0), (l_shape(), 0.5, 0.15)] {
+    for (polygon, mu, radius) in [(pointed_star(5, 0.45), 0.3, 0.0), (l_shape(), 0.5, 0.15)] {
         let models = [
             ContactModel::Frictional { mu },
             ContactModel::Frictionless,

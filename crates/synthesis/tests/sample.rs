@@ -2,27 +2,15 @@
 //! computed independently (dense grids of the exact hull test, not the sweeps the sampler uses),
 //! and every sample against both exact tests and every constraint.
 
+#[path = "../../closure/tests/support/mod.rs"]
+mod support;
+use support::{l_shape, regular, square};
+
 use polygrasp_closure::hull::{verdict, HULL_TOL};
 use polygrasp_closure::paper::paper_verdict;
 use polygrasp_closure::{Contact, Grasp, Verdict};
 use polygrasp_geometry::Polygon;
 use polygrasp_synthesis::{sample, Hand, Problem, Sample, SampleOptions};
-
-fn square() -> Polygon {
-    Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap()
-}
-
-fn l_shape() -> Polygon {
-    Polygon::from_coords(&[
-        [0.0, 0.0],
-        [2.0, 0.0],
-        [2.0, 1.0],
-        [1.0, 1.0],
-        [1.0, 2.0],
-        [0.0, 2.0],
-    ])
-    .unwrap()
-}
 
 fn draw(problem: &Problem, n: usize, seed: u64) -> Vec<Sample> {
     let mut out = Vec::with_capacity(n);
@@ -298,13 +286,7 @@ fn a_rigid_motion_and_a_scaling_give_the_same_samples_from_the_same_seed() {
 
 #[test]
 fn four_and_five_fingers_sample_grasps_that_hold() {
-    let hexagon: Vec<[f64; 2]> = (0..6)
-        .map(|i| {
-            let a = i as f64 * std::f64::consts::PI / 3.0;
-            [a.cos(), a.sin()]
-        })
-        .collect();
-    let polygon = Polygon::from_coords(&hexagon).unwrap();
+    let polygon = regular(6);
     for letters in ["FFNN", "NNNNN", "FNNNN"] {
         let hand = Hand::parse(letters, Some(0.3)).unwrap();
         let problem = Problem::new(polygon.clone(), None, hand.clone())

@@ -62,3 +62,34 @@ pub fn models(combo: &str, mu: f64) -> Vec<ContactModel> {
         .map(|c| model((c == 'F').then_some(mu)))
         .collect()
 }
+
+/// The unit square, counter-clockwise from the origin.
+pub fn square() -> Polygon {
+    Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap()
+}
+
+/// The L-shape of `assets/objects/l-shape.json`: a 2 x 2 square less its top-right quarter; its
+/// reflex corner is `(1, 1)`, between edge 2 (from `(2, 1)`) and edge 3 (to `(1, 2)`).
+pub fn l_shape() -> Polygon {
+    Polygon::from_coords(&[
+        [0.0, 0.0],
+        [2.0, 0.0],
+        [2.0, 1.0],
+        [1.0, 1.0],
+        [1.0, 2.0],
+        [0.0, 2.0],
+    ])
+    .unwrap()
+}
+
+/// A star of `points` points of radius 1 and `inner` between them, vertex 0 at `(1, 0)`.
+pub fn pointed_star(points: usize, inner: f64) -> Polygon {
+    let v: Vec<[f64; 2]> = (0..2 * points)
+        .map(|i| {
+            let a = i as f64 * std::f64::consts::PI / points as f64;
+            let r = if i % 2 == 0 { 1.0 } else { inner };
+            [r * a.cos(), r * a.sin()]
+        })
+        .collect();
+    Polygon::from_coords(&v).unwrap()
+}
