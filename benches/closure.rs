@@ -9,6 +9,18 @@ use polygrasp::closure::{check, hull, CheckOptions, Contact, ContactModel, Grasp
 use polygrasp::geometry::Polygon;
 use serde_json::Value;
 
+fn reference_polygon(file: &str) -> Polygon {
+    let path = format!("{}/tests/data/{file}", env!("CARGO_MANIFEST_DIR"));
+    let d: Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let v: Vec<[f64; 2]> = d["polygon"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| [p[0].as_f64().unwrap(), p[1].as_f64().unwrap()])
+        .collect();
+    Polygon::from_coords(&v).unwrap()
+}
+
 fn reference_grasps(file: &str) -> Vec<Grasp> {
     let path = format!("{}/tests/data/{file}", env!("CARGO_MANIFEST_DIR"));
     let d: Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
@@ -47,6 +59,17 @@ fn bench(c: &mut Criterion) {
     let n = grasps.len() as u64;
     let mut group = c.benchmark_group("closure");
     group.throughput(Throughput::Elements(n));
+    let pentagon = reference_polygon("pentagon.json");
+    group.bench_function("critical_mu", |b| {
+        b.iter(|| {
+            for g in &grasps {
+                black_box(polygrasp::closure::critical::critical_mu(
+                    &pentagon,
+                    black_box(g),
+                ));
+            }
+        })
+    });
     group.bench_function("hull_verdict", |b| {
         b.iter(|| {
             for g in &grasps {

@@ -53,6 +53,8 @@ pub struct BatchOptions {
     pub check: CheckOptions,
     /// The closure test.
     pub method: Method,
+    /// Add `critical_mu` to every line.
+    pub critical_mu: bool,
 }
 
 impl BatchOptions {
@@ -62,6 +64,7 @@ impl BatchOptions {
             overrides,
             check,
             method: Method::default(),
+            critical_mu: false,
         }
     }
 }
@@ -184,7 +187,12 @@ fn process(line: Option<&[u8]>, number: u64, options: &BatchOptions, out: &mut V
         return error(scene.id, "contacts: the scene has no contacts");
     }
     match check_scene(&scene, options.method, &options.check, false) {
-        Ok((record, _)) => {
+        Ok((mut record, _)) => {
+            if options.critical_mu {
+                record.critical_mu = Some(
+                    crate::closure::critical::critical_mu(&scene.polygon, &scene.grasp).value(),
+                );
+            }
             serde_json::to_writer(&mut *out, &record).expect("records serialise");
             out.push(b'\n');
             false

@@ -112,6 +112,10 @@ struct CheckArgs {
     /// inequality of eq. (2) with its numbers, and the witness internal force.
     #[arg(long)]
     explain: bool,
+    /// Also report the critical coefficient of friction: the least mu, shared by every
+    /// frictional contact, with closure (exact: a root of the determinants' cubics in mu).
+    #[arg(long)]
+    critical_mu: bool,
     /// Also say whether disc fingers of this radius can touch the contacts from outside, clear of
     /// the object and of each other.
     #[arg(long, value_name = "R", allow_negative_numbers = true)]
@@ -242,6 +246,9 @@ struct BatchArgs {
     /// The Ferrari–Canny epsilon to report.
     #[arg(long, value_enum, default_value = "l1")]
     epsilon: MetricArg,
+    /// Add the critical coefficient of friction (`critical_mu`) to every line.
+    #[arg(long)]
+    critical_mu: bool,
 }
 
 /// Standard output for `batch`, written a whole buffer of lines at a time under a lock that a
@@ -417,6 +424,10 @@ fn run_check(a: CheckArgs) -> Result<ExitCode, Fail> {
             .map_err(|e| verbs::reach_error(radius, spacing, &e))?;
         let places: Vec<(usize, f64)> = scene.contacts.iter().map(|c| (c.edge, c.s)).collect();
         record.reach = Some(polygrasp::report::ReachRecord::new(&reach, &places));
+    }
+    if a.critical_mu {
+        record.critical_mu =
+            Some(polygrasp::closure::critical::critical_mu(&scene.polygon, &scene.grasp).value());
     }
     emit_record(a.scene.json, &record, |r| r.to_text())?;
     Ok(if report.verdict == Verdict::Closure {
@@ -947,10 +958,11 @@ fn run_batch(a: BatchArgs) -> Result<ExitCode, Fail> {
             .build_global()
             .map_err(|e| fail(format!("--threads: {e}")))?;
     }
-    let options = BatchOptions::new(
+    let mut options = BatchOptions::new(
         SceneOverrides::new(Vec::new(), a.mu),
         CheckOptions::with_metric(a.epsilon.into()),
     );
+    options.critical_mu = a.critical_mu;
     if let Some(mu) = a.mu {
         polygrasp::closure::model::check_mu(mu).map_err(|e| fail(format!("--mu: {e}")))?;
     }

@@ -212,6 +212,10 @@ pub struct CheckRecord {
     /// so, when asked.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub reach: Option<ReachRecord>,
+    /// The critical coefficient of friction, when asked (`--critical-mu`): `0` when any
+    /// `mu > 0` gives closure, `null` when none up to `1e6` does.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub critical_mu: Option<Option<f64>>,
 }
 
 /// Whether the contacts are reachable by disc fingers of a radius, spaced at least so far.
@@ -347,6 +351,7 @@ pub fn check_scene(
             None
         },
         reach: None,
+        critical_mu: None,
     };
     Ok((record, report))
 }
@@ -410,6 +415,16 @@ impl CheckRecord {
         }
         if let Some(r) = &self.reach {
             out.push_str(&r.to_text());
+        }
+        if let Some(mu) = self.critical_mu {
+            let _ = match mu {
+                Some(0.0) => writeln!(out, "  critical mu    0 (closure for every mu > 0)"),
+                Some(mu) => writeln!(
+                    out,
+                    "  critical mu    {mu} (closure for every mu above, none at or below; frictional contacts sharing it)"
+                ),
+                None => writeln!(out, "  critical mu    none (no mu up to 1e6 gives closure)"),
+            };
         }
         if let Some(e) = &self.explain {
             out.push_str(&e.to_text());

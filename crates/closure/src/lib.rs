@@ -16,10 +16,13 @@
 //!   (Appendix A) and the squeezing and friction inequalities of eq. (2);
 //! - [`forces`]: contact forces that apply a wrench, by the paper's Lemma, and the
 //!   minimum-squeeze ones;
+//! - [`critical`]: the critical coefficient of friction `mu*`, exactly, as a root of the
+//!   determinants' cubics in `mu`;
 //! - [`check`](mod@check): all of the above for one grasp, as a report.
 
 pub mod check;
 pub mod configuration;
+pub mod critical;
 pub mod epsilon;
 mod error;
 pub mod forces;
