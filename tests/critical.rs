@@ -46,7 +46,6 @@ fn with_mu(polygon: &Polygon, g: &Grasp, mu: f64) -> Grasp {
     Grasp::new(polygon, Some(g.center()), &contacts).unwrap()
 }
 
-
 #[test]
 fn the_reference_cases_agree() {
     let data = load("critical_mu.json");

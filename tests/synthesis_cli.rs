@@ -423,20 +423,67 @@ fn map_and_plan_honour_disc_fingers() {
 fn check_and_batch_report_the_critical_friction() {
     let square = asset("objects/unit-square.json");
     // Fingers at (0.1, 0) and (0.5, 1): the line between them is at tan 0.4 to the normals.
-    let r = polygrasp(&["check", &square, "--contact", "0:0.1", "--contact", "2:0.5", "--mu", "1", "--critical-mu", "--json"]);
+    let r = polygrasp(&[
+        "check",
+        &square,
+        "--contact",
+        "0:0.1",
+        "--contact",
+        "2:0.5",
+        "--mu",
+        "1",
+        "--critical-mu",
+        "--json",
+    ]);
     let v: Value = serde_json::from_str(&r.stdout).unwrap();
-    assert!((v["critical_mu"].as_f64().unwrap() - 0.4).abs() < 1e-12, "{}", v["critical_mu"]);
-    let r = polygrasp(&["check", &asset("grasps/triangle-midpoints-frictionless.json"), "--critical-mu"]);
-    assert!(r.stdout.contains("  critical mu    none (no mu up to 1e6 gives closure)"), "{}", r.stdout);
-    let r = polygrasp(&["check", &asset("grasps/triangle-midpoints.json"), "--critical-mu"]);
-    assert!(r.stdout.contains("  critical mu    0 (closure for every mu > 0)"), "{}", r.stdout);
+    assert!(
+        (v["critical_mu"].as_f64().unwrap() - 0.4).abs() < 1e-12,
+        "{}",
+        v["critical_mu"]
+    );
+    let r = polygrasp(&[
+        "check",
+        &asset("grasps/triangle-midpoints-frictionless.json"),
+        "--critical-mu",
+    ]);
+    assert!(
+        r.stdout
+            .contains("  critical mu    none (no mu up to 1e6 gives closure)"),
+        "{}",
+        r.stdout
+    );
+    let r = polygrasp(&[
+        "check",
+        &asset("grasps/triangle-midpoints.json"),
+        "--critical-mu",
+    ]);
+    assert!(
+        r.stdout
+            .contains("  critical mu    0 (closure for every mu > 0)"),
+        "{}",
+        r.stdout
+    );
     // Without the flag, no field.
-    let plain: Value = serde_json::from_str(&polygrasp(&["check", &asset("grasps/triangle-midpoints.json"), "--json"]).stdout).unwrap();
+    let plain: Value = serde_json::from_str(
+        &polygrasp(&["check", &asset("grasps/triangle-midpoints.json"), "--json"]).stdout,
+    )
+    .unwrap();
     assert!(plain.get("critical_mu").is_none());
-    let lines = std::fs::read_to_string(asset("grasps/triangle-midpoints.json")).unwrap().replace('\n', " ");
-    let input = format!("{lines}\n{}\n", std::fs::read_to_string(asset("grasps/triangle-midpoints-frictionless.json")).unwrap().replace('\n', " "));
+    let lines = std::fs::read_to_string(asset("grasps/triangle-midpoints.json"))
+        .unwrap()
+        .replace('\n', " ");
+    let input = format!(
+        "{lines}\n{}\n",
+        std::fs::read_to_string(asset("grasps/triangle-midpoints-frictionless.json"))
+            .unwrap()
+            .replace('\n', " ")
+    );
     let out = polygrasp_stdin(&["batch", "--critical-mu"], input.as_bytes());
-    let got: Vec<Value> = out.stdout.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    let got: Vec<Value> = out
+        .stdout
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
     assert_eq!(got[0]["critical_mu"], 0.0);
     assert_eq!(got[1]["critical_mu"], Value::Null);
 }

@@ -123,7 +123,22 @@ impl Cubic {
             // Safeguarded Newton inside the bracket, bisection (in log scale: the range spans
             // twelve orders) when a step leaves it.
             let rising = f1 > 0.0;
-            let mut x = (x0 * x1).sqrt();
+            // A few halvings in log scale first, until the bracket spans less than a factor of
+            // two: Newton from far off crawls.
+            while x1 > 2.0 * x0 {
+                let mid = (x0 * x1).sqrt();
+                let f = self.at(mid);
+                if f == 0.0 {
+                    (x0, x1) = (mid, mid);
+                    break;
+                }
+                if (f > 0.0) == rising {
+                    x1 = mid;
+                } else {
+                    x0 = mid;
+                }
+            }
+            let mut x = 0.5 * (x0 + x1);
             for _ in 0..200 {
                 let f = self.at(x);
                 if f == 0.0 {
