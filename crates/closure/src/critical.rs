@@ -17,8 +17,9 @@
 //!    value is below [`FAST_MARGIN`] for unit wrenches); monotonicity makes this a binary search
 //!    for the first interval with closure, whose left end is `mu*`.
 //!
-//! `Zero` when the grasp has closure at `MU_MIN` already (two antipodal frictional fingers);
-//! `Never` when it has none even at `MU_MAX` (three frictionless fingers; normals that cannot be
+//! `Zero` when the grasp has closure between `MU_MIN` and the first root, hence at `MU_MIN`
+//! already (two antipodal frictional fingers); `Never` when it has none between the last root and
+//! `MU_MAX`, hence nowhere below `MU_MAX` (three frictionless fingers; normals that cannot be
 //! balanced).
 
 use crate::grasp::Grasp;
@@ -215,34 +216,46 @@ pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
     }
     let m = a.len();
     let det = |x: &Wrench, y: &Wrench, z: &Wrench| x.cross(y).dot(z);
-    // The cubic of every sorted triple, at (j * m + k) * m + l.
-    let mut cubics = vec![Cubic([0.0; 4]); m * m * m];
+    // The cubic of every sorted triple j < k < l, in that order; `first[j * m + k]` is where
+    // the triples of the pair (j, k) start.
+    let mut cubics = Vec::with_capacity(m * (m - 1) * (m - 2) / 6);
+    let mut first = vec![0usize; m * m];
     for j in 0..m {
         for k in j + 1..m {
+            first[j * m + k] = cubics.len().wrapping_sub(k + 1);
             for l in k + 1..m {
                 let (aj, ak, al, bj, bk, bl) = (&a[j], &a[k], &a[l], &b[j], &b[k], &b[l]);
-                cubics[(j * m + k) * m + l] = Cubic([
+                cubics.push(Cubic([
                     det(aj, ak, al),
                     det(bj, ak, al) + det(aj, bk, al) + det(aj, ak, bl),
                     det(bj, bk, al) + det(bj, ak, bl) + det(aj, bk, bl),
                     det(bj, bk, bl),
-                ]);
+                ]));
             }
         }
     }
+    // Index of the sorted triple (j, k, l): first[j m + k] + l (wrapping: `first` holds the
+    // start less k + 1).
+    let index = |j: usize, k: usize, l: usize| first[j * m + k].wrapping_add(l);
+    let values = std::cell::RefCell::new(vec![0.0; cubics.len()]);
+    let inv = std::cell::RefCell::new(vec![0.0; m]);
     // The verdict at mu from the cubics' signs (unit wrenches), as the sweeps decide from their
     // affine determinants; the exact test on the grasp when a value is near zero.
     let closes = |mu: f64| {
-        let inv: Vec<f64> = (0..m).map(|j| 1.0 / (a[j] + b[j] * mu).norm()).collect();
+        let mut inv = inv.borrow_mut();
+        let mut values = values.borrow_mut();
+        for j in 0..m {
+            inv[j] = 1.0 / (a[j] + b[j] * mu).norm();
+        }
         let mut smallest = f64::INFINITY;
-        let mut table = vec![0.0; m * m * m];
+        let mut at = 0;
         for j in 0..m {
             for k in j + 1..m {
                 for l in k + 1..m {
-                    let at = (j * m + k) * m + l;
                     let d = cubics[at].at(mu) * inv[j] * inv[k] * inv[l];
                     smallest = smallest.min(d.abs());
-                    table[at] = d;
+                    values[at] = d;
+                    at += 1;
                 }
             }
         }
@@ -258,7 +271,7 @@ pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
             if x[0] == x[1] || x[1] == x[2] {
                 0.0
             } else {
-                sign * table[(x[0] * m + x[1]) * m + x[2]]
+                sign * values[index(x[0], x[1], x[2])]
             }
         };
         if smallest > FAST_MARGIN {
@@ -268,21 +281,12 @@ pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
                 }
             }
         }
+        drop(values);
         exact(mu)
     };
-    if closes(MU_MIN) {
-        return CriticalMu::Zero;
-    }
-    if !closes(MU_MAX) {
-        return CriticalMu::Never;
-    }
     let mut roots = Vec::new();
-    for j in 0..m {
-        for k in j + 1..m {
-            for l in k + 1..m {
-                cubics[(j * m + k) * m + l].roots(MU_MIN, MU_MAX, &mut roots);
-            }
-        }
+    for c in &cubics {
+        c.roots(MU_MIN, MU_MAX, &mut roots);
     }
     roots.sort_by(f64::total_cmp);
     roots.dedup();
@@ -295,7 +299,13 @@ pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
         }
     };
     let upper = |i: usize| roots.get(i).copied().unwrap_or(MU_MAX);
-    let (mut lo, mut hi) = (0usize, roots.len());
+    // The last interval decides whether any mu has closure (its middle, not MU_MAX itself, where
+    // the cones are so wide that every determinant is a rounding of huge terms).
+    let last = roots.len();
+    if !closes((bound(last) * upper(last)).sqrt()) {
+        return CriticalMu::Never;
+    }
+    let (mut lo, mut hi) = (0usize, last);
     while lo < hi {
         let mid = (lo + hi) / 2;
         if closes((bound(mid) * upper(mid)).sqrt()) {
