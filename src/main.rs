@@ -112,6 +112,13 @@ struct CheckArgs {
     /// inequality of eq. (2) with its numbers, and the witness internal force.
     #[arg(long)]
     explain: bool,
+    /// Also report the position tolerance: the largest arc length every finger may move along its
+    /// edge, either way, with closure kept everywhere (certified; three contacts).
+    #[arg(long)]
+    tolerance: bool,
+    /// The position tolerance keeping L1 epsilon at least E instead of closure.
+    #[arg(long, value_name = "E", allow_negative_numbers = true)]
+    tolerance_epsilon: Option<f64>,
     /// Also report the critical coefficient of friction: the least mu, shared by every
     /// frictional contact, with closure (exact: a root of the determinants' cubics in mu).
     #[arg(long)]
@@ -424,6 +431,30 @@ fn run_check(a: CheckArgs) -> Result<ExitCode, Fail> {
             .map_err(|e| verbs::reach_error(radius, spacing, &e))?;
         let places: Vec<(usize, f64)> = scene.contacts.iter().map(|c| (c.edge, c.s)).collect();
         record.reach = Some(polygrasp::report::ReachRecord::new(&reach, &places));
+    }
+    if a.tolerance || a.tolerance_epsilon.is_some() {
+        if let Some(e) = a.tolerance_epsilon {
+            if !(e.is_finite() && e >= 0.0) {
+                return Err(fail(format!(
+                    "--tolerance-epsilon {e}: must be a finite number >= 0"
+                )));
+            }
+        }
+        let t = polygrasp::synthesis::tolerance::position_tolerance(
+            &scene.polygon,
+            &scene.grasp,
+            a.tolerance_epsilon,
+        )
+        .ok_or_else(|| {
+            fail(format!(
+                "{}: --tolerance: the position tolerance covers grasps of three contacts, the scene has {}",
+                a.scene.scene.display(),
+                scene.contacts.len()
+            ))
+        })?;
+        record.position_tolerance = Some(t.delta);
+        record.position_tolerance_tight = Some(t.tight);
+        record.tolerance_epsilon = a.tolerance_epsilon;
     }
     if a.critical_mu {
         record.critical_mu =

@@ -216,6 +216,16 @@ pub struct CheckRecord {
     /// `mu > 0` gives closure, `null` when none up to `1e6` does.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub critical_mu: Option<Option<f64>>,
+    /// The certified position tolerance, when asked (`--tolerance`, `--tolerance-epsilon`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub position_tolerance: Option<f64>,
+    /// Whether the box 1% larger has a corner that fails (the tolerance is then within 1% of
+    /// the true one).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub position_tolerance_tight: Option<bool>,
+    /// The epsilon the tolerance keeps (`--tolerance-epsilon`); closure when absent.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tolerance_epsilon: Option<f64>,
 }
 
 /// Whether the contacts are reachable by disc fingers of a radius, spaced at least so far.
@@ -352,6 +362,9 @@ pub fn check_scene(
         },
         reach: None,
         critical_mu: None,
+        position_tolerance: None,
+        position_tolerance_tight: None,
+        tolerance_epsilon: None,
     };
     Ok((record, report))
 }
@@ -415,6 +428,21 @@ impl CheckRecord {
         }
         if let Some(r) = &self.reach {
             out.push_str(&r.to_text());
+        }
+        if let Some(delta) = self.position_tolerance {
+            let what = match self.tolerance_epsilon {
+                Some(e) => format!("epsilon at least {e}"),
+                None => "closure".to_string(),
+            };
+            let tight = if self.position_tolerance_tight == Some(true) {
+                "within 1% of the largest: a corner 1% further fails"
+            } else {
+                "sufficient: the certificate may be conservative here"
+            };
+            let _ = writeln!(
+                out,
+                "  tolerance      {delta:.6} (each finger anywhere within {delta:.6} of its place along its edge: {what}; certified, {tight})"
+            );
         }
         if let Some(mu) = self.critical_mu {
             let _ = match mu {

@@ -487,3 +487,32 @@ fn check_and_batch_report_the_critical_friction() {
     assert_eq!(got[0]["critical_mu"], 0.0);
     assert_eq!(got[1]["critical_mu"], Value::Null);
 }
+
+#[test]
+fn check_reports_a_certified_position_tolerance() {
+    let hex = asset("grasps/hexagon-three.json");
+    let v: Value =
+        serde_json::from_str(&polygrasp(&["check", &hex, "--tolerance", "--json"]).stdout).unwrap();
+    let delta = v["position_tolerance"].as_f64().unwrap();
+    assert!((delta - 0.249512 / 2.0).abs() < 1e-4, "{delta}");
+    assert_eq!(v["position_tolerance_tight"], false);
+    let r = polygrasp(&["check", &asset("grasps/wedge-20-fnn.json"), "--tolerance"]);
+    assert!(r.stdout.contains("  tolerance      0.01"), "{}", r.stdout);
+    assert!(
+        r.stdout.contains("within 1% of the largest"),
+        "{}",
+        r.stdout
+    );
+    assert_bad_input(
+        &polygrasp(&["check", &hex, "--tolerance-epsilon", "-1"]),
+        "--tolerance-epsilon -1: must be a finite number >= 0",
+    );
+    assert_bad_input(
+        &polygrasp(&[
+            "check",
+            &asset("grasps/square-four-frictionless.json"),
+            "--tolerance",
+        ]),
+        "--tolerance: the position tolerance covers grasps of three contacts, the scene has 4",
+    );
+}

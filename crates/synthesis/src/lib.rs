@@ -12,6 +12,8 @@
 //!   certified upper bound over every placement;
 //! - [`regions`]: certified independent regions ranked by quality: every grasp in them has
 //!   epsilon at least a required value, seeded from the best grasp of their edges;
+//! - [`tolerance`]: how far each finger of a grasp may be misplaced before it can fail,
+//!   certified;
 //! - [`bound`]: the certified bounds of epsilon over a box of finger positions that both use.
 //!
 //! ```
@@ -36,6 +38,7 @@ pub mod hand;
 pub mod problem;
 pub mod regions;
 pub mod sample;
+pub mod tolerance;
 
 pub use best::{best, Best, BestOptions};
 pub use error::SynthesisError;
