@@ -70,6 +70,13 @@ fn bench(c: &mut Criterion) {
             }
         })
     });
+    group.bench_function("metrics", |b| {
+        b.iter(|| {
+            for g in &grasps {
+                black_box(polygrasp::closure::metrics::metrics(black_box(g)));
+            }
+        })
+    });
     group.bench_function("hull_verdict", |b| {
         b.iter(|| {
             for g in &grasps {

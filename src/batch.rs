@@ -55,6 +55,8 @@ pub struct BatchOptions {
     pub method: Method,
     /// Add `critical_mu` to every line.
     pub critical_mu: bool,
+    /// Add `metrics` to every line.
+    pub metrics: bool,
 }
 
 impl BatchOptions {
@@ -65,6 +67,7 @@ impl BatchOptions {
             check,
             method: Method::default(),
             critical_mu: false,
+            metrics: false,
         }
     }
 }
@@ -188,6 +191,9 @@ fn process(line: Option<&[u8]>, number: u64, options: &BatchOptions, out: &mut V
     }
     match check_scene(&scene, options.method, &options.check, false) {
         Ok((mut record, _)) => {
+            if options.metrics {
+                record.metrics = Some(crate::report::MetricsRecord::of(&scene.grasp));
+            }
             if options.critical_mu {
                 record.critical_mu = Some(
                     crate::closure::critical::critical_mu(&scene.polygon, &scene.grasp).value(),

@@ -112,6 +112,10 @@ struct CheckArgs {
     /// inequality of eq. (2) with its numbers, and the witness internal force.
     #[arg(long)]
     explain: bool,
+    /// Also report the metrics beside epsilon: the grasp wrench space's volume, the grasp
+    /// matrix's smallest singular value and its isotropy index.
+    #[arg(long)]
+    metrics: bool,
     /// Also report the position tolerance: the largest arc length every finger may move along its
     /// edge, either way, with closure kept everywhere (certified; three contacts).
     #[arg(long)]
@@ -256,6 +260,9 @@ struct BatchArgs {
     /// Add the critical coefficient of friction (`critical_mu`) to every line.
     #[arg(long)]
     critical_mu: bool,
+    /// Add the metrics beside epsilon (`metrics`) to every line.
+    #[arg(long)]
+    metrics: bool,
 }
 
 /// Standard output for `batch`, written a whole buffer of lines at a time under a lock that a
@@ -431,6 +438,9 @@ fn run_check(a: CheckArgs) -> Result<ExitCode, Fail> {
             .map_err(|e| verbs::reach_error(radius, spacing, &e))?;
         let places: Vec<(usize, f64)> = scene.contacts.iter().map(|c| (c.edge, c.s)).collect();
         record.reach = Some(polygrasp::report::ReachRecord::new(&reach, &places));
+    }
+    if a.metrics {
+        record.metrics = Some(polygrasp::report::MetricsRecord::of(&scene.grasp));
     }
     if a.tolerance || a.tolerance_epsilon.is_some() {
         if let Some(e) = a.tolerance_epsilon {
@@ -994,6 +1004,7 @@ fn run_batch(a: BatchArgs) -> Result<ExitCode, Fail> {
         CheckOptions::with_metric(a.epsilon.into()),
     );
     options.critical_mu = a.critical_mu;
+    options.metrics = a.metrics;
     if let Some(mu) = a.mu {
         polygrasp::closure::model::check_mu(mu).map_err(|e| fail(format!("--mu: {e}")))?;
     }

@@ -226,6 +226,32 @@ pub struct CheckRecord {
     /// The epsilon the tolerance keeps (`--tolerance-epsilon`); closure when absent.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tolerance_epsilon: Option<f64>,
+    /// The quality metrics beside epsilon, when asked (`--metrics`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub metrics: Option<MetricsRecord>,
+}
+
+/// The metrics of `closure::metrics`, as reported.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct MetricsRecord {
+    /// Volume of the grasp wrench space (torques over rho).
+    pub volume: f64,
+    /// Smallest singular value of the grasp matrix.
+    pub min_singular_value: f64,
+    /// Smallest singular value over the largest.
+    pub isotropy: f64,
+}
+
+impl MetricsRecord {
+    /// The metrics of a grasp.
+    pub fn of(grasp: &crate::closure::Grasp) -> MetricsRecord {
+        let m = crate::closure::metrics::metrics(grasp);
+        MetricsRecord {
+            volume: m.volume,
+            min_singular_value: m.min_singular_value,
+            isotropy: m.isotropy,
+        }
+    }
 }
 
 /// Whether the contacts are reachable by disc fingers of a radius, spaced at least so far.
@@ -365,6 +391,7 @@ pub fn check_scene(
         position_tolerance: None,
         position_tolerance_tight: None,
         tolerance_epsilon: None,
+        metrics: None,
     };
     Ok((record, report))
 }
@@ -442,6 +469,13 @@ impl CheckRecord {
             let _ = writeln!(
                 out,
                 "  tolerance      {delta:.6} (each finger anywhere within {delta:.6} of its place along its edge: {what}; certified, {tight})"
+            );
+        }
+        if let Some(m) = &self.metrics {
+            let _ = writeln!(
+                out,
+                "  metrics        wrench-space volume {:.6}, smallest singular value {:.6}, isotropy {:.6}",
+                m.volume, m.min_singular_value, m.isotropy
             );
         }
         if let Some(mu) = self.critical_mu {

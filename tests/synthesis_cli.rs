@@ -516,3 +516,30 @@ fn check_reports_a_certified_position_tolerance() {
         "--tolerance: the position tolerance covers grasps of three contacts, the scene has 4",
     );
 }
+
+#[test]
+fn check_and_batch_report_the_metrics() {
+    // Three frictional fingers at an equilateral triangle's midpoints, mu 1 (the closure test's
+    // hand-derived case): smallest singular value sqrt(3/4), isotropy 1/2.
+    let tri = scene_file(
+        "metrics-tri.json",
+        &format!(
+            "{{\"vertices\": [[1, 0], [{c}, {s}], [{c}, -{s}]], \"mu\": 1, \"contacts\": [{{\"edge\": 0, \"s\": 0.5}}, {{\"edge\": 1, \"s\": 0.5}}, {{\"edge\": 2, \"s\": 0.5}}]}}",
+            c = -0.5,
+            s = 3f64.sqrt() / 2.0
+        ),
+    );
+    let v: Value =
+        serde_json::from_str(&polygrasp(&["check", &tri, "--metrics", "--json"]).stdout).unwrap();
+    let m = &v["metrics"];
+    assert!(
+        (m["min_singular_value"].as_f64().unwrap() - 0.75f64.sqrt()).abs() < 1e-12,
+        "{m}"
+    );
+    assert!((m["isotropy"].as_f64().unwrap() - 0.5).abs() < 1e-12, "{m}");
+    assert!(m["volume"].as_f64().unwrap() > 0.0);
+    let line = std::fs::read_to_string(&tri).unwrap();
+    let out = polygrasp_stdin(&["batch", "--metrics"], format!("{line}\n").as_bytes());
+    let b: Value = serde_json::from_str(out.stdout.trim()).unwrap();
+    assert_eq!(b["metrics"], v["metrics"]);
+}

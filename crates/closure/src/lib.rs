@@ -16,6 +16,8 @@
 //!   (Appendix A) and the squeezing and friction inequalities of eq. (2);
 //! - [`forces`]: contact forces that apply a wrench, by the paper's Lemma, and the
 //!   minimum-squeeze ones;
+//! - [`metrics`]: the volume of the grasp wrench space, the smallest singular value of the
+//!   grasp matrix and the isotropy index;
 //! - [`critical`]: the critical coefficient of friction `mu*`, exactly, as a root of the
 //!   determinants' cubics in `mu`;
 //! - [`check`](mod@check): all of the above for one grasp, as a report.
@@ -28,6 +30,7 @@ mod error;
 pub mod forces;
 pub mod grasp;
 pub mod hull;
+pub mod metrics;
 pub mod model;
 pub mod paper;
 mod pow2;
