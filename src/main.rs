@@ -112,6 +112,18 @@ struct CheckArgs {
     /// inequality of eq. (2) with its numbers, and the witness internal force.
     #[arg(long)]
     explain: bool,
+    /// A task set of wrenches, the vertices of a polytope: a JSON file {"wrenches": [[FX, FY, MZ],
+    /// ...]}, moments about the center, the wrenches the fingers must apply. Reports the task
+    /// scale: the largest multiple of the set the grasp can apply within epsilon's force bounds.
+    #[arg(long, value_name = "FILE.json")]
+    task: Option<PathBuf>,
+    /// A task wrench FX,FY,MZ (repeatable), as --task's entries.
+    #[arg(
+        long = "task-wrench",
+        value_name = "FX,FY,MZ",
+        allow_hyphen_values = true
+    )]
+    task_wrenches: Vec<String>,
     /// Also report the metrics beside epsilon: the grasp wrench space's volume, the grasp
     /// matrix's smallest singular value and its isotropy index.
     #[arg(long)]
@@ -442,6 +454,29 @@ fn run_check(a: CheckArgs) -> Result<ExitCode, Fail> {
     if a.metrics {
         record.metrics = Some(polygrasp::report::MetricsRecord::of(&scene.grasp));
     }
+    let mut task: Vec<[f64; 3]> = Vec::new();
+    if let Some(path) = &a.task {
+        task.extend(read_task(path)?);
+    }
+    for w in &a.task_wrenches {
+        task.push(
+            parse_wrench(w).map_err(|Fail(m)| fail(m.replacen("--wrench", "--task-wrench", 1)))?,
+        );
+    }
+    if a.task.is_some() || !a.task_wrenches.is_empty() {
+        let bound = match a.epsilon {
+            MetricArg::L1 => polygrasp::closure::task::ForceBound::L1,
+            MetricArg::Linf => polygrasp::closure::task::ForceBound::LInf,
+        };
+        let t = polygrasp::closure::task::task_scale(&scene.grasp, &task, bound).map_err(|e| {
+            let flag = a.task.as_ref().map_or("--task-wrench".to_string(), |p| {
+                format!("--task {}", p.display())
+            });
+            fail(format!("{flag}: {e}"))
+        })?;
+        record.task_scale = Some(t.scale);
+        record.task_limiting = Some(t.limiting + 1);
+    }
     if a.tolerance || a.tolerance_epsilon.is_some() {
         if let Some(e) = a.tolerance_epsilon {
             if !(e.is_finite() && e >= 0.0) {
@@ -476,6 +511,34 @@ fn run_check(a: CheckArgs) -> Result<ExitCode, Fail> {
     } else {
         ExitCode::from(1)
     })
+}
+
+/// Reads a task file: `{"wrenches": [[FX, FY, MZ], ...]}`, at least one, finite, within 1e100.
+fn read_task(path: &Path) -> Result<Vec<[f64; 3]>, Fail> {
+    #[derive(serde::Deserialize)]
+    #[serde(deny_unknown_fields)]
+    struct Task {
+        wrenches: Vec<[f64; 3]>,
+    }
+    let name = path.display();
+    let text = read_scene_file(path)?;
+    let task: Task = serde_json::from_str(text.trim_start_matches('\u{feff}'))
+        .map_err(|e| fail(format!("--task {name}: {e}")))?;
+    if task.wrenches.is_empty() {
+        return Err(fail(format!(
+            "--task {name}: wrenches: the task set has no wrench"
+        )));
+    }
+    for (i, w) in task.wrenches.iter().enumerate() {
+        if w.iter()
+            .any(|x| !(x.is_finite() && x.abs() <= polygrasp::geometry::COORD_MAX))
+        {
+            return Err(fail(format!(
+                "--task {name}: wrenches[{i}]: components must be finite, at most 1e100 in magnitude"
+            )));
+        }
+    }
+    Ok(task.wrenches)
 }
 
 /// Loads a scene that must have exactly three contacts, for the verbs that sweep.

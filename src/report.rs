@@ -226,6 +226,13 @@ pub struct CheckRecord {
     /// The epsilon the tolerance keeps (`--tolerance-epsilon`); closure when absent.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tolerance_epsilon: Option<f64>,
+    /// The largest multiple of the task set the grasp can apply within epsilon's force bounds,
+    /// when a task is given (`--task`, `--task-wrench`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub task_scale: Option<f64>,
+    /// The task wrench (from 1) that limits the task scale.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub task_limiting: Option<usize>,
     /// The quality metrics beside epsilon, when asked (`--metrics`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub metrics: Option<MetricsRecord>,
@@ -392,6 +399,8 @@ pub fn check_scene(
         position_tolerance_tight: None,
         tolerance_epsilon: None,
         metrics: None,
+        task_scale: None,
+        task_limiting: None,
     };
     Ok((record, report))
 }
@@ -469,6 +478,13 @@ impl CheckRecord {
             let _ = writeln!(
                 out,
                 "  tolerance      {delta:.6} (each finger anywhere within {delta:.6} of its place along its edge: {what}; certified, {tight})"
+            );
+        }
+        if let (Some(t), Some(k)) = (self.task_scale, self.task_limiting) {
+            let _ = writeln!(
+                out,
+                "  task scale     {t:.6} (every wrench of {t:.6} times the task set can be applied, {} force bounds; limited by task wrench {k})",
+                self.epsilon_metric.to_uppercase()
             );
         }
         if let Some(m) = &self.metrics {

@@ -543,3 +543,53 @@ fn check_and_batch_report_the_metrics() {
     let b: Value = serde_json::from_str(out.stdout.trim()).unwrap();
     assert_eq!(b["metrics"], v["metrics"]);
 }
+
+#[test]
+fn check_reports_the_task_scale() {
+    let square = asset("objects/unit-square.json");
+    // Two frictionless fingers under and over the square: any force along y up to 1.
+    let base = [
+        "check",
+        &square,
+        "--contact",
+        "0:0.5:frictionless",
+        "--contact",
+        "2:0.5:frictionless",
+        "--json",
+    ];
+    let mut args = base.to_vec();
+    args.extend(["--task-wrench", "0,0.5,0"]);
+    let v: Value = serde_json::from_str(&polygrasp(&args).stdout).unwrap();
+    assert!((v["task_scale"].as_f64().unwrap() - 2.0).abs() < 1e-12);
+    assert_eq!(v["closure"], false);
+    let mut args = base.to_vec();
+    args.extend(["--task-wrench", "0,0.5,0", "--task-wrench", "0.5,0,0"]);
+    let v: Value = serde_json::from_str(&polygrasp(&args).stdout).unwrap();
+    assert_eq!(
+        (
+            v["task_scale"].as_f64().unwrap(),
+            v["task_limiting"].as_u64().unwrap()
+        ),
+        (0.0, 2)
+    );
+    let empty = scene_file("task-empty.json", r#"{"wrenches": []}"#);
+    let grasp = asset("grasps/triangle-midpoints.json");
+    assert_bad_input(
+        &polygrasp(&["check", &grasp, "--task", &empty]),
+        "wrenches: the task set has no wrench",
+    );
+    let bad = scene_file("task-bad.json", r#"{"wrenches": [[0, 1e300, 0]]}"#);
+    assert_bad_input(
+        &polygrasp(&["check", &grasp, "--task", &bad]),
+        "wrenches[0]: components must be finite, at most 1e100 in magnitude",
+    );
+    let typo = scene_file("task-typo.json", r#"{"wrench": [[0, 1, 0]]}"#);
+    assert_bad_input(
+        &polygrasp(&["check", &grasp, "--task", &typo]),
+        "unknown field `wrench`",
+    );
+    assert_bad_input(
+        &polygrasp(&["check", &grasp, "--task-wrench", "1,2"]),
+        "--task-wrench 1,2: expected FX,FY,MZ",
+    );
+}

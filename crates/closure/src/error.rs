@@ -33,4 +33,10 @@ pub enum ClosureError {
         /// The number of contacts.
         found: usize,
     },
+    /// A task set that cannot be used.
+    #[error("{message}")]
+    Task {
+        /// What is wrong with it.
+        message: String,
+    },
 }

@@ -18,6 +18,8 @@
 //!   minimum-squeeze ones;
 //! - [`metrics`]: the volume of the grasp wrench space, the smallest singular value of the
 //!   grasp matrix and the isotropy index;
+//! - [`task`]: the largest multiple of a task set of wrenches the grasp can apply within its
+//!   force bounds;
 //! - [`critical`]: the critical coefficient of friction `mu*`, exactly, as a root of the
 //!   determinants' cubics in `mu`;
 //! - [`check`](mod@check): all of the above for one grasp, as a report.
@@ -35,6 +37,7 @@ pub mod model;
 pub mod paper;
 mod pow2;
 mod signs;
+pub mod task;
 pub mod wrench;
 
 pub use check::{check, CheckOptions, CheckReport, EpsilonMetric};
