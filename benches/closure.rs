@@ -70,6 +70,32 @@ fn bench(c: &mut Criterion) {
             }
         })
     });
+    let task = [[0.0, -1.0, 0.0], [0.2, -1.0, 0.05], [-0.2, -1.0, -0.05]];
+    group.bench_function("task_scale_three_wrenches", |b| {
+        b.iter(|| {
+            for g in &grasps {
+                black_box(
+                    polygrasp::closure::task::task_scale(
+                        black_box(g),
+                        &task,
+                        polygrasp::closure::task::ForceBound::L1,
+                    )
+                    .unwrap(),
+                );
+            }
+        })
+    });
+    group.bench_function("position_tolerance", |b| {
+        b.iter(|| {
+            for g in &grasps {
+                black_box(polygrasp::synthesis::tolerance::position_tolerance(
+                    &pentagon,
+                    black_box(g),
+                    None,
+                ));
+            }
+        })
+    });
     group.bench_function("metrics", |b| {
         b.iter(|| {
             for g in &grasps {
