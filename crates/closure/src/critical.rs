@@ -87,8 +87,9 @@ impl Cubic {
         (3.0 * c[3] * x + 2.0 * c[2]) * x + c[1]
     }
 
-    /// Its roots in `(lo, hi)` where it changes sign, each to the last bits.
-    fn roots(&self, lo: f64, hi: f64, out: &mut Vec<f64>) {
+    /// Brackets of its roots in `(lo, hi)` where it changes sign, each narrowed by halving in
+    /// log scale to less than a factor of two (Newton from far off crawls), tagged with `id`.
+    fn brackets(&self, lo: f64, hi: f64, id: usize, out: &mut Vec<Bracket>) {
         let c = &self.0;
         // The derivative's roots split the range into monotone pieces.
         let mut cuts = [lo, hi, hi, hi];
@@ -121,11 +122,7 @@ impl Cubic {
             if f0 == 0.0 || f1 == 0.0 || (f0 > 0.0) == (f1 > 0.0) {
                 continue;
             }
-            // Safeguarded Newton inside the bracket, bisection (in log scale: the range spans
-            // twelve orders) when a step leaves it.
             let rising = f1 > 0.0;
-            // A few halvings in log scale first, until the bracket spans less than a factor of
-            // two: Newton from far off crawls.
             while x1 > 2.0 * x0 {
                 let mid = (x0 * x1).sqrt();
                 let f = self.at(mid);
@@ -139,35 +136,59 @@ impl Cubic {
                     x0 = mid;
                 }
             }
-            let mut x = 0.5 * (x0 + x1);
-            for _ in 0..200 {
-                let f = self.at(x);
-                if f == 0.0 {
-                    break;
-                }
-                if (f > 0.0) == rising {
-                    x1 = x;
-                } else {
-                    x0 = x;
-                }
-                let d = self.slope(x);
-                let step = if d != 0.0 { x - f / d } else { f64::NAN };
-                let next = if step > x0 && step < x1 {
-                    step
-                } else {
-                    (x0 * x1).sqrt()
-                };
-                // Converged: the step is at the last bits, or the bracket is.
-                let done =
-                    (next - x).abs() <= 2.0 * f64::EPSILON * x || x1 - x0 <= f64::EPSILON * x1;
-                x = next;
-                if done {
-                    break;
-                }
-            }
-            out.push(x);
+            out.push(Bracket {
+                lo: x0,
+                hi: x1,
+                rising,
+                id,
+            });
         }
     }
+
+    /// The root in `bracket` to the last bits: safeguarded Newton, bisection in log scale when
+    /// a step leaves the bracket.
+    fn polish(&self, bracket: &Bracket) -> f64 {
+        let (mut x0, mut x1, rising) = (bracket.lo, bracket.hi, bracket.rising);
+        let mut x = 0.5 * (x0 + x1);
+        if x0 == x1 {
+            return x0;
+        }
+        for _ in 0..200 {
+            let f = self.at(x);
+            if f == 0.0 {
+                break;
+            }
+            if (f > 0.0) == rising {
+                x1 = x;
+            } else {
+                x0 = x;
+            }
+            let d = self.slope(x);
+            let step = if d != 0.0 { x - f / d } else { f64::NAN };
+            let next = if step > x0 && step < x1 {
+                step
+            } else {
+                (x0 * x1).sqrt()
+            };
+            // Converged: the step is at the last bits, or the bracket is.
+            let done = (next - x).abs() <= 2.0 * f64::EPSILON * x || x1 - x0 <= f64::EPSILON * x1;
+            x = next;
+            if done {
+                break;
+            }
+        }
+        x
+    }
+}
+
+/// A bracket of one cubic's root: the cubic (`id`) changes sign in `[lo, hi]`, from negative to
+/// positive when `rising`.
+#[derive(Debug, Clone, Copy)]
+struct Bracket {
+    lo: f64,
+    hi: f64,
+    rising: bool,
+    id: usize,
 }
 
 /// The critical friction of `grasp` (see the module's doc). The grasp's own coefficients are
@@ -216,13 +237,10 @@ pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
     }
     let m = a.len();
     let det = |x: &Wrench, y: &Wrench, z: &Wrench| x.cross(y).dot(z);
-    // The cubic of every sorted triple j < k < l, in that order; `first[j * m + k]` is where
-    // the triples of the pair (j, k) start.
+    // The cubic of every sorted triple j < k < l, in that order.
     let mut cubics = Vec::with_capacity(m * (m - 1) * (m - 2) / 6);
-    let mut first = vec![0usize; m * m];
     for j in 0..m {
         for k in j + 1..m {
-            first[j * m + k] = cubics.len().wrapping_sub(k + 1);
             for l in k + 1..m {
                 let (aj, ak, al, bj, bk, bl) = (&a[j], &a[k], &a[l], &b[j], &b[k], &b[l]);
                 cubics.push(Cubic([
@@ -234,88 +252,112 @@ pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
             }
         }
     }
-    // Index of the sorted triple (j, k, l): first[j m + k] + l (wrapping: `first` holds the
-    // start less k + 1).
-    let index = |j: usize, k: usize, l: usize| first[j * m + k].wrapping_add(l);
-    let values = std::cell::RefCell::new(vec![0.0; cubics.len()]);
+    // Every ordered determinant at mu, `table[(j m + k) m + l]` (zero for a repeated index).
+    let table = std::cell::RefCell::new(vec![0.0; m * m * m]);
     let inv = std::cell::RefCell::new(vec![0.0; m]);
     // The verdict at mu from the cubics' signs (unit wrenches), as the sweeps decide from their
     // affine determinants; the exact test on the grasp when a value is near zero.
     let closes = |mu: f64| {
         let mut inv = inv.borrow_mut();
-        let mut values = values.borrow_mut();
+        let mut table = table.borrow_mut();
         for j in 0..m {
             inv[j] = 1.0 / (a[j] + b[j] * mu).norm();
         }
         let mut smallest = f64::INFINITY;
         let mut at = 0;
+        let idx = |p: usize, q: usize, r: usize| (p * m + q) * m + r;
         for j in 0..m {
             for k in j + 1..m {
                 for l in k + 1..m {
                     let d = cubics[at].at(mu) * inv[j] * inv[k] * inv[l];
                     smallest = smallest.min(d.abs());
-                    values[at] = d;
                     at += 1;
+                    for (p, q, r, v) in [
+                        (j, k, l, d),
+                        (k, l, j, d),
+                        (l, j, k, d),
+                        (k, j, l, -d),
+                        (j, l, k, -d),
+                        (l, k, j, -d),
+                    ] {
+                        table[idx(p, q, r)] = v;
+                    }
                 }
             }
         }
-        let signed = |j: usize, k: usize, l: usize| {
-            let (mut x, mut sign) = ([j, k, l], 1.0);
-            // Sort the three indices, counting swaps; a repeated index is a zero.
-            for (p, q) in [(0, 1), (1, 2), (0, 1)] {
-                if x[p] > x[q] {
-                    x.swap(p, q);
-                    sign = -sign;
-                }
-            }
-            if x[0] == x[1] || x[1] == x[2] {
-                0.0
-            } else {
-                sign * values[index(x[0], x[1], x[2])]
-            }
-        };
         if smallest > FAST_MARGIN {
-            if let Some(v) = hull::decide_with(m, signed, HULL_TOL) {
+            let t = &*table;
+            if let Some(v) = hull::decide_with(m, |j, k, l| t[idx(j, k, l)], HULL_TOL) {
                 if v != Verdict::Boundary {
                     return v == Verdict::Closure;
                 }
             }
         }
-        drop(values);
+        drop(table);
         exact(mu)
     };
-    let mut roots = Vec::new();
-    for c in &cubics {
-        c.roots(MU_MIN, MU_MAX, &mut roots);
+    // Every root's bracket, then clusters of overlapping brackets: between two clusters (in a
+    // gap) no cubic changes sign, so the verdict is constant there and known from one test.
+    let mut brackets = Vec::new();
+    for (id, c) in cubics.iter().enumerate() {
+        c.brackets(MU_MIN, MU_MAX, id, &mut brackets);
     }
-    roots.sort_by(f64::total_cmp);
-    roots.dedup();
-    // Intervals (MU_MIN, r_0), (r_0, r_1), ..., (r_last, MU_MAX): the first with closure.
-    let bound = |i: usize| {
-        if i == 0 {
-            MU_MIN
-        } else {
-            roots[i - 1]
+    brackets.sort_by(|x, y| x.lo.total_cmp(&y.lo));
+    let mut clusters: Vec<(f64, f64, usize, usize)> = Vec::new();
+    for (i, b) in brackets.iter().enumerate() {
+        match clusters.last_mut() {
+            Some(last) if b.lo <= last.1 => {
+                last.1 = last.1.max(b.hi);
+                last.3 = i + 1;
+            }
+            _ => clusters.push((b.lo, b.hi, i, i + 1)),
         }
+    }
+    // Gap g runs from the end of cluster g - 1 (MU_MIN for g = 0) to the start of cluster g
+    // (MU_MAX for the last); an empty gap cannot be tested.
+    let gap = |g: usize| {
+        let lo = if g == 0 { MU_MIN } else { clusters[g - 1].1 };
+        let hi = clusters.get(g).map_or(MU_MAX, |c| c.0);
+        (hi > lo).then(|| (lo * hi).sqrt())
     };
-    let upper = |i: usize| roots.get(i).copied().unwrap_or(MU_MAX);
-    // The last interval decides whether any mu has closure (its middle, not MU_MAX itself, where
-    // the cones are so wide that every determinant is a rounding of huge terms).
-    let last = roots.len();
-    if !closes((bound(last) * upper(last)).sqrt()) {
+    let Some(last_gap) = gap(clusters.len()) else {
+        return CriticalMu::Never;
+    };
+    if !closes(last_gap) {
         return CriticalMu::Never;
     }
-    let (mut lo, mut hi) = (0usize, last);
+    // The first gap with closure; the verdict changes inside the cluster before it.
+    let (mut lo, mut hi) = (0usize, clusters.len());
     while lo < hi {
         let mid = (lo + hi) / 2;
-        if closes((bound(mid) * upper(mid)).sqrt()) {
-            hi = mid;
-        } else {
-            lo = mid + 1;
+        match gap(mid) {
+            Some(x) if closes(x) => hi = mid,
+            Some(_) => lo = mid + 1,
+            // An empty gap: judge it by the cluster's right end instead, as the next gap.
+            None => lo = mid + 1,
         }
     }
     if lo == 0 {
         return CriticalMu::Zero;
     }
-    CriticalMu::At(bound(lo))
+    // Within the cluster: its roots to the last bits, sorted; the first interval between them
+    // (the one after the gap before is without closure) that has closure starts at mu*.
+    let (_, _, from, to) = clusters[lo - 1];
+    let mut roots: Vec<f64> = brackets[from..to]
+        .iter()
+        .map(|b| cubics[b.id].polish(b))
+        .collect();
+    roots.sort_by(f64::total_cmp);
+    roots.dedup();
+    // (The last root needs no test: after it comes the gap with closure.)
+    let (mut a, mut z) = (0usize, roots.len() - 1);
+    while a < z {
+        let mid = (a + z) / 2;
+        if closes((roots[mid] * roots[mid + 1]).sqrt()) {
+            z = mid;
+        } else {
+            a = mid + 1;
+        }
+    }
+    CriticalMu::At(roots[a])
 }
