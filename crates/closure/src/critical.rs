@@ -320,6 +320,16 @@ pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
         let hi = clusters.get(g).map_or(MU_MAX, |c| c.0);
         (hi > lo).then(|| (lo * hi).sqrt())
     };
+    // The common case in one pass: the signs of every cubic at the start, then each root in
+    // order flips its cubic's sign; closure holds exactly when every pair of wrenches has a
+    // determinant of each sign (the hull test's condition), so the first root after which every
+    // pair does is mu*. Confirmed by two verdicts either side of it; anything the signs alone
+    // cannot tell (an identically zero cubic, a sign exactly zero) goes to the search below.
+    if let Some((prev, mu, next)) = sweep(&cubics, &brackets, &clusters, m) {
+        if !closes((prev * mu).sqrt()) && closes((mu * next).sqrt()) {
+            return CriticalMu::At(mu);
+        }
+    }
     let Some(last_gap) = gap(clusters.len()) else {
         return CriticalMu::Never;
     };
@@ -360,4 +370,116 @@ pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
         }
     }
     CriticalMu::At(roots[a])
+}
+
+/// The sign sweep of [`critical_mu`]'s fast path: `(before, mu*, after)` when the signs decide
+/// it, `before` and `after` the roots (or the bounds of their clusters, or of the range) on
+/// either side, else `None`.
+fn sweep(
+    cubics: &[Cubic],
+    brackets: &[Bracket],
+    clusters: &[(f64, f64, usize, usize)],
+    m: usize,
+) -> Option<(f64, f64, f64)> {
+    if cubics.iter().any(|c| c.0.iter().all(|&x| x == 0.0)) {
+        return None;
+    }
+    // The signs just above MU_MIN: at the middle of the first gap, or MU_MIN itself.
+    let start = match clusters.first() {
+        Some(c) if c.0 > MU_MIN => (MU_MIN * c.0).sqrt(),
+        Some(_) => MU_MIN,
+        None => return None,
+    };
+    let mut sign: Vec<i8> = Vec::with_capacity(cubics.len());
+    for c in cubics {
+        let v = c.at(start);
+        if v == 0.0 {
+            return None;
+        }
+        sign.push(if v > 0.0 { 1 } else { -1 });
+    }
+    // Pair counts: a sorted triple (a, b, c) counts for (a, b) with its sign, for (a, c)
+    // against it, for (b, c) with it.
+    let mut triples = Vec::with_capacity(cubics.len());
+    for a in 0..m {
+        for b in a + 1..m {
+            for c in b + 1..m {
+                triples.push([(a * m + b, 1i8), (a * m + c, -1), (b * m + c, 1)]);
+            }
+        }
+    }
+    let (mut pos, mut neg) = (vec![0u16; m * m], vec![0u16; m * m]);
+    for (t, pairs) in triples.iter().enumerate() {
+        for &(p, d) in pairs {
+            if sign[t] * d > 0 {
+                pos[p] += 1;
+            } else {
+                neg[p] += 1;
+            }
+        }
+    }
+    let ok = |pos: &[u16], neg: &[u16], p: usize| pos[p] > 0 && neg[p] > 0;
+    let mut bad = 0;
+    for a in 0..m {
+        for b in a + 1..m {
+            bad += usize::from(!ok(&pos, &neg, a * m + b));
+        }
+    }
+    if bad == 0 {
+        // Closure from the start: the search says zero.
+        return None;
+    }
+    for (ci, &(_, _, from, to)) in clusters.iter().enumerate() {
+        // The cluster's roots in order (one root needs no polishing to be ordered).
+        let mut order: Vec<(f64, usize)> = if to - from == 1 {
+            vec![(brackets[from].lo, from)]
+        } else {
+            brackets[from..to]
+                .iter()
+                .enumerate()
+                .map(|(i, b)| (cubics[b.id].polish(b), from + i))
+                .collect()
+        };
+        order.sort_by(|x, y| x.0.total_cmp(&y.0));
+        for (oi, &(_, bi)) in order.iter().enumerate() {
+            let t = brackets[bi].id;
+            for &(p, d) in &triples[t] {
+                let was = ok(&pos, &neg, p);
+                if sign[t] * d > 0 {
+                    pos[p] -= 1;
+                    neg[p] += 1;
+                } else {
+                    neg[p] -= 1;
+                    pos[p] += 1;
+                }
+                let now = ok(&pos, &neg, p);
+                if was && !now {
+                    bad += 1;
+                } else if !was && now {
+                    bad -= 1;
+                }
+            }
+            sign[t] = -sign[t];
+            if bad == 0 {
+                let mu = if to - from == 1 {
+                    cubics[t].polish(&brackets[bi])
+                } else {
+                    order[oi].0
+                };
+                let before = if oi > 0 {
+                    order[oi - 1].0
+                } else if ci > 0 {
+                    clusters[ci - 1].1
+                } else {
+                    MU_MIN
+                };
+                let after = match order.get(oi + 1) {
+                    Some(o) => o.0,
+                    None => clusters.get(ci + 1).map_or(MU_MAX, |c| c.0),
+                };
+                return (before < mu && mu < after).then_some((before, mu, after));
+            }
+        }
+    }
+    None
 }
