@@ -24,13 +24,7 @@ fn reference_polygon(file: &str) -> Polygon {
 fn reference_grasps(file: &str) -> Vec<Grasp> {
     let path = format!("{}/tests/data/{file}", env!("CARGO_MANIFEST_DIR"));
     let d: Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
-    let v: Vec<[f64; 2]> = d["polygon"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|p| [p[0].as_f64().unwrap(), p[1].as_f64().unwrap()])
-        .collect();
-    let polygon = Polygon::from_coords(&v).unwrap();
+    let polygon = reference_polygon(file);
     d["grasps"]
         .as_array()
         .unwrap()
