@@ -593,3 +593,21 @@ fn check_reports_the_task_scale() {
         "--task-wrench 1,2: expected FX,FY,MZ",
     );
 }
+
+#[test]
+fn a_closed_output_stops_sampling() {
+    // Ten million placements (about a minute of work) into `head -2`: the run ends as soon as
+    // the pipe closes, well inside a liveness bound of a minute (with pipefail, a run killed by
+    // the bound fails the pipeline).
+    let script = format!(
+        "set -o pipefail; timeout 60 {} sample {} --mu 0.5 -n 10000000 --scenes | head -2",
+        env!("CARGO_BIN_EXE_polygrasp"),
+        asset("objects/hexagon.json")
+    );
+    let out = std::process::Command::new("bash")
+        .args(["-c", &script])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{:?}", out.status);
+    assert_eq!(String::from_utf8(out.stdout).unwrap().lines().count(), 2);
+}

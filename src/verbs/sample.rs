@@ -3,7 +3,7 @@
 use super::{hand_words, load_object, problem, HandArgs, ObjectArgs};
 use crate::{fail, write_svg, Fail};
 use clap::Args;
-use polygrasp::synthesis::sample::{sample, Sample, SampleOptions, Shortfall};
+use polygrasp::synthesis::sample::{sample_while, Sample, SampleOptions, Shortfall};
 use polygrasp::synthesis::sample::{FLOOR_ACCEPTANCE, FLOOR_TRIES};
 use std::io::{self, IsTerminal, Write};
 use std::path::PathBuf;
@@ -72,10 +72,11 @@ pub fn run(a: SampleArgs) -> Result<ExitCode, Fail> {
 
     let stdout = io::stdout();
     let mut out = io::BufWriter::with_capacity(1 << 16, stdout.lock());
-    let mut broken = false;
-    let mut write = |out: &mut io::BufWriter<io::StdoutLock>, text: &str| {
-        if !broken && out.write_all(text.as_bytes()).is_err() {
-            broken = true;
+    // A closed output (`| head`) stops the run: no more tries are made.
+    let broken = std::cell::Cell::new(false);
+    let write = |out: &mut io::BufWriter<io::StdoutLock>, text: &str| {
+        if !broken.get() && out.write_all(text.as_bytes()).is_err() {
+            broken.set(true);
         }
     };
     let words = hand_words(&problem);
@@ -121,7 +122,7 @@ pub fn run(a: SampleArgs) -> Result<ExitCode, Fail> {
         .iter()
         .map(|p| [p.x, p.y])
         .collect();
-    let summary = sample(&problem, &options, |s: &Sample| {
+    let summary = sample_while(&problem, &options, |s: &Sample| {
         index += 1;
         let line = if a.json {
             let mut l = if index == 1 { "\n    " } else { ",\n    " }.to_string();
@@ -157,6 +158,7 @@ pub fn run(a: SampleArgs) -> Result<ExitCode, Fail> {
                 b.set_position(index as u64);
             }
         }
+        !broken.get()
     });
     if let Some(b) = bar {
         b.finish_and_clear();
@@ -210,6 +212,7 @@ pub fn run(a: SampleArgs) -> Result<ExitCode, Fail> {
                 Shortfall::Thin => format!(
                     "the feasible set is too thin to sample: {got} accepted of {tried} tried, below the floor of {FLOOR_ACCEPTANCE:e} after {FLOOR_TRIES} tries"
                 ),
+                Shortfall::Stopped => return Ok(ExitCode::SUCCESS),
                 Shortfall::Budget => format!(
                     "--max-tries {}: the tries ran out with {got} of {} placements ({tried} tried)",
                     a.max_tries, a.count
@@ -251,18 +254,23 @@ fn scene_line(
     center: Option<polygrasp::geometry::Point>,
     s: &Sample,
 ) -> String {
-    let mut doc = serde_json::json!({
-        "id": index,
-        "name": name,
-        "vertices": vertices,
-    });
-    if let Some(c) = center {
-        doc["center"] = serde_json::json!([c.x, c.y]);
+    #[derive(serde::Serialize)]
+    struct Line<'a> {
+        id: usize,
+        name: &'a str,
+        vertices: &'a [[f64; 2]],
+        #[serde(skip_serializing_if = "Option::is_none")]
+        center: Option<[f64; 2]>,
+        contacts: polygrasp::synthesis::ContactsJson<'a>,
     }
-    doc["contacts"] = serde_json::to_value(s)
-        .map(|v| v["contacts"].clone())
-        .unwrap_or_default();
-    let mut line = doc.to_string();
+    let doc = Line {
+        id: index,
+        name,
+        vertices,
+        center: center.map(|c| [c.x, c.y]),
+        contacts: polygrasp::synthesis::ContactsJson(&s.contacts),
+    };
+    let mut line = serde_json::to_string(&doc).unwrap_or_default();
     line.push('\n');
     line
 }

@@ -46,12 +46,12 @@ pub use hand::Hand;
 pub use polygrasp_region::reach::{self, Reach, Reachability};
 pub use polygrasp_region::set;
 pub use problem::Problem;
-pub use sample::{sample, Sample, SampleOptions, SampleSummary, Sampler, Shortfall};
+pub use sample::{sample, sample_while, Sample, SampleOptions, SampleSummary, Sampler, Shortfall};
 
 /// Contacts as the scene JSON writes them: `{"edge", "s", "model", "mu"}` (no `mu` for a
-/// frictionless one, as a scene requires).
+/// frictionless one, as a scene requires), for serializing.
 #[cfg(feature = "serde")]
-pub(crate) struct ContactsJson<'a>(pub &'a [polygrasp_closure::Contact]);
+pub struct ContactsJson<'a>(pub &'a [polygrasp_closure::Contact]);
 
 #[cfg(feature = "serde")]
 impl serde::Serialize for ContactsJson<'_> {

@@ -115,6 +115,8 @@ pub enum Shortfall {
     Thin,
     /// `max_tries` tries were made.
     Budget,
+    /// The sink asked to stop.
+    Stopped,
 }
 
 /// What a run did.
@@ -154,6 +156,19 @@ pub fn sample(
     options: &SampleOptions,
     mut sink: impl FnMut(&Sample),
 ) -> SampleSummary {
+    sample_while(problem, options, |s| {
+        sink(s);
+        true
+    })
+}
+
+/// [`sample`], with a sink that may stop the run (a closed output pipe): when it returns
+/// `false`, no more tries are made and the summary's shortfall is [`Shortfall::Stopped`].
+pub fn sample_while(
+    problem: &Problem,
+    options: &SampleOptions,
+    mut sink: impl FnMut(&Sample) -> bool,
+) -> SampleSummary {
     let mut summary = SampleSummary {
         tried: 0,
         accepted: 0,
@@ -180,7 +195,10 @@ pub fn sample(
             for (s, tries) in chunk.samples {
                 summary.tried += tries;
                 summary.accepted += 1;
-                sink(&s);
+                if !sink(&s) {
+                    summary.shortfall = Some(Shortfall::Stopped);
+                    break 'rounds;
+                }
                 if summary.accepted == wanted {
                     break 'rounds;
                 }
