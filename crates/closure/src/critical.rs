@@ -91,6 +91,21 @@ impl Cubic {
     /// log scale to less than a factor of two (Newton from far off crawls), tagged with `id`.
     fn brackets(&self, lo: f64, hi: f64, id: usize, out: &mut Vec<Bracket>) {
         let c = &self.0;
+        if c[0] == 0.0 && c[3] == 0.0 && c[2] != 0.0 {
+            // The triples holding both cone edges of one contact: det(n + mu t, n - mu t, w) =
+            // -2 mu det(n, t, w), exactly zero at mu = 0 and in mu^3 (two equal columns), so
+            // mu (c1 + c2 mu): one root, in closed form.
+            let r = -c[1] / c[2];
+            if r > lo && r < hi {
+                out.push(Bracket {
+                    lo: r,
+                    hi: r,
+                    rising: c[2] > 0.0,
+                    id,
+                });
+            }
+            return;
+        }
         // The derivative's roots split the range into monotone pieces.
         let mut cuts = [lo, hi, hi, hi];
         let mut count = 1;
