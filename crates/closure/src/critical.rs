@@ -444,18 +444,22 @@ fn sweep(
         // Closure from the start: the search says zero.
         return None;
     }
+    let mut order: Vec<(f64, usize)> = Vec::with_capacity(8);
     for (ci, &(_, _, from, to)) in clusters.iter().enumerate() {
         // The cluster's roots in order (one root needs no polishing to be ordered).
-        let mut order: Vec<(f64, usize)> = if to - from == 1 {
-            vec![(brackets[from].lo, from)]
+        // (One buffer for every cluster: a lone root needs no polishing to be ordered.)
+        order.clear();
+        if to - from == 1 {
+            order.push((brackets[from].lo, from));
         } else {
-            brackets[from..to]
-                .iter()
-                .enumerate()
-                .map(|(i, b)| (cubics[b.id].polish(b), from + i))
-                .collect()
-        };
-        order.sort_by(|x, y| x.0.total_cmp(&y.0));
+            order.extend(
+                brackets[from..to]
+                    .iter()
+                    .enumerate()
+                    .map(|(i, b)| (cubics[b.id].polish(b), from + i)),
+            );
+            order.sort_by(|x, y| x.0.total_cmp(&y.0));
+        }
         for (oi, &(_, bi)) in order.iter().enumerate() {
             let t = brackets[bi].id;
             for &(p, d) in &triples[t] {
