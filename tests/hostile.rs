@@ -8,7 +8,7 @@ use serde_json::Value;
 use std::io::{BufRead, Write};
 use std::process::{Command, Stdio};
 use std::time::Duration;
-use util::{assert_bad_input, polygrasp, polygrasp_stdin, root, scene_file};
+use util::{assert_bad_input, polygrasp, polygrasp_stdin, ring_vertices, root, scene_file};
 
 const BIN: &str = env!("CARGO_BIN_EXE_polygrasp");
 const TRI: &str = r#""vertices": [[0,0],[4,0],[0,3]], "mu": 0.5"#;
@@ -221,15 +221,9 @@ fn work_too_large_is_refused_with_the_estimate() {
         &polygrasp(&["map", &tri, "--atlas", "--resolution", "100000", "--mu", "0.5"]),
         "--atlas: 1 edge triples of 100000 x 100000 cells are 10000000000 exact sweeps, more than 20000000: lower --resolution, or map one triple with --edges",
     );
-    let ring: Vec<String> = (0..2000)
-        .map(|i| {
-            let a = i as f64 * std::f64::consts::TAU / 2000.0;
-            format!("[{}, {}]", a.cos(), a.sin())
-        })
-        .collect();
     let f = scene_file(
         "hostile-2000.json",
-        &format!("{{\"vertices\": [{}], \"mu\": 0.5}}", ring.join(",")),
+        &format!("{{\"vertices\": {}, \"mu\": 0.5}}", ring_vertices(2000)),
     );
     assert_bad_input(
         &polygrasp(&["map", &f, "--atlas"]),
@@ -241,15 +235,9 @@ fn work_too_large_is_refused_with_the_estimate() {
 /// Item 9: A plan on a 1,000-gon ends within its budget of work, saying so.
 #[test]
 fn a_plan_on_a_thousand_gon_stops_at_its_budget() {
-    let ring: Vec<String> = (0..1000)
-        .map(|i| {
-            let a = i as f64 * std::f64::consts::TAU / 1000.0;
-            format!("[{}, {}]", a.cos(), a.sin())
-        })
-        .collect();
     let f = scene_file(
         "hostile-1000.json",
-        &format!("{{\"vertices\": [{}], \"mu\": 0.5, \"contacts\": [{{\"edge\": 0, \"s\": 0.5}}, {{\"edge\": 500, \"s\": 0.5}}, {{\"edge\": 250, \"s\": 0.5}}]}}", ring.join(",")),
+        &format!("{{\"vertices\": {}, \"mu\": 0.5, \"contacts\": [{{\"edge\": 0, \"s\": 0.5}}, {{\"edge\": 500, \"s\": 0.5}}, {{\"edge\": 250, \"s\": 0.5}}]}}", ring_vertices(1000)),
     );
     let r = polygrasp(&["plan", &f, "--to", "10:0.5,510:0.5,760:0.5", "--json"]);
     assert_eq!(r.code, 1, "{}", r.stderr);

@@ -4,7 +4,7 @@
 mod util;
 
 use serde_json::Value;
-use util::{assert_bad_input, polygrasp, polygrasp_stdin, root, scene_file};
+use util::{assert_bad_input, polygrasp, polygrasp_stdin, ring_vertices, root, scene_file};
 
 fn asset(rel: &str) -> String {
     root(&format!("assets/{rel}"))
@@ -310,15 +310,9 @@ fn every_bad_synthesis_flag_is_one_line_and_exit_two() {
         assert_bad_input(&polygrasp(&args), needle);
     }
     // Work too large is refused before it starts, with the estimate and the flag that bounds it.
-    let ring: Vec<String> = (0..200)
-        .map(|i| {
-            let a = i as f64 * std::f64::consts::TAU / 200.0;
-            format!("[{}, {}]", a.cos(), a.sin())
-        })
-        .collect();
     let big = scene_file(
         "ring-200.json",
-        &format!("{{\"vertices\": [{}], \"mu\": 0.5}}", ring.join(",")),
+        &format!("{{\"vertices\": {}, \"mu\": 0.5}}", ring_vertices(200)),
     );
     assert_bad_input(
         &polygrasp(&["regions", &big]),

@@ -81,3 +81,15 @@ pub fn assert_bad_input(run: &Run, needle: &str) {
     assert!(!run.stderr.contains("panicked"), "{}", run.stderr);
     assert!(run.stdout.is_empty(), "{}", run.stdout);
 }
+
+/// The vertices of the regular `n`-gon inscribed in the unit circle as a JSON array, for scene
+/// files of many edges.
+pub fn ring_vertices(n: usize) -> String {
+    let v: Vec<String> = (0..n)
+        .map(|i| {
+            let a = i as f64 * std::f64::consts::TAU / n as f64;
+            format!("[{}, {}]", a.cos(), a.sin())
+        })
+        .collect();
+    format!("[{}]", v.join(","))
+}

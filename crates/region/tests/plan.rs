@@ -4,7 +4,7 @@
 
 #[path = "../../closure/tests/support/mod.rs"]
 mod support;
-use support::regular;
+use support::{regular, square};
 
 use polygrasp_closure::geometry::{Point, Polygon};
 use polygrasp_closure::hull::{verdict, HULL_TOL};
@@ -13,10 +13,6 @@ use polygrasp_region::plan::{plan, MoveKind, NoPlan, Plan, Problem, Stop, DEFAUL
 
 /// Points per unit of edge parameter at which a slide is re-checked.
 const DENSITY: f64 = 4000.0;
-
-fn square() -> Polygon {
-    Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap()
-}
 
 fn hexagon() -> Polygon {
     regular(6)
@@ -462,18 +458,7 @@ fn never_more_moves_than_a_grid_search() {
     const GRID: usize = 8;
     const MAX_MOVES: usize = 5;
     const PROBLEMS: usize = 40;
-    let objects = [
-        square(),
-        Polygon::from_coords(&[
-            [0.0, 0.0],
-            [2.0, 0.0],
-            [2.0, 1.0],
-            [1.0, 1.0],
-            [1.0, 2.0],
-            [0.0, 2.0],
-        ])
-        .unwrap(),
-    ];
+    let objects = [square(), support::l_shape()];
     let mut seed = 0x9e37_79b9_7f4a_7c15u64;
     let mut next = move || {
         seed ^= seed << 13;
