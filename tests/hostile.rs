@@ -19,6 +19,16 @@ fn asset(rel: &str) -> String {
         .into_owned()
 }
 
+/// `polygrasp batch` with its standard input and output piped to the test.
+fn batch_child() -> std::process::Child {
+    Command::new(BIN)
+        .arg("batch")
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap()
+}
+
 fn parse(text: &str) -> Result<Scene, String> {
     Scene::from_json(text, &SceneOverrides::default()).map_err(|f| f.error.to_string())
 }
@@ -301,12 +311,7 @@ fn sizes_and_threads_are_bounded() {
 fn a_signal_ends_a_batch_between_whole_lines() {
     let scene = format!("{{{TRI}, \"contacts\": [{{\"edge\": 0, \"s\": 0.5}}, {{\"edge\": 1, \"s\": 0.5}}, {{\"edge\": 2, \"s\": 0.5}}]}}\n");
     for (signal, code) in [("TERM", 143), ("INT", 130)] {
-        let mut child = Command::new(BIN)
-            .arg("batch")
-            .stdin(Stdio::piped())
-            .stdout(Stdio::piped())
-            .spawn()
-            .unwrap();
+        let mut child = batch_child();
         let mut stdin = child.stdin.take().unwrap();
         let chunk = scene.repeat(2000);
         let feeder = std::thread::spawn(move || {
@@ -344,12 +349,7 @@ fn a_signal_ends_a_batch_between_whole_lines() {
 /// Item 13: A script that writes one scene and waits gets its answer at once, not when input ends.
 #[test]
 fn batch_answers_a_line_while_its_input_stays_open() {
-    let mut child = Command::new(BIN)
-        .arg("batch")
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .spawn()
-        .unwrap();
+    let mut child = batch_child();
     let mut stdin = child.stdin.take().unwrap();
     let (tx, rx) = std::sync::mpsc::channel();
     let stdout = child.stdout.take().unwrap();

@@ -171,14 +171,7 @@ fn the_bounds_hold_at_random_points_of_random_boxes() {
 
 #[test]
 fn best_is_invariant_under_rigid_motion_scaling_and_reversal() {
-    let coords = [
-        [0.0, 0.0],
-        [2.0, 0.0],
-        [2.0, 1.0],
-        [1.0, 1.0],
-        [1.0, 2.0],
-        [0.0, 2.0],
-    ];
+    let coords = support::L_COORDS;
     let hand = Hand::parse("FNF", Some(0.5)).unwrap();
     let base = best(
         &Problem::new(poly(&coords), None, hand.clone()),

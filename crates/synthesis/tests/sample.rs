@@ -243,14 +243,7 @@ fn the_same_seed_gives_the_same_samples_on_one_thread_and_on_two() {
 
 #[test]
 fn a_rigid_motion_and_a_scaling_give_the_same_samples_from_the_same_seed() {
-    let coords = [
-        [0.0, 0.0],
-        [2.0, 0.0],
-        [2.0, 1.0],
-        [1.0, 1.0],
-        [1.0, 2.0],
-        [0.0, 2.0],
-    ];
+    let coords = support::L_COORDS;
     let (c, s, k) = (0.7f64.cos(), 0.7f64.sin(), 2.5);
     let moved: Vec<[f64; 2]> = coords
         .iter()

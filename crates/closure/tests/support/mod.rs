@@ -68,18 +68,20 @@ pub fn square() -> Polygon {
     Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap()
 }
 
+/// The vertices of [`l_shape`], for tests that move them.
+pub const L_COORDS: [[f64; 2]; 6] = [
+    [0.0, 0.0],
+    [2.0, 0.0],
+    [2.0, 1.0],
+    [1.0, 1.0],
+    [1.0, 2.0],
+    [0.0, 2.0],
+];
+
 /// The L-shape of `assets/objects/l-shape.json`: a 2 x 2 square less its top-right quarter; its
 /// reflex corner is `(1, 1)`, between edge 2 (from `(2, 1)`) and edge 3 (to `(1, 2)`).
 pub fn l_shape() -> Polygon {
-    Polygon::from_coords(&[
-        [0.0, 0.0],
-        [2.0, 0.0],
-        [2.0, 1.0],
-        [1.0, 1.0],
-        [1.0, 2.0],
-        [0.0, 2.0],
-    ])
-    .unwrap()
+    Polygon::from_coords(&L_COORDS).unwrap()
 }
 
 /// A star of `points` points of radius 1 and `inner` between them, vertex 0 at `(1, 0)`.
