@@ -13,13 +13,15 @@
 //!   grasp with a certified bound, fingers with a size.
 //!
 //! [`scene`] reads the scene JSON of the command line and the batch format, [`report`] makes
-//! the records the command line prints, and [`batch`] streams NDJSON scenes through the check.
+//! the records the command line prints, [`batch`] streams NDJSON scenes through the check, and
+//! [`arrays`] checks grasps given as arrays on every core.
 
 pub use polygrasp_closure as closure;
 pub use polygrasp_geometry as geometry;
 pub use polygrasp_region as region;
 pub use polygrasp_synthesis as synthesis;
 
+pub mod arrays;
 pub mod batch;
 pub mod report;
 pub mod scene;

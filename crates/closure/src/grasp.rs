@@ -128,20 +128,6 @@ enum Placed {
     Heap(Vec<PlacedContact>),
 }
 
-impl Placed {
-    fn new(all: Vec<PlacedContact>) -> Placed {
-        if all.len() > INLINE_CONTACTS {
-            return Placed::Heap(all);
-        }
-        let mut items = [PlacedContact::UNSET; INLINE_CONTACTS];
-        items[..all.len()].copy_from_slice(&all);
-        Placed::Inline {
-            len: all.len(),
-            items,
-        }
-    }
-}
-
 impl std::ops::Deref for Placed {
     type Target = [PlacedContact];
     #[inline]
@@ -204,15 +190,41 @@ impl Grasp {
             return Err(ClosureError::NonFiniteCenter);
         }
         let rho = polygon.max_radius(&center);
-        let placed = contacts
-            .iter()
-            .enumerate()
-            .map(|(index, c)| place(polygon, &center, index, c))
-            .collect::<Result<Vec<_>, _>>()?;
+        Grasp::in_frame(polygon, center, rho, contacts)
+    }
+
+    /// [`Grasp::new`] with the center and `rho` already known (as [`Part`](crate::part::Part)
+    /// keeps them for many grasps of one polygon): `rho` must be `polygon.max_radius(&center)`
+    /// and `center` finite. Up to four contacts are placed straight into the grasp, with no
+    /// allocation.
+    pub(crate) fn in_frame(
+        polygon: &Polygon,
+        center: Point,
+        rho: f64,
+        contacts: &[Contact],
+    ) -> Result<Grasp, ClosureError> {
+        let placed = if contacts.len() > INLINE_CONTACTS {
+            Placed::Heap(
+                contacts
+                    .iter()
+                    .enumerate()
+                    .map(|(index, c)| place(polygon, &center, index, c))
+                    .collect::<Result<Vec<_>, _>>()?,
+            )
+        } else {
+            let mut items = [PlacedContact::UNSET; INLINE_CONTACTS];
+            for (index, (slot, c)) in items.iter_mut().zip(contacts).enumerate() {
+                *slot = place(polygon, &center, index, c)?;
+            }
+            Placed::Inline {
+                len: contacts.len(),
+                items,
+            }
+        };
         Ok(Grasp {
             center,
             rho,
-            contacts: Placed::new(placed),
+            contacts: placed,
             demand: None,
         })
     }
@@ -319,15 +331,12 @@ impl Grasp {
         let inv = pow2::reciprocal(scale);
         let mut n = 0;
         for c in self.contacts.iter() {
-            let r = c.point - origin;
             let (mu, k) = match c.model {
                 ContactModel::Frictional { mu } => (mu, 2),
                 ContactModel::Frictionless => (0.0, 1),
             };
             let slots = out.get_mut(n..n + 2)?;
-            let (a, b) = (c.normal + c.tangent * mu, c.normal - c.tangent * mu);
-            slots[0] = Wrench::new(a.x, a.y, cross(&r, &a) * inv);
-            slots[1] = Wrench::new(b.x, b.y, cross(&r, &b) * inv);
+            cone_wrenches(c.point, c.normal, c.tangent, mu, origin, inv, slots);
             n += k;
         }
         if let Some(w) = self.demand_about(origin, scale) {
@@ -398,29 +407,61 @@ impl Grasp {
     /// distance's), and dividing by it is exact.
     #[inline]
     pub(crate) fn fast_frame(&self) -> (Point, f64) {
-        let contacts = &*self.contacts;
-        let Some(first) = contacts.first() else {
-            return (self.center, self.rho);
-        };
-        let (mut lo, mut hi) = (first.point, first.point);
-        for c in &contacts[1..] {
-            lo = lo.inf(&c.point);
-            hi = hi.sup(&c.point);
-        }
-        let origin = Point::from((lo.coords + hi.coords) * 0.5);
-        // A plain comparison: it skips a NaN as `f64::max` does, in one instruction, not three.
-        let mut far = 0.0;
-        for c in contacts {
-            let d = (c.point - origin).norm_squared();
-            if d > far {
-                far = d;
-            }
-        }
-        match pow2::above_sqrt(far) {
-            Some(scale) => (origin, scale),
-            None => (self.center, self.rho),
+        fast_frame_of(
+            self.contacts.iter().map(|c| c.point),
+            (self.center, self.rho),
+        )
+    }
+}
+
+/// The frame of [`Grasp::fast_frame`] for contacts at `points`, `fallback` (the center and
+/// `rho`) when there are none, they coincide, or the scale would leave the normal range.
+#[inline]
+pub(crate) fn fast_frame_of(
+    points: impl Iterator<Item = Point> + Clone,
+    fallback: (Point, f64),
+) -> (Point, f64) {
+    let mut all = points.clone();
+    let Some(first) = all.next() else {
+        return fallback;
+    };
+    let (mut lo, mut hi) = (first, first);
+    for p in all {
+        lo = lo.inf(&p);
+        hi = hi.sup(&p);
+    }
+    let origin = Point::from((lo.coords + hi.coords) * 0.5);
+    // A plain comparison: it skips a NaN as `f64::max` does, in one instruction, not three.
+    let mut far = 0.0;
+    for p in points {
+        let d = (p - origin).norm_squared();
+        if d > far {
+            far = d;
         }
     }
+    match pow2::above_sqrt(far) {
+        Some(scale) => (origin, scale),
+        None => fallback,
+    }
+}
+
+/// The two edges `n + mu t`, `n - mu t` of a contact's friction cone at `point` as wrenches with
+/// moments about `origin` times `inv` (both exactly `n` when `mu` is 0): the hull test's fast
+/// path, written into `slots[0]` and `slots[1]`.
+#[inline]
+pub(crate) fn cone_wrenches(
+    point: Point,
+    normal: Vector,
+    tangent: Vector,
+    mu: f64,
+    origin: &Point,
+    inv: f64,
+    slots: &mut [Wrench],
+) {
+    let r = point - origin;
+    let (a, b) = (normal + tangent * mu, normal - tangent * mu);
+    slots[0] = Wrench::new(a.x, a.y, cross(&r, &a) * inv);
+    slots[1] = Wrench::new(b.x, b.y, cross(&r, &b) * inv);
 }
 
 fn place(

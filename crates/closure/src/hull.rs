@@ -138,7 +138,7 @@ fn decide_full(unit: &[Wrench], tol: f64) -> Verdict {
 /// wrenches ([`spans_from_signs`]). `None` when some determinant is in the band (the full test
 /// decides).
 #[inline]
-fn decide_firm(w: &[Wrench], tol: f64) -> Option<Verdict> {
+pub(crate) fn decide_firm(w: &[Wrench], tol: f64) -> Option<Verdict> {
     if tol < SIGN_FILTER {
         return None;
     }

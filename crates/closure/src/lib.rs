@@ -20,6 +20,8 @@
 //!   grasp matrix and the isotropy index;
 //! - [`task`]: the largest multiple of a task set of wrenches the grasp can apply within its
 //!   force bounds;
+//! - [`part`]: one polygon, many grasps: the center and `rho` found once, grasps given as
+//!   columns of numbers checked with no allocation per grasp;
 //! - [`critical`]: the critical coefficient of friction `mu*`, exactly, as a root of the
 //!   determinants' cubics in `mu`;
 //! - [`check`](mod@check): all of the above for one grasp, as a report.
@@ -35,6 +37,7 @@ pub mod hull;
 pub mod metrics;
 pub mod model;
 pub mod paper;
+pub mod part;
 mod pow2;
 mod signs;
 pub mod task;

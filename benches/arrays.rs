@@ -1,0 +1,129 @@
+//! The array path of the Python package's `check_batch`: one million random three-contact grasps
+//! of the regular pentagon, verdicts only (mixed models, then all frictional with one mu) and
+//! with epsilon, on every core.
+
+// criterion's macros generate undocumented items.
+#![allow(missing_docs)]
+
+use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
+use polygrasp::arrays::check_arrays;
+use polygrasp::closure::part::{Cells, Columns, Part, Wanted};
+use polygrasp::geometry::Polygon;
+use rand_chacha::rand_core::{Rng, SeedableRng};
+
+const ROWS: usize = 1_000_000;
+const K: usize = 3;
+
+/// A uniform number in [0, 1) from 53 random bits.
+fn unit(rng: &mut rand_chacha::ChaCha8Rng) -> f64 {
+    (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+}
+
+/// The reference pentagon and its three-contact grasps as columns, repeated to `rows` rows.
+#[allow(clippy::type_complexity)]
+fn reference_columns(rows: usize) -> (Polygon, (Vec<i64>, Vec<f64>, Vec<bool>, Vec<f64>)) {
+    let path = format!("{}/tests/data/pentagon.json", env!("CARGO_MANIFEST_DIR"));
+    let d: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let vertices: Vec<[f64; 2]> = d["polygon"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| [p[0].as_f64().unwrap(), p[1].as_f64().unwrap()])
+        .collect();
+    let grasps: Vec<&serde_json::Value> = d["grasps"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|g| g["contacts"].as_array().unwrap().len() == K)
+        .collect();
+    let mut out = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    for g in grasps.iter().cycle().take(rows) {
+        for c in g["contacts"].as_array().unwrap() {
+            out.0.push(c["edge"].as_i64().unwrap());
+            out.1.push(c["s"].as_f64().unwrap());
+            let mu = c["mu"].as_f64();
+            out.2.push(c["model"] == "frictional" && mu.is_some());
+            out.3.push(mu.unwrap_or(0.0));
+        }
+    }
+    (Polygon::from_coords(&vertices).unwrap(), out)
+}
+
+fn bench(c: &mut Criterion) {
+    let pentagon: Vec<[f64; 2]> = (0..5)
+        .map(|i| {
+            let a = std::f64::consts::TAU * i as f64 / 5.0;
+            [a.cos(), a.sin()]
+        })
+        .collect();
+    let polygon = Polygon::from_coords(&pentagon).unwrap();
+    let part = Part::new(&polygon, None).unwrap();
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+    let n = ROWS * K;
+    let edges: Vec<i64> = (0..n).map(|_| (rng.next_u64() % 5) as i64).collect();
+    let s: Vec<f64> = (0..n).map(|_| 0.01 + 0.98 * unit(&mut rng)).collect();
+    let frictional: Vec<bool> = (0..n).map(|_| rng.next_u64() % 4 != 0).collect();
+    let mu: Vec<f64> = (0..n).map(|_| 0.1 + unit(&mut rng)).collect();
+    let columns = Columns {
+        contacts: K,
+        edges: &edges,
+        s: &s,
+        frictional: Cells::each(&frictional),
+        mu: Cells::each(&mu),
+    };
+    let mut group = c.benchmark_group("arrays");
+    group.throughput(Throughput::Elements(ROWS as u64));
+    group.sample_size(10);
+    group.bench_function("check_arrays_verdict_1m", |b| {
+        b.iter(|| black_box(check_arrays(&part, black_box(&columns), Wanted::default()).unwrap()))
+    });
+    // The common dataset case: every finger frictional, one mu for all (broadcast, as NumPy
+    // would pass a scalar).
+    let frictional_columns = Columns {
+        frictional: Cells::all(&[true]),
+        mu: Cells::all(&[0.5]),
+        ..columns
+    };
+    group.bench_function("check_arrays_verdict_1m_all_frictional", |b| {
+        b.iter(|| {
+            black_box(
+                check_arrays(&part, black_box(&frictional_columns), Wanted::default()).unwrap(),
+            )
+        })
+    });
+    // The grasps of the README's other figures: the 214 three-contact grasps of the reference
+    // pentagon (`tests/data/pentagon.json`, all models mixed), repeated to a million rows.
+    let (reference, columns_of) = reference_columns(ROWS);
+    let reference_part = Part::new(&reference, None).unwrap();
+    let reference_columns = Columns {
+        contacts: K,
+        edges: &columns_of.0,
+        s: &columns_of.1,
+        frictional: Cells::each(&columns_of.2),
+        mu: Cells::each(&columns_of.3),
+    };
+    group.bench_function("check_arrays_verdict_1m_reference_mix", |b| {
+        b.iter(|| {
+            black_box(
+                check_arrays(
+                    &reference_part,
+                    black_box(&reference_columns),
+                    Wanted::default(),
+                )
+                .unwrap(),
+            )
+        })
+    });
+    let with_epsilon = Wanted {
+        epsilon: true,
+        critical_mu: false,
+    };
+    group.bench_function("check_arrays_epsilon_1m", |b| {
+        b.iter(|| black_box(check_arrays(&part, black_box(&columns), with_epsilon).unwrap()))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
