@@ -14,7 +14,8 @@
 //!
 //! [`scene`] reads the scene JSON of the command line and the batch format, [`report`] makes
 //! the records the command line prints, [`batch`] streams NDJSON scenes through the check, and
-//! [`arrays`] checks grasps given as arrays on every core.
+//! [`arrays`] checks grasps given as arrays on every core. [`verb`] has the verbs as library
+//! calls, scene and options in, the command line's records out.
 
 pub use polygrasp_closure as closure;
 pub use polygrasp_geometry as geometry;
@@ -25,3 +26,4 @@ pub mod arrays;
 pub mod batch;
 pub mod report;
 pub mod scene;
+pub mod verb;

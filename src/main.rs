@@ -6,9 +6,10 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use polygrasp::batch::{self, BatchOptions};
 use polygrasp::closure::ContactModel;
 use polygrasp::closure::{CheckOptions, EpsilonMetric, Verdict};
-use polygrasp::report::{check_scene, slide_record, Method};
+use polygrasp::report::Method;
 use polygrasp::scene::parse_model;
 use polygrasp::scene::{ContactSpec, Scene, SceneOverrides};
+use polygrasp::verb::check::{check, CheckRequest};
 use std::io::{self, IsTerminal, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -426,34 +427,7 @@ fn emit(text: &str) -> Result<(), Fail> {
 
 fn run_check(a: CheckArgs) -> Result<ExitCode, Fail> {
     let scene = load_scene(&a.scene)?;
-    if scene.contacts.is_empty() {
-        return Err(fail(format!(
-            "{}: contacts: the scene has no contacts: give them in the file or with --contact",
-            a.scene.scene.display()
-        )));
-    }
-    let method = match a.method {
-        MethodArg::Hull => Method::Hull,
-        MethodArg::Paper => Method::Paper,
-    };
-    let options = CheckOptions::with_metric(a.epsilon.into());
-    let (mut record, report) =
-        check_scene(&scene, method, &options, a.explain).map_err(|e| match e {
-            polygrasp::report::ReportError::Closure(
-                polygrasp::closure::ClosureError::TooManyContactsForLinf { .. },
-            ) => fail(format!("{}: --epsilon linf: {e}", a.scene.scene.display())),
-            e => fail(e),
-        })?;
-    if a.finger_radius.is_some() || a.min_spacing.is_some() {
-        let (radius, spacing) = (a.finger_radius.unwrap_or(0.0), a.min_spacing.unwrap_or(0.0));
-        let reach = polygrasp::synthesis::Reach::new(&scene.polygon, radius, spacing)
-            .map_err(|e| verbs::reach_error(radius, spacing, &e))?;
-        let places: Vec<(usize, f64)> = scene.contacts.iter().map(|c| (c.edge, c.s)).collect();
-        record.reach = Some(polygrasp::report::ReachRecord::new(&reach, &places));
-    }
-    if a.metrics {
-        record.metrics = Some(polygrasp::report::MetricsRecord::of(&scene.grasp));
-    }
+    let file = a.scene.scene.display().to_string();
     let mut task: Vec<[f64; 3]> = Vec::new();
     if let Some(path) = &a.task {
         task.extend(read_task(path)?);
@@ -463,54 +437,36 @@ fn run_check(a: CheckArgs) -> Result<ExitCode, Fail> {
             parse_wrench(w).map_err(|Fail(m)| fail(m.replacen("--wrench", "--task-wrench", 1)))?,
         );
     }
-    if a.task.is_some() || !a.task_wrenches.is_empty() {
-        let bound = match a.epsilon {
-            MetricArg::L1 => polygrasp::closure::task::ForceBound::L1,
-            MetricArg::Linf => polygrasp::closure::task::ForceBound::LInf,
-        };
-        let t = polygrasp::closure::task::task_scale(&scene.grasp, &task, bound).map_err(|e| {
-            let flag = a.task.as_ref().map_or("--task-wrench".to_string(), |p| {
-                format!("--task {}", p.display())
-            });
-            fail(format!("{flag}: {e}"))
-        })?;
-        record.task_scale = Some(t.scale);
-        record.task_limiting = Some(t.limiting + 1);
-    }
-    if a.tolerance || a.tolerance_epsilon.is_some() {
-        if let Some(e) = a.tolerance_epsilon {
-            if !(e.is_finite() && e >= 0.0) {
-                return Err(fail(format!(
-                    "--tolerance-epsilon {e}: must be a finite number >= 0"
-                )));
-            }
-        }
-        let t = polygrasp::synthesis::tolerance::position_tolerance(
-            &scene.polygon,
-            &scene.grasp,
-            a.tolerance_epsilon,
-        )
-        .ok_or_else(|| {
-            fail(format!(
-                "{}: --tolerance: the position tolerance covers grasps of three contacts, the scene has {}",
-                a.scene.scene.display(),
-                scene.contacts.len()
-            ))
-        })?;
-        record.position_tolerance = Some(t.delta);
-        record.position_tolerance_tight = Some(t.tight);
-        record.tolerance_epsilon = a.tolerance_epsilon;
-    }
-    if a.critical_mu {
-        record.critical_mu =
-            Some(polygrasp::closure::critical::critical_mu(&scene.polygon, &scene.grasp).value());
-    }
+    let task_name = a.task.as_ref().map_or("--task-wrench".to_string(), |p| {
+        format!("--task {}", p.display())
+    });
+    let request = CheckRequest {
+        method: match a.method {
+            MethodArg::Hull => Method::Hull,
+            MethodArg::Paper => Method::Paper,
+        },
+        epsilon: a.epsilon.into(),
+        explain: a.explain,
+        task: (a.task.is_some() || !a.task_wrenches.is_empty()).then_some((task, task_name)),
+        metrics: a.metrics,
+        tolerance: a.tolerance,
+        tolerance_epsilon: a.tolerance_epsilon,
+        critical_mu: a.critical_mu,
+        finger_radius: a.finger_radius,
+        min_spacing: a.min_spacing,
+    };
+    let (record, verdict) = check(&scene, &request).map_err(|e| in_file(&e, &file))?;
     emit_record(a.scene.json, &record, |r| r.to_text())?;
-    Ok(if report.verdict == Verdict::Closure {
+    Ok(if verdict == Verdict::Closure {
         ExitCode::SUCCESS
     } else {
         ExitCode::from(1)
     })
+}
+
+/// A verb's error as the command line prints it for the scene `file`.
+fn in_file(e: &polygrasp::verb::VerbError, file: &str) -> Fail {
+    fail(e.in_file(file))
 }
 
 /// Reads a task file: `{"wrenches": [[FX, FY, MZ], ...]}`, at least one, finite, within 1e100.
@@ -541,19 +497,6 @@ fn read_task(path: &Path) -> Result<Vec<[f64; 3]>, Fail> {
     Ok(task.wrenches)
 }
 
-/// Loads a scene that must have exactly three contacts, for the verbs that sweep.
-fn load_three(args: &SceneArgs) -> Result<Scene, Fail> {
-    let scene = load_scene(args)?;
-    if scene.contacts.len() != 3 {
-        return Err(fail(format!(
-            "{}: contacts: this verb needs a grasp of exactly three contacts, the scene has {}",
-            args.scene.display(),
-            scene.contacts.len()
-        )));
-    }
-    Ok(scene)
-}
-
 /// Prints a record as pretty JSON or as its text.
 fn emit_record<T: serde::Serialize>(
     json: bool,
@@ -570,81 +513,34 @@ fn emit_record<T: serde::Serialize>(
 }
 
 fn run_slide(a: SlideArgs) -> Result<ExitCode, Fail> {
+    // The flags are checked before the scene is read.
     if !(1..=3).contains(&a.finger) {
         return Err(fail(format!(
             "--finger: must be 1, 2 or 3, got {}",
             a.finger
         )));
     }
-    let frictional = parse_model(&a.model, true).map_err(|e| fail(format!("--model: {e}")))?;
-    let scene = load_three(&a.scene)?;
-    let finger = a.finger - 1;
-    let model = if frictional {
-        let mu = scene.contacts[finger]
-            .model
-            .mu()
-            .or(scene.default_mu)
-            .ok_or_else(|| {
-                fail(format!(
-                    "--model frictional: finger {} has no mu: give --mu or the scene's mu",
-                    a.finger
-                ))
-            })?;
-        ContactModel::Frictional { mu }
-    } else {
-        ContactModel::Frictionless
-    };
-    let r = polygrasp::region::slide(&scene.polygon, &scene.grasp, finger, model).map_err(fail)?;
-    emit_record(a.scene.json, &slide_record(&scene, &r), |r| r.to_text())?;
+    parse_model(&a.model, true).map_err(|e| fail(format!("--model: {e}")))?;
+    let scene = load_scene(&a.scene)?;
+    let record = polygrasp::verb::slide::slide(&scene, a.finger, &a.model)
+        .map_err(|e| in_file(&e, &a.scene.scene.display().to_string()))?;
+    emit_record(a.scene.json, &record, |r| r.to_text())?;
     Ok(ExitCode::SUCCESS)
-}
-
-/// The three comma-separated fields of a flag's value, or `bad()`.
-fn three_fields(text: &str, bad: impl Fn() -> Fail) -> Result<[&str; 3], Fail> {
-    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
-    match parts.as_slice() {
-        [a, b, c] => Ok([a, b, c]),
-        _ => Err(bad()),
-    }
 }
 
 /// Parses `--wrench FX,FY,MZ`.
 fn parse_wrench(text: &str) -> Result<[f64; 3], Fail> {
-    let bad = || {
-        fail(format!(
-            "--wrench {text}: expected FX,FY,MZ, three numbers, e.g. 0,-1,0.2"
-        ))
-    };
-    let parts = three_fields(text, bad)?;
-    let mut w = [0.0; 3];
-    for (x, p) in w.iter_mut().zip(parts) {
-        *x = p.parse::<f64>().map_err(|_| bad())?;
-        if !(x.is_finite() && x.abs() <= polygrasp::geometry::COORD_MAX) {
-            return Err(fail(format!(
-                "--wrench {text}: components must be finite, at most 1e100 in magnitude"
-            )));
-        }
-    }
-    Ok(w)
+    polygrasp::verb::parse_wrench("--wrench", text).map_err(fail)
 }
 
 fn run_forces(a: ForcesArgs) -> Result<ExitCode, Fail> {
     let w = parse_wrench(&a.wrench)?;
     let scene = load_scene(&a.scene)?;
-    if !(2..=3).contains(&scene.contacts.len()) {
-        return Err(fail(format!(
-            "{}: contacts: forces covers grasps of two or three contacts, the scene has {}",
-            a.scene.scene.display(),
-            scene.contacts.len()
-        )));
-    }
-    match polygrasp::closure::forces::contact_forces(&scene.grasp, w) {
-        Ok(r) => {
-            emit_record(
-                a.scene.json,
-                &polygrasp::report::forces_record(w, &r),
-                |r| r.to_text(),
-            )?;
+    match polygrasp::verb::forces::forces(&scene, w)
+        .map_err(|e| in_file(&e, &a.scene.scene.display().to_string()))?
+    {
+        Ok(record) => {
+            emit_record(a.scene.json, &record, |r| r.to_text())?;
             Ok(ExitCode::SUCCESS)
         }
         Err(e) => {
@@ -735,55 +631,54 @@ fn scene_title(scene: &Scene, args: &SceneArgs) -> String {
         .unwrap_or_else(|| args.scene.display().to_string())
 }
 
-fn parse_edges(text: &str, count: usize) -> Result<(usize, usize), Fail> {
+/// Parses `--edges` of `count` edge numbers (`example` shows the form), each checked against the
+/// scene's polygon.
+fn parse_edge_list<const N: usize>(
+    text: &str,
+    scene: &Scene,
+    example: &str,
+) -> Result<[usize; N], Fail> {
+    let form = ["J,K", "I,J,K"][N - 2];
+    let what = ["two", "three"][N - 2];
     let bad = || {
         fail(format!(
-            "--edges {text}: expected J,K, two edge numbers, e.g. 1,2"
+            "--edges {text}: expected {form}, {what} edge numbers, e.g. {example}"
         ))
     };
-    let (j, k) = text.split_once(',').ok_or_else(bad)?;
-    let j: usize = j.trim().parse().map_err(|_| bad())?;
-    let k: usize = k.trim().parse().map_err(|_| bad())?;
-    for e in [j, k] {
-        if e >= count {
-            return Err(fail(format!(
-                "--edges {text}: edge {e} is out of range: the polygon has {count} edges (0 to {})",
-                count - 1
-            )));
-        }
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    if parts.len() != N {
+        return Err(bad());
     }
-    Ok((j, k))
+    let mut edges = [0; N];
+    for (e, p) in edges.iter_mut().zip(parts) {
+        *e = p.parse().map_err(|_| bad())?;
+    }
+    polygrasp::verb::map::check_edges(scene, text, &edges).map_err(fail)?;
+    Ok(edges)
 }
 
 fn run_map(a: MapArgs) -> Result<ExitCode, Fail> {
     if a.atlas {
         return run_atlas(a);
     }
-    let scene = load_three(&a.scene)?;
+    let scene = load_scene(&a.scene)?;
+    let file = a.scene.scene.display().to_string();
+    polygrasp::verb::require_three(&scene).map_err(|e| in_file(&e, &file))?;
     let edges = match &a.edges {
-        Some(t) => parse_edges(t, scene.polygon.num_edges())?,
-        None => (scene.contacts[1].edge, scene.contacts[2].edge),
+        Some(t) => Some(parse_edge_list::<2>(t, &scene, "1,2")?),
+        None => None,
+    };
+    let request = polygrasp::verb::map::MapRequest {
+        edges: edges.map(|[j, k]| (j, k)),
+        resolution: a.resolution,
+        finger_radius: a.finger_radius,
+        min_spacing: a.min_spacing,
     };
     let rows = a.resolution.unwrap_or(200);
-    let reach = (a.finger_radius.is_some() || a.min_spacing.is_some())
-        .then(|| {
-            let (radius, spacing) = (a.finger_radius.unwrap_or(0.0), a.min_spacing.unwrap_or(0.0));
-            polygrasp::region::reach::Reach::new(&scene.polygon, radius, spacing)
-                .map_err(|e| verbs::reach_error(radius, spacing, &e))
-        })
-        .transpose()?;
     let map = with_progress(rows as u64, "rows", |progress| {
-        polygrasp::region::map::feasibility_map_within(
-            &scene.polygon,
-            &scene.grasp,
-            edges,
-            rows,
-            8,
-            reach.as_ref(),
-            progress,
-        )
+        polygrasp::verb::map::feasibility_map(&scene, &request, progress)
     })
-    .map_err(fail)?;
+    .map_err(|e| in_file(&e, &file))?;
     if let Some(path) = &a.output {
         let title = scene_title(&scene, &a.scene);
         write_svg(
@@ -804,21 +699,20 @@ fn run_atlas(a: MapArgs) -> Result<ExitCode, Fail> {
         ));
     }
     let scene = load_scene(&a.scene)?;
-    let models = three_models(&scene, &a.scene, "--atlas")?;
+    let file = a.scene.scene.display().to_string();
+    polygrasp::verb::three_models(&scene, "--atlas").map_err(|e| in_file(&e, &file))?;
     if a.edges.is_some() {
         return Err(fail(
             "--edges: an atlas covers every triple of edges; leave --edges out",
         ));
     }
-    let grid = a.resolution.unwrap_or(64);
     // Counted, not listed: the library refuses an atlas too large before listing anything.
     let n = scene.polygon.num_edges();
     let triples = n * n.saturating_sub(1) * n.saturating_sub(2) / 6;
-    let center = scene.center_given.then(|| scene.grasp.center());
     let atlas = with_progress(triples as u64, "edge triples", |progress| {
-        polygrasp::region::map::atlas(&scene.polygon, center, models, grid, progress)
+        polygrasp::verb::map::atlas(&scene, a.resolution, progress)
     })
-    .map_err(fail)?;
+    .map_err(|e| in_file(&e, &file))?;
     if let Some(path) = &a.output {
         let title = scene_title(&scene, &a.scene);
         write_svg(
@@ -834,171 +728,44 @@ fn run_atlas(a: MapArgs) -> Result<ExitCode, Fail> {
     Ok(ExitCode::SUCCESS)
 }
 
-/// The models of three fingers: the scene's three contacts', else all frictional with the
-/// default mu.
-fn three_models(scene: &Scene, args: &SceneArgs, flag: &str) -> Result<[ContactModel; 3], Fail> {
-    if scene.contacts.len() == 3 {
-        return Ok([
-            scene.contacts[0].model,
-            scene.contacts[1].model,
-            scene.contacts[2].model,
-        ]);
-    }
-    let mu = scene.default_mu.ok_or_else(|| {
-        fail(format!(
-            "{}: {flag}: the scene has no three contacts to take models from and no mu: give --mu",
-            args.scene.display()
-        ))
-    })?;
-    Ok([ContactModel::Frictional { mu }; 3])
-}
-
 fn run_regions(a: RegionsArgs) -> Result<ExitCode, Fail> {
-    use polygrasp::region::certify::Setup;
-    use polygrasp::synthesis::regions::{best_seed, quality_region, rank, QualityRegion};
     let scene = load_scene(&a.scene)?;
-    let models = three_models(&scene, &a.scene, "regions")?;
-    let n = scene.polygon.num_edges();
-    let center = scene.center_given.then(|| scene.grasp.center());
-    let setup = |edges: [usize; 3]| Setup {
-        polygon: &scene.polygon,
-        center,
-        edges,
-        models,
+    let file = a.scene.scene.display().to_string();
+    polygrasp::verb::three_models(&scene, "regions").map_err(|e| in_file(&e, &file))?;
+    let edges = match &a.edges {
+        Some(t) => Some(parse_edge_list::<3>(t, &scene, "0,2,4")?),
+        None => None,
     };
-    let min_epsilon = a.min_epsilon.unwrap_or(0.0);
-    if !(min_epsilon.is_finite() && min_epsilon >= 0.0) {
-        return Err(fail(format!(
-            "--min-epsilon {min_epsilon}: must be a finite number >= 0"
-        )));
-    }
-    if a.top == Some(0) {
-        return Err(fail("--top: must be at least 1"));
-    }
-    let (radius, spacing) = (a.finger_radius.unwrap_or(0.0), a.min_spacing.unwrap_or(0.0));
-    let reach = polygrasp::synthesis::Reach::new(&scene.polygon, radius, spacing)
-        .map_err(|e| verbs::reach_error(radius, spacing, &e))?;
-    let mut found: Vec<(QualityRegion, &'static str)> = Vec::new();
-    match &a.edges {
-        Some(text) => {
-            let bad = || {
-                fail(format!(
-                    "--edges {text}: expected I,J,K, three edge numbers, e.g. 0,2,4"
-                ))
-            };
-            let parts = three_fields(text, bad)?;
-            let mut edges = [0; 3];
-            for (e, p) in edges.iter_mut().zip(parts) {
-                *e = p.parse().map_err(|_| bad())?;
-                if *e >= n {
-                    return Err(fail(format!(
-                        "--edges {text}: edge {e} is out of range: the polygon has {n} edges (0 to {})",
-                        n - 1
-                    )));
-                }
-            }
-            let st = setup(edges);
-            let from_grasp = (scene.contacts.len() == 3
-                && (0..3).all(|i| scene.contacts[i].edge == edges[i]))
-            .then(|| {
-                quality_region(
-                    &st,
-                    [0, 1, 2].map(|i| scene.contacts[i].s),
-                    min_epsilon,
-                    &reach,
-                )
-            })
-            .flatten();
-            match from_grasp {
-                Some(r) => found.push((r, "grasp")),
-                None => found.extend(
-                    best_seed(&st, &reach)
-                        .and_then(|(seed, _)| quality_region(&st, seed, min_epsilon, &reach))
-                        .map(|r| (r, "best grasp")),
-                ),
-            }
-        }
-        None => {
-            let count = n * n.saturating_sub(1) * n.saturating_sub(2) / 6;
-            let max = polygrasp::synthesis::regions::MAX_TRIPLES;
-            if count > max {
-                return Err(fail(format!(
-                    "regions: the polygon's {n} edges make {count} edge triples, more than {max}: give one with --edges"
-                )));
-            }
-            let triples = polygrasp::region::map::edge_triples(n);
-            let done = std::sync::atomic::AtomicUsize::new(0);
-            let regions: Vec<_> = with_progress(triples.len() as u64, "edge triples", |progress| {
-                use rayon::prelude::*;
-                triples
-                    .par_iter()
-                    .filter_map(|&t| {
-                        let st = setup(t);
-                        let r = best_seed(&st, &reach)
-                            .and_then(|(seed, _)| quality_region(&st, seed, min_epsilon, &reach));
-                        progress(done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1);
-                        r
-                    })
-                    .collect()
-            });
-            found.extend(regions.into_iter().map(|r| (r, "best grasp")));
-        }
-    }
-    let total = found.len();
-    {
-        let mut ranked: Vec<QualityRegion> = found.iter().map(|(r, _)| r.clone()).collect();
-        rank(&mut ranked, &scene.polygon);
-        let from = |r: &QualityRegion| {
-            found
-                .iter()
-                .find(|(q, _)| q == r)
-                .map_or("best grasp", |(_, f)| *f)
-        };
-        found = ranked
-            .into_iter()
-            .map(|r| {
-                let f = from(&r);
-                (r, f)
-            })
-            .collect();
-    }
-    let shown = a.top.unwrap_or(if a.scene.json { usize::MAX } else { 10 });
-    found.truncate(shown);
-    if let (Some(path), Some((best, _))) = (&a.output, found.first()) {
+    let request = polygrasp::verb::regions::RegionsRequest {
+        edges,
+        min_epsilon: a.min_epsilon,
+        top: Some(a.top.unwrap_or(if a.scene.json { usize::MAX } else { 10 })),
+        finger_radius: a.finger_radius,
+        min_spacing: a.min_spacing,
+    };
+    let n = scene.polygon.num_edges();
+    let triples = if edges.is_some() {
+        1
+    } else {
+        n * n.saturating_sub(1) * n.saturating_sub(2) / 6
+    };
+    let (record, best) = with_progress(triples as u64, "edge triples", |progress| {
+        polygrasp::verb::regions::regions(&scene, &request, progress)
+    })
+    .map_err(|e| in_file(&e, &file))?;
+    if let (Some(path), Some(best)) = (&a.output, &best) {
         let title = scene_title(&scene, &a.scene);
         write_svg(
             &polygrasp::region::svg::regions_figure(&scene.polygon, &best.region, &title),
             Some(path),
         )?;
     }
-    let mut record = polygrasp::report::regions_record(&scene.polygon, &found);
-    record.found = total;
-    record.min_epsilon = min_epsilon;
     emit_record(a.scene.json, &record, |r| r.to_text())?;
     Ok(ExitCode::SUCCESS)
 }
 
-/// Parses `--to E:S,E:S,E:S` (the values are checked by the planner, which names the finger).
-fn parse_goal(text: &str) -> Result<[polygrasp::region::plan::Stop; 3], Fail> {
-    let bad = || {
-        fail(format!(
-            "--to {text}: expected E:S,E:S,E:S, an edge and a parameter per finger, e.g. 0:0.5,2:0.5,4:0.5"
-        ))
-    };
-    let parts = three_fields(text, bad)?;
-    let mut goal = [polygrasp::region::plan::Stop { edge: 0, s: 0.5 }; 3];
-    for (g, p) in goal.iter_mut().zip(parts) {
-        let (e, s) = p.split_once(':').ok_or_else(bad)?;
-        g.edge = e.trim().parse().map_err(|_| bad())?;
-        g.s = s.trim().parse().map_err(|_| bad())?;
-    }
-    Ok(goal)
-}
-
 fn run_plan(a: PlanArgs) -> Result<ExitCode, Fail> {
-    use polygrasp::region::plan::{plan, Problem};
-    use polygrasp::region::RegionError;
-    let goal = parse_goal(&a.to)?;
+    let goal = polygrasp::verb::plan::parse_goal(&a.to).map_err(fail)?;
     let wrench = a.wrench.as_deref().map(parse_wrench).transpose()?;
     if a.max_moves == 0 || a.max_moves > 64 {
         return Err(fail(format!(
@@ -1006,34 +773,17 @@ fn run_plan(a: PlanArgs) -> Result<ExitCode, Fail> {
             a.max_moves
         )));
     }
-    let scene = load_three(&a.scene)?;
-    let reach = (a.finger_radius.is_some() || a.min_spacing.is_some())
-        .then(|| {
-            let (radius, spacing) = (a.finger_radius.unwrap_or(0.0), a.min_spacing.unwrap_or(0.0));
-            polygrasp::region::reach::Reach::new(&scene.polygon, radius, spacing)
-                .map_err(|e| verbs::reach_error(radius, spacing, &e))
-        })
-        .transpose()?;
-    let c = &scene.contacts;
-    let problem = Problem {
-        polygon: &scene.polygon,
-        center: Some(scene.grasp.center()),
-        start: [c[0], c[1], c[2]],
-        goal,
-        demand: wrench.map(|w| polygrasp::closure::Demand {
-            fx: w[0],
-            fy: w[1],
-            mz: w[2],
-        }),
+    let scene = load_scene(&a.scene)?;
+    let file = a.scene.scene.display().to_string();
+    let request = polygrasp::verb::plan::PlanRequest {
+        goal: (goal, a.to.clone()),
+        wrench,
         max_moves: a.max_moves,
-        reach: reach.as_ref(),
+        finger_radius: a.finger_radius,
+        min_spacing: a.min_spacing,
     };
-    let found = plan(&problem).map_err(|e| match e {
-        RegionError::Goal { .. }
-        | RegionError::SharedPlace { which: "goal", .. }
-        | RegionError::Unreachable { which: "goal", .. } => fail(format!("--to {}: {e}", a.to)),
-        e => fail(format!("{}: {e}", a.scene.scene.display())),
-    })?;
+    let (record, found) =
+        polygrasp::verb::plan::plan(&scene, &request).map_err(|e| in_file(&e, &file))?;
     if let Some(path) = &a.output {
         let title = scene_title(&scene, &a.scene);
         write_svg(
@@ -1041,7 +791,6 @@ fn run_plan(a: PlanArgs) -> Result<ExitCode, Fail> {
             Some(path),
         )?;
     }
-    let record = polygrasp::report::plan_record(&found, &goal, wrench);
     emit_record(a.scene.json, &record, |r| r.to_text())?;
     Ok(if found.found() {
         ExitCode::SUCCESS

@@ -8,7 +8,7 @@ pub mod sample;
 use crate::{fail, Fail};
 use clap::Args;
 use polygrasp::scene::{Scene, SceneOverrides};
-use polygrasp::synthesis::{Hand, Problem};
+use polygrasp::synthesis::Problem;
 use std::path::PathBuf;
 
 /// The object and how to print.
@@ -65,40 +65,26 @@ pub fn load_object(args: &ObjectArgs, verb: &str) -> Result<Scene, Fail> {
 
 /// The synthesis problem the flags describe.
 pub fn problem(scene: &Scene, hand: &HandArgs) -> Result<Problem, Fail> {
-    let models = Hand::parse(&hand.models, scene.default_mu)
-        .map_err(|e| fail(format!("--models {}: {e}", hand.models)))?;
-    let center = scene.center_given.then(|| scene.grasp.center());
-    let mut problem = Problem::new(scene.polygon.clone(), center, models);
-    if let Some(text) = &hand.edges {
-        let bad = || {
-            fail(format!(
-                "--edges {text}: expected one edge number per finger, e.g. 0,2,4"
-            ))
-        };
-        let edges = text
-            .split(',')
-            .map(|p| p.trim().parse::<usize>().map_err(|_| bad()))
-            .collect::<Result<Vec<_>, _>>()?;
-        problem = problem
-            .on_edges(&edges)
-            .map_err(|e| fail(format!("--edges {text}: {e}")))?;
-    }
-    let radius = hand.finger_radius.unwrap_or(0.0);
-    let spacing = hand.min_spacing.unwrap_or(0.0);
-    problem.with_reach(radius, spacing).map_err(|e| match e {
-        polygrasp::synthesis::SynthesisError::Reach(e) => reach_error(radius, spacing, &e),
-        e => fail(format!("--finger-radius {radius}: {e}")),
-    })
-}
-
-/// The one-line error of `--finger-radius` or `--min-spacing`.
-pub fn reach_error(radius: f64, spacing: f64, e: &polygrasp::region::RegionError) -> Fail {
-    match e {
-        polygrasp::region::RegionError::Spacing { .. } => {
-            fail(format!("--min-spacing {spacing}: {e}"))
-        }
-        e => fail(format!("--finger-radius {radius}: {e}")),
-    }
+    let edges = match &hand.edges {
+        Some(text) => Some(
+            text.split(',')
+                .map(|p| p.trim().parse::<usize>())
+                .collect::<Result<Vec<_>, _>>()
+                .map_err(|_| {
+                    fail(format!(
+                        "--edges {text}: expected one edge number per finger, e.g. 0,2,4"
+                    ))
+                })?,
+        ),
+        None => None,
+    };
+    let request = polygrasp::verb::synthesis::HandRequest {
+        models: hand.models.clone(),
+        edges,
+        finger_radius: hand.finger_radius,
+        min_spacing: hand.min_spacing,
+    };
+    polygrasp::verb::synthesis::problem(scene, &request).map_err(|e| fail(e.message))
 }
 
 /// The hand in words: `FFN (mu 0.5)`.

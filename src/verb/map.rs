@@ -1,0 +1,85 @@
+//! `map`: the feasibility map of a triple of edges (finger 1 fixed, finger 2 along its edge, finger
+//! 3's exact feasible set at each), and the atlas of every triple.
+
+use super::VerbError;
+use crate::region::map::{Atlas, FeasibilityMap};
+use crate::scene::Scene;
+
+/// What `map` is asked.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct MapRequest {
+    /// The edges of fingers 2 and 3 (`--edges`; default where the scene puts them).
+    pub edges: Option<(usize, usize)>,
+    /// Rows (`--resolution`; default 200).
+    pub resolution: Option<usize>,
+    /// Disc fingers of this radius (`--finger-radius`).
+    pub finger_radius: Option<f64>,
+    /// Contacts at least this far apart (`--min-spacing`).
+    pub min_spacing: Option<f64>,
+}
+
+/// Checks an edge pair given to `--edges` (its text for the message) against the polygon.
+pub fn check_edges(scene: &Scene, text: &str, edges: &[usize]) -> Result<(), VerbError> {
+    let count = scene.polygon.num_edges();
+    match edges.iter().find(|&&e| e >= count) {
+        Some(e) => Err(VerbError::flag(format!(
+            "--edges {text}: edge {e} is out of range: the polygon has {count} edges (0 to {})",
+            count - 1
+        ))),
+        None => Ok(()),
+    }
+}
+
+/// The feasibility map of the scene's three-contact grasp; `progress` is called with the rows
+/// done.
+///
+/// ```
+/// use polygrasp::scene::{Scene, SceneOverrides};
+/// use polygrasp::verb::map::{feasibility_map, MapRequest};
+///
+/// let text = r#"{"vertices": [[0,0],[1,0],[1,1],[0,1]], "mu": 0.5,
+///                "contacts": [{"edge": 0, "s": 0.5}, {"edge": 1, "s": 0.5}, {"edge": 3, "s": 0.5}]}"#;
+/// let scene = Scene::from_json(text, &SceneOverrides::default()).unwrap();
+/// let request = MapRequest { resolution: Some(20), ..MapRequest::default() };
+/// let map = feasibility_map(&scene, &request, &|_| {}).unwrap();
+/// assert_eq!(map.rows.len(), 20);
+/// ```
+pub fn feasibility_map(
+    scene: &Scene,
+    request: &MapRequest,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<FeasibilityMap, VerbError> {
+    super::require_three(scene)?;
+    let edges = match request.edges {
+        Some((j, k)) => {
+            check_edges(scene, &format!("{j},{k}"), &[j, k])?;
+            (j, k)
+        }
+        None => (scene.contacts[1].edge, scene.contacts[2].edge),
+    };
+    let rows = request.resolution.unwrap_or(200);
+    let reach = super::reach_if(scene, request.finger_radius, request.min_spacing)?;
+    crate::region::map::feasibility_map_within(
+        &scene.polygon,
+        &scene.grasp,
+        edges,
+        rows,
+        8,
+        reach.as_ref(),
+        progress,
+    )
+    .map_err(VerbError::flag)
+}
+
+/// The atlas: every triple of distinct edges, fingers 1 and 2 on a `grid` (default 64) per side,
+/// finger 3 exact; models from the scene's three contacts, else all frictional with its mu.
+pub fn atlas(
+    scene: &Scene,
+    grid: Option<usize>,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<Atlas, VerbError> {
+    let models = super::three_models(scene, "--atlas")?;
+    let center = scene.center_given.then(|| scene.grasp.center());
+    crate::region::map::atlas(&scene.polygon, center, models, grid.unwrap_or(64), progress)
+        .map_err(VerbError::flag)
+}

@@ -1,0 +1,100 @@
+//! `plan`: a regrasp plan from the scene's grasp to a goal, closure (or a wrench) kept at every
+//! instant.
+
+use super::VerbError;
+use crate::region::plan::{plan as search, Plan, Problem, Stop};
+use crate::region::RegionError;
+use crate::report::{plan_record, PlanRecord};
+use crate::scene::Scene;
+
+/// What `plan` is asked.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlanRequest {
+    /// Each finger's goal (`--to`), and its text for messages.
+    pub goal: ([Stop; 3], String),
+    /// A wrench to keep applied instead of closure (`--wrench`).
+    pub wrench: Option<[f64; 3]>,
+    /// The most moves (`--max-moves`, 1 to 64).
+    pub max_moves: usize,
+    /// Disc fingers of this radius (`--finger-radius`).
+    pub finger_radius: Option<f64>,
+    /// Contacts at least this far apart (`--min-spacing`).
+    pub min_spacing: Option<f64>,
+}
+
+/// Parses a goal `E:S,E:S,E:S` given to `--to` (the values are checked by the planner, which
+/// names the finger).
+pub fn parse_goal(text: &str) -> Result<[Stop; 3], VerbError> {
+    let bad = || {
+        VerbError::flag(format!(
+            "--to {text}: expected E:S,E:S,E:S, an edge and a parameter per finger, e.g. 0:0.5,2:0.5,4:0.5"
+        ))
+    };
+    let parts = super::three_fields(text).ok_or_else(bad)?;
+    let mut goal = [Stop { edge: 0, s: 0.5 }; 3];
+    for (g, p) in goal.iter_mut().zip(parts) {
+        let (e, s) = p.split_once(':').ok_or_else(bad)?;
+        g.edge = e.trim().parse().map_err(|_| bad())?;
+        g.s = s.trim().parse().map_err(|_| bad())?;
+    }
+    Ok(goal)
+}
+
+/// The plan and its record (as `plan --json` prints it).
+///
+/// ```
+/// use polygrasp::scene::{Scene, SceneOverrides};
+/// use polygrasp::verb::plan::{parse_goal, plan, PlanRequest};
+///
+/// let text = r#"{"vertices": [[0,0],[1,0],[1,1],[0,1]], "mu": 0.5,
+///                "contacts": [{"edge": 0, "s": 0.5}, {"edge": 1, "s": 0.5}, {"edge": 3, "s": 0.5}]}"#;
+/// let scene = Scene::from_json(text, &SceneOverrides::default()).unwrap();
+/// let goal = "0:0.4,1:0.5,3:0.5";
+/// let request = PlanRequest {
+///     goal: (parse_goal(goal).unwrap(), goal.to_string()),
+///     wrench: None,
+///     max_moves: 8,
+///     finger_radius: None,
+///     min_spacing: None,
+/// };
+/// let (record, found) = plan(&scene, &request).unwrap();
+/// assert!(found.found());
+/// assert!(record.found);
+/// ```
+pub fn plan(scene: &Scene, request: &PlanRequest) -> Result<(PlanRecord, Plan), VerbError> {
+    if request.max_moves == 0 || request.max_moves > 64 {
+        return Err(VerbError::flag(format!(
+            "--max-moves: must be from 1 to 64, got {}",
+            request.max_moves
+        )));
+    }
+    if let Some(w) = request.wrench {
+        super::check_wrench("--wrench", &format!("{},{},{}", w[0], w[1], w[2]), w)?;
+    }
+    super::require_three(scene)?;
+    let reach = super::reach_if(scene, request.finger_radius, request.min_spacing)?;
+    let (goal, text) = &request.goal;
+    let c = &scene.contacts;
+    let problem = Problem {
+        polygon: &scene.polygon,
+        center: Some(scene.grasp.center()),
+        start: [c[0], c[1], c[2]],
+        goal: *goal,
+        demand: request.wrench.map(|w| crate::closure::Demand {
+            fx: w[0],
+            fy: w[1],
+            mz: w[2],
+        }),
+        max_moves: request.max_moves,
+        reach: reach.as_ref(),
+    };
+    let found = search(&problem).map_err(|e| match e {
+        RegionError::Goal { .. }
+        | RegionError::SharedPlace { which: "goal", .. }
+        | RegionError::Unreachable { which: "goal", .. } => {
+            VerbError::flag(format!("--to {text}: {e}"))
+        }
+        e => VerbError::scene(e),
+    })?;
+    Ok((plan_record(&found, goal, request.wrench), found))
+}

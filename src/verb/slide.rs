@@ -1,0 +1,48 @@
+//! `slide`: where one finger may slide, the others fixed, with closure kept (the paper's §3).
+
+use super::VerbError;
+use crate::closure::ContactModel;
+use crate::report::{slide_record, SlideRecord};
+use crate::scene::{parse_model, Scene};
+
+/// The slide intervals of finger `finger` (1 to 3) of the scene's three-contact grasp, the
+/// finger `model` (a unique prefix of `frictional` or `frictionless`) while it slides.
+///
+/// ```
+/// use polygrasp::scene::{Scene, SceneOverrides};
+/// use polygrasp::verb::slide::slide;
+///
+/// let text = r#"{"vertices": [[0,0],[1,0],[1,1],[0,1]], "mu": 0.5,
+///                "contacts": [{"edge": 0, "s": 0.5}, {"edge": 1, "s": 0.5}, {"edge": 3, "s": 0.5}]}"#;
+/// let scene = Scene::from_json(text, &SceneOverrides::default()).unwrap();
+/// let record = slide(&scene, 1, "frictional").unwrap();
+/// assert_eq!(record.finger, 1);
+/// ```
+pub fn slide(scene: &Scene, finger: usize, model: &str) -> Result<SlideRecord, VerbError> {
+    if !(1..=3).contains(&finger) {
+        return Err(VerbError::flag(format!(
+            "--finger: must be 1, 2 or 3, got {finger}"
+        )));
+    }
+    let frictional =
+        parse_model(model, true).map_err(|e| VerbError::flag(format!("--model: {e}")))?;
+    super::require_three(scene)?;
+    let index = finger - 1;
+    let model = if frictional {
+        let mu = scene.contacts[index]
+            .model
+            .mu()
+            .or(scene.default_mu)
+            .ok_or_else(|| {
+                VerbError::flag(format!(
+                    "--model frictional: finger {finger} has no mu: give --mu or the scene's mu"
+                ))
+            })?;
+        ContactModel::Frictional { mu }
+    } else {
+        ContactModel::Frictionless
+    };
+    let r = crate::region::slide(&scene.polygon, &scene.grasp, index, model)
+        .map_err(VerbError::flag)?;
+    Ok(slide_record(scene, &r))
+}
