@@ -4,7 +4,6 @@
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use polygrasp::batch::{self, BatchOptions};
-use polygrasp::closure::ContactModel;
 use polygrasp::closure::{CheckOptions, EpsilonMetric, Verdict};
 use polygrasp::report::Method;
 use polygrasp::scene::parse_model;
@@ -573,30 +572,10 @@ fn run_draw(a: DrawArgs) -> Result<ExitCode, Fail> {
         )));
     }
     let title = scene_title(&scene, &a.scene);
-    let doc = grasp_document(&scene.polygon, &scene.grasp, &title)?;
+    let doc =
+        polygrasp::verb::draw::grasp_figure(&scene.polygon, &scene.grasp, &title).map_err(fail)?;
     write_svg(&doc, a.output.as_deref())?;
     Ok(ExitCode::SUCCESS)
-}
-
-/// The figure of a grasp: its check, and for three fingers each one's safe-slide intervals
-/// (frictionless while sliding, as in the paper).
-fn grasp_document(
-    polygon: &polygrasp::geometry::Polygon,
-    grasp: &polygrasp::closure::Grasp,
-    title: &str,
-) -> Result<polygrasp::region::svg::Document, Fail> {
-    let report = polygrasp::closure::check(grasp, &CheckOptions::default()).map_err(fail)?;
-    let slides = if grasp.contacts().len() == 3 {
-        (0..3)
-            .map(|f| polygrasp::region::slide(polygon, grasp, f, ContactModel::Frictionless))
-            .collect::<Result<Vec<_>, _>>()
-            .map_err(fail)?
-    } else {
-        Vec::new()
-    };
-    Ok(polygrasp::region::svg::grasp_figure(
-        polygon, grasp, &report, &slides, title,
-    ))
 }
 
 /// Runs `work` with a progress callback that drives a bar of `len` steps on stderr when stderr is

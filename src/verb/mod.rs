@@ -6,6 +6,7 @@
 //! is about the scene (the command line then names the file first).
 
 pub mod check;
+pub mod draw;
 pub mod forces;
 pub mod map;
 pub mod plan;

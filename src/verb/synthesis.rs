@@ -54,3 +54,67 @@ pub fn problem(scene: &Scene, hand: &HandRequest) -> Result<Problem, VerbError> 
         e => VerbError::flag(format!("--finger-radius {radius}: {e}")),
     })
 }
+
+/// The hand in words: `FFN (mu 0.5)`.
+pub fn hand_words(problem: &Problem) -> String {
+    let mu = problem.hand().models().iter().find_map(|m| m.mu());
+    match mu {
+        Some(mu) => format!("{} (mu {mu})", problem.hand().letters()),
+        None => problem.hand().letters(),
+    }
+}
+
+/// What the fingers cannot reach, edge by edge (for a figure or a message).
+pub fn blocked(problem: &Problem) -> Vec<(usize, crate::region::Interval)> {
+    let reach = problem.reach();
+    (0..problem.polygon().num_edges())
+        .flat_map(|e| {
+            crate::synthesis::set::subtract(&[crate::synthesis::set::WHOLE], reach.allowed(e))
+                .into_iter()
+                .map(move |iv| (e, iv))
+        })
+        .collect()
+}
+
+/// The constraints besides closure, in words (empty, or `, disc fingers of radius 0.1, ...`).
+pub fn constraints(problem: &Problem) -> String {
+    let mut parts = Vec::new();
+    let reach = problem.reach();
+    if reach.radius() > 0.0 {
+        parts.push(format!("disc fingers of radius {}", reach.radius()));
+    }
+    if reach.spacing() > 0.0 {
+        parts.push(format!("contacts at least {} apart", reach.spacing()));
+    }
+    if problem.min_epsilon() > 0.0 {
+        parts.push(format!("epsilon at least {}", problem.min_epsilon()));
+    }
+    if parts.is_empty() {
+        String::new()
+    } else {
+        format!(", {}", parts.join(", "))
+    }
+}
+
+/// The figure of placements (the first ones, with their epsilons) of a problem.
+pub fn samples_figure(
+    problem: &Problem,
+    placements: &[(Vec<crate::geometry::Point>, f64)],
+    name: &str,
+    seed: u64,
+) -> crate::region::svg::Document {
+    let words = hand_words(problem);
+    crate::region::svg::samples_figure(
+        problem.polygon(),
+        placements,
+        &blocked(problem),
+        &format!(
+            "{name}: {} feasible placements of {words}",
+            placements.len()
+        ),
+        &format!(
+            "uniform by arc length given closure{}; seed {seed}",
+            constraints(problem)
+        ),
+    )
+}

@@ -1,7 +1,7 @@
 //! `polygrasp best`: the grasp of largest epsilon, with a certified upper bound.
 
 use super::{hand_words, load_object, problem, HandArgs, ObjectArgs};
-use crate::{emit, fail, grasp_document, write_svg, Fail};
+use crate::{emit, fail, write_svg, Fail};
 use clap::Args;
 use polygrasp::synthesis::best::{best, BestOptions, DEFAULT_GAP, DEFAULT_MAX_BOXES};
 use std::fmt::Write as _;
@@ -57,7 +57,9 @@ pub fn run(a: BestArgs) -> Result<ExitCode, Fail> {
         let g = polygrasp::closure::Grasp::new(problem.polygon(), Some(problem.center()), contacts)
             .map_err(fail)?;
         let title = format!("{name}: the best grasp of {}", hand_words(&problem));
-        write_svg(&grasp_document(problem.polygon(), &g, &title)?, Some(path))?;
+        let doc =
+            polygrasp::verb::draw::grasp_figure(problem.polygon(), &g, &title).map_err(fail)?;
+        write_svg(&doc, Some(path))?;
     }
     if a.json {
         #[derive(serde::Serialize)]

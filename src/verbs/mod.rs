@@ -87,27 +87,4 @@ pub fn problem(scene: &Scene, hand: &HandArgs) -> Result<Problem, Fail> {
     polygrasp::verb::synthesis::problem(scene, &request).map_err(|e| fail(e.message))
 }
 
-/// The hand in words: `FFN (mu 0.5)`.
-pub fn hand_words(problem: &Problem) -> String {
-    let mu = problem.hand().models().iter().find_map(|m| m.mu());
-    match mu {
-        Some(mu) => format!("{} (mu {mu})", problem.hand().letters()),
-        None => problem.hand().letters(),
-    }
-}
-
-/// The places of the fingers' discs, for a figure or a message: what a finger cannot reach, edge
-/// by edge.
-pub fn blocked(problem: &Problem) -> Vec<(usize, polygrasp::region::Interval)> {
-    let reach = problem.reach();
-    (0..problem.polygon().num_edges())
-        .flat_map(|e| {
-            polygrasp::synthesis::set::subtract(
-                &[polygrasp::synthesis::set::WHOLE],
-                reach.allowed(e),
-            )
-            .into_iter()
-            .map(move |iv| (e, iv))
-        })
-        .collect()
-}
+pub use polygrasp::verb::synthesis::hand_words;

@@ -96,7 +96,7 @@ pub fn run(a: SampleArgs) -> Result<ExitCode, Fail> {
             &format!(
                 "{} placements of {words} on {name}, uniform by arc length given closure{}\n",
                 a.count,
-                constraints(&problem)
+                polygrasp::verb::synthesis::constraints(&problem)
             ),
         );
         let mut head = String::from("       #");
@@ -187,17 +187,7 @@ pub fn run(a: SampleArgs) -> Result<ExitCode, Fail> {
     let _ = out.flush();
     drop(out);
     if let Some(path) = &a.output {
-        let doc = polygrasp::region::svg::samples_figure(
-            problem.polygon(),
-            &figure,
-            &super::blocked(&problem),
-            &format!("{name}: {} feasible placements of {words}", figure.len()),
-            &format!(
-                "uniform by arc length given closure{}; seed {}",
-                constraints(&problem),
-                a.seed
-            ),
-        );
+        let doc = polygrasp::verb::synthesis::samples_figure(&problem, &figure, &name, a.seed);
         write_svg(&doc, Some(path))?;
     }
     if let Some(why) = summary.shortfall {
@@ -222,26 +212,6 @@ pub fn run(a: SampleArgs) -> Result<ExitCode, Fail> {
         return Ok(ExitCode::from(1));
     }
     Ok(ExitCode::SUCCESS)
-}
-
-/// The constraints besides closure, in words.
-fn constraints(problem: &polygrasp::synthesis::Problem) -> String {
-    let mut parts = Vec::new();
-    let reach = problem.reach();
-    if reach.radius() > 0.0 {
-        parts.push(format!("disc fingers of radius {}", reach.radius()));
-    }
-    if reach.spacing() > 0.0 {
-        parts.push(format!("contacts at least {} apart", reach.spacing()));
-    }
-    if problem.min_epsilon() > 0.0 {
-        parts.push(format!("epsilon at least {}", problem.min_epsilon()));
-    }
-    if parts.is_empty() {
-        String::new()
-    } else {
-        format!(", {}", parts.join(", "))
-    }
 }
 
 /// One placement as a complete scene line: the object (counter-clockwise, so the edge numbers

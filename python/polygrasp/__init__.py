@@ -1,0 +1,407 @@
+"""polygrasp: exact closure tests, grasp synthesis, slide intervals and regrasp plans for planar
+polygonal objects held by frictional and frictionless fingers.
+
+Every function mirrors a verb of the ``polygrasp`` command line, with the same names and meanings:
+a *scene* is a dict shaped like the scene JSON (``{"vertices": [[x, y], ...], "mu": 0.5,
+"contacts": [{"edge": 0, "s": 0.5}, ...]}``) or its JSON text, and a result is the dict the
+command line prints with ``--json``. Bad input raises :class:`InputError` (a ``ValueError``) with
+the command line's one-line message.
+
+For many grasps of one polygon, :func:`check_batch` takes NumPy arrays and returns NumPy arrays,
+on every core with the GIL released; :func:`check_many` takes a list of scenes (mixed polygons).
+``polygrasp.plot`` draws with matplotlib and ``polygrasp.dask`` runs ``check_batch`` over Dask
+collections.
+"""
+
+from __future__ import annotations
+
+import json
+from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
+
+import numpy as np
+
+from . import _native
+from ._native import InputError, NoForces, __version__
+
+__all__ = [
+    "InputError",
+    "NoForces",
+    "__version__",
+    "best",
+    "check",
+    "check_batch",
+    "check_many",
+    "draw",
+    "feasibility_map",
+    "forces",
+    "plan",
+    "regions",
+    "sample",
+    "slide",
+]
+
+Scene = Union[Mapping[str, Any], str]
+
+
+def check(
+    scene: Scene,
+    *,
+    mu: Optional[float] = None,
+    method: str = "hull",
+    epsilon: str = "l1",
+    explain: bool = False,
+    critical_mu: bool = False,
+    tolerance: bool = False,
+    tolerance_epsilon: Optional[float] = None,
+    task: Optional[Sequence[Sequence[float]]] = None,
+    metrics: bool = False,
+    finger_radius: Optional[float] = None,
+    min_spacing: Optional[float] = None,
+) -> Dict[str, Any]:
+    """Closure of the scene's grasp: ``polygrasp check --json``.
+
+    ``status`` is ``"closure"``, ``"no-closure"`` or ``"boundary"``; ``epsilon`` the Ferrari-Canny
+    quality (``"l1"`` or ``"linf"``). ``critical_mu``, ``tolerance``/``tolerance_epsilon``,
+    ``task`` (wrenches ``[fx, fy, mz]``), ``metrics``, ``finger_radius``/``min_spacing`` add the
+    fields of the flags of the same names.
+    """
+    task_list = None if task is None else [_wrench("task", w) for w in task]
+    return json.loads(
+        _native.check(
+            scene,
+            mu=mu,
+            method=method,
+            epsilon=epsilon,
+            explain=explain,
+            critical_mu=critical_mu,
+            tolerance=tolerance,
+            tolerance_epsilon=tolerance_epsilon,
+            task=task_list,
+            metrics=metrics,
+            finger_radius=finger_radius,
+            min_spacing=min_spacing,
+        )
+    )
+
+
+def slide(
+    scene: Scene, finger: int, *, model: str = "frictionless", mu: Optional[float] = None
+) -> Dict[str, Any]:
+    """Where finger ``finger`` (1 to 3) may slide along its edge with closure kept, the others
+    fixed: ``polygrasp slide --json``."""
+    return json.loads(_native.slide(scene, int(finger), model=model, mu=mu))
+
+
+def forces(scene: Scene, wrench: Sequence[float], *, mu: Optional[float] = None) -> Dict[str, Any]:
+    """Contact forces that apply ``wrench`` ``(fx, fy, mz)`` (moment about the center), by the
+    paper's Lemma and with the least squeeze: ``polygrasp forces --json``. Raises
+    :class:`NoForces` when the models allow none."""
+    return json.loads(_native.forces(scene, _wrench("wrench", wrench), mu=mu))
+
+
+def draw(scene: Scene, *, mu: Optional[float] = None) -> str:
+    """The SVG figure of the scene's grasp (``polygrasp draw``)."""
+    return _native.draw(scene, mu=mu)
+
+
+def feasibility_map(
+    scene: Scene,
+    *,
+    edges: Optional[Sequence[int]] = None,
+    resolution: Optional[int] = None,
+    atlas: bool = False,
+    finger_radius: Optional[float] = None,
+    min_spacing: Optional[float] = None,
+    mu: Optional[float] = None,
+    svg: bool = False,
+) -> Union[Dict[str, Any], Tuple[Dict[str, Any], Optional[str]]]:
+    """The feasibility map of the scene's three fingers (finger 2 along its edge, finger 3's exact
+    feasible set at each place): ``polygrasp map --json``; with ``atlas``, every triple of edges.
+    With ``svg=True``, returns ``(result, svg_text)``."""
+    record, figure = _native.feasibility_map(
+        scene,
+        edges=_ints("edges", edges),
+        resolution=resolution,
+        atlas=atlas,
+        finger_radius=finger_radius,
+        min_spacing=min_spacing,
+        mu=mu,
+        svg=svg,
+    )
+    return _with_figure(record, figure, svg)
+
+
+def regions(
+    scene: Scene,
+    *,
+    edges: Optional[Sequence[int]] = None,
+    min_epsilon: Optional[float] = None,
+    top: Optional[int] = None,
+    finger_radius: Optional[float] = None,
+    min_spacing: Optional[float] = None,
+    mu: Optional[float] = None,
+    svg: bool = False,
+) -> Union[Dict[str, Any], Tuple[Dict[str, Any], Optional[str]]]:
+    """Independent regions of contact, best first: ``polygrasp regions --json`` (all regions
+    unless ``top``). With ``svg=True``, returns ``(result, svg_text)`` (the best region's)."""
+    record, figure = _native.regions(
+        scene,
+        edges=_ints("edges", edges),
+        min_epsilon=min_epsilon,
+        top=top,
+        finger_radius=finger_radius,
+        min_spacing=min_spacing,
+        mu=mu,
+        svg=svg,
+    )
+    return _with_figure(record, figure, svg)
+
+
+def plan(
+    scene: Scene,
+    goal: Union[str, Sequence[Tuple[int, float]]],
+    *,
+    wrench: Optional[Sequence[float]] = None,
+    max_moves: int = 10,
+    finger_radius: Optional[float] = None,
+    min_spacing: Optional[float] = None,
+    mu: Optional[float] = None,
+    svg: bool = False,
+) -> Union[Dict[str, Any], Tuple[Dict[str, Any], Optional[str]]]:
+    """A regrasp plan from the scene's grasp to ``goal`` (``[(edge, s), ...]`` per finger, or the
+    command line's ``"E:S,E:S,E:S"``), closure (or ``wrench``) kept at every instant:
+    ``polygrasp plan --json``. With ``svg=True``, returns ``(result, svg_text)``."""
+    if not isinstance(goal, str):
+        try:
+            goal = ",".join(f"{int(e)}:{float(s)!r}" for e, s in goal)
+        except (TypeError, ValueError) as e:
+            raise InputError(f"goal: expected [(edge, s), ...], one pair per finger ({e})") from None
+    record, figure = _native.plan(
+        scene,
+        goal,
+        wrench=None if wrench is None else _wrench("wrench", wrench),
+        max_moves=max_moves,
+        finger_radius=finger_radius,
+        min_spacing=min_spacing,
+        mu=mu,
+        svg=svg,
+    )
+    return _with_figure(record, figure, svg)
+
+
+def sample(
+    scene: Scene,
+    n: int,
+    *,
+    models: str = "FFF",
+    edges: Optional[Sequence[int]] = None,
+    seed: int = 0,
+    min_epsilon: Optional[float] = None,
+    finger_radius: Optional[float] = None,
+    min_spacing: Optional[float] = None,
+    max_tries: Optional[int] = None,
+    mu: Optional[float] = None,
+    svg: bool = False,
+) -> Union[Dict[str, Any], Tuple[Dict[str, Any], Optional[str]]]:
+    """``n`` feasible placements of a hand (``models``: one letter per finger, F frictional,
+    N frictionless), exactly uniform by arc length given closure: ``polygrasp sample --json``
+    (``samples``, ``tried``, ``accepted``, ``acceptance``, ``complete``, ``shortfall``). The same
+    ``seed`` gives the same placements on every machine. With ``svg=True``, returns
+    ``(result, svg_text)``."""
+    kwargs: Dict[str, Any] = {}
+    if max_tries is not None:
+        kwargs["max_tries"] = max_tries
+    record, figure = _native.sample(
+        scene,
+        int(n),
+        models=models,
+        edges=_ints("edges", edges),
+        seed=seed,
+        min_epsilon=min_epsilon,
+        finger_radius=finger_radius,
+        min_spacing=min_spacing,
+        mu=mu,
+        svg=svg,
+        **kwargs,
+    )
+    return _with_figure(record, figure, svg)
+
+
+def best(
+    scene: Scene,
+    *,
+    models: str = "FFF",
+    edges: Optional[Sequence[int]] = None,
+    gap: Optional[float] = None,
+    max_boxes: Optional[int] = None,
+    finger_radius: Optional[float] = None,
+    min_spacing: Optional[float] = None,
+    mu: Optional[float] = None,
+    svg: bool = False,
+) -> Union[Dict[str, Any], Tuple[Dict[str, Any], Optional[str]]]:
+    """The grasp of largest L1 epsilon for a hand, with a certified upper bound: ``polygrasp best
+    --json`` (``contacts``, ``epsilon``, ``upper_bound``, ``gap``, ``complete``). With
+    ``svg=True``, returns ``(result, svg_text)``."""
+    kwargs: Dict[str, Any] = {}
+    if gap is not None:
+        kwargs["gap"] = gap
+    if max_boxes is not None:
+        kwargs["max_boxes"] = max_boxes
+    record, figure = _native.best(
+        scene,
+        models=models,
+        edges=_ints("edges", edges),
+        finger_radius=finger_radius,
+        min_spacing=min_spacing,
+        mu=mu,
+        svg=svg,
+        **kwargs,
+    )
+    return _with_figure(record, figure, svg)
+
+
+def check_many(
+    scenes: Iterable[Scene],
+    *,
+    mu: Optional[float] = None,
+    epsilon: str = "l1",
+    critical_mu: bool = False,
+    metrics: bool = False,
+    threads: Optional[int] = None,
+) -> List[Dict[str, Any]]:
+    """Checks scenes of any polygons, in parallel: the records ``polygrasp batch`` writes, one per
+    scene, in order. A scene that cannot be checked gives ``{"id": ..., "line": ..., "error": ...}``
+    as a batch line does, and the others are still checked."""
+    text = _native.check_many(
+        list(scenes),
+        mu=mu,
+        epsilon=epsilon,
+        critical_mu=critical_mu,
+        metrics=metrics,
+        threads=threads,
+    )
+    return [json.loads(line) for line in text.splitlines()]
+
+
+def check_batch(
+    vertices: Any,
+    edges: Any,
+    s: Any,
+    frictional: Any = True,
+    mu: Any = 0.5,
+    center: Optional[Sequence[float]] = None,
+    *,
+    epsilon: bool = True,
+    critical_mu: bool = False,
+    threads: Optional[int] = None,
+) -> Dict[str, np.ndarray]:
+    """Checks ``N`` grasps of ``k`` contacts of one polygon, from arrays, on every core.
+
+    ``vertices`` is ``(V, 2)``; ``edges`` (integers, the scene's edge numbering) and ``s``
+    (floats in ``(0, 1)``) are ``(N, k)``; ``frictional`` (bools) and ``mu`` broadcast to
+    ``(N, k)`` as NumPy broadcasts (a scalar, one per contact ``(k,)``, one per grasp ``(N, 1)``,
+    or ``(N, k)``); ``mu`` is read only where ``frictional``. ``center`` defaults to the area
+    centroid.
+
+    Returns ``status`` (``int8``: 1 closure, 0 no closure, -1 boundary), with ``epsilon=True``
+    the L1 epsilon (``float64``, 0 without closure), and with ``critical_mu=True`` the critical
+    coefficient of friction (``inf`` where no friction gives closure; ``null`` in the command
+    line's JSON). The verdicts, epsilons and critical frictions are those of ``check``, bit for
+    bit. No Python object is made per grasp, and the GIL is released while the grasps are checked.
+    """
+    verts = _float_array("vertices", vertices)
+    if verts.ndim != 2 or verts.shape[1] != 2 or verts.shape[0] < 3:
+        raise InputError(
+            f"vertices: expected an array of shape (V, 2) with V >= 3, got shape {verts.shape}"
+        )
+    e = np.asarray(edges)
+    if e.dtype.kind not in "iu":
+        raise InputError(f"edges: expected an array of integers, got dtype {e.dtype}")
+    if e.ndim != 2:
+        raise InputError(f"edges: expected an array of shape (N, k), got shape {e.shape}")
+    n, k = e.shape
+    if n == 0 or k == 0:
+        raise InputError(f"edges: expected at least one grasp of at least one contact, got shape {e.shape}")
+    if k > 32:
+        raise InputError(f"edges: at most 32 contacts are supported, found {k}")
+    if e.dtype.kind == "u" and e.size and e.max() > np.iinfo(np.int64).max:
+        raise InputError("edges: an edge number is beyond the range of int64")
+    e = np.ascontiguousarray(e, dtype=np.int64)
+    ss = _float_array("s", s)
+    if ss.shape != (n, k):
+        raise InputError(f"s: expected the shape of edges {(n, k)}, got shape {ss.shape}")
+    f = np.asarray(frictional)
+    if f.dtype.kind != "b":
+        raise InputError(f"frictional: expected booleans, got dtype {f.dtype}")
+    f_flat, f_per = _broadcast("frictional", f, n, k)
+    m = _float_array("mu", mu)
+    m_flat, m_per = _broadcast("mu", m, n, k)
+    c = None
+    if center is not None:
+        ca = _float_array("center", center)
+        if ca.shape != (2,):
+            raise InputError(f"center: expected [x, y], got shape {ca.shape}")
+        c = [float(ca[0]), float(ca[1])]
+    return _native.check_batch(
+        np.ascontiguousarray(verts),
+        c,
+        e,
+        np.ascontiguousarray(ss),
+        f_flat,
+        f_per,
+        m_flat,
+        m_per,
+        bool(epsilon),
+        bool(critical_mu),
+        threads,
+    )
+
+
+def _float_array(name: str, value: Any) -> np.ndarray:
+    """``value`` as float64, refusing what is not numbers (strings, objects, complex)."""
+    a = np.asarray(value)
+    if a.dtype.kind not in "iuf":
+        raise InputError(f"{name}: expected numbers, got dtype {a.dtype}")
+    return a.astype(np.float64, copy=False)
+
+
+def _broadcast(name: str, a: np.ndarray, n: int, k: int) -> Tuple[np.ndarray, Tuple[bool, bool]]:
+    """An array that broadcasts to ``(n, k)``, flattened, and whether it has a value per row and
+    per contact."""
+    if a.ndim > 2:
+        raise InputError(f"{name}: expected a scalar or an array broadcasting to {(n, k)}, got shape {a.shape}")
+    shape = (1,) * (2 - a.ndim) + a.shape
+    if shape[0] not in (1, n) or shape[1] not in (1, k):
+        raise InputError(f"{name}: shape {a.shape} does not broadcast to {(n, k)}")
+    per_row, per_contact = shape[0] == n and n > 1, shape[1] == k and k > 1
+    full = a.reshape(shape)
+    rows = n if per_row else 1
+    cols = k if per_contact else 1
+    flat = np.ascontiguousarray(full[:rows, :cols]).reshape(-1)
+    return flat, (per_row, per_contact)
+
+
+def _wrench(name: str, w: Sequence[float]) -> List[float]:
+    try:
+        values = [float(x) for x in w]
+    except (TypeError, ValueError):
+        raise InputError(f"{name}: expected [fx, fy, mz], three numbers") from None
+    if len(values) != 3:
+        raise InputError(f"{name}: expected [fx, fy, mz], three numbers, got {len(values)}")
+    return values
+
+
+def _ints(name: str, values: Optional[Sequence[int]]) -> Optional[List[int]]:
+    if values is None:
+        return None
+    out = []
+    for v in values:
+        if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < 0:
+            raise InputError(f"{name}: expected edge numbers (whole numbers >= 0), got {v!r}")
+        out.append(int(v))
+    return out
+
+
+def _with_figure(record: str, figure: Optional[str], svg: bool):
+    result = json.loads(record)
+    return (result, figure) if svg else result

@@ -1,0 +1,220 @@
+"""Every verb through Python gives the command line's JSON on the shipped assets and the
+reference cases, and bad input raises InputError with the command line's message."""
+import json
+import os
+import re
+import tempfile
+
+import pytest
+
+import polygrasp
+from conftest import GRASPS, OBJECTS, grasp_files, load, object_files, reference_scenes
+
+
+def write(scene):
+    f = tempfile.NamedTemporaryFile("w", suffix=".json", delete=False)
+    json.dump(scene, f)
+    f.close()
+    return f.name
+
+
+def close(a, b, path="", tol=1e-12):
+    """Equal JSON values, numbers within tol (they are computed by the same code, so they are
+    usually equal bit for bit)."""
+    if isinstance(a, dict):
+        assert isinstance(b, dict) and a.keys() == b.keys(), f"{path}: {a.keys()} vs {b.keys()}"
+        for k in a:
+            close(a[k], b[k], f"{path}.{k}", tol)
+    elif isinstance(a, list):
+        assert isinstance(b, list) and len(a) == len(b), f"{path}: lengths"
+        for i, (x, y) in enumerate(zip(a, b)):
+            close(x, y, f"{path}[{i}]", tol)
+    elif isinstance(a, float) or isinstance(b, float):
+        assert abs(a - b) <= tol * max(1.0, abs(a)), f"{path}: {a} vs {b}"
+    else:
+        assert a == b, f"{path}: {a!r} vs {b!r}"
+
+
+@pytest.mark.parametrize("path", grasp_files(), ids=os.path.basename)
+def test_check_equals_the_cli_on_the_shipped_grasps(cli, path):
+    scene = load(path)
+    code, want, _ = cli("check", path, "--json", "--critical-mu", "--metrics")
+    got = polygrasp.check(scene, critical_mu=True, metrics=True)
+    close(got, want)
+    assert code == (0 if got["closure"] else 1)
+    # The same from the scene's JSON text.
+    close(polygrasp.check(json.dumps(scene), critical_mu=True, metrics=True), want)
+
+
+def test_check_equals_the_cli_on_the_reference_cases(cli):
+    scenes = reference_scenes()
+    assert len(scenes) > 100
+    statuses = set()
+    for scene in scenes:
+        path = write(scene)
+        try:
+            _, want, _ = cli("check", path, "--json")
+        finally:
+            os.unlink(path)
+        got = polygrasp.check(scene)
+        close(got, want)
+        statuses.add(got["status"])
+    assert {"closure", "no-closure"} <= statuses
+
+
+def test_check_options_equal_the_cli(cli):
+    path = os.path.join(GRASPS, "hexagon-three.json")
+    scene = load(path)
+    _, want, _ = cli("check", path, "--json", "--tolerance", "--epsilon", "linf", "--task-wrench", "0,-1,0",
+                     "--task-wrench", "0.2,0,0.1", "--finger-radius", "0.05", "--min-spacing", "0.1")
+    got = polygrasp.check(scene, tolerance=True, epsilon="linf", task=[[0, -1, 0], [0.2, 0, 0.1]],
+                          finger_radius=0.05, min_spacing=0.1)
+    close(got, want)
+    _, want, _ = cli("check", path, "--json", "--method", "paper", "--explain")
+    close(polygrasp.check(scene, method="paper", explain=True), want)
+
+
+@pytest.mark.parametrize("finger", [1, 2, 3])
+def test_slide_equals_the_cli(cli, finger):
+    path = os.path.join(GRASPS, "wedge-20-fnn.json")
+    for model in ["frictionless", "frictional"]:
+        _, want, _ = cli("slide", path, "--json", "--finger", str(finger), "--model", model)
+        close(polygrasp.slide(load(path), finger, model=model), want)
+
+
+def test_forces_equals_the_cli(cli):
+    path = os.path.join(GRASPS, "hexagon-three.json")
+    _, want, _ = cli("forces", path, "--json", "--wrench", "0,-1,0.1")
+    close(polygrasp.forces(load(path), (0, -1, 0.1)), want)
+    # No forces: the CLI exits 1 with a message, Python raises NoForces with it.
+    frictionless = os.path.join(GRASPS, "triangle-midpoints-frictionless.json")
+    code, _, err = cli("forces", frictionless, "--wrench", "0,0,1", json_out=False)
+    if code == 1:
+        with pytest.raises(polygrasp.NoForces) as e:
+            polygrasp.forces(load(frictionless), [0, 0, 1])
+        assert err == f"polygrasp: {e.value}"
+
+
+def test_map_regions_plan_equal_the_cli(cli):
+    wedge = os.path.join(GRASPS, "wedge-20-fnn.json")
+    _, want, _ = cli("map", wedge, "--json", "--resolution", "40")
+    close(polygrasp.feasibility_map(load(wedge), resolution=40), want)
+    hexagon = os.path.join(GRASPS, "hexagon-three.json")
+    _, want, _ = cli("map", hexagon, "--json", "--atlas", "--resolution", "8")
+    close(polygrasp.feasibility_map(load(hexagon), atlas=True, resolution=8), want)
+    _, want, _ = cli("regions", hexagon, "--json", "--min-epsilon", "0.05", "--top", "3")
+    close(polygrasp.regions(load(hexagon), min_epsilon=0.05, top=3), want)
+    scene = load(hexagon)
+    goal = [(c["edge"], c["s"]) for c in scene["contacts"]]
+    goal[0] = (1, 0.3)
+    text = ",".join(f"{e}:{s!r}" for e, s in goal)
+    code, want, _ = cli("plan", hexagon, "--json", "--to", text)
+    got = polygrasp.plan(scene, goal)
+    close(got, want)
+    assert got["found"] == (code == 0)
+    close(polygrasp.plan(scene, text), want)
+
+
+def test_sample_and_best_equal_the_cli(cli):
+    path = os.path.join(OBJECTS, "l-shape.json")
+    obj = load(path)
+    _, want, _ = cli("sample", path, "--json", "-n", "50", "--seed", "3", "--models", "FFN", "--mu", "0.4")
+    got = polygrasp.sample(obj, 50, models="FFN", seed=3, mu=0.4)
+    # The CLI names the output after the file when the object has no name; here it has one.
+    assert got["name"] == want["name"] == obj["name"]
+    close(got, want)
+    _, want, _ = cli("best", os.path.join(OBJECTS, "hexagon.json"), "--json", "--mu", "0.5")
+    got = polygrasp.best(load(os.path.join(OBJECTS, "hexagon.json")), mu=0.5)
+    want.pop("name")
+    got.pop("name")
+    close(got, want)
+
+
+def test_figures_are_svg():
+    hexagon = load(os.path.join(GRASPS, "hexagon-three.json"))
+    assert polygrasp.draw(hexagon).startswith("<svg")
+    for f in [
+        lambda: polygrasp.feasibility_map(hexagon, resolution=20, svg=True),
+        lambda: polygrasp.regions(hexagon, edges=[0, 2, 4], svg=True),
+        lambda: polygrasp.sample(hexagon, 20, svg=True),
+        lambda: polygrasp.best(hexagon, svg=True),
+    ]:
+        record, svg = f()
+        assert isinstance(record, dict) and svg.startswith("<svg") and svg.rstrip().endswith("</svg>")
+
+
+def test_check_many_equals_batch(cli):
+    scenes = reference_scenes(10) + [{"vertices": [[0, 0], [1, 0]], "contacts": []}]
+    ndjson = "".join(json.dumps(s) + "\n" for s in scenes)
+    code, out, _ = cli("batch", json_out=False, stdin=ndjson)
+    want = [json.loads(line) for line in out.splitlines()]
+    got = polygrasp.check_many(scenes)
+    assert got == want
+    assert "error" in got[-1] and "status" in got[0]
+    assert polygrasp.check_many(scenes, threads=1) == want
+
+
+# Bad input: the message is the CLI's, without its "polygrasp: FILE: " prefix.
+BAD = [
+    ("typo'd key", lambda s: s.update(vertexes=s.pop("vertices"))),
+    ("edge out of range", lambda s: s["contacts"][1].update(edge=17)),
+    ("s at a vertex", lambda s: s["contacts"][0].update(s=1.0)),
+    ("s outside", lambda s: s["contacts"][2].update(s=-0.5)),
+    ("negative mu", lambda s: s.update(mu=-0.3)),
+    ("contact mu nan", lambda s: s["contacts"][0].update(mu=float("nan"))),
+    ("vertex nan", lambda s: s["vertices"][2].__setitem__(0, float("inf"))),
+    ("unknown model", lambda s: s["contacts"][0].update(model="sticky")),
+    ("self-intersecting", lambda s: s["vertices"].__setitem__(slice(0, 2), [s["vertices"][1], s["vertices"][0]])),
+]
+
+
+@pytest.mark.parametrize("what,spoil", BAD, ids=[b[0] for b in BAD])
+def test_bad_scenes_raise_the_cli_message(cli, what, spoil):
+    scene = load(os.path.join(GRASPS, "hexagon-three.json"))
+    spoil(scene)
+    path = write(scene)
+    try:
+        code, _, err = cli("check", path, json_out=False)
+    finally:
+        os.unlink(path)
+    assert code == 2
+    with pytest.raises(polygrasp.InputError) as e:
+        polygrasp.check(scene)
+    assert isinstance(e.value, ValueError)
+    message = str(e.value)
+    if what in ("contact mu nan", "vertex nan"):
+        # A file cannot hold a NaN: Python's value reads as a number beyond f64's range would.
+        assert "not finite" in message and message.split(":")[0] in err
+    else:
+        # The place in the text differs (a file is written with other spacing than Python's).
+        strip = lambda m: re.sub(r" at line \d+ column \d+$", "", m)
+        assert strip(err) == strip(f"polygrasp: {path}: {message}")
+
+
+def test_bad_options_raise_the_cli_message(cli):
+    path = os.path.join(GRASPS, "hexagon-three.json")
+    scene = load(path)
+    cases = [
+        (["slide", path, "--finger", "4"], lambda: polygrasp.slide(scene, 4)),
+        (["regions", path, "--min-epsilon", "-1"], lambda: polygrasp.regions(scene, min_epsilon=-1)),
+        (["map", path, "--edges", "1,9"], None),
+        (["check", path, "--finger-radius", "-1"], lambda: polygrasp.check(scene, finger_radius=-1)),
+        (["plan", path, "--to", "0:0.5,1:1.5,2:0.5"], lambda: polygrasp.plan(scene, [(0, 0.5), (1, 1.5), (2, 0.5)])),
+        (["sample", path, "-n", "5", "--models", "FQ"], lambda: polygrasp.sample(scene, 5, models="FQ")),
+    ]
+    for args, call in cases:
+        code, _, err = cli(*args, json_out=False)
+        assert code == 2, args
+        if call is None:
+            continue
+        with pytest.raises(polygrasp.InputError) as e:
+            call()
+        assert err.endswith(str(e.value)), (err, str(e.value))
+    with pytest.raises(polygrasp.InputError, match="edges: expected edge numbers"):
+        polygrasp.feasibility_map(scene, edges=[1, -9])
+    with pytest.raises(polygrasp.InputError, match="out of range"):
+        polygrasp.feasibility_map(scene, edges=[1, 9])
+    with pytest.raises(polygrasp.InputError, match="scene holds dicts"):
+        polygrasp.check({"vertices": [[0, 0], [1, 0], [0, 1]], "contacts": [{"edge": 0, "s": object()}]})
+    with pytest.raises(polygrasp.InputError, match="epsilon: expected"):
+        polygrasp.check(scene, epsilon="l2")

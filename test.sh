@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# The whole test suite: the Rust workspace, then the Python package built into a virtual
+# environment of its own (.venv, made on the first run and reused) and its pytest suite.
+# Needs cargo and python3 (with venv and pip); everything else comes from the registries.
+set -euo pipefail
+cd "$(dirname "$0")"
+
+cargo test --workspace
+
+# The Python side. Downloads are cached in the checkout (.cache/, ignored by git).
+export PIP_CACHE_DIR="$PWD/.cache/pip" PIP_DISABLE_PIP_VERSION_CHECK=1
+requirements="maturin>=1.7,<2 numpy pytest scipy pandas pyarrow dask[dataframe] distributed matplotlib"
+if [ ! -x .venv/bin/python ] || [ "$(cat .venv/.polygrasp-requirements 2>/dev/null)" != "$requirements" ]; then
+    python3 -m venv .venv
+    # shellcheck disable=SC2086
+    .venv/bin/pip install -q $requirements
+    echo "$requirements" > .venv/.polygrasp-requirements
+fi
+cargo build --release -q --bin polygrasp
+(
+    cd python
+    VIRTUAL_ENV="$PWD/../.venv" PATH="$PWD/../.venv/bin:$PATH" CARGO_TARGET_DIR="$PWD/../target" \
+        maturin develop --release -q
+)
+POLYGRASP_BIN="$PWD/target/release/polygrasp" .venv/bin/python -m pytest -q python/tests
