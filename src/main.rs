@@ -152,7 +152,7 @@ struct CheckArgs {
 struct SlideArgs {
     #[command(flatten)]
     scene: SceneArgs,
-    /// The finger that slides: 1, 2 or 3.
+    /// The finger that slides, from 1 (grasps of two to five fingers).
     #[arg(long, value_name = "N")]
     finger: usize,
     /// Its model while it slides: frictionless (the paper's sliding finger, the default) or
@@ -513,9 +513,10 @@ fn emit_record<T: serde::Serialize>(
 
 fn run_slide(a: SlideArgs) -> Result<ExitCode, Fail> {
     // The flags are checked before the scene is read.
-    if !(1..=3).contains(&a.finger) {
+    let most = polygrasp::verb::MAX_FINGERS;
+    if !(1..=most).contains(&a.finger) {
         return Err(fail(format!(
-            "--finger: must be 1, 2 or 3, got {}",
+            "--finger: must be from 1 to {most}, got {}",
             a.finger
         )));
     }

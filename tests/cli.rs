@@ -427,11 +427,11 @@ fn slide_refuses_bad_fingers_models_and_grasps() {
     let g = asset("grasps/wedge-20-fnn.json");
     assert_bad_input(
         &polygrasp(&["slide", &g, "--finger", "4"]),
-        "--finger: must be 1, 2 or 3, got 4",
+        "--finger: must be from 1 to 3 (the scene's fingers), got 4",
     );
     assert_bad_input(
         &polygrasp(&["slide", &g, "--finger", "0"]),
-        "--finger: must be 1, 2 or 3, got 0",
+        "--finger: must be from 1 to 5, got 0",
     );
     assert_bad_input(
         &polygrasp(&["slide", &g, "--finger", "x"]),
@@ -441,14 +441,29 @@ fn slide_refuses_bad_fingers_models_and_grasps() {
         &polygrasp(&["slide", &g, "--finger", "1", "--model", "glue"]),
         "--model: unknown model 'glue'",
     );
+    // Four fingers slide; six are more than a hand.
+    let four = polygrasp(&[
+        "slide",
+        &asset("grasps/square-four-frictionless.json"),
+        "--finger",
+        "4",
+        "--json",
+    ]);
+    assert_eq!(four.code, 0, "{}", four.stderr);
     assert_bad_input(
         &polygrasp(&[
             "slide",
-            &asset("grasps/square-four-frictionless.json"),
+            &asset("grasps/hexagon-three.json"),
             "--finger",
             "1",
+            "--contact",
+            "0:0.2",
+            "--contact",
+            "1:0.2",
+            "--contact",
+            "2:0.2",
         ]),
-        "this verb needs a grasp of exactly three contacts, the scene has 4",
+        "contacts: slide takes grasps of 2 to 5 contacts, the scene has 6",
     );
     assert_bad_input(
         &polygrasp(&[

@@ -87,8 +87,8 @@ def check(
 def slide(
     scene: Scene, finger: int, *, model: str = "frictionless", mu: Optional[float] = None
 ) -> Dict[str, Any]:
-    """Where finger ``finger`` (1 to 3) may slide along its edge with closure kept, the others
-    fixed: ``polygrasp slide --json``."""
+    """Where finger ``finger`` (from 1; grasps of two to five fingers) may slide along its edge
+    with closure kept, the others fixed: ``polygrasp slide --json``."""
     return json.loads(_native.slide(scene, int(finger), model=model, mu=mu))
 
 

@@ -99,6 +99,21 @@ pub fn require_three(scene: &Scene) -> Result<(), VerbError> {
     Ok(())
 }
 
+/// The most fingers the sweeping verbs take (`slide`, `map`): a hand's.
+pub const MAX_FINGERS: usize = 5;
+
+/// The scene's grasp, which must have from two to [`MAX_FINGERS`] contacts (`verb` names the
+/// verb in the error).
+pub fn require_fingers(scene: &Scene, verb: &str) -> Result<(), VerbError> {
+    let k = scene.contacts.len();
+    if !(2..=MAX_FINGERS).contains(&k) {
+        return Err(VerbError::scene(format!(
+            "contacts: {verb} takes grasps of 2 to {MAX_FINGERS} contacts, the scene has {k}"
+        )));
+    }
+    Ok(())
+}
+
 /// The scene's grasp, which must have contacts.
 pub fn require_contacts(scene: &Scene) -> Result<(), VerbError> {
     if scene.contacts.is_empty() {

@@ -5,8 +5,10 @@ use crate::closure::ContactModel;
 use crate::report::{slide_record, SlideRecord};
 use crate::scene::{parse_model, Scene};
 
-/// The slide intervals of finger `finger` (1 to 3) of the scene's three-contact grasp, the
-/// finger `model` (a unique prefix of `frictional` or `frictionless`) while it slides.
+/// The slide intervals of finger `finger` (from 1) of the scene's grasp of two to five contacts,
+/// the others held, the finger `model` (a unique prefix of `frictional` or `frictionless`) while
+/// it slides. Exact for any number of fingers: every determinant is affine in the moving
+/// finger's `s`. The paper's segments and one-internal-force regions are given for three.
 ///
 /// ```
 /// use polygrasp::scene::{Scene, SceneOverrides};
@@ -19,14 +21,15 @@ use crate::scene::{parse_model, Scene};
 /// assert_eq!(record.finger, 1);
 /// ```
 pub fn slide(scene: &Scene, finger: usize, model: &str) -> Result<SlideRecord, VerbError> {
-    if !(1..=3).contains(&finger) {
-        return Err(VerbError::flag(format!(
-            "--finger: must be 1, 2 or 3, got {finger}"
-        )));
-    }
     let frictional =
         parse_model(model, true).map_err(|e| VerbError::flag(format!("--model: {e}")))?;
-    super::require_three(scene)?;
+    super::require_fingers(scene, "slide")?;
+    let k = scene.contacts.len();
+    if !(1..=k).contains(&finger) {
+        return Err(VerbError::flag(format!(
+            "--finger: must be from 1 to {k} (the scene's fingers), got {finger}"
+        )));
+    }
     let index = finger - 1;
     let model = if frictional {
         let mu = scene.contacts[index]
