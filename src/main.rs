@@ -184,7 +184,11 @@ struct DrawArgs {
 struct MapArgs {
     #[command(flatten)]
     scene: SceneArgs,
-    /// The edges of fingers 2 and 3 (default: where the scene puts them).
+    /// The two fingers mapped, from 1: rows over the first, the second exact, the others fixed
+    /// (default: the last two).
+    #[arg(long, value_name = "A,B")]
+    fingers: Option<String>,
+    /// The edges of the two mapped fingers (default: where the scene puts them).
     #[arg(long, value_name = "J,K")]
     edges: Option<String>,
     /// Rows of the map (finger 2 positions), or cells per side of each atlas panel
@@ -643,12 +647,28 @@ fn run_map(a: MapArgs) -> Result<ExitCode, Fail> {
     }
     let scene = load_scene(&a.scene)?;
     let file = a.scene.scene.display().to_string();
-    polygrasp::verb::require_three(&scene).map_err(|e| in_file(&e, &file))?;
+    polygrasp::verb::require_fingers(&scene, "map").map_err(|e| in_file(&e, &file))?;
     let edges = match &a.edges {
         Some(t) => Some(parse_edge_list::<2>(t, &scene, "1,2")?),
         None => None,
     };
+    let fingers = match &a.fingers {
+        Some(text) => {
+            let bad = || {
+                fail(format!(
+                    "--fingers {text}: expected A,B, two finger numbers from 1, e.g. 2,3"
+                ))
+            };
+            let (x, y) = text.split_once(',').ok_or_else(bad)?;
+            Some((
+                x.trim().parse::<usize>().map_err(|_| bad())?,
+                y.trim().parse::<usize>().map_err(|_| bad())?,
+            ))
+        }
+        None => None,
+    };
     let request = polygrasp::verb::map::MapRequest {
+        fingers,
         edges: edges.map(|[j, k]| (j, k)),
         resolution: a.resolution,
         finger_radius: a.finger_radius,
@@ -678,14 +698,19 @@ fn run_atlas(a: MapArgs) -> Result<ExitCode, Fail> {
             "--atlas: fingers with a size are not drawn in an atlas; map one triple with --edges",
         ));
     }
-    let scene = load_scene(&a.scene)?;
-    let file = a.scene.scene.display().to_string();
-    polygrasp::verb::three_models(&scene, "--atlas").map_err(|e| in_file(&e, &file))?;
     if a.edges.is_some() {
         return Err(fail(
             "--edges: an atlas covers every triple of edges; leave --edges out",
         ));
     }
+    if a.fingers.is_some() {
+        return Err(fail(
+            "--fingers: an atlas maps fingers 1 and 2 of every triple of edges; leave --fingers out",
+        ));
+    }
+    let scene = load_scene(&a.scene)?;
+    let file = a.scene.scene.display().to_string();
+    polygrasp::verb::three_models(&scene, "--atlas").map_err(|e| in_file(&e, &file))?;
     // Counted, not listed: the library refuses an atlas too large before listing anything.
     let n = scene.polygon.num_edges();
     let triples = n * n.saturating_sub(1) * n.saturating_sub(2) / 6;

@@ -813,9 +813,9 @@ impl SlideRecord {
 /// One row of a map as reported.
 #[derive(Debug, Clone, Serialize)]
 pub struct MapRowRecord {
-    /// Finger 2's parameter.
+    /// The first mapped finger's parameter (finger 2's by default).
     pub s2: f64,
-    /// Finger 3's exact intervals with closure.
+    /// The second mapped finger's exact intervals with closure.
     pub intervals: Vec<[f64; 2]>,
     /// Pieces of finger 3's edge out of the fingers' reach (only with `--finger-radius` or
     /// `--min-spacing`).
@@ -826,13 +826,21 @@ pub struct MapRowRecord {
 /// The result of `map`.
 #[derive(Debug, Clone, Serialize)]
 pub struct MapRecord {
-    /// The edges of fingers 1, 2, 3.
-    pub edges: [usize; 3],
-    /// Finger 1's parameter.
-    pub s1: f64,
-    /// The models of fingers 1, 2, 3.
-    pub models: [&'static str; 3],
-    /// The fraction of the `(s2, s3)` square with closure.
+    /// Every finger's edge, finger 1 first (the mapped fingers' are the mapped edges).
+    pub edges: Vec<usize>,
+    /// Finger 1's parameter, when finger 1 is fixed.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub s1: Option<f64>,
+    /// Every finger's model.
+    pub models: Vec<&'static str>,
+    /// The mapped fingers, from 1 (rows over the first, the second exact): given unless they
+    /// are fingers 2 and 3 of three.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fingers: Option<[usize; 2]>,
+    /// Every finger's parameter (the fixed fingers' places), given with `fingers`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub s: Option<Vec<f64>>,
+    /// The fraction of the square of the two mapped fingers' parameters with closure.
     pub fraction: f64,
     /// The largest epsilon sampled.
     pub max_epsilon: f64,
@@ -842,10 +850,14 @@ pub struct MapRecord {
 
 /// Makes the record of a map.
 pub fn map_record(map: &polygrasp_region::map::FeasibilityMap) -> MapRecord {
+    let (a, b) = map.fingers;
+    let default = map.edges.len() == 3 && (a, b) == (1, 2);
     MapRecord {
-        edges: map.edges,
-        s1: map.s1,
-        models: map.models.map(|m| m.name()),
+        edges: map.edges.clone(),
+        s1: (a != 0 && b != 0).then(|| map.s[0]),
+        models: map.models.iter().map(|m| m.name()).collect(),
+        fingers: (!default).then_some([a + 1, b + 1]),
+        s: (!default).then(|| map.s.clone()),
         fraction: map.fraction,
         max_epsilon: map.max_epsilon,
         rows: map
@@ -864,12 +876,28 @@ impl MapRecord {
     /// A summary as text.
     pub fn to_text(&self) -> String {
         let with = self.rows.iter().filter(|r| !r.intervals.is_empty()).count();
+        let [a, b] = self.fingers.unwrap_or([2, 3]);
+        let mut fixed = Vec::new();
+        for f in 1..=self.edges.len() {
+            if f == a || f == b {
+                continue;
+            }
+            let s = match (&self.s, f) {
+                (Some(s), _) => s[f - 1],
+                (None, 1) => self.s1.unwrap_or(0.5),
+                (None, _) => continue,
+            };
+            fixed.push(format!("finger {f} on edge {} at s {s}", self.edges[f - 1]));
+        }
+        let fixed = if fixed.is_empty() {
+            String::new()
+        } else {
+            format!("{}, ", fixed.join(", "))
+        };
         format!(
-            "map: finger 1 on edge {} at s {}, finger 2 over edge {}, finger 3 over edge {} (exact)\n  {} rows, {with} with closure; closure on {:.4}% of the square; largest epsilon {:.6}\n",
-            self.edges[0],
-            self.s1,
-            self.edges[1],
-            self.edges[2],
+            "map: {fixed}finger {a} over edge {}, finger {b} over edge {} (exact)\n  {} rows, {with} with closure; closure on {:.4}% of the square; largest epsilon {:.6}\n",
+            self.edges[a - 1],
+            self.edges[b - 1],
             self.rows.len(),
             100.0 * self.fraction,
             self.max_epsilon

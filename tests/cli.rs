@@ -478,6 +478,60 @@ fn slide_refuses_bad_fingers_models_and_grasps() {
     );
 }
 
+/// Four fingers, fingers 1 and 3 mapped, 2 and 4 fixed: each row is `slide`'s set of finger 3
+/// with finger 1 moved to the row's place; the JSON names the fingers and the fixed places.
+#[test]
+fn a_four_finger_map_row_is_the_slide_set_of_its_second_finger() {
+    let scene = r#"{"vertices": [[0,0],[2,0],[2,1],[1,1],[1,2],[0,2]], "mu": 0.4,
+        "contacts": [{"edge": 0, "s": 0.3}, {"edge": 1, "s": 0.5}, {"edge": 4, "s": 0.6}, {"edge": 5, "s": 0.5, "model": "frictionless"}]}"#;
+    let f = scene_file("four.json", scene);
+    let r = polygrasp(&[
+        "map",
+        &f,
+        "--fingers",
+        "1,3",
+        "--edges",
+        "0,3",
+        "--resolution",
+        "8",
+        "--json",
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let map: Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(map["fingers"], serde_json::json!([1, 3]));
+    assert_eq!(map["edges"], serde_json::json!([0, 1, 3, 5]));
+    assert_eq!(map["s"][1], 0.5);
+    assert!(map.get("s1").is_none());
+    let mut with_closure = 0;
+    for row in map["rows"].as_array().unwrap() {
+        let s = row["s2"].as_f64().unwrap();
+        let moved = scene
+            .replace(
+                r#"{"edge": 0, "s": 0.3}"#,
+                &format!(r#"{{"edge": 0, "s": {s}}}"#),
+            )
+            .replace(r#"{"edge": 4, "s": 0.6}"#, r#"{"edge": 3, "s": 0.5}"#);
+        let g = scene_file("four-moved.json", &moved);
+        let sl: Value =
+            serde_json::from_str(&polygrasp(&["slide", &g, "--finger", "3", "--json"]).stdout)
+                .unwrap();
+        assert_eq!(row["intervals"], sl["intervals"], "row at s {s}");
+        with_closure += usize::from(!sl["intervals"].as_array().unwrap().is_empty());
+    }
+    assert!(with_closure > 0);
+    let text = polygrasp(&[
+        "map",
+        &f,
+        "--fingers",
+        "1,3",
+        "--edges",
+        "0,3",
+        "--resolution",
+        "8",
+    ]);
+    assert!(text.stdout.starts_with("map: finger 2 on edge 1 at s 0.5, finger 4 on edge 5 at s 0.5, finger 1 over edge 0, finger 3 over edge 3 (exact)"), "{}", text.stdout);
+}
+
 #[test]
 fn each_map_row_is_the_exact_slide_set_at_that_position() {
     let g = asset("grasps/wedge-20-fnn.json");
@@ -604,9 +658,47 @@ fn draw_writes_svg_and_maps_refuse_bad_flags() {
         &polygrasp(&["map", &g, "--atlas", "--edges", "0,1"]),
         "--edges: an atlas covers every triple of edges",
     );
+    // Two fingers map (both of them); one finger, or a finger that is not there, does not.
+    let two = polygrasp(&[
+        "map",
+        &asset("grasps/rectangle-antipodal.json"),
+        "--json",
+        "--resolution",
+        "10",
+    ]);
+    assert_eq!(two.code, 0, "{}", two.stderr);
+    let two: Value = serde_json::from_str(&two.stdout).unwrap();
+    assert_eq!(two["fingers"], serde_json::json!([1, 2]));
+    assert!(two.get("s1").is_none());
+    let square = asset("grasps/square-four-frictionless.json");
     assert_bad_input(
-        &polygrasp(&["map", &asset("grasps/rectangle-antipodal.json")]),
-        "needs a grasp of exactly three contacts, the scene has 2",
+        &polygrasp(&["map", &square, "--fingers", "2,5"]),
+        "--fingers 2,5: finger 5 does not exist: the scene has fingers 1 to 4",
+    );
+    assert_bad_input(
+        &polygrasp(&["map", &square, "--fingers", "3,3"]),
+        "--fingers 3,3: the two mapped fingers must be different",
+    );
+    assert_bad_input(
+        &polygrasp(&["map", &square, "--fingers", "three"]),
+        "--fingers three: expected A,B, two finger numbers from 1, e.g. 2,3",
+    );
+    assert_bad_input(
+        &polygrasp(&["map", &square, "--atlas", "--fingers", "1,2"]),
+        "--fingers: an atlas maps fingers 1 and 2 of every triple of edges",
+    );
+    assert_bad_input(
+        &polygrasp(&[
+            "map",
+            &asset("grasps/hexagon-three.json"),
+            "--contact",
+            "0:0.2",
+            "--contact",
+            "1:0.2",
+            "--contact",
+            "2:0.2",
+        ]),
+        "contacts: map takes grasps of 2 to 5 contacts, the scene has 6",
     );
     assert_bad_input(
         &polygrasp(&["map", &asset("objects/unit-square.json"), "--atlas"]),

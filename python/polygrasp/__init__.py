@@ -107,6 +107,7 @@ def draw(scene: Scene, *, mu: Optional[float] = None) -> str:
 def feasibility_map(
     scene: Scene,
     *,
+    fingers: Optional[Tuple[int, int]] = None,
     edges: Optional[Sequence[int]] = None,
     resolution: Optional[int] = None,
     atlas: bool = False,
@@ -115,11 +116,13 @@ def feasibility_map(
     mu: Optional[float] = None,
     svg: bool = False,
 ) -> Union[Dict[str, Any], Tuple[Dict[str, Any], Optional[str]]]:
-    """The feasibility map of the scene's three fingers (finger 2 along its edge, finger 3's exact
-    feasible set at each place): ``polygrasp map --json``; with ``atlas``, every triple of edges.
-    With ``svg=True``, returns ``(result, svg_text)``."""
+    """The feasibility map of two of the scene's fingers (``fingers``, from 1; default the last
+    two: the first along its edge, the second's exact feasible set at each place, the others
+    fixed): ``polygrasp map --json``; with ``atlas``, every triple of edges. With ``svg=True``,
+    returns ``(result, svg_text)``."""
     record, figure = _native.feasibility_map(
         scene,
+        fingers=None if fingers is None else (int(fingers[0]), int(fingers[1])),
         edges=_ints("edges", edges),
         resolution=resolution,
         atlas=atlas,

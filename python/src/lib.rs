@@ -226,12 +226,13 @@ fn draw(scene: &Bound<'_, PyAny>, mu: Option<f64>) -> PyResult<String> {
 
 /// `map`: the JSON of `polygrasp map --json` (or `--atlas`), and the figure when asked.
 #[pyfunction]
-#[pyo3(signature = (scene, *, edges=None, resolution=None, atlas=false, finger_radius=None,
-    min_spacing=None, mu=None, svg=false))]
+#[pyo3(signature = (scene, *, fingers=None, edges=None, resolution=None, atlas=false,
+    finger_radius=None, min_spacing=None, mu=None, svg=false))]
 #[allow(clippy::too_many_arguments)]
 fn feasibility_map(
     py: Python<'_>,
     scene: &Bound<'_, PyAny>,
+    fingers: Option<(usize, usize)>,
     edges: Option<Vec<usize>>,
     resolution: Option<usize>,
     atlas: bool,
@@ -248,9 +249,9 @@ fn feasibility_map(
                 "atlas: fingers with a size are not drawn in an atlas; map one triple with edges",
             ));
         }
-        if edges.is_some() {
+        if edges.is_some() || fingers.is_some() {
             return Err(input_error(
-                "edges: an atlas covers every triple of edges; leave edges out",
+                "edges, fingers: an atlas covers fingers 1 and 2 of every triple of edges; leave them out",
             ));
         }
         let atlas = py
@@ -264,12 +265,13 @@ fn feasibility_map(
         Some(&[j, k]) => Some((j, k)),
         Some(other) => {
             return Err(input_error(format!(
-                "edges: expected two edge numbers (fingers 2 and 3), got {}",
+                "edges: expected two edge numbers (the mapped fingers'), got {}",
                 other.len()
             )))
         }
     };
     let request = polygrasp::verb::map::MapRequest {
+        fingers,
         edges,
         resolution,
         finger_radius,

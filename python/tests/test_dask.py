@@ -51,7 +51,10 @@ def in_process(df, vertices, **kw):
 def test_a_million_grasps_from_parquet_on_two_worker_processes(client, tmp_path):
     df = grasps(ROWS)
     src = tmp_path / "grasps"
-    dd.from_pandas(df, npartitions=8).to_parquet(str(src))
+    src.mkdir()
+    # Written here, by pandas, in eight files: the cluster reads them (no data in the graph).
+    for i, part in enumerate(np.array_split(np.arange(ROWS), 8)):
+        df.iloc[part].to_parquet(src / f"part.{i}.parquet")
     assert len(client.scheduler_info()["workers"]) == 2
     checked = pgd.check_dataframe(dd.read_parquet(str(src)), HEXAGON, critical_mu=False)
     out = checked.compute()

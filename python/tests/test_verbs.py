@@ -95,6 +95,19 @@ def test_forces_equals_the_cli(cli):
         assert err == f"polygrasp: {e.value}"
 
 
+def test_four_finger_slide_and_map_equal_the_cli(cli):
+    square = os.path.join(GRASPS, "square-four-frictionless.json")
+    scene = load(square)
+    _, want, _ = cli("slide", square, "--json", "--finger", "4")
+    close(polygrasp.slide(scene, 4), want)
+    _, want, _ = cli("map", square, "--json", "--fingers", "1,3", "--resolution", "12")
+    got = polygrasp.feasibility_map(scene, fingers=(1, 3), resolution=12)
+    close(got, want)
+    assert got["fingers"] == [1, 3]
+    with pytest.raises(polygrasp.InputError, match="finger 5 does not exist"):
+        polygrasp.feasibility_map(scene, fingers=(1, 5))
+
+
 def test_map_regions_plan_equal_the_cli(cli):
     wedge = os.path.join(GRASPS, "wedge-20-fnn.json")
     _, want, _ = cli("map", wedge, "--json", "--resolution", "40")

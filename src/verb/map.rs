@@ -8,7 +8,10 @@ use crate::scene::Scene;
 /// What `map` is asked.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct MapRequest {
-    /// The edges of fingers 2 and 3 (`--edges`; default where the scene puts them).
+    /// The two mapped fingers, from 1 (`--fingers`; default the last two): rows over the first,
+    /// the second exact, the others fixed.
+    pub fingers: Option<(usize, usize)>,
+    /// The edges of the mapped fingers (`--edges`; default where the scene puts them).
     pub edges: Option<(usize, usize)>,
     /// Rows (`--resolution`; default 200).
     pub resolution: Option<usize>,
@@ -30,8 +33,8 @@ pub fn check_edges(scene: &Scene, text: &str, edges: &[usize]) -> Result<(), Ver
     }
 }
 
-/// The feasibility map of the scene's three-contact grasp; `progress` is called with the rows
-/// done.
+/// The feasibility map of the scene's grasp (two to five fingers) over two of its fingers, the
+/// others fixed; `progress` is called with the rows done.
 ///
 /// ```
 /// use polygrasp::scene::{Scene, SceneOverrides};
@@ -49,19 +52,34 @@ pub fn feasibility_map(
     request: &MapRequest,
     progress: &(dyn Fn(usize) + Sync),
 ) -> Result<FeasibilityMap, VerbError> {
-    super::require_three(scene)?;
-    let edges = match request.edges {
-        Some((j, k)) => {
-            check_edges(scene, &format!("{j},{k}"), &[j, k])?;
-            (j, k)
+    super::require_fingers(scene, "map")?;
+    let k = scene.contacts.len();
+    let (a, b) = request.fingers.unwrap_or((k - 1, k));
+    for f in [a, b] {
+        if !(1..=k).contains(&f) {
+            return Err(VerbError::flag(format!(
+                "--fingers {a},{b}: finger {f} does not exist: the scene has fingers 1 to {k}"
+            )));
         }
-        None => (scene.contacts[1].edge, scene.contacts[2].edge),
+    }
+    if a == b {
+        return Err(VerbError::flag(format!(
+            "--fingers {a},{b}: the two mapped fingers must be different"
+        )));
+    }
+    let edges = match request.edges {
+        Some((j, e)) => {
+            check_edges(scene, &format!("{j},{e}"), &[j, e])?;
+            (j, e)
+        }
+        None => (scene.contacts[a - 1].edge, scene.contacts[b - 1].edge),
     };
     let rows = request.resolution.unwrap_or(200);
     let reach = super::reach_if(scene, request.finger_radius, request.min_spacing)?;
-    crate::region::map::feasibility_map_within(
+    crate::region::map::feasibility_map_of(
         &scene.polygon,
         &scene.grasp,
+        (a - 1, b - 1),
         edges,
         rows,
         8,

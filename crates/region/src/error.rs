@@ -41,9 +41,15 @@ pub enum RegionError {
         /// The limit.
         max: usize,
     },
-    /// A verb that needs exactly three contacts got another number.
-    #[error("contacts: this needs a grasp of exactly three contacts, the scene has {found}")]
-    NotThreeContacts {
+    /// A map's two fingers are one finger.
+    #[error("the two mapped fingers must be different, got finger {finger} twice")]
+    SameFinger {
+        /// The finger, from 1.
+        finger: usize,
+    },
+    /// A map of a grasp with fewer than two fingers.
+    #[error("contacts: a map needs a grasp of at least two contacts, the scene has {found}")]
+    TooFewContacts {
         /// How many there are.
         found: usize,
     },

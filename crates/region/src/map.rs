@@ -1,5 +1,6 @@
-//! Feasibility maps: finger 1 fixed, finger 2 over edge J (rows), finger 3 over edge K, each
-//! row's closure set computed exactly as intervals; and the atlas over the edge triples of a
+//! Feasibility maps: two fingers mapped, one over edge J (rows), the other over edge K, each
+//! row's closure set computed exactly as intervals, every other finger fixed (of a three-finger
+//! grasp, fingers 2 and 3 by default, finger 1 fixed); and the atlas over the edge triples of a
 //! polygon.
 
 use crate::reach::Reach;
@@ -18,29 +19,32 @@ pub const MAX_RESOLUTION: usize = 100_000;
 /// sweep and 8 bytes, so this bounds an atlas to about 20 seconds on one core and 160 MB.
 pub const MAX_ATLAS_CELLS: u128 = 20_000_000;
 
-/// One row of a map: finger 2 at `s2`, finger 3's exact closure set on its edge.
+/// One row of a map: the first mapped finger (finger 2 by default) at `s2`, the second's exact
+/// closure set on its edge.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MapRow {
-    /// Finger 2's edge parameter (the row's center).
+    /// The first mapped finger's edge parameter (the row's center).
     pub s2: f64,
-    /// Finger 3's closure set.
+    /// The second mapped finger's closure set.
     pub set: ClosureSet,
     /// For each interval, L1 epsilon at the centers of `shade` equal cells across it.
     pub epsilon: Vec<Vec<f64>>,
-    /// Pieces of finger 3's edge out of the fingers' reach in this row (all of it when finger 2
-    /// itself cannot be at `s2`); empty for point fingers. `set` leaves them out.
+    /// Pieces of the second mapped finger's edge out of the fingers' reach in this row (all of it
+    /// when the first cannot be at `s2`); empty for point fingers. `set` leaves them out.
     pub blocked: Vec<Interval>,
 }
 
-/// A feasibility map over fingers 2 and 3 for a fixed finger 1.
+/// A feasibility map over two fingers, the others fixed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FeasibilityMap {
-    /// The edges of fingers 1, 2 and 3.
-    pub edges: [usize; 3],
-    /// The models of fingers 1, 2 and 3.
-    pub models: [ContactModel; 3],
-    /// Finger 1's parameter.
-    pub s1: f64,
+    /// Every finger's edge, finger 1 first (the mapped fingers' are the mapped edges).
+    pub edges: Vec<usize>,
+    /// Every finger's model.
+    pub models: Vec<ContactModel>,
+    /// Every finger's parameter (the mapped fingers' are meaningless: they vary).
+    pub s: Vec<f64>,
+    /// The mapped fingers, from 0: rows over the first, the second exact.
+    pub fingers: (usize, usize),
     /// The rows, `s2` increasing.
     pub rows: Vec<MapRow>,
     /// The fraction of the `(s2, s3)` square with closure (rows as equal strips, `s3` exact).
@@ -60,25 +64,30 @@ fn check_resolution(n: usize, what: &'static str) -> Result<(), RegionError> {
     Ok(())
 }
 
-/// Builds the grasp with fingers 2 and 3 moved to edges `j` and `k` (keeping their models).
-fn on_edges(polygon: &Polygon, grasp: &Grasp, j: usize, k: usize) -> Result<Grasp, RegionError> {
+/// Builds the grasp with fingers `a` and `b` moved to edges `j` and `k` (keeping their models).
+fn on_edges(
+    polygon: &Polygon,
+    grasp: &Grasp,
+    (a, b): (usize, usize),
+    (j, k): (usize, usize),
+) -> Result<Grasp, RegionError> {
     let c = grasp.contacts();
     let g = grasp.with_contact(
         polygon,
-        1,
+        a,
         &Contact {
             edge: j,
             s: 0.5,
-            model: c[1].model,
+            model: c[a].model,
         },
     )?;
     Ok(g.with_contact(
         polygon,
-        2,
+        b,
         &Contact {
             edge: k,
             s: 0.5,
-            model: c[2].model,
+            model: c[b].model,
         },
     )?)
 }
@@ -104,6 +113,26 @@ pub fn feasibility_map(
 pub fn feasibility_map_within(
     polygon: &Polygon,
     grasp: &Grasp,
+    edges: (usize, usize),
+    rows: usize,
+    shade: usize,
+    reach: Option<&Reach>,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<FeasibilityMap, RegionError> {
+    feasibility_map_of(polygon, grasp, (1, 2), edges, rows, shade, reach, progress)
+}
+
+/// The feasibility map of a grasp of two or more fingers over fingers `a` (edge `j`, `rows`
+/// rows) and `b` (edge `k`, exact), every other finger fixed where the grasp puts it: the
+/// determinants are affine in finger `b`'s `s` whatever the number of fingers, so each row is
+/// exact. With `reach`, finger `b`'s set is cut to the places its disc reaches clear of the
+/// object and of every other finger (a row where finger `a` or a fixed finger cannot be, or two
+/// of them overlap, is empty), the places cut kept in `blocked`.
+#[allow(clippy::too_many_arguments)]
+pub fn feasibility_map_of(
+    polygon: &Polygon,
+    grasp: &Grasp,
+    (a, b): (usize, usize),
     (j, k): (usize, usize),
     rows: usize,
     shade: usize,
@@ -111,12 +140,37 @@ pub fn feasibility_map_within(
     progress: &(dyn Fn(usize) + Sync),
 ) -> Result<FeasibilityMap, RegionError> {
     check_resolution(rows, "--resolution")?;
-    if grasp.contacts().len() != 3 {
-        return Err(RegionError::NotThreeContacts {
-            found: grasp.contacts().len(),
-        });
+    let count = grasp.contacts().len();
+    if count < 2 {
+        return Err(RegionError::TooFewContacts { found: count });
     }
-    let base = on_edges(polygon, grasp, j, k)?;
+    for f in [a, b] {
+        if f >= count {
+            return Err(RegionError::FingerOutOfRange {
+                finger: f + 1,
+                count,
+            });
+        }
+    }
+    if a == b {
+        return Err(RegionError::SameFinger { finger: a + 1 });
+    }
+    let base = on_edges(polygon, grasp, (a, b), (j, k))?;
+    let fixed: Vec<(usize, f64)> = base
+        .contacts()
+        .iter()
+        .enumerate()
+        .filter(|&(i, _)| i != a && i != b)
+        .map(|(_, c)| (c.edge, c.s))
+        .collect();
+    // Whether the fixed fingers can be where they are, clear of each other.
+    let fixed_ok = reach.is_none_or(|reach| {
+        fixed.iter().all(|&(e, s)| reach.is_clear(e, s))
+            && fixed
+                .iter()
+                .enumerate()
+                .all(|(i, &p)| fixed[i + 1..].iter().all(|&q| reach.pair_ok(p, q)))
+    });
     let done = std::sync::atomic::AtomicUsize::new(0);
     let out: Vec<MapRow> = (0..rows)
         .into_par_iter()
@@ -124,21 +178,21 @@ pub fn feasibility_map_within(
             || (Sweeper::new(), base.clone()),
             |(sweeper, g), i| {
                 let s2 = (i as f64 + 0.5) / rows as f64;
-                g.move_contact(1, s2);
-                let mut set = sweeper.closure_set(g, 2);
+                g.move_contact(a, s2);
+                let mut set = sweeper.closure_set(g, b);
                 let mut blocked = Vec::new();
                 if let Some(reach) = reach {
-                    let c = g.contacts();
-                    let (first, second) = ((c[0].edge, c[0].s), (j, s2));
-                    let free = if reach.is_clear(first.0, first.1)
+                    let first = (j, s2);
+                    let free = if fixed_ok
                         && reach.is_clear(j, s2)
-                        && reach.pair_ok(first, second)
+                        && fixed.iter().all(|&p| reach.pair_ok(p, first))
                     {
-                        let cut = set::subtract(
-                            reach.allowed(k),
-                            &reach.excluded_by(k, first.0, first.1),
-                        );
-                        set::subtract(&cut, &reach.excluded_by(k, j, s2))
+                        let mut free =
+                            set::subtract(reach.allowed(k), &reach.excluded_by(k, j, s2));
+                        for &(e, s) in &fixed {
+                            free = set::subtract(&free, &reach.excluded_by(k, e, s));
+                        }
+                        free
                     } else {
                         Vec::new()
                     };
@@ -153,7 +207,7 @@ pub fn feasibility_map_within(
                         (0..shade)
                             .map(|c| {
                                 g.move_contact(
-                                    2,
+                                    b,
                                     iv.lo + (c as f64 + 0.5) / shade as f64 * iv.width(),
                                 );
                                 epsilon_l1(g)
@@ -178,12 +232,13 @@ pub fn feasibility_map_within(
     let max_epsilon = out
         .iter()
         .flat_map(|r| r.epsilon.iter().flatten())
-        .fold(0.0f64, |a, &b| a.max(b));
-    let c = grasp.contacts();
+        .fold(0.0f64, |acc, &e| acc.max(e));
+    let c = base.contacts();
     Ok(FeasibilityMap {
-        edges: [c[0].edge, j, k],
-        models: [c[0].model, c[1].model, c[2].model],
-        s1: c[0].s,
+        edges: c.iter().map(|c| c.edge).collect(),
+        models: c.iter().map(|c| c.model).collect(),
+        s: grasp.contacts().iter().map(|c| c.s).collect(),
+        fingers: (a, b),
         rows: out,
         fraction,
         max_epsilon,

@@ -29,7 +29,7 @@ fn text(x: f64, y: f64, s: &str, size: f64, anchor: &str) -> Text {
         .set("text-anchor", anchor)
 }
 
-fn model_letters(models: &[polygrasp_closure::ContactModel; 3]) -> String {
+fn model_letters(models: &[polygrasp_closure::ContactModel]) -> String {
     models
         .iter()
         .map(|m| if m.is_frictional() { 'F' } else { 'N' })
@@ -127,12 +127,13 @@ pub fn map_figure(map: &FeasibilityMap, title: &str) -> Document {
             )
             .add(text(left - 10.0, y + 4.0, &label, 12.0, "end"));
     }
-    let [e1, e2, e3] = map.edges;
+    let (a, b) = (map.fingers.0 + 1, map.fingers.1 + 1);
+    let (ea, eb) = (map.edges[a - 1], map.edges[b - 1]);
     axes = axes
         .add(text(
             left + size / 2.0,
             top + size + 42.0,
-            &format!("s3: finger 3 on edge {e3} (exact)"),
+            &format!("s{b}: finger {b} on edge {eb} (exact)"),
             13.0,
             "middle",
         ))
@@ -140,7 +141,7 @@ pub fn map_figure(map: &FeasibilityMap, title: &str) -> Document {
             text(
                 0.0,
                 0.0,
-                &format!("s2: finger 2 on edge {e2} ({rows} rows)"),
+                &format!("s{a}: finger {a} on edge {ea} ({rows} rows)"),
                 13.0,
                 "middle",
             )
@@ -194,9 +195,22 @@ pub fn map_figure(map: &FeasibilityMap, title: &str) -> Document {
     }
     let width = left + size + 160.0;
     let height = top + size + 60.0;
+    let fixed: Vec<String> = (0..map.edges.len())
+        .filter(|&f| f != map.fingers.0 && f != map.fingers.1)
+        .map(|f| {
+            format!(
+                "finger {} fixed on edge {} at s{} = {}",
+                f + 1,
+                map.edges[f],
+                f + 1,
+                map.s[f]
+            )
+        })
+        .collect();
     let subtitle = format!(
-        "finger 1 fixed on edge {e1} at s1 = {}; models {}; closure on {:.2}% of the square",
-        map.s1,
+        "{}{}models {}; closure on {:.2}% of the square",
+        fixed.join(", "),
+        if fixed.is_empty() { "" } else { "; " },
         model_letters(&map.models),
         100.0 * map.fraction
     );
