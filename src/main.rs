@@ -215,7 +215,12 @@ struct MapArgs {
 struct RegionsArgs {
     #[command(flatten)]
     scene: SceneArgs,
-    /// The edges of fingers 1, 2, 3 (default: the best region of every triple of edges).
+    /// The hand: one letter per finger, F frictional, N frictionless (2 to 5 fingers; default
+    /// the scene's contacts' models, else three frictional fingers).
+    #[arg(long, value_name = "LETTERS")]
+    models: Option<String>,
+    /// One edge per finger, in finger order (default: the best region of every choice of
+    /// distinct edges).
     #[arg(long, value_name = "I,J,K")]
     edges: Option<String>,
     /// Only regions in which every grasp has L1 epsilon at least E (certified).
@@ -736,34 +741,53 @@ fn run_atlas(a: MapArgs) -> Result<ExitCode, Fail> {
 fn run_regions(a: RegionsArgs) -> Result<ExitCode, Fail> {
     let scene = load_scene(&a.scene)?;
     let file = a.scene.scene.display().to_string();
-    polygrasp::verb::three_models(&scene, "regions").map_err(|e| in_file(&e, &file))?;
     let edges = match &a.edges {
-        Some(t) => Some(parse_edge_list::<3>(t, &scene, "0,2,4")?),
+        Some(text) => {
+            let bad = || {
+                fail(format!(
+                    "--edges {text}: expected one edge number per finger, e.g. 0,2,4"
+                ))
+            };
+            Some(
+                text.split(',')
+                    .map(|p| p.trim().parse::<usize>().map_err(|_| bad()))
+                    .collect::<Result<Vec<_>, _>>()?,
+            )
+        }
         None => None,
     };
+    let title = scene_title(&scene, &a.scene);
     let request = polygrasp::verb::regions::RegionsRequest {
+        models: a.models.clone(),
         edges,
         min_epsilon: a.min_epsilon,
         top: Some(a.top.unwrap_or(if a.scene.json { usize::MAX } else { 10 })),
         finger_radius: a.finger_radius,
         min_spacing: a.min_spacing,
+        figure: a.output.is_some().then_some(title),
     };
-    let n = scene.polygon.num_edges();
-    let triples = if edges.is_some() {
+    if a.top == Some(0) {
+        return Err(fail("--top: must be at least 1"));
+    }
+    let fingers = a.models.as_ref().map_or(
+        if (2..=polygrasp::verb::MAX_FINGERS).contains(&scene.contacts.len()) {
+            scene.contacts.len()
+        } else {
+            3
+        },
+        |m| m.chars().count(),
+    );
+    let choices = if request.edges.is_some() {
         1
     } else {
-        n * n.saturating_sub(1) * n.saturating_sub(2) / 6
+        polygrasp::region::map::choose(scene.polygon.num_edges(), fingers)
     };
-    let (record, best) = with_progress(triples as u64, "edge triples", |progress| {
+    let (record, figure) = with_progress(choices as u64, "edge choices", |progress| {
         polygrasp::verb::regions::regions(&scene, &request, progress)
     })
     .map_err(|e| in_file(&e, &file))?;
-    if let (Some(path), Some(best)) = (&a.output, &best) {
-        let title = scene_title(&scene, &a.scene);
-        write_svg(
-            &polygrasp::region::svg::regions_figure(&scene.polygon, &best.region, &title),
-            Some(path),
-        )?;
+    if let (Some(path), Some(doc)) = (&a.output, &figure) {
+        write_svg(doc, Some(path))?;
     }
     emit_record(a.scene.json, &record, |r| r.to_text())?;
     Ok(ExitCode::SUCCESS)

@@ -1068,14 +1068,14 @@ pub struct RegionSegment {
 /// The details of one certified region.
 #[derive(Debug, Clone, Serialize)]
 pub struct RegionDetail {
-    /// Arc lengths of the three segments.
-    pub lengths: [f64; 3],
+    /// Arc lengths of the segments, finger 1 first.
+    pub lengths: Vec<f64>,
     /// The shortest of them (what is maximised).
     pub shortest: f64,
     /// L1 epsilon at the box's worst corner.
     pub epsilon_worst_corner: f64,
     /// The seed grasp's edge parameters.
-    pub seed: [f64; 3],
+    pub seed: Vec<f64>,
     /// `grasp` (the scene's contacts) or `best grasp` (the best grasp of the edges).
     pub seeded_from: &'static str,
     /// A certified lower bound of L1 epsilon over every grasp of the region: the ranking's key.
@@ -1101,9 +1101,9 @@ pub struct CertificateRecord {
 /// The result of `regions`.
 #[derive(Debug, Clone, Serialize)]
 pub struct RegionsRecord {
-    /// Each region: three `{"edge", "s": [lo, hi]}`, best first: by the certified lower bound of
-    /// epsilon over the region, then by the shortest segment.
-    pub regions: Vec<[RegionSegment; 3]>,
+    /// Each region: one `{"edge", "s": [lo, hi]}` per finger, best first: by the certified lower
+    /// bound of epsilon over the region, then by the shortest segment.
+    pub regions: Vec<Vec<RegionSegment>>,
     /// The same regions' lengths, epsilon bounds and certificates.
     pub details: Vec<RegionDetail>,
     /// How many regions were found (more than listed with `--top`).
@@ -1113,9 +1113,9 @@ pub struct RegionsRecord {
 }
 
 /// Makes the record of certified regions, each with where its seed came from.
-pub fn regions_record(
+pub fn regions_record<const K: usize>(
     polygon: &polygrasp_geometry::Polygon,
-    regions: &[(polygrasp_synthesis::regions::QualityRegion, &'static str)],
+    regions: &[(polygrasp_synthesis::regions::QualityRegion<K>, &'static str)],
 ) -> RegionsRecord {
     RegionsRecord {
         found: regions.len(),
@@ -1124,10 +1124,13 @@ pub fn regions_record(
             .iter()
             .map(|(q, _)| {
                 let r = &q.region;
-                r.segments.map(|s| RegionSegment {
-                    edge: s.edge,
-                    s: [s.lo, s.hi],
-                })
+                r.segments
+                    .iter()
+                    .map(|s| RegionSegment {
+                        edge: s.edge,
+                        s: [s.lo, s.hi],
+                    })
+                    .collect()
             })
             .collect(),
         details: regions
@@ -1136,10 +1139,10 @@ pub fn regions_record(
             .map(|(r, q, from)| RegionDetail {
                 epsilon_lower_bound: q.epsilon_lower_bound,
                 seed_epsilon: q.seed_epsilon,
-                lengths: r.lengths(polygon),
+                lengths: r.lengths(polygon).to_vec(),
                 shortest: polygrasp_region::certify::shortest(r, polygon),
                 epsilon_worst_corner: r.epsilon_worst_corner,
-                seed: r.seed,
+                seed: r.seed.to_vec(),
                 seeded_from: from,
                 certificate: r
                     .certificate
@@ -1192,10 +1195,11 @@ impl RegionsRecord {
                 })
                 .collect();
             let _ = writeln!(out, "region {:>2}  {}", k + 1, segs.join("   "));
+            let lengths: Vec<String> = d.lengths.iter().map(|l| format!("{l:.6}")).collect();
             let _ = writeln!(
                 out,
-                "        lengths {:.6} {:.6} {:.6} (shortest {:.6}), epsilon >= {:.6} everywhere (certified; {:.6} at the worst corner), seed from {} (epsilon {:.6}), certificate of {} pairs",
-                d.lengths[0], d.lengths[1], d.lengths[2], d.shortest, d.epsilon_lower_bound, d.epsilon_worst_corner, d.seeded_from, d.seed_epsilon, d.certificate.len()
+                "        lengths {} (shortest {:.6}), epsilon >= {:.6} everywhere (certified; {:.6} at the worst corner), seed from {} (epsilon {:.6}), certificate of {} pairs",
+                lengths.join(" "), d.shortest, d.epsilon_lower_bound, d.epsilon_worst_corner, d.seeded_from, d.seed_epsilon, d.certificate.len()
             );
         }
         out

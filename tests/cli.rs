@@ -953,7 +953,7 @@ fn regions_are_certified_and_drawn() {
             "--edges",
             "0,2",
         ]),
-        "--edges 0,2: expected I,J,K",
+        "--edges 0,2: expected one edge per finger, 3 edge numbers",
     );
     assert_bad_input(
         &polygrasp(&[

@@ -137,6 +137,7 @@ def feasibility_map(
 def regions(
     scene: Scene,
     *,
+    models: Optional[str] = None,
     edges: Optional[Sequence[int]] = None,
     min_epsilon: Optional[float] = None,
     top: Optional[int] = None,
@@ -146,9 +147,11 @@ def regions(
     svg: bool = False,
 ) -> Union[Dict[str, Any], Tuple[Dict[str, Any], Optional[str]]]:
     """Independent regions of contact, best first: ``polygrasp regions --json`` (all regions
-    unless ``top``). With ``svg=True``, returns ``(result, svg_text)`` (the best region's)."""
+    unless ``top``), for a hand of ``models`` (2 to 5 letters; default the scene's contacts').
+    With ``svg=True``, returns ``(result, svg_text)`` (the best region's)."""
     record, figure = _native.regions(
         scene,
+        models=models,
         edges=_ints("edges", edges),
         min_epsilon=min_epsilon,
         top=top,

@@ -286,12 +286,13 @@ fn feasibility_map(
 
 /// `regions`: the JSON of `polygrasp regions --json`, and the best region's figure when asked.
 #[pyfunction]
-#[pyo3(signature = (scene, *, edges=None, min_epsilon=None, top=None, finger_radius=None,
-    min_spacing=None, mu=None, svg=false))]
+#[pyo3(signature = (scene, *, models=None, edges=None, min_epsilon=None, top=None,
+    finger_radius=None, min_spacing=None, mu=None, svg=false))]
 #[allow(clippy::too_many_arguments)]
 fn regions(
     py: Python<'_>,
     scene: &Bound<'_, PyAny>,
+    models: Option<String>,
     edges: Option<Vec<usize>>,
     min_epsilon: Option<f64>,
     top: Option<usize>,
@@ -301,33 +302,21 @@ fn regions(
     svg: bool,
 ) -> PyResult<(String, Option<String>)> {
     let scene = load(scene, mu)?;
-    let edges = match edges.as_deref() {
-        None => None,
-        Some(&[i, j, k]) => Some([i, j, k]),
-        Some(other) => {
-            return Err(input_error(format!(
-                "edges: expected three edge numbers, got {}",
-                other.len()
-            )))
-        }
-    };
     let request = polygrasp::verb::regions::RegionsRequest {
+        models,
         edges,
         min_epsilon,
         top,
         finger_radius,
         min_spacing,
+        figure: svg.then(|| title(&scene)),
     };
-    let (record, best) = py
-        .detach(|| polygrasp::verb::regions::regions(&scene, &request, &|_| {}))
+    let (record, figure) = py
+        .detach(|| {
+            polygrasp::verb::regions::regions(&scene, &request, &|_| {})
+                .map(|(r, f)| (r, f.map(|d| d.to_string())))
+        })
         .map_err(verb_error)?;
-    let figure = match (svg, best) {
-        (true, Some(best)) => Some(
-            polygrasp::region::svg::regions_figure(&scene.polygon, &best.region, &title(&scene))
-                .to_string(),
-        ),
-        _ => None,
-    };
     Ok((to_json(&record)?, figure))
 }
 

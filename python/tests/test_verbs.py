@@ -106,6 +106,10 @@ def test_four_finger_slide_and_map_equal_the_cli(cli):
     assert got["fingers"] == [1, 3]
     with pytest.raises(polygrasp.InputError, match="finger 5 does not exist"):
         polygrasp.feasibility_map(scene, fingers=(1, 5))
+    _, want, _ = cli("regions", square, "--json", "--models", "FFFF", "--mu", "0.5", "--top", "2")
+    got = polygrasp.regions(scene, models="FFFF", mu=0.5, top=2)
+    close(got, want)
+    assert len(got["regions"][0]) == 4
 
 
 def test_map_regions_plan_equal_the_cli(cli):

@@ -1,12 +1,13 @@
 //! Certified independent contact regions: one segment per finger such that every choice of the
-//! three contacts inside them has closure.
+//! contacts inside them has closure (three fingers by default; any number `K` through the const
+//! parameter of [`Setup`] and [`Region`]).
 //!
-//! Every 3x3 determinant of primitive wrenches is multi-affine in `(s1, s2, s3)`: affine in each
+//! Every 3x3 determinant of primitive wrenches is multi-affine in `(s1, .., sK)`: affine in each
 //! finger's `s` (see [`crate::slide`](mod@crate::slide); a finger's two cone edges move by the same vector, so even
-//! the determinant that holds both is affine in its `s`). Its extremes over a box of three
-//! segments are at the box's eight corners. A box is **certified** when, for every pair `(j, k)`
-//! of primitive wrenches, some `l` gives a determinant positive at all eight corners (hence on
-//! the whole box) and some `l'` one negative at all eight: then at every point of the box every
+//! the determinant that holds both is affine in its `s`). Its extremes over a box of `K`
+//! segments are at the box's `2^K` corners. A box is **certified** when, for every pair `(j, k)`
+//! of primitive wrenches, some `l` gives a determinant positive at every corner (hence on the
+//! whole box) and some `l'` one negative at every corner: then at every point of the box every
 //! pair has both signs, which is the hull test's condition for closure (rank 3 follows). The
 //! certificate is the list of those witnesses.
 //!
@@ -26,7 +27,7 @@
 //! hypercube formulation of recent planar work), by bisection on `r`; then each of the six faces
 //! pushed out in turn by bisection until it cannot move [`GROW_STEP`] further without losing the
 //! certificate. Without a seed, the best seed on the edges is searched (a grid of positions,
-//! the best few by epsilon grown), and without edges every triple of distinct edges is tried.
+//! the best few by epsilon grown), and without edges every choice of distinct edges is tried.
 
 use polygrasp_closure::epsilon::epsilon_l1;
 use polygrasp_closure::hull::{self, HULL_TOL};
@@ -68,43 +69,44 @@ pub struct Witness {
     pub negative: (usize, f64),
 }
 
-/// A certified region.
+/// A certified region of `K` fingers (three by default).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Region {
+pub struct Region<const K: usize = 3> {
     /// One segment per finger.
-    pub segments: [Segment; 3],
+    pub segments: [Segment; K],
     /// The seed grasp it was grown from.
-    pub seed: [f64; 3],
+    pub seed: [f64; K],
     /// The smallest L1 epsilon at the box's corners.
     pub epsilon_worst_corner: f64,
     /// The witnesses, one per pair of primitive wrenches.
     pub certificate: Vec<Witness>,
 }
 
-impl Region {
+impl<const K: usize> Region<K> {
     /// The segments' arc lengths on `polygon`.
-    pub fn lengths(&self, polygon: &Polygon) -> [f64; 3] {
+    pub fn lengths(&self, polygon: &Polygon) -> [f64; K] {
         self.segments
             .map(|s| (s.hi - s.lo) * polygon.edges()[s.edge].length)
     }
 }
 
-/// The fingers' edges and models, and the moment center, that a search works with.
+/// The fingers' edges and models (`K` fingers, three by default), and the moment center, that a
+/// search works with.
 #[derive(Debug, Clone)]
-pub struct Setup<'a> {
+pub struct Setup<'a, const K: usize = 3> {
     /// The polygon.
     pub polygon: &'a Polygon,
     /// Moments about this point (the centroid when `None`).
     pub center: Option<Point>,
-    /// The edges of fingers 1, 2, 3.
-    pub edges: [usize; 3],
+    /// The edges of fingers 1 to `K`.
+    pub edges: [usize; K],
     /// Their models.
-    pub models: [ContactModel; 3],
+    pub models: [ContactModel; K],
 }
 
-impl Setup<'_> {
-    fn grasp(&self, s: [f64; 3]) -> Option<Grasp> {
-        let contacts: Vec<Contact> = (0..3)
+impl<const K: usize> Setup<'_, K> {
+    fn grasp(&self, s: [f64; K]) -> Option<Grasp> {
+        let contacts: Vec<Contact> = (0..K)
             .map(|i| Contact {
                 edge: self.edges[i],
                 s: s[i],
@@ -119,14 +121,19 @@ impl Setup<'_> {
     }
 }
 
-/// The certificate of the box `lo..hi` (edge parameters of fingers 1, 2, 3), if it has one.
-pub fn certify(setup: &Setup, lo: [f64; 3], hi: [f64; 3]) -> Option<Vec<Witness>> {
-    // One frame for the eight corners, that of the box's middle (the signs are the same in any).
-    let mut g = setup.grasp([0, 1, 2].map(|i| 0.5 * (lo[i] + hi[i])))?;
+/// The certificate of the box `lo..hi` (edge parameters of fingers 1 to `K`), if it has one: its
+/// `2^K` corners decide it (every determinant is multi-affine in the `K` parameters).
+pub fn certify<const K: usize>(
+    setup: &Setup<K>,
+    lo: [f64; K],
+    hi: [f64; K],
+) -> Option<Vec<Witness>> {
+    // One frame for the corners, that of the box's middle (the signs are the same in any).
+    let mut g = setup.grasp(std::array::from_fn(|i| 0.5 * (lo[i] + hi[i])))?;
     let (origin, scale) = g.local_frame();
-    let mut corners = Vec::with_capacity(8);
-    for corner in 0..8 {
-        for i in 0..3 {
+    let mut corners = Vec::with_capacity(1 << K);
+    for corner in 0..1usize << K {
+        for i in 0..K {
             g.move_contact(i, if (corner >> i) & 1 == 1 { hi[i] } else { lo[i] });
         }
         corners.push(g.primitive_wrenches_about(&origin, scale).normalized());
@@ -182,18 +189,22 @@ fn bisect(t_max: f64, step: f64, ok: impl Fn(f64) -> bool) -> f64 {
 
 /// Grows the maximal certified region about `seed` (see the module's documentation), or `None`
 /// when the seed itself has no certified closure.
-pub fn grow(setup: &Setup, seed: [f64; 3]) -> Option<Region> {
-    grow_where(setup, seed, &|_, _| true)
+pub fn grow<const K: usize>(setup: &Setup<K>, seed: [f64; K]) -> Option<Region<K>> {
+    grow_where(setup, seed, &|_: &[f64; K], _: &[f64; K]| true)
 }
 
 /// A condition a region must meet besides its certificate: `accept(lo, hi)` for the box
 /// `lo..hi`, holding for every box inside one it holds for (a required epsilon everywhere,
 /// fingers that can reach every place of their segments).
-pub type Accept<'a> = dyn Fn(&[f64; 3], &[f64; 3]) -> bool + Sync + 'a;
+pub type Accept<'a, const K: usize = 3> = dyn Fn(&[f64; K], &[f64; K]) -> bool + Sync + 'a;
 
 /// [`grow`], keeping `accept` as well as the certificate at every step: the region is maximal
 /// (in the module's sense) among the certified boxes `accept` takes.
-pub fn grow_where(setup: &Setup, seed: [f64; 3], accept: &Accept) -> Option<Region> {
+pub fn grow_where<const K: usize>(
+    setup: &Setup<K>,
+    seed: [f64; K],
+    accept: &Accept<K>,
+) -> Option<Region<K>> {
     let (lo_lim, hi_lim) = (VERTEX_GAP, 1.0 - VERTEX_GAP);
     if seed.iter().any(|&s| s <= lo_lim || s >= hi_lim) {
         return None;
@@ -202,16 +213,16 @@ pub fn grow_where(setup: &Setup, seed: [f64; 3], accept: &Accept) -> Option<Regi
     if !accept(&seed, &seed) {
         return None;
     }
-    let ok = |lo: [f64; 3], hi: [f64; 3]| accept(&lo, &hi) && certify(setup, lo, hi).is_some();
-    let len = [0, 1, 2].map(|i| setup.length(i));
+    let ok = |lo: [f64; K], hi: [f64; K]| accept(&lo, &hi) && certify(setup, lo, hi).is_some();
+    let len: [f64; K] = std::array::from_fn(|i| setup.length(i));
     // The largest cube in arc length, clipped to the edges.
     let cube = |r: f64| {
-        let lo = [0, 1, 2].map(|i| (seed[i] - r / len[i]).max(lo_lim));
-        let hi = [0, 1, 2].map(|i| (seed[i] + r / len[i]).min(hi_lim));
+        let lo: [f64; K] = std::array::from_fn(|i| (seed[i] - r / len[i]).max(lo_lim));
+        let hi: [f64; K] = std::array::from_fn(|i| (seed[i] + r / len[i]).min(hi_lim));
         (lo, hi)
     };
-    let r_max = (0..3).map(|i| len[i]).fold(0.0, f64::max);
-    let step = GROW_STEP * (0..3).map(|i| len[i]).fold(f64::INFINITY, f64::min);
+    let r_max = len.iter().copied().fold(0.0, f64::max);
+    let step = GROW_STEP * len.iter().copied().fold(f64::INFINITY, f64::min);
     let r = bisect(r_max, step, |r| {
         let (lo, hi) = cube(r);
         ok(lo, hi)
@@ -219,7 +230,7 @@ pub fn grow_where(setup: &Setup, seed: [f64; 3], accept: &Accept) -> Option<Regi
     let (mut lo, mut hi) = cube(r);
     // Each face outward while certified; twice round, as a face may free another.
     for _ in 0..2 {
-        for i in 0..3 {
+        for i in 0..K {
             let room = lo[i] - lo_lim;
             let t = bisect(room, GROW_STEP, |t| {
                 let mut l = lo;
@@ -239,14 +250,14 @@ pub fn grow_where(setup: &Setup, seed: [f64; 3], accept: &Accept) -> Option<Regi
     let certificate = certify(setup, lo, hi)?;
     let mut worst = f64::INFINITY;
     let mut g = setup.grasp(seed)?;
-    for corner in 0..8 {
-        for i in 0..3 {
+    for corner in 0..1usize << K {
+        for i in 0..K {
             g.move_contact(i, if (corner >> i) & 1 == 1 { hi[i] } else { lo[i] });
         }
         worst = worst.min(epsilon_l1(&g));
     }
     Some(Region {
-        segments: [0, 1, 2].map(|i| Segment {
+        segments: std::array::from_fn(|i| Segment {
             edge: setup.edges[i],
             lo: lo[i],
             hi: hi[i],
@@ -258,7 +269,7 @@ pub fn grow_where(setup: &Setup, seed: [f64; 3], accept: &Accept) -> Option<Regi
 }
 
 /// The shortest segment of a region in arc length: what the search maximises.
-pub fn shortest(region: &Region, polygon: &Polygon) -> f64 {
+pub fn shortest<const K: usize>(region: &Region<K>, polygon: &Polygon) -> f64 {
     region
         .lengths(polygon)
         .into_iter()

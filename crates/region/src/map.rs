@@ -245,6 +245,36 @@ pub fn feasibility_map_of(
     })
 }
 
+/// Every `K` distinct edges of an `n`-gon in increasing order (`C(n, K)` tuples), in
+/// lexicographic order.
+pub fn edge_tuples<const K: usize>(n: usize) -> Vec<[usize; K]> {
+    let mut out = Vec::new();
+    if K == 0 || K > n {
+        return out;
+    }
+    let mut t: [usize; K] = std::array::from_fn(|i| i);
+    loop {
+        out.push(t);
+        // The last place that can still move up, then every place after it just above it.
+        let Some(i) = (0..K).rev().find(|&i| t[i] < n - K + i) else {
+            return out;
+        };
+        t[i] += 1;
+        for j in i + 1..K {
+            t[j] = t[j - 1] + 1;
+        }
+    }
+}
+
+/// The number of `k`-element subsets of `n` things, saturating.
+pub fn choose(n: usize, k: usize) -> usize {
+    if k > n {
+        return 0;
+    }
+    let k = k.min(n - k);
+    (0..k).fold(1usize, |acc, i| acc.saturating_mul(n - i) / (i + 1))
+}
+
 /// Every triple of distinct edges `i < j < k` of an `n`-gon, in lexicographic order.
 pub fn edge_triples(n: usize) -> Vec<[usize; 3]> {
     let mut triples = Vec::with_capacity(n * n.saturating_sub(1) * n.saturating_sub(2) / 6);

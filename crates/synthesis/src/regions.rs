@@ -36,11 +36,11 @@ pub const MAX_TRIPLES: usize = 200_000;
 /// The box budget of a seed's search.
 pub const SEED_BOXES: u64 = 20_000;
 
-/// A certified region with its quality.
+/// A certified region of `K` fingers (three by default) with its quality.
 #[derive(Debug, Clone, PartialEq)]
-pub struct QualityRegion {
+pub struct QualityRegion<const K: usize = 3> {
     /// The region and its certificate.
-    pub region: Region,
+    pub region: Region<K>,
     /// A certified lower bound of L1 epsilon over every grasp in it.
     pub epsilon_lower_bound: f64,
     /// The seed grasp's L1 epsilon.
@@ -50,19 +50,19 @@ pub struct QualityRegion {
 /// The smallest L1 epsilon over the box `lo..hi` of the setup's three fingers, bounded: a
 /// certified lower bound and an upper one (an epsilon attained in the box). With `stop_below`
 /// the search ends as soon as the answer to "is epsilon at least this everywhere" is known.
-pub fn epsilon_range(
-    setup: &Setup,
-    lo: &[f64; 3],
-    hi: &[f64; 3],
+pub fn epsilon_range<const K: usize>(
+    setup: &Setup<K>,
+    lo: &[f64; K],
+    hi: &[f64; K],
     stop_below: Option<f64>,
 ) -> (f64, f64) {
     let rho = setup
         .polygon
         .max_radius(&setup.center.unwrap_or_else(|| setup.polygon.centroid()));
     let lengths = setup.edges.map(|e| setup.polygon.edges()[e].length);
-    let eval = |lo: [f64; 3], hi: [f64; 3]| -> Option<Cell> {
-        let s = [0, 1, 2].map(|i| 0.5 * (lo[i] + hi[i]));
-        let contacts: Vec<Contact> = (0..3)
+    let eval = |lo: [f64; K], hi: [f64; K]| -> Option<Cell<K>> {
+        let s: [f64; K] = std::array::from_fn(|i| 0.5 * (lo[i] + hi[i]));
+        let contacts: Vec<Contact> = (0..K)
             .map(|i| Contact {
                 edge: setup.edges[i],
                 s: s[i],
@@ -71,7 +71,7 @@ pub fn epsilon_range(
             .collect();
         let g = Grasp::new(setup.polygon, setup.center, &contacts).ok()?;
         let eps = epsilon_l1(&g);
-        let widest = (0..3)
+        let widest = (0..K)
             .map(|i| lengths[i] * 0.5 * (hi[i] - lo[i]) / rho)
             .fold(0.0, f64::max);
         Some(Cell {
@@ -100,12 +100,12 @@ pub fn epsilon_range(
             return (smallest, upper);
         }
         let cell = heap.pop().expect("peeked");
-        let i = (0..3)
+        let i = (0..K)
             .max_by(|&a, &b| {
                 (lengths[a] * (cell.hi[a] - cell.lo[a]))
                     .total_cmp(&(lengths[b] * (cell.hi[b] - cell.lo[b])))
             })
-            .expect("three fingers");
+            .expect("at least one finger");
         let mid = 0.5 * (cell.lo[i] + cell.hi[i]);
         let (mut hi_a, mut lo_b) = (cell.hi, cell.lo);
         hi_a[i] = mid;
@@ -125,34 +125,34 @@ pub fn epsilon_range(
 }
 
 /// A box of the cover, smallest lower bound first out of the heap.
-struct Cell {
+struct Cell<const K: usize> {
     lower: f64,
     eps: f64,
     widest: f64,
-    lo: [f64; 3],
-    hi: [f64; 3],
+    lo: [f64; K],
+    hi: [f64; K],
 }
 
-impl PartialEq for Cell {
-    fn eq(&self, other: &Cell) -> bool {
+impl<const K: usize> PartialEq for Cell<K> {
+    fn eq(&self, other: &Cell<K>) -> bool {
         self.cmp(other) == Ordering::Equal
     }
 }
-impl Eq for Cell {}
-impl PartialOrd for Cell {
-    fn partial_cmp(&self, other: &Cell) -> Option<Ordering> {
+impl<const K: usize> Eq for Cell<K> {}
+impl<const K: usize> PartialOrd for Cell<K> {
+    fn partial_cmp(&self, other: &Cell<K>) -> Option<Ordering> {
         Some(self.cmp(other))
     }
 }
-impl Ord for Cell {
-    fn cmp(&self, other: &Cell) -> Ordering {
+impl<const K: usize> Ord for Cell<K> {
+    fn cmp(&self, other: &Cell<K>) -> Ordering {
         other.lower.total_cmp(&self.lower)
     }
 }
 
 /// The best grasp on the setup's edges within `reach` (to [`SEED_GAP`]), as a seed: its edge
 /// parameters and epsilon.
-pub fn best_seed(setup: &Setup, reach: &Reach) -> Option<([f64; 3], f64)> {
+pub fn best_seed<const K: usize>(setup: &Setup<K>, reach: &Reach) -> Option<([f64; K], f64)> {
     let hand = Hand::new(setup.models.to_vec()).ok()?;
     let problem = Problem::new(setup.polygon.clone(), setup.center, hand)
         .on_edges(&setup.edges)
@@ -161,18 +161,18 @@ pub fn best_seed(setup: &Setup, reach: &Reach) -> Option<([f64; 3], f64)> {
     let options = BestOptions::new(SEED_GAP, SEED_BOXES);
     let found = best(&problem, &options).ok()?;
     let contacts = found.contacts?;
-    Some(([0, 1, 2].map(|i| contacts[i].s), found.epsilon))
+    Some((std::array::from_fn(|i| contacts[i].s), found.epsilon))
 }
 
 /// The maximal certified region about `seed` in which every grasp has epsilon at least
 /// `min_epsilon` and every place is within `reach`, with its certified epsilon lower bound.
-pub fn quality_region(
-    setup: &Setup,
-    seed: [f64; 3],
+pub fn quality_region<const K: usize>(
+    setup: &Setup<K>,
+    seed: [f64; K],
     min_epsilon: f64,
     reach: &Reach,
-) -> Option<QualityRegion> {
-    let accept = |lo: &[f64; 3], hi: &[f64; 3]| {
+) -> Option<QualityRegion<K>> {
+    let accept = |lo: &[f64; K], hi: &[f64; K]| {
         reach.box_ok(&setup.edges, lo, hi)
             && (min_epsilon <= 0.0
                 || epsilon_range(setup, lo, hi, Some(min_epsilon)).0 >= min_epsilon)
@@ -199,7 +199,10 @@ pub fn quality_region(
 }
 
 /// Sorts regions best first: by certified epsilon lower bound, then by shortest segment.
-pub fn rank(regions: &mut [QualityRegion], setup_polygon: &polygrasp_geometry::Polygon) {
+pub fn rank<const K: usize>(
+    regions: &mut [QualityRegion<K>],
+    setup_polygon: &polygrasp_geometry::Polygon,
+) {
     regions.sort_by(|a, b| {
         b.epsilon_lower_bound
             .total_cmp(&a.epsilon_lower_bound)

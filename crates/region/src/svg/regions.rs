@@ -7,7 +7,11 @@ use svg::Document;
 
 /// Draws a region on its polygon: each finger's certified segment as a thick band just inside
 /// its edge, the seed contacts, and a legend with the lengths and the worst-corner epsilon.
-pub fn regions_figure(polygon: &Polygon, region: &Region, title: &str) -> Document {
+pub fn regions_figure<const K: usize>(
+    polygon: &Polygon,
+    region: &Region<K>,
+    title: &str,
+) -> Document {
     let v = polygon.vertices();
     let (lo, hi) = v
         .iter()
