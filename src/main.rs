@@ -244,7 +244,8 @@ struct RegionsArgs {
 struct PlanArgs {
     #[command(flatten)]
     scene: SceneArgs,
-    /// The goal: each finger's edge and parameter, in finger order.
+    /// The goal: each finger's edge and parameter, in finger order (one place per finger: two
+    /// to five fingers).
     #[arg(long, value_name = "E:S,E:S,E:S")]
     to: String,
     /// Keep this wrench applied instead of closure: FX,FY,MZ (moment about the center), the
@@ -810,18 +811,15 @@ fn run_plan(a: PlanArgs) -> Result<ExitCode, Fail> {
         max_moves: a.max_moves,
         finger_radius: a.finger_radius,
         min_spacing: a.min_spacing,
+        figure: Some(scene_title(&scene, &a.scene)),
     };
-    let (record, found) =
+    let (record, figure) =
         polygrasp::verb::plan::plan(&scene, &request).map_err(|e| in_file(&e, &file))?;
     if let Some(path) = &a.output {
-        let title = scene_title(&scene, &a.scene);
-        write_svg(
-            &polygrasp::region::svg::plan_figure(&scene.polygon, &found, &goal, &title),
-            Some(path),
-        )?;
+        write_svg(&figure, Some(path))?;
     }
     emit_record(a.scene.json, &record, |r| r.to_text())?;
-    Ok(if found.found() {
+    Ok(if record.found {
         ExitCode::SUCCESS
     } else {
         ExitCode::from(1)

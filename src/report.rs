@@ -1254,10 +1254,10 @@ pub struct PlanRecord {
     pub moves: Vec<MoveRecord>,
     /// The total arc length swept.
     pub swept: f64,
-    /// The start places.
-    pub start: [StopRecord; 3],
+    /// The start places, finger 1 first.
+    pub start: Vec<StopRecord>,
     /// The goal places.
-    pub goal: [StopRecord; 3],
+    pub goal: Vec<StopRecord>,
     /// The wrench every instant applies, when asked for (else closure is kept).
     pub wrench: Option<[f64; 3]>,
     /// How many grasps the search expanded.
@@ -1265,9 +1265,9 @@ pub struct PlanRecord {
 }
 
 /// Makes the record of a plan.
-pub fn plan_record(
-    plan: &polygrasp_region::plan::Plan,
-    goal: &[polygrasp_region::plan::Stop; 3],
+pub fn plan_record<const K: usize>(
+    plan: &polygrasp_region::plan::Plan<K>,
+    goal: &[polygrasp_region::plan::Stop; K],
     wrench: Option<[f64; 3]>,
 ) -> PlanRecord {
     PlanRecord {
@@ -1286,8 +1286,8 @@ pub fn plan_record(
             })
             .collect(),
         swept: plan.swept,
-        start: plan.states[0].map(StopRecord::from),
-        goal: goal.map(StopRecord::from),
+        start: plan.states[0].iter().map(|&s| s.into()).collect(),
+        goal: goal.iter().map(|&s| s.into()).collect(),
         wrench,
         expanded: plan.expanded,
     }
@@ -1296,7 +1296,7 @@ pub fn plan_record(
 impl PlanRecord {
     /// As text.
     pub fn to_text(&self) -> String {
-        let places = |p: &[StopRecord; 3]| {
+        let places = |p: &[StopRecord]| {
             p.iter()
                 .enumerate()
                 .map(|(i, s)| format!("{}: edge {} s {:.6}", i + 1, s.edge, s.s))
@@ -1338,8 +1338,17 @@ impl PlanRecord {
                     m.interval.map_or(f64::NAN, |i| i[1]),
                 ),
                 "lift" => format!(
-                    "lift  finger {} off edge {} at s {:.6} (the other two hold)",
-                    m.finger, m.from.edge, m.from.s
+                    "lift  finger {} off edge {} at s {:.6} (the other {} hold)",
+                    m.finger,
+                    m.from.edge,
+                    m.from.s,
+                    match self.start.len() - 1 {
+                        1 => "one".to_string(),
+                        2 => "two".to_string(),
+                        3 => "three".to_string(),
+                        4 => "four".to_string(),
+                        n => n.to_string(),
+                    }
                 ),
                 _ => format!(
                     "place finger {} on edge {} at s {:.6} (closure interval {:.6} .. {:.6})",

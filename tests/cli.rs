@@ -1039,7 +1039,7 @@ fn plan_exits_one_with_the_reason_and_two_on_bad_flags() {
     for (args, needle) in [
         (
             vec!["--to", "0:0.5,2:0.5"],
-            "--to 0:0.5,2:0.5: expected E:S,E:S,E:S",
+            "--to 0:0.5,2:0.5: the goal has 2 places, the scene has 3 fingers: give one place per finger",
         ),
         (
             vec!["--to", "0:0.5,2:x,4:0.5"],
@@ -1073,7 +1073,11 @@ fn plan_exits_one_with_the_reason_and_two_on_bad_flags() {
     let two = asset("grasps/rectangle-antipodal.json");
     assert_bad_input(
         &polygrasp(&["plan", &two, "--to", "0:0.5,2:0.5,4:0.5"]),
-        "this verb needs a grasp of exactly three contacts, the scene has 2",
+        "--to 0:0.5,2:0.5,4:0.5: the goal has 3 places, the scene has 2 fingers",
+    );
+    assert_bad_input(
+        &polygrasp(&["plan", &hex, "--to", "0:0.5,2:0.5;4:0.5"]),
+        "--to 0:0.5,2:0.5;4:0.5: expected E:S,E:S,E:S",
     );
 }
 

@@ -344,15 +344,12 @@ fn plan(
         max_moves,
         finger_radius,
         min_spacing,
+        figure: Some(title(&scene)),
     };
-    let (record, found) = py
-        .detach(|| polygrasp::verb::plan::plan(&scene, &request))
+    let (record, figure) = py
+        .detach(|| polygrasp::verb::plan::plan(&scene, &request).map(|(r, f)| (r, f.to_string())))
         .map_err(verb_error)?;
-    let figure = svg.then(|| {
-        polygrasp::region::svg::plan_figure(&scene.polygon, &found, &stops, &title(&scene))
-            .to_string()
-    });
-    Ok((to_json(&record)?, figure))
+    Ok((to_json(&record)?, svg.then_some(figure)))
 }
 
 /// The hand of `sample` and `best`.

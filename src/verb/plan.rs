@@ -2,7 +2,8 @@
 //! instant.
 
 use super::VerbError;
-use crate::region::plan::{plan as search, Plan, Problem, Stop};
+use crate::region::plan::{plan as search, Problem, Stop};
+use crate::region::svg::Document;
 use crate::region::RegionError;
 use crate::report::{plan_record, PlanRecord};
 use crate::scene::Scene;
@@ -10,8 +11,8 @@ use crate::scene::Scene;
 /// What `plan` is asked.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlanRequest {
-    /// Each finger's goal (`--to`), and its text for messages.
-    pub goal: ([Stop; 3], String),
+    /// Each finger's goal (`--to`, one place per finger), and its text for messages.
+    pub goal: (Vec<Stop>, String),
     /// A wrench to keep applied instead of closure (`--wrench`).
     pub wrench: Option<[f64; 3]>,
     /// The most moves (`--max-moves`, 1 to 64).
@@ -20,27 +21,31 @@ pub struct PlanRequest {
     pub finger_radius: Option<f64>,
     /// Contacts at least this far apart (`--min-spacing`).
     pub min_spacing: Option<f64>,
+    /// The storyboard's title.
+    pub figure: Option<String>,
 }
 
-/// Parses a goal `E:S,E:S,E:S` given to `--to` (the values are checked by the planner, which
-/// names the finger).
-pub fn parse_goal(text: &str) -> Result<[Stop; 3], VerbError> {
+/// Parses a goal `E:S,E:S,...` given to `--to`, one place per finger (the values are checked by
+/// the planner, which names the finger).
+pub fn parse_goal(text: &str) -> Result<Vec<Stop>, VerbError> {
     let bad = || {
         VerbError::flag(format!(
             "--to {text}: expected E:S,E:S,E:S, an edge and a parameter per finger, e.g. 0:0.5,2:0.5,4:0.5"
         ))
     };
-    let parts = super::three_fields(text).ok_or_else(bad)?;
-    let mut goal = [Stop { edge: 0, s: 0.5 }; 3];
-    for (g, p) in goal.iter_mut().zip(parts) {
-        let (e, s) = p.split_once(':').ok_or_else(bad)?;
-        g.edge = e.trim().parse().map_err(|_| bad())?;
-        g.s = s.trim().parse().map_err(|_| bad())?;
-    }
-    Ok(goal)
+    text.split(',')
+        .map(|p| {
+            let (e, s) = p.trim().split_once(':').ok_or_else(bad)?;
+            Ok(Stop {
+                edge: e.trim().parse().map_err(|_| bad())?,
+                s: s.trim().parse().map_err(|_| bad())?,
+            })
+        })
+        .collect()
 }
 
-/// The plan and its record (as `plan --json` prints it).
+/// The plan's record (as `plan --json` prints it) and its storyboard, for a grasp of two to five
+/// fingers (finger gaiting: a finger lifts while the others hold).
 ///
 /// ```
 /// use polygrasp::scene::{Scene, SceneOverrides};
@@ -56,12 +61,12 @@ pub fn parse_goal(text: &str) -> Result<[Stop; 3], VerbError> {
 ///     max_moves: 8,
 ///     finger_radius: None,
 ///     min_spacing: None,
+///     figure: None,
 /// };
-/// let (record, found) = plan(&scene, &request).unwrap();
-/// assert!(found.found());
+/// let (record, _) = plan(&scene, &request).unwrap();
 /// assert!(record.found);
 /// ```
-pub fn plan(scene: &Scene, request: &PlanRequest) -> Result<(PlanRecord, Plan), VerbError> {
+pub fn plan(scene: &Scene, request: &PlanRequest) -> Result<(PlanRecord, Document), VerbError> {
     if request.max_moves == 0 || request.max_moves > 64 {
         return Err(VerbError::flag(format!(
             "--max-moves: must be from 1 to 64, got {}",
@@ -71,15 +76,37 @@ pub fn plan(scene: &Scene, request: &PlanRequest) -> Result<(PlanRecord, Plan), 
     if let Some(w) = request.wrench {
         super::check_wrench("--wrench", &format!("{},{},{}", w[0], w[1], w[2]), w)?;
     }
-    super::require_three(scene)?;
+    super::require_fingers(scene, "plan")?;
+    let k = scene.contacts.len();
+    let (goal, text) = &request.goal;
+    if goal.len() != k {
+        return Err(VerbError::flag(format!(
+            "--to {text}: the goal has {} places, the scene has {k} fingers: give one place per finger",
+            goal.len()
+        )));
+    }
+    match k {
+        2 => plan_of::<2>(scene, request),
+        3 => plan_of::<3>(scene, request),
+        4 => plan_of::<4>(scene, request),
+        _ => plan_of::<5>(scene, request),
+    }
+}
+
+/// [`plan`] for `K` fingers: the record and the storyboard.
+fn plan_of<const K: usize>(
+    scene: &Scene,
+    request: &PlanRequest,
+) -> Result<(PlanRecord, Document), VerbError> {
     let reach = super::reach_if(scene, request.finger_radius, request.min_spacing)?;
     let (goal, text) = &request.goal;
+    let goal: [Stop; K] = std::array::from_fn(|f| goal[f]);
     let c = &scene.contacts;
-    let problem = Problem {
+    let problem = Problem::<K> {
         polygon: &scene.polygon,
         center: Some(scene.grasp.center()),
-        start: [c[0], c[1], c[2]],
-        goal: *goal,
+        start: std::array::from_fn(|f| c[f]),
+        goal,
         demand: request.wrench.map(|w| crate::closure::Demand {
             fx: w[0],
             fy: w[1],
@@ -96,5 +123,7 @@ pub fn plan(scene: &Scene, request: &PlanRequest) -> Result<(PlanRecord, Plan), 
         }
         e => VerbError::scene(e),
     })?;
-    Ok((plan_record(&found, goal, request.wrench), found))
+    let title = request.figure.clone().unwrap_or_default();
+    let figure = crate::region::svg::plan_figure(&scene.polygon, &found, &goal, &title);
+    Ok((plan_record(&found, &goal, request.wrench), figure))
 }

@@ -1,16 +1,17 @@
-//! Regrasp planning: from one three-finger grasp to another without ever letting go (DESIGN §3).
+//! Regrasp planning: from one grasp to another without ever letting go (DESIGN §3), with three
+//! fingers (the default) or any number `K` from two to five: finger gaiting.
 //!
-//! A state is three contacts. The moves:
+//! A state is `K` contacts. The moves:
 //!
 //! - **slide** one finger along its edge. It is frictionless while it slides (the paper's sliding
 //!   finger, §3), so the whole closed segment it sweeps must lie in one open interval of its
 //!   exact slide set with that model, the others fixed ([`Sweeper::closure_set`]). A frictionless
 //!   finger's set lies inside the frictional one's (its one wrench is a positive combination of the
 //!   two cone edges), so the grasp keeps closure with the finger's own model at both ends too;
-//! - **lift** a finger when the other two hold the object by themselves (two frictional fingers
-//!   whose connecting line lies inside both cones, the paper's (37), or any pair the hull test
-//!   passes), then **place** it anywhere, on any edge, where the three have closure again with its
-//!   own model. A lift and its place are two moves.
+//! - **lift** a finger when the other `K - 1` hold the object by themselves (with three fingers,
+//!   two frictional fingers whose connecting line lies inside both cones, the paper's (37), or any
+//!   pair the hull test passes), then **place** it anywhere, on any edge, where all `K` have
+//!   closure again with its own model. A lift and its place are two moves.
 //!
 //! Fingers are points that never pass through or land on each other: a slide stops short of
 //! another finger on its edge, and a place keeps off the others.
@@ -22,10 +23,10 @@
 //! slide; a lifted finger sweeps nothing). Positions are continuous, so the search runs over a
 //! graph built from the exact sets as it goes: a finger stops only at its goal, or a clearance
 //! ([`CLEARANCE`], or a quarter of the piece when that is narrower) inside a *cut* of its edge.
-//! The cuts of finger `i` on an edge, with the other two at their current places or their goals,
+//! The cuts of finger `i` on an edge, with the others at their current places or their goals,
 //! are the ends of every exact set that finger `i`'s position decides: the closure set (where the
-//! others may be placed), the slide sets of the other two (where they may slide) and the
-//! two-finger holds with each of them (where they may be lifted). Between two consecutive cuts
+//! others may be placed), the slide sets of the others (where they may slide) and the holds of
+//! the fingers left when one other is lifted (where it may be lifted). Between two consecutive cuts
 //! nothing that a next move of another finger depends on changes. Pieces in which the same of
 //! those sets hold (the same *signature*) offer the others the same next moves, so each signature
 //! is one stop: the point of its pieces, a clearance in, nearest to the finger's way from where it
@@ -40,6 +41,15 @@
 //! What this does not promise: a detour whose use appears only after a chain of several other
 //! moves (a stop that matters for a finger two moves later, not the next) may be missed, since
 //! the cuts are taken with the others where they are or at their goals.
+//!
+//! **Growth with `K`.** A finger's cuts on an edge come from the sets its place decides with the
+//! others at their places or goals: `2^(K-1)` combinations of the others' places, each giving the
+//! closure set and `K - 1` slide sets, and for each of the `K - 1` fingers that may be lifted the
+//! hold of the rest, over `2^(K-2)` combinations: at most `2^(K-1) K + (K - 1) 2^(K-2)` exact
+//! sweeps per finger and edge (7 for three fingers, 38 for four, 112 for five), each `O(K^3)`
+//! in the wrenches, and so as many cuts. A grasp has `K` fingers to move; the stops of a finger
+//! are at most one per signature of those sets. The sweep and node budgets ([`MAX_SWEEPS`],
+//! [`MAX_NODES`]) bound the whole search whatever `K`.
 
 use crate::reach::Reach;
 use crate::set;
@@ -140,7 +150,7 @@ pub enum NoPlan {
     #[error("the goal grasp has no closure (or cannot apply the wrench): no plan can end there")]
     GoalNotHeld,
     /// A finger must change edges, and no lift is ever possible.
-    #[error("finger {finger} must go from edge {from} to edge {to}: sliding never leaves an edge, and no two fingers hold the object in any grasp reached, so no finger can be lifted")]
+    #[error("finger {finger} must go from edge {from} to edge {to}: sliding never leaves an edge, and no {} fingers hold the object in any grasp reached, so no finger can be lifted", count_word(*holders))]
     NoLift {
         /// The finger, from 1.
         finger: usize,
@@ -148,10 +158,15 @@ pub enum NoPlan {
         from: usize,
         /// Its goal edge.
         to: usize,
+        /// How many fingers must hold while one is lifted (all but one).
+        holders: usize,
     },
     /// Every finger may stay on its edge, but slides cannot connect the grasps and nothing lifts.
-    #[error("the fingers' slide sets do not connect the start to the goal, and no two fingers hold the object in any grasp reached, so no finger can be lifted")]
-    Disconnected,
+    #[error("the fingers' slide sets do not connect the start to the goal, and no {} fingers hold the object in any grasp reached, so no finger can be lifted", count_word(*holders))]
+    Disconnected {
+        /// How many fingers must hold while one is lifted (all but one).
+        holders: usize,
+    },
     /// No plan within the move bound.
     #[error(
         "no plan of at most {max_moves} moves keeps the object held from the start to the goal"
@@ -182,19 +197,30 @@ pub enum NoPlan {
     },
 }
 
-/// A planning problem.
+/// A small count in words, as the messages say it.
+fn count_word(n: usize) -> String {
+    match n {
+        1 => "one".to_string(),
+        2 => "two".to_string(),
+        3 => "three".to_string(),
+        4 => "four".to_string(),
+        n => n.to_string(),
+    }
+}
+
+/// A planning problem of `K` fingers (three by default).
 #[derive(Debug, Clone)]
-pub struct Problem<'a> {
+pub struct Problem<'a, const K: usize = 3> {
     /// The object.
     pub polygon: &'a Polygon,
     /// The center moments are taken about (the area centroid when `None`); it matters only to a
     /// demand's moment.
     pub center: Option<Point>,
-    /// The three fingers where they start, with their models (kept throughout, but for the
+    /// The fingers where they start, with their models (kept throughout, but for the
     /// frictionless slides).
-    pub start: [Contact; 3],
-    /// Where the three fingers should end, in the same order.
-    pub goal: [Stop; 3],
+    pub start: [Contact; K],
+    /// Where the fingers should end, in the same order.
+    pub goal: [Stop; K],
     /// A wrench every instant must apply, instead of closure.
     pub demand: Option<Demand>,
     /// The largest number of moves to consider.
@@ -205,14 +231,14 @@ pub struct Problem<'a> {
     pub reach: Option<&'a Reach>,
 }
 
-/// A plan, or why there is none.
+/// A plan of `K` fingers (three by default), or why there is none.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Plan {
+pub struct Plan<const K: usize = 3> {
     /// The moves, in order (empty when the start is the goal, or when none was found).
     pub moves: Vec<Move>,
-    /// The three fingers' places before the first move and after each (a lifted finger is shown
+    /// The fingers' places before the first move and after each (a lifted finger is shown
     /// where it left the object).
-    pub states: Vec<[Stop; 3]>,
+    pub states: Vec<[Stop; K]>,
     /// The total arc length swept.
     pub swept: f64,
     /// Why there is no plan; `None` when one was found.
@@ -221,7 +247,7 @@ pub struct Plan {
     pub expanded: usize,
 }
 
-impl Plan {
+impl<const K: usize> Plan<K> {
     /// Whether a plan was found.
     pub fn found(&self) -> bool {
         self.reason.is_none()
@@ -236,9 +262,12 @@ fn key(p: &Stop) -> Key {
     (p.edge, (p.s * 1e10).round() as i64)
 }
 
-fn state_key(st: &[Stop; 3]) -> [Key; 3] {
-    [key(&st[0]), key(&st[1]), key(&st[2])]
+fn state_key<const K: usize>(st: &[Stop; K]) -> [Key; K] {
+    std::array::from_fn(|f| key(&st[f]))
 }
+
+/// A key that is no finger's place: the slots of fingers a set does not depend on.
+const ABSENT: Key = (usize::MAX, 0);
 
 /// The sets a finger's place decides for the others (see [`Planner::context`]).
 type Context = Rc<Vec<Vec<Interval>>>;
@@ -246,48 +275,69 @@ type Context = Rc<Vec<Vec<Interval>>>;
 /// Which exact set of finger `i`'s position to compute.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 enum Mode {
-    /// All three, own models: the closure set.
+    /// All fingers, own models: the closure set.
     Static,
-    /// All three, finger `j` frictionless: a slide set (of `i` itself when `j == i`).
+    /// All fingers, finger `j` frictionless: a slide set (of `i` itself when `j == i`).
     Sliding(usize),
-    /// Fingers `i` and `k` alone, own models: the two-finger hold.
-    Pair(usize),
+    /// All fingers but `l` (lifted), own models: the hold of the others (with three fingers,
+    /// the two-finger hold of `i` and the third).
+    Without(usize),
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-struct SetKey {
+struct SetKey<const K: usize> {
     finger: usize,
     edge: usize,
     mode: Mode,
-    others: [Key; 2],
+    /// The places of the fingers the set depends on, [`ABSENT`] for the others.
+    others: [Key; K],
 }
 
-struct Planner<'a> {
+struct Planner<'a, const K: usize> {
     polygon: &'a Polygon,
     reach: Option<&'a Reach>,
     center: Point,
-    models: [ContactModel; 3],
+    models: [ContactModel; K],
     demand: Option<Demand>,
-    goal: [Stop; 3],
+    goal: [Stop; K],
     sweeper: Sweeper,
-    sets: HashMap<SetKey, Vec<Interval>>,
-    contexts: HashMap<(usize, usize, Key, Key), Context>,
-    holds: HashMap<(usize, [Key; 2]), bool>,
+    sets: HashMap<SetKey<K>, Vec<Interval>>,
+    contexts: HashMap<(usize, usize, [Key; K]), Context>,
+    holds: HashMap<(usize, [Key; K]), bool>,
     lifted: bool,
     /// Exact sweeps made (sets computed, not recalled).
     sweeps: usize,
 }
 
-/// The other two fingers, in order.
-fn others(i: usize) -> [usize; 2] {
-    match i {
-        0 => [1, 2],
-        1 => [0, 2],
-        _ => [0, 1],
-    }
+/// The fingers other than `i` of `k`, in order.
+fn others(i: usize, k: usize) -> Vec<usize> {
+    (0..k).filter(|&f| f != i).collect()
 }
 
-impl Planner<'_> {
+/// Every way of giving each finger of `fingers` one of its places (`places[f]`), the first
+/// finger's choice the outermost: `st` with those fingers set.
+fn combinations<const K: usize>(
+    st: &[Stop; K],
+    fingers: &[usize],
+    places: &[Vec<Stop>; K],
+) -> Vec<[Stop; K]> {
+    let mut out = vec![*st];
+    for &f in fingers {
+        out = out
+            .iter()
+            .flat_map(|c| {
+                places[f].iter().map(move |p| {
+                    let mut next = *c;
+                    next[f] = *p;
+                    next
+                })
+            })
+            .collect();
+    }
+    out
+}
+
+impl<const K: usize> Planner<'_, K> {
     fn grasp(&self, contacts: &[Contact]) -> Result<Grasp, ClosureError> {
         Ok(Grasp::new(self.polygon, Some(self.center), contacts)?.with_demand(self.demand))
     }
@@ -298,7 +348,7 @@ impl Planner<'_> {
             .unwrap_or(false)
     }
 
-    fn contacts(&self, st: &[Stop; 3]) -> [Contact; 3] {
+    fn contacts(&self, st: &[Stop; K]) -> [Contact; K] {
         std::array::from_fn(|f| Contact {
             edge: st[f].edge,
             s: st[f].s,
@@ -308,12 +358,16 @@ impl Planner<'_> {
 
     /// The exact set of finger `i` on `edge` in `mode`, the others at `st`: open intervals
     /// (undecided pieces count as outside).
-    fn set(&mut self, i: usize, edge: usize, mode: Mode, st: &[Stop; 3]) -> Vec<Interval> {
-        let [j, k] = others(i);
-        let others_key = match mode {
-            Mode::Pair(k) => [key(&st[k]), (usize::MAX, 0)],
-            _ => [key(&st[j]), key(&st[k])],
-        };
+    fn set(&mut self, i: usize, edge: usize, mode: Mode, st: &[Stop; K]) -> Vec<Interval> {
+        // The fingers present beside `i`, in order: all others, or all but a lifted one.
+        let present: Vec<usize> = others(i, K)
+            .into_iter()
+            .filter(|&f| mode != Mode::Without(f))
+            .collect();
+        let mut others_key = [ABSENT; K];
+        for (slot, &f) in others_key.iter_mut().zip(&present) {
+            *slot = key(&st[f]);
+        }
         let at = SetKey {
             finger: i,
             edge,
@@ -323,16 +377,17 @@ impl Planner<'_> {
         if let Some(v) = self.sets.get(&at) {
             return v.clone();
         }
-        let mut contacts: Vec<Contact> = Vec::with_capacity(3);
+        let mut contacts: Vec<Contact> = Vec::with_capacity(K);
         let moving;
         match mode {
-            Mode::Pair(k) => {
+            Mode::Without(_) => {
                 contacts.push(Contact {
                     edge,
                     s: 0.5,
                     model: self.models[i],
                 });
-                contacts.push(self.contacts(st)[k]);
+                let all = self.contacts(st);
+                contacts.extend(present.iter().map(|&f| all[f]));
                 moving = 0;
             }
             Mode::Static | Mode::Sliding(_) => {
@@ -354,11 +409,7 @@ impl Planner<'_> {
             // Only where the finger can be: its disc clear of the object and of the fingers on
             // the object (all but a lifted one), its contact spaced from theirs. Exact intervals.
             intervals = set::intersect(&intervals, reach.allowed(edge));
-            let present: Vec<usize> = match mode {
-                Mode::Pair(k) => vec![k],
-                _ => vec![j, k],
-            };
-            for o in present {
+            for &o in &present {
                 intervals =
                     set::subtract(&intervals, &reach.excluded_by(edge, st[o].edge, st[o].s));
             }
@@ -369,37 +420,33 @@ impl Planner<'_> {
 
     /// The sets finger `i`'s place on `edge` decides for the others, with them at `st` or at
     /// their goals (see the module's doc): the closure set (where the others may be placed), the
-    /// slide sets of the other two, and the two-finger holds with each.
-    fn context(&mut self, i: usize, edge: usize, st: &[Stop; 3]) -> Context {
-        let [j, k] = others(i);
-        let at = (i, edge, key(&st[j]), key(&st[k]));
+    /// slide sets of the others, and the holds of the fingers left when one other is lifted.
+    fn context(&mut self, i: usize, edge: usize, st: &[Stop; K]) -> Context {
+        let mut at_key = state_key(st);
+        at_key[i] = ABSENT;
+        let at = (i, edge, at_key);
         if let Some(v) = self.contexts.get(&at) {
             return Rc::clone(v);
         }
-        let mut places_j = vec![st[j]];
-        if key(&self.goal[j]) != key(&st[j]) {
-            places_j.push(self.goal[j]);
-        }
-        let mut places_k = vec![st[k]];
-        if key(&self.goal[k]) != key(&st[k]) {
-            places_k.push(self.goal[k]);
-        }
+        let others = others(i, K);
+        let places: [Vec<Stop>; K] = std::array::from_fn(|f| {
+            let mut p = vec![st[f]];
+            if key(&self.goal[f]) != key(&st[f]) {
+                p.push(self.goal[f]);
+            }
+            p
+        });
         let mut out = Vec::new();
-        for pj in &places_j {
-            for pk in &places_k {
-                let mut combo = *st;
-                combo[j] = *pj;
-                combo[k] = *pk;
-                out.push(self.set(i, edge, Mode::Static, &combo));
+        for combo in combinations(st, &others, &places) {
+            out.push(self.set(i, edge, Mode::Static, &combo));
+            for &j in &others {
                 out.push(self.set(i, edge, Mode::Sliding(j), &combo));
-                out.push(self.set(i, edge, Mode::Sliding(k), &combo));
             }
         }
-        for (other, places) in [(k, &places_k), (j, &places_j)] {
-            for p in places {
-                let mut combo = *st;
-                combo[other] = *p;
-                out.push(self.set(i, edge, Mode::Pair(other), &combo));
+        for &lifted in &others {
+            let present: Vec<usize> = others.iter().copied().filter(|&f| f != lifted).collect();
+            for combo in combinations(st, &present, &places) {
+                out.push(self.set(i, edge, Mode::Without(lifted), &combo));
             }
         }
         let out = Rc::new(out);
@@ -419,7 +466,7 @@ impl Planner<'_> {
         i: usize,
         edge: usize,
         within: Interval,
-        st: &[Stop; 3],
+        st: &[Stop; K],
         from: Option<f64>,
     ) -> Vec<f64> {
         let sets = self.context(i, edge, st);
@@ -514,15 +561,17 @@ impl Planner<'_> {
         out
     }
 
-    /// Whether the two fingers other than `i` hold the object by themselves.
-    fn pair_holds(&mut self, i: usize, st: &[Stop; 3]) -> bool {
-        let [j, k] = others(i);
-        let at = (i, [key(&st[j]), key(&st[k])]);
+    /// Whether the fingers other than `i` hold the object by themselves.
+    fn others_hold(&mut self, i: usize, st: &[Stop; K]) -> bool {
+        let mut k = state_key(st);
+        k[i] = ABSENT;
+        let at = (i, k);
         if let Some(&v) = self.holds.get(&at) {
             return v;
         }
         let c = self.contacts(st);
-        let v = self.verdict(&[c[j], c[k]]);
+        let rest: Vec<Contact> = others(i, K).into_iter().map(|f| c[f]).collect();
+        let v = self.verdict(&rest);
         self.holds.insert(at, v);
         v
     }
@@ -543,7 +592,7 @@ impl Planner<'_> {
         edge: usize,
         s: f64,
         within: Interval,
-        st: &[Stop; 3],
+        st: &[Stop; K],
         sliding: bool,
     ) -> bool {
         if s - within.lo > EDGE_CHECK && within.hi - s > EDGE_CHECK {
@@ -560,12 +609,12 @@ impl Planner<'_> {
 
     /// The pieces of `within` free of the other fingers on `edge`: fingers never pass through or
     /// land on each other.
-    fn free(&self, i: usize, edge: usize, within: Interval, st: &[Stop; 3]) -> Vec<Interval> {
+    fn free(&self, i: usize, edge: usize, within: Interval, st: &[Stop; K]) -> Vec<Interval> {
         let mut ends = vec![within.lo];
-        let mut inside: Vec<f64> = others(i)
-            .iter()
-            .filter(|&&j| st[j].edge == edge && within.contains(st[j].s))
-            .map(|&j| st[j].s)
+        let mut inside: Vec<f64> = others(i, K)
+            .into_iter()
+            .filter(|&j| st[j].edge == edge && within.contains(st[j].s))
+            .map(|j| st[j].s)
             .collect();
         inside.sort_by(f64::total_cmp);
         ends.extend(inside);
@@ -580,9 +629,9 @@ impl Planner<'_> {
     /// moved last again is never needed (two slides in a row are one slide, since the others
     /// and so the slide set are the same; a slide after a place could have been the place; a
     /// lift after a slide could have lifted from where the slide began).
-    fn successors(&mut self, st: &[Stop; 3], last: Option<usize>) -> Vec<(Vec<Move>, [Stop; 3])> {
+    fn successors(&mut self, st: &[Stop; K], last: Option<usize>) -> Vec<(Vec<Move>, [Stop; K])> {
         let mut out = Vec::new();
-        for i in 0..3 {
+        for i in 0..K {
             if last == Some(i) {
                 continue;
             }
@@ -625,7 +674,7 @@ impl Planner<'_> {
                     out.push((vec![m], next));
                 }
             }
-            if !self.pair_holds(i, st) {
+            if !self.others_hold(i, st) {
                 continue;
             }
             self.lifted = true;
@@ -668,8 +717,8 @@ impl Planner<'_> {
     }
 
     /// The admissible count of moves still needed.
-    fn moves_needed(&self, st: &[Stop; 3]) -> usize {
-        (0..3)
+    fn moves_needed(&self, st: &[Stop; K]) -> usize {
+        (0..K)
             .map(|f| {
                 if key(&st[f]) == key(&self.goal[f]) {
                     0
@@ -715,8 +764,8 @@ impl Ord for Open {
     }
 }
 
-struct Node {
-    state: [Stop; 3],
+struct Node<const K: usize> {
+    state: [Stop; K],
     parent: Option<usize>,
     via: Vec<Move>,
     moves: usize,
@@ -726,7 +775,7 @@ struct Node {
 /// Plans a regrasp (see the module's doc). Errors are bad input: a start contact or goal place
 /// that is invalid, a frictional finger without a valid `mu`, or two fingers of the start or the
 /// goal at one place.
-pub fn plan(problem: &Problem) -> Result<Plan, RegionError> {
+pub fn plan<const K: usize>(problem: &Problem<K>) -> Result<Plan<K>, RegionError> {
     let polygon = problem.polygon;
     let center = problem.center.unwrap_or_else(|| polygon.centroid());
     // Validates the start contacts (edge, s, mu) with the messages every verb uses.
@@ -740,13 +789,13 @@ pub fn plan(problem: &Problem) -> Result<Plan, RegionError> {
                 source,
             })?;
     }
-    let start_places: [Stop; 3] = std::array::from_fn(|f| Stop {
+    let start_places: [Stop; K] = std::array::from_fn(|f| Stop {
         edge: problem.start[f].edge,
         s: problem.start[f].s,
     });
     for (which, places) in [("start", &start_places), ("goal", &problem.goal)] {
-        for a in 0..3 {
-            for b in a + 1..3 {
+        for a in 0..K {
+            for b in a + 1..K {
                 if key(&places[a]) == key(&places[b]) {
                     return Err(RegionError::SharedPlace {
                         which,
@@ -785,7 +834,7 @@ pub fn plan(problem: &Problem) -> Result<Plan, RegionError> {
         lifted: false,
         sweeps: 0,
     };
-    let start: [Stop; 3] = std::array::from_fn(|f| Stop {
+    let start: [Stop; K] = std::array::from_fn(|f| Stop {
         edge: problem.start[f].edge,
         s: problem.start[f].s,
     });
@@ -810,7 +859,7 @@ pub fn plan(problem: &Problem) -> Result<Plan, RegionError> {
         moves: 0,
         swept: 0.0,
     }];
-    let mut best: HashMap<[Key; 3], (usize, f64)> = HashMap::new();
+    let mut best: HashMap<[Key; K], (usize, f64)> = HashMap::new();
     best.insert(state_key(&start), (0, 0.0));
     let mut open = BinaryHeap::new();
     open.push(Open {
@@ -819,7 +868,7 @@ pub fn plan(problem: &Problem) -> Result<Plan, RegionError> {
         swept: 0.0,
         node: 0,
     });
-    let mut closed: std::collections::HashSet<[Key; 3]> = std::collections::HashSet::new();
+    let mut closed: std::collections::HashSet<[Key; K]> = std::collections::HashSet::new();
     let mut expanded = 0;
     while let Some(Open { node, .. }) = open.pop() {
         let st = nodes[node].state;
@@ -878,13 +927,14 @@ pub fn plan(problem: &Problem) -> Result<Plan, RegionError> {
             return Ok(fail(reason, expanded));
         }
     }
-    let reason = match (0..3).find(|&f| start[f].edge != problem.goal[f].edge) {
+    let reason = match (0..K).find(|&f| start[f].edge != problem.goal[f].edge) {
         Some(f) if !planner.lifted => NoPlan::NoLift {
             finger: f + 1,
             from: start[f].edge,
             to: problem.goal[f].edge,
+            holders: K - 1,
         },
-        None if !planner.lifted => NoPlan::Disconnected,
+        None if !planner.lifted => NoPlan::Disconnected { holders: K - 1 },
         _ => NoPlan::TooManyMoves {
             max_moves: problem.max_moves,
         },
@@ -892,7 +942,7 @@ pub fn plan(problem: &Problem) -> Result<Plan, RegionError> {
     Ok(fail(reason, expanded))
 }
 
-fn finish(nodes: &[Node], last: usize, expanded: usize) -> Plan {
+fn finish<const K: usize>(nodes: &[Node<K>], last: usize, expanded: usize) -> Plan<K> {
     let mut chain = vec![last];
     let mut n = last;
     while let Some(p) = nodes[n].parent {

@@ -247,7 +247,8 @@ fn no_plan_says_why() {
         Some(NoPlan::NoLift {
             finger: 1,
             from: 0,
-            to: 1
+            to: 1,
+            holders: 2
         })
     );
     assert!(p

@@ -12,7 +12,12 @@ const COLUMNS: usize = 4;
 /// and what it sweeps highlighted (a slide's segment as a thick band with an arrow, a lift as a
 /// hollow finger and an arrow off the edge, a place as a dashed jump to the new contact). The
 /// goal's places are small grey rings in every panel.
-pub fn plan_figure(polygon: &Polygon, plan: &Plan, goal: &[Stop; 3], title: &str) -> Document {
+pub fn plan_figure<const K: usize>(
+    polygon: &Polygon,
+    plan: &Plan<K>,
+    goal: &[Stop; K],
+    title: &str,
+) -> Document {
     let v = polygon.vertices();
     let (lo, hi) = v
         .iter()
