@@ -25,7 +25,7 @@
 //! whose determinants are all of one sign (zeros allowed) with none in that band proves no
 //! closure whatever else is undecided.
 
-use crate::signs::{lookup, spans_by_pairs, tabulate, FIRM_MAX};
+use crate::signs::{lookup, spans_by_pairs, tabulate, C2, C3, FIRM_MAX};
 use crate::wrench::Wrench;
 use robust::{orient3d, Coord3D};
 
@@ -109,18 +109,65 @@ pub fn decide(unit: &[Wrench], tol: f64) -> Verdict {
 
 /// [`decide`] without its fast path: every pair, each determinant with its exact sign, and the
 /// band honoured.
+///
+/// Each of the `C(m, 3)` determinants is computed once, on its sorted triple, and read with the
+/// sign of the permutation for every order the pairs ask it in ([`decide_with`] asks each three
+/// times): its exact sign is the same in every order, and the exact arithmetic it may need
+/// (degenerate grasps: fingers on one edge, or on parallel edges) is the test's cost.
 fn decide_full(unit: &[Wrench], tol: f64) -> Verdict {
-    let verdict = decide_with(
-        unit.len(),
-        |j, k, l| {
-            let (a, b, c) = (&unit[j], &unit[k], &unit[l]);
-            exact_det(a, b, c, a.cross(b).dot(c))
-        },
-        tol,
-    );
+    let m = unit.len();
+    let verdict = if m <= FIRM_MAX {
+        let mut table = [0.0f64; C3[FIRM_MAX]];
+        let mut t = 0;
+        for c in 2..m {
+            for b in 1..c {
+                for a in 0..b {
+                    let (x, y, z) = (&unit[a], &unit[b], &unit[c]);
+                    table[t] = exact_det(x, y, z, x.cross(y).dot(z));
+                    t += 1;
+                }
+            }
+        }
+        decide_with(m, |j, k, l| sorted_det(&table, j, k, l), tol)
+    } else {
+        decide_with(
+            m,
+            |j, k, l| {
+                let (a, b, c) = (&unit[j], &unit[k], &unit[l]);
+                exact_det(a, b, c, a.cross(b).dot(c))
+            },
+            tol,
+        )
+    };
     match verdict {
         Some(v) => v,
         None => planar(unit, tol),
+    }
+}
+
+/// `det(w_j, w_k, w_l)` (distinct indices) from the table of sorted triples' determinants (index
+/// `C(c, 3) + C(b, 2) + a` for `a < b < c`), with the sign of the permutation.
+#[inline]
+fn sorted_det(table: &[f64], j: usize, k: usize, l: usize) -> f64 {
+    let (mut x, mut y, mut z) = (j, k, l);
+    let mut odd = false;
+    if x > y {
+        std::mem::swap(&mut x, &mut y);
+        odd = !odd;
+    }
+    if y > z {
+        std::mem::swap(&mut y, &mut z);
+        odd = !odd;
+    }
+    if x > y {
+        std::mem::swap(&mut x, &mut y);
+        odd = !odd;
+    }
+    let d = table[C3[z] + C2[y] + x];
+    if odd {
+        -d
+    } else {
+        d
     }
 }
 
