@@ -1,6 +1,8 @@
 //! Regrasp plans on the hexagon (side 1, mu 0.4): three slides, two fingers moved to other edges
 //! by lifts and places, a plan that must prove no lift is ever possible, and on the square a
-//! detour that makes room for a slide.
+//! detour that makes room for a slide; then finger gaiting with four and five fingers (each
+//! finger to the next edge on the hexagon and the square, the five-pointed star at mu 0.3, five
+//! fingers on the 12-gon).
 
 // criterion's macros generate undocumented items.
 #![allow(missing_docs)]
@@ -66,6 +68,68 @@ fn bench(c: &mut Criterion) {
         };
         group.bench_function(name, |b| b.iter(|| plan(black_box(&problem)).unwrap()));
     }
+    let star: Vec<[f64; 2]> = (0..10)
+        .map(|i| {
+            let a = std::f64::consts::FRAC_PI_2 + i as f64 * std::f64::consts::PI / 5.0;
+            let r = if i % 2 == 0 { 1.0 } else { 0.45 };
+            [r * a.cos(), r * a.sin()]
+        })
+        .collect();
+    let star = Polygon::from_coords(&star).unwrap();
+    let dodecagon: Vec<[f64; 2]> = (0..12)
+        .map(|i| {
+            let t = i as f64 * std::f64::consts::PI / 6.0;
+            [t.cos(), t.sin()]
+        })
+        .collect();
+    let dodecagon = Polygon::from_coords(&dodecagon).unwrap();
+    let four = |p: [(usize, f64); 4], mu: f64| p.map(|(e, s)| Contact::frictional(e, s, mu));
+    let at4 = |p: [(usize, f64); 4]| p.map(|(edge, s)| Stop { edge, s });
+    let gaits = [
+        (
+            "four_fingers_hexagon_each_to_the_next_edge",
+            &hexagon,
+            four([(0, 0.5), (2, 0.5), (3, 0.5), (5, 0.5)], 0.5),
+            at4([(1, 0.5), (3, 0.5), (4, 0.5), (0, 0.5)]),
+        ),
+        (
+            "four_fingers_square_each_to_the_next_edge",
+            &square,
+            four([(0, 0.3), (1, 0.5), (2, 0.7), (3, 0.5)], 0.5),
+            at4([(1, 0.3), (2, 0.5), (3, 0.7), (0, 0.5)]),
+        ),
+        (
+            "four_fingers_star_turned_72_degrees",
+            &star,
+            four([(0, 0.27), (1, 0.48), (3, 0.35), (7, 0.53)], 0.3),
+            at4([(2, 0.27), (3, 0.48), (5, 0.35), (9, 0.53)]),
+        ),
+    ];
+    for (name, polygon, start, goal) in gaits {
+        let problem = Problem {
+            polygon,
+            center: None,
+            start,
+            goal,
+            demand: None,
+            max_moves: 12,
+            reach: None,
+        };
+        group.bench_function(name, |b| b.iter(|| plan(black_box(&problem)).unwrap()));
+    }
+    let five = Problem {
+        polygon: &dodecagon,
+        center: None,
+        start: [(0, 0.5), (2, 0.5), (5, 0.5), (7, 0.5), (9, 0.5)]
+            .map(|(e, s)| Contact::frictional(e, s, 0.4)),
+        goal: [(1, 0.5), (2, 0.5), (5, 0.5), (8, 0.5), (9, 0.5)].map(|(edge, s)| Stop { edge, s }),
+        demand: None,
+        max_moves: DEFAULT_MAX_MOVES,
+        reach: None,
+    };
+    group.bench_function("five_fingers_12gon_two_to_the_next_edge", |b| {
+        b.iter(|| plan(black_box(&five)).unwrap())
+    });
     group.finish();
 }
 

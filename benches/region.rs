@@ -70,6 +70,42 @@ fn bench(c: &mut Criterion) {
     group.bench_function("regions_one_triple_best_seed_searched", |b| {
         b.iter(|| polygrasp::region::certify::best_on_edges(&setup, 7, 5).unwrap())
     });
+    // Hands of 3, 4 and 5 frictional fingers on the 12-gon (mu 0.4): one finger's slide query,
+    // and one region grown from the middle of its edges.
+    let f = ContactModel::Frictional { mu: 0.4 };
+    let ring = [0usize, 3, 6, 8, 10];
+    for k in [3usize, 4, 5] {
+        let contacts: Vec<Contact> = ring[..k]
+            .iter()
+            .map(|&e| Contact {
+                edge: e,
+                s: 0.5,
+                model: f,
+            })
+            .collect();
+        let g = Grasp::new(&dodecagon, None, &contacts).unwrap();
+        group.bench_function(format!("slide_query_{k}_fingers_12gon"), |b| {
+            b.iter(|| slide(black_box(&dodecagon), black_box(&g), 0, f).unwrap())
+        });
+    }
+    fn grow_k<const K: usize>(polygon: &Polygon, edges: [usize; K], f: ContactModel) {
+        let setup = polygrasp::region::certify::Setup {
+            polygon,
+            center: None,
+            edges,
+            models: [f; K],
+        };
+        black_box(polygrasp::region::certify::grow(&setup, [0.5; K]).unwrap());
+    }
+    group.bench_function("region_grown_3_fingers_12gon", |b| {
+        b.iter(|| grow_k(&dodecagon, [0, 4, 8], f))
+    });
+    group.bench_function("region_grown_4_fingers_12gon", |b| {
+        b.iter(|| grow_k(&dodecagon, [0, 3, 6, 9], f))
+    });
+    group.bench_function("region_grown_5_fingers_12gon", |b| {
+        b.iter(|| grow_k(&dodecagon, [0, 3, 5, 8, 10], f))
+    });
     group.sample_size(10);
     group.bench_function("atlas_12gon_64x64", |b| {
         b.iter(|| {

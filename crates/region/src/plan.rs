@@ -43,11 +43,15 @@
 //! the cuts are taken with the others where they are or at their goals.
 //!
 //! **Growth with `K`.** A finger's cuts on an edge come from the sets its place decides with the
-//! others at their places or goals: `2^(K-1)` combinations of the others' places, each giving the
-//! closure set and `K - 1` slide sets, and for each of the `K - 1` fingers that may be lifted the
-//! hold of the rest, over `2^(K-2)` combinations: at most `2^(K-1) K + (K - 1) 2^(K-2)` exact
-//! sweeps per finger and edge (7 for three fingers, 38 for four, 112 for five), each `O(K^3)`
-//! in the wrenches, and so as many cuts. A grasp has `K` fingers to move; the stops of a finger
+//! others at their places or goals: with three fingers every combination of the other two's
+//! places (four), each giving the closure set and the two slide sets, and for each of the two
+//! that may be lifted the hold of the rest at its two places: at most 16 exact sweeps per finger
+//! and edge. With more fingers the others are taken where they are, each alone at its goal, and
+//! all at their goals (`K + 1` combinations, not `2^(K-1)`), and likewise for the holds: at most
+//! `(K + 1) K + (K - 1) K` sweeps (32 for four fingers, 50 for five), each `O(K^3)` in the
+//! wrenches, and so as many cuts. (So with more than three fingers the cuts are fewer than every
+//! combination would give: a plan that needs two others at their goals and a third where it is
+//! may take an extra move.) A grasp has `K` fingers to move; the stops of a finger
 //! are at most one per signature of those sets. The sweep and node budgets ([`MAX_SWEEPS`],
 //! [`MAX_NODES`]) bound the whole search whatever `K`.
 
@@ -150,7 +154,7 @@ pub enum NoPlan {
     #[error("the goal grasp has no closure (or cannot apply the wrench): no plan can end there")]
     GoalNotHeld,
     /// A finger must change edges, and no lift is ever possible.
-    #[error("finger {finger} must go from edge {from} to edge {to}: sliding never leaves an edge, and no {} fingers hold the object in any grasp reached, so no finger can be lifted", count_word(*holders))]
+    #[error("finger {finger} must go from edge {from} to edge {to}: sliding never leaves an edge, and {} in any grasp reached, so no finger can be lifted", holders_phrase(*holders))]
     NoLift {
         /// The finger, from 1.
         finger: usize,
@@ -162,7 +166,7 @@ pub enum NoPlan {
         holders: usize,
     },
     /// Every finger may stay on its edge, but slides cannot connect the grasps and nothing lifts.
-    #[error("the fingers' slide sets do not connect the start to the goal, and no {} fingers hold the object in any grasp reached, so no finger can be lifted", count_word(*holders))]
+    #[error("the fingers' slide sets do not connect the start to the goal, and {} in any grasp reached, so no finger can be lifted", holders_phrase(*holders))]
     Disconnected {
         /// How many fingers must hold while one is lifted (all but one).
         holders: usize,
@@ -197,15 +201,16 @@ pub enum NoPlan {
     },
 }
 
-/// A small count in words, as the messages say it.
-fn count_word(n: usize) -> String {
-    match n {
-        1 => "one".to_string(),
+/// "no two fingers hold the object", for the fingers left when one is lifted.
+fn holders_phrase(n: usize) -> String {
+    let word = match n {
+        1 => return "no finger holds the object alone".to_string(),
         2 => "two".to_string(),
         3 => "three".to_string(),
         4 => "four".to_string(),
         n => n.to_string(),
-    }
+    };
+    format!("no {word} fingers hold the object")
 }
 
 /// A planning problem of `K` fingers (three by default).
@@ -314,13 +319,33 @@ fn others(i: usize, k: usize) -> Vec<usize> {
     (0..k).filter(|&f| f != i).collect()
 }
 
-/// Every way of giving each finger of `fingers` one of its places (`places[f]`), the first
-/// finger's choice the outermost: `st` with those fingers set.
+/// The places of `fingers` a finger's cuts are taken with: every way of giving each one of its
+/// places (`places[f]`: where it is, and its goal), the first finger's choice the outermost, for
+/// up to two fingers (three-finger grasps); for more, where they are, each one alone at its goal,
+/// and all at their goals (`fingers.len() + 2` ways instead of `2^fingers.len()`).
 fn combinations<const K: usize>(
     st: &[Stop; K],
     fingers: &[usize],
     places: &[Vec<Stop>; K],
 ) -> Vec<[Stop; K]> {
+    if fingers.len() > 2 {
+        let mut out = vec![*st];
+        for &f in fingers {
+            if let Some(&goal) = places[f].get(1) {
+                let mut one = *st;
+                one[f] = goal;
+                out.push(one);
+            }
+        }
+        let mut all = *st;
+        for &f in fingers {
+            all[f] = *places[f].last().expect("a finger has a place");
+        }
+        if !out.contains(&all) {
+            out.push(all);
+        }
+        return out;
+    }
     let mut out = vec![*st];
     for &f in fingers {
         out = out

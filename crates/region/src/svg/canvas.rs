@@ -6,8 +6,9 @@ use svg::node::element::path::Data;
 use svg::node::element::{Circle, Group, Line, Path, Rectangle, Text};
 use svg::Document;
 
-/// Finger colours (1, 2, 3, then again), chosen to stay apart for colour-blind readers.
-pub const FINGER_COLOURS: [&str; 3] = ["#d62728", "#1f77b4", "#2ca02c"];
+/// Finger colours (1 to 5, then again), chosen to stay apart for colour-blind readers (4 and 5
+/// from the Okabe–Ito palette).
+pub const FINGER_COLOURS: [&str; 5] = ["#d62728", "#1f77b4", "#2ca02c", "#e69f00", "#cc79a7"];
 
 /// The colour of finger `i` (from 0).
 pub fn finger_colour(i: usize) -> &'static str {
