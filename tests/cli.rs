@@ -1081,6 +1081,57 @@ fn plan_exits_one_with_the_reason_and_two_on_bad_flags() {
     );
 }
 
+/// Four fingers regrasp the star (each move re-checked by the library's tests); three of them
+/// cannot, and say why; the JSON lists four places.
+#[test]
+fn four_fingers_gait_where_three_cannot() {
+    let star = asset("grasps/star-four-fingers.json");
+    let r = polygrasp(&[
+        "plan",
+        &star,
+        "--to",
+        "2:0.27,3:0.48,5:0.35,9:0.53",
+        "--max-moves",
+        "12",
+        "--json",
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let plan: Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(plan["start"].as_array().unwrap().len(), 4);
+    assert_eq!(plan["moves"].as_array().unwrap().len(), 10);
+    let text = polygrasp(&[
+        "plan",
+        &star,
+        "--to",
+        "2:0.27,3:0.48,5:0.35,9:0.53",
+        "--max-moves",
+        "12",
+    ]);
+    assert!(
+        text.stdout.contains("(the other three hold)"),
+        "{}",
+        text.stdout
+    );
+    let scene: Value = serde_json::from_str(&std::fs::read_to_string(&star).unwrap()).unwrap();
+    let mut three = scene.clone();
+    three["contacts"].as_array_mut().unwrap().remove(1);
+    let f = scene_file("star-three.json", &three.to_string());
+    let r = polygrasp(&[
+        "plan",
+        &f,
+        "--to",
+        "2:0.27,5:0.35,9:0.53",
+        "--max-moves",
+        "12",
+    ]);
+    assert_eq!(r.code, 1);
+    assert!(
+        r.stdout.contains("no plan: finger 1 must go from edge 0 to edge 2: sliding never leaves an edge, and no two fingers hold the object in any grasp reached, so no finger can be lifted"),
+        "{}",
+        r.stdout
+    );
+}
+
 /// `--wrench`: two frictionless fingers under the unit square (x = 0.3, 0.7) and a frictional one
 /// on its left side (mu 0.5, y = 0.5) never have closure, but apply (0.2, 1, 0). By hand, with
 /// the left finger's cone edges b+, b- (b+ + b- = 0.2, d = b+ - b- in (-0.2, 0.2)), forces a1, a2

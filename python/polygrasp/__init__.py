@@ -174,9 +174,10 @@ def plan(
     mu: Optional[float] = None,
     svg: bool = False,
 ) -> Union[Dict[str, Any], Tuple[Dict[str, Any], Optional[str]]]:
-    """A regrasp plan from the scene's grasp to ``goal`` (``[(edge, s), ...]`` per finger, or the
-    command line's ``"E:S,E:S,E:S"``), closure (or ``wrench``) kept at every instant:
-    ``polygrasp plan --json``. With ``svg=True``, returns ``(result, svg_text)``."""
+    """A regrasp plan from the scene's grasp (two to five fingers: finger gaiting) to ``goal``
+    (``[(edge, s), ...]``, one place per finger, or the command line's ``"E:S,E:S,E:S"``),
+    closure (or ``wrench``) kept at every instant: ``polygrasp plan --json``. With
+    ``svg=True``, returns ``(result, svg_text)``."""
     if not isinstance(goal, str):
         try:
             goal = ",".join(f"{int(e)}:{float(s)!r}" for e, s in goal)

@@ -112,6 +112,18 @@ def test_four_finger_slide_and_map_equal_the_cli(cli):
     assert len(got["regions"][0]) == 4
 
 
+def test_a_four_finger_plan_equals_the_cli(cli):
+    star = os.path.join(GRASPS, "star-four-fingers.json")
+    goal = "2:0.27,3:0.48,5:0.35,9:0.53"
+    code, want, _ = cli("plan", star, "--json", "--to", goal, "--max-moves", "12")
+    got = polygrasp.plan(load(star), [(2, 0.27), (3, 0.48), (5, 0.35), (9, 0.53)], max_moves=12)
+    close(got, want)
+    assert code == 0 and got["found"] and len(got["start"]) == 4
+    assert any(m["kind"] == "lift" for m in got["moves"])
+    with pytest.raises(polygrasp.InputError, match="the goal has 3 places, the scene has 4 fingers"):
+        polygrasp.plan(load(star), [(2, 0.27), (3, 0.48), (5, 0.35)])
+
+
 def test_map_regions_plan_equal_the_cli(cli):
     wedge = os.path.join(GRASPS, "wedge-20-fnn.json")
     _, want, _ = cli("map", wedge, "--json", "--resolution", "40")
