@@ -2,21 +2,17 @@
 //! independently with the hull test (not the sweeps the planner uses); the five-pointed star at
 //! mu 0.3 that four fingers regrasp and no three of them can; relabelling the fingers.
 
+mod recheck;
 #[path = "../../closure/tests/support/mod.rs"]
 mod support;
 use support::{pointed_star, regular, square};
 
 use polygrasp_closure::geometry::Polygon;
-use polygrasp_closure::hull::{verdict, HULL_TOL};
-use polygrasp_closure::{Contact, ContactModel, Grasp, Verdict};
+use polygrasp_closure::{Contact, ContactModel};
 use polygrasp_region::plan::{plan, MoveKind, NoPlan, Plan, Problem, Stop};
 
-/// Points per unit of edge parameter at which a slide is re-checked.
-const DENSITY: f64 = 4000.0;
-
 fn holds(polygon: &Polygon, contacts: &[Contact]) -> bool {
-    let g = Grasp::new(polygon, None, contacts).unwrap();
-    verdict(&g, HULL_TOL) == Verdict::Closure
+    recheck::holds(polygon, contacts, None)
 }
 
 fn solve<const K: usize>(
@@ -37,85 +33,9 @@ fn solve<const K: usize>(
     .unwrap()
 }
 
-/// Re-checks a plan of `K` fingers move by move: the places chain from the start to the goal; a
-/// slide stays on its edge, passes no finger and holds (the sliding finger frictionless) at
-/// `DENSITY` points per unit of `s`; a lift leaves `K - 1` fingers that hold by themselves and is
-/// followed by the place of the same finger; a place restores a `K`-finger hold off the others.
+/// Re-checks a plan of `K` fingers move by move (see `recheck`).
 fn recheck<const K: usize>(polygon: &Polygon, start: &[Contact; K], goal: &[Stop; K], p: &Plan<K>) {
-    assert!(p.found(), "no plan: {:?}", p.reason);
-    let models: [ContactModel; K] = start.map(|c| c.model);
-    let contacts = |st: &[Stop; K]| -> Vec<Contact> {
-        (0..K)
-            .map(|f| Contact {
-                edge: st[f].edge,
-                s: st[f].s,
-                model: models[f],
-            })
-            .collect()
-    };
-    let mut st: [Stop; K] = start.map(|c| Stop {
-        edge: c.edge,
-        s: c.s,
-    });
-    assert!(holds(polygon, &contacts(&st)));
-    for (n, m) in p.moves.iter().enumerate() {
-        assert_eq!(m.from, st[m.finger], "move {n} starts where the finger is");
-        match m.kind {
-            MoveKind::Slide => {
-                assert_eq!(m.from.edge, m.to.edge);
-                let (lo, hi) = (m.from.s.min(m.to.s), m.from.s.max(m.to.s));
-                for (f, other) in st.iter().enumerate() {
-                    if f != m.finger && other.edge == m.from.edge {
-                        assert!(
-                            !(lo..=hi).contains(&other.s),
-                            "move {n} passes finger {}",
-                            f + 1
-                        );
-                    }
-                }
-                let samples = ((hi - lo) * DENSITY).ceil() as usize + 1;
-                for k in 0..=samples {
-                    let mut c = contacts(&st);
-                    c[m.finger].s = lo + (hi - lo) * k as f64 / samples as f64;
-                    c[m.finger].model = ContactModel::Frictionless;
-                    assert!(
-                        holds(polygon, &c),
-                        "move {n}: no hold at s = {}",
-                        c[m.finger].s
-                    );
-                }
-            }
-            MoveKind::Lift => {
-                let next = p.moves.get(n + 1).expect("a lift is followed by a place");
-                assert_eq!((next.kind, next.finger), (MoveKind::Place, m.finger));
-                let c = contacts(&st);
-                let rest: Vec<Contact> = (0..K).filter(|&f| f != m.finger).map(|f| c[f]).collect();
-                assert!(
-                    holds(polygon, &rest),
-                    "move {n}: the other {} do not hold",
-                    K - 1
-                );
-            }
-            MoveKind::Place => {
-                let mut next = st;
-                next[m.finger] = m.to;
-                assert!(
-                    holds(polygon, &contacts(&next)),
-                    "move {n}: the place does not hold"
-                );
-                for (f, other) in st.iter().enumerate() {
-                    assert!(
-                        f == m.finger || other != &m.to,
-                        "move {n} lands on finger {}",
-                        f + 1
-                    );
-                }
-            }
-        }
-        st[m.finger] = m.to;
-        assert_eq!(p.states[n + 1], st);
-    }
-    assert_eq!(&st, goal);
+    recheck::recheck(polygon, start, goal, None, p);
 }
 
 fn places<const K: usize>(p: [(usize, f64); K]) -> [Stop; K] {
