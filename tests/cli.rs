@@ -485,7 +485,7 @@ fn a_four_finger_map_row_is_the_slide_set_of_its_second_finger() {
     let scene = r#"{"vertices": [[0,0],[2,0],[2,1],[1,1],[1,2],[0,2]], "mu": 0.4,
         "contacts": [{"edge": 0, "s": 0.3}, {"edge": 1, "s": 0.5}, {"edge": 4, "s": 0.6}, {"edge": 5, "s": 0.5, "model": "frictionless"}]}"#;
     let f = scene_file("four.json", scene);
-    let r = polygrasp(&[
+    let args = [
         "map",
         &f,
         "--fingers",
@@ -494,8 +494,8 @@ fn a_four_finger_map_row_is_the_slide_set_of_its_second_finger() {
         "0,3",
         "--resolution",
         "8",
-        "--json",
-    ]);
+    ];
+    let r = polygrasp(&[&args[..], &["--json"]].concat());
     assert_eq!(r.code, 0, "{}", r.stderr);
     let map: Value = serde_json::from_str(&r.stdout).unwrap();
     assert_eq!(map["fingers"], serde_json::json!([1, 3]));
@@ -519,16 +519,7 @@ fn a_four_finger_map_row_is_the_slide_set_of_its_second_finger() {
         with_closure += usize::from(!sl["intervals"].as_array().unwrap().is_empty());
     }
     assert!(with_closure > 0);
-    let text = polygrasp(&[
-        "map",
-        &f,
-        "--fingers",
-        "1,3",
-        "--edges",
-        "0,3",
-        "--resolution",
-        "8",
-    ]);
+    let text = polygrasp(&args);
     assert!(text.stdout.starts_with("map: finger 2 on edge 1 at s 0.5, finger 4 on edge 5 at s 0.5, finger 1 over edge 0, finger 3 over edge 3 (exact)"), "{}", text.stdout);
 }
 
