@@ -138,3 +138,44 @@ fn relabelling_the_fingers_relabels_the_plan() {
     assert_eq!(p.moves.len(), q.moves.len());
     assert!((p.swept - q.swept).abs() < 1e-12);
 }
+
+/// A rigid motion and a scaling of the object move a four-finger plan with it: as many moves,
+/// the same fingers and places (edges and `s`), the swept length scaled.
+#[test]
+fn rigid_motion_and_scaling_move_the_plan_with_the_object() {
+    let hex = regular(6);
+    let (angle, scale, shift) = (0.7f64, 2.5, (3.0, -1.0));
+    let moved: Vec<[f64; 2]> = hex
+        .vertices()
+        .iter()
+        .map(|p| {
+            let (c, s) = (angle.cos(), angle.sin());
+            [
+                scale * (c * p.x - s * p.y) + shift.0,
+                scale * (s * p.x + c * p.y) + shift.1,
+            ]
+        })
+        .collect();
+    let moved = Polygon::from_coords(&moved).unwrap();
+    let start =
+        [(0, 0.3), (2, 0.5), (3, 0.6), (5, 0.5)].map(|(e, s)| Contact::frictional(e, s, 0.5));
+    let goal = places([(1, 0.5), (2, 0.5), (4, 0.5), (5, 0.4)]);
+    let p = solve(&hex, start, goal, 10);
+    let q = solve(&moved, start, goal, 10);
+    recheck(&moved, &start, &goal, &q);
+    assert_eq!(p.moves.len(), q.moves.len());
+    for (a, b) in p.moves.iter().zip(&q.moves) {
+        assert_eq!(
+            (a.kind, a.finger, a.from.edge, a.to.edge),
+            (b.kind, b.finger, b.from.edge, b.to.edge)
+        );
+        assert!((a.to.s - b.to.s).abs() < 1e-9, "{a:?} vs {b:?}");
+    }
+    assert!(
+        p.swept > 0.0 && p.moves.iter().any(|m| m.kind == MoveKind::Lift),
+        "{} moves, swept {}",
+        p.moves.len(),
+        p.swept
+    );
+    assert!((q.swept - scale * p.swept).abs() < 1e-9 * scale.max(1.0));
+}
