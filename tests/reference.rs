@@ -100,6 +100,17 @@ fn run(file: &str) {
                 case.label, report.verdict, report.epsilon, case.epsilon
             ));
         }
+        // The full path alone (the fast path decides almost every case above) decides it too.
+        let full = polygrasp::closure::hull::verdict_without_fast_path(
+            &case.grasp,
+            polygrasp::closure::hull::HULL_TOL,
+        );
+        if full != want {
+            failures.push(format!(
+                "{}: the full path alone says {full:?}, want {want:?}",
+                case.label
+            ));
+        }
         checked += 1;
     }
     assert!(

@@ -410,8 +410,27 @@ pub fn verdict(grasp: &crate::Grasp, tol: f64) -> Verdict {
     verdict_full(grasp, tol)
 }
 
-/// [`verdict`] without its fast path: the full test in the grasp's local frame (same signs as
-/// about the center, better rounding), and the band resolved on the grasp.
+/// [`verdict`] without its fast path: the full test (every determinant with its exact sign, the
+/// band honoured) in the grasp's local frame, and the band resolved on the grasp as [`verdict`]
+/// does. The same verdict as [`verdict`] wherever the fast path decides (its decisions are exact);
+/// for tests and comparisons that must reach the full path, which the fast path otherwise hides
+/// on almost every grasp.
+///
+/// ```
+/// use polygrasp_closure::hull::{verdict, verdict_without_fast_path, Verdict, HULL_TOL};
+/// use polygrasp_closure::{Contact, Grasp};
+/// use polygrasp_geometry::Polygon;
+///
+/// let square = Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// let g = Grasp::new(&square, None, &[Contact::frictional(0, 0.5, 0.5), Contact::frictional(2, 0.5, 0.5)]).unwrap();
+/// assert_eq!(verdict_without_fast_path(&g, HULL_TOL), Verdict::Closure);
+/// assert_eq!(verdict(&g, HULL_TOL), Verdict::Closure);
+/// ```
+pub fn verdict_without_fast_path(grasp: &crate::Grasp, tol: f64) -> Verdict {
+    verdict_full(grasp, tol)
+}
+
+/// [`verdict_without_fast_path`], the full path of [`verdict`].
 fn verdict_full(grasp: &crate::Grasp, tol: f64) -> Verdict {
     let (origin, scale) = grasp.local_frame();
     let unit = |g: &crate::Grasp| g.unit_wrenches_about(&origin, scale);

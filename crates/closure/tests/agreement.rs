@@ -7,18 +7,23 @@ mod support;
 use support::{fig2b_wedge, model, star};
 
 use polygrasp_closure::geometry::{normal_foot, Point, Polygon};
-use polygrasp_closure::hull::{verdict, Verdict, HULL_TOL};
+use polygrasp_closure::hull::{verdict, verdict_without_fast_path, Verdict, HULL_TOL};
 use polygrasp_closure::paper::{paper_check, paper_verdict};
 use polygrasp_closure::{Contact, Grasp};
 use proptest::prelude::*;
 
-/// Both verdicts; a disagreement between decided ones fails.
+/// Both verdicts; a disagreement between decided ones fails. The hull test's full path alone
+/// (which its fast path hides on almost every grasp) must agree with it too wherever it decides.
 fn agree(p: &Polygon, contacts: &[Contact]) -> Result<(Verdict, Verdict), TestCaseError> {
     let g = Grasp::new(p, None, contacts).unwrap();
     let h = verdict(&g, HULL_TOL);
     let q = paper_verdict(&g);
     if h != Verdict::Boundary && q != Verdict::Boundary {
         prop_assert_eq!(h, q, "contacts {:?}", contacts);
+    }
+    let full = verdict_without_fast_path(&g, HULL_TOL);
+    if h != Verdict::Boundary && full != Verdict::Boundary {
+        prop_assert_eq!(h, full, "the full path alone, contacts {:?}", contacts);
     }
     Ok((h, q))
 }
