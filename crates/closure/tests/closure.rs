@@ -70,6 +70,28 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(20_000))]
+
+    /// Three frictionless fingers never hold a planar object (three wrenches are never a positive
+    /// basis of R^3: four are needed), on random convex and non-convex polygons: no grasp is
+    /// closure, whatever the places.
+    #[test]
+    fn three_frictionless_fingers_never_hold_a_random_polygon(
+        angles in proptest::collection::vec(0.0f64..std::f64::consts::TAU, 3..10),
+        radii in proptest::collection::vec(0.3f64..1.0, 10),
+        convex in any::<bool>(),
+        e in proptest::array::uniform3(0usize..64),
+        s in proptest::array::uniform3(0.001f64..0.999),
+    ) {
+        let radii = if convex { vec![1.0; 10] } else { radii };
+        let Some(p) = star(&angles, &radii) else { return Ok(()) };
+        let c: Vec<Contact> = (0..3).map(|i| Contact::frictionless(e[i] % p.num_edges(), s[i])).collect();
+        let v = verdict(&p, &c);
+        prop_assert_ne!(v, Verdict::Closure, "{:?}", c);
+    }
+}
+
 #[test]
 fn triangle_midpoints_hold_as_soon_as_one_finger_has_friction() {
     let p = equilateral();
