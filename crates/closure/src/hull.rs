@@ -28,6 +28,7 @@
 use crate::signs::{lookup, spans_by_pairs, tabulate, C2, C3, FIRM_MAX};
 use crate::wrench::Wrench;
 use robust::{orient3d, Coord3D};
+use std::cell::Cell;
 
 /// The band of undecided determinants of unit wrenches (dimensionless, about `1e4` units of
 /// rounding of `f64`): a nonzero determinant this small may owe its sign to rounding.
@@ -110,25 +111,35 @@ pub fn decide(unit: &[Wrench], tol: f64) -> Verdict {
 /// [`decide`] without its fast path: every pair, each determinant with its exact sign, and the
 /// band honoured.
 ///
-/// Each of the `C(m, 3)` determinants is computed once, on its sorted triple, and read with the
-/// sign of the permutation for every order the pairs ask it in ([`decide_with`] asks each three
-/// times): its exact sign is the same in every order, and the exact arithmetic it may need
-/// (degenerate grasps: fingers on one edge, or on parallel edges) is the test's cost.
+/// Each of the `C(m, 3)` determinants is computed at most once, on its sorted triple, when first
+/// asked for, and read with the sign of the permutation for every order the pairs ask it in
+/// ([`decide_with`] asks each up to three times, and stops at the first facet): its exact sign is
+/// the same in every order, and the exact arithmetic it may need (degenerate grasps: fingers on
+/// one edge, or on parallel edges) is the test's cost.
 fn decide_full(unit: &[Wrench], tol: f64) -> Verdict {
     let m = unit.len();
     let verdict = if m <= FIRM_MAX {
-        let mut table = [0.0f64; C3[FIRM_MAX]];
-        let mut t = 0;
-        for c in 2..m {
-            for b in 1..c {
-                for a in 0..b {
+        let table = [const { Cell::new(0.0f64) }; C3[FIRM_MAX]];
+        let known = Cell::new(0u64);
+        decide_with(
+            m,
+            |j, k, l| {
+                let (a, b, c, odd) = sorted(j, k, l);
+                let at = C3[c] + C2[b] + a;
+                if known.get() >> at & 1 == 0 {
                     let (x, y, z) = (&unit[a], &unit[b], &unit[c]);
-                    table[t] = exact_det(x, y, z, x.cross(y).dot(z));
-                    t += 1;
+                    table[at].set(exact_det(x, y, z, x.cross(y).dot(z)));
+                    known.set(known.get() | 1 << at);
                 }
-            }
-        }
-        decide_with(m, |j, k, l| sorted_det(&table, j, k, l), tol)
+                let d = table[at].get();
+                if odd {
+                    -d
+                } else {
+                    d
+                }
+            },
+            tol,
+        )
     } else {
         decide_with(
             m,
@@ -145,10 +156,10 @@ fn decide_full(unit: &[Wrench], tol: f64) -> Verdict {
     }
 }
 
-/// `det(w_j, w_k, w_l)` (distinct indices) from the table of sorted triples' determinants (index
-/// `C(c, 3) + C(b, 2) + a` for `a < b < c`), with the sign of the permutation.
+/// `(a, b, c, odd)`: distinct indices `j, k, l` sorted, and whether sorting them took an odd
+/// permutation (then `det(w_j, w_k, w_l) = -det(w_a, w_b, w_c)`).
 #[inline]
-fn sorted_det(table: &[f64], j: usize, k: usize, l: usize) -> f64 {
+fn sorted(j: usize, k: usize, l: usize) -> (usize, usize, usize, bool) {
     let (mut x, mut y, mut z) = (j, k, l);
     let mut odd = false;
     if x > y {
@@ -163,12 +174,7 @@ fn sorted_det(table: &[f64], j: usize, k: usize, l: usize) -> f64 {
         std::mem::swap(&mut x, &mut y);
         odd = !odd;
     }
-    let d = table[C3[z] + C2[y] + x];
-    if odd {
-        -d
-    } else {
-        d
-    }
+    (x, y, z, odd)
 }
 
 /// The common case of [`decide`], fast: from 4 to [`FIRM_MAX`] wrenches whose every determinant
