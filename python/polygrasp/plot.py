@@ -85,7 +85,7 @@ def grasp(ax, scene: Union[Mapping[str, Any], str], result: Optional[Mapping[str
         ax.annotate("", xy=p + size * n, xytext=p, arrowprops=dict(arrowstyle="->", color=colour, linewidth=1.2))
         ax.plot(*p, "o", color=colour, markersize=5)
         ax.annotate(str(c["finger"]), p - 0.35 * size * n, ha="center", va="center", fontsize=9)
-    ax.set_title(f"{sc.get('name', 'grasp')}: {result['status']} (epsilon {result['epsilon']:.4f})", fontsize=10)
+    ax.set_title(f"{sc.get('name', 'grasp')}\n{result['status']}, epsilon {result['epsilon']:.4f}", fontsize=10)
     return ax
 
 
@@ -115,9 +115,10 @@ def feasibility_map(ax, result: Mapping[str, Any], *, resolution: int = 400):
     ax.imshow(image, origin="lower", extent=(0, 1, 0, 1), aspect="auto", interpolation="nearest",
               cmap=ListedColormap([COLOURS["object"], COLOURS["closure"]]), vmin=0, vmax=1)
     e = result["edges"]
-    ax.set_xlabel(f"finger 2: s on edge {e[1]}")
-    ax.set_ylabel(f"finger 3: s on edge {e[2]}")
-    ax.set_title(f"closure for {100 * result['fraction']:.1f}% of placements (finger 1 at s {result['s1']:.3f} on edge {e[0]})", fontsize=10)
+    a, b = result.get("fingers", [2, 3])
+    ax.set_xlabel(f"finger {a}: s on edge {e[a - 1]}")
+    ax.set_ylabel(f"finger {b}: s on edge {e[b - 1]} (exact)")
+    ax.set_title(f"closure on {100 * result['fraction']:.1f}% of the square", fontsize=10)
     return ax
 
 
