@@ -173,7 +173,8 @@ def test_the_gil_is_released():
     time.sleep(0.05)
     rate = (count[0] - n0) / (time.perf_counter() - t0)  # counts per second, sharing the GIL
     t1, n1 = time.perf_counter(), count[0]
-    polygrasp.check_batch(L_SHAPE, e, s, f, m, epsilon=True)
+    # One worker thread: the counting thread has the other core to itself when the GIL is free.
+    polygrasp.check_batch(L_SHAPE, e, s, f, m, epsilon=True, threads=1)
     during, counted = time.perf_counter() - t1, count[0] - n1
     done.set()
     thread.join()
