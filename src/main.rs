@@ -621,30 +621,18 @@ fn scene_title(scene: &Scene, args: &SceneArgs) -> String {
         .unwrap_or_else(|| args.scene.display().to_string())
 }
 
-/// Parses `--edges` of `count` edge numbers (`example` shows the form), each checked against the
-/// scene's polygon.
-fn parse_edge_list<const N: usize>(
-    text: &str,
-    scene: &Scene,
-    example: &str,
-) -> Result<[usize; N], Fail> {
-    let form = ["J,K", "I,J,K"][N - 2];
-    let what = ["two", "three"][N - 2];
+/// Parses `--edges J,K`, the two mapped fingers' edges, each checked against the polygon.
+fn edge_pair(text: &str, scene: &Scene) -> Result<(usize, usize), Fail> {
     let bad = || {
         fail(format!(
-            "--edges {text}: expected {form}, {what} edge numbers, e.g. {example}"
+            "--edges {text}: expected J,K, two edge numbers, e.g. 1,2"
         ))
     };
-    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
-    if parts.len() != N {
-        return Err(bad());
-    }
-    let mut edges = [0; N];
-    for (e, p) in edges.iter_mut().zip(parts) {
-        *e = p.parse().map_err(|_| bad())?;
-    }
-    polygrasp::verb::map::check_edges(scene, text, &edges).map_err(fail)?;
-    Ok(edges)
+    let (j, k) = text.split_once(',').ok_or_else(bad)?;
+    let j: usize = j.trim().parse().map_err(|_| bad())?;
+    let k: usize = k.trim().parse().map_err(|_| bad())?;
+    polygrasp::verb::map::check_edges(scene, text, &[j, k]).map_err(fail)?;
+    Ok((j, k))
 }
 
 fn run_map(a: MapArgs) -> Result<ExitCode, Fail> {
@@ -654,10 +642,11 @@ fn run_map(a: MapArgs) -> Result<ExitCode, Fail> {
     let scene = load_scene(&a.scene)?;
     let file = a.scene.scene.display().to_string();
     polygrasp::verb::require_fingers(&scene, "map").map_err(|e| in_file(&e, &file))?;
-    let edges = match &a.edges {
-        Some(t) => Some(parse_edge_list::<2>(t, &scene, "1,2")?),
-        None => None,
-    };
+    let edges = a
+        .edges
+        .as_deref()
+        .map(|t| edge_pair(t, &scene))
+        .transpose()?;
     let fingers = match &a.fingers {
         Some(text) => {
             let bad = || {
@@ -675,7 +664,7 @@ fn run_map(a: MapArgs) -> Result<ExitCode, Fail> {
     };
     let request = polygrasp::verb::map::MapRequest {
         fingers,
-        edges: edges.map(|[j, k]| (j, k)),
+        edges,
         resolution: a.resolution,
         finger_radius: a.finger_radius,
         min_spacing: a.min_spacing,
@@ -742,21 +731,11 @@ fn run_atlas(a: MapArgs) -> Result<ExitCode, Fail> {
 fn run_regions(a: RegionsArgs) -> Result<ExitCode, Fail> {
     let scene = load_scene(&a.scene)?;
     let file = a.scene.scene.display().to_string();
-    let edges = match &a.edges {
-        Some(text) => {
-            let bad = || {
-                fail(format!(
-                    "--edges {text}: expected one edge number per finger, e.g. 0,2,4"
-                ))
-            };
-            Some(
-                text.split(',')
-                    .map(|p| p.trim().parse::<usize>().map_err(|_| bad()))
-                    .collect::<Result<Vec<_>, _>>()?,
-            )
-        }
-        None => None,
-    };
+    let edges = a
+        .edges
+        .as_deref()
+        .map(verbs::edges_per_finger)
+        .transpose()?;
     let title = scene_title(&scene, &a.scene);
     let request = polygrasp::verb::regions::RegionsRequest {
         models: a.models.clone(),
@@ -767,17 +746,8 @@ fn run_regions(a: RegionsArgs) -> Result<ExitCode, Fail> {
         min_spacing: a.min_spacing,
         figure: a.output.is_some().then_some(title),
     };
-    if a.top == Some(0) {
-        return Err(fail("--top: must be at least 1"));
-    }
-    let fingers = a.models.as_ref().map_or(
-        if (2..=polygrasp::verb::MAX_FINGERS).contains(&scene.contacts.len()) {
-            scene.contacts.len()
-        } else {
-            3
-        },
-        |m| m.chars().count(),
-    );
+    // The progress bar's length: the edge choices of the hand (a bad hand is reported below).
+    let fingers = polygrasp::verb::regions::hand_models(&scene, &request).map_or(3, |m| m.len());
     let choices = if request.edges.is_some() {
         1
     } else {

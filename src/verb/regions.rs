@@ -69,7 +69,10 @@ pub fn regions(
 
 /// The hand's models: `--models`, else the scene's contacts' (two to five), else three
 /// frictional fingers with the scene's mu.
-fn hand_models(scene: &Scene, request: &RegionsRequest) -> Result<Vec<ContactModel>, VerbError> {
+pub fn hand_models(
+    scene: &Scene,
+    request: &RegionsRequest,
+) -> Result<Vec<ContactModel>, VerbError> {
     if let Some(letters) = &request.models {
         let hand = crate::synthesis::Hand::parse(letters, scene.default_mu)
             .map_err(|e| VerbError::flag(format!("--models {letters}: {e}")))?;

@@ -65,19 +65,7 @@ pub fn load_object(args: &ObjectArgs, verb: &str) -> Result<Scene, Fail> {
 
 /// The synthesis problem the flags describe.
 pub fn problem(scene: &Scene, hand: &HandArgs) -> Result<Problem, Fail> {
-    let edges = match &hand.edges {
-        Some(text) => Some(
-            text.split(',')
-                .map(|p| p.trim().parse::<usize>())
-                .collect::<Result<Vec<_>, _>>()
-                .map_err(|_| {
-                    fail(format!(
-                        "--edges {text}: expected one edge number per finger, e.g. 0,2,4"
-                    ))
-                })?,
-        ),
-        None => None,
-    };
+    let edges = hand.edges.as_deref().map(edges_per_finger).transpose()?;
     let request = polygrasp::verb::synthesis::HandRequest {
         models: hand.models.clone(),
         edges,
@@ -85,6 +73,19 @@ pub fn problem(scene: &Scene, hand: &HandArgs) -> Result<Problem, Fail> {
         min_spacing: hand.min_spacing,
     };
     polygrasp::verb::synthesis::problem(scene, &request).map_err(|e| fail(e.message))
+}
+
+/// Parses `--edges I,J,K,...`, one edge number per finger (the verb checks them against the
+/// polygon and the hand).
+pub fn edges_per_finger(text: &str) -> Result<Vec<usize>, Fail> {
+    text.split(',')
+        .map(|p| p.trim().parse::<usize>())
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|_| {
+            fail(format!(
+                "--edges {text}: expected one edge number per finger, e.g. 0,2,4"
+            ))
+        })
 }
 
 pub use polygrasp::verb::synthesis::hand_words;
