@@ -495,13 +495,8 @@ fn read_task(path: &Path) -> Result<Vec<[f64; 3]>, Fail> {
         )));
     }
     for (i, w) in task.wrenches.iter().enumerate() {
-        if w.iter()
-            .any(|x| !(x.is_finite() && x.abs() <= polygrasp::geometry::COORD_MAX))
-        {
-            return Err(fail(format!(
-                "--task {name}: wrenches[{i}]: components must be finite, at most 1e100 in magnitude"
-            )));
-        }
+        polygrasp::verb::check_wrench(&format!("--task {name}: wrenches[{i}]"), *w)
+            .map_err(fail)?;
     }
     Ok(task.wrenches)
 }

@@ -169,8 +169,7 @@ fn check(
             return Err(input_error("task: the task set has no wrench"));
         }
         for (i, w) in t.iter().enumerate() {
-            polygrasp::verb::check_wrench(&format!("task[{i}]"), "", *w)
-                .map_err(|e| input_error(e.message.replacen(" : ", ": ", 1)))?;
+            polygrasp::verb::check_wrench(&format!("task[{i}]"), *w).map_err(verb_error)?;
         }
     }
     let request = polygrasp::verb::check::CheckRequest {

@@ -25,8 +25,7 @@ pub fn forces(
     wrench: [f64; 3],
 ) -> Result<Result<ForcesRecord, ForcesError>, VerbError> {
     super::check_wrench(
-        "--wrench",
-        &format!("{},{},{}", wrench[0], wrench[1], wrench[2]),
+        &format!("--wrench {},{},{}", wrench[0], wrench[1], wrench[2]),
         wrench,
     )?;
     if !(2..=3).contains(&scene.contacts.len()) {

@@ -163,17 +163,18 @@ pub fn parse_wrench(flag: &str, text: &str) -> Result<[f64; 3], VerbError> {
     for (x, p) in w.iter_mut().zip(parts) {
         *x = p.parse::<f64>().map_err(|_| bad())?;
     }
-    check_wrench(flag, text, w)?;
+    check_wrench(&format!("{flag} {text}"), w)?;
     Ok(w)
 }
 
-/// A wrench's components must be finite and within 1e100.
-pub fn check_wrench(flag: &str, text: &str, w: [f64; 3]) -> Result<(), VerbError> {
+/// A wrench's components must be finite and within 1e100; `what` names it in the error (a flag
+/// and its value, `--wrench 0,1,2`, or a place, `task[3]`).
+pub fn check_wrench(what: &str, w: [f64; 3]) -> Result<(), VerbError> {
     if w.iter()
         .any(|x| !(x.is_finite() && x.abs() <= crate::geometry::COORD_MAX))
     {
         return Err(VerbError::flag(format!(
-            "{flag} {text}: components must be finite, at most 1e100 in magnitude"
+            "{what}: components must be finite, at most 1e100 in magnitude"
         )));
     }
     Ok(())

@@ -74,7 +74,7 @@ pub fn plan(scene: &Scene, request: &PlanRequest) -> Result<(PlanRecord, Documen
         )));
     }
     if let Some(w) = request.wrench {
-        super::check_wrench("--wrench", &format!("{},{},{}", w[0], w[1], w[2]), w)?;
+        super::check_wrench(&format!("--wrench {},{},{}", w[0], w[1], w[2]), w)?;
     }
     super::require_fingers(scene, "plan")?;
     let k = scene.contacts.len();

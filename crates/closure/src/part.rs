@@ -280,22 +280,26 @@ pub fn check_columns(
     mut answers: Answers,
 ) -> Result<(), ColumnError> {
     let rows = columns.rows();
-    let wrong = |message: String| ColumnError {
+    // An error about a whole row (or, row 0, the columns themselves).
+    let wrong = |row: usize, message: String| ColumnError {
         column: "",
-        row: 0,
+        row,
         contact: 0,
         message,
     };
     if !columns.consistent() {
-        return Err(wrong(format!(
-            "the columns must all hold rows x contacts numbers, with 1 to {MAX_COLUMNS} contacts"
-        )));
+        return Err(wrong(
+            0,
+            format!(
+                "the columns must all hold rows x contacts numbers, with 1 to {MAX_COLUMNS} contacts"
+            ),
+        ));
     }
     let lengths_ok = answers.status.len() == rows
         && answers.epsilon.as_ref().is_none_or(|e| e.len() == rows)
         && answers.critical_mu.as_ref().is_none_or(|e| e.len() == rows);
     if !lengths_ok {
-        return Err(wrong("the answers must have one slot per row".into()));
+        return Err(wrong(0, "the answers must have one slot per row".into()));
     }
     let k = columns.contacts;
     let options = CheckOptions::default();
@@ -359,22 +363,12 @@ pub fn check_columns(
                 contact: index,
                 message: crate::model::check_mu(mu).err().unwrap_or_default(),
             },
-            other => ColumnError {
-                column: "",
-                row,
-                contact: 0,
-                message: other.to_string(),
-            },
+            other => wrong(row, other.to_string()),
         })?;
         let verdict = match answers.epsilon.as_deref_mut() {
             Some(eps) => {
                 // `check` itself: the verdict and the epsilon the CLI reports, bit for bit.
-                let report = check(&grasp, &options).map_err(|e| ColumnError {
-                    column: "",
-                    row,
-                    contact: 0,
-                    message: e.to_string(),
-                })?;
+                let report = check(&grasp, &options).map_err(|e| wrong(row, e.to_string()))?;
                 eps[row] = report.epsilon;
                 report.verdict
             }
