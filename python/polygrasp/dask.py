@@ -31,7 +31,7 @@ import polygrasp
 __all__ = ["check_bag", "check_dataframe", "check_parquet", "check_partition"]
 
 
-def _columns(df: pd.DataFrame, prefix: str, contacts: int) -> list:
+def _columns(prefix: str, contacts: int) -> list:
     return [f"{prefix}_{j}" for j in range(contacts)]
 
 
@@ -45,14 +45,14 @@ def _contacts(df: pd.DataFrame) -> int:
 
 
 def _arrays(df: pd.DataFrame, k: int, frictional: Any, mu: Any):
-    for name in _columns(df, "s", k):
+    for name in _columns("s", k):
         if name not in df.columns:
             raise polygrasp.InputError(f"{name}: the grasps have edge columns but no column {name}")
-    edges = df[_columns(df, "edge", k)].to_numpy()
-    s = df[_columns(df, "s", k)].to_numpy(dtype=np.float64)
-    f_cols = _columns(df, "frictional", k)
+    edges = df[_columns("edge", k)].to_numpy()
+    s = df[_columns("s", k)].to_numpy(dtype=np.float64)
+    f_cols = _columns("frictional", k)
     f = df[f_cols].to_numpy(dtype=bool) if all(c in df.columns for c in f_cols) else frictional
-    m_cols = _columns(df, "mu", k)
+    m_cols = _columns("mu", k)
     m = df[m_cols].to_numpy(dtype=np.float64) if all(c in df.columns for c in m_cols) else mu
     return edges, s, f, m
 
@@ -75,26 +75,19 @@ def check_partition(
     status = np.zeros(n, dtype=np.int8)
     eps = np.zeros(n, dtype=np.float64)
     crit = np.zeros(n, dtype=np.float64)
-    if n == 0:
-        pass
-    elif polygon_column is None:
-        if vertices is None:
-            raise polygrasp.InputError("vertices: give the polygon, or polygon_column naming a column of them")
+    if n > 0:
         k = _contacts(df)
-        edges, s, f, m = _arrays(df, k, frictional, mu)
-        r = polygrasp.check_batch(vertices, edges, s, f, m, center, epsilon=epsilon, critical_mu=critical_mu, threads=threads)
-        status[:] = r["status"]
-        if epsilon:
-            eps[:] = r["epsilon"]
-        if critical_mu:
-            crit[:] = r["critical_mu"]
-    else:
-        k = _contacts(df)
-        keys = df[polygon_column].map(lambda v: v if isinstance(v, str) else json.dumps(np.asarray(v).tolist()))
-        for key, rows in df.groupby(keys, sort=False).indices.items():
-            part = df.iloc[rows]
-            edges, s, f, m = _arrays(part, k, frictional, mu)
-            r = polygrasp.check_batch(json.loads(key), edges, s, f, m, center, epsilon=epsilon, critical_mu=critical_mu, threads=threads)
+        # The rows of each polygon: all of them for one polygon, else grouped by the column's.
+        if polygon_column is None:
+            if vertices is None:
+                raise polygrasp.InputError("vertices: give the polygon, or polygon_column naming a column of them")
+            groups = [(vertices, np.arange(n))]
+        else:
+            keys = df[polygon_column].map(lambda v: v if isinstance(v, str) else json.dumps(np.asarray(v).tolist()))
+            groups = [(json.loads(key), rows) for key, rows in df.groupby(keys, sort=False).indices.items()]
+        for polygon, rows in groups:
+            edges, s, f, m = _arrays(df.iloc[rows], k, frictional, mu)
+            r = polygrasp.check_batch(polygon, edges, s, f, m, center, epsilon=epsilon, critical_mu=critical_mu, threads=threads)
             status[rows] = r["status"]
             if epsilon:
                 eps[rows] = r["epsilon"]

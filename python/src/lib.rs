@@ -42,7 +42,7 @@ fn verb_error(e: VerbError) -> PyErr {
 }
 
 /// Writes a Python value as JSON text: dicts with string keys, lists and tuples, strings, numbers,
-/// booleans and None; NumPy arrays and scalars through `tolist()`/`item()`. A number that is not
+/// booleans and None; NumPy arrays and scalars through their `tolist()`. A number that is not
 /// finite is written as one out of `f64`'s range, so that the scene's reader names its field
 /// ("vertices[2]: number is not finite").
 fn write_json(value: &Bound<'_, PyAny>, out: &mut String, depth: usize) -> PyResult<()> {
@@ -387,7 +387,7 @@ fn sample(
     svg: bool,
 ) -> PyResult<(String, Option<String>)> {
     use polygrasp::synthesis::sample::{sample_while, SampleOptions};
-    const MAX_SAMPLES: usize = 10_000_000;
+    use polygrasp::verb::synthesis::{FIGURE_SAMPLES, MAX_SAMPLES};
     if !(1..=MAX_SAMPLES).contains(&n) {
         return Err(input_error(format!(
             "n: must be from 1 to {MAX_SAMPLES}, got {n}"
@@ -441,7 +441,6 @@ fn sample(
         shortfall: summary.shortfall,
     };
     let figure = svg.then(|| {
-        const FIGURE_SAMPLES: usize = 20_000;
         let placements: Vec<_> = samples
             .iter()
             .take(FIGURE_SAMPLES)
@@ -499,15 +498,7 @@ fn best(
     let found = py
         .detach(|| polygrasp::synthesis::best::best(&problem, &options))
         .map_err(|e| input_error(format!("best: {e}")))?;
-    #[derive(serde::Serialize)]
-    struct Doc<'a> {
-        name: Option<&'a str>,
-        models: String,
-        #[serde(flatten)]
-        found: &'a polygrasp::synthesis::Best,
-        requested_gap: f64,
-    }
-    let doc = Doc {
+    let doc = polygrasp::verb::synthesis::BestRecord {
         name: scene.name.as_deref(),
         models: problem.hand().letters(),
         found: &found,

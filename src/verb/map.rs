@@ -23,14 +23,13 @@ pub struct MapRequest {
 
 /// Checks an edge pair given to `--edges` (its text for the message) against the polygon.
 pub fn check_edges(scene: &Scene, text: &str, edges: &[usize]) -> Result<(), VerbError> {
-    let count = scene.polygon.num_edges();
-    match edges.iter().find(|&&e| e >= count) {
-        Some(e) => Err(VerbError::flag(format!(
-            "--edges {text}: edge {e} is out of range: the polygon has {count} edges (0 to {})",
-            count - 1
-        ))),
-        None => Ok(()),
+    for &e in edges {
+        scene
+            .polygon
+            .edge(e)
+            .map_err(|err| VerbError::flag(format!("--edges {text}: {err}")))?;
     }
+    Ok(())
 }
 
 /// The feasibility map of the scene's grasp (two to five fingers) over two of its fingers, the

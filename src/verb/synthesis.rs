@@ -5,6 +5,26 @@ use super::VerbError;
 use crate::scene::Scene;
 use crate::synthesis::{Hand, Problem, SynthesisError};
 
+/// The most placements one `sample` run may ask for.
+pub const MAX_SAMPLES: usize = 10_000_000;
+/// The most placements drawn in a figure of `sample` (the first ones).
+pub const FIGURE_SAMPLES: usize = 20_000;
+
+/// What `best --json` prints: the object's name (when it has one), the hand's letters, the
+/// search's result and the gap asked for.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct BestRecord<'a> {
+    /// The object's name.
+    pub name: Option<&'a str>,
+    /// The hand, one letter per finger.
+    pub models: String,
+    /// The best grasp found and its certified bound.
+    #[serde(flatten)]
+    pub found: &'a crate::synthesis::Best,
+    /// The gap asked for (`--gap`).
+    pub requested_gap: f64,
+}
+
 /// The hand, where it may go, and its size, as `sample` and `best` take them.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct HandRequest {

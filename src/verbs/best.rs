@@ -62,16 +62,8 @@ pub fn run(a: BestArgs) -> Result<ExitCode, Fail> {
         write_svg(&doc, Some(path))?;
     }
     if a.json {
-        #[derive(serde::Serialize)]
-        struct Doc<'a> {
-            name: &'a str,
-            models: String,
-            #[serde(flatten)]
-            found: &'a polygrasp::synthesis::Best,
-            requested_gap: f64,
-        }
-        let doc = Doc {
-            name: &name,
+        let doc = polygrasp::verb::synthesis::BestRecord {
+            name: Some(&name),
             models: problem.hand().letters(),
             found: &found,
             requested_gap: a.gap,

@@ -9,10 +9,7 @@ use std::io::{self, IsTerminal, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-/// The most placements one run may ask for.
-pub const MAX_SAMPLES: usize = 10_000_000;
-/// The most placements drawn in a figure (the first ones).
-pub const FIGURE_SAMPLES: usize = 20_000;
+use polygrasp::verb::synthesis::{FIGURE_SAMPLES, MAX_SAMPLES};
 
 /// Flags of `sample`.
 #[derive(Args)]
