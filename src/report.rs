@@ -1342,13 +1342,7 @@ impl PlanRecord {
                     m.finger,
                     m.from.edge,
                     m.from.s,
-                    match self.start.len() - 1 {
-                        1 => "one".to_string(),
-                        2 => "two".to_string(),
-                        3 => "three".to_string(),
-                        4 => "four".to_string(),
-                        n => n.to_string(),
-                    }
+                    polygrasp_region::plan::count_word(self.start.len() - 1)
                 ),
                 _ => format!(
                     "place finger {} on edge {} at s {:.6} (closure interval {:.6} .. {:.6})",

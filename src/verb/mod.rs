@@ -88,17 +88,6 @@ pub fn reach_error(radius: f64, spacing: f64, e: &RegionError) -> VerbError {
     }
 }
 
-/// The scene's grasp, which must have exactly three contacts, for the verbs that sweep.
-pub fn require_three(scene: &Scene) -> Result<(), VerbError> {
-    if scene.contacts.len() != 3 {
-        return Err(VerbError::scene(format!(
-            "contacts: this verb needs a grasp of exactly three contacts, the scene has {}",
-            scene.contacts.len()
-        )));
-    }
-    Ok(())
-}
-
 /// The most fingers the sweeping verbs take (`slide`, `map`): a hand's.
 pub const MAX_FINGERS: usize = 5;
 
@@ -143,7 +132,7 @@ pub fn three_models(scene: &Scene, flag: &str) -> Result<[ContactModel; 3], Verb
 }
 
 /// The three comma-separated fields of a flag's value, or `None`.
-pub fn three_fields(text: &str) -> Option<[&str; 3]> {
+fn three_fields(text: &str) -> Option<[&str; 3]> {
     let parts: Vec<&str> = text.split(',').map(str::trim).collect();
     match parts.as_slice() {
         [a, b, c] => Some([a, b, c]),

@@ -203,14 +203,26 @@ pub enum NoPlan {
 
 /// "no two fingers hold the object", for the fingers left when one is lifted.
 fn holders_phrase(n: usize) -> String {
-    let word = match n {
-        1 => return "no finger holds the object alone".to_string(),
+    match n {
+        1 => "no finger holds the object alone".to_string(),
+        n => format!("no {} fingers hold the object", count_word(n)),
+    }
+}
+
+/// A count of fingers as the messages say it: `one` to `four`, then digits.
+///
+/// ```
+/// assert_eq!(polygrasp_region::plan::count_word(3), "three");
+/// assert_eq!(polygrasp_region::plan::count_word(7), "7");
+/// ```
+pub fn count_word(n: usize) -> String {
+    match n {
+        1 => "one".to_string(),
         2 => "two".to_string(),
         3 => "three".to_string(),
         4 => "four".to_string(),
         n => n.to_string(),
-    };
-    format!("no {word} fingers hold the object")
+    }
 }
 
 /// A planning problem of `K` fingers (three by default).
