@@ -12,11 +12,11 @@ use polygrasp::closure::Contact;
 use polygrasp::geometry::Polygon;
 use polygrasp::region::plan::{plan, Problem, Stop, DEFAULT_MAX_MOVES};
 
-fn stops(p: [(usize, f64); 3]) -> [Stop; 3] {
+fn stops<const K: usize>(p: [(usize, f64); K]) -> [Stop; K] {
     p.map(|(edge, s)| Stop { edge, s })
 }
 
-fn fingers(p: [(usize, f64); 3], mu: f64) -> [Contact; 3] {
+fn fingers<const K: usize>(p: [(usize, f64); K], mu: f64) -> [Contact; K] {
     p.map(|(e, s)| Contact::frictional(e, s, mu))
 }
 
@@ -83,26 +83,24 @@ fn bench(c: &mut Criterion) {
         })
         .collect();
     let dodecagon = Polygon::from_coords(&dodecagon).unwrap();
-    let four = |p: [(usize, f64); 4], mu: f64| p.map(|(e, s)| Contact::frictional(e, s, mu));
-    let at4 = |p: [(usize, f64); 4]| p.map(|(edge, s)| Stop { edge, s });
     let gaits = [
         (
             "four_fingers_hexagon_each_to_the_next_edge",
             &hexagon,
-            four([(0, 0.5), (2, 0.5), (3, 0.5), (5, 0.5)], 0.5),
-            at4([(1, 0.5), (3, 0.5), (4, 0.5), (0, 0.5)]),
+            fingers([(0, 0.5), (2, 0.5), (3, 0.5), (5, 0.5)], 0.5),
+            stops([(1, 0.5), (3, 0.5), (4, 0.5), (0, 0.5)]),
         ),
         (
             "four_fingers_square_each_to_the_next_edge",
             &square,
-            four([(0, 0.3), (1, 0.5), (2, 0.7), (3, 0.5)], 0.5),
-            at4([(1, 0.3), (2, 0.5), (3, 0.7), (0, 0.5)]),
+            fingers([(0, 0.3), (1, 0.5), (2, 0.7), (3, 0.5)], 0.5),
+            stops([(1, 0.3), (2, 0.5), (3, 0.7), (0, 0.5)]),
         ),
         (
             "four_fingers_star_turned_72_degrees",
             &star,
-            four([(0, 0.27), (1, 0.48), (3, 0.35), (7, 0.53)], 0.3),
-            at4([(2, 0.27), (3, 0.48), (5, 0.35), (9, 0.53)]),
+            fingers([(0, 0.27), (1, 0.48), (3, 0.35), (7, 0.53)], 0.3),
+            stops([(2, 0.27), (3, 0.48), (5, 0.35), (9, 0.53)]),
         ),
     ];
     for (name, polygon, start, goal) in gaits {
@@ -120,9 +118,8 @@ fn bench(c: &mut Criterion) {
     let five = Problem {
         polygon: &dodecagon,
         center: None,
-        start: [(0, 0.5), (2, 0.5), (5, 0.5), (7, 0.5), (9, 0.5)]
-            .map(|(e, s)| Contact::frictional(e, s, 0.4)),
-        goal: [(1, 0.5), (2, 0.5), (5, 0.5), (8, 0.5), (9, 0.5)].map(|(edge, s)| Stop { edge, s }),
+        start: fingers([(0, 0.5), (2, 0.5), (5, 0.5), (7, 0.5), (9, 0.5)], 0.4),
+        goal: stops([(1, 0.5), (2, 0.5), (5, 0.5), (8, 0.5), (9, 0.5)]),
         demand: None,
         max_moves: DEFAULT_MAX_MOVES,
         reach: None,
