@@ -115,6 +115,22 @@ fn bench(c: &mut Criterion) {
             )
         })
     });
+    let with_critical_mu = Wanted {
+        epsilon: false,
+        critical_mu: true,
+    };
+    group.bench_function("check_arrays_critical_mu_1m_reference_mix", |b| {
+        b.iter(|| {
+            black_box(
+                check_arrays(
+                    &reference_part,
+                    black_box(&reference_columns),
+                    with_critical_mu,
+                )
+                .unwrap(),
+            )
+        })
+    });
     let with_epsilon = Wanted {
         epsilon: true,
         critical_mu: false,

@@ -118,7 +118,7 @@ fn mu_star_matches_a_bisection_and_the_verdict_flips_there() {
         [1.0, 2.0],
         [0.0, 2.0],
     ];
-    let mut compared = 0;
+    let (mut compared, mut zeros, mut nevers) = (0, 0, 0);
     let mut worst: f64 = 0.0;
     for polygon in [
         Polygon::from_coords(&hexagon).unwrap(),
@@ -138,8 +138,20 @@ fn mu_star_matches_a_bisection_and_the_verdict_flips_there() {
                 })
                 .collect();
             let g = Grasp::new(&polygon, None, &contacts).unwrap();
-            let CriticalMu::At(mu) = critical_mu(&polygon, &g) else {
-                continue;
+            let at = |x: f64| verdict(&with_mu(&polygon, &g, x), HULL_TOL);
+            let mu = match critical_mu(&polygon, &g) {
+                CriticalMu::At(mu) => mu,
+                // Zero: closure at the least mu already; never: none at the largest.
+                CriticalMu::Zero => {
+                    assert_eq!(at(1e-6), Verdict::Closure, "{contacts:?}");
+                    zeros += 1;
+                    continue;
+                }
+                CriticalMu::Never => {
+                    assert_ne!(at(1e6), Verdict::Closure, "{contacts:?}");
+                    nevers += 1;
+                    continue;
+                }
             };
             // Independent: bisection in log space on the hull test, twice: for where it first
             // says closure, and where it first says closure or boundary (the exact test's band
@@ -172,14 +184,16 @@ fn mu_star_matches_a_bisection_and_the_verdict_flips_there() {
             worst = worst.max((mu - firm).abs());
             // Both sides, by the exact test: below the band no closure, above it closure.
             let width = (firm - band).max(1e-12 * firm);
-            let at = |x: f64| verdict(&with_mu(&polygon, &g, x), HULL_TOL);
             assert_eq!(at(band - width), Verdict::NoClosure, "{contacts:?}");
             assert_eq!(at(firm + width), Verdict::Closure, "{contacts:?}");
             compared += 1;
         }
     }
-    assert!(compared > 150, "{compared}");
-    eprintln!("{compared} grasps; largest distance from the firm bisection {worst:e} (absolute)");
+    assert!(
+        compared > 150 && zeros > 20 && nevers > 50,
+        "{compared} {zeros} {nevers}"
+    );
+    eprintln!("{compared} grasps with a mu*, {zeros} zero, {nevers} never; largest distance from the firm bisection {worst:e} (absolute)");
 }
 
 #[test]

@@ -9,13 +9,19 @@
 //! can change only at their roots. So `mu*` is found exactly as a root:
 //!
 //! 1. the cubic of every triple, from the wrenches' parts at `mu = 0` and per unit `mu`
-//!    (`det(a_j + mu b_j, a_k + mu b_k, a_l + mu b_l)`, expanded by multilinearity);
-//! 2. its roots in `(MU_MIN, MU_MAX)`, isolated between the roots of its derivative and
-//!    polished by safeguarded Newton steps to the last bits;
-//! 3. the roots sorted; between two consecutive ones the verdict is constant, decided once
-//!    from the cubics' signs at the geometric middle (the exact hull test on the grasp when a
-//!    value is below [`FAST_MARGIN`] for unit wrenches); monotonicity makes this a binary search
-//!    for the first interval with closure, whose left end is `mu*`.
+//!    (`det(a_j + mu b_j, a_k + mu b_k, a_l + mu b_l)`, expanded by multilinearity, the pair's
+//!    cross products formed once);
+//! 2. its roots in `(MU_MIN, MU_MAX)`, isolated between the roots of its derivative (each piece
+//!    monotone, so a sign change at its ends is exactly one root), each bracketed tightly from
+//!    the closed form's guess (checked by the signs either side; halving in log scale where a
+//!    guess is spoiled) and polished by safeguarded Newton steps to the last bits where needed;
+//! 3. the roots in order; between two consecutive ones the verdict is constant. One pass flips
+//!    each cubic's sign at its root and counts, per pair of wrenches, its determinants of each
+//!    sign (the hull test's condition): the first root after which every pair has both is
+//!    `mu*`, confirmed by the cubics' signs either side being the pass's with every unit
+//!    determinant beyond [`FAST_MARGIN`]. Anything that is not so (a value near zero, an
+//!    identically zero cubic) goes to a binary search over the intervals, each decided by the
+//!    hull test's decision on the cubics' values, or the exact test on the grasp near zero.
 //!
 //! `Zero` when the grasp has closure between `MU_MIN` and the first root, hence at `MU_MIN`
 //! already (two antipodal frictional fingers); `Never` when it has none between the last root and
@@ -106,7 +112,8 @@ impl Cubic {
             }
             return;
         }
-        // The derivative's roots split the range into monotone pieces.
+        // The derivative's roots split the range into monotone pieces; the cubic's value at
+        // each cut, once.
         let mut cuts = [lo, hi, hi, hi];
         let mut count = 1;
         let (a, b, cc) = (3.0 * c[3], 2.0 * c[2], c[1]);
@@ -114,7 +121,9 @@ impl Cubic {
             let disc = b * b - 4.0 * a * cc;
             if disc > 0.0 {
                 let q = -0.5 * (b + b.signum() * disc.sqrt());
-                for r in [q / a, if q != 0.0 { cc / q } else { f64::NAN }] {
+                let (r0, r1) = (q / a, if q != 0.0 { cc / q } else { f64::NAN });
+                let (r0, r1) = if r1 < r0 { (r1, r0) } else { (r0, r1) };
+                for r in [r0, r1] {
                     if r > lo && r < hi {
                         cuts[count] = r;
                         count += 1;
@@ -129,15 +138,27 @@ impl Cubic {
             }
         }
         cuts[count] = hi;
-        let cuts = &mut cuts[..count + 1];
-        cuts.sort_by(f64::total_cmp);
-        for w in cuts.windows(2) {
-            let (mut x0, mut x1) = (w[0], w[1]);
-            let (f0, f1) = (self.at(x0), self.at(x1));
+        let mut values = [0.0; 4];
+        for (v, &x) in values.iter_mut().zip(&cuts[..=count]) {
+            *v = self.at(x);
+        }
+        let mut guesses = None;
+        for i in 0..count {
+            let (mut x0, mut x1) = (cuts[i], cuts[i + 1]);
+            let (f0, f1) = (values[i], values[i + 1]);
             if f0 == 0.0 || f1 == 0.0 || (f0 > 0.0) == (f1 > 0.0) {
                 continue;
             }
             let rising = f1 > 0.0;
+            if let Some(tight) = guesses
+                .get_or_insert_with(|| self.guesses())
+                .iter()
+                .find(|&&g| g > x0 && g < x1)
+                .and_then(|&g| self.tighten(x0, x1, rising, g))
+            {
+                out.push(Bracket { id, ..tight });
+                continue;
+            }
             while x1 > 2.0 * x0 {
                 let mid = (x0 * x1).sqrt();
                 let f = self.at(mid);
@@ -158,6 +179,99 @@ impl Cubic {
                 id,
             });
         }
+    }
+
+    /// Its real roots, roughly, as guesses for the brackets (NaN for none): the closed forms of
+    /// the depressed cubic (Cardano's with one real root, the trigonometric one with three),
+    /// the quadratic's or the line's when the leading terms vanish. Cancellation can spoil them;
+    /// [`tighten`](Cubic::tighten) checks every guess before it is used.
+    #[inline(never)]
+    fn guesses(&self) -> [f64; 3] {
+        let [c0, c1, c2, c3] = self.0;
+        let mut out = [f64::NAN; 3];
+        // A leading coefficient at rounding level (a determinant that is structurally zero, as
+        // of three tangents through one point) would blow the monic form up: the roots of
+        // interest are then the quadratic's.
+        if c3.abs() <= 1e-12 * c0.abs().max(c1.abs()).max(c2.abs()) {
+            if c2 == 0.0 {
+                out[0] = -c0 / c1;
+            } else {
+                let disc = c1 * c1 - 4.0 * c2 * c0;
+                if disc >= 0.0 {
+                    let q = -0.5 * (c1 + c1.signum() * disc.sqrt());
+                    out[0] = q / c2;
+                    out[1] = c0 / q;
+                }
+            }
+            return out;
+        }
+        // x = y - a / 3 turns x^3 + a x^2 + b x + c into y^3 + p y + q.
+        let (a, b, c) = (c2 / c3, c1 / c3, c0 / c3);
+        let shift = a / 3.0;
+        let p = b - a * shift;
+        let q = (2.0 * shift * shift - b) * shift + c;
+        let (half_q, third_p) = (0.5 * q, p / 3.0);
+        let disc = half_q * half_q + third_p * third_p * third_p;
+        if disc > 0.0 {
+            // One real root: u^3 = -q/2 - sign(q) sqrt(disc) (no cancellation), y = u - p/(3u).
+            let u = (-half_q - half_q.signum() * disc.sqrt()).cbrt();
+            out[0] = if u != 0.0 { u - third_p / u } else { 0.0 } - shift;
+        } else if third_p < 0.0 {
+            // Three real roots: y = 2 sqrt(-p/3) cos(phi/3 - 2 pi k/3).
+            let r = (-third_p).sqrt();
+            let phi = (half_q / (third_p * r)).clamp(-1.0, 1.0).acos() / 3.0;
+            for (k, root) in out.iter_mut().enumerate() {
+                *root =
+                    2.0 * r * (phi - 2.0 * std::f64::consts::FRAC_PI_3 * k as f64).cos() - shift;
+            }
+        } else {
+            // p = q = 0: a triple root.
+            out[0] = -shift;
+        }
+        out
+    }
+
+    /// A tight bracket of the root in the monotone piece `(x0, x1)`, where the cubic changes
+    /// sign (rising when `rising`), from a guess: a few Newton steps that stay inside, then the
+    /// signs either side of the result at a relative distance of 1e-12, 1e-8 or 1e-4. `None`
+    /// when none of them brackets it (the guess was spoiled).
+    fn tighten(&self, x0: f64, x1: f64, rising: bool, guess: f64) -> Option<Bracket> {
+        let mut x = guess;
+        for _ in 0..3 {
+            let (f, d) = (self.at(x), self.slope(x));
+            if f == 0.0 {
+                return Some(Bracket {
+                    lo: x,
+                    hi: x,
+                    rising,
+                    id: 0,
+                });
+            }
+            let next = x - f / d;
+            if !(next > x0 && next < x1) {
+                break;
+            }
+            let done = (next - x).abs() <= 4.0 * f64::EPSILON * x;
+            x = next;
+            if done {
+                break;
+            }
+        }
+        for delta in [1e-12, 1e-8, 1e-4] {
+            let (lo, hi) = ((x * (1.0 - delta)).max(x0), (x * (1.0 + delta)).min(x1));
+            let (flo, fhi) = (self.at(lo), self.at(hi));
+            let below = |f: f64| if rising { f < 0.0 } else { f > 0.0 };
+            let above = |f: f64| if rising { f > 0.0 } else { f < 0.0 };
+            if below(flo) && above(fhi) {
+                return Some(Bracket {
+                    lo,
+                    hi,
+                    rising,
+                    id: 0,
+                });
+            }
+        }
+        None
     }
 
     /// The root in `bracket` to the last bits: safeguarded Newton, bisection in log scale when
@@ -223,21 +337,95 @@ struct Bracket {
 /// }
 /// ```
 pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
-    let exact = |mu: f64| {
-        with_mu(polygon, grasp, mu).is_some_and(|g| hull::verdict(&g, HULL_TOL) == Verdict::Closure)
-    };
     if !grasp.contacts().iter().any(|c| c.model.is_frictional()) {
         // No friction to find: the verdict does not depend on mu.
-        return if exact(1.0) {
+        return if hull::verdict(grasp, HULL_TOL) == Verdict::Closure {
             CriticalMu::Zero
         } else {
             CriticalMu::Never
         };
     }
+    SCRATCH.with(|cell| match cell.try_borrow_mut() {
+        Ok(mut scratch) => solve(&mut scratch, polygon, grasp),
+        Err(_) => solve(&mut Scratch::default(), polygon, grasp),
+    })
+}
+
+/// One call's buffers, kept per thread so that a batch allocates them once.
+#[derive(Default)]
+struct Scratch {
+    /// The wrenches' parts at `mu = 0` and per unit `mu`: `w_j(mu) = a_j + mu b_j`.
+    a: Vec<Wrench>,
+    b: Vec<Wrench>,
+    /// The cubic of every sorted triple `j < k < l`, in that order.
+    cubics: Vec<Cubic>,
+    /// Every ordered determinant at one `mu`, `table[(j m + k) m + l]` (zero for a repeated
+    /// index), and the wrenches' inverse norms there.
+    table: Vec<f64>,
+    inv: Vec<f64>,
+    /// Every root's bracket, sorted by its low end, and their clusters.
+    brackets: Vec<Bracket>,
+    clusters: Vec<Cluster>,
+    /// The sign sweep's state.
+    sweep: SweepState,
+    /// One cluster's roots, polished.
+    roots: Vec<f64>,
+}
+
+thread_local! {
+    static SCRATCH: std::cell::RefCell<Scratch> = std::cell::RefCell::new(Scratch::default());
+}
+
+/// Brackets that overlap, `brackets[from..to]`, spanning `[lo, hi]`: between two clusters no
+/// cubic changes sign.
+#[derive(Debug, Clone, Copy)]
+struct Cluster {
+    lo: f64,
+    hi: f64,
+    from: usize,
+    to: usize,
+}
+
+/// Calls `f(at, j, k, l)` for every sorted triple `j < k < l` of `0..m`, `at` counting them.
+fn each_triple(m: usize, mut f: impl FnMut(usize, usize, usize, usize)) {
+    let mut at = 0;
+    for j in 0..m {
+        for k in j + 1..m {
+            for l in k + 1..m {
+                f(at, j, k, l);
+                at += 1;
+            }
+        }
+    }
+}
+
+/// The inverse norms of the wrenches `a_j + mu b_j`, into `inv`.
+fn inverse_norms(a: &[Wrench], b: &[Wrench], mu: f64, inv: &mut [f64]) {
+    for ((inv, a), b) in inv.iter_mut().zip(a).zip(b) {
+        *inv = 1.0 / (a + b * mu).norm();
+    }
+}
+
+/// [`critical_mu`] of a grasp with a frictional contact, in `scratch`'s buffers.
+fn solve(scratch: &mut Scratch, polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
+    let Scratch {
+        a,
+        b,
+        cubics,
+        table,
+        inv,
+        brackets,
+        clusters,
+        sweep: state,
+        roots,
+    } = scratch;
+    let exact = |mu: f64| {
+        with_mu(polygon, grasp, mu).is_some_and(|g| hull::verdict(&g, HULL_TOL) == Verdict::Closure)
+    };
     // The wrenches' parts: w(mu) = a + mu b, in the grasp's local frame.
     let (origin, scale) = grasp.local_frame();
-    let mut a: Vec<Wrench> = Vec::with_capacity(8);
-    let mut b: Vec<Wrench> = Vec::with_capacity(8);
+    a.clear();
+    b.clear();
     for c in grasp.contacts() {
         let r = c.point - origin;
         let n = Wrench::new(c.normal.x, c.normal.y, cross(&r, &c.normal) / scale);
@@ -250,56 +438,129 @@ pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
             b.push(Wrench::zeros());
         }
     }
+    let (a, b) = (&a[..], &b[..]);
     let m = a.len();
-    let det = |x: &Wrench, y: &Wrench, z: &Wrench| x.cross(y).dot(z);
-    // The cubic of every sorted triple j < k < l, in that order.
-    let mut cubics = Vec::with_capacity(m * (m - 1) * (m - 2) / 6);
-    for j in 0..m {
-        for k in j + 1..m {
-            for l in k + 1..m {
-                let (aj, ak, al, bj, bk, bl) = (&a[j], &a[k], &a[l], &b[j], &b[k], &b[l]);
-                cubics.push(Cubic([
-                    det(aj, ak, al),
-                    det(bj, ak, al) + det(aj, bk, al) + det(aj, ak, bl),
-                    det(bj, bk, al) + det(bj, ak, bl) + det(aj, bk, bl),
-                    det(bj, bk, bl),
-                ]));
+    // det(a_j + mu b_j, a_k + mu b_k, a_l + mu b_l) = (x0 + mu x1 + mu^2 x2) . (a_l + mu b_l)
+    // with the pair's cross products x0 = a_j x a_k, x1 = a_j x b_k + b_j x a_k, x2 = b_j x b_k
+    // (multilinearity), formed once per pair.
+    cubics.clear();
+    let mut pair = (usize::MAX, usize::MAX);
+    let mut x = [Wrench::zeros(); 3];
+    each_triple(m, |_, j, k, l| {
+        if pair != (j, k) {
+            pair = (j, k);
+            x = [
+                a[j].cross(&a[k]),
+                a[j].cross(&b[k]) + b[j].cross(&a[k]),
+                b[j].cross(&b[k]),
+            ];
+        }
+        let (al, bl) = (&a[l], &b[l]);
+        cubics.push(Cubic([
+            x[0].dot(al),
+            x[1].dot(al) + x[0].dot(bl),
+            x[2].dot(al) + x[1].dot(bl),
+            x[2].dot(bl),
+        ]));
+    });
+    let cubics = &cubics[..];
+    inv.clear();
+    inv.resize(m, 0.0);
+    // Every root's bracket, then clusters of overlapping brackets: between two clusters (in a
+    // gap) no cubic changes sign, so the verdict is constant there and known from one test.
+    brackets.clear();
+    for (id, c) in cubics.iter().enumerate() {
+        c.brackets(MU_MIN, MU_MAX, id, brackets);
+    }
+    brackets.sort_by(|x, y| x.lo.total_cmp(&y.lo));
+    let brackets = &brackets[..];
+    clusters.clear();
+    for (i, b) in brackets.iter().enumerate() {
+        match clusters.last_mut() {
+            Some(last) if b.lo <= last.hi => {
+                last.hi = last.hi.max(b.hi);
+                last.to = i + 1;
             }
+            _ => clusters.push(Cluster {
+                lo: b.lo,
+                hi: b.hi,
+                from: i,
+                to: i + 1,
+            }),
         }
     }
-    // Every ordered determinant at mu, `table[(j m + k) m + l]` (zero for a repeated index).
-    let table = std::cell::RefCell::new(vec![0.0; m * m * m]);
-    let inv = std::cell::RefCell::new(vec![0.0; m]);
+    let clusters = &clusters[..];
+    // Gap g runs from the end of cluster g - 1 (MU_MIN for g = 0) to the start of cluster g
+    // (MU_MAX for the last); an empty gap cannot be tested.
+    let gap = |g: usize| {
+        let lo = if g == 0 { MU_MIN } else { clusters[g - 1].hi };
+        let hi = clusters.get(g).map_or(MU_MAX, |c| c.lo);
+        (hi > lo).then(|| (lo * hi).sqrt())
+    };
+    // The common case in one pass: the signs of every cubic at the start, then each root in
+    // order flips its cubic's sign; closure holds exactly when every pair of wrenches has a
+    // determinant of each sign (the hull test's condition), so the first root after which every
+    // pair does is mu*. Confirmed either side of it: where every unit determinant there is
+    // beyond FAST_MARGIN with the sign the sweep gave it, the verdicts are the sweep's (the
+    // hull test's fast path decides from those signs alone); else by the verdicts themselves.
+    // Anything the signs alone cannot tell (an identically zero cubic, a sign exactly zero)
+    // goes to the search below.
+    // Whether every cubic at mu has the sign the sweep gave it (`flipped`'s reversed) with a
+    // unit determinant beyond FAST_MARGIN, by a bound on the norms: in the local frame a
+    // wrench's force part is n + mu t (or n), its moment part (r x f) / scale with |r| <= scale,
+    // so |w| <= sqrt(2 (1 + mu^2)) (one percent added for rounding). Where it holds, the hull
+    // test's fast path decides from these signs alone, hence as the sweep did.
+    let firm = |mu: f64, flipped: Option<usize>, sign: &[i8]| {
+        let squared = 2.02 * (1.0 + mu * mu);
+        let bound = FAST_MARGIN * squared * squared.sqrt();
+        cubics.iter().zip(sign).enumerate().all(|(at, (c, &sign))| {
+            let d = c.at(mu);
+            let positive = (sign > 0) != (flipped == Some(at));
+            d.abs() > bound && (d > 0.0) == positive
+        })
+    };
+    let unconfirmed = match sweep(cubics, brackets, clusters, m, state) {
+        Swept::Found(found) => {
+            let (before, after) = (
+                (found.before * found.mu).sqrt(),
+                (found.mu * found.after).sqrt(),
+            );
+            if firm(before, Some(found.cubic), &state.sign) && firm(after, None, &state.sign) {
+                return CriticalMu::At(found.mu);
+            }
+            Some((before, found.mu, after))
+        }
+        Swept::ClosedAt(start) if firm(start, None, &state.sign) => return CriticalMu::Zero,
+        Swept::NeverClosed(end) if firm(end, None, &state.sign) => return CriticalMu::Never,
+        _ => None,
+    };
     // The verdict at mu from the cubics' signs (unit wrenches), as the sweeps decide from their
     // affine determinants; the exact test on the grasp when a value is near zero.
-    let closes = |mu: f64| {
-        let mut inv = inv.borrow_mut();
-        let mut table = table.borrow_mut();
-        for j in 0..m {
-            inv[j] = 1.0 / (a[j] + b[j] * mu).norm();
+    // (The table is filled only when needed: most grasps never need it.)
+    let mut table_ready = false;
+    let mut closes = |mu: f64| {
+        if !table_ready {
+            table.clear();
+            table.resize(m * m * m, 0.0);
+            table_ready = true;
         }
+        inverse_norms(a, b, mu, inv);
         let mut smallest = f64::INFINITY;
-        let mut at = 0;
         let idx = |p: usize, q: usize, r: usize| (p * m + q) * m + r;
-        for j in 0..m {
-            for k in j + 1..m {
-                for l in k + 1..m {
-                    let d = cubics[at].at(mu) * inv[j] * inv[k] * inv[l];
-                    smallest = smallest.min(d.abs());
-                    at += 1;
-                    for (p, q, r, v) in [
-                        (j, k, l, d),
-                        (k, l, j, d),
-                        (l, j, k, d),
-                        (k, j, l, -d),
-                        (j, l, k, -d),
-                        (l, k, j, -d),
-                    ] {
-                        table[idx(p, q, r)] = v;
-                    }
-                }
+        each_triple(m, |at, j, k, l| {
+            let d = cubics[at].at(mu) * inv[j] * inv[k] * inv[l];
+            smallest = smallest.min(d.abs());
+            for (p, q, r, v) in [
+                (j, k, l, d),
+                (k, l, j, d),
+                (l, j, k, d),
+                (k, j, l, -d),
+                (j, l, k, -d),
+                (l, k, j, -d),
+            ] {
+                table[idx(p, q, r)] = v;
             }
-        }
+        });
         if smallest > FAST_MARGIN {
             let t = &*table;
             if let Some(v) = hull::decide_with(m, |j, k, l| t[idx(j, k, l)], HULL_TOL) {
@@ -308,40 +569,10 @@ pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
                 }
             }
         }
-        drop(table);
         exact(mu)
     };
-    // Every root's bracket, then clusters of overlapping brackets: between two clusters (in a
-    // gap) no cubic changes sign, so the verdict is constant there and known from one test.
-    let mut brackets = Vec::new();
-    for (id, c) in cubics.iter().enumerate() {
-        c.brackets(MU_MIN, MU_MAX, id, &mut brackets);
-    }
-    brackets.sort_by(|x, y| x.lo.total_cmp(&y.lo));
-    let mut clusters: Vec<(f64, f64, usize, usize)> = Vec::new();
-    for (i, b) in brackets.iter().enumerate() {
-        match clusters.last_mut() {
-            Some(last) if b.lo <= last.1 => {
-                last.1 = last.1.max(b.hi);
-                last.3 = i + 1;
-            }
-            _ => clusters.push((b.lo, b.hi, i, i + 1)),
-        }
-    }
-    // Gap g runs from the end of cluster g - 1 (MU_MIN for g = 0) to the start of cluster g
-    // (MU_MAX for the last); an empty gap cannot be tested.
-    let gap = |g: usize| {
-        let lo = if g == 0 { MU_MIN } else { clusters[g - 1].1 };
-        let hi = clusters.get(g).map_or(MU_MAX, |c| c.0);
-        (hi > lo).then(|| (lo * hi).sqrt())
-    };
-    // The common case in one pass: the signs of every cubic at the start, then each root in
-    // order flips its cubic's sign; closure holds exactly when every pair of wrenches has a
-    // determinant of each sign (the hull test's condition), so the first root after which every
-    // pair does is mu*. Confirmed by two verdicts either side of it; anything the signs alone
-    // cannot tell (an identically zero cubic, a sign exactly zero) goes to the search below.
-    if let Some((prev, mu, next)) = sweep(&cubics, &brackets, &clusters, m) {
-        if !closes((prev * mu).sqrt()) && closes((mu * next).sqrt()) {
+    if let Some((before, mu, after)) = unconfirmed {
+        if !closes(before) && closes(after) {
             return CriticalMu::At(mu);
         }
     }
@@ -367,11 +598,13 @@ pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
     }
     // Within the cluster: its roots to the last bits, sorted; the first interval between them
     // (the one after the gap before is without closure) that has closure starts at mu*.
-    let (_, _, from, to) = clusters[lo - 1];
-    let mut roots: Vec<f64> = brackets[from..to]
-        .iter()
-        .map(|b| cubics[b.id].polish(b))
-        .collect();
+    let cluster = clusters[lo - 1];
+    roots.clear();
+    roots.extend(
+        brackets[cluster.from..cluster.to]
+            .iter()
+            .map(|b| cubics[b.id].polish(b)),
+    );
     roots.sort_by(f64::total_cmp);
     roots.dedup();
     // (The last root needs no test: after it comes the gap with closure.)
@@ -387,67 +620,99 @@ pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
     CriticalMu::At(roots[a])
 }
 
-/// The sign sweep of [`critical_mu`]'s fast path: `(before, mu*, after)` when the signs decide
-/// it, `before` and `after` the roots (or the bounds of their clusters, or of the range) on
-/// either side, else `None`.
+/// The sign sweep's buffers: each cubic's sign, its three pairs of wrenches (`j m + k`) with the
+/// sign of its determinant in each pair's order, per pair how many of its determinants are
+/// positive, and one cluster's roots in order (with their brackets' indices).
+#[derive(Default)]
+struct SweepState {
+    sign: Vec<i8>,
+    triples: Vec<[(usize, i8); 3]>,
+    pos: Vec<u16>,
+    order: Vec<(f64, usize)>,
+}
+
+/// What the sign sweep found.
+enum Swept {
+    /// `mu*`, between two roots.
+    Found(Found),
+    /// Closure at this `mu` in the first gap, before every root: `mu* = 0`.
+    ClosedAt(f64),
+    /// No closure after the last root, at this `mu` in the last gap: none below `MU_MAX`.
+    NeverClosed(f64),
+    /// The signs alone cannot tell.
+    Unknown,
+}
+
+/// `mu*`, the root of cubic `cubic`, with `before` and `after` the roots (or the bounds of their
+/// clusters, or of the range) on either side.
+struct Found {
+    before: f64,
+    mu: f64,
+    after: f64,
+    cubic: usize,
+}
+
+/// The sign sweep of [`critical_mu`]'s fast path: what the signs decide, with `state.sign` every
+/// cubic's sign there (for `Found`, just after `mu*`).
 fn sweep(
     cubics: &[Cubic],
     brackets: &[Bracket],
-    clusters: &[(f64, f64, usize, usize)],
+    clusters: &[Cluster],
     m: usize,
-) -> Option<(f64, f64, f64)> {
+    state: &mut SweepState,
+) -> Swept {
     if cubics.iter().any(|c| c.0.iter().all(|&x| x == 0.0)) {
-        return None;
+        return Swept::Unknown;
     }
     // The signs just above MU_MIN: at the middle of the first gap, or MU_MIN itself.
     let start = match clusters.first() {
-        Some(c) if c.0 > MU_MIN => (MU_MIN * c.0).sqrt(),
+        Some(c) if c.lo > MU_MIN => (MU_MIN * c.lo).sqrt(),
         Some(_) => MU_MIN,
-        None => return None,
+        None => return Swept::Unknown,
     };
-    let mut sign: Vec<i8> = Vec::with_capacity(cubics.len());
+    let SweepState {
+        sign,
+        triples,
+        pos,
+        order,
+    } = state;
+    sign.clear();
     for c in cubics {
         let v = c.at(start);
         if v == 0.0 {
-            return None;
+            return Swept::Unknown;
         }
         sign.push(if v > 0.0 { 1 } else { -1 });
     }
     // Pair counts: a sorted triple (a, b, c) counts for (a, b) with its sign, for (a, c)
     // against it, for (b, c) with it.
-    let mut triples = Vec::with_capacity(cubics.len());
-    for a in 0..m {
-        for b in a + 1..m {
-            for c in b + 1..m {
-                triples.push([(a * m + b, 1i8), (a * m + c, -1), (b * m + c, 1)]);
-            }
-        }
-    }
-    let (mut pos, mut neg) = (vec![0u16; m * m], vec![0u16; m * m]);
+    triples.clear();
+    each_triple(m, |_, a, b, c| {
+        triples.push([(a * m + b, 1i8), (a * m + c, -1), (b * m + c, 1)]);
+    });
+    pos.clear();
+    pos.resize(m * m, 0);
     for (t, pairs) in triples.iter().enumerate() {
         for &(p, d) in pairs {
-            if sign[t] * d > 0 {
-                pos[p] += 1;
-            } else {
-                neg[p] += 1;
-            }
+            // (Without branches: the signs are as good as random.)
+            pos[p] += u16::from(sign[t] * d > 0);
         }
     }
-    let ok = |pos: &[u16], neg: &[u16], p: usize| pos[p] > 0 && neg[p] > 0;
+    // Each pair has m - 2 determinants: both signs when between none and all are positive.
+    let all = (m - 2) as u16;
+    let ok = |pos: &[u16], p: usize| pos[p] > 0 && pos[p] < all;
     let mut bad = 0;
     for a in 0..m {
         for b in a + 1..m {
-            bad += usize::from(!ok(&pos, &neg, a * m + b));
+            bad += usize::from(!ok(pos, a * m + b));
         }
     }
     if bad == 0 {
-        // Closure from the start: the search says zero.
-        return None;
+        return Swept::ClosedAt(start);
     }
-    let mut order: Vec<(f64, usize)> = Vec::with_capacity(8);
-    for (ci, &(_, _, from, to)) in clusters.iter().enumerate() {
-        // The cluster's roots in order (one root needs no polishing to be ordered).
-        // (One buffer for every cluster: a lone root needs no polishing to be ordered.)
+    for (ci, cluster) in clusters.iter().enumerate() {
+        // The cluster's roots in order (a lone root needs no polishing to be ordered).
+        let (from, to) = (cluster.from, cluster.to);
         order.clear();
         if to - from == 1 {
             order.push((brackets[from].lo, from));
@@ -463,20 +728,11 @@ fn sweep(
         for (oi, &(_, bi)) in order.iter().enumerate() {
             let t = brackets[bi].id;
             for &(p, d) in &triples[t] {
-                let was = ok(&pos, &neg, p);
-                if sign[t] * d > 0 {
-                    pos[p] -= 1;
-                    neg[p] += 1;
-                } else {
-                    neg[p] -= 1;
-                    pos[p] += 1;
-                }
-                let now = ok(&pos, &neg, p);
-                if was && !now {
-                    bad += 1;
-                } else if !was && now {
-                    bad -= 1;
-                }
+                let was = ok(pos, p);
+                let up = u16::from(sign[t] * d > 0);
+                pos[p] = pos[p] + 1 - 2 * up;
+                let now = ok(pos, p);
+                bad = bad + usize::from(was && !now) - usize::from(!was && now);
             }
             sign[t] = -sign[t];
             if bad == 0 {
@@ -488,17 +744,29 @@ fn sweep(
                 let before = if oi > 0 {
                     order[oi - 1].0
                 } else if ci > 0 {
-                    clusters[ci - 1].1
+                    clusters[ci - 1].hi
                 } else {
                     MU_MIN
                 };
                 let after = match order.get(oi + 1) {
                     Some(o) => o.0,
-                    None => clusters.get(ci + 1).map_or(MU_MAX, |c| c.0),
+                    None => clusters.get(ci + 1).map_or(MU_MAX, |c| c.lo),
                 };
-                return (before < mu && mu < after).then_some((before, mu, after));
+                return if before < mu && mu < after {
+                    Swept::Found(Found {
+                        before,
+                        mu,
+                        after,
+                        cubic: t,
+                    })
+                } else {
+                    Swept::Unknown
+                };
             }
         }
     }
-    None
+    match clusters.last() {
+        Some(last) if last.hi < MU_MAX => Swept::NeverClosed((last.hi * MU_MAX).sqrt()),
+        _ => Swept::Unknown,
+    }
 }

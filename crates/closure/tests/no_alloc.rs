@@ -2,7 +2,8 @@
 //! (`stats_alloc`) around the hull verdict, the decision and the whole `check` (verdict, epsilon,
 //! class) of placed grasps, including a decision resting on determinants in the band, which the
 //! verdict resolves by moving the fingers on a copy of the grasp (see `hull::verdict`): up to
-//! four contacts live inside the grasp.
+//! four contacts live inside the grasp. Critical friction keeps its buffers per thread: after its
+//! first call it allocates nothing either.
 
 mod support;
 use support::regular;
@@ -15,7 +16,14 @@ use std::alloc::System;
 #[global_allocator]
 static GLOBAL: &StatsAlloc<System> = &INSTRUMENTED_SYSTEM;
 
+/// The allocator's counts are the process's, and the harness allocates on its own thread when a
+/// test ends: one test, measuring one thing after another.
 #[test]
+fn the_hot_paths_allocate_nothing() {
+    the_check_of_a_placed_grasp_allocates_nothing();
+    critical_friction_allocates_only_its_first_buffers();
+}
+
 fn the_check_of_a_placed_grasp_allocates_nothing() {
     let hexagon = regular(6);
     // Closure and no closure, all frictional, mixed, two contacts; then four frictionless
@@ -79,4 +87,46 @@ fn the_check_of_a_placed_grasp_allocates_nothing() {
     let _ = verdict(&degenerate, HULL_TOL);
     let _ = check(&degenerate, &options).unwrap();
     assert_eq!(region.change().allocations, 0);
+}
+
+fn critical_friction_allocates_only_its_first_buffers() {
+    use polygrasp_closure::critical::{critical_mu, CriticalMu};
+    let hexagon = regular(6);
+    // A mu* from the sign sweep (three frictional fingers, alternate edges), zero (two fingers
+    // facing each other on one line), never (two fingers on one edge), and a mixed grasp.
+    let grasps: Vec<Grasp> = [
+        vec![
+            Contact::frictional(0, 0.3, 1.0),
+            Contact::frictional(2, 0.6, 1.0),
+            Contact::frictional(4, 0.4, 1.0),
+        ],
+        vec![
+            Contact::frictional(0, 0.5, 1.0),
+            Contact::frictional(3, 0.5, 1.0),
+        ],
+        vec![
+            Contact::frictional(0, 0.3, 1.0),
+            Contact::frictional(0, 0.7, 1.0),
+        ],
+        vec![
+            Contact::frictional(0, 0.2, 1.0),
+            Contact::frictionless(2, 0.5),
+            Contact::frictional(4, 0.7, 1.0),
+        ],
+    ]
+    .iter()
+    .map(|c| Grasp::new(&hexagon, None, c).unwrap())
+    .collect();
+    let first: Vec<CriticalMu> = grasps.iter().map(|g| critical_mu(&hexagon, g)).collect();
+    assert!(matches!(first[0], CriticalMu::At(_)), "{:?}", first[0]);
+    assert_eq!(first[1..3], [CriticalMu::Zero, CriticalMu::Never]);
+    // The buffers are kept per thread: the same calls again allocate nothing.
+    let region = Region::new(GLOBAL);
+    for _ in 0..50 {
+        for (g, want) in grasps.iter().zip(&first) {
+            assert_eq!(critical_mu(&hexagon, g), *want);
+        }
+    }
+    let change = region.change();
+    assert_eq!((change.allocations, change.reallocations), (0, 0));
 }
