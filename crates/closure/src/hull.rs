@@ -25,10 +25,9 @@
 //! whose determinants are all of one sign (zeros allowed) with none in that band proves no
 //! closure whatever else is undecided.
 
-use crate::signs::{lookup, spans_by_pairs, tabulate, C2, C3, FIRM_MAX};
+use crate::signs::{lookup, spans_by_pairs, tabulate, C3, FIRM_MAX};
 use crate::wrench::Wrench;
 use robust::{orient3d, Coord3D};
-use std::cell::Cell;
 
 /// The band of undecided determinants of unit wrenches (dimensionless, about `1e4` units of
 /// rounding of `f64`): a nonzero determinant this small may owe its sign to rounding.
@@ -82,6 +81,12 @@ fn exact_det(a: &Wrench, b: &Wrench, c: &Wrench, d: f64) -> f64 {
     if d.abs() > SIGN_FILTER {
         return d;
     }
+    // Two equal or opposite columns (two fingers at one place, or facing each other on one
+    // line): exactly zero, which the adaptive predicate would prove at its greatest cost.
+    let equal = |x: &Wrench, y: &Wrench| x == y || *x == -y;
+    if equal(a, b) || equal(a, c) || equal(b, c) {
+        return 0.0;
+    }
     let exact = orient3d(
         coord(a),
         coord(b),
@@ -117,64 +122,112 @@ pub fn decide(unit: &[Wrench], tol: f64) -> Verdict {
 /// the same in every order, and the exact arithmetic it may need (degenerate grasps: fingers on
 /// one edge, or on parallel edges) is the test's cost.
 fn decide_full(unit: &[Wrench], tol: f64) -> Verdict {
-    let m = unit.len();
-    let verdict = if m <= FIRM_MAX {
-        let table = [const { Cell::new(0.0f64) }; C3[FIRM_MAX]];
-        let known = Cell::new(0u64);
-        decide_with(
-            m,
-            |j, k, l| {
-                let (a, b, c, odd) = sorted(j, k, l);
-                let at = C3[c] + C2[b] + a;
-                if known.get() >> at & 1 == 0 {
-                    let (x, y, z) = (&unit[a], &unit[b], &unit[c]);
-                    table[at].set(exact_det(x, y, z, x.cross(y).dot(z)));
-                    known.set(known.get() | 1 << at);
-                }
-                let d = table[at].get();
-                if odd {
-                    -d
-                } else {
-                    d
-                }
-            },
-            tol,
-        )
-    } else {
-        decide_with(
-            m,
-            |j, k, l| {
-                let (a, b, c) = (&unit[j], &unit[k], &unit[l]);
-                exact_det(a, b, c, a.cross(b).dot(c))
-            },
-            tol,
-        )
-    };
-    match verdict {
-        Some(v) => v,
-        None => planar(unit, tol),
-    }
+    ExactDets::new(unit).decide(tol)
 }
 
-/// `(a, b, c, odd)`: distinct indices `j, k, l` sorted, and whether sorting them took an odd
-/// permutation (then `det(w_j, w_k, w_l) = -det(w_a, w_b, w_c)`).
-#[inline]
-fn sorted(j: usize, k: usize, l: usize) -> (usize, usize, usize, bool) {
-    let (mut x, mut y, mut z) = (j, k, l);
-    let mut odd = false;
-    if x > y {
-        std::mem::swap(&mut x, &mut y);
-        odd = !odd;
+/// The determinants of unit wrenches with their exact signs, so that two decisions with
+/// different bands share them. Up to [`FIRM_MAX`] wrenches all `C(m, 3)` of them at once, on
+/// the sorted triples (a float product each; the exact predicate only for those within the sign
+/// filter), and the decision from bit masks; beyond, [`decide_with`] asks for each as needed.
+struct ExactDets<'a> {
+    unit: &'a [Wrench],
+    /// Bit `C(c, 3) + C(b, 2) + a` (`a < b < c`) set where `det(w_a, w_b, w_c)` is positive,
+    /// negative; its magnitude (the float's, exact in sign) in `size`.
+    positive: u64,
+    negative: u64,
+    size: [f64; C3[FIRM_MAX]],
+}
+
+impl<'a> ExactDets<'a> {
+    fn new(unit: &'a [Wrench]) -> Self {
+        let mut dets = ExactDets {
+            unit,
+            positive: 0,
+            negative: 0,
+            size: [0.0; C3[FIRM_MAX]],
+        };
+        let m = unit.len();
+        if m > FIRM_MAX {
+            return dets;
+        }
+        let mut t = 0;
+        for c in 2..m {
+            for b in 1..c {
+                for a in 0..b {
+                    let (x, y, z) = (&unit[a], &unit[b], &unit[c]);
+                    let d = exact_det(x, y, z, x.cross(y).dot(z));
+                    dets.positive |= u64::from(d > 0.0) << t;
+                    dets.negative |= u64::from(d < 0.0) << t;
+                    dets.size[t] = d.abs();
+                    t += 1;
+                }
+            }
+        }
+        dets
     }
-    if y > z {
-        std::mem::swap(&mut y, &mut z);
-        odd = !odd;
+
+    /// The verdict of [`decide_full`] with band `tol`: [`decide_with`]'s rule, pair by pair on
+    /// the masks. A pair with both signs is fragile unless both have a value beyond the band; a
+    /// pair of one sign is a facet (no closure) unless a nonzero value in the band could flip.
+    fn decide(&self, tol: f64) -> Verdict {
+        let (unit, m) = (self.unit, self.unit.len());
+        if m > FIRM_MAX {
+            return match decide_with(
+                m,
+                |j, k, l| {
+                    let (a, b, c) = (&unit[j], &unit[k], &unit[l]);
+                    exact_det(a, b, c, a.cross(b).dot(c))
+                },
+                tol,
+            ) {
+                Some(v) => v,
+                None => planar(unit, tol),
+            };
+        }
+        if m < 4 {
+            return Verdict::NoClosure;
+        }
+        let count = C3[m];
+        let (mut firm, mut largest) = (0u64, 0.0f64);
+        for (t, &size) in self.size[..count].iter().enumerate() {
+            firm |= u64::from(size > tol) << t;
+            largest = largest.max(size);
+        }
+        let nonzero = self.positive | self.negative;
+        let tiny = nonzero & !firm;
+        let all = (1u64 << count) - 1;
+        let mut fragile = false;
+        for j in 0..m {
+            for k in j + 1..m {
+                let (same, flip) = crate::signs::PAIR_MASKS[j * FIRM_MAX + k];
+                let held = (same | flip) & all;
+                // Signs in the pair's own order: the sorted triple's, swapped where the pair's
+                // order is an odd permutation of it.
+                let pos = ((self.positive & same) | (self.negative & flip)) & held;
+                let neg = ((self.negative & same) | (self.positive & flip)) & held;
+                if pos != 0 && neg != 0 {
+                    fragile |= pos & firm == 0 || neg & firm == 0;
+                } else if pos != 0 || neg != 0 {
+                    if tiny & held == 0 {
+                        return Verdict::NoClosure;
+                    }
+                    fragile = true;
+                }
+            }
+        }
+        if largest == 0.0 {
+            // Every determinant exactly zero: rank at most 2.
+            return Verdict::NoClosure;
+        }
+        if largest <= tol {
+            return planar(unit, tol);
+        }
+        if fragile {
+            Verdict::Boundary
+        } else {
+            Verdict::Closure
+        }
     }
-    if x > y {
-        std::mem::swap(&mut x, &mut y);
-        odd = !odd;
-    }
-    (x, y, z, odd)
 }
 
 /// The common case of [`decide`], fast: from 4 to [`FIRM_MAX`] wrenches whose every determinant
@@ -347,6 +400,61 @@ pub fn decide_with(
     })
 }
 
+/// The most wrenches [`decide_signs`] takes: `C(8, 3) = 56` determinants, a bit each in a `u64`.
+pub const SIGNS_MAX: usize = FIRM_MAX;
+
+/// The decision of [`decide_with`] from the signs alone, where it is firm: bit
+/// `C(c, 3) + C(b, 2) + a` of `negative` set when `det(w_a, w_b, w_c) < 0` (`a < b < c`), the
+/// same bit of `weak` when that determinant is too small for its sign to be trusted (its sign
+/// bit is then ignored). A pair of wrenches whose determinants are all firm and of one sign is a
+/// facet: `NoClosure`. Every pair having firm determinants of both signs is `Closure`. Anything
+/// else, and more than [`SIGNS_MAX`] wrenches, is `None`: a weak determinant decides, so the
+/// exact test must.
+///
+/// Sweeps that know their determinants in closed form read the signs off them with one band of
+/// trust (the fast path of [`crate::hull`] does the same for firm wrenches).
+///
+/// ```
+/// use polygrasp_closure::hull::{decide_signs, Verdict};
+/// // Four wrenches (determinants 0: abc, 1: abd, 2: acd, 3: bcd). All positive: every pair of
+/// // the simplex sees one sign, a facet.
+/// assert_eq!(decide_signs(4, 0b0000, 0), Some(Verdict::NoClosure));
+/// // The minimal positive basis (1,0,0), (0,1,0), (0,0,1), (-1,-1,-1): + - + -.
+/// assert_eq!(decide_signs(4, 0b1010, 0), Some(Verdict::Closure));
+/// // The same with one determinant untrusted: no pair is a firm facet, and not every pair has
+/// // firm signs of both kinds.
+/// assert_eq!(decide_signs(4, 0b1010, 0b0001), None);
+/// ```
+pub fn decide_signs(m: usize, negative: u64, weak: u64) -> Option<Verdict> {
+    if m > SIGNS_MAX {
+        return None;
+    }
+    if m < 4 {
+        // Fewer than four vectors never positively span R^3 (a pair's lone determinant, firm or
+        // not, cannot show both signs).
+        return Some(Verdict::NoClosure);
+    }
+    let all = (1u64 << C3[m]) - 1;
+    let positive = !negative & all;
+    let mut closure = true;
+    for j in 0..m {
+        for k in j + 1..m {
+            let (same, flip) = crate::signs::PAIR_MASKS[j * FIRM_MAX + k];
+            let held = (same | flip) & all;
+            let firm = held & !weak;
+            // Positive in the pair's own order: the sorted triple's sign, flipped where the
+            // pair's order is an odd permutation of it.
+            let pair_positive = (positive ^ flip) & firm;
+            let pair_negative = !pair_positive & firm;
+            if firm == held && (pair_positive == 0 || pair_negative == 0) {
+                return Some(Verdict::NoClosure);
+            }
+            closure &= pair_positive != 0 && pair_negative != 0;
+        }
+    }
+    closure.then_some(Verdict::Closure)
+}
+
 /// Rank 2 up to the band: all wrenches lie within the tolerance of one plane. They can be
 /// tilted into closure only if they positively span that plane.
 fn planar(unit: &[Wrench], tol: f64) -> Verdict {
@@ -440,7 +548,9 @@ pub fn verdict_without_fast_path(grasp: &crate::Grasp, tol: f64) -> Verdict {
 fn verdict_full(grasp: &crate::Grasp, tol: f64) -> Verdict {
     let (origin, scale) = grasp.local_frame();
     let unit = |g: &crate::Grasp| g.unit_wrenches_about(&origin, scale);
-    let first = decide_full(unit(grasp).as_slice(), tol);
+    let own = unit(grasp);
+    let dets = ExactDets::new(own.as_slice());
+    let first = dets.decide(tol);
     if first != Verdict::Boundary {
         return first;
     }
@@ -450,8 +560,17 @@ fn verdict_full(grasp: &crate::Grasp, tol: f64) -> Verdict {
     if grasp.contacts().iter().any(|c| reach(c) < tol * scale) {
         return Verdict::Boundary;
     }
-    let exact = |g: &crate::Grasp| decide_full(unit(g).as_slice(), 0.0);
-    let at = exact(grasp);
+    // The exact verdict (no band): where every determinant is beyond the sign filter its float
+    // sign is exact and the verdict is the sign pattern's, which the fast path reads (a step
+    // off a coincidence, as of three lines of action through one point, makes its determinants
+    // that large); else every determinant's exact sign.
+    let exact = |g: &crate::Grasp| {
+        let unit = unit(g);
+        decide_firm(unit.as_slice(), SIGN_FILTER)
+            .unwrap_or_else(|| decide_full(unit.as_slice(), 0.0))
+    };
+    // The grasp's own exact verdict, from the determinants the first decision computed.
+    let at = dets.decide(0.0);
     let m = grasp.contacts().len();
     let mut moved = grasp.clone();
     let steps = |s: f64| {
@@ -492,6 +611,112 @@ fn verdict_full(grasp: &crate::Grasp, tol: f64) -> Verdict {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Where the signs alone decide ([`decide_signs`], values within `1e-9` untrusted), the
+    /// exact test agrees; and they decide most random sets, both ways.
+    #[test]
+    fn the_signs_decide_only_what_the_exact_test_says() {
+        let mut x = 0x2545f4914f6cdd1du64;
+        let mut u = move || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let mut decided = [0usize; 2];
+        for case in 0..20_000 {
+            let m = 4 + case % 5;
+            let mut w: Vec<Wrench> = (0..m).map(|_| Wrench::new(u(), u(), u())).collect();
+            if case % 4 == 1 {
+                // Near a plane: many determinants within the margin.
+                for v in w.iter_mut() {
+                    v.z *= 1e-10;
+                }
+            }
+            let unit: Vec<Wrench> = w.iter().map(|v| v.normalize()).collect();
+            let (mut negative, mut weak, mut bit) = (0u64, 0u64, 0);
+            for c in 2..m {
+                for b in 1..c {
+                    for a in 0..b {
+                        let d = unit[a].cross(&unit[b]).dot(&unit[c]);
+                        negative |= u64::from(d < 0.0) << bit;
+                        weak |= u64::from(d.abs() <= 1e-9) << bit;
+                        bit += 1;
+                    }
+                }
+            }
+            if let Some(v) = decide_signs(m, negative, weak) {
+                assert_eq!(v, decide(&unit, HULL_TOL), "{unit:?}");
+                decided[usize::from(v == Verdict::Closure)] += 1;
+            }
+        }
+        assert!(decided.iter().all(|&n| n > 2000), "{decided:?}");
+    }
+
+    /// The masks' decision against [`decide_with`] asking each exactly signed determinant, on
+    /// random and degenerate sets of four to eight unit wrenches (equal and opposite wrenches,
+    /// coplanar sets, tilts of `1e-13` to `1e-7` off a plane), in three bands.
+    #[test]
+    fn the_masks_decide_as_the_pairs_do() {
+        let mut x = 0x9e3779b97f4a7c15u64;
+        let mut u = move || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let (mut verdicts, mut checked) = ([0usize; 3], 0);
+        for case in 0..30_000 {
+            let m = 4 + case % 5;
+            let mut w: Vec<Wrench> = (0..m).map(|_| Wrench::new(u(), u(), u())).collect();
+            match case % 6 {
+                // Coplanar, tilted off the plane by a tiny amount (or not at all).
+                1 | 2 => {
+                    let tilt = [0.0, 1e-13, 1e-10, 1e-7][case / 6 % 4];
+                    for v in w.iter_mut() {
+                        v.z = tilt * u();
+                    }
+                }
+                // An equal and an opposite pair.
+                3 => {
+                    w[1] = w[0];
+                    w[3] = -w[2];
+                }
+                // Three on one line of wrenches' plane: w2 = w0 + w1.
+                4 => w[2] = w[0] + w[1],
+                _ => {}
+            }
+            let unit: Vec<Wrench> = w.iter().map(|v| v.normalize()).collect();
+            if unit.iter().any(|v| !v.iter().all(|c| c.is_finite())) {
+                continue;
+            }
+            let dets = ExactDets::new(&unit);
+            for tol in [0.0, HULL_TOL, 1e-6] {
+                let want = decide_with(
+                    m,
+                    |j, k, l| {
+                        let (a, b, c) = (&unit[j], &unit[k], &unit[l]);
+                        exact_det(a, b, c, a.cross(b).dot(c))
+                    },
+                    tol,
+                )
+                .unwrap_or_else(|| planar(&unit, tol));
+                let got = dets.decide(tol);
+                assert_eq!(got, want, "{unit:?} tol {tol}");
+                verdicts[match got {
+                    Verdict::Closure => 0,
+                    Verdict::NoClosure => 1,
+                    Verdict::Boundary => 2,
+                }] += 1;
+                checked += 1;
+            }
+        }
+        // Every verdict occurs, many times.
+        assert!(
+            verdicts.iter().all(|&n| n > 500),
+            "{verdicts:?} of {checked}"
+        );
+    }
 
     fn unit(v: &[[f64; 3]]) -> Vec<Wrench> {
         v.iter()

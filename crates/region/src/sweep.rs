@@ -127,10 +127,10 @@ impl Sweeper {
         self.w0.extend_from_slice(a0);
         self.dw.clear();
         self.dw.extend(a0.iter().zip(a1).map(|(x, y)| y - x));
-        self.alpha.clear();
-        self.alpha.resize(m * m * m, 0.0);
-        self.gamma.clear();
-        self.gamma.resize(m * m * m, 0.0);
+        // (Only sorted triples are read, and every one is written below: the buffers need only
+        // be long enough, not cleared.)
+        grow(&mut self.alpha, m * m * m);
+        grow(&mut self.gamma, m * m * m);
         self.roots.clear();
         self.flips.clear();
         let mut structural = false;
@@ -344,15 +344,9 @@ impl Sweeper {
     /// With `snap`, values within [`FAST_MARGIN`] of zero become exact zeros. Returns the
     /// smallest magnitude among the sorted triples.
     fn fill_table(&mut self, m: usize, s: f64, snap: bool) -> f64 {
-        self.inv_norms.clear();
-        self.inv_norms.extend(
-            self.w0
-                .iter()
-                .zip(&self.dw)
-                .map(|(w, d)| 1.0 / (w + d * s).norm()),
-        );
-        self.table.clear();
-        self.table.resize(m * m * m, 0.0);
+        self.unit_norms(s);
+        // (Every ordered triple of distinct indices is written below, and no other is read.)
+        grow(&mut self.table, m * m * m);
         let mut smallest = f64::INFINITY;
         let idx = |a: usize, b: usize, c: usize| (a * m + b) * m + c;
         for a in 0..m {
@@ -381,16 +375,75 @@ impl Sweeper {
         smallest
     }
 
-    /// The verdict with the moving finger at `s`, from the affine table when every determinant is
-    /// clear of zero, else from the exact test.
+    /// The wrenches' inverse norms with the moving finger at `s`, into `inv_norms`.
+    fn unit_norms(&mut self, s: f64) {
+        self.inv_norms.clear();
+        self.inv_norms.extend(
+            self.w0
+                .iter()
+                .zip(&self.dw)
+                .map(|(w, d)| 1.0 / (w + d * s).norm()),
+        );
+    }
+
+    /// The verdict with the moving finger at `s`, from the affine table where it settles it,
+    /// else from the exact test.
+    ///
+    /// A determinant beyond [`FAST_MARGIN`] has its exact sign; one within it (a structural
+    /// zero, or one near its root) is taken as undecided, as a value in the exact test's band is.
+    /// So a pair whose determinants are all beyond it and of one sign is a facet (no closure), and
+    /// every pair having both signs beyond it is closure: the exact test says the same, as its
+    /// band is narrower. Anything else (a pair resting on a value within the margin) goes to the
+    /// exact test on the grasp. (Structural zeros, as of three lines of action through one
+    /// point on a regular polygon, would otherwise send every piece there.)
     fn verdict_at(&mut self, g: &mut Grasp, finger: usize, m: usize, s: f64) -> Verdict {
-        if self.fill_table(m, s, false) > FAST_MARGIN {
-            let table = &self.table;
-            if let Some(v) = hull::decide_with(m, |j, k, l| table[(j * m + k) * m + l], HULL_TOL) {
+        if m <= hull::SIGNS_MAX {
+            // The signs straight from the sorted triples' affine forms, without the table.
+            self.unit_norms(s);
+            let inv = &self.inv_norms;
+            let (mut negative, mut weak, mut bit) = (0u64, 0u64, 0);
+            for c in 2..m {
+                for b in 1..c {
+                    for a in 0..b {
+                        let at = (a * m + b) * m + c;
+                        let d = (self.alpha[at] + self.gamma[at] * s) * (inv[a] * inv[b] * inv[c]);
+                        negative |= u64::from(d < 0.0) << bit;
+                        weak |= u64::from(d.is_nan() || d.abs() <= FAST_MARGIN) << bit;
+                        bit += 1;
+                    }
+                }
+            }
+            if let Some(v) = hull::decide_signs(m, negative, weak) {
                 return v;
             }
+            g.move_contact(finger, s);
+            return hull::verdict(g, HULL_TOL);
         }
-        g.move_contact(finger, s);
-        hull::verdict(g, HULL_TOL)
+        self.fill_table(m, s, false);
+        let table = &self.table;
+        // Within the margin: a tiny positive value, which counts as a sign only in the band, so
+        // that no pair holding one is a firm facet or a firm pair of both signs.
+        let det = |j: usize, k: usize, l: usize| {
+            let d = table[(j * m + k) * m + l];
+            if d.abs() <= FAST_MARGIN {
+                0.5 * FAST_MARGIN
+            } else {
+                d
+            }
+        };
+        match hull::decide_with(m, det, FAST_MARGIN) {
+            Some(v @ (Verdict::Closure | Verdict::NoClosure)) => v,
+            _ => {
+                g.move_contact(finger, s);
+                hull::verdict(g, HULL_TOL)
+            }
+        }
+    }
+}
+
+/// Makes `buffer` at least `len` long (new entries zero), keeping what it holds.
+fn grow(buffer: &mut Vec<f64>, len: usize) {
+    if buffer.len() < len {
+        buffer.resize(len, 0.0);
     }
 }
