@@ -13,9 +13,10 @@
 //!   grasp with a certified bound, fingers with a size.
 //!
 //! [`scene`] reads the scene JSON of the command line and the batch format, [`report`] makes
-//! the records the command line prints, [`batch`] streams NDJSON scenes through the check, and
-//! [`arrays`] checks grasps given as arrays on every core. [`verb`] has the verbs as library
-//! calls, scene and options in, the command line's records out.
+//! the records the command line prints, [`batch`] streams NDJSON scenes through the check,
+//! [`arrays`] checks grasps given as arrays on every core, and [`figure`] writes figures as SVG,
+//! PNG or PDF. [`verb`] has the verbs as library calls, scene and options in, the command
+//! line's records out.
 
 pub use polygrasp_closure as closure;
 pub use polygrasp_geometry as geometry;
@@ -24,6 +25,7 @@ pub use polygrasp_synthesis as synthesis;
 
 pub mod arrays;
 pub mod batch;
+pub mod figure;
 pub mod report;
 pub mod scene;
 pub mod verb;

@@ -175,9 +175,8 @@ struct ForcesArgs {
 struct DrawArgs {
     #[command(flatten)]
     scene: SceneArgs,
-    /// Where to write the SVG (default: stdout).
-    #[arg(short = 'o', long = "output", value_name = "FILE.svg")]
-    output: Option<PathBuf>,
+    #[command(flatten)]
+    figure: FigureArgs,
 }
 
 #[derive(Args)]
@@ -206,9 +205,8 @@ struct MapArgs {
     /// Contacts at least this far apart (not with --atlas).
     #[arg(long, value_name = "D", allow_negative_numbers = true)]
     min_spacing: Option<f64>,
-    /// Where to write the SVG.
-    #[arg(short = 'o', long = "output", value_name = "FILE.svg")]
-    output: Option<PathBuf>,
+    #[command(flatten)]
+    figure: FigureArgs,
 }
 
 #[derive(Args)]
@@ -235,9 +233,8 @@ struct RegionsArgs {
     /// Contacts at least this far apart everywhere in a region.
     #[arg(long, value_name = "D", allow_negative_numbers = true)]
     min_spacing: Option<f64>,
-    /// Where to write the SVG of the best region.
-    #[arg(short = 'o', long = "output", value_name = "FILE.svg")]
-    output: Option<PathBuf>,
+    #[command(flatten)]
+    figure: FigureArgs,
 }
 
 #[derive(Args)]
@@ -263,9 +260,8 @@ struct PlanArgs {
     /// Contacts at least this far apart at every instant.
     #[arg(long, value_name = "D", allow_negative_numbers = true)]
     min_spacing: Option<f64>,
-    /// Where to write the SVG storyboard (one panel per move).
-    #[arg(short = 'o', long = "output", value_name = "FILE.svg")]
-    output: Option<PathBuf>,
+    #[command(flatten)]
+    figure: FigureArgs,
 }
 
 #[derive(Args)]
@@ -366,6 +362,10 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
+    if let Some(Err(Fail(msg))) = figure_args(&cli.verb).map(FigureArgs::check) {
+        eprintln!("polygrasp: {msg}");
+        return ExitCode::from(2);
+    }
     let result = match cli.verb {
         Verb::Check(a) => run_check(a),
         Verb::Slide(a) => run_slide(a),
@@ -555,11 +555,64 @@ fn run_forces(a: ForcesArgs) -> Result<ExitCode, Fail> {
     }
 }
 
-/// Writes an SVG document to `-o FILE` or stdout.
-fn write_svg(doc: &polygrasp::region::svg::Document, output: Option<&Path>) -> Result<(), Fail> {
-    match output {
+/// Where a verb that draws writes its figure, and at what resolution.
+#[derive(Args)]
+struct FigureArgs {
+    /// Write the figure to FILE: SVG, PNG or PDF, by its extension (draw without it: SVG on
+    /// stdout). Text is set in the shipped DejaVu Sans; the same input gives the same bytes.
+    #[arg(short = 'o', long = "output", value_name = "FILE", value_parser = figure_path)]
+    output: Option<PathBuf>,
+    /// The resolution of a PNG, in dots per inch (the SVG's unit is 1/96 inch) [default: 150].
+    #[arg(long, value_name = "DPI", allow_negative_numbers = true)]
+    dpi: Option<f32>,
+}
+
+impl FigureArgs {
+    /// `--dpi` only with a PNG, and in range: checked before any work.
+    fn check(&self) -> Result<(), Fail> {
+        use polygrasp::figure::{check_dpi, Format};
+        let Some(dpi) = self.dpi else {
+            return Ok(());
+        };
+        check_dpi(dpi).map_err(|e| fail(format!("--dpi: {e}")))?;
+        match self.output.as_deref().map(Format::of_path) {
+            Some(Ok(Format::Png)) => Ok(()),
+            _ => Err(fail("--dpi: applies to a PNG figure (-o FILE.png)")),
+        }
+    }
+}
+
+/// `-o`'s value: a path whose extension names a figure format.
+fn figure_path(text: &str) -> Result<PathBuf, String> {
+    let path = PathBuf::from(text);
+    polygrasp::figure::Format::of_path(&path)?;
+    Ok(path)
+}
+
+/// The figure flags of the verbs that draw.
+fn figure_args(verb: &Verb) -> Option<&FigureArgs> {
+    match verb {
+        Verb::Draw(a) => Some(&a.figure),
+        Verb::Map(a) => Some(&a.figure),
+        Verb::Regions(a) => Some(&a.figure),
+        Verb::Plan(a) => Some(&a.figure),
+        Verb::Sample(a) => Some(a.figure()),
+        Verb::Best(a) => Some(a.figure()),
+        Verb::Check(_) | Verb::Slide(_) | Verb::Forces(_) | Verb::Batch(_) => None,
+    }
+}
+
+/// Writes a figure to `-o FILE` (SVG, PNG or PDF by the extension) or, without it, the SVG to
+/// stdout.
+fn write_svg(doc: &polygrasp::region::svg::Document, figure: &FigureArgs) -> Result<(), Fail> {
+    use polygrasp::figure::{render, Format, DEFAULT_DPI};
+    match &figure.output {
         Some(path) => {
-            svg::save(path, doc)
+            let format =
+                Format::of_path(path).map_err(|e| fail(format!("-o {}: {e}", path.display())))?;
+            let bytes = render(&doc.to_string(), format, figure.dpi.unwrap_or(DEFAULT_DPI))
+                .map_err(|e| fail(format!("-o {}: {e}", path.display())))?;
+            std::fs::write(path, bytes)
                 .map_err(|e| fail(format!("-o {}: cannot write: {e}", path.display())))?;
             // A note, on stderr: standard output carries only the document (JSON or text).
             eprintln!("polygrasp: wrote {}", path.display());
@@ -580,7 +633,7 @@ fn run_draw(a: DrawArgs) -> Result<ExitCode, Fail> {
     let title = scene_title(&scene, &a.scene);
     let doc =
         polygrasp::verb::draw::grasp_figure(&scene.polygon, &scene.grasp, &title).map_err(fail)?;
-    write_svg(&doc, a.output.as_deref())?;
+    write_svg(&doc, &a.figure)?;
     Ok(ExitCode::SUCCESS)
 }
 
@@ -669,12 +722,9 @@ fn run_map(a: MapArgs) -> Result<ExitCode, Fail> {
         polygrasp::verb::map::feasibility_map(&scene, &request, progress)
     })
     .map_err(|e| in_file(&e, &file))?;
-    if let Some(path) = &a.output {
+    if a.figure.output.is_some() {
         let title = scene_title(&scene, &a.scene);
-        write_svg(
-            &polygrasp::region::svg::map_figure(&map, &title),
-            Some(path),
-        )?;
+        write_svg(&polygrasp::region::svg::map_figure(&map, &title), &a.figure)?;
     }
     emit_record(a.scene.json, &polygrasp::report::map_record(&map), |r| {
         r.to_text()
@@ -708,11 +758,11 @@ fn run_atlas(a: MapArgs) -> Result<ExitCode, Fail> {
         polygrasp::verb::map::atlas(&scene, a.resolution, progress)
     })
     .map_err(|e| in_file(&e, &file))?;
-    if let Some(path) = &a.output {
+    if a.figure.output.is_some() {
         let title = scene_title(&scene, &a.scene);
         write_svg(
             &polygrasp::region::svg::atlas_figure(&atlas, &title),
-            Some(path),
+            &a.figure,
         )?;
     }
     emit_record(
@@ -739,7 +789,7 @@ fn run_regions(a: RegionsArgs) -> Result<ExitCode, Fail> {
         top: Some(a.top.unwrap_or(if a.scene.json { usize::MAX } else { 10 })),
         finger_radius: a.finger_radius,
         min_spacing: a.min_spacing,
-        figure: a.output.is_some().then_some(title),
+        figure: a.figure.output.is_some().then_some(title),
     };
     // The progress bar's length: the edge choices of the hand (a bad hand is reported below).
     let fingers = polygrasp::verb::regions::hand_models(&scene, &request).map_or(3, |m| m.len());
@@ -752,8 +802,8 @@ fn run_regions(a: RegionsArgs) -> Result<ExitCode, Fail> {
         polygrasp::verb::regions::regions(&scene, &request, progress)
     })
     .map_err(|e| in_file(&e, &file))?;
-    if let (Some(path), Some(doc)) = (&a.output, &figure) {
-        write_svg(doc, Some(path))?;
+    if let (Some(_), Some(doc)) = (&a.figure.output, &figure) {
+        write_svg(doc, &a.figure)?;
     }
     emit_record(a.scene.json, &record, |r| r.to_text())?;
     Ok(ExitCode::SUCCESS)
@@ -780,8 +830,8 @@ fn run_plan(a: PlanArgs) -> Result<ExitCode, Fail> {
     };
     let (record, figure) =
         polygrasp::verb::plan::plan(&scene, &request).map_err(|e| in_file(&e, &file))?;
-    if let Some(path) = &a.output {
-        write_svg(&figure, Some(path))?;
+    if a.figure.output.is_some() {
+        write_svg(&figure, &a.figure)?;
     }
     emit_record(a.scene.json, &record, |r| r.to_text())?;
     Ok(if record.found {

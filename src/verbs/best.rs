@@ -1,11 +1,11 @@
 //! `polygrasp best`: the grasp of largest epsilon, with a certified upper bound.
 
 use super::{hand_words, load_object, problem, HandArgs, ObjectArgs};
-use crate::{emit, fail, write_svg, Fail};
+use crate::{emit, fail, write_svg, Fail, FigureArgs};
 use clap::Args;
 use polygrasp::synthesis::best::{best, BestOptions, DEFAULT_GAP, DEFAULT_MAX_BOXES};
 use std::fmt::Write as _;
-use std::path::PathBuf;
+
 use std::process::ExitCode;
 
 /// Flags of `best`.
@@ -25,9 +25,15 @@ pub struct BestArgs {
     /// Print one JSON document: contacts, epsilon, upper_bound, boxes, complete.
     #[arg(long)]
     json: bool,
-    /// Draw the best grasp (cones, normals, slide intervals) to this SVG file.
-    #[arg(short = 'o', long = "output", value_name = "FILE.svg")]
-    output: Option<PathBuf>,
+    #[command(flatten)]
+    figure: FigureArgs,
+}
+
+impl BestArgs {
+    /// Its figure flags, checked before the run.
+    pub(crate) fn figure(&self) -> &FigureArgs {
+        &self.figure
+    }
 }
 
 /// Runs `best`: exit 0 when a grasp with closure was found, 1 when none was.
@@ -53,13 +59,13 @@ pub fn run(a: BestArgs) -> Result<ExitCode, Fail> {
         .unwrap_or_else(|| a.object.object.display().to_string());
     let options = BestOptions::new(a.gap, a.max_boxes);
     let found = best(&problem, &options).map_err(|e| fail(format!("best: {e}")))?;
-    if let (Some(path), Some(contacts)) = (&a.output, &found.contacts) {
+    if let (Some(_), Some(contacts)) = (&a.figure.output, &found.contacts) {
         let g = polygrasp::closure::Grasp::new(problem.polygon(), Some(problem.center()), contacts)
             .map_err(fail)?;
         let title = format!("{name}: the best grasp of {}", hand_words(&problem));
         let doc =
             polygrasp::verb::draw::grasp_figure(problem.polygon(), &g, &title).map_err(fail)?;
-        write_svg(&doc, Some(path))?;
+        write_svg(&doc, &a.figure)?;
     }
     if a.json {
         let doc = polygrasp::verb::synthesis::BestRecord {

@@ -1,12 +1,12 @@
 //! `polygrasp sample`: feasible placements, exactly uniform.
 
 use super::{hand_words, load_object, problem, HandArgs, ObjectArgs};
-use crate::{fail, write_svg, Fail};
+use crate::{fail, write_svg, Fail, FigureArgs};
 use clap::Args;
 use polygrasp::synthesis::sample::{sample_while, Sample, SampleOptions, Shortfall};
 use polygrasp::synthesis::sample::{FLOOR_ACCEPTANCE, FLOOR_TRIES};
 use std::io::{self, IsTerminal, Write};
-use std::path::PathBuf;
+
 use std::process::ExitCode;
 
 use polygrasp::verb::synthesis::{FIGURE_SAMPLES, MAX_SAMPLES};
@@ -36,9 +36,15 @@ pub struct SampleArgs {
     /// Print one complete scene per line (NDJSON), valid input for check, batch and plan.
     #[arg(long)]
     scenes: bool,
-    /// Draw the object with the placements' contacts, coloured by epsilon (the first 20,000).
-    #[arg(short = 'o', long = "output", value_name = "FILE.svg")]
-    output: Option<PathBuf>,
+    #[command(flatten)]
+    figure: FigureArgs,
+}
+
+impl SampleArgs {
+    /// Its figure flags, checked before the run.
+    pub(crate) fn figure(&self) -> &FigureArgs {
+        &self.figure
+    }
 }
 
 /// Runs `sample`: exit 0 with every placement asked for, 1 when the feasible set is empty, too
@@ -142,7 +148,7 @@ pub fn run(a: SampleArgs) -> Result<ExitCode, Fail> {
             l
         };
         write(&mut out, &line);
-        if a.output.is_some() && figure.len() < FIGURE_SAMPLES {
+        if a.figure.output.is_some() && figure.len() < FIGURE_SAMPLES {
             let points = s
                 .contacts
                 .iter()
@@ -183,9 +189,9 @@ pub fn run(a: SampleArgs) -> Result<ExitCode, Fail> {
     }
     let _ = out.flush();
     drop(out);
-    if let Some(path) = &a.output {
+    if a.figure.output.is_some() {
         let doc = polygrasp::verb::synthesis::samples_figure(&problem, &figure, &name, a.seed);
-        write_svg(&doc, Some(path))?;
+        write_svg(&doc, &a.figure)?;
     }
     if let Some(why) = summary.shortfall {
         let tried = summary.tried;

@@ -1,0 +1,194 @@
+//! Figures as PNG and PDF: every verb that draws writes them by the extension of `-o`, the
+//! same bytes on every run (separate processes, whose hash maps are seeded differently), PNGs
+//! of the SVG's size times `dpi / 96` with the text set (the shipped font found), PDF pages of
+//! the SVG's size in points; bad extensions and `--dpi` misuse are one-line errors, exit 2.
+
+mod util;
+
+use polygrasp::figure::{render, Format};
+use resvg::tiny_skia::Pixmap;
+use util::{assert_bad_input, polygrasp, root};
+
+fn asset(rel: &str) -> String {
+    root(&format!("assets/{rel}")).display().to_string()
+}
+
+/// A fresh file path in the test's own directory.
+fn out(name: &str) -> String {
+    let dir = std::env::temp_dir().join(format!("polygrasp-figures-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name).display().to_string()
+}
+
+/// The `width` and `height` attributes of an SVG document's root.
+fn svg_size(svg: &str) -> (f64, f64) {
+    let attr = |name: &str| -> f64 {
+        let from = svg.find(&format!(" {name}=\"")).unwrap() + name.len() + 3;
+        svg[from..from + svg[from..].find('"').unwrap()]
+            .parse()
+            .unwrap()
+    };
+    (attr("width"), attr("height"))
+}
+
+/// Runs a drawing command with `-o FILE` (and any more flags), returning the file's bytes.
+fn drawn(args: &[&str], file: &str, more: &[&str]) -> Vec<u8> {
+    let mut all: Vec<&str> = args.to_vec();
+    all.extend(["-o", file]);
+    all.extend(more);
+    let run = polygrasp(&all);
+    assert!(run.code == 0 || run.code == 1, "{all:?}: {}", run.stderr);
+    assert!(
+        run.stderr.contains(&format!("wrote {file}")),
+        "{}",
+        run.stderr
+    );
+    std::fs::read(file).unwrap()
+}
+
+#[test]
+fn every_verb_that_draws_writes_png_and_pdf_the_same_on_every_run() {
+    let hexagon = asset("grasps/hexagon-antipodal.json");
+    let l_shape = asset("grasps/l-shape-three.json");
+    let verbs: [(&str, Vec<&str>); 6] = [
+        ("draw", vec!["draw", &hexagon]),
+        ("map", vec!["map", &hexagon, "--resolution", "30"]),
+        ("regions", vec!["regions", &hexagon, "--edges", "0,3,1"]),
+        ("plan", vec!["plan", &hexagon, "--to", "0:0.5,4:0.5,3:0.3"]),
+        (
+            "sample",
+            vec!["sample", &l_shape, "-n", "40", "--seed", "3"],
+        ),
+        ("best", vec!["best", &l_shape]),
+    ];
+    for (name, args) in &verbs {
+        let svg = String::from_utf8(drawn(args, &out(&format!("{name}.svg")), &[])).unwrap();
+        let (width, height) = svg_size(&svg);
+        // PNG at 96 dpi: one pixel to the unit; twice the dpi, twice the pixels.
+        for (dpi, scale) in [("96", 1.0), ("192", 2.0)] {
+            let file = out(&format!("{name}-{dpi}.png"));
+            let png = drawn(args, &file, &["--dpi", dpi]);
+            assert_eq!(
+                drawn(args, &file, &["--dpi", dpi]),
+                png,
+                "{name}: PNG bytes"
+            );
+            let image = Pixmap::decode_png(&png).unwrap();
+            assert_eq!(
+                (image.width(), image.height()),
+                (
+                    (width * scale).ceil() as u32,
+                    (height * scale).ceil() as u32
+                ),
+                "{name}"
+            );
+            // Drawn on: a good share of the pixels is not the white background.
+            let inked = image
+                .pixels()
+                .iter()
+                .filter(|p| p.red() < 200 || p.green() < 200 || p.blue() < 200)
+                .count();
+            assert!(
+                inked * 100 > image.pixels().len(),
+                "{name}: {inked} inked pixels"
+            );
+        }
+        let file = out(&format!("{name}.pdf"));
+        let pdf = drawn(args, &file, &[]);
+        assert_eq!(drawn(args, &file, &[]), pdf, "{name}: PDF bytes");
+        assert!(
+            pdf.starts_with(b"%PDF-") && pdf.ends_with(b"%%EOF"),
+            "{name}"
+        );
+        // The page: the SVG's size at 96 units to the inch, in points.
+        let text = String::from_utf8_lossy(&pdf);
+        let from = text.find("/MediaBox [0 0 ").unwrap() + 15;
+        let page: Vec<f64> = text[from..from + text[from..].find(']').unwrap()]
+            .split(' ')
+            .map(|x| x.parse().unwrap())
+            .collect();
+        assert!(
+            (page[0] - width * 0.75).abs() < 1e-3 && (page[1] - height * 0.75).abs() < 1e-3,
+            "{name}: page {page:?} for {width} x {height}"
+        );
+    }
+}
+
+#[test]
+fn text_is_set_in_the_shipped_font() {
+    // A document of text alone: without a font it would render blank.
+    let svg = r#"<svg xmlns="http://www.w3.org/2000/svg" width="200" height="40" viewBox="0 0 200 40">
+        <text x="4" y="28" font-size="24" font-family="Helvetica, Arial, sans-serif">epsilon 0.35</text>
+        </svg>"#;
+    let image = Pixmap::decode_png(&render(svg, Format::Png, 96.0).unwrap()).unwrap();
+    let inked = image.pixels().iter().filter(|p| p.alpha() > 128).count();
+    // Twelve glyphs of 24 px: hundreds of pixels, but far from all 8,000.
+    assert!(inked > 300 && inked < 4000, "{inked}");
+    // Bold is shipped too: bolder text inks more.
+    let bold = svg.replace("<text ", "<text font-weight=\"bold\" ");
+    let image = Pixmap::decode_png(&render(&bold, Format::Png, 96.0).unwrap()).unwrap();
+    let bolder = image.pixels().iter().filter(|p| p.alpha() > 128).count();
+    assert!(bolder > inked * 11 / 10, "{bolder} against {inked}");
+}
+
+#[test]
+fn figure_flags_are_checked_before_any_work() {
+    let g = asset("grasps/hexagon-antipodal.json");
+    assert_bad_input(
+        &polygrasp(&["draw", &g, "-o", "figure.gif"]),
+        "invalid value 'figure.gif' for '--output <FILE>': a figure is written as .svg, .png or .pdf",
+    );
+    assert_bad_input(
+        &polygrasp(&["plan", &g, "--to", "0:0.5,4:0.5,3:0.3", "-o", "plan"]),
+        "a figure is written as .svg, .png or .pdf",
+    );
+    assert_bad_input(
+        &polygrasp(&["draw", &g, "-o", &out("x.svg"), "--dpi", "300"]),
+        "--dpi: applies to a PNG figure (-o FILE.png)",
+    );
+    assert_bad_input(
+        &polygrasp(&["map", &g, "--dpi", "300"]),
+        "--dpi: applies to a PNG figure (-o FILE.png)",
+    );
+    for dpi in ["0", "-96", "5000", "NaN"] {
+        assert_bad_input(
+            &polygrasp(&["draw", &g, "-o", &out("x.png"), "--dpi", dpi]),
+            "--dpi: must be a number of dots per inch from 10 to 2400",
+        );
+    }
+    // Too many pixels: refused with the size, and nothing written.
+    let file = out("huge.png");
+    assert_bad_input(
+        &polygrasp(&[
+            "plan",
+            &g,
+            "--to",
+            "0:0.5,4:0.5,3:0.3",
+            "-o",
+            &file,
+            "--dpi",
+            "2400",
+        ]),
+        "pixels at 2400 dpi is over the limit of 67108864 pixels: lower --dpi",
+    );
+    assert!(!std::path::Path::new(&file).exists());
+}
+
+#[test]
+fn with_json_stdout_is_the_json_alone() {
+    let g = asset("grasps/hexagon-antipodal.json");
+    let file = out("plan.pdf");
+    let run = polygrasp(&[
+        "plan",
+        &g,
+        "--to",
+        "0:0.5,4:0.5,3:0.3",
+        "--json",
+        "-o",
+        &file,
+    ]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let doc: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();
+    assert_eq!(doc["found"], true);
+    assert_eq!(run.stderr.trim(), format!("polygrasp: wrote {file}"));
+}
