@@ -81,7 +81,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/regrasp.svg"));
     std::fs::write(
         &out,
-        plan_figure(hexagon, &result, &goal, "hexagon regrasp").to_string(),
+        plan_figure(hexagon, &result, &goal, "hexagon regrasp", None).to_string(),
     )?;
     println!("storyboard: {}", out.display());
     Ok(())

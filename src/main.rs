@@ -205,6 +205,12 @@ struct MapArgs {
     /// Contacts at least this far apart (not with --atlas).
     #[arg(long, value_name = "D", allow_negative_numbers = true)]
     min_spacing: Option<f64>,
+    /// With --atlas: the figure leaves out panels whose closure fraction is below F (0 to 1).
+    #[arg(long, value_name = "F", allow_negative_numbers = true)]
+    min_fraction: Option<f64>,
+    /// With --atlas: the figure shows only the K panels of largest fraction, best first.
+    #[arg(long, value_name = "K")]
+    top: Option<usize>,
     #[command(flatten)]
     figure: FigureArgs,
 }
@@ -687,6 +693,11 @@ fn run_map(a: MapArgs) -> Result<ExitCode, Fail> {
     if a.atlas {
         return run_atlas(a);
     }
+    if a.min_fraction.is_some() || a.top.is_some() {
+        return Err(fail(
+            "--min-fraction and --top choose an atlas's panels: give --atlas",
+        ));
+    }
     let scene = load_scene(&a.scene)?;
     let file = a.scene.scene.display().to_string();
     polygrasp::verb::require_fingers(&scene, "map").map_err(|e| in_file(&e, &file))?;
@@ -733,6 +744,19 @@ fn run_map(a: MapArgs) -> Result<ExitCode, Fail> {
 }
 
 fn run_atlas(a: MapArgs) -> Result<ExitCode, Fail> {
+    let min_fraction = a.min_fraction.unwrap_or(0.0);
+    if !(0.0..=1.0).contains(&min_fraction) {
+        return Err(fail(format!(
+            "--min-fraction: must be a fraction from 0 to 1, got {min_fraction}"
+        )));
+    }
+    if a.top == Some(0) {
+        return Err(fail("--top: must be at least 1, got 0"));
+    }
+    let view = polygrasp::region::svg::AtlasView {
+        min_fraction,
+        top: a.top,
+    };
     if a.finger_radius.is_some() || a.min_spacing.is_some() {
         return Err(fail(
             "--atlas: fingers with a size are not drawn in an atlas; map one triple with --edges",
@@ -761,7 +785,7 @@ fn run_atlas(a: MapArgs) -> Result<ExitCode, Fail> {
     if a.figure.output.is_some() {
         let title = scene_title(&scene, &a.scene);
         write_svg(
-            &polygrasp::region::svg::atlas_figure(&atlas, &title),
+            &polygrasp::region::svg::atlas_figure(&atlas, &title, &view),
             &a.figure,
         )?;
     }

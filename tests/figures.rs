@@ -192,3 +192,93 @@ fn with_json_stdout_is_the_json_alone() {
     assert_eq!(doc["found"], true);
     assert_eq!(run.stderr.trim(), format!("polygrasp: wrote {file}"));
 }
+
+/// The panel captions of an atlas figure (`i,j,k  f%`), in drawing order.
+fn captions(svg: &str) -> Vec<([usize; 3], f64)> {
+    svg.lines()
+        .filter_map(|line| {
+            let (edges, fraction) = line.split_once("  ")?;
+            let e: Vec<usize> = edges
+                .split(',')
+                .map(|x| x.parse().ok())
+                .collect::<Option<_>>()?;
+            let f: f64 = fraction.strip_suffix('%')?.parse().ok()?;
+            Some(([*e.first()?, *e.get(1)?, *e.get(2)?], f))
+        })
+        .collect()
+}
+
+#[test]
+fn an_atlas_figure_shows_the_panels_asked_for() {
+    let hexagon = asset("objects/hexagon.json");
+    let base = [
+        "map",
+        &hexagon,
+        "--atlas",
+        "--mu",
+        "0.4",
+        "--resolution",
+        "16",
+    ];
+    let json = polygrasp(&[&base[..], &["--json"]].concat());
+    assert_eq!(json.code, 0, "{}", json.stderr);
+    let doc: serde_json::Value = serde_json::from_str(&json.stdout).unwrap();
+    let mut all: Vec<([usize; 3], f64)> = doc["panels"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| {
+            let e: Vec<usize> = p["edges"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_u64().unwrap() as usize)
+                .collect();
+            ([e[0], e[1], e[2]], p["fraction"].as_f64().unwrap())
+        })
+        .collect();
+    assert_eq!(all.len(), 20);
+    // Every panel by default, in the atlas's order.
+    let file = out("atlas-all.svg");
+    let every = captions(&String::from_utf8(drawn(&base, &file, &[])).unwrap());
+    assert_eq!(
+        every.iter().map(|c| c.0).collect::<Vec<_>>(),
+        all.iter().map(|c| c.0).collect::<Vec<_>>()
+    );
+    // The three of largest fraction, best first (ties in the atlas's order).
+    let file = out("atlas-top.svg");
+    let svg = String::from_utf8(drawn(&base, &file, &["--top", "3"])).unwrap();
+    all.sort_by(|a, b| b.1.total_cmp(&a.1));
+    let top = captions(&svg);
+    assert_eq!(
+        top.iter().map(|c| c.0).collect::<Vec<_>>(),
+        all[..3].iter().map(|c| c.0).collect::<Vec<_>>()
+    );
+    assert!(svg.contains("3 of 20 edge triples shown: the 3 of largest fraction"));
+    // At least 95%: exactly the triples the JSON gives at least 0.95.
+    let file = out("atlas-min.svg");
+    let svg = String::from_utf8(drawn(&base, &file, &["--min-fraction", "0.95"])).unwrap();
+    let mut kept: Vec<[usize; 3]> = captions(&svg).iter().map(|c| c.0).collect();
+    let mut want: Vec<[usize; 3]> = all.iter().filter(|c| c.1 >= 0.95).map(|c| c.0).collect();
+    kept.sort();
+    want.sort();
+    assert!(!want.is_empty() && want.len() < 20, "{want:?}");
+    assert_eq!(kept, want);
+    assert!(svg.contains("fraction at least 95.00%"));
+    // The text and JSON list every triple whatever the figure shows.
+    let run = polygrasp(&[&base[..], &["--top", "3", "--json"]].concat());
+    assert_eq!(run.stdout, json.stdout);
+    for (flags, needle) in [
+        (
+            &["--min-fraction", "1.5"][..],
+            "--min-fraction: must be a fraction from 0 to 1, got 1.5",
+        ),
+        (&["--top", "0"][..], "--top: must be at least 1, got 0"),
+    ] {
+        assert_bad_input(&polygrasp(&[&base[..], flags].concat()), needle);
+    }
+    assert_bad_input(
+        &polygrasp(&["map", &asset("grasps/hexagon-three.json"), "--top", "3"]),
+        "--min-fraction and --top choose an atlas's panels: give --atlas",
+    );
+}

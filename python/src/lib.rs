@@ -256,7 +256,9 @@ fn feasibility_map(
         let atlas = py
             .detach(|| polygrasp::verb::map::atlas(&scene, resolution, &|_| {}))
             .map_err(verb_error)?;
-        let figure = svg.then(|| polygrasp::region::svg::atlas_figure(&atlas, &name).to_string());
+        let figure = svg.then(|| {
+            polygrasp::region::svg::atlas_figure(&atlas, &name, &Default::default()).to_string()
+        });
         return Ok((to_json(&polygrasp::report::atlas_record(&atlas))?, figure));
     }
     let edges = match edges.as_deref() {

@@ -124,6 +124,12 @@ fn plan_of<const K: usize>(
         e => VerbError::scene(e),
     })?;
     let title = request.figure.clone().unwrap_or_default();
-    let figure = crate::region::svg::plan_figure(&scene.polygon, &found, &goal, &title);
+    let figure = crate::region::svg::plan_figure(
+        &scene.polygon,
+        &found,
+        &goal,
+        &title,
+        problem.demand.as_ref(),
+    );
     Ok((plan_record(&found, &goal, request.wrench), figure))
 }

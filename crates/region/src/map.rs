@@ -45,6 +45,9 @@ pub struct FeasibilityMap {
     pub s: Vec<f64>,
     /// The mapped fingers, from 0: rows over the first, the second exact.
     pub fingers: (usize, usize),
+    /// The grasp the map was made from, as a point of it: the mapped fingers' `(s, s)` when
+    /// they are on the mapped edges (else `None`: the map is of other edges).
+    pub own: Option<(f64, f64)>,
     /// The rows, `s2` increasing.
     pub rows: Vec<MapRow>,
     /// The fraction of the `(s2, s3)` square with closure (rows as equal strips, `s3` exact).
@@ -239,6 +242,10 @@ pub fn feasibility_map_of(
         models: c.iter().map(|c| c.model).collect(),
         s: grasp.contacts().iter().map(|c| c.s).collect(),
         fingers: (a, b),
+        own: {
+            let g = grasp.contacts();
+            (g[a].edge == j && g[b].edge == k).then_some((g[a].s, g[b].s))
+        },
         rows: out,
         fraction,
         max_epsilon,

@@ -2,7 +2,7 @@
 //! multiples).
 
 use crate::map::{Atlas, FeasibilityMap};
-use svg::node::element::{Group, Line, Rectangle, Text};
+use svg::node::element::{Circle, Definitions, Group, Line, LinearGradient, Rectangle, Stop, Text};
 use svg::Document;
 
 const FONT: &str = "Helvetica, Arial, sans-serif";
@@ -65,8 +65,13 @@ pub fn map_figure(map: &FeasibilityMap, title: &str) -> Document {
         1.0
     };
     let any_blocked = map.rows.iter().any(|r| !r.blocked.is_empty());
+    let mut gradients = Definitions::new();
+    let mut gradient_count = 0usize;
     for (r, row) in map.rows.iter().enumerate() {
         let y = top + size - (r + 1) as f64 * h;
+        // Each row reaches half a unit into the one below (drawn before it): with crisp edges,
+        // rounding would otherwise leave white seams between rows that tile exactly.
+        let h = if r == 0 { h } else { h + 0.5 };
         for iv in &row.blocked {
             bands = bands.add(
                 Rectangle::new()
@@ -79,19 +84,40 @@ pub fn map_figure(map: &FeasibilityMap, title: &str) -> Document {
             );
         }
         for (iv, eps) in row.set.intervals.iter().zip(&row.epsilon) {
-            let cells = eps.len().max(1);
-            let w = iv.width() / cells as f64;
-            for (c, e) in eps.iter().enumerate() {
-                bands = bands.add(
-                    Rectangle::new()
-                        .set("x", left + (iv.lo + c as f64 * w) * size)
-                        .set("y", y)
-                        .set("width", w * size)
-                        .set("height", h)
-                        .set("fill", shade(e / max))
-                        .set("shape-rendering", "crispEdges"),
-                );
-            }
+            // One band per exact interval, shaded smoothly through its sampled epsilons (each
+            // at its cell's middle): a horizontal gradient, no staircase.
+            let fill = match eps.as_slice() {
+                [] => shade(0.0),
+                [e] => shade(e / max),
+                _ => {
+                    let id = format!("g{gradient_count}");
+                    gradient_count += 1;
+                    let mut gradient = LinearGradient::new()
+                        .set("id", id.as_str())
+                        .set("x1", 0)
+                        .set("x2", 1)
+                        .set("y1", 0)
+                        .set("y2", 0);
+                    for (c, e) in eps.iter().enumerate() {
+                        gradient = gradient.add(
+                            Stop::new()
+                                .set("offset", (c as f64 + 0.5) / eps.len() as f64)
+                                .set("stop-color", shade(e / max)),
+                        );
+                    }
+                    gradients = gradients.add(gradient);
+                    format!("url(#{id})")
+                }
+            };
+            bands = bands.add(
+                Rectangle::new()
+                    .set("x", left + iv.lo * size)
+                    .set("y", y)
+                    .set("width", iv.width() * size)
+                    .set("height", h)
+                    .set("fill", fill)
+                    .set("shape-rendering", "crispEdges"),
+            );
         }
     }
     let mut axes = Group::new().add(
@@ -141,7 +167,7 @@ pub fn map_figure(map: &FeasibilityMap, title: &str) -> Document {
             text(
                 0.0,
                 0.0,
-                &format!("s{a}: finger {a} on edge {ea} ({rows} rows)"),
+                &format!("s{a}: finger {a} on edge {ea} ({rows} exact rows)"),
                 13.0,
                 "middle",
             )
@@ -214,24 +240,137 @@ pub fn map_figure(map: &FeasibilityMap, title: &str) -> Document {
         model_letters(&map.models),
         100.0 * map.fraction
     );
+    // The scene's own grasp, where it is on this map: a ring, named in the legend.
+    let mut own = Group::new();
+    if let Some((sa, sb)) = map.own {
+        let (x, y) = (left + sb * size, top + size - sa * size);
+        own = own
+            .add(
+                Circle::new()
+                    .set("cx", x)
+                    .set("cy", y)
+                    .set("r", 6)
+                    .set("fill", "none")
+                    .set("stroke", "#d55e00")
+                    .set("stroke-width", 2.5),
+            )
+            .add(
+                Circle::new()
+                    .set("cx", bx + 9.0)
+                    .set("cy", by + bh + 82.0)
+                    .set("r", 6)
+                    .set("fill", "none")
+                    .set("stroke", "#d55e00")
+                    .set("stroke-width", 2.5),
+            )
+            .add(text(
+                bx + 24.0,
+                by + bh + 86.0,
+                "the scene's grasp",
+                12.0,
+                "start",
+            ));
+    }
     page(width, height, title, &subtitle, 13.0)
+        .add(gradients)
         .add(bands)
         .add(axes)
         .add(bar)
+        .add(own)
 }
 
-/// Draws an atlas as small multiples: one panel per edge triple, each cell the fraction of
-/// finger 3's edge with closure for fingers 1 and 2 at that cell (shown at up to 16 x 16 cells,
-/// averaged), titled with the triple and its fraction of the cube.
-pub fn atlas_figure(atlas: &Atlas, title: &str) -> Document {
-    let count = atlas.panels.len().max(1);
+/// Which panels an atlas figure shows: those whose closure fraction is at least
+/// `min_fraction`, and of them only the `top` of largest fraction (then best first) when given.
+/// The default shows every panel, in the atlas's (lexicographic) order.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct AtlasView {
+    /// The least closure fraction of a panel shown, in `[0, 1]`.
+    pub min_fraction: f64,
+    /// At most this many panels, the best.
+    pub top: Option<usize>,
+}
+
+/// Draws an atlas as small multiples: one panel per edge triple (those `view` keeps), each cell
+/// the fraction of finger 3's edge with closure for fingers 1 and 2 at that cell (shown at up to
+/// 16 x 16 cells, averaged), titled with the triple and its fraction of the cube; ticks at 0,
+/// 0.5 and 1 on every panel, named on the first; a colour bar of the fraction; the models and mu
+/// and what was left out in the subtitle, one line per clause.
+///
+/// ```
+/// use polygrasp_closure::ContactModel;
+/// use polygrasp_geometry::Polygon;
+/// use polygrasp_region::map::atlas;
+/// use polygrasp_region::svg::{atlas_figure, AtlasView};
+/// let square = Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// let f = ContactModel::Frictional { mu: 0.5 };
+/// let a = atlas(&square, None, [f, f, f], 8, &|_| {}).unwrap();
+/// let view = AtlasView { min_fraction: 0.0, top: Some(2) };
+/// let svg = atlas_figure(&a, "square", &view).to_string();
+/// assert!(svg.contains("2 of 4 edge triples shown: the 2 of largest fraction"));
+/// ```
+pub fn atlas_figure(atlas: &Atlas, title: &str, view: &AtlasView) -> Document {
+    let mut shown: Vec<&crate::map::AtlasPanel> = atlas
+        .panels
+        .iter()
+        .filter(|p| p.fraction >= view.min_fraction)
+        .collect();
+    if let Some(top) = view.top {
+        shown.sort_by(|a, b| b.fraction.total_cmp(&a.fraction));
+        shown.truncate(top);
+    }
+    let count = shown.len().max(1);
     let cols = (count as f64).sqrt().ceil() as usize;
     let rows = count.div_ceil(cols);
-    let (panel, gap, top, left) = (96.0, 30.0, 70.0, 16.0);
+    let (panel, gap, left) = (96.0, 34.0, 40.0);
     let show = atlas.grid.min(16);
     let block = atlas.grid.div_ceil(show);
     let mut g = Group::new();
-    for (p, pan) in atlas.panels.iter().enumerate() {
+    // The subtitle, one clause a line, so that none runs off the page.
+    let mu: Vec<String> = atlas
+        .models
+        .iter()
+        .filter_map(|m| match m {
+            polygrasp_closure::ContactModel::Frictional { mu } => Some(format!("{mu}")),
+            polygrasp_closure::ContactModel::Frictionless => None,
+        })
+        .collect();
+    let mut mus = mu.clone();
+    mus.dedup();
+    let friction = match mus.as_slice() {
+        [] => String::new(),
+        [one] => format!(", mu {one}"),
+        _ => format!(", mu {}", mu.join(", ")),
+    };
+    let total = atlas.panels.len();
+    let mut lines = vec![
+        format!(
+            "fingers 1, 2, 3 on the edges named under each panel (models {}{friction}); closure fraction of the (s1, s2, s3) cube after them",
+            model_letters(&atlas.models)
+        ),
+        format!(
+            "in each panel s1 across, s2 up ({0} x {0} grid), shade: the fraction of finger 3's edge with closure (s3 exact)",
+            atlas.grid
+        ),
+    ];
+    if shown.len() < total {
+        let mut why = Vec::new();
+        if view.min_fraction > 0.0 {
+            why.push(format!(
+                "fraction at least {:.2}%",
+                100.0 * view.min_fraction
+            ));
+        }
+        if let Some(top) = view.top {
+            why.push(format!("the {top} of largest fraction"));
+        }
+        lines.push(format!(
+            "{} of {total} edge triples shown: {}",
+            shown.len(),
+            why.join(", ")
+        ));
+    }
+    let top = 40.0 + 16.0 * lines.len() as f64 + 14.0;
+    for (p, pan) in shown.iter().enumerate() {
         let (r, c) = (p / cols, p % cols);
         let (x0, y0) = (
             left + c as f64 * (panel + gap),
@@ -283,19 +422,67 @@ pub fn atlas_figure(atlas: &Atlas, title: &str) -> Document {
             )
             .add(text(
                 x0,
-                y0 + panel + 13.0,
+                y0 + panel + 14.0,
                 &format!("{i},{j},{k}  {:.1}%", 100.0 * pan.fraction),
                 11.0,
                 "start",
             ));
+        // Ticks at 0, 0.5, 1 along the bottom and the left; numbered on the first panel.
+        for t in [0.0, 0.5, 1.0] {
+            let (x, y) = (x0 + t * panel, y0 + panel - t * panel);
+            g = g
+                .add(
+                    Line::new()
+                        .set("x1", x)
+                        .set("y1", y0 + panel)
+                        .set("x2", x)
+                        .set("y2", y0 + panel + 3.0)
+                        .set("stroke", "#666"),
+                )
+                .add(
+                    Line::new()
+                        .set("x1", x0 - 3.0)
+                        .set("y1", y)
+                        .set("x2", x0)
+                        .set("y2", y)
+                        .set("stroke", "#666"),
+                );
+            if p == 0 {
+                g = g.add(text(x0 - 5.0, y + 3.0, &format!("{t}"), 8.0, "end"));
+            }
+        }
+        if p == 0 {
+            g = g
+                .add(text(x0 + panel, y0 + panel + 24.0, "s1", 9.0, "end"))
+                .add(text(x0 - 5.0, y0 - 4.0, "s2", 9.0, "end"));
+        }
     }
-    let width = (left * 2.0 + cols as f64 * (panel + gap)).max(520.0);
-    let height = top + rows as f64 * (panel + gap) + 30.0;
-    let subtitle = format!(
-        "edges of fingers 1,2,3 and the closure fraction of the (s1, s2, s3) cube; models {}; in each panel s1 across, s2 up, shade = fraction of edge 3 with closure ({} x {} grid, s3 exact)",
-        model_letters(&atlas.models),
-        atlas.grid,
-        atlas.grid
-    );
-    page(width, height, title, &subtitle, 11.0).add(g)
+    let grid_width = cols as f64 * (panel + gap);
+    // The colour bar: the fraction of finger 3's edge with closure, 0 to 1.
+    let (bx, by, bh) = (left + grid_width + 10.0, top, 160.0);
+    for i in 0..50 {
+        let t = i as f64 / 49.0;
+        g = g.add(
+            Rectangle::new()
+                .set("x", bx)
+                .set("y", by + bh - (i + 1) as f64 * bh / 50.0)
+                .set("width", 14)
+                .set("height", bh / 50.0 + 0.5)
+                .set("fill", shade(t)),
+        );
+    }
+    g = g
+        .add(text(bx + 20.0, by + 8.0, "1", 11.0, "start"))
+        .add(text(bx + 20.0, by + bh, "0", 11.0, "start"))
+        .add(text(bx, by + bh + 18.0, "fraction of", 11.0, "start"))
+        .add(text(bx, by + bh + 32.0, "edge 3 with", 11.0, "start"))
+        .add(text(bx, by + bh + 46.0, "closure;", 11.0, "start"))
+        .add(text(bx, by + bh + 60.0, "white: none", 11.0, "start"));
+    let width = (left + grid_width + 110.0).max(720.0);
+    let height = (top + rows as f64 * (panel + gap) + 20.0).max(top + bh + 80.0);
+    let mut page = page(width, height, title, &lines[0], 11.0);
+    for (n, line) in lines.iter().enumerate().skip(1) {
+        page = page.add(text(16.0, 44.0 + 16.0 * n as f64, line, 11.0, "start"));
+    }
+    page.add(g)
 }

@@ -2,6 +2,7 @@
 
 use super::canvas::{finger_colour, Canvas, Swatch};
 use crate::plan::{MoveKind, Plan, Stop};
+use polygrasp_closure::Demand;
 use polygrasp_geometry::{Point, Polygon, Vector};
 use svg::Document;
 
@@ -11,12 +12,14 @@ const COLUMNS: usize = 4;
 /// Draws `plan` on `polygon`: the start, then each move in its own panel with the moving finger
 /// and what it sweeps highlighted (a slide's segment as a thick band with an arrow, a lift as a
 /// hollow finger and an arrow off the edge, a place as a dashed jump to the new contact). The
-/// goal's places are small grey rings in every panel.
+/// goal's places are small grey rings in every panel. The subtitle says what every instant
+/// keeps: closure, or the `demand`ed wrench when one was asked for.
 pub fn plan_figure<const K: usize>(
     polygon: &Polygon,
     plan: &Plan<K>,
     goal: &[Stop; K],
     title: &str,
+    demand: Option<&Demand>,
 ) -> Document {
     let v = polygon.vertices();
     let (lo, hi) = v
@@ -102,8 +105,12 @@ pub fn plan_figure<const K: usize>(
         "goal places: grey rings; a hollow dot is where the moving finger was",
     );
     let subtitle = if plan.found() {
+        let kept = match demand {
+            None => "closure".to_string(),
+            Some(d) => format!("the wrench ({}, {}, {}) applied", d.fx, d.fy, d.mz),
+        };
         format!(
-            "regrasp plan: {} move{}, swept length {:.4}; closure (or the wrench) kept at every instant",
+            "regrasp plan: {} move{}, swept length {:.4}; {kept} at every instant",
             plan.moves.len(),
             if plan.moves.len() == 1 { "" } else { "s" },
             plan.swept

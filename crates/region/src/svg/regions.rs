@@ -63,11 +63,28 @@ pub fn regions_figure<const K: usize>(
             ),
         );
     }
+    let k = region.segments.len();
+    // Epsilon in four significant digits: a region near its boundary has a tiny one, which
+    // four decimals would print as zero.
     c.finish(
         title,
         &format!(
-            "certified independent regions: every choice of the three contacts holds; epsilon at the worst corner {:.4}",
-            region.epsilon_worst_corner
+            "certified independent regions: every choice of the {k} contacts holds; L1 epsilon {} at its worst corner",
+            significant(region.epsilon_worst_corner)
         ),
     )
+}
+
+/// `x` to four significant digits, in plain or scientific notation as fits.
+fn significant(x: f64) -> String {
+    if x == 0.0 || (1e-3..1e4).contains(&x.abs()) {
+        let digits = if x == 0.0 {
+            0
+        } else {
+            (3 - x.abs().log10().floor() as i32).max(0) as usize
+        };
+        format!("{x:.digits$}")
+    } else {
+        format!("{x:.3e}")
+    }
 }
