@@ -282,3 +282,35 @@ fn an_atlas_figure_shows_the_panels_asked_for() {
         "--min-fraction and --top choose an atlas's panels: give --atlas",
     );
 }
+
+#[test]
+fn a_storyboard_labels_every_edge_its_captions_cite() {
+    let file = out("star.svg");
+    let star = asset("grasps/star-four-fingers.json");
+    let args = [
+        "plan",
+        &star,
+        "--to",
+        "2:0.27,3:0.48,5:0.35,9:0.53",
+        "--max-moves",
+        "12",
+    ];
+    let svg = String::from_utf8(drawn(&args, &file, &[])).unwrap();
+    let texts: Vec<&str> = svg.lines().collect();
+    // Captions "off e1 at s 0.480" / "on e3 at s 0.480" (one edge each: lifts and places).
+    let cited: Vec<usize> = texts
+        .iter()
+        .filter_map(|t| {
+            let rest = t.strip_prefix("off e").or_else(|| t.strip_prefix("on e"))?;
+            rest.split(' ').next()?.parse().ok()
+        })
+        .collect();
+    assert_eq!(cited.len(), 10, "{cited:?}");
+    for edge in 0..10 {
+        let labels = texts.iter().filter(|t| **t == format!("e{edge}")).count();
+        let wanted = 1 + cited.iter().filter(|&&e| e == edge).count();
+        assert_eq!(labels, wanted, "e{edge}");
+    }
+    // The legend's swatch is the ring the panels draw, and the subtitle says what was kept.
+    assert!(svg.contains("closure at every instant") && !svg.contains("(or the wrench)"));
+}

@@ -174,8 +174,23 @@ impl Canvas {
     /// Labels `e0`, `e1`, ... just outside each edge, each where it is farthest from the
     /// `(edge, s)` places in `taken` (contacts, whose own labels sit there).
     pub fn edge_labels(&mut self, polygon: &Polygon, taken: &[(usize, f64)]) {
+        self.edge_labels_of(polygon, taken, Vector::zeros(), |_| true);
+    }
+
+    /// [`edge_labels`](Canvas::edge_labels) of the polygon moved by `shift` (a panel of a
+    /// storyboard), for the edges `which` keeps.
+    pub fn edge_labels_of(
+        &mut self,
+        polygon: &Polygon,
+        taken: &[(usize, f64)],
+        shift: Vector,
+        which: impl Fn(usize) -> bool,
+    ) {
         let px = 1.0 / self.scale;
         for (i, e) in polygon.edges().iter().enumerate() {
+            if !which(i) {
+                continue;
+            }
             let gap = |s: f64| {
                 taken
                     .iter()
@@ -189,7 +204,7 @@ impl Canvas {
                 .into_iter()
                 .max_by(|a, b| gap(*a).total_cmp(&gap(*b)))
                 .unwrap_or(0.5);
-            let m = e.point_at(at) - e.normal * (14.0 * px);
+            let m = e.point_at(at) - e.normal * (14.0 * px) + shift;
             self.text(&m, (0.0, 4.0), &format!("e{i}"), 11.0, "#888", "middle");
         }
     }
@@ -225,6 +240,15 @@ impl Canvas {
                     .set("cy", y - 4.0)
                     .set("r", 5)
                     .set("fill", colour),
+            ),
+            Swatch::Ring => self.add(
+                Circle::new()
+                    .set("cx", x + 11.0)
+                    .set("cy", y - 4.0)
+                    .set("r", 5.5)
+                    .set("fill", "none")
+                    .set("stroke", colour)
+                    .set("stroke-width", 1.2),
             ),
         }
         self.text_px(x + 30.0, y, label, 12.0, "#222", "start");
@@ -307,4 +331,6 @@ pub enum Swatch {
     Box,
     /// A dot.
     Dot,
+    /// A ring, as a place marked but not taken.
+    Ring,
 }

@@ -140,17 +140,24 @@ pub fn grasp_figure(
                 frictional.join(", ")
             )
         };
-        c.legend(3, 0, "#666", Swatch::Line, &label);
+        // The bars are in each finger's colour: the swatch shows finger 1's.
+        c.legend(
+            3,
+            0,
+            finger_colour(0),
+            Swatch::Line,
+            &format!("{label}, in each finger's colour"),
+        );
         row = 1;
     }
     if focus.is_some() {
-        c.legend(
-            3 + row,
-            0,
-            "#ffcc00",
-            Swatch::Dot,
-            "normal force focus (eq. 14) or modified focus (§4)",
-        );
+        // Which of the two was drawn: the focus of the normal forces, or the modified one of
+        // two parallel or opposite normals.
+        let what = match report.configuration {
+            Some(Configuration::NormalForceFocus { .. }) => "normal force focus (eq. 14)",
+            _ => "modified focus (§4)",
+        };
+        c.legend(3 + row, 0, "#ffcc00", Swatch::Dot, what);
     }
     let eps = format!(
         "epsilon {:.4} ({})",

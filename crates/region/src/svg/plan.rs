@@ -49,6 +49,20 @@ pub fn plan_figure<const K: usize>(
         }
         let before = plan.states[panel.saturating_sub(1)];
         let step = panel.checked_sub(1).map(|k| plan.moves[k]);
+        // Edge labels: every edge on the start, the edges its caption names on a move.
+        let after = plan.states[panel];
+        let taken: Vec<(usize, f64)> = before
+            .iter()
+            .chain(after.iter())
+            .chain(goal.iter())
+            .map(|s| (s.edge, s.s))
+            .collect();
+        c.edge_labels_of(polygon, &taken, shift, |i| {
+            step.is_none_or(|m| match m.kind {
+                MoveKind::Lift => i == m.from.edge,
+                MoveKind::Slide | MoveKind::Place => i == m.to.edge,
+            })
+        });
         for (f, s) in before.iter().enumerate() {
             if step.is_some_and(|m| m.finger == f) {
                 continue;
@@ -101,8 +115,8 @@ pub fn plan_figure<const K: usize>(
         0,
         0,
         "#999",
-        Swatch::Dot,
-        "goal places: grey rings; a hollow dot is where the moving finger was",
+        Swatch::Ring,
+        "goal places; a hollow dot in a finger's colour is where the moving finger was",
     );
     let subtitle = if plan.found() {
         let kept = match demand {
