@@ -19,6 +19,24 @@ fn shade(t: f64) -> String {
     )
 }
 
+/// A vertical colour bar of [`shade`], 0 at the bottom to 1 at the top: fifty steps in the box
+/// at `(x, y)`, `width` by `height`.
+fn colour_bar(x: f64, y: f64, width: f64, height: f64) -> Group {
+    let mut bar = Group::new();
+    for i in 0..50 {
+        let t = i as f64 / 49.0;
+        bar = bar.add(
+            Rectangle::new()
+                .set("x", x)
+                .set("y", y + height - (i + 1) as f64 * height / 50.0)
+                .set("width", width)
+                .set("height", height / 50.0 + 0.5)
+                .set("fill", shade(t)),
+        );
+    }
+    bar
+}
+
 fn text(x: f64, y: f64, s: &str, size: f64, anchor: &str) -> Text {
     Text::new(s)
         .set("x", x)
@@ -178,19 +196,7 @@ pub fn map_figure(map: &FeasibilityMap, title: &str) -> Document {
         );
     // Colour bar.
     let (bx, by, bh) = (left + size + 30.0, top, size * 0.6);
-    let mut bar = Group::new();
-    for i in 0..50 {
-        let t = i as f64 / 49.0;
-        bar = bar.add(
-            Rectangle::new()
-                .set("x", bx)
-                .set("y", by + bh - (i + 1) as f64 * bh / 50.0)
-                .set("width", 18)
-                .set("height", bh / 50.0 + 0.5)
-                .set("fill", shade(t)),
-        );
-    }
-    bar = bar
+    let mut bar = colour_bar(bx, by, 18.0, bh)
         .add(text(
             bx + 24.0,
             by + 10.0,
@@ -460,18 +466,8 @@ pub fn atlas_figure(atlas: &Atlas, title: &str, view: &AtlasView) -> Document {
     let grid_width = cols as f64 * (panel + gap);
     // The colour bar: the fraction of finger 3's edge with closure, 0 to 1.
     let (bx, by, bh) = (left + grid_width + 10.0, top, 160.0);
-    for i in 0..50 {
-        let t = i as f64 / 49.0;
-        g = g.add(
-            Rectangle::new()
-                .set("x", bx)
-                .set("y", by + bh - (i + 1) as f64 * bh / 50.0)
-                .set("width", 14)
-                .set("height", bh / 50.0 + 0.5)
-                .set("fill", shade(t)),
-        );
-    }
     g = g
+        .add(colour_bar(bx, by, 14.0, bh))
         .add(text(bx + 20.0, by + 8.0, "1", 11.0, "start"))
         .add(text(bx + 20.0, by + bh, "0", 11.0, "start"))
         .add(text(bx, by + bh + 18.0, "fraction of", 11.0, "start"))
