@@ -1,7 +1,8 @@
 //! The two exact closure tests, the hull test and the paper's, agree on every grasp that neither
 //! calls `boundary`: 100,000 random grasps on convex and non-convex polygons with random models and
-//! coefficients, and crafted degenerate ones (concurrent normals, parallel and opposite normals,
-//! aligned opposite fingers, two or three contacts on one edge, contacts next to vertices).
+//! coefficients (every one compared, the boundary answers counted and bounded), and crafted
+//! degenerate ones (concurrent normals, two or three contacts on one edge, opposite normals with
+//! aligned or offset fingers and contacts next to vertices).
 
 mod support;
 use support::{fig2b_wedge, model, star};
@@ -32,25 +33,69 @@ fn models() -> impl Strategy<Value = [Option<f64>; 3]> {
     proptest::array::uniform3(prop_oneof![Just(None), (0.02f64..2.0).prop_map(Some)])
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig::with_cases(100_000))]
-
-    #[test]
-    fn random_grasps(
-        angles in proptest::collection::vec(0.0f64..std::f64::consts::TAU, 3..9),
-        radii in proptest::collection::vec(0.3f64..1.0, 9),
-        convex in any::<bool>(),
-        edges in proptest::array::uniform3(0usize..64),
-        s in proptest::array::uniform3(0.001f64..0.999),
-        mus in models(),
-    ) {
-        let radii = if convex { vec![1.0; 9] } else { radii };
-        let Some(p) = star(&angles, &radii) else { return Ok(()) };
-        let c: Vec<Contact> = (0..3)
-            .map(|i| Contact { edge: edges[i] % p.num_edges(), s: s[i], model: model(mus[i]) })
+/// 100,000 random grasps, every one compared (none skipped): star-shaped polygons of 3 to 8
+/// vertices (half of them convex, the others with radii from 0.3 to 1), three contacts anywhere with
+/// random models and coefficients. The boundary answers are counted and bounded, so that a change
+/// turning decisions into `boundary` fails.
+#[test]
+fn random_grasps() {
+    let mut x = 0x853c49e6748fea9bu64;
+    let mut u = move || {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        (x >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let (mut compared, mut boundary, mut convex_count, mut closures) =
+        (0usize, [0usize; 2], 0usize, 0usize);
+    for case in 0..100_000 {
+        let n = 3 + (u() * 6.0) as usize;
+        // Gaps of 0.55 to 1 scaled to a full turn: each under half a turn (so the polygon is
+        // star-shaped about the origin, hence simple) and over tau * 0.55 / 8 = 0.43, beyond the
+        // 0.05 at which `star` merges angles.
+        let gaps: Vec<f64> = (0..n).map(|_| 0.55 + 0.45 * u()).collect();
+        let total: f64 = gaps.iter().sum();
+        let mut angle = u() * std::f64::consts::TAU;
+        let angles: Vec<f64> = gaps
+            .iter()
+            .map(|g| {
+                let a = angle;
+                angle += std::f64::consts::TAU * g / total;
+                a
+            })
             .collect();
-        agree(&p, &c)?;
+        let convex = case % 2 == 0;
+        convex_count += usize::from(convex);
+        let radii: Vec<f64> = (0..9)
+            .map(|_| if convex { 1.0 } else { 0.3 + 0.7 * u() })
+            .collect();
+        let p = star(&angles, &radii).expect("a star-shaped polygon");
+        let c: Vec<Contact> = (0..3)
+            .map(|_| {
+                let edge = (u() * p.num_edges() as f64) as usize % p.num_edges();
+                let s = 0.001 + 0.998 * u();
+                let mu = (u() < 0.5).then(|| 0.02 + 1.98 * u());
+                Contact {
+                    edge,
+                    s,
+                    model: model(mu),
+                }
+            })
+            .collect();
+        let (h, q) = agree(&p, &c).unwrap();
+        closures += usize::from(h == Verdict::Closure);
+        boundary[0] += usize::from(h == Verdict::Boundary);
+        boundary[1] += usize::from(q == Verdict::Boundary);
+        compared += 1;
     }
+    eprintln!(
+        "{compared} grasps ({convex_count} convex), {closures} with closure; boundary: hull {}, paper {}",
+        boundary[0], boundary[1]
+    );
+    assert_eq!(compared, 100_000);
+    // Both verdicts, many times; random grasps almost never sit within the band of a change.
+    assert!((10_000..90_000).contains(&closures), "{closures}");
+    assert!(boundary[0] <= 10 && boundary[1] <= 10, "{boundary:?}");
 }
 
 proptest! {
@@ -80,7 +125,9 @@ proptest! {
         agree(&p, &c)?;
     }
 
-    /// Two or three fingers on one edge (parallel normals), the rest anywhere.
+    /// The paper's test with its explanation and without it give one verdict (a consistency
+    /// check of the paper's test with itself, on random convex grasps: not a comparison with the
+    /// hull test).
     #[test]
     fn the_explained_and_the_fast_verdicts_are_one(
         angles in proptest::collection::vec(0.0f64..std::f64::consts::TAU, 3..9),
