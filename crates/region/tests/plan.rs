@@ -223,7 +223,10 @@ fn plans_are_invariant_under_similarity_and_relabelling() {
     recheck(&sq, &start_r, &goal_r, None, &p);
 }
 
-/// Plans between random closure grasps on the hexagon, re-checked move by move.
+/// Plans between random closure grasps on the hexagon (40 problems, each finger to another place
+/// on its own edge), re-checked move by move: each plan has at least three moves and is the same
+/// (moves, swept length scaled) for the problem turned, scaled, moved and relabelled; each
+/// problem without a plan says one of the search's reasons.
 #[test]
 fn random_plans_recheck() {
     let hex = hexagon();
@@ -258,11 +261,56 @@ fn random_plans_recheck() {
         }
         tried += 1;
         let p = solve(&hex, start, goal);
-        if p.found() {
-            found += 1;
-            recheck(&hex, &start, &goal, None, &p);
+        match &p.reason {
+            None => {
+                found += 1;
+                recheck(&hex, &start, &goal, None, &p);
+                // Every finger starts and ends on one edge at another place: each moves at least
+                // once.
+                assert!(p.moves.len() >= 3, "{} moves", p.moves.len());
+                // The same problem turned, scaled and moved, its fingers relabelled 3, 1, 2: the
+                // same number of moves, the swept length scaled.
+                let (angle, scale) = (0.3 + 5.0 * next(), 0.5 + 3.0 * next());
+                let shift = Point::new(10.0 * next() - 5.0, 10.0 * next() - 5.0);
+                let (c, s) = (angle.cos(), angle.sin());
+                let moved: Vec<[f64; 2]> = hex
+                    .vertices()
+                    .iter()
+                    .map(|p| {
+                        [
+                            scale * (c * p.x - s * p.y) + shift.x,
+                            scale * (s * p.x + c * p.y) + shift.y,
+                        ]
+                    })
+                    .collect();
+                let moved = Polygon::from_coords(&moved).unwrap();
+                let order = [2, 0, 1];
+                let (start_r, goal_r) = (order.map(|f| start[f]), order.map(|f| goal[f]));
+                let q = solve(&moved, start_r, goal_r);
+                assert_eq!(q.moves.len(), p.moves.len(), "{start:?} -> {goal:?}");
+                assert!(
+                    (q.swept - scale * p.swept).abs() < 1e-9 * (1.0 + scale * p.swept),
+                    "swept {} against {} x {scale}",
+                    q.swept,
+                    p.swept
+                );
+                recheck(&moved, &start_r, &goal_r, None, &q);
+            }
+            // Start and goal hold and are valid: only the search's own reasons can remain.
+            Some(why) => {
+                assert!(
+                    matches!(
+                        why,
+                        NoPlan::NoLift { .. }
+                            | NoPlan::Disconnected { .. }
+                            | NoPlan::TooManyMoves { .. }
+                    ),
+                    "{start:?} -> {goal:?}: {why:?}"
+                );
+            }
         }
     }
+    assert_eq!(tried, 40);
     assert!(found >= 20, "{found} of 40");
 }
 
