@@ -129,23 +129,23 @@ fn every_bad_input_is_one_line_and_exit_two() {
         (
             "malformed",
             "{\"vertices\": [[0,0],".into(),
-            "malformed JSON",
+            "vertices: malformed JSON: EOF while parsing a value at line 1 column 20",
         ),
         (
             "unknown",
             format!("{{{tri}, \"colour\": 3}}"),
-            "colour: unknown field `colour`",
+            "colour: unknown field `colour`, expected one of `name`, `id`, `vertices`, `center`, `mu`, `contacts` at line 1 column 42",
         ),
-        ("missing", "{\"mu\": 1}".into(), "missing field `vertices`"),
+        ("missing", "{\"mu\": 1}".into(), "missing field `vertices` at line 1 column 9"),
         (
             "nan",
             "{\"vertices\": [[0,0],[NaN,0],[0,1]]}".into(),
-            "malformed JSON",
+            "vertices[1][0]: malformed JSON: expected value at line 1 column 22",
         ),
         (
             "inf",
             "{\"vertices\": [[0,0],[1e400,0],[0,1]]}".into(),
-            "vertices[1][0]: number is not finite",
+            "vertices[1][0]: number is not finite (out of the range of f64) at line 1 column 26",
         ),
         (
             "two",
@@ -155,22 +155,22 @@ fn every_bad_input_is_one_line_and_exit_two() {
         (
             "bowtie",
             "{\"vertices\": [[0,0],[1,1],[1,0],[0,1]]}".into(),
-            "vertices: edges 0 and 2 intersect",
+            "vertices: edges 0 and 2 intersect: the polygon is not simple",
         ),
         (
             "zero-edge",
             "{\"vertices\": [[0,0],[1,0],[1,0],[0,1]]}".into(),
-            "vertices: edge 1 has zero length",
+            "vertices: edge 1 has zero length (vertices 1 and 2 coincide)",
         ),
         (
             "flat",
             "{\"vertices\": [[0,0],[1,0],[2,0],[1,0.0000000000000000001]]}".into(),
-            "vertices: ",
+            "vertices: the polygon has zero area",
         ),
         (
             "edge",
             format!("{{{tri}, \"mu\": 1, \"contacts\": [{{\"edge\": 3, \"s\": 0.5}}]}}"),
-            "contacts[0].edge: edge 3 is out of range",
+            "contacts[0].edge: edge 3 is out of range: the polygon has 3 edges (0 to 2)",
         ),
         (
             "s-out",
@@ -180,7 +180,7 @@ fn every_bad_input_is_one_line_and_exit_two() {
         (
             "s-vertex",
             format!("{{{tri}, \"mu\": 1, \"contacts\": [{{\"edge\": 0, \"s\": 0}}]}}"),
-            "contacts[0].s: s = 0 is at a vertex",
+            "contacts[0].s: s = 0 is at a vertex, where there is no normal; give s strictly inside (0, 1)",
         ),
         (
             "mu-zero",
@@ -195,30 +195,27 @@ fn every_bad_input_is_one_line_and_exit_two() {
         (
             "no-mu",
             format!("{{{tri}, \"contacts\": [{{\"edge\": 0, \"s\": 0.5}}]}}"),
-            "contacts[0]: frictional contact has no mu",
+            "contacts[0]: frictional contact has no mu: give the contact's mu, the scene's mu, or --mu",
         ),
         (
             "model",
             format!(
                 "{{{tri}, \"contacts\": [{{\"edge\": 0, \"s\": 0.5, \"model\": \"rubber\"}}]}}"
             ),
-            "contacts[0].model: unknown model 'rubber'",
+            "contacts[0].model: unknown model 'rubber' (frictional or frictionless)",
         ),
         (
             "no-contacts",
             format!("{{{tri}}}"),
-            "the scene has no contacts",
+            "contacts: the scene has no contacts: give them in the file or with --contact",
         ),
     ];
     for (name, text, needle) in cases {
         let f = scene_file(&format!("{name}.json"), &text);
         let r = polygrasp(&["check", &f]);
         assert_bad_input(&r, needle);
-        assert!(
-            r.stderr.contains(&f),
-            "{name}: the message names the file: {}",
-            r.stderr
-        );
+        // The whole line: the program, the file, then the message.
+        assert_eq!(r.stderr, format!("polygrasp: {f}: {needle}\n"), "{name}");
     }
     let tri_file = scene_file("good.json", &format!("{{{tri}, \"mu\": 0.5}}"));
     for (flags, needle) in [
