@@ -14,9 +14,9 @@
 //!
 //! [`scene`] reads the scene JSON of the command line and the batch format, [`report`] makes
 //! the records the command line prints, [`batch`] streams NDJSON scenes through the check,
-//! [`arrays`] checks grasps given as arrays on every core, and [`figure`] writes figures as SVG,
-//! PNG or PDF. [`verb`] has the verbs as library calls, scene and options in, the command
-//! line's records out.
+//! [`arrays`] checks grasps given as arrays on every core, and `figure` (feature `figures`, on
+//! with the default `cli`) writes figures as SVG, PNG or PDF. [`verb`] has the verbs as library
+//! calls, scene and options in, the command line's records out.
 
 pub use polygrasp_closure as closure;
 pub use polygrasp_geometry as geometry;
@@ -25,6 +25,7 @@ pub use polygrasp_synthesis as synthesis;
 
 pub mod arrays;
 pub mod batch;
+#[cfg(feature = "figures")]
 pub mod figure;
 pub mod report;
 pub mod scene;
