@@ -629,6 +629,12 @@ fn write_svg(doc: &polygrasp::region::svg::Document, figure: &FigureArgs) -> Res
 }
 
 fn run_draw(a: DrawArgs) -> Result<ExitCode, Fail> {
+    if a.scene.json {
+        // Accepted and ignored before: say so instead.
+        return Err(fail(
+            "--json: draw writes a figure, not a JSON document (check --json gives the grasp's numbers)",
+        ));
+    }
     let scene = load_scene(&a.scene)?;
     if scene.contacts.is_empty() {
         return Err(fail(format!(

@@ -143,6 +143,10 @@ fn figure_flags_are_checked_before_any_work() {
         "a figure is written as .svg, .png or .pdf",
     );
     assert_bad_input(
+        &polygrasp(&["draw", &g, "--json"]),
+        "--json: draw writes a figure, not a JSON document (check --json gives the grasp's numbers)",
+    );
+    assert_bad_input(
         &polygrasp(&["draw", &g, "-o", &out("x.svg"), "--dpi", "300"]),
         "--dpi: applies to a PNG figure (-o FILE.png)",
     );
