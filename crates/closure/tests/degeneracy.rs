@@ -10,14 +10,22 @@ use polygrasp_closure::hull::{verdict, Verdict, HULL_TOL};
 use polygrasp_closure::paper::paper_verdict;
 use polygrasp_closure::{check, CheckOptions, Contact, Grasp};
 use proptest::prelude::*;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
-fn agree(g: &Grasp) -> Result<Verdict, TestCaseError> {
+fn agree(g: &Grasp, boundary: &AtomicUsize) -> Result<Verdict, TestCaseError> {
     let (h, p) = (verdict(g, HULL_TOL), paper_verdict(g));
     if h != Verdict::Boundary && p != Verdict::Boundary {
         prop_assert_eq!(h, p);
+    } else {
+        boundary.fetch_add(1, Ordering::Relaxed);
     }
     Ok(h)
 }
+
+/// Grasps either test called `boundary`, per property: checked against a bound at every case,
+/// so that a change turning decisions into `boundary` fails (the agreement skips them).
+static SCALED_BOUNDARY: AtomicUsize = AtomicUsize::new(0);
+static COLLINEAR_BOUNDARY: AtomicUsize = AtomicUsize::new(0);
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(2000))]
@@ -40,7 +48,9 @@ proptest! {
         let c: Vec<Contact> = (0..3).map(|i| Contact { edge: edges[i], s: s[i], model: model(mus[i]) }).collect();
         let g1 = Grasp::new(&Polygon::from_coords(&base).unwrap(), None, &c).unwrap();
         let g2 = Grasp::new(&Polygon::from_coords(&scaled).unwrap(), None, &c).unwrap();
-        let (v1, v2) = (agree(&g1)?, agree(&g2)?);
+        let (v1, v2) = (agree(&g1, &SCALED_BOUNDARY)?, agree(&g2, &SCALED_BOUNDARY)?);
+        // None of 2,000 today: at most 1%.
+        prop_assert!(SCALED_BOUNDARY.load(Ordering::Relaxed) <= 20);
         if v1 != Verdict::Boundary && v2 != Verdict::Boundary {
             prop_assert_eq!(v1, v2);
             let e1 = check(&g1, &CheckOptions::default()).unwrap().epsilon;
@@ -62,7 +72,8 @@ proptest! {
         let h = 10f64.powf(log_h) * if up { 1.0 } else { -1.0 };
         let p = Polygon::from_coords(&[[0.0, 0.0], [0.5, h], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
         let c: Vec<Contact> = (0..3).map(|i| Contact { edge: edges[i], s: s[i], model: model(mus[i]) }).collect();
-        agree(&Grasp::new(&p, None, &c).unwrap())?;
+        agree(&Grasp::new(&p, None, &c).unwrap(), &COLLINEAR_BOUNDARY)?;
+        prop_assert!(COLLINEAR_BOUNDARY.load(Ordering::Relaxed) <= 20);
     }
 }
 
