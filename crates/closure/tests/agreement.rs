@@ -12,6 +12,13 @@ use polygrasp_closure::hull::{verdict, verdict_without_fast_path, Verdict, HULL_
 use polygrasp_closure::paper::{paper_check, paper_verdict};
 use polygrasp_closure::{Contact, Grasp};
 use proptest::prelude::*;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// Grasps of each crafted family that either test called `boundary` (the agreement skips them),
+/// bounded at every case so that a change turning decisions into `boundary` fails.
+static CONCURRENT_BOUNDARY: AtomicUsize = AtomicUsize::new(0);
+static SHARED_BOUNDARY: AtomicUsize = AtomicUsize::new(0);
+static OPPOSITE_BOUNDARY: AtomicUsize = AtomicUsize::new(0);
 
 /// Both verdicts; a disagreement between decided ones fails. The hull test's full path alone
 /// (which its fast path hides on almost every grasp) must agree with it too wherever it decides.
@@ -122,7 +129,12 @@ proptest! {
             if !(0.001..0.999).contains(&s) { return Ok(()) }
             c.push(Contact { edge: e, s, model: model(mus[i]) });
         }
-        agree(&p, &c)?;
+        let (h, q) = agree(&p, &c)?;
+        if h == Verdict::Boundary || q == Verdict::Boundary {
+            CONCURRENT_BOUNDARY.fetch_add(1, Ordering::Relaxed);
+        }
+        // 260 of about 2,900 when written: built on degeneracies, many sit on a verdict change.
+        prop_assert!(CONCURRENT_BOUNDARY.load(Ordering::Relaxed) <= 400);
     }
 
     /// The paper's test with its explanation and without it give one verdict (a consistency
@@ -159,7 +171,12 @@ proptest! {
         let c: Vec<Contact> = (0..3)
             .map(|i| Contact { edge: if i < same { e[0] % n } else { e[i] % n }, s: s[i], model: model(mus[i]) })
             .collect();
-        agree(&p, &c)?;
+        let (h, q) = agree(&p, &c)?;
+        if h == Verdict::Boundary || q == Verdict::Boundary {
+            SHARED_BOUNDARY.fetch_add(1, Ordering::Relaxed);
+        }
+        // none of 3,000 when written.
+        prop_assert!(SHARED_BOUNDARY.load(Ordering::Relaxed) <= 30);
     }
 
     /// Opposite normals on rectangles, trapezoids and hexagons, with fingers exactly aligned
@@ -195,7 +212,12 @@ proptest! {
             Contact { edge: opposite, s: s2, model: model(mus[1]) },
             Contact { edge: third % n, s: s3, model: model(mus[2]) },
         ];
-        agree(&p, &c)?;
+        let (h, q) = agree(&p, &c)?;
+        if h == Verdict::Boundary || q == Verdict::Boundary {
+            OPPOSITE_BOUNDARY.fetch_add(1, Ordering::Relaxed);
+        }
+        // 575 of about 2,750 when written: built on degeneracies, many sit on a verdict change.
+        prop_assert!(OPPOSITE_BOUNDARY.load(Ordering::Relaxed) <= 800);
     }
 }
 
