@@ -180,11 +180,21 @@ fn rigid(p: &Polygon, theta: f64, t: Vector, k: f64) -> Polygon {
     .unwrap()
 }
 
-/// Same verdict unless either is `boundary`; same epsilon.
+/// Grasps of the invariance properties that either side called `boundary` (skipped by the
+/// comparison), bounded at every case so that a change turning decisions into `boundary` fails.
+static INVARIANCE_BOUNDARY: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
+/// Same verdict unless either is `boundary` (counted: at most 20 over the invariance properties'
+/// 512 cases each, none when written); same epsilon.
 fn same(
     a: polygrasp_closure::CheckReport,
     b: polygrasp_closure::CheckReport,
 ) -> Result<(), TestCaseError> {
+    use std::sync::atomic::Ordering;
+    if a.verdict == Verdict::Boundary || b.verdict == Verdict::Boundary {
+        let n = INVARIANCE_BOUNDARY.fetch_add(1, Ordering::Relaxed) + 1;
+        prop_assert!(n <= 20, "{} boundary answers", n);
+    }
     if a.verdict != Verdict::Boundary && b.verdict != Verdict::Boundary {
         prop_assert_eq!(a.verdict, b.verdict);
         prop_assert!(
