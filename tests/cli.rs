@@ -221,7 +221,7 @@ fn every_bad_input_is_one_line_and_exit_two() {
     for (flags, needle) in [
         (
             vec!["--contact", "0"],
-            "--contact 0: expected EDGE:S[:MODEL[:MU]]",
+            "--contact 0: expected EDGE:S[:MODEL[:MU]], e.g. 0:0.5:frictionless",
         ),
         (
             vec!["--contact", "0:x"],
@@ -229,30 +229,33 @@ fn every_bad_input_is_one_line_and_exit_two() {
         ),
         (
             vec!["--contact", "0:0.5:fr"],
-            "--contact 0:0.5:fr: model 'fr' is ambiguous",
+            "--contact 0:0.5:fr: model 'fr' is ambiguous: frictional or frictionless",
         ),
         (
             vec!["--contact", "7:0.5"],
-            "--contact 7:0.5: edge 7 is out of range",
+            "--contact 7:0.5: edge 7 is out of range: the polygon has 3 edges (0 to 2)",
         ),
         (
             vec!["--contact", "0:1"],
-            "--contact 0:1: s = 1 is at a vertex",
+            "--contact 0:1: s = 1 is at a vertex, where there is no normal; give s strictly inside (0, 1)",
         ),
         (
             vec!["--mu", "-1", "--contact", "0:0.5"],
             "--mu: must be a finite number from 1e-6 to 1e6, got -1",
         ),
-        (vec!["--mu", "abc"], "invalid value 'abc' for '--mu <MU>'"),
+        (vec!["--mu", "abc"], "invalid value 'abc' for '--mu <MU>': invalid float literal (see polygrasp --help)"),
         (
             vec!["--method", "lp"],
-            "invalid value 'lp' for '--method <METHOD>'",
+            "invalid value 'lp' for '--method <METHOD>' (see polygrasp --help)",
         ),
-        (vec!["--frobnicate"], "unexpected argument '--frobnicate'"),
+        (vec!["--frobnicate"], "unexpected argument '--frobnicate' found (see polygrasp --help)"),
     ] {
         let mut args = vec!["check", tri_file.as_str()];
         args.extend(flags);
-        assert_bad_input(&polygrasp(&args), needle);
+        let r = polygrasp(&args);
+        assert_bad_input(&r, needle);
+        // The whole line.
+        assert_eq!(r.stderr, format!("polygrasp: {needle}\n"));
     }
     assert_bad_input(
         &polygrasp(&["check", "/nonexistent/scene.json"]),
