@@ -37,6 +37,16 @@ fn colour_bar(x: f64, y: f64, width: f64, height: f64) -> Group {
     bar
 }
 
+/// A thin line from `(x1, y1)` to `(x2, y2)`: an axis tick.
+fn tick(x1: f64, y1: f64, x2: f64, y2: f64, stroke: &str) -> Line {
+    Line::new()
+        .set("x1", x1)
+        .set("y1", y1)
+        .set("x2", x2)
+        .set("y2", y2)
+        .set("stroke", stroke)
+}
+
 fn text(x: f64, y: f64, s: &str, size: f64, anchor: &str) -> Text {
     Text::new(s)
         .set("x", x)
@@ -152,23 +162,9 @@ pub fn map_figure(map: &FeasibilityMap, title: &str) -> Document {
         let label = format!("{t:.2}");
         let (x, y) = (left + t * size, top + size - t * size);
         axes = axes
-            .add(
-                Line::new()
-                    .set("x1", x)
-                    .set("y1", top + size)
-                    .set("x2", x)
-                    .set("y2", top + size + 6.0)
-                    .set("stroke", "#333"),
-            )
+            .add(tick(x, top + size, x, top + size + 6.0, "#333"))
             .add(text(x, top + size + 20.0, &label, 12.0, "middle"))
-            .add(
-                Line::new()
-                    .set("x1", left - 6.0)
-                    .set("y1", y)
-                    .set("x2", left)
-                    .set("y2", y)
-                    .set("stroke", "#333"),
-            )
+            .add(tick(left - 6.0, y, left, y, "#333"))
             .add(text(left - 10.0, y + 4.0, &label, 12.0, "end"));
     }
     let (a, b) = (map.fingers.0 + 1, map.fingers.1 + 1);
@@ -437,22 +433,8 @@ pub fn atlas_figure(atlas: &Atlas, title: &str, view: &AtlasView) -> Document {
         for t in [0.0, 0.5, 1.0] {
             let (x, y) = (x0 + t * panel, y0 + panel - t * panel);
             g = g
-                .add(
-                    Line::new()
-                        .set("x1", x)
-                        .set("y1", y0 + panel)
-                        .set("x2", x)
-                        .set("y2", y0 + panel + 3.0)
-                        .set("stroke", "#666"),
-                )
-                .add(
-                    Line::new()
-                        .set("x1", x0 - 3.0)
-                        .set("y1", y)
-                        .set("x2", x0)
-                        .set("y2", y)
-                        .set("stroke", "#666"),
-                );
+                .add(tick(x, y0 + panel, x, y0 + panel + 3.0, "#666"))
+                .add(tick(x0 - 3.0, y, x0, y, "#666"));
             if p == 0 {
                 g = g.add(text(x0 - 5.0, y + 3.0, &format!("{t}"), 8.0, "end"));
             }
