@@ -699,11 +699,7 @@ fn run_map(a: MapArgs) -> Result<ExitCode, Fail> {
     if a.atlas {
         return run_atlas(a);
     }
-    if a.min_fraction.is_some() || a.top.is_some() {
-        return Err(fail(
-            "--min-fraction and --top choose an atlas's panels: give --atlas",
-        ));
-    }
+    polygrasp::verb::map::atlas_view(false, a.min_fraction, a.top).map_err(|e| fail(e.message))?;
     let scene = load_scene(&a.scene)?;
     let file = a.scene.scene.display().to_string();
     polygrasp::verb::require_fingers(&scene, "map").map_err(|e| in_file(&e, &file))?;
@@ -750,19 +746,8 @@ fn run_map(a: MapArgs) -> Result<ExitCode, Fail> {
 }
 
 fn run_atlas(a: MapArgs) -> Result<ExitCode, Fail> {
-    let min_fraction = a.min_fraction.unwrap_or(0.0);
-    if !(0.0..=1.0).contains(&min_fraction) {
-        return Err(fail(format!(
-            "--min-fraction: must be a fraction from 0 to 1, got {min_fraction}"
-        )));
-    }
-    if a.top == Some(0) {
-        return Err(fail("--top: must be at least 1, got 0"));
-    }
-    let view = polygrasp::region::svg::AtlasView {
-        min_fraction,
-        top: a.top,
-    };
+    let view = polygrasp::verb::map::atlas_view(true, a.min_fraction, a.top)
+        .map_err(|e| fail(e.message))?;
     if a.finger_radius.is_some() || a.min_spacing.is_some() {
         return Err(fail(
             "--atlas: fingers with a size are not drawn in an atlas; map one triple with --edges",

@@ -115,11 +115,14 @@ def feasibility_map(
     min_spacing: Optional[float] = None,
     mu: Optional[float] = None,
     svg: bool = False,
+    min_fraction: Optional[float] = None,
+    top: Optional[int] = None,
 ) -> Union[Dict[str, Any], Tuple[Dict[str, Any], Optional[str]]]:
     """The feasibility map of two of the scene's fingers (``fingers``, from 1; default the last
     two: the first along its edge, the second's exact feasible set at each place, the others
     fixed): ``polygrasp map --json``; with ``atlas``, every triple of edges. With ``svg=True``,
-    returns ``(result, svg_text)``."""
+    returns ``(result, svg_text)``; with ``atlas``, ``min_fraction`` and ``top`` choose the
+    figure's panels (``--min-fraction``, ``--top``; the result lists every triple)."""
     record, figure = _native.feasibility_map(
         scene,
         fingers=None if fingers is None else (int(fingers[0]), int(fingers[1])),
@@ -130,6 +133,8 @@ def feasibility_map(
         min_spacing=min_spacing,
         mu=mu,
         svg=svg,
+        min_fraction=min_fraction,
+        top=top,
     )
     return _with_figure(record, figure, svg)
 

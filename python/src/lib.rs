@@ -226,7 +226,7 @@ fn draw(scene: &Bound<'_, PyAny>, mu: Option<f64>) -> PyResult<String> {
 /// `map`: the JSON of `polygrasp map --json` (or `--atlas`), and the figure when asked.
 #[pyfunction]
 #[pyo3(signature = (scene, *, fingers=None, edges=None, resolution=None, atlas=false,
-    finger_radius=None, min_spacing=None, mu=None, svg=false))]
+    finger_radius=None, min_spacing=None, mu=None, svg=false, min_fraction=None, top=None))]
 #[allow(clippy::too_many_arguments)]
 fn feasibility_map(
     py: Python<'_>,
@@ -239,7 +239,10 @@ fn feasibility_map(
     min_spacing: Option<f64>,
     mu: Option<f64>,
     svg: bool,
+    min_fraction: Option<f64>,
+    top: Option<usize>,
 ) -> PyResult<(String, Option<String>)> {
+    let view = polygrasp::verb::map::atlas_view(atlas, min_fraction, top).map_err(verb_error)?;
     let scene = load(scene, mu)?;
     let name = title(&scene);
     if atlas {
@@ -256,9 +259,8 @@ fn feasibility_map(
         let atlas = py
             .detach(|| polygrasp::verb::map::atlas(&scene, resolution, &|_| {}))
             .map_err(verb_error)?;
-        let figure = svg.then(|| {
-            polygrasp::region::svg::atlas_figure(&atlas, &name, &Default::default()).to_string()
-        });
+        let figure =
+            svg.then(|| polygrasp::region::svg::atlas_figure(&atlas, &name, &view).to_string());
         return Ok((to_json(&polygrasp::report::atlas_record(&atlas))?, figure));
     }
     let edges = match edges.as_deref() {

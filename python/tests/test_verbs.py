@@ -131,6 +131,17 @@ def test_map_regions_plan_equal_the_cli(cli):
     hexagon = os.path.join(GRASPS, "hexagon-three.json")
     _, want, _ = cli("map", hexagon, "--json", "--atlas", "--resolution", "8")
     close(polygrasp.feasibility_map(load(hexagon), atlas=True, resolution=8), want)
+    # The atlas figure's panels, as the CLI's --top and --min-fraction choose them; the result
+    # still lists every triple.
+    got, figure = polygrasp.feasibility_map(load(hexagon), atlas=True, resolution=8, top=3, svg=True)
+    close(got, want)
+    assert "3 of 20 edge triples shown: the 3 of largest fraction" in figure
+    _, figure = polygrasp.feasibility_map(load(hexagon), atlas=True, resolution=8, min_fraction=0.95, svg=True)
+    assert "fraction at least 95.00%" in figure
+    with pytest.raises(polygrasp.InputError, match="--min-fraction: must be a fraction from 0 to 1, got 1.5"):
+        polygrasp.feasibility_map(load(hexagon), atlas=True, min_fraction=1.5)
+    with pytest.raises(polygrasp.InputError, match="choose an atlas's panels: give --atlas"):
+        polygrasp.feasibility_map(load(hexagon), top=3)
     _, want, _ = cli("regions", hexagon, "--json", "--min-epsilon", "0.05", "--top", "3")
     close(polygrasp.regions(load(hexagon), min_epsilon=0.05, top=3), want)
     scene = load(hexagon)

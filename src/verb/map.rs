@@ -100,3 +100,36 @@ pub fn atlas(
     crate::region::map::atlas(&scene.polygon, center, models, grid.unwrap_or(64), progress)
         .map_err(VerbError::flag)
 }
+
+/// The panels an atlas figure shows, from `--min-fraction` and `--top` (see
+/// [`AtlasView`](crate::region::svg::AtlasView)), checked: a fraction from 0 to 1, at least one
+/// panel. Without `atlas`, either given is an error (they choose an atlas's panels).
+///
+/// ```
+/// use polygrasp::verb::map::atlas_view;
+/// assert_eq!(atlas_view(true, Some(0.5), Some(3)).unwrap().top, Some(3));
+/// assert!(atlas_view(true, Some(1.5), None).unwrap_err().message.contains("--min-fraction"));
+/// assert!(atlas_view(false, None, Some(3)).is_err());
+/// assert!(atlas_view(false, None, None).is_ok());
+/// ```
+pub fn atlas_view(
+    atlas: bool,
+    min_fraction: Option<f64>,
+    top: Option<usize>,
+) -> Result<crate::region::svg::AtlasView, VerbError> {
+    if !atlas && (min_fraction.is_some() || top.is_some()) {
+        return Err(VerbError::flag(
+            "--min-fraction and --top choose an atlas's panels: give --atlas",
+        ));
+    }
+    let min_fraction = min_fraction.unwrap_or(0.0);
+    if !(0.0..=1.0).contains(&min_fraction) {
+        return Err(VerbError::flag(format!(
+            "--min-fraction: must be a fraction from 0 to 1, got {min_fraction}"
+        )));
+    }
+    if top == Some(0) {
+        return Err(VerbError::flag("--top: must be at least 1, got 0"));
+    }
+    Ok(crate::region::svg::AtlasView { min_fraction, top })
+}
