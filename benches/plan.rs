@@ -20,14 +20,19 @@ fn fingers<const K: usize>(p: [(usize, f64); K], mu: f64) -> [Contact; K] {
     p.map(|(e, s)| Contact::frictional(e, s, mu))
 }
 
-fn bench(c: &mut Criterion) {
-    let hexagon: Vec<[f64; 2]> = (0..6)
+/// The regular `n`-gon inscribed in the unit circle, vertex 0 at (1, 0).
+fn regular(n: usize) -> Polygon {
+    let v: Vec<[f64; 2]> = (0..n)
         .map(|i| {
-            let t = i as f64 * std::f64::consts::PI / 3.0;
+            let t = i as f64 * std::f64::consts::TAU / n as f64;
             [t.cos(), t.sin()]
         })
         .collect();
-    let hexagon = Polygon::from_coords(&hexagon).unwrap();
+    Polygon::from_coords(&v).unwrap()
+}
+
+fn bench(c: &mut Criterion) {
+    let hexagon = regular(6);
     let square = Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
     let cases = [
         (
@@ -76,13 +81,7 @@ fn bench(c: &mut Criterion) {
         })
         .collect();
     let star = Polygon::from_coords(&star).unwrap();
-    let dodecagon: Vec<[f64; 2]> = (0..12)
-        .map(|i| {
-            let t = i as f64 * std::f64::consts::PI / 6.0;
-            [t.cos(), t.sin()]
-        })
-        .collect();
-    let dodecagon = Polygon::from_coords(&dodecagon).unwrap();
+    let dodecagon = regular(12);
     let gaits = [
         (
             "four_fingers_hexagon_each_to_the_next_edge",

@@ -602,15 +602,15 @@ fn figure_args(verb: &Verb) -> Option<&FigureArgs> {
         Verb::Map(a) => Some(&a.figure),
         Verb::Regions(a) => Some(&a.figure),
         Verb::Plan(a) => Some(&a.figure),
-        Verb::Sample(a) => Some(a.figure()),
-        Verb::Best(a) => Some(a.figure()),
+        Verb::Sample(a) => Some(&a.figure),
+        Verb::Best(a) => Some(&a.figure),
         Verb::Check(_) | Verb::Slide(_) | Verb::Forces(_) | Verb::Batch(_) => None,
     }
 }
 
 /// Writes a figure to `-o FILE` (SVG, PNG or PDF by the extension) or, without it, the SVG to
 /// stdout.
-fn write_svg(doc: &polygrasp::region::svg::Document, figure: &FigureArgs) -> Result<(), Fail> {
+fn write_figure(doc: &polygrasp::region::svg::Document, figure: &FigureArgs) -> Result<(), Fail> {
     use polygrasp::figure::{render, Format, DEFAULT_DPI};
     match &figure.output {
         Some(path) => {
@@ -645,7 +645,7 @@ fn run_draw(a: DrawArgs) -> Result<ExitCode, Fail> {
     let title = scene_title(&scene, &a.scene);
     let doc =
         polygrasp::verb::draw::grasp_figure(&scene.polygon, &scene.grasp, &title).map_err(fail)?;
-    write_svg(&doc, &a.figure)?;
+    write_figure(&doc, &a.figure)?;
     Ok(ExitCode::SUCCESS)
 }
 
@@ -737,7 +737,7 @@ fn run_map(a: MapArgs) -> Result<ExitCode, Fail> {
     .map_err(|e| in_file(&e, &file))?;
     if a.figure.output.is_some() {
         let title = scene_title(&scene, &a.scene);
-        write_svg(&polygrasp::region::svg::map_figure(&map, &title), &a.figure)?;
+        write_figure(&polygrasp::region::svg::map_figure(&map, &title), &a.figure)?;
     }
     emit_record(a.scene.json, &polygrasp::report::map_record(&map), |r| {
         r.to_text()
@@ -775,7 +775,7 @@ fn run_atlas(a: MapArgs) -> Result<ExitCode, Fail> {
     .map_err(|e| in_file(&e, &file))?;
     if a.figure.output.is_some() {
         let title = scene_title(&scene, &a.scene);
-        write_svg(
+        write_figure(
             &polygrasp::region::svg::atlas_figure(&atlas, &title, &view),
             &a.figure,
         )?;
@@ -818,7 +818,7 @@ fn run_regions(a: RegionsArgs) -> Result<ExitCode, Fail> {
     })
     .map_err(|e| in_file(&e, &file))?;
     if let (Some(_), Some(doc)) = (&a.figure.output, &figure) {
-        write_svg(doc, &a.figure)?;
+        write_figure(doc, &a.figure)?;
     }
     emit_record(a.scene.json, &record, |r| r.to_text())?;
     Ok(ExitCode::SUCCESS)
@@ -846,7 +846,7 @@ fn run_plan(a: PlanArgs) -> Result<ExitCode, Fail> {
     let (record, figure) =
         polygrasp::verb::plan::plan(&scene, &request).map_err(|e| in_file(&e, &file))?;
     if a.figure.output.is_some() {
-        write_svg(&figure, &a.figure)?;
+        write_figure(&figure, &a.figure)?;
     }
     emit_record(a.scene.json, &record, |r| r.to_text())?;
     Ok(if record.found {

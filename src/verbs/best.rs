@@ -1,7 +1,7 @@
 //! `polygrasp best`: the grasp of largest epsilon, with a certified upper bound.
 
 use super::{hand_words, load_object, problem, HandArgs, ObjectArgs};
-use crate::{emit, fail, write_svg, Fail, FigureArgs};
+use crate::{emit, fail, write_figure, Fail, FigureArgs};
 use clap::Args;
 use polygrasp::synthesis::best::{best, BestOptions, DEFAULT_GAP, DEFAULT_MAX_BOXES};
 use std::fmt::Write as _;
@@ -26,14 +26,7 @@ pub struct BestArgs {
     #[arg(long)]
     json: bool,
     #[command(flatten)]
-    figure: FigureArgs,
-}
-
-impl BestArgs {
-    /// Its figure flags, checked before the run.
-    pub(crate) fn figure(&self) -> &FigureArgs {
-        &self.figure
-    }
+    pub(crate) figure: FigureArgs,
 }
 
 /// Runs `best`: exit 0 when a grasp with closure was found, 1 when none was.
@@ -65,7 +58,7 @@ pub fn run(a: BestArgs) -> Result<ExitCode, Fail> {
         let title = format!("{name}: the best grasp of {}", hand_words(&problem));
         let doc =
             polygrasp::verb::draw::grasp_figure(problem.polygon(), &g, &title).map_err(fail)?;
-        write_svg(&doc, &a.figure)?;
+        write_figure(&doc, &a.figure)?;
     }
     if a.json {
         let doc = polygrasp::verb::synthesis::BestRecord {

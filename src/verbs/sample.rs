@@ -1,7 +1,7 @@
 //! `polygrasp sample`: feasible placements, exactly uniform.
 
 use super::{hand_words, load_object, problem, HandArgs, ObjectArgs};
-use crate::{fail, write_svg, Fail, FigureArgs};
+use crate::{fail, write_figure, Fail, FigureArgs};
 use clap::Args;
 use polygrasp::synthesis::sample::{sample_while, Sample, SampleOptions, Shortfall};
 use polygrasp::synthesis::sample::{FLOOR_ACCEPTANCE, FLOOR_TRIES};
@@ -37,14 +37,7 @@ pub struct SampleArgs {
     #[arg(long)]
     scenes: bool,
     #[command(flatten)]
-    figure: FigureArgs,
-}
-
-impl SampleArgs {
-    /// Its figure flags, checked before the run.
-    pub(crate) fn figure(&self) -> &FigureArgs {
-        &self.figure
-    }
+    pub(crate) figure: FigureArgs,
 }
 
 /// Runs `sample`: exit 0 with every placement asked for, 1 when the feasible set is empty, too
@@ -191,7 +184,7 @@ pub fn run(a: SampleArgs) -> Result<ExitCode, Fail> {
     drop(out);
     if a.figure.output.is_some() {
         let doc = polygrasp::verb::synthesis::samples_figure(&problem, &figure, &name, a.seed);
-        write_svg(&doc, &a.figure)?;
+        write_figure(&doc, &a.figure)?;
     }
     if let Some(why) = summary.shortfall {
         let tried = summary.tried;

@@ -100,16 +100,18 @@ pub fn map_figure(map: &FeasibilityMap, title: &str) -> Document {
         // Each row reaches half a unit into the one below (drawn before it): with crisp edges,
         // rounding would otherwise leave white seams between rows that tile exactly.
         let h = if r == 0 { h } else { h + 0.5 };
+        // One interval of the row as a band.
+        let band = |iv: &crate::Interval, fill: &str| {
+            Rectangle::new()
+                .set("x", left + iv.lo * size)
+                .set("y", y)
+                .set("width", iv.width() * size)
+                .set("height", h)
+                .set("fill", fill)
+                .set("shape-rendering", "crispEdges")
+        };
         for iv in &row.blocked {
-            bands = bands.add(
-                Rectangle::new()
-                    .set("x", left + iv.lo * size)
-                    .set("y", y)
-                    .set("width", iv.width() * size)
-                    .set("height", h)
-                    .set("fill", "#e8c3d8")
-                    .set("shape-rendering", "crispEdges"),
-            );
+            bands = bands.add(band(iv, "#e8c3d8"));
         }
         for (iv, eps) in row.set.intervals.iter().zip(&row.epsilon) {
             // One band per exact interval, shaded smoothly through its sampled epsilons (each
@@ -137,15 +139,7 @@ pub fn map_figure(map: &FeasibilityMap, title: &str) -> Document {
                     format!("url(#{id})")
                 }
             };
-            bands = bands.add(
-                Rectangle::new()
-                    .set("x", left + iv.lo * size)
-                    .set("y", y)
-                    .set("width", iv.width() * size)
-                    .set("height", h)
-                    .set("fill", fill)
-                    .set("shape-rendering", "crispEdges"),
-            );
+            bands = bands.add(band(iv, &fill));
         }
     }
     let mut axes = Group::new().add(
