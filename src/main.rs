@@ -348,6 +348,23 @@ fn fail(msg: impl std::fmt::Display) -> Fail {
     Fail(msg.to_string())
 }
 
+/// clap's message on one line: its first line, and for missing arguments the arguments (clap
+/// lists them on the lines after).
+fn clap_message(e: &clap::Error) -> String {
+    use clap::error::{ContextKind, ContextValue, ErrorKind};
+    if e.kind() == ErrorKind::MissingRequiredArgument {
+        if let Some(ContextValue::Strings(missing)) = e.get(ContextKind::InvalidArg) {
+            return format!(
+                "the following required arguments were not provided: {}",
+                missing.join(", ")
+            );
+        }
+    }
+    let text = e.render().to_string();
+    let first = text.lines().next().unwrap_or("invalid arguments");
+    first.strip_prefix("error: ").unwrap_or(first).to_string()
+}
+
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
@@ -361,10 +378,7 @@ fn main() -> ExitCode {
                 let _ = e.print();
                 return ExitCode::from(2);
             }
-            let text = e.render().to_string();
-            let first = text.lines().next().unwrap_or("invalid arguments");
-            let first = first.strip_prefix("error: ").unwrap_or(first);
-            eprintln!("polygrasp: {first} (see polygrasp --help)");
+            eprintln!("polygrasp: {} (see polygrasp --help)", clap_message(&e));
             return ExitCode::from(2);
         }
     };

@@ -2,6 +2,7 @@
 //! fields of DESIGN §5, never renamed) or as text.
 
 use crate::closure::{check, CheckOptions, CheckReport, ClosureError};
+use crate::geometry::Short;
 use crate::scene::Scene;
 use serde::Serialize;
 use std::fmt::Write as _;
@@ -297,21 +298,6 @@ impl ReachRecord {
     }
 }
 
-/// An edge parameter as text: as given (the shortest form that reads back exactly), in
-/// scientific notation when it is tiny (a subnormal `s` would otherwise print 330 digits).
-pub struct Param(pub f64);
-
-impl std::fmt::Display for Param {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let s = self.0;
-        if s != 0.0 && s.abs() < 1e-6 {
-            write!(f, "{s:e}")
-        } else {
-            write!(f, "{s}")
-        }
-    }
-}
-
 /// What can stop a check.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
@@ -455,7 +441,7 @@ impl CheckRecord {
                 "    {}  edge {}  s {}  point ({:.6}, {:.6})  normal ({:.6}, {:.6})  {model}",
                 c.finger,
                 c.edge,
-                Param(c.s),
+                Short(c.s),
                 c.point[0],
                 c.point[1],
                 c.normal[0],

@@ -2,7 +2,7 @@
 //! (the line the user sees, exit code included).
 
 mod util;
-use util::{polygrasp, scene_file};
+use util::{assert_bad_input, polygrasp, root, scene_file};
 
 /// A triangle 1e-13 high: simple, edges long enough, but no area.
 #[test]
@@ -85,4 +85,127 @@ fn the_plan_search_limit() {
         r.stdout.lines().last(),
         Some("no plan: the search stopped after 20001 grasps without reaching the goal")
     );
+}
+
+/// Contacts and fingers named wrongly on the command line, and a scene's own grasp with two
+/// fingers at one place.
+#[test]
+fn flags_and_the_start_of_a_plan() {
+    let f = scene_file(
+        "cat-same.json",
+        r#"{"vertices": [[0,0],[4,0],[0,3]], "mu": 0.5, "contacts": [{"edge": 0, "s": 0.5}, {"edge": 0, "s": 0.5}, {"edge": 1, "s": 0.5}]}"#,
+    );
+    assert_bad_input(
+        &polygrasp(&["plan", &f, "--to", "0:0.3,1:0.5,2:0.5"]),
+        "start: fingers 1 and 2 are at the same place (edge 0, s 0.5)",
+    );
+    assert_bad_input(
+        &polygrasp(&["check", &f, "--contact", "x:0.5"]),
+        "--contact x:0.5: EDGE must be a whole number >= 0, got 'x'",
+    );
+    assert_bad_input(
+        &polygrasp(&["slide", &f, "--finger", "6"]),
+        "--finger: must be from 1 to 5, got 6",
+    );
+    assert_bad_input(
+        &polygrasp(&["slide", &f]),
+        "the following required arguments were not provided: --finger <N> (see polygrasp --help)",
+    );
+    let negative = scene_file(
+        "cat-negative.json",
+        r#"{"vertices": [[0,0],[4,0],[0,3]], "mu": 0.5, "contacts": [{"edge": -1, "s": 0.5}]}"#,
+    );
+    assert_bad_input(
+        &polygrasp(&["check", &negative]),
+        "contacts[0].edge: invalid value: integer `-1`, expected usize at line 1 column 69",
+    );
+}
+
+/// A regular 1000-gon at mu 0.5 whose fingers 1 and 2 must each go 100 edges round: the search
+/// meets its budget of exact sweeps and says where it stopped (exit 1, the answer printed).
+#[test]
+fn the_plan_search_budget() {
+    let n = 1000;
+    let vertices: Vec<String> = (0..n)
+        .map(|i| {
+            let a = i as f64 * std::f64::consts::TAU / n as f64;
+            format!("[{}, {}]", a.cos(), a.sin())
+        })
+        .collect();
+    let f = scene_file(
+        "cat-1000-gon.json",
+        &format!(
+            r#"{{"vertices": [{}], "mu": 0.5, "contacts": [{{"edge": 0, "s": 0.5}}, {{"edge": 500, "s": 0.5}}, {{"edge": 250, "s": 0.5}}]}}"#,
+            vertices.join(",")
+        ),
+    );
+    let r = polygrasp(&["plan", &f, "--to", "100:0.5,600:0.5,250:0.5"]);
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert_eq!(
+        r.stdout.lines().last(),
+        Some("no plan: the search stopped at its budget (501283 exact sweeps, 70524 grasps kept, at most 500000 and 2000000) after expanding 137 grasps, without reaching the goal")
+    );
+}
+
+/// Every message the README's error catalogue shows is one some test produces and checks: each
+/// piece of a message between the catalogue's `...` and `FILE` placeholders is found in the
+/// sources of the tests.
+#[test]
+fn the_readme_catalogue_is_what_the_tests_check() {
+    let readme = std::fs::read_to_string(root("README.md")).unwrap();
+    let start = readme.find("### Error catalogue").expect("the catalogue");
+    let end = start + readme[start..].find("\n## ").expect("the next section");
+    let mut tests = String::new();
+    for dir in [
+        "tests",
+        "crates/closure/tests",
+        "crates/region/tests",
+        "crates/synthesis/tests",
+    ] {
+        for entry in std::fs::read_dir(root(dir)).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_some_and(|e| e == "rs") {
+                tests.push_str(&std::fs::read_to_string(path).unwrap().replace("\\\"", "\""));
+            }
+        }
+    }
+    let mut checked = 0;
+    for row in readme[start..end].lines().filter(|l| l.starts_with("| ")) {
+        let Some((_, cell)) = row.rsplit_once(" | ") else {
+            continue;
+        };
+        // The message cell's code spans: `...` (a span may hold backticks when written ``...``).
+        for message in code_spans(cell) {
+            for piece in message.split("...").flat_map(|p| p.split("FILE")) {
+                let piece = piece.trim_matches(|c: char| c == ' ' || c == ',' || c == ':');
+                if piece.len() < 12 {
+                    continue;
+                }
+                assert!(
+                    tests.contains(piece),
+                    "no test produces {piece:?} (README: {message:?})"
+                );
+                checked += 1;
+            }
+        }
+    }
+    assert!(
+        checked >= 95,
+        "only {checked} pieces of the catalogue were found to check"
+    );
+}
+
+/// The code spans of a Markdown table cell: `x` and ``x with `ticks` ``.
+fn code_spans(cell: &str) -> Vec<&str> {
+    let mut spans = Vec::new();
+    let mut rest = cell;
+    while let Some(open) = rest.find('`') {
+        let ticks = rest[open..].chars().take_while(|&c| c == '`').count();
+        let fence = &rest[open..open + ticks];
+        let body = &rest[open + ticks..];
+        let Some(close) = body.find(fence) else { break };
+        spans.push(body[..close].trim());
+        rest = &body[close + ticks..];
+    }
+    spans
 }

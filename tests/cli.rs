@@ -259,7 +259,7 @@ fn every_bad_input_is_one_line_and_exit_two() {
     }
     assert_bad_input(
         &polygrasp(&["check", "/nonexistent/scene.json"]),
-        "/nonexistent/scene.json: cannot read: No such file or directory",
+        "/nonexistent/scene.json: cannot read: No such file or directory (os error 2)",
     );
     assert_bad_input(
         &polygrasp(&["batch", "--threads", "0"]),
@@ -435,11 +435,11 @@ fn slide_refuses_bad_fingers_models_and_grasps() {
     );
     assert_bad_input(
         &polygrasp(&["slide", &g, "--finger", "x"]),
-        "invalid value 'x' for '--finger <N>'",
+        "invalid value 'x' for '--finger <N>': invalid digit found in string (see polygrasp --help)",
     );
     assert_bad_input(
         &polygrasp(&["slide", &g, "--finger", "1", "--model", "glue"]),
-        "--model: unknown model 'glue'",
+        "--model: unknown model 'glue' (frictional or frictionless)",
     );
     // Four fingers slide; six are more than a hand.
     let four = polygrasp(&[
@@ -474,7 +474,7 @@ fn slide_refuses_bad_fingers_models_and_grasps() {
             "--model",
             "frictional",
         ]),
-        "--model frictional: finger 2 has no mu",
+        "--model frictional: finger 2 has no mu: give --mu or the scene's mu",
     );
 }
 
@@ -627,7 +627,7 @@ fn draw_writes_svg_and_maps_refuse_bad_flags() {
     assert!(r.stdout.contains("\nE\n</text>") && r.stdout.contains("\nA\n</text>"));
     assert_bad_input(
         &polygrasp(&["draw", &g, "-o", "/nonexistent/dir/x.svg"]),
-        "-o /nonexistent/dir/x.svg: cannot write",
+        "-o /nonexistent/dir/x.svg: cannot write: No such file or directory (os error 2)",
     );
     assert_bad_input(
         &polygrasp(&["map", &g, "--resolution", "0"]),
@@ -639,15 +639,15 @@ fn draw_writes_svg_and_maps_refuse_bad_flags() {
     );
     assert_bad_input(
         &polygrasp(&["map", &g, "--edges", "0,9"]),
-        "--edges 0,9: edge 9 is out of range: the polygon has 3 edges",
+        "--edges 0,9: edge 9 is out of range: the polygon has 3 edges (0 to 2)",
     );
     assert_bad_input(
         &polygrasp(&["map", &g, "--edges", "zero"]),
-        "--edges zero: expected J,K",
+        "--edges zero: expected J,K, two edge numbers, e.g. 1,2",
     );
     assert_bad_input(
         &polygrasp(&["map", &g, "--atlas", "--edges", "0,1"]),
-        "--edges: an atlas covers every triple of edges",
+        "--edges: an atlas covers every triple of edges; leave --edges out",
     );
     // Two fingers map (both of them); one finger, or a finger that is not there, does not.
     let two = polygrasp(&[
@@ -676,7 +676,7 @@ fn draw_writes_svg_and_maps_refuse_bad_flags() {
     );
     assert_bad_input(
         &polygrasp(&["map", &square, "--atlas", "--fingers", "1,2"]),
-        "--fingers: an atlas maps fingers 1 and 2 of every triple of edges",
+        "--fingers: an atlas maps fingers 1 and 2 of every triple of edges; leave --fingers out",
     );
     assert_bad_input(
         &polygrasp(&[
@@ -693,7 +693,7 @@ fn draw_writes_svg_and_maps_refuse_bad_flags() {
     );
     assert_bad_input(
         &polygrasp(&["map", &asset("objects/unit-square.json"), "--atlas"]),
-        "--atlas: the scene has no three contacts to take models from and no mu",
+        "--atlas: the scene has no three contacts to take models from and no mu: give --mu",
     );
 }
 
@@ -763,7 +763,7 @@ fn the_paper_method_and_explain_speak_in_the_papers_terms() {
     // Four contacts are beyond the paper.
     assert_bad_input(
         &polygrasp(&["check", &asset("grasps/square-four-frictionless.json"), "--method", "paper"]),
-        "the paper's test (--method paper, --explain) covers two or three contacts, the grasp has 4",
+        "the paper's test (--method paper, --explain) covers two or three contacts, the grasp has 4: use --method hull",
     );
 }
 
@@ -817,7 +817,7 @@ fn forces_apply_the_wrench_or_say_which_wrench_is_impossible() {
             "--wrench",
             "1,2",
         ]),
-        "--wrench 1,2: expected FX,FY,MZ",
+        "--wrench 1,2: expected FX,FY,MZ, three numbers, e.g. 0,-1,0.2",
     );
     assert_bad_input(
         &polygrasp(&[
@@ -826,7 +826,7 @@ fn forces_apply_the_wrench_or_say_which_wrench_is_impossible() {
             "--wrench",
             "1,2,3",
         ]),
-        "forces covers grasps of two or three contacts, the scene has 4",
+        "contacts: forces covers grasps of two or three contacts, the scene has 4",
     );
 }
 
@@ -835,13 +835,13 @@ fn forces_apply_the_wrench_or_say_which_wrench_is_impossible() {
 fn the_rest_of_the_error_catalogue() {
     let tri = r#""vertices": [[0,0],[4,0],[0,3]]"#;
     for (name, text, needle) in [
-        ("type", format!("{{{tri}, \"contacts\": [{{\"edge\": \"a\", \"s\": 0.5}}]}}"), "contacts[0].edge: invalid type: string \"a\", expected usize"),
+        ("type", format!("{{{tri}, \"contacts\": [{{\"edge\": \"a\", \"s\": 0.5}}]}}"), "contacts[0].edge: invalid type: string \"a\", expected usize at line 1 column 59"),
         ("nomu", format!("{{{tri}, \"contacts\": [{{\"edge\": 0, \"s\": 0.5, \"model\": \"frictionless\", \"mu\": 0.3}}]}}"), "contacts[0].mu: a frictionless contact takes no mu"),
-        ("cmu", format!("{{{tri}, \"center\": [0, 1e999]}}"), "center[1]: number is not finite"),
+        ("cmu", format!("{{{tri}, \"center\": [0, 1e999]}}"), "center[1]: number is not finite (out of the range of f64) at line 1 column 53"),
         // Found by the check fuzzer: at mu = 4e97 rounding loses the normal part of n +- mu t.
-        ("bigmu", format!("{{{tri}, \"mu\": 44444444444444444444444444444444444444444444444444444444444444444444444444444444444444444444444440.4}}"), "mu: must be a finite number from 1e-6 to 1e6, got 444444444444444"),
+        ("bigmu", format!("{{{tri}, \"mu\": 44444444444444444444444444444444444444444444444444444444444444444444444444444444444444444444444440.4}}"), "mu: must be a finite number from 1e-6 to 1e6, got 4.444444444444444e97"),
         ("many", format!("{{{tri}, \"mu\": 1, \"contacts\": [{}]}}", vec!["{\"edge\": 0, \"s\": 0.5}"; 40].join(",")), "contacts: at most 32 contacts are supported, found 40"),
-        ("tinymu", format!("{{{tri}, \"contacts\": [{{\"edge\": 0, \"s\": 0.5, \"mu\": 1e-9}}]}}"), "contacts[0].mu: must be a finite number from 1e-6 to 1e6, got 0.000000001"),
+        ("tinymu", format!("{{{tri}, \"contacts\": [{{\"edge\": 0, \"s\": 0.5, \"mu\": 1e-9}}]}}"), "contacts[0].mu: must be a finite number from 1e-6 to 1e6, got 1e-9"),
     ] {
         let f = scene_file(&format!("cat-{name}.json"), &text);
         assert_bad_input(&polygrasp(&["check", &f]), needle);
@@ -858,7 +858,7 @@ fn the_rest_of_the_error_catalogue() {
         ),
         (
             vec!["check", &f, "--contact", "0:0.5", "--epsilon", "l2"],
-            "invalid value 'l2' for '--epsilon <EPSILON>'",
+            "invalid value 'l2' for '--epsilon <EPSILON>' (see polygrasp --help)",
         ),
         (
             vec![
@@ -871,9 +871,12 @@ fn the_rest_of_the_error_catalogue() {
                 "--wrench",
                 "1e999,0,0",
             ],
-            "--wrench 1e999,0,0: components must be finite",
+            "--wrench 1e999,0,0: components must be finite, at most 1e100 in magnitude",
         ),
-        (vec!["draw", &f], "the scene has no contacts"),
+        (
+            vec!["draw", &f],
+            "contacts: the scene has no contacts: give them in the file or with --contact",
+        ),
     ] {
         assert_bad_input(&polygrasp(&args), needle);
     }
@@ -953,11 +956,11 @@ fn regions_are_certified_and_drawn() {
             "--edges",
             "0,2,6",
         ]),
-        "--edges 0,2,6: edge 6 is out of range",
+        "--edges 0,2,6: edge 6 is out of range: the polygon has 6 edges (0 to 5)",
     );
     assert_bad_input(
         &polygrasp(&["regions", &asset("objects/unit-square.json")]),
-        "regions: the scene has no three contacts to take models from and no mu",
+        "regions: the scene has no three contacts to take models from and no mu: give --mu",
     );
 }
 
@@ -1034,19 +1037,19 @@ fn plan_exits_one_with_the_reason_and_two_on_bad_flags() {
         ),
         (
             vec!["--to", "0:0.5,2:x,4:0.5"],
-            "--to 0:0.5,2:x,4:0.5: expected E:S,E:S,E:S",
+            "--to 0:0.5,2:x,4:0.5: expected E:S,E:S,E:S, an edge and a parameter per finger, e.g. 0:0.5,2:0.5,4:0.5",
         ),
         (
             vec!["--to", "0:0.5,9:0.5,4:0.5"],
-            "--to 0:0.5,9:0.5,4:0.5: goal of finger 2: edge 9 is out of range",
+            "--to 0:0.5,9:0.5,4:0.5: goal of finger 2: edge 9 is out of range: the polygon has 6 edges (0 to 5)",
         ),
         (
             vec!["--to", "0:0.5,2:1,4:0.5"],
-            "--to 0:0.5,2:1,4:0.5: goal of finger 2: s = 1 is at a vertex",
+            "--to 0:0.5,2:1,4:0.5: goal of finger 2: s = 1 is at a vertex, where there is no normal; give s strictly inside (0, 1)",
         ),
         (
             vec!["--to", "0:0.5,2:0.5,4:0.5", "--wrench", "0,1"],
-            "--wrench 0,1: expected FX,FY,MZ",
+            "--wrench 0,1: expected FX,FY,MZ, three numbers, e.g. 0,-1,0.2",
         ),
         (
             vec!["--to", "0:0.5,2:0.5,0:0.5"],
@@ -1064,11 +1067,11 @@ fn plan_exits_one_with_the_reason_and_two_on_bad_flags() {
     let two = asset("grasps/rectangle-antipodal.json");
     assert_bad_input(
         &polygrasp(&["plan", &two, "--to", "0:0.5,2:0.5,4:0.5"]),
-        "--to 0:0.5,2:0.5,4:0.5: the goal has 3 places, the scene has 2 fingers",
+        "--to 0:0.5,2:0.5,4:0.5: the goal has 3 places, the scene has 2 fingers: give one place per finger",
     );
     assert_bad_input(
         &polygrasp(&["plan", &hex, "--to", "0:0.5,2:0.5;4:0.5"]),
-        "--to 0:0.5,2:0.5;4:0.5: expected E:S,E:S,E:S",
+        "--to 0:0.5,2:0.5;4:0.5: expected E:S,E:S,E:S, an edge and a parameter per finger, e.g. 0:0.5,2:0.5,4:0.5",
     );
 }
 

@@ -136,11 +136,11 @@ fn figure_flags_are_checked_before_any_work() {
     let g = asset("grasps/hexagon-antipodal.json");
     assert_bad_input(
         &polygrasp(&["draw", &g, "-o", "figure.gif"]),
-        "invalid value 'figure.gif' for '--output <FILE>': a figure is written as .svg, .png or .pdf",
+        "invalid value 'figure.gif' for '--output <FILE>': a figure is written as .svg, .png or .pdf, by the file's extension (see polygrasp --help)",
     );
     assert_bad_input(
         &polygrasp(&["plan", &g, "--to", "0:0.5,4:0.5,3:0.3", "-o", "plan"]),
-        "a figure is written as .svg, .png or .pdf",
+        "invalid value 'plan' for '--output <FILE>': a figure is written as .svg, .png or .pdf, by the file's extension (see polygrasp --help)",
     );
     assert_bad_input(
         &polygrasp(&["draw", &g, "--json"]),
@@ -154,10 +154,27 @@ fn figure_flags_are_checked_before_any_work() {
         &polygrasp(&["map", &g, "--dpi", "300"]),
         "--dpi: applies to a PNG figure (-o FILE.png)",
     );
-    for dpi in ["0", "-96", "5000", "NaN"] {
+    for (dpi, message) in [
+        (
+            "0",
+            "--dpi: must be a number of dots per inch from 10 to 2400, got 0",
+        ),
+        (
+            "-96",
+            "--dpi: must be a number of dots per inch from 10 to 2400, got -96",
+        ),
+        (
+            "5000",
+            "--dpi: must be a number of dots per inch from 10 to 2400, got 5000",
+        ),
+        (
+            "NaN",
+            "--dpi: must be a number of dots per inch from 10 to 2400, got NaN",
+        ),
+    ] {
         assert_bad_input(
             &polygrasp(&["draw", &g, "-o", &out("x.png"), "--dpi", dpi]),
-            "--dpi: must be a number of dots per inch from 10 to 2400",
+            message,
         );
     }
     // Too many pixels: refused with the size, and nothing written.
@@ -173,7 +190,7 @@ fn figure_flags_are_checked_before_any_work() {
             "--dpi",
             "2400",
         ]),
-        "pixels at 2400 dpi is over the limit of 67108864 pixels: lower --dpi",
+        &format!("-o {file}: a PNG of 26000 x 15633 pixels at 2400 dpi is over the limit of 67108864 pixels: lower --dpi"),
     );
     assert!(!std::path::Path::new(&file).exists());
 }

@@ -72,7 +72,7 @@ fn a_scene_is_one_object_and_nothing_after_it() {
     );
     assert_bad_input(
         &polygrasp(&["check", &f]),
-        "trailing characters after the scene: at line 1 column",
+        "trailing characters after the scene: at line 1 column 129",
     );
     let f = scene_file("hostile-array.json", r#"[[[0,0],[4,0],[0,3]], null, 0.5]"#);
     assert_bad_input(
@@ -87,7 +87,7 @@ fn a_scene_is_one_object_and_nothing_after_it() {
     );
     assert_bad_input(
         &polygrasp(&["check", &f]),
-        "vertices[0]: expected [x, y], two numbers, at line 1 column",
+        "vertices[0]: expected [x, y], two numbers, at line 1 column 20",
     );
     // In batch, a line holding two scenes is an error record, not the first scene.
     let r = polygrasp_stdin(&["batch"], format!("{doc} {doc}\n{doc}\n").as_bytes());
@@ -135,7 +135,7 @@ fn scales_work_from_1e_minus_100_to_1e100_and_beyond_are_refused() {
     let f = scene_file("hostile-tiny.json", &at(1e-162));
     assert_bad_input(
         &polygrasp(&["check", &f]),
-        "vertices: the polygon is 5e-162 across, below 1e-100",
+        "vertices: the polygon is 5e-162 across, below 1e-100: polygrasp works with polygons from 1e-100 to 1e100 across (scale the coordinates: every verdict is scale-free)",
     );
     let f = scene_file(
         "hostile-center.json",
@@ -143,7 +143,7 @@ fn scales_work_from_1e_minus_100_to_1e100_and_beyond_are_refused() {
     );
     assert_bad_input(
         &polygrasp(&["check", &f, "--contact", "0:0.5"]),
-        "center: coordinate 1e308 is beyond 1e100 in magnitude",
+        "center: coordinate 1e308 is beyond 1e100 in magnitude: polygrasp works with coordinates up to 1e100 and polygons from 1e-100 to 1e100 across",
     );
     let grasp = asset("grasps/triangle-midpoints.json");
     assert_bad_input(
@@ -157,8 +157,15 @@ fn scales_work_from_1e_minus_100_to_1e100_and_beyond_are_refused() {
 fn messages_name_the_flag_and_tiny_numbers_print_short() {
     let square = asset("grasps/square-four-frictionless.json");
     assert_bad_input(
-        &polygrasp(&["check", &square, "--contact", "0:0.1:frictionless", "--epsilon", "linf"]),
-        "square-four-frictionless.json: --epsilon linf: the L-inf epsilon supports at most 4 contacts, the grasp has 5",
+        &polygrasp(&[
+            "check",
+            &square,
+            "--contact",
+            "0:0.1:frictionless",
+            "--epsilon",
+            "linf",
+        ]),
+        "--epsilon linf: the L-inf epsilon supports at most 4 contacts, the grasp has 5",
     );
     let f = scene_file("hostile-subnormal.json", &format!("{{{TRI}, \"contacts\": [{{\"edge\": 0, \"s\": 5e-324}}, {{\"edge\": 1, \"s\": 0.5}}]}}"));
     let r = polygrasp(&["check", &f]);
@@ -237,7 +244,7 @@ fn work_too_large_is_refused_with_the_estimate() {
     );
     assert_bad_input(
         &polygrasp(&["map", &f, "--atlas"]),
-        "--atlas: 1331334000 edge triples of 64 x 64 cells",
+        "--atlas: 1331334000 edge triples of 64 x 64 cells are 5453144064000 exact sweeps, more than 20000000: lower --resolution, or map one triple with --edges",
     );
     assert_bad_input(&polygrasp(&["regions", &f]), "regions: the polygon's 2000 edges make 1331334000 edge triples, more than 200000: give one with --edges");
 }

@@ -235,7 +235,7 @@ fn every_bad_synthesis_flag_is_one_line_and_exit_two() {
         ),
         (
             vec!["sample", h, "-n", "5", "--mu", "0.5", "--models", "FXF"],
-            "--models FXF: unknown letter 'X' for finger 2: use F (frictional) or N (frictionless)",
+            "--models FXF: unknown letter 'X' for finger 2: use F (frictional) or N (frictionless), one letter per finger, e.g. FFN",
         ),
         (
             vec!["sample", h, "-n", "5", "--mu", "0.5", "--models", "FFFFFF"],
@@ -259,7 +259,7 @@ fn every_bad_synthesis_flag_is_one_line_and_exit_two() {
         ),
         (
             vec!["sample", h, "-n", "5", "--mu", "0.5", "--edges", "0,x,1"],
-            "--edges 0,x,1: expected one edge number per finger",
+            "--edges 0,x,1: expected one edge number per finger, e.g. 0,2,4",
         ),
         (
             vec!["sample", h, "-n", "5", "--mu", "0.5", "--min-epsilon", "-1"],
@@ -271,7 +271,7 @@ fn every_bad_synthesis_flag_is_one_line_and_exit_two() {
         ),
         (
             vec!["sample", h, "-n", "5", "--mu", "0.5", "--json", "--scenes"],
-            "cannot be used with",
+            "the argument '--json' cannot be used with '--scenes' (see polygrasp --help)",
         ),
         (
             vec!["sample", h, "-n", "5", "--mu", "-2"],
@@ -291,7 +291,7 @@ fn every_bad_synthesis_flag_is_one_line_and_exit_two() {
         ),
         (
             vec!["best", "/nonexistent.json", "--mu", "0.5"],
-            "/nonexistent.json: cannot read",
+            "/nonexistent.json: cannot read: No such file or directory (os error 2)",
         ),
         (
             vec![
@@ -304,7 +304,7 @@ fn every_bad_synthesis_flag_is_one_line_and_exit_two() {
                 "--finger-radius",
                 "-3",
             ],
-            "--finger-radius -3: must be a finite number >= 0",
+            "--finger-radius -3: must be a finite number >= 0, got -3",
         ),
     ] {
         assert_bad_input(&polygrasp(&args), needle);
@@ -358,7 +358,7 @@ fn map_and_plan_honour_disc_fingers() {
             "--finger-radius",
             "0.1",
         ]),
-        "--atlas: fingers with a size are not drawn in an atlas",
+        "--atlas: fingers with a size are not drawn in an atlas; map one triple with --edges",
     );
     let hex = asset("grasps/hexagon-antipodal.json");
     let points = polygrasp(&["plan", &hex, "--to", "0:0.5,4:0.5,3:0.3", "--json"]);
@@ -570,21 +570,23 @@ fn check_reports_the_task_scale() {
     let grasp = asset("grasps/triangle-midpoints.json");
     assert_bad_input(
         &polygrasp(&["check", &grasp, "--task", &empty]),
-        "wrenches: the task set has no wrench",
+        &format!("--task {empty}: wrenches: the task set has no wrench"),
     );
     let bad = scene_file("task-bad.json", r#"{"wrenches": [[0, 1e300, 0]]}"#);
     assert_bad_input(
         &polygrasp(&["check", &grasp, "--task", &bad]),
-        "wrenches[0]: components must be finite, at most 1e100 in magnitude",
+        &format!(
+            "--task {bad}: wrenches[0]: components must be finite, at most 1e100 in magnitude"
+        ),
     );
     let typo = scene_file("task-typo.json", r#"{"wrench": [[0, 1, 0]]}"#);
     assert_bad_input(
         &polygrasp(&["check", &grasp, "--task", &typo]),
-        "unknown field `wrench`",
+        &format!("--task {typo}: unknown field `wrench`, expected `wrenches` at line 1 column 9"),
     );
     assert_bad_input(
         &polygrasp(&["check", &grasp, "--task-wrench", "1,2"]),
-        "--task-wrench 1,2: expected FX,FY,MZ",
+        "--task-wrench 1,2: expected FX,FY,MZ, three numbers, e.g. 0,-1,0.2",
     );
 }
 

@@ -19,10 +19,13 @@ pub struct Run {
     pub stdout: String,
     /// Everything printed on stderr.
     pub stderr: String,
+    /// The arguments it was given (so that a message may be checked after the file it names).
+    pub args: Vec<String>,
 }
 
-fn finish(out: Output) -> Run {
+fn finish(args: &[&str], out: Output) -> Run {
     Run {
+        args: args.iter().map(|a| a.to_string()).collect(),
         code: out.status.code().unwrap_or(-1),
         stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
         stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
@@ -32,6 +35,7 @@ fn finish(out: Output) -> Run {
 /// Runs `polygrasp ARGS`.
 pub fn polygrasp(args: &[&str]) -> Run {
     finish(
+        args,
         Command::new(env!("CARGO_BIN_EXE_polygrasp"))
             .args(args)
             .output()
@@ -55,7 +59,7 @@ pub fn polygrasp_stdin(args: &[&str], input: &[u8]) -> Run {
     });
     let out = child.wait_with_output().unwrap();
     writer.join().unwrap();
-    finish(out)
+    finish(args, out)
 }
 
 /// Writes `text` to a fresh file in a temporary directory of this test run and returns its path.
@@ -67,19 +71,27 @@ pub fn scene_file(name: &str, text: &str) -> String {
     path.to_string_lossy().into_owned()
 }
 
-/// Asserts a run failed as bad input must: exit 2, one line on stderr that contains `needle`,
-/// nothing on stdout, and no panic.
-pub fn assert_bad_input(run: &Run, needle: &str) {
+/// Asserts a run failed as bad input must: exit 2, nothing on stdout, no panic, and on stderr
+/// exactly one line, `polygrasp: ` then `message` whole, or `polygrasp: FILE: ` then `message`
+/// when FILE is one of the run's arguments (the scene or figure file the message is about).
+pub fn assert_bad_input(run: &Run, message: &str) {
     assert_eq!(run.code, 2, "exit code; stderr: {}", run.stderr);
-    assert_eq!(run.stderr.lines().count(), 1, "one line: {:?}", run.stderr);
-    assert!(run.stderr.starts_with("polygrasp: "), "{:?}", run.stderr);
-    assert!(
-        run.stderr.contains(needle),
-        "{:?} lacks {needle:?}",
-        run.stderr
-    );
-    assert!(!run.stderr.contains("panicked"), "{}", run.stderr);
     assert!(run.stdout.is_empty(), "{}", run.stdout);
+    assert!(!run.stderr.contains("panicked"), "{}", run.stderr);
+    let line = run
+        .stderr
+        .strip_prefix("polygrasp: ")
+        .and_then(|rest| rest.strip_suffix('\n'))
+        .unwrap_or_else(|| panic!("not one polygrasp line: {:?}", run.stderr));
+    assert!(!line.contains('\n'), "one line: {:?}", run.stderr);
+    let after_file = run
+        .args
+        .iter()
+        .find_map(|a| line.strip_prefix(a.as_str())?.strip_prefix(": "));
+    assert!(
+        line == message || after_file == Some(message),
+        "the whole line {line:?} is not {message:?}"
+    );
 }
 
 /// The vertices of the regular `n`-gon inscribed in the unit circle as a JSON array, for scene

@@ -16,7 +16,8 @@ pub fn check_mu(mu: f64) -> Result<(), String> {
         Ok(())
     } else {
         Err(format!(
-            "must be a finite number from {MU_MIN:e} to {MU_MAX:e}, got {mu}"
+            "must be a finite number from {MU_MIN:e} to {MU_MAX:e}, got {}",
+            polygrasp_geometry::Short(mu)
         ))
     }
 }

@@ -71,6 +71,6 @@ fn describe_parameter(s: f64) -> String {
     } else if s == 0.0 || s == 1.0 {
         format!("s = {s} is at a vertex, where there is no normal; give s strictly inside (0, 1)")
     } else {
-        format!("s = {s} is outside (0, 1)")
+        format!("s = {} is outside (0, 1)", crate::Short(s))
     }
 }

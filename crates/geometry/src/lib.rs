@@ -29,6 +29,30 @@ pub type Point = na::Point2<f64>;
 /// A vector of the plane.
 pub type Vector = na::Vector2<f64>;
 
+/// A number as a message or a text report prints it: the shortest form that reads back exactly,
+/// in scientific notation when it is tiny or huge (a subnormal `s` or a `mu` of `4e97` would
+/// otherwise print a hundred digits or more).
+///
+/// ```
+/// use polygrasp_geometry::Short;
+/// assert_eq!(Short(0.25).to_string(), "0.25");
+/// assert_eq!(Short(5e-324).to_string(), "5e-324");
+/// assert_eq!(Short(4.4e97).to_string(), "4.4e97");
+/// assert_eq!(Short(-2.0).to_string(), "-2");
+/// ```
+pub struct Short(pub f64);
+
+impl std::fmt::Display for Short {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let x = self.0;
+        if x.is_finite() && x != 0.0 && !(1e-6..1e16).contains(&x.abs()) {
+            write!(f, "{x:e}")
+        } else {
+            write!(f, "{x}")
+        }
+    }
+}
+
 /// The planar cross product `a x b = a_x b_y - a_y b_x` (the paper's `⊗`, eq. 3.c).
 #[inline]
 pub fn cross(a: &Vector, b: &Vector) -> f64 {
