@@ -202,8 +202,6 @@ pub struct CheckRecord {
     pub center: [f64; 2],
     /// The characteristic length torques are divided by.
     pub rho: f64,
-    /// Whether the vertices were clockwise and were reversed (edges are numbered after it).
-    pub reversed: bool,
     /// The contacts, finger 1 first.
     pub contacts: Vec<ContactRecord>,
     /// The paper's analysis, with `--explain`.
@@ -343,6 +341,15 @@ pub fn check_scene(
         report.verdict = v;
     }
     let g = &scene.grasp;
+    // Points and vectors in the file's frame (a clockwise file is computed on as its mirror).
+    let given = |p: crate::geometry::Point| {
+        let q = scene.polygon.given_point(p);
+        [q.x, q.y]
+    };
+    let given_vector = |v: crate::geometry::Vector| {
+        let w = scene.polygon.given_vector(v);
+        [w.x, w.y]
+    };
     let contacts = g
         .contacts()
         .iter()
@@ -351,8 +358,8 @@ pub fn check_scene(
             finger: i + 1,
             edge: c.edge,
             s: c.s,
-            point: [c.point.x, c.point.y],
-            normal: [c.normal.x, c.normal.y],
+            point: given(c.point),
+            normal: given_vector(c.normal),
             model: c.model.name(),
             mu: c.model.mu(),
         })
@@ -365,14 +372,10 @@ pub fn check_scene(
         epsilon: report.epsilon,
         epsilon_metric: report.metric.name(),
         configuration: report.configuration.map(|c| c.name()),
-        focus: report
-            .configuration
-            .and_then(|c| c.focus())
-            .map(|p| [p.x, p.y]),
+        focus: report.configuration.and_then(|c| c.focus()).map(given),
         method: method.name(),
-        center: [g.center().x, g.center().y],
+        center: given(g.center()),
         rho: g.rho(),
-        reversed: scene.polygon.was_reversed(),
         contacts,
         explain: if explain {
             paper.as_ref().map(explain_record)
@@ -424,12 +427,6 @@ impl CheckRecord {
             "  moments about  ({:.6}, {:.6}), torques over rho = {:.6}",
             self.center[0], self.center[1], self.rho
         );
-        if self.reversed {
-            let _ = writeln!(
-                out,
-                "  note           vertices were clockwise and were reversed; edges are numbered counter-clockwise"
-            );
-        }
         let _ = writeln!(out, "  contacts");
         for c in &self.contacts {
             let model = match c.mu {
@@ -601,10 +598,11 @@ pub struct TermRecord {
 pub fn slide_record(scene: &Scene, r: &polygrasp_region::SlideIntervals) -> SlideRecord {
     use polygrasp_region::segments::{compare, Comparison};
     let edge = &scene.polygon.edges()[r.edge];
-    let pt = |s: f64| {
-        let p = edge.point_at(s);
-        [p.x, p.y]
+    let given = |p: crate::geometry::Point| {
+        let q = scene.polygon.given_point(p);
+        [q.x, q.y]
     };
+    let pt = |s: f64| given(edge.point_at(s));
     let details = r
         .intervals
         .iter()
@@ -642,7 +640,7 @@ pub fn slide_record(scene: &Scene, r: &polygrasp_region::SlideIntervals) -> Slid
             .map(|n| PointRecord {
                 name: n.name,
                 s: n.s,
-                point: [n.point.x, n.point.y],
+                point: given(n.point),
             })
             .collect(),
         region: p

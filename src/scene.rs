@@ -9,9 +9,10 @@
 //!
 //! `center`, `mu`, `contacts`, `name`, `id` and a contact's `model`/`mu` are optional: `model`
 //! defaults to frictional, a contact's `mu` to the default (`--mu`, else the scene's `mu`). Unknown
-//! fields are refused, to catch typos. Edges are numbered in counter-clockwise order: a clockwise
-//! vertex list is reversed first (vertex `i` becomes vertex `n - 1 - i`). Every error names the
-//! field it is about (`contacts[1].s: ...`).
+//! fields are refused, to catch typos. Edges keep the file's numbering whichever way the vertices
+//! turn (edge `i` from vertex `i` to `i + 1`, `s` from vertex `i`): a clockwise polygon is computed
+//! on as its mirror image and every point, normal and wrench reported back in the file's frame.
+//! Every error names the field it is about (`contacts[1].s: ...`).
 
 use crate::closure::model::check_mu;
 use crate::closure::{ClosureError, Contact, ContactModel, Grasp};
@@ -180,7 +181,7 @@ thread_local! {
         const { std::cell::RefCell::new(Vec::new()) };
 }
 
-/// [`Polygon::from_coords`], remembering the last [`POLYGON_CACHE`] polygons validated on this
+/// [`Polygon::numbered_as_given`], remembering the last [`POLYGON_CACHE`] polygons validated on this
 /// thread: a batch of grasps on a few parts validates each part once, not once per line (the
 /// validation, an `O(n log n)` sweep with exact predicates and the centroid, was a tenth of a
 /// batch line's time). Coordinates are compared bit for bit, so a hit is the very same input;
@@ -202,7 +203,7 @@ fn validated_polygon(coords: &[[f64; 2]]) -> Result<Polygon, GeometryError> {
     if let Some(p) = hit {
         return Ok(p);
     }
-    let polygon = Polygon::from_coords(coords)?;
+    let polygon = Polygon::numbered_as_given(coords)?;
     POLYGONS.with_borrow_mut(|cache| {
         cache.truncate(POLYGON_CACHE - 1);
         cache.insert(0, (coords.to_vec(), polygon.clone()));
@@ -217,7 +218,9 @@ pub struct Scene {
     pub name: Option<String>,
     /// The batch line's `id`, echoed back as it was written (the JSON text of the value).
     pub id: Option<Box<RawValue>>,
-    /// The polygon, counter-clockwise.
+    /// The polygon as computed on: counter-clockwise with the file's numbering kept, so a
+    /// clockwise file's polygon is its mirror image ([`Polygon::numbered_as_given`]; reports and
+    /// figures map points, vectors and wrenches back with [`Polygon::given_point`] and its kin).
     pub polygon: Polygon,
     /// The contacts with their models resolved, in order (file first, then `--contact`).
     pub contacts: Vec<Contact>,
@@ -376,7 +379,9 @@ impl Scene {
                     format!("coordinate {value:e} is beyond 1e100 in magnitude: {RANGE}"),
                 ));
             }
-            Some([x, y]) if x.is_finite() && y.is_finite() => Some(Point::new(x, y)),
+            Some([x, y]) if x.is_finite() && y.is_finite() => {
+                Some(polygon.given_point(Point::new(x, y)))
+            }
             Some(_) => {
                 return Err(SceneError::new(
                     "center",
@@ -534,8 +539,8 @@ mod tests {
         assert_eq!(b.vertices()[1].x, 4.000000000000001);
         let c = parse("[[-0.0,0],[4,0],[0,3]]").unwrap().polygon;
         assert!(c.vertices()[0].x.is_sign_negative());
-        // Clockwise: reversed, and reported so, even after the counter-clockwise one.
-        assert!(parse("[[0,0],[0,3],[4,0]]").unwrap().polygon.was_reversed());
+        // Clockwise: mirrored, and known so, even after the counter-clockwise one.
+        assert!(parse("[[0,0],[0,3],[4,0]]").unwrap().polygon.is_mirror());
         assert!(parse("[[0,0],[4,0],[8,0]]").is_err());
         for i in 0..40 {
             let v = format!("[[0,0],[{},0],[0,3]]", 1 + i);

@@ -110,16 +110,28 @@ fn linf_epsilon_is_at_least_l1() {
 }
 
 #[test]
-fn a_clockwise_polygon_is_reported_reversed() {
+fn a_clockwise_polygon_keeps_the_files_edges() {
+    // Edge 0 runs up from (0, 0) to (0, 1), edge 2 down from (1, 1) to (1, 0), as listed.
     let f = scene_file(
         "cw.json",
-        r#"{"vertices": [[0,0],[0,1],[1,1],[1,0]], "mu": 0.5, "contacts": [{"edge": 0, "s": 0.5}, {"edge": 2, "s": 0.5}]}"#,
+        r#"{"vertices": [[0,0],[0,1],[1,1],[1,0]], "mu": 0.5, "contacts": [{"edge": 0, "s": 0.25}, {"edge": 2, "s": 0.75}]}"#,
     );
     let r = polygrasp(&["check", &f]);
     assert_eq!(r.code, 0);
-    assert!(r
-        .stdout
-        .contains("vertices were clockwise and were reversed"));
+    assert!(
+        r.stdout
+            .contains("1  edge 0  s 0.25  point (0.000000, 0.250000)  normal (1.000000, 0.000000)"),
+        "{}",
+        r.stdout
+    );
+    assert!(
+        r.stdout.contains(
+            "2  edge 2  s 0.75  point (1.000000, 0.250000)  normal (-1.000000, 0.000000)"
+        ),
+        "{}",
+        r.stdout
+    );
+    assert!(!r.stdout.contains("note"));
 }
 
 #[test]

@@ -37,12 +37,10 @@ def _scene(scene: Union[Mapping[str, Any], str]) -> Dict[str, Any]:
     return json.loads(scene) if isinstance(scene, str) else dict(scene)
 
 
-def _ccw(vertices: Sequence[Sequence[float]]) -> np.ndarray:
-    """The vertices counter-clockwise, as the scene's edge numbering reads them."""
-    v = np.asarray(vertices, dtype=float)
-    x, y = v[:, 0], v[:, 1]
-    area = np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y)
-    return v if area > 0 else v[::-1]
+def _given(vertices: Sequence[Sequence[float]]) -> np.ndarray:
+    """The vertices as given: edge ``i`` runs from vertex ``i`` to ``i + 1`` whichever way they
+    turn, as polygrasp numbers them."""
+    return np.asarray(vertices, dtype=float)
 
 
 def _point(v: np.ndarray, edge: int, s: float) -> np.ndarray:
@@ -54,7 +52,7 @@ def polygon(ax, vertices: Sequence[Sequence[float]], **style):
     """The object: filled, outlined, equal axes."""
     from matplotlib.patches import Polygon as Patch
 
-    v = _ccw(vertices)
+    v = _given(vertices)
     ax.add_patch(Patch(v, closed=True, facecolor=style.pop("facecolor", COLOURS["object"]),
                        edgecolor=style.pop("edgecolor", COLOURS["outline"]), linewidth=style.pop("linewidth", 1.2), **style))
     ax.set_aspect("equal")
@@ -70,7 +68,7 @@ def grasp(ax, scene: Union[Mapping[str, Any], str], result: Optional[Mapping[str
 
     sc = _scene(scene)
     result = polygrasp.check(sc) if result is None else result
-    v = _ccw(sc["vertices"])
+    v = _given(sc["vertices"])
     polygon(ax, v)
     size = scale or 0.15 * float(np.ptp(v, axis=0).max())
     colour = COLOURS.get(result["status"], "#000000")
@@ -92,7 +90,7 @@ def grasp(ax, scene: Union[Mapping[str, Any], str], result: Optional[Mapping[str
 def slide(ax, scene: Union[Mapping[str, Any], str], result: Mapping[str, Any], **style):
     """Where the finger of ``result`` (``polygrasp.slide``'s) may slide: its intervals drawn
     along its edge."""
-    v = _ccw(_scene(scene)["vertices"])
+    v = _given(_scene(scene)["vertices"])
     colour = style.pop("color", COLOURS["slide"])
     for lo, hi in result["intervals"]:
         seg = np.array([_point(v, result["edge"], lo), _point(v, result["edge"], hi)])
@@ -125,7 +123,7 @@ def feasibility_map(ax, result: Mapping[str, Any], *, resolution: int = 400):
 def samples(ax, scene: Union[Mapping[str, Any], str], result: Mapping[str, Any], *, cmap: str = "viridis", size: float = 4):
     """Placements (``polygrasp.sample``'s result): every contact point, coloured by its
     placement's epsilon; returns the scatter for a colour bar."""
-    v = _ccw(_scene(scene)["vertices"])
+    v = _given(_scene(scene)["vertices"])
     polygon(ax, v)
     pts, eps = [], []
     for sm in result["samples"]:

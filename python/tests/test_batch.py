@@ -181,3 +181,26 @@ def test_the_gil_is_released():
     assert during > 0.05, during
     # Counted at least a quarter of the pace it keeps beside a sleeping thread.
     assert counted > 0.25 * rate * during, (counted, rate, during)
+
+
+def test_a_reversed_vertex_list_keeps_its_own_numbering():
+    """The L-shape listed clockwise: edge j of the original is edge n-2-j (mod n) of the reversed
+    list, at 1 - s. The same physical grasps give the same verdicts, epsilons and points, through
+    check and check_batch alike."""
+    n = len(L_SHAPE)
+    reversed_shape = L_SHAPE[::-1]
+    e, s, f, m = random_grasps(200, 3, 6, 3)
+    e2, s2 = (2 * n - 2 - e) % n, 1.0 - s
+    a = polygrasp.check_batch(L_SHAPE, e, s, f, m, critical_mu=True)
+    b = polygrasp.check_batch(reversed_shape, e2, s2, f, m, critical_mu=True)
+    assert (a["status"] == b["status"]).all()
+    assert np.allclose(a["epsilon"], b["epsilon"], rtol=1e-9, atol=1e-12)
+    assert np.allclose(a["critical_mu"], b["critical_mu"], rtol=1e-9, atol=1e-12, equal_nan=True)
+    assert (a["status"] == 1).sum() > 20
+    for i in range(20):
+        one = polygrasp.check(scene_of(L_SHAPE, e[i], s[i], f[i], m[i]))
+        two = polygrasp.check(scene_of(reversed_shape, e2[i], s2[i], f[i], m[i]))
+        for c1, c2 in zip(one["contacts"], two["contacts"]):
+            assert c2["edge"] == (2 * n - 2 - c1["edge"]) % n
+            assert np.allclose(c1["point"], c2["point"], atol=1e-12)
+            assert np.allclose(c1["normal"], c2["normal"], atol=1e-12)

@@ -86,7 +86,11 @@ pub fn check(scene: &Scene, request: &CheckRequest) -> Result<(CheckRecord, Verd
             EpsilonMetric::L1 => ForceBound::L1,
             EpsilonMetric::LInf => ForceBound::LInf,
         };
-        let t = task_scale(&scene.grasp, task, bound)
+        let task: Vec<[f64; 3]> = task
+            .iter()
+            .map(|&w| scene.polygon.given_wrench(w))
+            .collect();
+        let t = task_scale(&scene.grasp, &task, bound)
             .map_err(|e| VerbError::flag(format!("{name}: {e}")))?;
         record.task_scale = Some(t.scale);
         record.task_limiting = Some(t.limiting + 1);

@@ -34,5 +34,18 @@ pub fn forces(
             scene.contacts.len()
         )));
     }
-    Ok(contact_forces(&scene.grasp, wrench).map(|r| forces_record(wrench, &r)))
+    // In the frame computed on (a clockwise file's mirror) and back.
+    let mirror = |w| scene.polygon.given_wrench(w);
+    Ok(contact_forces(&scene.grasp, mirror(wrench))
+        .map(|mut r| {
+            r.wrench = mirror(r.wrench);
+            forces_record(wrench, &r)
+        })
+        .map_err(|e| match e {
+            ForcesError::NoClosure { fx, fy, mz } => {
+                let [fx, fy, mz] = mirror([fx, fy, mz]);
+                ForcesError::NoClosure { fx, fy, mz }
+            }
+            e => e,
+        }))
 }

@@ -107,10 +107,9 @@ fn plan_of<const K: usize>(
         center: Some(scene.grasp.center()),
         start: std::array::from_fn(|f| c[f]),
         goal,
-        demand: request.wrench.map(|w| crate::closure::Demand {
-            fx: w[0],
-            fy: w[1],
-            mz: w[2],
+        demand: request.wrench.map(|w| {
+            let [fx, fy, mz] = scene.polygon.given_wrench(w);
+            crate::closure::Demand { fx, fy, mz }
         }),
         max_moves: request.max_moves,
         reach: reach.as_ref(),
@@ -129,7 +128,10 @@ fn plan_of<const K: usize>(
         &found,
         &goal,
         &title,
-        problem.demand.as_ref(),
+        request
+            .wrench
+            .map(|[fx, fy, mz]| crate::closure::Demand { fx, fy, mz })
+            .as_ref(),
     );
     Ok((plan_record(&found, &goal, request.wrench), figure))
 }

@@ -111,7 +111,8 @@ fn text(
                 found.epsilon, found.upper_bound
             );
             for (i, c) in contacts.iter().enumerate() {
-                let p = problem.polygon().edges()[c.edge].point_at(c.s);
+                let polygon = problem.polygon();
+                let p = polygon.given_point(polygon.edges()[c.edge].point_at(c.s));
                 let _ = writeln!(
                     out,
                     "  {}  edge {}  s {:.9}  point ({:.6}, {:.6})  {}",

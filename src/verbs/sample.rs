@@ -112,10 +112,12 @@ pub fn run(a: SampleArgs) -> Result<ExitCode, Fail> {
     });
     let mut figure: Vec<(Vec<polygrasp::geometry::Point>, f64)> = Vec::new();
     let mut index = 0usize;
-    let vertices: Vec<[f64; 2]> = problem
-        .polygon()
+    // The file's vertices, in its order and frame (a clockwise file is computed on mirrored).
+    let polygon = problem.polygon();
+    let vertices: Vec<[f64; 2]> = polygon
         .vertices()
         .iter()
+        .map(|&p| polygon.given_point(p))
         .map(|p| [p.x, p.y])
         .collect();
     let summary = sample_while(&problem, &options, |s: &Sample| {
@@ -129,7 +131,9 @@ pub fn run(a: SampleArgs) -> Result<ExitCode, Fail> {
                 index,
                 &name,
                 &vertices,
-                problem.center_given().then(|| problem.center()),
+                problem
+                    .center_given()
+                    .then(|| polygon.given_point(problem.center())),
                 s,
             )
         } else {
@@ -210,7 +214,7 @@ pub fn run(a: SampleArgs) -> Result<ExitCode, Fail> {
     Ok(ExitCode::SUCCESS)
 }
 
-/// One placement as a complete scene line: the object (counter-clockwise, so the edge numbers
+/// One placement as a complete scene line: the object as the file gave it (so the edge numbers
 /// are the ones printed), the center when the file gave one, the contacts, and the sample's
 /// number as `id`.
 fn scene_line(

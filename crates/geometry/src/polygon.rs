@@ -20,6 +20,7 @@ pub struct Polygon {
     area: f64,
     centroid: Point,
     reversed: bool,
+    mirror: bool,
     convex: bool,
 }
 
@@ -99,8 +100,81 @@ impl Polygon {
             area: signed.abs(),
             centroid,
             reversed,
+            mirror: false,
             convex,
         })
+    }
+
+    /// Builds a polygon that keeps the given numbering: edge `i` runs from the given vertex `i`
+    /// to vertex `i + 1`, and `s` runs the same way, whichever way the vertices turn. A
+    /// counter-clockwise list is taken as [`Polygon::new`] takes it; a clockwise one is
+    /// mirrored (`x -> -x`), which turns it counter-clockwise without renumbering anything, and
+    /// [`is_mirror`](Polygon::is_mirror) says so. Every closure verdict, epsilon, slide interval
+    /// and plan is the same in the mirror (a reflection maps wrenches linearly and keeps their
+    /// norms); points, vectors and wrenches go back to the given frame with
+    /// [`given_point`](Polygon::given_point), [`given_vector`](Polygon::given_vector) and
+    /// [`given_wrench`](Polygon::given_wrench), which are their own inverses.
+    ///
+    /// ```
+    /// use polygrasp_geometry::{Point, Polygon};
+    /// // Clockwise: edge 0 runs from (0, 0) up to (0, 1), as given.
+    /// let square = Polygon::numbered_as_given(&[[0.0, 0.0], [0.0, 1.0], [1.0, 1.0], [1.0, 0.0]])?;
+    /// assert!(square.is_mirror() && !square.was_reversed());
+    /// let p = square.contact_point(0, 0.25)?;
+    /// assert_eq!(square.given_point(p), Point::new(0.0, 0.25));
+    /// // The inward normal of edge 0 points to +x in the given frame.
+    /// assert_eq!(square.given_vector(square.edges()[0].normal).x, 1.0);
+    /// # Ok::<(), polygrasp_geometry::GeometryError>(())
+    /// ```
+    pub fn numbered_as_given(coords: &[[f64; 2]]) -> Result<Polygon, GeometryError> {
+        let polygon = Polygon::from_coords(coords)?;
+        if !polygon.reversed {
+            return Ok(polygon);
+        }
+        let mut mirror = Polygon::new(
+            coords
+                .iter()
+                .map(|c| Point::new(0.0 - c[0], c[1]))
+                .collect(),
+        )?;
+        debug_assert!(!mirror.reversed);
+        mirror.mirror = true;
+        Ok(mirror)
+    }
+
+    /// Whether this polygon is the mirror image (`x -> -x`) of the vertices it was given
+    /// ([`Polygon::numbered_as_given`] on a clockwise list).
+    pub fn is_mirror(&self) -> bool {
+        self.mirror
+    }
+
+    /// A point of this polygon's frame in the frame its vertices were given in (and back).
+    pub fn given_point(&self, p: Point) -> Point {
+        if self.mirror {
+            Point::new(0.0 - p.x, p.y)
+        } else {
+            p
+        }
+    }
+
+    /// A vector of this polygon's frame in the frame its vertices were given in (and back).
+    pub fn given_vector(&self, v: crate::Vector) -> crate::Vector {
+        if self.mirror {
+            crate::Vector::new(0.0 - v.x, v.y)
+        } else {
+            v
+        }
+    }
+
+    /// A wrench `(f_x, f_y, m_z)` of this polygon's frame in the frame its vertices were given
+    /// in (and back): a mirror negates `f_x` and the moment. (Negation as `0 - x` here and above,
+    /// so that a zero stays `0`, never `-0`.)
+    pub fn given_wrench(&self, w: [f64; 3]) -> [f64; 3] {
+        if self.mirror {
+            [0.0 - w[0], w[1], 0.0 - w[2]]
+        } else {
+            w
+        }
     }
 
     /// Builds a polygon from coordinate pairs; see [`Polygon::new`].

@@ -25,6 +25,11 @@ pub struct Canvas {
     width: f64,
     top: f64,
     bottom: f64,
+    /// Twice the `x` of the vertical line world points are mirrored in before drawing, for a
+    /// polygon computed on as its mirror image ([`Polygon::is_mirror`]).
+    mirror_axis: Option<f64>,
+    /// The world shift of the panel being drawn (a storyboard's), which the mirror leaves alone.
+    panel: Vector,
     items: Vec<Box<dyn svg::Node>>,
 }
 
@@ -44,8 +49,33 @@ impl Canvas {
             width,
             top,
             bottom,
+            mirror_axis: None,
+            panel: Vector::zeros(),
             items: Vec::new(),
         }
+    }
+
+    /// Draws in the frame `polygon`'s vertices were given in: when it is the mirror image of
+    /// a clockwise list ([`Polygon::is_mirror`]), every world point is mirrored back across the
+    /// middle of the canvas's box, so the figure shows the object as given (text is placed at
+    /// the mirrored points, never mirrored itself).
+    pub fn in_given_frame(self, polygon: &Polygon) -> Canvas {
+        let width = (self.width - 2.0 * self.x0) / self.scale;
+        self.in_given_frame_panels(polygon, width)
+    }
+
+    /// [`in_given_frame`](Canvas::in_given_frame) for a canvas of panels `width` world units
+    /// wide (a storyboard's), each mirrored across its own middle (see [`Canvas::set_panel`]).
+    pub fn in_given_frame_panels(mut self, polygon: &Polygon, width: f64) -> Canvas {
+        if polygon.is_mirror() {
+            self.mirror_axis = Some(2.0 * self.lo.x + width);
+        }
+        self
+    }
+
+    /// The world shift of the panel drawn next: points are mirrored (if at all) before it.
+    pub fn set_panel(&mut self, shift: Vector) {
+        self.panel = shift;
     }
 
     /// Pixels per world unit.
@@ -55,6 +85,10 @@ impl Canvas {
 
     /// A world point in pixels.
     pub fn px(&self, p: &Point) -> (f64, f64) {
+        let p = match self.mirror_axis {
+            Some(axis) => Point::new(axis - (p.x - self.panel.x) + self.panel.x, p.y),
+            None => *p,
+        };
         (
             self.x0 + (p.x - self.lo.x) * self.scale,
             self.top + self.plot_h - (p.y - self.lo.y) * self.scale,

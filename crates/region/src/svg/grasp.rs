@@ -31,7 +31,7 @@ pub fn grasp_figure(
         }
     }
     let margin = Vector::new(0.16, 0.16) * (hi - lo).norm();
-    let mut c = Canvas::new(lo - margin, hi + margin, 720.0, 56.0, 110.0);
+    let mut c = Canvas::new(lo - margin, hi + margin, 720.0, 56.0, 110.0).in_given_frame(polygon);
     let px = 1.0 / c.scale();
 
     c.polygon(v, "#f3f3f1", "#333", 1.6);

@@ -17,7 +17,7 @@ pub fn regions_figure<const K: usize>(
         .iter()
         .fold((v[0], v[0]), |(lo, hi), p| (lo.inf(p), hi.sup(p)));
     let margin = Vector::new(0.12, 0.12) * (hi - lo).norm();
-    let mut c = Canvas::new(lo - margin, hi + margin, 720.0, 56.0, 90.0);
+    let mut c = Canvas::new(lo - margin, hi + margin, 720.0, 56.0, 90.0).in_given_frame(polygon);
     let px = 1.0 / c.scale();
     c.polygon(v, "#f3f3f1", "#333", 1.6);
     let taken: Vec<(usize, f64)> = region

@@ -45,7 +45,7 @@ pub fn samples_figure(
         .iter()
         .fold((v[0], v[0]), |(lo, hi), p| (lo.inf(p), hi.sup(p)));
     let margin = Vector::new(0.08, 0.08) * (hi - lo).norm();
-    let mut c = Canvas::new(lo - margin, hi + margin, 720.0, 56.0, 70.0);
+    let mut c = Canvas::new(lo - margin, hi + margin, 720.0, 56.0, 70.0).in_given_frame(polygon);
     let px = 1.0 / c.scale();
     c.polygon(v, "#f3f3f1", "#333", 1.6);
     c.edge_labels(polygon, &[]);
