@@ -1,7 +1,8 @@
 //! `polygrasp best`: the grasp of largest epsilon, with a certified upper bound.
 
-use super::{hand_words, load_object, problem, HandArgs, ObjectArgs};
-use crate::{emit, fail, write_figure, Fail, FigureArgs};
+use super::fail::{fail, Fail};
+use super::object::{hand_words, load_object, problem, HandArgs, ObjectArgs};
+use super::output::{emit, write_figure, FigureArgs};
 use clap::Args;
 use polygrasp::synthesis::best::{best, BestOptions, DEFAULT_GAP, DEFAULT_MAX_BOXES};
 use std::fmt::Write as _;

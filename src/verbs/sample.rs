@@ -1,7 +1,8 @@
 //! `polygrasp sample`: feasible placements, exactly uniform.
 
-use super::{hand_words, load_object, problem, HandArgs, ObjectArgs};
-use crate::{fail, write_figure, Fail, FigureArgs};
+use super::fail::{fail, Fail};
+use super::object::{hand_words, load_object, problem, HandArgs, ObjectArgs};
+use super::output::{write_figure, FigureArgs};
 use clap::Args;
 use polygrasp::synthesis::sample::{sample_while, Sample, SampleOptions, Shortfall};
 use polygrasp::synthesis::sample::{FLOOR_ACCEPTANCE, FLOOR_TRIES};

@@ -1,0 +1,116 @@
+//! What the verbs print and write: the JSON document or the text on stdout, figures to `-o`,
+//! progress bars on a terminal.
+
+use super::fail::{fail, Fail};
+use clap::Args;
+use std::io::{self, IsTerminal, Write};
+use std::path::PathBuf;
+
+/// Prints to stdout; a closed pipe is not an error worth a message.
+pub fn emit(text: &str) -> Result<(), Fail> {
+    let mut out = io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+        Err(e) if e.kind() != io::ErrorKind::BrokenPipe => Err(fail(format!("stdout: {e}"))),
+        _ => Ok(()),
+    }
+}
+
+/// Prints a record as pretty JSON or as its text.
+pub fn emit_record<T: serde::Serialize>(
+    json: bool,
+    record: &T,
+    text: impl FnOnce(&T) -> String,
+) -> Result<(), Fail> {
+    if json {
+        let mut out = serde_json::to_string_pretty(record).map_err(fail)?;
+        out.push('\n');
+        emit(&out)
+    } else {
+        emit(&text(record))
+    }
+}
+
+/// Where a verb that draws writes its figure, and at what resolution.
+#[derive(Args)]
+pub struct FigureArgs {
+    /// Write the figure to FILE: SVG, PNG or PDF, by its extension (draw without it: SVG on
+    /// stdout). Text is set in the shipped DejaVu Sans; the same input gives the same bytes.
+    #[arg(short = 'o', long = "output", value_name = "FILE", value_parser = figure_path)]
+    pub output: Option<PathBuf>,
+    /// The resolution of a PNG, in dots per inch (the SVG's unit is 1/96 inch) [default: 150].
+    #[arg(long, value_name = "DPI", allow_negative_numbers = true)]
+    pub dpi: Option<f32>,
+}
+
+impl FigureArgs {
+    /// `--dpi` only with a PNG, and in range: checked before any work.
+    pub fn check(&self) -> Result<(), Fail> {
+        use polygrasp::figure::{check_dpi, Format};
+        let Some(dpi) = self.dpi else {
+            return Ok(());
+        };
+        check_dpi(dpi).map_err(|e| fail(format!("--dpi: {e}")))?;
+        match self.output.as_deref().map(Format::of_path) {
+            Some(Ok(Format::Png)) => Ok(()),
+            _ => Err(fail("--dpi: applies to a PNG figure (-o FILE.png)")),
+        }
+    }
+}
+
+/// `-o`'s value: a path whose extension names a figure format.
+pub fn figure_path(text: &str) -> Result<PathBuf, String> {
+    let path = PathBuf::from(text);
+    polygrasp::figure::Format::of_path(&path)?;
+    Ok(path)
+}
+
+/// Writes a figure to `-o FILE` (SVG, PNG or PDF by the extension) or, without it, the SVG to
+/// stdout.
+pub fn write_figure(
+    doc: &polygrasp::region::svg::Document,
+    figure: &FigureArgs,
+) -> Result<(), Fail> {
+    use polygrasp::figure::{render, Format, DEFAULT_DPI};
+    match &figure.output {
+        Some(path) => {
+            let format =
+                Format::of_path(path).map_err(|e| fail(format!("-o {}: {e}", path.display())))?;
+            let bytes = render(&doc.to_string(), format, figure.dpi.unwrap_or(DEFAULT_DPI))
+                .map_err(|e| fail(format!("-o {}: {e}", path.display())))?;
+            std::fs::write(path, bytes)
+                .map_err(|e| fail(format!("-o {}: cannot write: {e}", path.display())))?;
+            // A note, on stderr: standard output carries only the document (JSON or text).
+            eprintln!("polygrasp: wrote {}", path.display());
+            Ok(())
+        }
+        None => emit(&format!("{doc}\n")),
+    }
+}
+
+/// Runs `work` with a progress callback that drives a bar of `len` steps on stderr when stderr is
+/// a terminal (and does nothing otherwise), then clears the bar.
+pub fn with_progress<T>(
+    len: u64,
+    what: &str,
+    work: impl FnOnce(&(dyn Fn(usize) + Sync)) -> T,
+) -> T {
+    let bar = io::stderr().is_terminal().then(|| {
+        let bar = indicatif::ProgressBar::new(len);
+        bar.set_style(
+            indicatif::ProgressStyle::with_template(&format!(
+                "{{bar:40}} {{pos}}/{{len}} {what} {{elapsed}}"
+            ))
+            .expect("a valid template"),
+        );
+        bar
+    });
+    let out = work(&|n| {
+        if let Some(b) = &bar {
+            b.set_position(n as u64)
+        }
+    });
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    out
+}
