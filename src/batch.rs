@@ -106,6 +106,8 @@ impl Chunk {
 
 #[derive(Serialize)]
 struct ErrorRecord<'a> {
+    /// As on a good line: present when the input line had one (and could be read so far).
+    #[serde(skip_serializing_if = "Option::is_none")]
     id: Option<Box<serde_json::value::RawValue>>,
     line: u64,
     error: &'a str,
@@ -365,10 +367,10 @@ mod tests {
         );
         assert_eq!(
             out[1],
-            r#"{"id":null,"line":2,"error":"empty line: expected a scene"}"#
+            r#"{"line":2,"error":"empty line: expected a scene"}"#
         );
         assert!(out[2].starts_with(r#"{"id":"x","line":3,"error":"vertices: invalid type"#));
-        assert!(out[3].starts_with(r#"{"id":null,"line":4,"error":"malformed JSON"#));
+        assert!(out[3].starts_with(r#"{"line":4,"error":"malformed JSON"#));
         assert!(out[4].starts_with(r#"{"id":7,"status":"closure""#));
     }
 

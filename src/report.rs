@@ -950,61 +950,125 @@ impl AtlasRecord {
     }
 }
 
-/// The result of `forces`.
+/// The result of `forces`: the forces found, or why there are none.
 #[derive(Debug, Clone, Serialize)]
-pub struct ForcesRecord {
+#[serde(untagged)]
+pub enum ForcesRecord {
+    /// Forces that apply the wrench.
+    Found(ForcesFound),
+    /// No forces apply it (no closure) or they would be unbounded (the boundary).
+    None(ForcesNone),
+}
+
+/// Contact forces that apply the wrench asked for.
+#[derive(Debug, Clone, Serialize)]
+pub struct ForcesFound {
+    /// `true`.
+    pub found: bool,
     /// The wrench asked for, `(F_x, F_y, M_z)` about the center.
     pub asked: [f64; 3],
-    /// `a_i`, the normal components, finger 1 first.
-    pub normal: Vec<f64>,
-    /// `d_i`, the tangential components (0 at frictionless fingers).
-    pub tangential: Vec<f64>,
+    /// `a_i`, the normal forces, finger 1 first.
+    pub normal_forces: Vec<f64>,
+    /// `d_i`, the tangential forces, along the edge toward increasing `s` (0 at frictionless
+    /// fingers).
+    pub tangential_forces: Vec<f64>,
     /// The `k` chosen (eq. 4).
     pub k: f64,
     /// The Lemma's bound on `k`: any larger `k` works.
     pub k_min: f64,
     /// The wrench the forces apply.
-    pub wrench: [f64; 3],
+    pub applied: [f64; 3],
     /// The particular solution `(a_pi, d_pi)`.
     pub particular: ForcesPair,
-    /// The internal force `(a_hi, d_hi)`.
-    pub homogeneous: ForcesPair,
+    /// The internal force `(a_hi, d_hi)` (the homogeneous solution of eq. 4).
+    pub internal: ForcesPair,
     /// The forces with the smallest largest normal force (cones closed), for comparison.
     pub min_squeeze: ForcesPair,
 }
 
-/// Normal and tangential components.
+/// Why no contact forces apply the wrench.
+#[derive(Debug, Clone, Serialize)]
+pub struct ForcesNone {
+    /// `false`.
+    pub found: bool,
+    /// The wrench asked for.
+    pub asked: [f64; 3],
+    /// `no-closure` or `boundary`, as `check` says.
+    pub status: &'static str,
+    /// The reason, in words.
+    pub reason: String,
+    /// Without closure: a wrench that no contact forces can apply, nor any positive multiple
+    /// of it (`null` at the boundary).
+    pub unreachable: Option<[f64; 3]>,
+}
+
+/// Normal and tangential forces.
 #[derive(Debug, Clone, Serialize)]
 pub struct ForcesPair {
-    /// Normal components.
-    pub normal: Vec<f64>,
-    /// Tangential components.
-    pub tangential: Vec<f64>,
+    /// Normal forces.
+    pub normal_forces: Vec<f64>,
+    /// Tangential forces.
+    pub tangential_forces: Vec<f64>,
 }
 
 fn pair(f: &polygrasp_closure::forces::ContactForces) -> ForcesPair {
     ForcesPair {
-        normal: f.normal.clone(),
-        tangential: f.tangential.clone(),
+        normal_forces: f.normal.clone(),
+        tangential_forces: f.tangential.clone(),
     }
 }
 
-/// Makes the record of a forces query.
-pub fn forces_record(asked: [f64; 3], r: &polygrasp_closure::forces::ForcesReport) -> ForcesRecord {
-    ForcesRecord {
-        asked,
-        normal: r.forces.normal.clone(),
-        tangential: r.forces.tangential.clone(),
-        k: r.k,
-        k_min: r.k_min,
-        wrench: r.wrench,
-        particular: pair(&r.particular),
-        homogeneous: pair(&r.homogeneous),
-        min_squeeze: pair(&r.min_squeeze),
+/// Makes the record of a forces query: the forces, or why there are none.
+pub fn forces_record(
+    asked: [f64; 3],
+    r: &Result<polygrasp_closure::forces::ForcesReport, polygrasp_closure::forces::ForcesError>,
+) -> ForcesRecord {
+    use polygrasp_closure::forces::ForcesError;
+    match r {
+        Ok(r) => ForcesRecord::Found(ForcesFound {
+            found: true,
+            asked,
+            normal_forces: r.forces.normal.clone(),
+            tangential_forces: r.forces.tangential.clone(),
+            k: r.k,
+            k_min: r.k_min,
+            applied: r.wrench,
+            particular: pair(&r.particular),
+            internal: pair(&r.homogeneous),
+            min_squeeze: pair(&r.min_squeeze),
+        }),
+        Err(e) => ForcesRecord::None(ForcesNone {
+            found: false,
+            asked,
+            status: match e {
+                ForcesError::Boundary => "boundary",
+                _ => "no-closure",
+            },
+            reason: e.to_string(),
+            unreachable: match e {
+                ForcesError::NoClosure { fx, fy, mz } => Some([*fx, *fy, *mz]),
+                _ => None,
+            },
+        }),
     }
 }
 
 impl ForcesRecord {
+    /// Whether forces were found.
+    pub fn found(&self) -> bool {
+        matches!(self, ForcesRecord::Found(_))
+    }
+
+    /// As text.
+    pub fn to_text(&self) -> String {
+        match self {
+            ForcesRecord::Found(f) => f.to_text(),
+            ForcesRecord::None(n) => format!("no forces: {}\n", n.reason),
+        }
+    }
+}
+
+impl ForcesFound {
     /// As text.
     pub fn to_text(&self) -> String {
         let mut out = String::new();
@@ -1016,9 +1080,9 @@ impl ForcesRecord {
         let _ = writeln!(out, "  k = {:.6} (any k > {:.6} works)", self.k, self.k_min);
         let row = |label: &str, p: &ForcesPair| {
             let cells: Vec<String> = p
-                .normal
+                .normal_forces
                 .iter()
-                .zip(&p.tangential)
+                .zip(&p.tangential_forces)
                 .enumerate()
                 .map(|(i, (a, d))| format!("{}: a {a:.6} d {d:.6}", i + 1))
                 .collect();
@@ -1027,14 +1091,14 @@ impl ForcesRecord {
         out.push_str(&row(
             "forces",
             &ForcesPair {
-                normal: self.normal.clone(),
-                tangential: self.tangential.clone(),
+                normal_forces: self.normal_forces.clone(),
+                tangential_forces: self.tangential_forces.clone(),
             },
         ));
         out.push_str(&row("particular", &self.particular));
-        out.push_str(&row("internal", &self.homogeneous));
+        out.push_str(&row("internal", &self.internal));
         out.push_str(&row("min squeeze", &self.min_squeeze));
-        let [wx, wy, wm] = self.wrench;
+        let [wx, wy, wm] = self.applied;
         let _ = writeln!(out, "  applied wrench ({wx:.9}, {wy:.9}, {wm:.9})");
         out
     }

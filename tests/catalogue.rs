@@ -56,10 +56,16 @@ fn forces_at_the_boundary_of_closure() {
         .stdout
         .starts_with("grasp: boundary"));
     let r = polygrasp(&["forces", &f, "--wrench", "0,1,0"]);
-    assert_eq!(r.code, 1);
+    assert_eq!((r.code, r.stderr.as_str()), (1, ""));
     assert_eq!(
-        r.stderr,
-        "polygrasp: the grasp is at the boundary of closure: contact forces would be unbounded\n"
+        r.stdout,
+        "no forces: the grasp is at the boundary of closure: contact forces would be unbounded\n"
+    );
+    let r = polygrasp(&["forces", &f, "--wrench", "0,1,0", "--json"]);
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(
+        (r.code, &v["status"], &v["unreachable"]),
+        (1, &"boundary".into(), &serde_json::Value::Null)
     );
 }
 
@@ -208,4 +214,80 @@ fn code_spans(cell: &str) -> Vec<&str> {
         rest = &body[close + ticks..];
     }
     spans
+}
+
+/// One rule for every verb: 0 when the answer is yes, 1 when it is a valid no, and in both
+/// cases the verb's JSON document (a single object) on stdout and nothing on stderr but notes.
+/// The frictional triangle's midpoint grasp holds; the all-frictionless one never can.
+#[test]
+fn every_verb_answers_by_one_exit_rule_with_its_document() {
+    let yes = root("assets/grasps/triangle-midpoints.json");
+    let no = root("assets/grasps/triangle-midpoints-frictionless.json");
+    let (yes, no) = (yes.to_str().unwrap(), no.to_str().unwrap());
+    let runs: [(&str, &[&str], &str, &[&str]); 8] = [
+        ("check", &[], "status", &[]),
+        ("slide", &["--finger", "2"], "intervals", &[]),
+        ("forces", &["--wrench", "0,1,0"], "found", &[]),
+        ("map", &["--resolution", "8"], "rows", &[]),
+        ("map", &["--atlas", "--resolution", "4"], "panels", &[]),
+        ("regions", &[], "regions", &[]),
+        (
+            "best",
+            &["--models", "FNN"],
+            "upper_bound",
+            &["--models", "NNN"],
+        ),
+        (
+            "sample",
+            &["--models", "FNN", "-n", "2"],
+            "samples",
+            &["--models", "NNN", "-n", "2"],
+        ),
+    ];
+    for (verb, flags, key, no_flags) in runs {
+        for (file, flags, code) in [
+            (yes, flags, 0),
+            (no, if no_flags.is_empty() { flags } else { no_flags }, 1),
+        ] {
+            let mut args = vec![verb, file];
+            args.extend(flags);
+            args.push("--json");
+            let r = polygrasp(&args);
+            assert_eq!(r.code, code, "{args:?}: {}", r.stderr);
+            let v: serde_json::Value = serde_json::from_str(&r.stdout)
+                .unwrap_or_else(|e| panic!("{args:?}: not one JSON document ({e}): {}", r.stdout));
+            assert!(v.get(key).is_some(), "{args:?}: no {key} in {v}");
+            assert!(
+                r.stderr.lines().all(|l| l.starts_with("polygrasp: note: ")
+                    || l.starts_with("polygrasp: no feasible placement")),
+                "{args:?}: {}",
+                r.stderr
+            );
+        }
+    }
+    // plan: found, and not (the goal has no closure; with --wrench, the goal cannot apply it).
+    let hexagon = root("assets/grasps/hexagon-antipodal.json");
+    let hexagon = hexagon.to_str().unwrap();
+    for (flags, code, reason) in [
+        (vec!["--to", "0:0.5,4:0.5,3:0.3"], 0, None),
+        (
+            vec!["--to", "0:0.1,1:0.1,2:0.1"],
+            1,
+            Some("the goal grasp has no closure: no plan can end there"),
+        ),
+        (
+            vec!["--to", "0:0.1,1:0.1,2:0.1", "--wrench", "0,1,0"],
+            1,
+            Some("the goal grasp cannot apply the wrench: no plan can end there"),
+        ),
+    ] {
+        let mut args = vec!["plan", hexagon];
+        args.extend(flags);
+        args.push("--json");
+        let r = polygrasp(&args);
+        assert_eq!(r.code, code, "{args:?}: {}", r.stdout);
+        let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+        assert_eq!(v["found"], serde_json::Value::Bool(code == 0));
+        assert_eq!(v["reason"].as_str(), reason, "{args:?}");
+    }
 }

@@ -601,7 +601,8 @@ fn the_atlas_covers_every_edge_triple() {
         r#"{"vertices": [[0,0],[1,0],[1,1],[0,1]], "contacts": [{"edge":0,"s":0.5,"model":"frictionless"},{"edge":1,"s":0.5,"model":"frictionless"},{"edge":2,"s":0.5,"model":"frictionless"}]}"#,
     );
     let r = polygrasp(&["map", &f, "--atlas", "--resolution", "8", "--json"]);
-    assert_eq!(r.code, 0, "{}", r.stderr);
+    // Nowhere any closure: a valid answer that is no.
+    assert_eq!(r.code, 1, "{}", r.stderr);
     let v: Value = serde_json::from_str(&r.stdout).unwrap();
     let panels = v["panels"].as_array().unwrap();
     assert_eq!(panels.len(), 4);
@@ -792,13 +793,14 @@ fn forces_apply_the_wrench_or_say_which_wrench_is_impossible() {
     let v: Value = serde_json::from_str(&r.stdout).unwrap();
     for (k, want) in [0.0, -1.0, 0.05].iter().enumerate() {
         assert!(
-            (v["wrench"][k].as_f64().unwrap() - want).abs() < 1e-12,
+            (v["applied"][k].as_f64().unwrap() - want).abs() < 1e-12,
             "{}",
-            v["wrench"]
+            v["applied"]
         );
     }
     // Finger 1 alone has friction: its tangential force makes the moment, 0.05 / (sqrt3 / 6).
-    assert!((v["tangential"][0].as_f64().unwrap() - 0.3 / 3f64.sqrt()).abs() < 1e-12);
+    assert_eq!(v["found"], Value::Bool(true));
+    assert!((v["tangential_forces"][0].as_f64().unwrap() - 0.3 / 3f64.sqrt()).abs() < 1e-12);
     assert!(v["k"].as_f64().unwrap() > v["k_min"].as_f64().unwrap());
     let top = |x: &Value| {
         x.as_array()
@@ -807,21 +809,21 @@ fn forces_apply_the_wrench_or_say_which_wrench_is_impossible() {
             .map(|a| a.as_f64().unwrap())
             .fold(0.0, f64::max)
     };
-    assert!(top(&v["min_squeeze"]["normal"]) <= top(&v["normal"]));
-    let r = polygrasp(&[
-        "forces",
-        &asset("grasps/triangle-midpoints-frictionless.json"),
-        "--wrench",
-        "0,0,1",
-    ]);
+    assert!(top(&v["min_squeeze"]["normal_forces"]) <= top(&v["normal_forces"]));
+    // No closure: a valid answer that is no (exit 1), the reason on stdout, and in JSON the
+    // same reason with the wrench named.
+    let frictionless = asset("grasps/triangle-midpoints-frictionless.json");
+    let r = polygrasp(&["forces", &frictionless, "--wrench", "0,0,1"]);
+    assert_eq!((r.code, r.stderr.as_str()), (1, ""));
+    let reason = "the grasp has no closure: no contact forces can apply the wrench (-0.000000, 0.000000, 0.577350) or any positive multiple of it";
+    assert_eq!(r.stdout, format!("no forces: {reason}\n"));
+    let r = polygrasp(&["forces", &frictionless, "--wrench", "0,0,1", "--json"]);
     assert_eq!(r.code, 1);
-    assert!(
-        r.stderr.starts_with(
-            "polygrasp: the grasp has no closure: no contact forces can apply the wrench ("
-        ),
-        "{}",
-        r.stderr
-    );
+    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(v["found"], Value::Bool(false));
+    assert_eq!(v["status"], "no-closure");
+    assert_eq!(v["reason"], reason);
+    assert!((v["unreachable"][2].as_f64().unwrap() - 1.0 / 3f64.sqrt()).abs() < 1e-12);
     assert_bad_input(
         &polygrasp(&[
             "forces",

@@ -180,8 +180,8 @@ fn forces_are_the_same_forces() {
     let flags = ["--wrench", "0.3,-1,0.2"];
     let (a, b) = t.json("forces", &flags, &flags);
     close_all(&a["asked"], &b["asked"], "asked");
-    close_all(&a["wrench"], &b["wrench"], "wrench");
-    close_all(&a["normal"], &b["normal"], "normal");
+    close_all(&a["applied"], &b["applied"], "applied");
+    close_all(&a["normal_forces"], &b["normal_forces"], "normal forces");
     // Tangential components run along increasing s, which the reversed file runs the other way.
     let minus = |v: &Value| {
         json!(v
@@ -191,7 +191,11 @@ fn forces_are_the_same_forces() {
             .map(|x| -num(x))
             .collect::<Vec<_>>())
     };
-    close_all(&minus(&a["tangential"]), &b["tangential"], "tangential");
+    close_all(
+        &minus(&a["tangential_forces"]),
+        &b["tangential_forces"],
+        "tangential",
+    );
     // Without closure, the wrench named as impossible is the same wrench.
     let no = Twins::of(
         "assets/grasps/triangle-midpoints-frictionless.json",
@@ -200,7 +204,8 @@ fn forces_are_the_same_forces() {
     let run = |file: &str| polygrasp(&["forces", file, "--wrench", "0.3,-1,0.2"]);
     let (ra, rb) = (run(&no.forward), run(&no.reversed));
     assert_eq!(ra.code, 1);
-    assert_eq!(ra.stderr, rb.stderr);
+    assert!(ra.stdout.starts_with("no forces: the grasp has no closure"));
+    assert_eq!(ra.stdout, rb.stdout);
 }
 
 #[test]

@@ -21,11 +21,10 @@ from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple
 import numpy as np
 
 from . import _native
-from ._native import InputError, NoForces, __version__
+from ._native import InputError, __version__
 
 __all__ = [
     "InputError",
-    "NoForces",
     "__version__",
     "best",
     "check",
@@ -94,8 +93,9 @@ def slide(
 
 def forces(scene: Scene, wrench: Sequence[float], *, mu: Optional[float] = None) -> Dict[str, Any]:
     """Contact forces that apply ``wrench`` ``(fx, fy, mz)`` (moment about the center), by the
-    paper's Lemma and with the least squeeze: ``polygrasp forces --json``. Raises
-    :class:`NoForces` when the models allow none."""
+    paper's Lemma and with the least squeeze: ``polygrasp forces --json``. When the models allow
+    none, ``found`` is false and ``reason`` says why (no closure, with a wrench no forces can
+    apply in ``unreachable``, or the boundary)."""
     return json.loads(_native.forces(scene, _wrench("wrench", wrench), mu=mu))
 
 

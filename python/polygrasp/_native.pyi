@@ -7,7 +7,6 @@ import numpy.typing as npt
 __version__: str
 
 class InputError(ValueError): ...
-class NoForces(Exception): ...
 
 def check(scene: Any, *, mu: Optional[float] = ..., method: str = ..., epsilon: str = ..., explain: bool = ...,
           critical_mu: bool = ..., tolerance: bool = ..., tolerance_epsilon: Optional[float] = ...,

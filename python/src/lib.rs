@@ -20,12 +20,6 @@ pyo3::create_exception!(
     PyValueError,
     "Bad input: a scene, an option or an array that cannot be used. The message is the command line's, one line naming the field, flag or cell at fault."
 );
-pyo3::create_exception!(
-    polygrasp,
-    NoForces,
-    PyException,
-    "No contact forces the models allow apply the wrench asked for (the command line's exit 1)."
-);
 
 /// The most nested a scene given as Python values may be (a scene is three levels deep).
 const MAX_DEPTH: usize = 32;
@@ -201,15 +195,13 @@ fn slide(
     to_json(&polygrasp::verb::slide::slide(&scene, finger, model).map_err(verb_error)?)
 }
 
-/// `forces`: the JSON of `polygrasp forces --json`; `NoForces` when no forces apply the wrench.
+/// `forces`: the JSON of `polygrasp forces --json`, with `found: false` and the reason when no
+/// forces apply the wrench.
 #[pyfunction]
 #[pyo3(signature = (scene, wrench, *, mu=None))]
 fn forces(scene: &Bound<'_, PyAny>, wrench: [f64; 3], mu: Option<f64>) -> PyResult<String> {
     let scene = load(scene, mu)?;
-    match polygrasp::verb::forces::forces(&scene, wrench).map_err(verb_error)? {
-        Ok(record) => to_json(&record),
-        Err(e) => Err(NoForces::new_err(e.to_string())),
-    }
+    to_json(&polygrasp::verb::forces::forces(&scene, wrench).map_err(verb_error)?)
 }
 
 /// `draw`: the SVG of `polygrasp draw`.
@@ -690,7 +682,6 @@ fn json_number(x: f64) -> String {
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("InputError", m.py().get_type::<InputError>())?;
-    m.add("NoForces", m.py().get_type::<NoForces>())?;
     m.add_function(wrap_pyfunction!(check, m)?)?;
     m.add_function(wrap_pyfunction!(slide, m)?)?;
     m.add_function(wrap_pyfunction!(forces, m)?)?;

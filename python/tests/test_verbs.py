@@ -86,13 +86,11 @@ def test_forces_equals_the_cli(cli):
     path = os.path.join(GRASPS, "hexagon-three.json")
     _, want, _ = cli("forces", path, "--json", "--wrench", "0,-1,0.1")
     close(polygrasp.forces(load(path), (0, -1, 0.1)), want)
-    # No forces: the CLI exits 1 with a message, Python raises NoForces with it.
+    # No forces: the CLI exits 1 with its document, and Python returns the same one.
     frictionless = os.path.join(GRASPS, "triangle-midpoints-frictionless.json")
-    code, _, err = cli("forces", frictionless, "--wrench", "0,0,1", json_out=False)
-    if code == 1:
-        with pytest.raises(polygrasp.NoForces) as e:
-            polygrasp.forces(load(frictionless), [0, 0, 1])
-        assert err == f"polygrasp: {e.value}"
+    code, none, _ = cli("forces", frictionless, "--json", "--wrench", "0,0,1")
+    assert code == 1 and none["found"] is False and none["status"] == "no-closure"
+    close(polygrasp.forces(load(frictionless), [0, 0, 1]), none)
 
 
 def test_four_finger_slide_and_map_equal_the_cli(cli):

@@ -7,23 +7,22 @@ use crate::report::{forces_record, ForcesRecord};
 use crate::scene::Scene;
 
 /// The forces of the scene's grasp (two or three contacts) that apply `wrench` (moment about the
-/// center): `Ok(Err(_))` when no forces the models allow apply it (the command line's exit 1).
+/// center), or why there are none ([`ForcesRecord::None`]: no closure, or the boundary; the
+/// command line's exit 1).
 ///
 /// ```
+/// use polygrasp::report::ForcesRecord;
 /// use polygrasp::scene::{Scene, SceneOverrides};
 /// use polygrasp::verb::forces::forces;
 ///
 /// let text = r#"{"vertices": [[0,0],[1,0],[1,1],[0,1]], "mu": 0.5,
 ///                "contacts": [{"edge": 0, "s": 0.5}, {"edge": 2, "s": 0.5}]}"#;
 /// let scene = Scene::from_json(text, &SceneOverrides::default()).unwrap();
-/// let record = forces(&scene, [0.0, 1.0, 0.0]).unwrap().unwrap();
-/// assert_eq!(record.asked, [0.0, 1.0, 0.0]);
-/// assert!(record.normal.iter().all(|&a| a > 0.0));
+/// let ForcesRecord::Found(found) = forces(&scene, [0.0, 1.0, 0.0]).unwrap() else { panic!() };
+/// assert_eq!(found.asked, [0.0, 1.0, 0.0]);
+/// assert!(found.normal_forces.iter().all(|&a| a > 0.0));
 /// ```
-pub fn forces(
-    scene: &Scene,
-    wrench: [f64; 3],
-) -> Result<Result<ForcesRecord, ForcesError>, VerbError> {
+pub fn forces(scene: &Scene, wrench: [f64; 3]) -> Result<ForcesRecord, VerbError> {
     super::check_wrench(
         &format!("--wrench {},{},{}", wrench[0], wrench[1], wrench[2]),
         wrench,
@@ -36,10 +35,10 @@ pub fn forces(
     }
     // In the frame computed on (a clockwise file's mirror) and back.
     let mirror = |w| scene.polygon.given_wrench(w);
-    Ok(contact_forces(&scene.grasp, mirror(wrench))
+    let result = contact_forces(&scene.grasp, mirror(wrench))
         .map(|mut r| {
             r.wrench = mirror(r.wrench);
-            forces_record(wrench, &r)
+            r
         })
         .map_err(|e| match e {
             ForcesError::NoClosure { fx, fy, mz } => {
@@ -47,5 +46,6 @@ pub fn forces(
                 ForcesError::NoClosure { fx, fy, mz }
             }
             e => e,
-        }))
+        });
+    Ok(forces_record(wrench, &result))
 }

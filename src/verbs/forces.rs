@@ -21,16 +21,12 @@ pub struct ForcesArgs {
 pub fn run(a: ForcesArgs) -> Result<ExitCode, Fail> {
     let w = parse_wrench(&a.wrench)?;
     let scene = load_scene(&a.scene)?;
-    match polygrasp::verb::forces::forces(&scene, w)
-        .map_err(|e| in_file(&e, &a.scene.scene.display().to_string()))?
-    {
-        Ok(record) => {
-            emit_record(a.scene.json, &record, |r| r.to_text())?;
-            Ok(ExitCode::SUCCESS)
-        }
-        Err(e) => {
-            eprintln!("polygrasp: {e}");
-            Ok(ExitCode::from(1))
-        }
-    }
+    let record = polygrasp::verb::forces::forces(&scene, w)
+        .map_err(|e| in_file(&e, &a.scene.scene.display().to_string()))?;
+    emit_record(a.scene.json, &record, |r| r.to_text())?;
+    Ok(if record.found() {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
 }

@@ -103,10 +103,14 @@ pub fn run(a: MapArgs) -> Result<ExitCode, Fail> {
         let title = scene_title(&scene, &a.scene);
         write_figure(&polygrasp::region::svg::map_figure(&map, &title), &a.figure)?;
     }
-    emit_record(a.scene.json, &polygrasp::report::map_record(&map), |r| {
-        r.to_text()
-    })?;
-    Ok(ExitCode::SUCCESS)
+    let record = polygrasp::report::map_record(&map);
+    emit_record(a.scene.json, &record, |r| r.to_text())?;
+    // Exit 1 when no row has a place with closure.
+    Ok(if record.rows.iter().any(|r| !r.intervals.is_empty()) {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
 }
 
 fn run_atlas(a: MapArgs) -> Result<ExitCode, Fail> {
@@ -144,10 +148,12 @@ fn run_atlas(a: MapArgs) -> Result<ExitCode, Fail> {
             &a.figure,
         )?;
     }
-    emit_record(
-        a.scene.json,
-        &polygrasp::report::atlas_record(&atlas),
-        |r| r.to_text(),
-    )?;
-    Ok(ExitCode::SUCCESS)
+    let record = polygrasp::report::atlas_record(&atlas);
+    emit_record(a.scene.json, &record, |r| r.to_text())?;
+    // Exit 1 when no triple of edges has any grasp with closure.
+    Ok(if record.panels.iter().any(|p| p.fraction > 0.0) {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
 }

@@ -69,5 +69,10 @@ pub fn run(a: RegionsArgs) -> Result<ExitCode, Fail> {
         write_figure(doc, &a.figure)?;
     }
     emit_record(a.scene.json, &record, |r| r.to_text())?;
-    Ok(ExitCode::SUCCESS)
+    // Exit 1 when no region was found.
+    Ok(if record.found > 0 {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
 }

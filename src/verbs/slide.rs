@@ -36,5 +36,10 @@ pub fn run(a: SlideArgs) -> Result<ExitCode, Fail> {
     let record = polygrasp::verb::slide::slide(&scene, a.finger, &a.model)
         .map_err(|e| in_file(&e, &a.scene.scene.display().to_string()))?;
     emit_record(a.scene.json, &record, |r| r.to_text())?;
-    Ok(ExitCode::SUCCESS)
+    // Exit 1 when the finger may be nowhere on its edge.
+    Ok(if record.intervals.is_empty() {
+        ExitCode::from(1)
+    } else {
+        ExitCode::SUCCESS
+    })
 }

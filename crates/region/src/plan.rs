@@ -145,14 +145,18 @@ pub struct Move {
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
 pub enum NoPlan {
-    /// The starting grasp does not hold.
-    #[error(
-        "the start grasp has no closure (or cannot apply the wrench): there is nothing to keep"
-    )]
-    StartNotHeld,
-    /// The goal does not hold.
-    #[error("the goal grasp has no closure (or cannot apply the wrench): no plan can end there")]
-    GoalNotHeld,
+    /// The starting grasp does not hold (has no closure, or cannot apply the wrench asked).
+    #[error("the start grasp {}: there is nothing to keep", not_held(*wrench))]
+    StartNotHeld {
+        /// Whether a wrench was asked for instead of closure.
+        wrench: bool,
+    },
+    /// The goal does not hold (has no closure, or cannot apply the wrench asked).
+    #[error("the goal grasp {}: no plan can end there", not_held(*wrench))]
+    GoalNotHeld {
+        /// Whether a wrench was asked for instead of closure.
+        wrench: bool,
+    },
     /// A finger must change edges, and no lift is ever possible.
     #[error("finger {finger} must go from edge {from} to edge {to}: sliding never leaves an edge, and {} in any grasp reached, so no finger can be lifted", holders_phrase(*holders))]
     NoLift {
@@ -202,6 +206,15 @@ pub enum NoPlan {
 }
 
 /// "no two fingers hold the object", for the fingers left when one is lifted.
+/// What a grasp that does not hold lacks: closure, or the wrench asked for.
+fn not_held(wrench: bool) -> &'static str {
+    if wrench {
+        "cannot apply the wrench"
+    } else {
+        "has no closure"
+    }
+}
+
 fn holders_phrase(n: usize) -> String {
     match n {
         1 => "no finger holds the object alone".to_string(),
@@ -882,11 +895,12 @@ pub fn plan<const K: usize>(problem: &Problem<K>) -> Result<Plan<K>, RegionError
         reason: Some(reason),
         expanded,
     };
+    let wrench = problem.demand.is_some();
     if !planner.verdict(&planner.contacts(&start)) {
-        return Ok(fail(NoPlan::StartNotHeld, 0));
+        return Ok(fail(NoPlan::StartNotHeld { wrench }, 0));
     }
     if !planner.verdict(&planner.contacts(&problem.goal)) {
-        return Ok(fail(NoPlan::GoalNotHeld, 0));
+        return Ok(fail(NoPlan::GoalNotHeld { wrench }, 0));
     }
     let goal_key = state_key(&problem.goal);
     let mut nodes = vec![Node {

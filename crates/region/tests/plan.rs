@@ -140,10 +140,10 @@ fn no_plan_says_why() {
     let start = frictional([(0, 0.5), (2, 0.5), (4, 0.5)], 0.4);
     // Three fingers on edges 0, 1, 2 of the hexagon push into a half-plane: no closure.
     let p = solve(&hex, start, stops([(0, 0.5), (1, 0.5), (2, 0.5)]));
-    assert_eq!(p.reason, Some(NoPlan::GoalNotHeld));
+    assert_eq!(p.reason, Some(NoPlan::GoalNotHeld { wrench: false }));
     let bad = frictional([(0, 0.5), (1, 0.5), (2, 0.5)], 0.4);
     let p = solve(&hex, bad, stops([(0, 0.5), (2, 0.5), (4, 0.5)]));
-    assert_eq!(p.reason, Some(NoPlan::StartNotHeld));
+    assert_eq!(p.reason, Some(NoPlan::StartNotHeld { wrench: false }));
     let p = solve(&hex, start, stops([(1, 0.5), (3, 0.5), (5, 0.5)]));
     assert_eq!(
         p.reason,
@@ -185,7 +185,7 @@ fn a_plan_can_keep_a_wrench_instead_of_closure() {
     let swept = recheck(&sq, &start, &goal, demand, &p);
     assert!((swept - 0.1).abs() < 1e-12);
     let p = solve(&sq, start, goal);
-    assert_eq!(p.reason, Some(NoPlan::StartNotHeld));
+    assert_eq!(p.reason, Some(NoPlan::StartNotHeld { wrench: false }));
 }
 
 /// Rigid motion and uniform scaling change no move and scale the swept length; relabelling the
