@@ -30,3 +30,8 @@ pub mod figure;
 pub mod report;
 pub mod scene;
 pub mod verb;
+
+/// The README's Rust examples, compiled and run as doc-tests (`cargo test --doc`).
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeExamples;
