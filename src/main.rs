@@ -55,6 +55,10 @@ enum Verb {
     Sample(verbs::sample::SampleArgs),
     /// The grasp of largest epsilon, with a certified upper bound over every placement.
     Best(verbs::best::BestArgs),
+    /// The shell completion script on stdout (bash, zsh, fish, elvish, powershell).
+    Completions(verbs::completions::CompletionsArgs),
+    /// The manual pages (polygrasp.1 and one per verb) written into a directory.
+    Manpages(verbs::manpages::ManpagesArgs),
 }
 
 /// clap's message on one line: its first line, and for missing arguments the arguments (clap
@@ -106,6 +110,8 @@ fn main() -> ExitCode {
         Verb::Batch(a) => verbs::batch::run(a),
         Verb::Sample(a) => verbs::sample::run(a),
         Verb::Best(a) => verbs::best::run(a),
+        Verb::Completions(a) => verbs::completions::run(a),
+        Verb::Manpages(a) => verbs::manpages::run(a),
     };
     match result {
         Ok(code) => code,
@@ -125,6 +131,11 @@ fn figure_args(verb: &Verb) -> Option<&FigureArgs> {
         Verb::Plan(a) => Some(&a.figure),
         Verb::Sample(a) => Some(&a.figure),
         Verb::Best(a) => Some(&a.figure),
-        Verb::Check(_) | Verb::Slide(_) | Verb::Forces(_) | Verb::Batch(_) => None,
+        Verb::Check(_)
+        | Verb::Slide(_)
+        | Verb::Forces(_)
+        | Verb::Batch(_)
+        | Verb::Completions(_)
+        | Verb::Manpages(_) => None,
     }
 }

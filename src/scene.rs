@@ -163,12 +163,36 @@ pub struct SceneOverrides {
     pub contacts: Vec<ContactSpec>,
     /// The default coefficient of friction (`--mu`), in place of the scene's.
     pub mu: Option<f64>,
+    /// Whether `contacts` replace the file's own instead of following them (`--contacts-only`):
+    /// the file's contacts are then not read at all.
+    pub replace_contacts: bool,
 }
 
 impl SceneOverrides {
     /// Contacts to add and a default `mu`.
     pub fn new(contacts: Vec<ContactSpec>, mu: Option<f64>) -> SceneOverrides {
-        SceneOverrides { contacts, mu }
+        SceneOverrides {
+            contacts,
+            mu,
+            replace_contacts: false,
+        }
+    }
+
+    /// Contacts in place of the file's own, and a default `mu`: one object file, many grasps.
+    ///
+    /// ```
+    /// use polygrasp::scene::{ContactSpec, Scene, SceneOverrides};
+    /// let text = r#"{"vertices": [[0,0],[1,0],[1,1],[0,1]], "mu": 0.5, "contacts": [{"edge": 1, "s": 0.5}]}"#;
+    /// let only = SceneOverrides::replacing(vec![ContactSpec::parse_flag("0:0.5").unwrap()], None);
+    /// let scene = Scene::from_json(text, &only).unwrap();
+    /// assert_eq!((scene.contacts.len(), scene.contacts[0].edge), (1, 0));
+    /// ```
+    pub fn replacing(contacts: Vec<ContactSpec>, mu: Option<f64>) -> SceneOverrides {
+        SceneOverrides {
+            contacts,
+            mu,
+            replace_contacts: true,
+        }
     }
 }
 
@@ -397,7 +421,11 @@ impl Scene {
             check_mu(mu).map_err(|m| SceneError::new("--mu", m))?;
         }
         let default_mu = overrides.mu.or(raw.mu);
-        let file = raw.contacts.unwrap_or_default();
+        let file = if overrides.replace_contacts {
+            Vec::new()
+        } else {
+            raw.contacts.unwrap_or_default()
+        };
         if file.len() + overrides.contacts.len() > MAX_CONTACTS {
             return Err(SceneError::new(
                 "contacts",
@@ -570,6 +598,7 @@ mod tests {
         let o = SceneOverrides {
             contacts: vec![ContactSpec::parse_flag("1:0.5:frictionl").unwrap()],
             mu: Some(0.3),
+            replace_contacts: false,
         };
         let text = format!(r#"{{{TRI}, "mu": 0.9, "contacts": [{{"edge": 0, "s": 0.5}}]}}"#);
         let s = Scene::from_json(&text, &o).unwrap();
@@ -579,6 +608,7 @@ mod tests {
         let o = SceneOverrides {
             contacts: vec![ContactSpec::parse_flag("7:0.5").unwrap()],
             mu: None,
+            replace_contacts: false,
         };
         let e = Scene::from_json(&text, &o).unwrap_err().error;
         assert_eq!(e.field, "--contact 7:0.5");

@@ -1187,3 +1187,73 @@ fn plan_keeps_a_wrench_instead_of_closure() {
         "plan: 1 move, swept length 0.100000, the wrench (0.2, 1, 0) applied at every instant"
     ));
 }
+
+#[test]
+fn contacts_only_replaces_the_files_contacts() {
+    // The shipped grasp has closure; its polygon with two frictionless fingers alone has not.
+    let grasp = asset("grasps/triangle-midpoints.json");
+    let with = polygrasp(&["check", &grasp, "--contact", "0:0.2:frictionless", "--json"]);
+    let v: Value = serde_json::from_str(&with.stdout).unwrap();
+    assert_eq!(v["contacts"].as_array().unwrap().len(), 4);
+    let only = polygrasp(&[
+        "check",
+        &grasp,
+        "--contacts-only",
+        "--contact",
+        "0:0.2:frictionless",
+        "--contact",
+        "1:0.5:frictionless",
+        "--json",
+    ]);
+    assert_eq!(only.code, 1, "{}", only.stderr);
+    let v: Value = serde_json::from_str(&only.stdout).unwrap();
+    let contacts = v["contacts"].as_array().unwrap();
+    assert_eq!(contacts.len(), 2);
+    assert_eq!(
+        (contacts[0]["edge"].as_u64(), contacts[0]["s"].as_f64()),
+        (Some(0), Some(0.2))
+    );
+    // Without any --contact there is nothing left to check.
+    assert_bad_input(
+        &polygrasp(&["check", &grasp, "--contacts-only"]),
+        "contacts: the scene has no contacts: give them in the file or with --contact",
+    );
+}
+
+#[test]
+fn completions_and_manual_pages_are_generated() {
+    for shell in ["bash", "zsh", "fish"] {
+        let r = polygrasp(&["completions", shell]);
+        assert_eq!(r.code, 0, "{}", r.stderr);
+        // Every verb and a flag of each appear in the script.
+        for word in [
+            "check",
+            "slide",
+            "regions",
+            "plan",
+            "sample",
+            "contacts-only",
+            "finger-radius",
+        ] {
+            assert!(r.stdout.contains(word), "{shell} lacks {word}");
+        }
+    }
+    let dir = std::env::temp_dir().join(format!("polygrasp-man-{}", std::process::id()));
+    let r = polygrasp(&["manpages", dir.to_str().unwrap()]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    for verb in [
+        "check", "slide", "forces", "draw", "map", "regions", "plan", "batch", "sample", "best",
+    ] {
+        let page = std::fs::read_to_string(dir.join(format!("polygrasp-{verb}.1"))).unwrap();
+        assert!(
+            page.contains(&format!(".TH polygrasp-{verb} 1")),
+            "{verb}: {}",
+            &page[..200]
+        );
+        assert!(page.contains("\n.SH OPTIONS\n"), "{verb}");
+    }
+    assert_bad_input(
+        &polygrasp(&["completions", "tcsh"]),
+        "invalid value 'tcsh' for '<SHELL>' (see polygrasp --help)",
+    );
+}

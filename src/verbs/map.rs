@@ -16,7 +16,8 @@ pub struct MapArgs {
     /// (default: the last two).
     #[arg(long, value_name = "A,B")]
     pub fingers: Option<String>,
-    /// The edges of the two mapped fingers (default: where the scene puts them).
+    /// The edges of the two mapped fingers: J for the first (the rows), K for the second (exact
+    /// along each row), e.g. 0,2 (default: where the scene puts them).
     #[arg(long, value_name = "J,K")]
     pub edges: Option<String>,
     /// Rows of the map (finger 2 positions), or cells per side of each atlas panel

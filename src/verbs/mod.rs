@@ -6,9 +6,11 @@
 pub mod batch;
 pub mod best;
 pub mod check;
+pub mod completions;
 pub mod draw;
 pub mod fail;
 pub mod forces;
+pub mod manpages;
 pub mod map;
 pub mod object;
 pub mod output;

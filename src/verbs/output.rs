@@ -33,8 +33,9 @@ pub fn emit_record<T: serde::Serialize>(
 /// Where a verb that draws writes its figure, and at what resolution.
 #[derive(Args)]
 pub struct FigureArgs {
-    /// Write the figure to FILE: SVG, PNG or PDF, by its extension (draw without it: SVG on
-    /// stdout). Text is set in the shipped DejaVu Sans; the same input gives the same bytes.
+    /// Write the figure to FILE: SVG, PNG or PDF, by its extension. Without it draw writes SVG
+    /// on stdout, and the other verbs draw no figure. Text is set in the shipped DejaVu Sans;
+    /// the same input gives the same bytes.
     #[arg(short = 'o', long = "output", value_name = "FILE", value_parser = figure_path)]
     pub output: Option<PathBuf>,
     /// The resolution of a PNG, in dots per inch (the SVG's unit is 1/96 inch) [default: 150].

@@ -15,8 +15,8 @@ pub struct RegionsArgs {
     /// the scene's contacts' models, else three frictional fingers).
     #[arg(long, value_name = "LETTERS")]
     pub models: Option<String>,
-    /// One edge per finger, in finger order (default: the best region of every choice of
-    /// distinct edges).
+    /// One edge per finger, in finger order: I for finger 1, J for finger 2, K for finger 3, and
+    /// so on, e.g. 0,2,4 (default: the best region of every choice of distinct edges).
     #[arg(long, value_name = "I,J,K")]
     pub edges: Option<String>,
     /// Only regions in which every grasp has L1 epsilon at least E (certified).

@@ -11,10 +11,15 @@ use std::path::{Path, PathBuf};
 pub struct SceneArgs {
     /// The scene file (JSON: vertices, optional center, mu, contacts).
     pub scene: PathBuf,
-    /// A contact added after the file's own: EDGE:S[:MODEL[:MU]], MODEL frictional or
-    /// frictionless (unique prefixes accepted), MU the contact's own coefficient.
+    /// A contact added after the file's own (or in their place, with --contacts-only):
+    /// EDGE:S[:MODEL[:MU]], MODEL frictional or frictionless (unique prefixes accepted), MU the
+    /// contact's own coefficient.
     #[arg(long = "contact", value_name = "EDGE:S[:MODEL[:MU]]")]
     pub contacts: Vec<String>,
+    /// Use only the --contact flags' contacts, in place of the file's (one object file, many
+    /// candidate grasps).
+    #[arg(long)]
+    pub contacts_only: bool,
     /// The default coefficient of friction, in place of the scene's.
     #[arg(long, value_name = "MU", allow_negative_numbers = true)]
     pub mu: Option<f64>,
@@ -52,7 +57,11 @@ pub fn load_scene(args: &SceneArgs) -> Result<Scene, Fail> {
         .map(|c| ContactSpec::parse_flag(c))
         .collect::<Result<Vec<_>, _>>()
         .map_err(fail)?;
-    let overrides = SceneOverrides::new(contacts, args.mu);
+    let overrides = if args.contacts_only {
+        SceneOverrides::replacing(contacts, args.mu)
+    } else {
+        SceneOverrides::new(contacts, args.mu)
+    };
     Scene::from_json(&text, &overrides).map_err(|f| {
         if f.error.field.starts_with("--") {
             fail(f.error)
