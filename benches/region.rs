@@ -8,7 +8,7 @@
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use polygrasp::closure::{Contact, ContactModel, Grasp};
 use polygrasp::geometry::Polygon;
-use polygrasp::region::map::{atlas, feasibility_map};
+use polygrasp::region::map::{atlas, feasibility_map, MapOptions};
 use polygrasp::region::slide;
 
 fn wedge() -> (Polygon, Grasp) {
@@ -32,7 +32,7 @@ fn bench(c: &mut Criterion) {
     let (p, g) = wedge();
     let mut group = c.benchmark_group("region");
     group.bench_function("slide_query_with_epsilon_and_paper", |b| {
-        b.iter(|| slide(black_box(&p), black_box(&g), 2, ContactModel::Frictionless).unwrap())
+        b.iter(|| slide(black_box(&g), 2, ContactModel::Frictionless).unwrap())
     });
     let mut sweeper = polygrasp::region::sweep::Sweeper::new();
     let mut moved = g.clone();
@@ -41,7 +41,19 @@ fn bench(c: &mut Criterion) {
     });
     group.sample_size(20);
     group.bench_function("map_1000_rows_shaded", |b| {
-        b.iter(|| feasibility_map(&p, &g, (0, 2), 1000, 8, &|_| {}).unwrap())
+        b.iter(|| {
+            feasibility_map(
+                &p,
+                &g,
+                &MapOptions {
+                    fingers: (1, 2),
+                    edges: Some((0, 2)),
+                    rows: 1000,
+                    ..MapOptions::default()
+                },
+            )
+            .unwrap()
+        })
     });
     let n = 12;
     let v: Vec<[f64; 2]> = (0..n)
@@ -85,7 +97,7 @@ fn bench(c: &mut Criterion) {
             .collect();
         let g = Grasp::new(&dodecagon, None, &contacts).unwrap();
         group.bench_function(format!("slide_query_{k}_fingers_12gon"), |b| {
-            b.iter(|| slide(black_box(&dodecagon), black_box(&g), 0, f).unwrap())
+            b.iter(|| slide(black_box(&g), 0, f).unwrap())
         });
     }
     fn grow_k<const K: usize>(polygon: &Polygon, edges: [usize; K], f: ContactModel) {

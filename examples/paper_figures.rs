@@ -104,7 +104,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let slides = (0..3)
             .map(|f| {
                 let model = if f == 2 { fig.contacts[2].model } else { N };
-                slide(&polygon, &grasp, f, model)
+                slide(&grasp, f, model)
             })
             .collect::<Result<Vec<_>, _>>()?;
         let doc = svg::grasp_figure(&polygon, &grasp, &report, &slides, fig.title);

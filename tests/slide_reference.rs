@@ -62,7 +62,7 @@ fn slide_intervals_match_the_reference() {
             model: model(sl),
         });
         let grasp = Grasp::new(&polygon, Some(center), &contacts).unwrap();
-        let got = slide(&polygon, &grasp, 2, model(sl)).unwrap();
+        let got = slide(&grasp, 2, model(sl)).unwrap();
         let want: Vec<Vec<f64>> = q["intervals"]
             .as_array()
             .unwrap()

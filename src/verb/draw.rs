@@ -23,7 +23,7 @@ pub fn grasp_figure(polygon: &Polygon, grasp: &Grasp, title: &str) -> Result<Doc
     let report = crate::closure::check(grasp, &CheckOptions::default()).map_err(VerbError::flag)?;
     let slides = if grasp.contacts().len() == 3 {
         (0..3)
-            .map(|f| crate::region::slide(polygon, grasp, f, ContactModel::Frictionless))
+            .map(|f| crate::region::slide(grasp, f, ContactModel::Frictionless))
             .collect::<Result<Vec<_>, _>>()
             .map_err(VerbError::flag)?
     } else {

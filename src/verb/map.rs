@@ -75,17 +75,16 @@ pub fn feasibility_map(
     };
     let rows = request.resolution.unwrap_or(200);
     let reach = super::reach_if(scene, request.finger_radius, request.min_spacing)?;
-    crate::region::map::feasibility_map_of(
-        &scene.polygon,
-        &scene.grasp,
-        (a - 1, b - 1),
-        edges,
+    let options = crate::region::map::MapOptions {
+        fingers: (a - 1, b - 1),
+        edges: Some(edges),
         rows,
-        8,
-        reach.as_ref(),
-        progress,
-    )
-    .map_err(VerbError::flag)
+        reach: reach.as_ref(),
+        progress: Some(progress),
+        ..Default::default()
+    };
+    crate::region::map::feasibility_map(&scene.polygon, &scene.grasp, &options)
+        .map_err(VerbError::flag)
 }
 
 /// The atlas: every triple of distinct edges, fingers 1 and 2 on a `grid` (default 64) per side,

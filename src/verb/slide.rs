@@ -45,7 +45,6 @@ pub fn slide(scene: &Scene, finger: usize, model: &str) -> Result<SlideRecord, V
     } else {
         ContactModel::Frictionless
     };
-    let r = crate::region::slide(&scene.polygon, &scene.grasp, index, model)
-        .map_err(VerbError::flag)?;
+    let r = crate::region::slide(&scene.grasp, index, model).map_err(VerbError::flag)?;
     Ok(slide_record(scene, &r))
 }

@@ -254,6 +254,22 @@ impl Grasp {
         Ok(g)
     }
 
+    /// Contact `index` with `model` in place of its own, at the same place (its edge as placed,
+    /// so no polygon is needed): the mu is checked as [`Grasp::new`] checks it.
+    ///
+    /// # Panics
+    /// If `index` is out of range.
+    pub fn with_model(&self, index: usize, model: ContactModel) -> Result<Grasp, ClosureError> {
+        if let ContactModel::Frictional { mu } = model {
+            if crate::model::check_mu(mu).is_err() {
+                return Err(ClosureError::InvalidMu { index, mu });
+            }
+        }
+        let mut g = self.clone();
+        g.contacts[index].model = model;
+        Ok(g)
+    }
+
     /// Moves contact `index` to parameter `s` of its own edge, without validation: the sweeps'
     /// inner loop. `s` outside `(0, 1)` gives a point off the edge; callers keep it inside.
     ///

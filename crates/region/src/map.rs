@@ -95,44 +95,81 @@ fn on_edges(
     )?)
 }
 
-/// The feasibility map of a three-contact grasp over fingers 2 (edge `j`, `rows` rows) and 3
-/// (edge `k`, exact), finger 1 fixed; epsilon sampled at `shade` cells per interval for shading.
-/// `progress` is called with the number of rows done (from the worker threads).
+/// What a feasibility map covers and how finely: the options of [`feasibility_map`]. The
+/// default is the command line's: fingers 2 and 3 (indices `(1, 2)`) on the edges the grasp
+/// puts them, 200 rows, 8 epsilon samples per interval, point fingers, no progress report.
+#[derive(Clone, Copy)]
+pub struct MapOptions<'a> {
+    /// The two mapped fingers, indices from 0: rows over the first, the second exact.
+    pub fingers: (usize, usize),
+    /// Their edges `(j, k)`; `None`: where the grasp puts them.
+    pub edges: Option<(usize, usize)>,
+    /// Rows of the map (positions of the first finger, at cell centers).
+    pub rows: usize,
+    /// Epsilon samples per interval, for shading.
+    pub shade: usize,
+    /// Fingers with a size: the second finger's set is cut to the places its disc reaches.
+    pub reach: Option<&'a Reach>,
+    /// Called with the number of rows done (from the worker threads).
+    pub progress: Option<&'a (dyn Fn(usize) + Sync)>,
+}
+
+impl Default for MapOptions<'_> {
+    fn default() -> Self {
+        MapOptions {
+            fingers: (1, 2),
+            edges: None,
+            rows: 200,
+            shade: 8,
+            reach: None,
+            progress: None,
+        }
+    }
+}
+
+/// The feasibility map of a grasp of two or more fingers over two of them, every other finger
+/// fixed where the grasp puts it ([`MapOptions`]): one row per position of the first finger,
+/// and in each row the exact set of the second finger's places with closure (the determinants
+/// are affine in its `s` whatever the number of fingers). With a [`Reach`], the second finger's
+/// set is cut to the places its disc reaches clear of the object and of every other finger (a
+/// row where the first or a fixed finger cannot be, or two of them overlap, is empty), the
+/// places cut kept in `blocked`.
+///
+/// ```
+/// use polygrasp_closure::{Contact, Grasp};
+/// use polygrasp_geometry::Polygon;
+/// use polygrasp_region::map::{feasibility_map, MapOptions};
+///
+/// let square = Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// let contacts = [Contact::frictional(0, 0.5, 0.5), Contact::frictional(1, 0.5, 0.5), Contact::frictional(2, 0.5, 0.5)];
+/// let grasp = Grasp::new(&square, None, &contacts).unwrap();
+/// let map = feasibility_map(&square, &grasp, &MapOptions { rows: 10, ..MapOptions::default() }).unwrap();
+/// assert_eq!(map.rows.len(), 10);
+/// assert!(map.fraction > 0.0);
+/// ```
 pub fn feasibility_map(
     polygon: &Polygon,
     grasp: &Grasp,
-    edges: (usize, usize),
-    rows: usize,
-    shade: usize,
-    progress: &(dyn Fn(usize) + Sync),
+    options: &MapOptions,
 ) -> Result<FeasibilityMap, RegionError> {
-    feasibility_map_within(polygon, grasp, edges, rows, shade, None, progress)
+    let (a, b) = options.fingers;
+    // A finger out of range is refused by `map_of`, whatever edge stands in for it here.
+    let edge_of = |f: usize| grasp.contacts().get(f).map_or(0, |c| c.edge);
+    let edges = options.edges.unwrap_or((edge_of(a), edge_of(b)));
+    map_of(
+        polygon,
+        grasp,
+        (a, b),
+        edges,
+        options.rows,
+        options.shade,
+        options.reach,
+        options.progress.unwrap_or(&|_| {}),
+    )
 }
 
-/// [`feasibility_map`] for fingers with a size: each row's set is cut to the places finger 3
-/// can reach (its disc clear of the object and of fingers 1 and 2, its contact spaced from
-/// theirs: exact intervals, [`Reach`]), a row where finger 2 itself cannot be is empty, and the
-/// places cut are kept in each row's `blocked`, to be drawn as such.
-pub fn feasibility_map_within(
-    polygon: &Polygon,
-    grasp: &Grasp,
-    edges: (usize, usize),
-    rows: usize,
-    shade: usize,
-    reach: Option<&Reach>,
-    progress: &(dyn Fn(usize) + Sync),
-) -> Result<FeasibilityMap, RegionError> {
-    feasibility_map_of(polygon, grasp, (1, 2), edges, rows, shade, reach, progress)
-}
-
-/// The feasibility map of a grasp of two or more fingers over fingers `a` (edge `j`, `rows`
-/// rows) and `b` (edge `k`, exact), every other finger fixed where the grasp puts it: the
-/// determinants are affine in finger `b`'s `s` whatever the number of fingers, so each row is
-/// exact. With `reach`, finger `b`'s set is cut to the places its disc reaches clear of the
-/// object and of every other finger (a row where finger `a` or a fixed finger cannot be, or two
-/// of them overlap, is empty), the places cut kept in `blocked`.
 #[allow(clippy::too_many_arguments)]
-pub fn feasibility_map_of(
+fn map_of(
     polygon: &Polygon,
     grasp: &Grasp,
     (a, b): (usize, usize),

@@ -15,8 +15,8 @@ use crate::sweep::{ClosureSet, Sweeper};
 use crate::terms::{term_regions, TermRegion};
 use crate::RegionError;
 use polygrasp_closure::epsilon::epsilon_l1;
-use polygrasp_closure::{Configuration, Contact, ContactModel, Grasp};
-use polygrasp_geometry::Polygon;
+use polygrasp_closure::{Configuration, ContactModel, Grasp};
+use polygrasp_geometry::Edge;
 
 /// An open interval `(lo, hi)` of edge parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -70,10 +70,10 @@ pub struct SlideIntervals {
 /// The number of points at which the epsilon range of an interval is sampled.
 pub const EPSILON_SAMPLES: usize = 33;
 
-/// Computes where finger `finger` (from 0) may slide along its edge, with `model` while it
-/// slides (the paper's sliding finger is frictionless), the other contacts fixed.
+/// Computes where finger `finger` (an index, from 0) may slide along its edge, with `model`
+/// while it slides (the paper's sliding finger is frictionless), the other contacts fixed. The
+/// grasp knows its contacts' edges, so no polygon is needed.
 pub fn slide(
-    polygon: &Polygon,
     grasp: &Grasp,
     finger: usize,
     model: ContactModel,
@@ -85,16 +85,12 @@ pub fn slide(
             count,
         });
     }
-    let edge = grasp.contacts()[finger].edge;
-    let mut g = grasp.with_contact(
-        polygon,
-        finger,
-        &Contact {
-            edge,
-            s: 0.5,
-            model,
-        },
-    )?;
+    let placed = &grasp.contacts()[finger];
+    let edge = placed.edge;
+    let edge_line = Edge::new(placed.edge_start, placed.edge_end);
+    let mut g = grasp.with_model(finger, model)?;
+    // The sweep starts from the middle of the edge, wherever the finger is.
+    g.move_contact(finger, 0.5);
     let ClosureSet {
         intervals,
         breakpoints,
@@ -124,7 +120,7 @@ pub fn slide(
     );
     let paper = match class {
         Some(Configuration::TwoParallel { pair, .. }) if pair.0 != finger && pair.1 != finger => {
-            paper_41(grasp.contacts(), pair, finger, polygon.edge(edge)?, model)
+            paper_41(grasp.contacts(), pair, finger, &edge_line, model)
         }
         _ => None,
     };

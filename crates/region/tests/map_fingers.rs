@@ -9,7 +9,28 @@ use support::{l_shape, regular};
 use polygrasp_closure::hull::{verdict, Verdict, HULL_TOL};
 use polygrasp_closure::{Contact, ContactModel, Grasp};
 use polygrasp_geometry::Polygon;
-use polygrasp_region::map::feasibility_map_of;
+use polygrasp_region::map::{feasibility_map, MapOptions};
+use polygrasp_region::reach::Reach;
+
+/// A map of fingers `fingers` on `edges`, `rows` rows, one epsilon sample an interval.
+fn feasibility_map_of(
+    p: &Polygon,
+    g: &Grasp,
+    fingers: (usize, usize),
+    edges: (usize, usize),
+    rows: usize,
+    reach: Option<&Reach>,
+) -> Result<polygrasp_region::map::FeasibilityMap, polygrasp_region::RegionError> {
+    let options = MapOptions {
+        fingers,
+        edges: Some(edges),
+        rows,
+        shade: 1,
+        reach,
+        progress: None,
+    };
+    feasibility_map(p, g, &options)
+}
 use polygrasp_region::reach::Reach;
 use polygrasp_region::RegionError;
 use rand_chacha::rand_core::{Rng, SeedableRng};
@@ -49,7 +70,7 @@ fn rows_agree_with_hull_tests_for_two_four_and_five_fingers() {
                 let b = (a + 1 + (rng.next_u64() % (k as u64 - 1)) as usize) % k;
                 let n = p.num_edges() as u64;
                 let (j, e) = ((rng.next_u64() % n) as usize, (rng.next_u64() % n) as usize);
-                let map = feasibility_map_of(p, &g, (a, b), (j, e), 16, 1, None, &|_| {}).unwrap();
+                let map = feasibility_map_of(p, &g, (a, b), (j, e), 16, None).unwrap();
                 assert_eq!(map.fingers, (a, b));
                 assert_eq!((map.edges[a], map.edges[b]), (j, e));
                 let mut moved = g
@@ -125,8 +146,8 @@ fn rows_with_discs_keep_only_reachable_places_of_four_fingers() {
     let (mut kept, mut cut) = (0, 0);
     for _ in 0..20 {
         let g = random_grasp(&p, 4, &mut rng);
-        let map = feasibility_map_of(&p, &g, (1, 3), (2, 4), 12, 1, Some(&reach), &|_| {}).unwrap();
-        let plain = feasibility_map_of(&p, &g, (1, 3), (2, 4), 12, 1, None, &|_| {}).unwrap();
+        let map = feasibility_map_of(&p, &g, (1, 3), (2, 4), 12, Some(&reach)).unwrap();
+        let plain = feasibility_map_of(&p, &g, (1, 3), (2, 4), 12, None).unwrap();
         for (row, full) in map.rows.iter().zip(&plain.rows) {
             for i in 1..200 {
                 let t = i as f64 / 200.0;
@@ -158,7 +179,7 @@ fn bad_fingers_are_refused() {
     let p = regular(6);
     let mut rng = ChaCha8Rng::seed_from_u64(1);
     let g = random_grasp(&p, 4, &mut rng);
-    let map = |a, b| feasibility_map_of(&p, &g, (a, b), (0, 1), 4, 1, None, &|_| {}).map(|_| ());
+    let map = |a, b| feasibility_map_of(&p, &g, (a, b), (0, 1), 4, None).map(|_| ());
     assert_eq!(map(1, 1), Err(RegionError::SameFinger { finger: 2 }));
     assert_eq!(
         map(0, 4),

@@ -32,7 +32,7 @@ proptest! {
             .collect();
         let g = Grasp::new(&p, None, &contacts).unwrap();
         let sliding = model(slide_mu);
-        let r = slide(&p, &g, finger, sliding).unwrap();
+        let r = slide(&g, finger, sliding).unwrap();
         let mut moved = g.with_contact(&p, finger, &Contact { model: sliding, ..contacts[finger] }).unwrap();
         for i in 1..400 {
             let t = i as f64 / 400.0;
@@ -74,7 +74,7 @@ fn a_root_where_two_wrenches_turn_parallel_does_not_split_the_interval() {
         },
     ];
     let g = Grasp::new(&p, None, &c).unwrap();
-    let r = slide(&p, &g, 0, f).unwrap();
+    let r = slide(&g, 0, f).unwrap();
     assert!(r.breakpoints.iter().any(|b| (b - 0.83125).abs() < 1e-12));
     assert!(
         r.intervals.iter().any(|iv| iv.contains(0.83125)),
@@ -96,7 +96,7 @@ fn every_interval_holds(vertices: &[[f64; 2]], at: [(usize, f64); 3]) {
     let g = Grasp::new(&p, None, &c).unwrap();
     for (finger, contact) in c.iter().enumerate() {
         for model in [ContactModel::Frictionless, f] {
-            let r = slide(&p, &g, finger, model).unwrap();
+            let r = slide(&g, finger, model).unwrap();
             let mut moved = g
                 .with_contact(&p, finger, &Contact { model, ..*contact })
                 .unwrap();

@@ -46,7 +46,7 @@ fn grasp_of(p: &Polygon, spec: &[(usize, f64, Option<f64>)]) -> (Vec<Contact>, G
 /// Checks one finger's intervals on a grid of 400; returns (grid points inside, boundary points).
 fn check_finger(p: &Polygon, contacts: &[Contact], g: &Grasp, finger: usize) -> (usize, usize) {
     let model = contacts[finger].model;
-    let r = slide(p, g, finger, model).unwrap();
+    let r = slide(g, finger, model).unwrap();
     let mut moved = g.clone();
     let (mut inside_count, mut boundary) = (0, 0);
     for i in 1..400 {
@@ -135,8 +135,8 @@ fn relabelling_the_fingers_gives_the_same_intervals() {
             let mut reversed = contacts.clone();
             reversed.reverse();
             let h = Grasp::new(&p, None, &reversed).unwrap();
-            let a = slide(&p, &g, finger, contacts[finger].model).unwrap();
-            let b = slide(&p, &h, 3 - finger, contacts[finger].model).unwrap();
+            let a = slide(&g, finger, contacts[finger].model).unwrap();
+            let b = slide(&h, 3 - finger, contacts[finger].model).unwrap();
             prop_assert_eq!(a.intervals.len(), b.intervals.len());
             for (x, y) in a.intervals.iter().zip(&b.intervals) {
                 prop_assert!((x.lo - y.lo).abs() < 1e-12 && (x.hi - y.hi).abs() < 1e-12);

@@ -97,7 +97,7 @@ fn one_frictional_finger_is_exact_and_more_is_sufficient() {
                     .collect();
                 let g = Grasp::new(&p, None, &c).unwrap();
                 for (finger, &model) in m.iter().enumerate() {
-                    let r = slide(&p, &g, finger, model).unwrap();
+                    let r = slide(&g, finger, model).unwrap();
                     for t in &r.terms {
                         for iv in &t.intervals {
                             assert_ne!(

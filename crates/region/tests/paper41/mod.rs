@@ -37,5 +37,5 @@ pub fn run(p: &Polygon, combo: &str, mu: f64) -> SlideIntervals {
         },
     ];
     let g = Grasp::new(p, None, &c).unwrap();
-    slide(p, &g, 2, m[2]).unwrap()
+    slide(&g, 2, m[2]).unwrap()
 }
