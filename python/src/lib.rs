@@ -10,7 +10,7 @@ use polygrasp::closure::EpsilonMetric;
 use polygrasp::report::Method;
 use polygrasp::scene::{Scene, SceneOverrides};
 use polygrasp::verb::VerbError;
-use pyo3::exceptions::{PyException, PyValueError};
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 

@@ -10,7 +10,6 @@ use polygrasp_closure::hull::{verdict, Verdict, HULL_TOL};
 use polygrasp_closure::{Contact, ContactModel, Grasp};
 use polygrasp_geometry::Polygon;
 use polygrasp_region::map::{feasibility_map, MapOptions};
-use polygrasp_region::reach::Reach;
 
 /// A map of fingers `fingers` on `edges`, `rows` rows, one epsilon sample an interval.
 fn feasibility_map_of(

@@ -44,7 +44,7 @@ fn grasp_of(p: &Polygon, spec: &[(usize, f64, Option<f64>)]) -> (Vec<Contact>, G
 }
 
 /// Checks one finger's intervals on a grid of 400; returns (grid points inside, boundary points).
-fn check_finger(p: &Polygon, contacts: &[Contact], g: &Grasp, finger: usize) -> (usize, usize) {
+fn check_finger(contacts: &[Contact], g: &Grasp, finger: usize) -> (usize, usize) {
     let model = contacts[finger].model;
     let r = slide(g, finger, model).unwrap();
     let mut moved = g.clone();
@@ -93,7 +93,7 @@ fn intervals_of_two_four_and_five_fingers_agree_with_a_dense_grid() {
             runner(60)
                 .run(&(contacts_strategy(k), 0..k), |(spec, finger)| {
                     let (contacts, g) = grasp_of(p, &spec);
-                    let (inside, b) = check_finger(p, &contacts, &g, finger);
+                    let (inside, b) = check_finger(&contacts, &g, finger);
                     with_closure.set(with_closure.get() + usize::from(inside > 0));
                     points.set(points.get() + 399);
                     boundary.set(boundary.get() + b);
