@@ -12,6 +12,12 @@
 //! - [`synthesis`]: where the fingers should go: exactly uniform feasible placements, the best
 //!   grasp with a certified bound, fingers with a size.
 //!
+//! **Numbering.** In the library a finger is an index into the grasp's contacts, from 0, in
+//! every parameter, result field and error field (`slide(&grasp, 0, ..)`, `Move::finger`,
+//! `RegionError::FingerOutOfRange::finger`); everything a person reads counts fingers from 1:
+//! the command line, the JSON records ([`report`], [`verb`]), the Python package, every error
+//! message and every figure. Edges count from 0 everywhere, in the file's own numbering.
+//!
 //! [`scene`] reads the scene JSON of the command line and the batch format, [`report`] makes
 //! the records the command line prints, [`batch`] streams NDJSON scenes through the check,
 //! [`arrays`] checks grasps given as arrays on every core, and `figure` (feature `figures`, on

@@ -24,9 +24,9 @@ pub enum RegionError {
         value: f64,
     },
     /// A finger number outside the grasp.
-    #[error("finger {finger} does not exist: the grasp has fingers 1 to {count}")]
+    #[error("finger {} does not exist: the grasp has fingers 1 to {count}", finger + 1)]
     FingerOutOfRange {
-        /// The finger asked for, from 1.
+        /// The finger asked for (an index, from 0; messages count from 1).
         finger: usize,
         /// How many fingers the grasp has.
         count: usize,
@@ -42,9 +42,9 @@ pub enum RegionError {
         max: usize,
     },
     /// A map's two fingers are one finger.
-    #[error("the two mapped fingers must be different, got finger {finger} twice")]
+    #[error("the two mapped fingers must be different, got finger {} twice", finger + 1)]
     SameFinger {
-        /// The finger, from 1.
+        /// The finger (an index, from 0; messages count from 1).
         finger: usize,
     },
     /// A map of a grasp with fewer than two fingers.
@@ -54,9 +54,9 @@ pub enum RegionError {
         found: usize,
     },
     /// A goal place is invalid.
-    #[error("goal of finger {finger}: {source}")]
+    #[error("goal of finger {}: {source}", finger + 1)]
     Goal {
-        /// The finger, from 1.
+        /// The finger (an index, from 0; messages count from 1).
         finger: usize,
         /// What is wrong.
         source: polygrasp_geometry::GeometryError,

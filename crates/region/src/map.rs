@@ -187,13 +187,13 @@ fn map_of(
     for f in [a, b] {
         if f >= count {
             return Err(RegionError::FingerOutOfRange {
-                finger: f + 1,
+                finger: f,
                 count,
             });
         }
     }
     if a == b {
-        return Err(RegionError::SameFinger { finger: a + 1 });
+        return Err(RegionError::SameFinger { finger: a });
     }
     let base = on_edges(polygon, grasp, (a, b), (j, k))?;
     let fixed: Vec<(usize, f64)> = base

@@ -81,7 +81,7 @@ pub fn slide(
     let count = grasp.contacts().len();
     if finger >= count {
         return Err(RegionError::FingerOutOfRange {
-            finger: finger + 1,
+            finger,
             count,
         });
     }

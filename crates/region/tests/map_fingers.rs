@@ -179,11 +179,11 @@ fn bad_fingers_are_refused() {
     let mut rng = ChaCha8Rng::seed_from_u64(1);
     let g = random_grasp(&p, 4, &mut rng);
     let map = |a, b| feasibility_map_of(&p, &g, (a, b), (0, 1), 4, None).map(|_| ());
-    assert_eq!(map(1, 1), Err(RegionError::SameFinger { finger: 2 }));
+    assert_eq!(map(1, 1), Err(RegionError::SameFinger { finger: 1 }));
     assert_eq!(
         map(0, 4),
         Err(RegionError::FingerOutOfRange {
-            finger: 5,
+            finger: 4,
             count: 4
         })
     );

@@ -148,7 +148,7 @@ fn no_plan_says_why() {
     assert_eq!(
         p.reason,
         Some(NoPlan::NoLift {
-            finger: 1,
+            finger: 0,
             from: 0,
             to: 1,
             holders: 2

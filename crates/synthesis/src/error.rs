@@ -7,11 +7,11 @@ use thiserror::Error;
 #[non_exhaustive]
 pub enum SynthesisError {
     /// A letter of the models string other than `F` or `N`.
-    #[error("unknown letter '{letter}' for finger {finger}: use F (frictional) or N (frictionless), one letter per finger, e.g. FFN")]
+    #[error("unknown letter '{letter}' for finger {}: use F (frictional) or N (frictionless), one letter per finger, e.g. FFN", finger + 1)]
     Letter {
         /// The letter.
         letter: char,
-        /// Its finger, from 1.
+        /// Its finger (an index, from 0; messages count from 1).
         finger: usize,
     },
     /// Too few or too many fingers.

@@ -44,7 +44,7 @@ impl Hand {
                 _ => {
                     return Err(SynthesisError::Letter {
                         letter: c,
-                        finger: i + 1,
+                        finger: i,
                     })
                 }
             });

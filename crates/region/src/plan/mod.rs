@@ -152,9 +152,9 @@ pub enum NoPlan {
         wrench: bool,
     },
     /// A finger must change edges, and no lift is ever possible.
-    #[error("finger {finger} must go from edge {from} to edge {to}: sliding never leaves an edge, and {} in any grasp reached, so no finger can be lifted", holders_phrase(*holders))]
+    #[error("finger {} must go from edge {from} to edge {to}: sliding never leaves an edge, and {} in any grasp reached, so no finger can be lifted", finger + 1, holders_phrase(*holders))]
     NoLift {
-        /// The finger, from 1.
+        /// The finger (an index, from 0; messages count from 1).
         finger: usize,
         /// Its start edge.
         from: usize,

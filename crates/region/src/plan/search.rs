@@ -62,7 +62,7 @@ pub fn plan<const K: usize>(problem: &Problem<K>) -> Result<Plan<K>, RegionError
             .edge(g.edge)
             .and_then(|_| check_parameter(g.s))
             .map_err(|source| RegionError::Goal {
-                finger: f + 1,
+                finger: f,
                 source,
             })?;
     }
@@ -207,7 +207,7 @@ pub fn plan<const K: usize>(problem: &Problem<K>) -> Result<Plan<K>, RegionError
     }
     let reason = match (0..K).find(|&f| start[f].edge != problem.goal[f].edge) {
         Some(f) if !planner.lifted => NoPlan::NoLift {
-            finger: f + 1,
+            finger: f,
             from: start[f].edge,
             to: problem.goal[f].edge,
             holders: K - 1,
