@@ -2,11 +2,15 @@
 
 use super::fail::{fail, in_file, Fail};
 use super::output::emit_record;
+use super::output::Text;
 use super::scene_file::{load_scene, parse_wrench, read_scene_file, SceneArgs};
 use clap::{Args, ValueEnum};
 use polygrasp::closure::{EpsilonMetric, Verdict};
+use polygrasp::geometry::Short;
 use polygrasp::report::Method;
+use polygrasp::report::{CheckRecord, ExplainRecord, ReachRecord};
 use polygrasp::verb::check::{check, CheckRequest};
+use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -118,7 +122,7 @@ pub fn run(a: CheckArgs) -> Result<ExitCode, Fail> {
         min_spacing: a.min_spacing,
     };
     let (record, verdict) = check(&scene, &request).map_err(|e| in_file(&e, &file))?;
-    emit_record(a.scene.json, &record, |r| r.to_text())?;
+    emit_record(a.scene.json, &record)?;
     Ok(if verdict == Verdict::Closure {
         ExitCode::SUCCESS
     } else {
@@ -147,4 +151,160 @@ fn read_task(path: &Path) -> Result<Vec<[f64; 3]>, Fail> {
             .map_err(fail)?;
     }
     Ok(task.wrenches)
+}
+
+impl Text for ReachRecord {
+    fn text(&self) -> String {
+        format!(
+            "  reach          {} (finger radius {}, spacing {})\n",
+            self.words, self.finger_radius, self.min_spacing
+        )
+    }
+}
+
+impl Text for ExplainRecord {
+    fn text(&self) -> String {
+        let mut out = String::new();
+        let _ = writeln!(
+            out,
+            "explain (the paper's test: {}), models {}",
+            self.verdict, self.combination
+        );
+        for e in &self.equations {
+            let _ = writeln!(out, "  {e}");
+        }
+        let _ = writeln!(
+            out,
+            "  null space of W from pivots {}: {} parameter{} k",
+            self.pivots,
+            self.parameters,
+            if self.parameters == 1 { "" } else { "s" }
+        );
+        let _ = writeln!(out, "  best margin of eq. (2) over k: {:.6e}", self.margin);
+        for q in &self.inequalities {
+            let _ = writeln!(
+                out,
+                "    {:<22} {:>12.6} vs {:>12.6}  {}",
+                q.inequality,
+                q.lhs,
+                q.rhs,
+                if q.holds { "holds" } else { "fails" }
+            );
+        }
+        if let Some(w) = &self.witness {
+            let parts: Vec<String> = w
+                .iter()
+                .map(|f| {
+                    format!(
+                        "(a_h{0}, d_h{0}) = ({1:.6}, {2:.6})",
+                        f.finger, f.a_h, f.d_h
+                    )
+                })
+                .collect();
+            let _ = writeln!(out, "  witness internal force: {}", parts.join(", "));
+        }
+        if let Some(r) = &self.reason {
+            let _ = writeln!(out, "  {r}");
+        }
+        out
+    }
+}
+
+impl Text for CheckRecord {
+    fn text(&self) -> String {
+        let mut out = String::new();
+        let title = self.name.as_deref().unwrap_or("grasp");
+        let _ = writeln!(out, "{title}: {}", self.status);
+        let _ = writeln!(
+            out,
+            "  epsilon        {:.6} ({})",
+            self.epsilon,
+            self.epsilon_metric.to_uppercase()
+        );
+        if let Some(c) = self.configuration {
+            match self.focus {
+                Some([x, y]) => {
+                    let label = if c == "normal-force-focus" {
+                        "focus"
+                    } else {
+                        "modified focus"
+                    };
+                    let _ = writeln!(out, "  configuration  {c}, {label} ({x:.6}, {y:.6})");
+                }
+                None => {
+                    let _ = writeln!(out, "  configuration  {c}");
+                }
+            }
+        }
+        let _ = writeln!(out, "  method         {}", self.method);
+        let _ = writeln!(
+            out,
+            "  moments about  ({:.6}, {:.6}), torques over rho = {:.6}",
+            self.center[0], self.center[1], self.rho
+        );
+        let _ = writeln!(out, "  contacts");
+        for c in &self.contacts {
+            let model = match c.mu {
+                Some(mu) => format!("frictional, mu {mu}"),
+                None => "frictionless".to_string(),
+            };
+            let _ = writeln!(
+                out,
+                "    {}  edge {}  s {}  point ({:.6}, {:.6})  normal ({:.6}, {:.6})  {model}",
+                c.finger,
+                c.edge,
+                Short(c.s),
+                c.point[0],
+                c.point[1],
+                c.normal[0],
+                c.normal[1]
+            );
+        }
+        if let Some(r) = &self.reach {
+            out.push_str(&r.text());
+        }
+        if let Some(delta) = self.position_tolerance {
+            let what = match self.tolerance_epsilon {
+                Some(e) => format!("epsilon at least {e}"),
+                None => "closure".to_string(),
+            };
+            let tight = if self.position_tolerance_tight == Some(true) {
+                "within 1% of the largest: a corner 1% further fails"
+            } else {
+                "sufficient: the certificate may be conservative here"
+            };
+            let _ = writeln!(
+                out,
+                "  tolerance      {delta:.6} (each finger anywhere within {delta:.6} of its place along its edge: {what}; certified, {tight})"
+            );
+        }
+        if let (Some(t), Some(k)) = (self.task_scale, self.task_limiting) {
+            let _ = writeln!(
+                out,
+                "  task scale     {t:.6} (every wrench of {t:.6} times the task set can be applied, {} force bounds; limited by task wrench {k})",
+                self.epsilon_metric.to_uppercase()
+            );
+        }
+        if let Some(m) = &self.metrics {
+            let _ = writeln!(
+                out,
+                "  metrics        wrench-space volume {:.6}, smallest singular value {:.6}, isotropy {:.6}",
+                m.volume, m.min_singular_value, m.isotropy
+            );
+        }
+        if let Some(mu) = self.critical_mu {
+            let _ = match mu {
+                Some(0.0) => writeln!(out, "  critical mu    0 (closure for every mu > 0)"),
+                Some(mu) => writeln!(
+                    out,
+                    "  critical mu    {mu} (closure for every mu above, none at or below; frictional contacts sharing it)"
+                ),
+                None => writeln!(out, "  critical mu    none (no mu up to 1e6 gives closure)"),
+            };
+        }
+        if let Some(e) = &self.explain {
+            out.push_str(&e.text());
+        }
+        out
+    }
 }

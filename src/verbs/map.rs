@@ -1,10 +1,13 @@
 //! `polygrasp map`: a feasibility map over two fingers, or the atlas of every edge triple.
 
 use super::fail::{fail, in_file, Fail};
+use super::output::Text;
 use super::output::{emit_record, with_progress, write_figure, FigureArgs};
 use super::scene_file::{load_scene, scene_title, SceneArgs};
 use clap::Args;
+use polygrasp::report::{AtlasPanelRecord, AtlasRecord, MapRecord};
 use polygrasp::scene::Scene;
+use std::fmt::Write as _;
 use std::process::ExitCode;
 
 /// Flags of `map`.
@@ -105,7 +108,7 @@ pub fn run(a: MapArgs) -> Result<ExitCode, Fail> {
         write_figure(&polygrasp::region::svg::map_figure(&map, &title), &a.figure)?;
     }
     let record = polygrasp::report::map_record(&map);
-    emit_record(a.scene.json, &record, |r| r.to_text())?;
+    emit_record(a.scene.json, &record)?;
     // Exit 1 when no row has a place with closure.
     Ok(if record.rows.iter().any(|r| !r.intervals.is_empty()) {
         ExitCode::SUCCESS
@@ -150,11 +153,67 @@ fn run_atlas(a: MapArgs) -> Result<ExitCode, Fail> {
         )?;
     }
     let record = polygrasp::report::atlas_record(&atlas);
-    emit_record(a.scene.json, &record, |r| r.to_text())?;
+    emit_record(a.scene.json, &record)?;
     // Exit 1 when no triple of edges has any grasp with closure.
     Ok(if record.panels.iter().any(|p| p.fraction > 0.0) {
         ExitCode::SUCCESS
     } else {
         ExitCode::from(1)
     })
+}
+
+impl Text for MapRecord {
+    fn text(&self) -> String {
+        let with = self.rows.iter().filter(|r| !r.intervals.is_empty()).count();
+        let [a, b] = self.fingers.unwrap_or([2, 3]);
+        let mut fixed = Vec::new();
+        for f in 1..=self.edges.len() {
+            if f == a || f == b {
+                continue;
+            }
+            let s = match (&self.s, f) {
+                (Some(s), _) => s[f - 1],
+                (None, 1) => self.s1.unwrap_or(0.5),
+                (None, _) => continue,
+            };
+            fixed.push(format!("finger {f} on edge {} at s {s}", self.edges[f - 1]));
+        }
+        let fixed = if fixed.is_empty() {
+            String::new()
+        } else {
+            format!("{}, ", fixed.join(", "))
+        };
+        format!(
+            "map: {fixed}finger {a} over edge {}, finger {b} over edge {} (exact)\n  {} rows, {with} with closure; closure on {:.4}% of the square; largest epsilon {:.6}\n",
+            self.edges[a - 1],
+            self.edges[b - 1],
+            self.rows.len(),
+            100.0 * self.fraction,
+            self.max_epsilon
+        )
+    }
+}
+
+impl Text for AtlasRecord {
+    fn text(&self) -> String {
+        let mut panels: Vec<&AtlasPanelRecord> = self.panels.iter().collect();
+        panels.sort_by(|a, b| b.fraction.total_cmp(&a.fraction));
+        let mut out = format!(
+            "atlas: {} edge triples, {} x {} grid over fingers 1 and 2, finger 3 exact\n",
+            self.panels.len(),
+            self.grid,
+            self.grid
+        );
+        for p in panels {
+            let _ = writeln!(
+                out,
+                "  edges {},{},{}  closure on {:.4}% of the cube",
+                p.edges[0],
+                p.edges[1],
+                p.edges[2],
+                100.0 * p.fraction
+            );
+        }
+        out
+    }
 }

@@ -15,18 +15,21 @@ pub fn emit(text: &str) -> Result<(), Fail> {
     }
 }
 
+/// What the command line prints of a record when `--json` is not given: each verb's module
+/// implements it for its records (the library holds the records, the command line their text).
+pub trait Text {
+    /// The record as readable text, lines ending in a newline.
+    fn text(&self) -> String;
+}
+
 /// Prints a record as pretty JSON or as its text.
-pub fn emit_record<T: serde::Serialize>(
-    json: bool,
-    record: &T,
-    text: impl FnOnce(&T) -> String,
-) -> Result<(), Fail> {
+pub fn emit_record<T: serde::Serialize + Text>(json: bool, record: &T) -> Result<(), Fail> {
     if json {
         let mut out = serde_json::to_string_pretty(record).map_err(fail)?;
         out.push('\n');
         emit(&out)
     } else {
-        emit(&text(record))
+        emit(&record.text())
     }
 }
 

@@ -1,9 +1,12 @@
 //! `polygrasp plan`: a regrasp plan that keeps closure (or a wrench) at every instant.
 
 use super::fail::{fail, in_file, Fail};
+use super::output::Text;
 use super::output::{emit_record, write_figure, FigureArgs};
 use super::scene_file::{load_scene, parse_wrench, scene_title, SceneArgs};
 use clap::Args;
+use polygrasp::report::{PlanRecord, StopRecord};
+use std::fmt::Write as _;
 use std::process::ExitCode;
 
 /// Flags of `plan`.
@@ -59,10 +62,75 @@ pub fn run(a: PlanArgs) -> Result<ExitCode, Fail> {
     if a.figure.output.is_some() {
         write_figure(&figure, &a.figure)?;
     }
-    emit_record(a.scene.json, &record, |r| r.to_text())?;
+    emit_record(a.scene.json, &record)?;
     Ok(if record.found {
         ExitCode::SUCCESS
     } else {
         ExitCode::from(1)
     })
+}
+
+impl Text for PlanRecord {
+    fn text(&self) -> String {
+        let places = |p: &[StopRecord]| {
+            p.iter()
+                .enumerate()
+                .map(|(i, s)| format!("{}: edge {} s {:.6}", i + 1, s.edge, s.s))
+                .collect::<Vec<_>>()
+                .join("  ")
+        };
+        let mut out = String::new();
+        let _ = writeln!(out, "from  {}", places(&self.start));
+        let _ = writeln!(out, "to    {}", places(&self.goal));
+        let keep = match self.wrench {
+            Some(w) => format!("the wrench ({}, {}, {}) applied", w[0], w[1], w[2]),
+            None => "closure".to_string(),
+        };
+        if !self.found {
+            let _ = writeln!(
+                out,
+                "no plan: {}",
+                self.reason.as_deref().unwrap_or("unknown")
+            );
+            return out;
+        }
+        let _ = writeln!(
+            out,
+            "plan: {} move{}, swept length {:.6}, {keep} at every instant",
+            self.moves.len(),
+            if self.moves.len() == 1 { "" } else { "s" },
+            self.swept
+        );
+        for (n, m) in self.moves.iter().enumerate() {
+            let what = match m.kind {
+                "slide" => format!(
+                    "slide finger {} along edge {} from s {:.6} to {:.6} (length {:.6}; exact slide interval {:.6} .. {:.6})",
+                    m.finger,
+                    m.from.edge,
+                    m.from.s,
+                    m.to.s,
+                    m.swept,
+                    m.interval.map_or(f64::NAN, |i| i[0]),
+                    m.interval.map_or(f64::NAN, |i| i[1]),
+                ),
+                "lift" => format!(
+                    "lift  finger {} off edge {} at s {:.6} (the other {} hold)",
+                    m.finger,
+                    m.from.edge,
+                    m.from.s,
+                    polygrasp_region::plan::count_word(self.start.len() - 1)
+                ),
+                _ => format!(
+                    "place finger {} on edge {} at s {:.6} (closure interval {:.6} .. {:.6})",
+                    m.finger,
+                    m.to.edge,
+                    m.to.s,
+                    m.interval.map_or(f64::NAN, |i| i[0]),
+                    m.interval.map_or(f64::NAN, |i| i[1]),
+                ),
+            };
+            let _ = writeln!(out, "  {:>2}. {what}", n + 1);
+        }
+        out
+    }
 }

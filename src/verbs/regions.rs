@@ -1,9 +1,12 @@
 //! `polygrasp regions`: certified independent contact regions.
 
 use super::fail::{in_file, Fail};
+use super::output::Text;
 use super::output::{emit_record, with_progress, write_figure, FigureArgs};
 use super::scene_file::{load_scene, scene_title, SceneArgs};
 use clap::Args;
+use polygrasp::report::RegionsRecord;
+use std::fmt::Write as _;
 use std::process::ExitCode;
 
 /// Flags of `regions`.
@@ -68,11 +71,58 @@ pub fn run(a: RegionsArgs) -> Result<ExitCode, Fail> {
     if let (Some(_), Some(doc)) = (&a.figure.output, &figure) {
         write_figure(doc, &a.figure)?;
     }
-    emit_record(a.scene.json, &record, |r| r.to_text())?;
+    emit_record(a.scene.json, &record)?;
     // Exit 1 when no region was found.
     Ok(if record.found > 0 {
         ExitCode::SUCCESS
     } else {
         ExitCode::from(1)
     })
+}
+
+impl Text for RegionsRecord {
+    fn text(&self) -> String {
+        let mut out = String::new();
+        let quality = if self.min_epsilon > 0.0 {
+            format!(" and epsilon at least {}", self.min_epsilon)
+        } else {
+            String::new()
+        };
+        if self.regions.is_empty() {
+            let _ = writeln!(
+                out,
+                "no certified region: no grasp on these edges has closure{quality} with a margin"
+            );
+        } else {
+            let _ = writeln!(
+                out,
+                "{} of {} certified regions (every grasp inside has closure{quality}), ranked by the certified lower bound of epsilon over the region, then by the shortest segment",
+                self.regions.len(),
+                self.found
+            );
+        }
+        for (k, (r, d)) in self.regions.iter().zip(&self.details).enumerate() {
+            let segs: Vec<String> = r
+                .iter()
+                .enumerate()
+                .map(|(i, s)| {
+                    format!(
+                        "finger {}: edge {} s {:.6} .. {:.6}",
+                        i + 1,
+                        s.edge,
+                        s.s[0],
+                        s.s[1]
+                    )
+                })
+                .collect();
+            let _ = writeln!(out, "region {:>2}  {}", k + 1, segs.join("   "));
+            let lengths: Vec<String> = d.lengths.iter().map(|l| format!("{l:.6}")).collect();
+            let _ = writeln!(
+                out,
+                "        lengths {} (shortest {:.6}), epsilon >= {:.6} everywhere (certified; {:.6} at the worst corner), seed from {} (epsilon {:.6}), certificate of {} pairs",
+                lengths.join(" "), d.shortest, d.epsilon_lower_bound, d.epsilon_worst_corner, d.seeded_from, d.seed_epsilon, d.certificate.len()
+            );
+        }
+        out
+    }
 }

@@ -186,10 +186,7 @@ fn map_of(
     }
     for f in [a, b] {
         if f >= count {
-            return Err(RegionError::FingerOutOfRange {
-                finger: f,
-                count,
-            });
+            return Err(RegionError::FingerOutOfRange { finger: f, count });
         }
     }
     if a == b {

@@ -80,10 +80,7 @@ pub fn slide(
 ) -> Result<SlideIntervals, RegionError> {
     let count = grasp.contacts().len();
     if finger >= count {
-        return Err(RegionError::FingerOutOfRange {
-            finger,
-            count,
-        });
+        return Err(RegionError::FingerOutOfRange { finger, count });
     }
     let placed = &grasp.contacts()[finger];
     let edge = placed.edge;

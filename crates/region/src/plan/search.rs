@@ -61,10 +61,7 @@ pub fn plan<const K: usize>(problem: &Problem<K>) -> Result<Plan<K>, RegionError
         polygon
             .edge(g.edge)
             .and_then(|_| check_parameter(g.s))
-            .map_err(|source| RegionError::Goal {
-                finger: f,
-                source,
-            })?;
+            .map_err(|source| RegionError::Goal { finger: f, source })?;
     }
     let start_places: [Stop; K] = std::array::from_fn(|f| Stop {
         edge: problem.start[f].edge,
