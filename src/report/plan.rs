@@ -1,42 +1,7 @@
 //! The record of `plan`: the moves, or the reason there is no plan.
 
+use polygrasp_region::plan::{Move, Stop};
 use serde::Serialize;
-
-/// A finger's place in a plan record.
-#[derive(Debug, Clone, Copy, Serialize)]
-pub struct StopRecord {
-    /// The edge.
-    pub edge: usize,
-    /// The edge parameter.
-    pub s: f64,
-}
-
-impl From<polygrasp_region::plan::Stop> for StopRecord {
-    fn from(s: polygrasp_region::plan::Stop) -> Self {
-        StopRecord {
-            edge: s.edge,
-            s: s.s,
-        }
-    }
-}
-
-/// One move of a plan record (the contract's `kind`, `finger`, `from`, `to`).
-#[derive(Debug, Clone, Serialize)]
-pub struct MoveRecord {
-    /// `slide`, `lift` or `place`.
-    pub kind: &'static str,
-    /// The finger, from 1.
-    pub finger: usize,
-    /// Where the finger was.
-    pub from: StopRecord,
-    /// Where it is after the move.
-    pub to: StopRecord,
-    /// The arc length swept (0 for a lift or a place).
-    pub swept: f64,
-    /// The exact interval licensing the move: the slide set's interval holding the whole
-    /// segment, or the closure set's interval holding the placed contact; null for a lift.
-    pub interval: Option<[f64; 2]>,
-}
 
 /// What `plan` prints.
 #[derive(Debug, Clone, Serialize)]
@@ -47,13 +12,13 @@ pub struct PlanRecord {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub reason: Option<String>,
     /// The moves, in order.
-    pub moves: Vec<MoveRecord>,
+    pub moves: Vec<Move>,
     /// The total arc length swept.
     pub swept: f64,
     /// The start places, finger 1 first.
-    pub start: Vec<StopRecord>,
+    pub start: Vec<Stop>,
     /// The goal places.
-    pub goal: Vec<StopRecord>,
+    pub goal: Vec<Stop>,
     /// The wrench every instant applies, when asked for (else closure is kept).
     pub wrench: Option<[f64; 3]>,
     /// How many grasps the search expanded.
@@ -69,21 +34,10 @@ pub fn plan_record<const K: usize>(
     PlanRecord {
         found: plan.found(),
         reason: plan.reason.as_ref().map(|r| r.to_string()),
-        moves: plan
-            .moves
-            .iter()
-            .map(|m| MoveRecord {
-                kind: m.kind.as_str(),
-                finger: m.finger + 1,
-                from: m.from.into(),
-                to: m.to.into(),
-                swept: m.swept,
-                interval: m.interval.map(|iv| [iv.lo, iv.hi]),
-            })
-            .collect(),
+        moves: plan.moves.clone(),
         swept: plan.swept,
-        start: plan.states[0].iter().map(|&s| s.into()).collect(),
-        goal: goal.iter().map(|&s| s.into()).collect(),
+        start: plan.states[0].to_vec(),
+        goal: goal.to_vec(),
         wrench,
         expanded: plan.expanded,
     }

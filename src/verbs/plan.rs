@@ -5,7 +5,8 @@ use super::output::Text;
 use super::output::{emit_record, write_figure, FigureArgs};
 use super::scene_file::{load_scene, parse_wrench, scene_title, SceneArgs};
 use clap::Args;
-use polygrasp::report::{PlanRecord, StopRecord};
+use polygrasp::region::plan::{MoveKind, Stop};
+use polygrasp::report::PlanRecord;
 use std::fmt::Write as _;
 use std::process::ExitCode;
 
@@ -72,7 +73,7 @@ pub fn run(a: PlanArgs) -> Result<ExitCode, Fail> {
 
 impl Text for PlanRecord {
     fn text(&self) -> String {
-        let places = |p: &[StopRecord]| {
+        let places = |p: &[Stop]| {
             p.iter()
                 .enumerate()
                 .map(|(i, s)| format!("{}: edge {} s {:.6}", i + 1, s.edge, s.s))
@@ -103,30 +104,30 @@ impl Text for PlanRecord {
         );
         for (n, m) in self.moves.iter().enumerate() {
             let what = match m.kind {
-                "slide" => format!(
+                MoveKind::Slide => format!(
                     "slide finger {} along edge {} from s {:.6} to {:.6} (length {:.6}; exact slide interval {:.6} .. {:.6})",
-                    m.finger,
+                    m.finger + 1,
                     m.from.edge,
                     m.from.s,
                     m.to.s,
                     m.swept,
-                    m.interval.map_or(f64::NAN, |i| i[0]),
-                    m.interval.map_or(f64::NAN, |i| i[1]),
+                    m.interval.map_or(f64::NAN, |i| i.lo),
+                    m.interval.map_or(f64::NAN, |i| i.hi),
                 ),
-                "lift" => format!(
+                MoveKind::Lift => format!(
                     "lift  finger {} off edge {} at s {:.6} (the other {} hold)",
-                    m.finger,
+                    m.finger + 1,
                     m.from.edge,
                     m.from.s,
                     polygrasp_region::plan::count_word(self.start.len() - 1)
                 ),
-                _ => format!(
+                MoveKind::Place => format!(
                     "place finger {} on edge {} at s {:.6} (closure interval {:.6} .. {:.6})",
-                    m.finger,
+                    m.finger + 1,
                     m.to.edge,
                     m.to.s,
-                    m.interval.map_or(f64::NAN, |i| i[0]),
-                    m.interval.map_or(f64::NAN, |i| i[1]),
+                    m.interval.map_or(f64::NAN, |i| i.lo),
+                    m.interval.map_or(f64::NAN, |i| i.hi),
                 ),
             };
             let _ = writeln!(out, "  {:>2}. {what}", n + 1);

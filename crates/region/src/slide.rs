@@ -18,13 +18,20 @@ use polygrasp_closure::epsilon::epsilon_l1;
 use polygrasp_closure::{Configuration, ContactModel, Grasp};
 use polygrasp_geometry::Edge;
 
-/// An open interval `(lo, hi)` of edge parameters.
+/// An open interval `(lo, hi)` of edge parameters; in JSON (feature `serde`) `[lo, hi]`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Interval {
     /// Lower end.
     pub lo: f64,
     /// Upper end.
     pub hi: f64,
+}
+
+#[cfg(feature = "serde")]
+impl serde::Serialize for Interval {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        [self.lo, self.hi].serialize(serializer)
+    }
 }
 
 impl Interval {

@@ -85,6 +85,7 @@ pub const MAX_SWEEPS: usize = 500_000;
 pub const MAX_NODES: usize = 2_000_000;
 
 /// Where a finger is: an edge and an edge parameter.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Stop {
     /// The edge.
@@ -93,8 +94,13 @@ pub struct Stop {
     pub s: f64,
 }
 
-/// What a move does.
+/// What a move does (in JSON, feature `serde`: `slide`, `lift` or `place`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize),
+    serde(rename_all = "lowercase")
+)]
 pub enum MoveKind {
     /// The finger slides along its edge, frictionless.
     Slide,
@@ -115,12 +121,15 @@ impl MoveKind {
     }
 }
 
-/// One move of a plan.
+/// One move of a plan; in JSON (feature `serde`) the contract's `kind`, `finger` (counted from
+/// 1 there, as everything a person reads), `from`, `to`, and its `swept` length and `interval`.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Move {
     /// What it does.
     pub kind: MoveKind,
-    /// The finger, from 0.
+    /// The finger, an index from 0.
+    #[cfg_attr(feature = "serde", serde(serialize_with = "counted_from_one"))]
     pub finger: usize,
     /// Where the finger was (for a lift, where it leaves the object).
     pub from: Stop,
@@ -133,6 +142,15 @@ pub struct Move {
     /// set (the finger's own model) holding the new contact; either cut short at another finger
     /// on the same edge, which no finger passes or lands on. `None` for a lift.
     pub interval: Option<Interval>,
+}
+
+/// A finger index written as people count fingers, from 1.
+#[cfg(feature = "serde")]
+fn counted_from_one<S: serde::Serializer>(
+    finger: &usize,
+    serializer: S,
+) -> Result<S::Ok, S::Error> {
+    serializer.serialize_u64(*finger as u64 + 1)
 }
 
 /// Why no plan was found.
