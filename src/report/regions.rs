@@ -1,15 +1,7 @@
 //! The record of `regions`: the certified regions with their details and certificates.
 
+use polygrasp_region::certify::{Segment, Witness};
 use serde::Serialize;
-
-/// One certified region as reported.
-#[derive(Debug, Clone, Serialize)]
-pub struct RegionSegment {
-    /// The edge.
-    pub edge: usize,
-    /// `[s_lo, s_hi]`.
-    pub s: [f64; 2],
-}
 
 /// The details of one certified region.
 #[derive(Debug, Clone, Serialize)]
@@ -30,18 +22,7 @@ pub struct RegionDetail {
     pub seed_epsilon: f64,
     /// For each pair of primitive wrenches `[j, k]`, the witnesses `[l, smallest unit
     /// determinant]` positive and `[l', largest]` negative on the whole box.
-    pub certificate: Vec<CertificateRecord>,
-}
-
-/// The witnesses of one pair.
-#[derive(Debug, Clone, Serialize)]
-pub struct CertificateRecord {
-    /// The pair of primitive wrenches.
-    pub pair: [usize; 2],
-    /// `[l, min over corners of det]`, positive.
-    pub positive: (usize, f64),
-    /// `[l', max over corners of det]`, negative.
-    pub negative: (usize, f64),
+    pub certificate: Vec<Witness>,
 }
 
 /// The result of `regions`.
@@ -49,7 +30,7 @@ pub struct CertificateRecord {
 pub struct RegionsRecord {
     /// Each region: one `{"edge", "s": [lo, hi]}` per finger, best first: by the certified lower
     /// bound of epsilon over the region, then by the shortest segment.
-    pub regions: Vec<Vec<RegionSegment>>,
+    pub regions: Vec<Vec<Segment>>,
     /// The same regions' lengths, epsilon bounds and certificates.
     pub details: Vec<RegionDetail>,
     /// How many regions were found (more than listed with `--top`).
@@ -68,16 +49,7 @@ pub fn regions_record<const K: usize>(
         min_epsilon: 0.0,
         regions: regions
             .iter()
-            .map(|(q, _)| {
-                let r = &q.region;
-                r.segments
-                    .iter()
-                    .map(|s| RegionSegment {
-                        edge: s.edge,
-                        s: [s.lo, s.hi],
-                    })
-                    .collect()
-            })
+            .map(|(q, _)| q.region.segments.to_vec())
             .collect(),
         details: regions
             .iter()
@@ -90,15 +62,7 @@ pub fn regions_record<const K: usize>(
                 epsilon_worst_corner: r.epsilon_worst_corner,
                 seed: r.seed.to_vec(),
                 seeded_from: from,
-                certificate: r
-                    .certificate
-                    .iter()
-                    .map(|w| CertificateRecord {
-                        pair: [w.pair.0, w.pair.1],
-                        positive: w.positive,
-                        negative: w.negative,
-                    })
-                    .collect(),
+                certificate: r.certificate.clone(),
             })
             .collect(),
     }

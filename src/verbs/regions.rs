@@ -110,8 +110,8 @@ impl Text for RegionsRecord {
                         "finger {}: edge {} s {:.6} .. {:.6}",
                         i + 1,
                         s.edge,
-                        s.s[0],
-                        s.s[1]
+                        s.lo,
+                        s.hi
                     )
                 })
                 .collect();

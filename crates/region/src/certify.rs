@@ -45,7 +45,7 @@ pub const GROW_STEP: f64 = 1e-4;
 /// How close a region may come to a vertex, in edge parameter.
 pub const VERTEX_GAP: f64 = 1e-6;
 
-/// One finger's segment.
+/// One finger's segment; in JSON (feature `serde`) `{"edge": E, "s": [lo, hi]}`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Segment {
     /// The edge.
@@ -56,8 +56,21 @@ pub struct Segment {
     pub hi: f64,
 }
 
-/// The witnesses of one pair of primitive wrenches.
+#[cfg(feature = "serde")]
+impl serde::Serialize for Segment {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut s = serializer.serialize_struct("Segment", 2)?;
+        s.serialize_field("edge", &self.edge)?;
+        s.serialize_field("s", &[self.lo, self.hi])?;
+        s.end()
+    }
+}
+
+/// The witnesses of one pair of primitive wrenches; in JSON (feature `serde`) `{"pair": [j, k],
+/// "positive": [l, det], "negative": [l', det]}`.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Witness {
     /// The pair `(j, k)`, indices into the primitive wrenches (finger order, `n + mu t` before
     /// `n - mu t`).
