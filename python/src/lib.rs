@@ -253,7 +253,7 @@ fn feasibility_map(
             .map_err(verb_error)?;
         let figure =
             svg.then(|| polygrasp::region::svg::atlas_figure(&atlas, &name, &view).to_string());
-        return Ok((to_json(&polygrasp::report::atlas_record(&atlas))?, figure));
+        return Ok((to_json(&atlas)?, figure));
     }
     let edges = match edges.as_deref() {
         None => None,
@@ -276,7 +276,7 @@ fn feasibility_map(
         .detach(|| polygrasp::verb::map::feasibility_map(&scene, &request, &|_| {}))
         .map_err(verb_error)?;
     let figure = svg.then(|| polygrasp::region::svg::map_figure(&map, &name).to_string());
-    Ok((to_json(&polygrasp::report::map_record(&map))?, figure))
+    Ok((to_json(&map)?, figure))
 }
 
 /// `regions`: the JSON of `polygrasp regions --json`, and the best region's figure when asked.

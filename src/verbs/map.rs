@@ -5,7 +5,7 @@ use super::output::Text;
 use super::output::{emit_record, with_progress, write_figure, FigureArgs};
 use super::scene_file::{load_scene, scene_title, SceneArgs};
 use clap::Args;
-use polygrasp::report::{AtlasPanelRecord, AtlasRecord, MapRecord};
+use polygrasp::region::map::{Atlas, AtlasPanel, FeasibilityMap};
 use polygrasp::scene::Scene;
 use std::fmt::Write as _;
 use std::process::ExitCode;
@@ -107,10 +107,9 @@ pub fn run(a: MapArgs) -> Result<ExitCode, Fail> {
         let title = scene_title(&scene, &a.scene);
         write_figure(&polygrasp::region::svg::map_figure(&map, &title), &a.figure)?;
     }
-    let record = polygrasp::report::map_record(&map);
-    emit_record(a.scene.json, &record)?;
+    emit_record(a.scene.json, &map)?;
     // Exit 1 when no row has a place with closure.
-    Ok(if record.rows.iter().any(|r| !r.intervals.is_empty()) {
+    Ok(if map.rows.iter().any(|r| !r.set.intervals.is_empty()) {
         ExitCode::SUCCESS
     } else {
         ExitCode::from(1)
@@ -152,41 +151,45 @@ fn run_atlas(a: MapArgs) -> Result<ExitCode, Fail> {
             &a.figure,
         )?;
     }
-    let record = polygrasp::report::atlas_record(&atlas);
-    emit_record(a.scene.json, &record)?;
+    emit_record(a.scene.json, &atlas)?;
     // Exit 1 when no triple of edges has any grasp with closure.
-    Ok(if record.panels.iter().any(|p| p.fraction > 0.0) {
+    Ok(if atlas.panels.iter().any(|p| p.fraction > 0.0) {
         ExitCode::SUCCESS
     } else {
         ExitCode::from(1)
     })
 }
 
-impl Text for MapRecord {
+impl Text for FeasibilityMap {
     fn text(&self) -> String {
-        let with = self.rows.iter().filter(|r| !r.intervals.is_empty()).count();
-        let [a, b] = self.fingers.unwrap_or([2, 3]);
-        let mut fixed = Vec::new();
-        for f in 1..=self.edges.len() {
-            if f == a || f == b {
-                continue;
-            }
-            let s = match (&self.s, f) {
-                (Some(s), _) => s[f - 1],
-                (None, 1) => self.s1.unwrap_or(0.5),
-                (None, _) => continue,
-            };
-            fixed.push(format!("finger {f} on edge {} at s {s}", self.edges[f - 1]));
-        }
+        let with = self
+            .rows
+            .iter()
+            .filter(|r| !r.set.intervals.is_empty())
+            .count();
+        let (a, b) = self.fingers;
+        let fixed: Vec<String> = (0..self.edges.len())
+            .filter(|&f| f != a && f != b)
+            .map(|f| {
+                format!(
+                    "finger {} on edge {} at s {}",
+                    f + 1,
+                    self.edges[f],
+                    self.s[f]
+                )
+            })
+            .collect();
         let fixed = if fixed.is_empty() {
             String::new()
         } else {
             format!("{}, ", fixed.join(", "))
         };
         format!(
-            "map: {fixed}finger {a} over edge {}, finger {b} over edge {} (exact)\n  {} rows, {with} with closure; closure on {:.4}% of the square; largest epsilon {:.6}\n",
-            self.edges[a - 1],
-            self.edges[b - 1],
+            "map: {fixed}finger {} over edge {}, finger {} over edge {} (exact)\n  {} rows, {with} with closure; closure on {:.4}% of the square; largest epsilon {:.6}\n",
+            a + 1,
+            self.edges[a],
+            b + 1,
+            self.edges[b],
             self.rows.len(),
             100.0 * self.fraction,
             self.max_epsilon
@@ -194,9 +197,9 @@ impl Text for MapRecord {
     }
 }
 
-impl Text for AtlasRecord {
+impl Text for Atlas {
     fn text(&self) -> String {
-        let mut panels: Vec<&AtlasPanelRecord> = self.panels.iter().collect();
+        let mut panels: Vec<&AtlasPanel> = self.panels.iter().collect();
         panels.sort_by(|a, b| b.fraction.total_cmp(&a.fraction));
         let mut out = format!(
             "atlas: {} edge triples, {} x {} grid over fingers 1 and 2, finger 3 exact\n",

@@ -20,6 +20,8 @@
 pub mod certify;
 mod error;
 pub mod map;
+#[cfg(feature = "serde")]
+mod map_json;
 pub mod plan;
 pub mod reach;
 pub mod segments;
