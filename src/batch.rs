@@ -194,7 +194,7 @@ fn process(line: Option<&[u8]>, number: u64, options: &BatchOptions, out: &mut V
     match check_scene(&scene, options.method, &options.check, false) {
         Ok((mut record, _)) => {
             if options.metrics {
-                record.metrics = Some(crate::report::MetricsRecord::of(&scene.grasp));
+                record.metrics = Some(crate::closure::metrics::metrics(&scene.grasp));
             }
             if options.critical_mu {
                 record.critical_mu = Some(

@@ -163,30 +163,7 @@ pub struct CheckRecord {
     pub task_limiting: Option<usize>,
     /// The quality metrics beside epsilon, when asked (`--metrics`).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub metrics: Option<MetricsRecord>,
-}
-
-/// The metrics of `closure::metrics`, as reported.
-#[derive(Debug, Clone, Copy, Serialize)]
-pub struct MetricsRecord {
-    /// Volume of the grasp wrench space (torques over rho).
-    pub volume: f64,
-    /// Smallest singular value of the grasp matrix.
-    pub min_singular_value: f64,
-    /// Smallest singular value over the largest.
-    pub isotropy: f64,
-}
-
-impl MetricsRecord {
-    /// The metrics of a grasp.
-    pub fn of(grasp: &crate::closure::Grasp) -> MetricsRecord {
-        let m = crate::closure::metrics::metrics(grasp);
-        MetricsRecord {
-            volume: m.volume,
-            min_singular_value: m.min_singular_value,
-            isotropy: m.isotropy,
-        }
-    }
+    pub metrics: Option<crate::closure::metrics::Metrics>,
 }
 
 /// Whether the contacts are reachable by disc fingers of a radius, spaced at least so far.

@@ -4,7 +4,7 @@
 use super::VerbError;
 use crate::closure::task::{task_scale, ForceBound};
 use crate::closure::{CheckOptions, EpsilonMetric, Verdict};
-use crate::report::{check_scene, CheckRecord, Method, MetricsRecord, ReachRecord, ReportError};
+use crate::report::{check_scene, CheckRecord, Method, ReachRecord, ReportError};
 use crate::scene::Scene;
 
 /// What `check` is asked.
@@ -79,7 +79,7 @@ pub fn check(scene: &Scene, request: &CheckRequest) -> Result<(CheckRecord, Verd
         record.reach = Some(ReachRecord::new(&reach, &places));
     }
     if request.metrics {
-        record.metrics = Some(MetricsRecord::of(&scene.grasp));
+        record.metrics = Some(crate::closure::metrics::metrics(&scene.grasp));
     }
     if let Some((task, name)) = &request.task {
         let bound = match request.epsilon {

@@ -21,8 +21,10 @@ use crate::wrench::Wrench;
 use crate::Grasp;
 use polygrasp_geometry::{cross, na};
 
-/// The metrics of one grasp.
+/// The metrics of one grasp (in JSON, feature `serde`: `volume`, `min_singular_value`,
+/// `isotropy`).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Metrics {
     /// Volume of the grasp wrench space (the hull of the primitive wrenches, torques over rho).
     pub volume: f64,
