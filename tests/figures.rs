@@ -190,7 +190,7 @@ fn figure_flags_are_checked_before_any_work() {
             "--dpi",
             "2400",
         ]),
-        &format!("-o {file}: a PNG of 26000 x 15633 pixels at 2400 dpi is over the limit of 67108864 pixels: lower --dpi"),
+        &format!("-o {file}: a PNG of 26000 x 16133 pixels at 2400 dpi is over the limit of 67108864 pixels: lower --dpi"),
     );
     assert!(!std::path::Path::new(&file).exists());
 }

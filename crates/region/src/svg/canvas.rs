@@ -6,9 +6,10 @@ use svg::node::element::path::Data;
 use svg::node::element::{Circle, Group, Line, Path, Rectangle, Text};
 use svg::Document;
 
-/// Finger colours (1 to 5, then again), chosen to stay apart for colour-blind readers (4 and 5
-/// from the Okabe–Ito palette).
-pub const FINGER_COLOURS: [&str; 5] = ["#d62728", "#1f77b4", "#2ca02c", "#e69f00", "#cc79a7"];
+/// Finger colours (1 to 5, then again): the Okabe–Ito palette (Okabe and Ito, "Color Universal
+/// Design", 2002), which stays distinct for readers with any common colour-vision deficiency:
+/// vermillion, blue, bluish green, orange, reddish purple.
+pub const FINGER_COLOURS: [&str; 5] = ["#d55e00", "#0072b2", "#009e73", "#e69f00", "#cc79a7"];
 
 /// The colour of finger `i` (from 0).
 pub fn finger_colour(i: usize) -> &'static str {
@@ -132,6 +133,69 @@ impl Canvas {
             l = l.set("stroke-dasharray", dash);
         }
         self.add(l);
+    }
+
+    /// A band from `a` to `b` that ends exactly there (square-cut, not rounded past its ends):
+    /// a segment of an edge that must not seem to run past a vertex.
+    pub fn band(&mut self, a: &Point, b: &Point, stroke: &str, width: f64) {
+        let (pa, pb) = (self.px(a), self.px(b));
+        self.add(
+            Line::new()
+                .set("x1", pa.0)
+                .set("y1", pa.1)
+                .set("x2", pb.0)
+                .set("y2", pb.1)
+                .set("stroke", stroke)
+                .set("stroke-width", width)
+                .set("stroke-linecap", "butt"),
+        );
+    }
+
+    /// A scale bar: a round length (1, 2 or 5 times a power of ten, in the file's units) at most
+    /// a fifth of the plot's width, with its length written; in the plot's lower right corner,
+    /// or with `row` as that legend row's swatch.
+    pub fn scale_bar(&mut self, row: Option<usize>) {
+        let world = (self.width - 2.0 * self.x0) / self.scale;
+        let target = world / 5.0;
+        let power = 10f64.powf(target.log10().floor());
+        let length = [5.0, 2.0, 1.0]
+            .into_iter()
+            .map(|m| m * power)
+            .find(|&l| l <= target)
+            .unwrap_or(power);
+        let w = length * self.scale;
+        let (x0, y) = match row {
+            None => (self.width - 16.0 - w, self.top + self.plot_h - 10.0),
+            Some(r) => (16.0, self.top + self.plot_h + 22.0 + r as f64 * 20.0),
+        };
+        let x1 = x0 + w;
+        for (a, b) in [
+            ((x0, y), (x1, y)),
+            ((x0, y - 4.0), (x0, y + 4.0)),
+            ((x1, y - 4.0), (x1, y + 4.0)),
+        ] {
+            self.add(
+                Line::new()
+                    .set("x1", a.0)
+                    .set("y1", a.1)
+                    .set("x2", b.0)
+                    .set("y2", b.1)
+                    .set("stroke", "#222")
+                    .set("stroke-width", 1.2),
+            );
+        }
+        let label = format!("{}", polygrasp_geometry::Short(length));
+        match row {
+            None => self.text_px(0.5 * (x0 + x1), y - 7.0, &label, 11.0, "#222", "middle"),
+            Some(_) => self.text_px(
+                x1 + 8.0,
+                y + 4.0,
+                &format!("{label} (scale, in the file's units)"),
+                12.0,
+                "#222",
+                "start",
+            ),
+        }
     }
 
     /// An arrow from `a` to `b`, its head `head` pixels long.

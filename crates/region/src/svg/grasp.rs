@@ -167,5 +167,6 @@ pub fn grasp_figure(
     let class = report
         .configuration
         .map_or(String::new(), |c| format!(", {}", c.name()));
+    c.scale_bar(None);
     c.finish(title, &format!("{}, {eps}{class}", report.verdict.as_str()))
 }

@@ -33,7 +33,7 @@ pub fn plan_figure<const K: usize>(
     let rows = panels.div_ceil(COLUMNS);
     let world_lo = Point::new(lo.x - pad, hi.y + pad - rows as f64 * cell.y);
     let world_hi = Point::new(lo.x - pad + cols as f64 * cell.x, hi.y + pad);
-    let mut c = Canvas::new(world_lo, world_hi, 260.0 * cols as f64, 56.0, 50.0)
+    let mut c = Canvas::new(world_lo, world_hi, 260.0 * cols as f64, 56.0, 70.0)
         .in_given_frame_panels(polygon, cell.x);
     let px = 1.0 / c.scale();
     let point = |s: &Stop| polygon.edges()[s.edge].point_at(s.s);
@@ -139,6 +139,7 @@ pub fn plan_figure<const K: usize>(
                 .map_or(String::new(), |r| r.to_string())
         )
     };
+    c.scale_bar(Some(1));
     c.finish(title, &subtitle)
 }
 

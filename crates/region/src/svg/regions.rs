@@ -17,7 +17,15 @@ pub fn regions_figure<const K: usize>(
         .iter()
         .fold((v[0], v[0]), |(lo, hi), p| (lo.inf(p), hi.sup(p)));
     let margin = Vector::new(0.12, 0.12) * (hi - lo).norm();
-    let mut c = Canvas::new(lo - margin, hi + margin, 720.0, 56.0, 90.0).in_given_frame(polygon);
+    let rows = region.segments.len() + 1;
+    let mut c = Canvas::new(
+        lo - margin,
+        hi + margin,
+        720.0,
+        56.0,
+        30.0 + 20.0 * rows as f64,
+    )
+    .in_given_frame(polygon);
     let px = 1.0 / c.scale();
     c.polygon(v, "#f3f3f1", "#333", 1.6);
     let taken: Vec<(usize, f64)> = region
@@ -31,12 +39,11 @@ pub fn regions_figure<const K: usize>(
     for (i, seg) in region.segments.iter().enumerate() {
         let e = &polygon.edges()[seg.edge];
         let inset = e.normal * ((5.0 + 4.0 * i as f64) * px);
-        c.line(
+        c.band(
             &(e.point_at(seg.lo) + inset),
             &(e.point_at(seg.hi) + inset),
             finger_colour(i),
             7.0,
-            "",
         );
         c.dot(&e.point_at(region.seed[i]), 4.5, finger_colour(i), "#fff");
         let out = e.point_at(region.seed[i]) - e.normal * (16.0 * px);
@@ -64,6 +71,14 @@ pub fn regions_figure<const K: usize>(
         );
     }
     let k = region.segments.len();
+    c.legend(
+        k,
+        0,
+        "#555",
+        Swatch::Dot,
+        "the seed grasp each segment was grown from (one dot per finger)",
+    );
+    c.scale_bar(None);
     // Epsilon in four significant digits: a region near its boundary has a tiny one, which
     // four decimals would print as zero.
     c.finish(

@@ -83,5 +83,6 @@ pub fn samples_figure(
         ("0", &format!("{top:.4}")),
         "epsilon of the placement",
     );
+    c.scale_bar(None);
     c.finish(title, subtitle)
 }
