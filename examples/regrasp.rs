@@ -32,7 +32,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Stop { edge: 4, s: 0.5 },
         Stop { edge: 3, s: 0.3 },
     ];
-    let result = plan(&Problem {
+    let problem = Problem {
         polygon: hexagon,
         center: None,
         start,
@@ -40,7 +40,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         demand: None,
         max_moves: DEFAULT_MAX_MOVES,
         reach: None,
-    })?;
+    };
+    let result = plan(&problem)?;
 
     match &result.reason {
         Some(why) => println!("no plan: {why}"),
@@ -81,7 +82,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/regrasp.svg"));
     std::fs::write(
         &out,
-        plan_figure(hexagon, &result, &goal, "hexagon regrasp", None).to_string(),
+        plan_figure(&problem, &result, "hexagon regrasp", None).to_string(),
     )?;
     println!("storyboard: {}", out.display());
     Ok(())

@@ -190,7 +190,7 @@ fn figure_flags_are_checked_before_any_work() {
             "--dpi",
             "2400",
         ]),
-        &format!("-o {file}: a PNG of 26000 x 16133 pixels at 2400 dpi is over the limit of 67108864 pixels: lower --dpi"),
+        &format!("-o {file}: a PNG of 26000 x 16927 pixels at 2400 dpi is over the limit of 67108864 pixels: lower --dpi"),
     );
     assert!(!std::path::Path::new(&file).exists());
 }
@@ -334,4 +334,51 @@ fn a_storyboard_labels_every_edge_its_captions_cite() {
     }
     // The legend's swatch is the ring the panels draw, and the subtitle says what was kept.
     assert!(svg.contains("closure at every instant") && !svg.contains("(or the wrench)"));
+}
+
+/// Each storyboard panel gives the epsilon of the grasp after its move, as `check` computes it
+/// (the start and the goal, checked through `--contacts-only`), and draws a cone at every
+/// frictional finger on the object.
+#[test]
+fn a_storyboard_gives_each_steps_epsilon_and_cones() {
+    let file = out("hexagon-plan.svg");
+    let hexagon = asset("grasps/hexagon-antipodal.json");
+    let goal = "0:0.5,4:0.5,3:0.3";
+    let svg = String::from_utf8(drawn(&["plan", &hexagon, "--to", goal], &file, &[])).unwrap();
+    let epsilons: Vec<&str> = svg
+        .lines()
+        .filter_map(|l| l.strip_prefix("epsilon "))
+        .collect();
+    let held: Vec<&str> = svg
+        .lines()
+        .filter_map(|l| l.strip_prefix("the other fingers: epsilon "))
+        .collect();
+    // 4 moves: start, lift, place, lift, place.
+    assert_eq!(
+        (epsilons.len(), held.len()),
+        (3, 2),
+        "{epsilons:?} {held:?}"
+    );
+    let check = |extra: &[&str]| {
+        let mut args = vec!["check", hexagon.as_str(), "--json"];
+        args.extend(extra);
+        let r = polygrasp(&args);
+        let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+        format!("{:.4}", v["epsilon"].as_f64().unwrap())
+    };
+    assert_eq!(epsilons[0], check(&[]));
+    let at_goal = [
+        "--contacts-only",
+        "--contact",
+        "0:0.5",
+        "--contact",
+        "4:0.5",
+        "--contact",
+        "3:0.3",
+    ];
+    assert_eq!(*epsilons.last().unwrap(), check(&at_goal));
+    // Three frictional fingers: a cone (a filled wedge path) per finger on the object in each
+    // panel: 3 at the start and after each place, 2 after each lift.
+    let wedges = svg.matches("fill-opacity=\"0.18\"").count();
+    assert_eq!(wedges, 3 + 2 + 3 + 2 + 3, "{wedges}");
 }

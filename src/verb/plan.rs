@@ -124,9 +124,8 @@ fn plan_of<const K: usize>(
     })?;
     let title = request.figure.clone().unwrap_or_default();
     let figure = crate::region::svg::plan_figure(
-        &scene.polygon,
+        &problem,
         &found,
-        &goal,
         &title,
         request
             .wrench

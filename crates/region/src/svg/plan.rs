@@ -1,33 +1,37 @@
 //! The storyboard of a regrasp plan: one panel for the start, then one per move.
 
 use super::canvas::{finger_colour, Canvas, Swatch};
-use crate::plan::{MoveKind, Plan, Stop};
-use polygrasp_closure::Demand;
+use crate::plan::{MoveKind, Plan, Problem, Stop};
+use polygrasp_closure::epsilon::epsilon_l1;
+use polygrasp_closure::{Contact, ContactModel, Demand, Grasp};
 use polygrasp_geometry::{Point, Polygon, Vector};
 use svg::Document;
 
 /// Panels per row.
 const COLUMNS: usize = 4;
 
-/// Draws `plan` on `polygon`: the start, then each move in its own panel with the moving finger
-/// and what it sweeps highlighted (a slide's segment as a thick band with an arrow, a lift as a
-/// hollow finger and an arrow off the edge, a place as a dashed jump to the new contact). The
-/// goal's places are small grey rings in every panel. The subtitle says what every instant
-/// keeps: closure, or the `demand`ed wrench when one was asked for.
+/// Draws the `plan` of `problem`: the start, then each move in its own panel with the moving
+/// finger and what it sweeps highlighted (a slide's segment as a thick band with an arrow, a lift
+/// as a hollow finger and an arrow off the edge, a place as a dashed jump to the new contact).
+/// Every finger on the object carries its friction cone (frictional ones), the goal's places
+/// are small grey rings, and each caption gives the L1 epsilon of the grasp after the move (for
+/// a lift, of the fingers left holding). The subtitle says what every instant keeps: closure,
+/// or the `demand`ed wrench when one was asked for (as the user gave it).
 pub fn plan_figure<const K: usize>(
-    polygon: &Polygon,
+    problem: &Problem<K>,
     plan: &Plan<K>,
-    goal: &[Stop; K],
     title: &str,
     demand: Option<&Demand>,
 ) -> Document {
+    let polygon = problem.polygon;
+    let goal = &problem.goal;
     let v = polygon.vertices();
     let (lo, hi) = v
         .iter()
         .fold((v[0], v[0]), |(lo, hi), p| (lo.inf(p), hi.sup(p)));
     let size = hi - lo;
     let pad = 0.22 * size.x.max(size.y);
-    let cell = Vector::new(size.x + 2.0 * pad, size.y + 2.6 * pad);
+    let cell = Vector::new(size.x + 2.0 * pad, size.y + 3.0 * pad);
     let panels = plan.moves.len() + 1;
     let cols = panels.min(COLUMNS);
     let rows = panels.div_ceil(COLUMNS);
@@ -69,8 +73,38 @@ pub fn plan_figure<const K: usize>(
             if step.is_some_and(|m| m.finger == f) {
                 continue;
             }
+            cone(&mut c, polygon, f, problem.start[f].model, s, shift, px);
             finger(&mut c, polygon, f, &at(point(s)), s, false, px);
         }
+        if let Some(m) = step.filter(|m| m.kind != MoveKind::Lift) {
+            cone(
+                &mut c,
+                polygon,
+                m.finger,
+                problem.start[m.finger].model,
+                &m.to,
+                shift,
+                px,
+            );
+        }
+        // The grasp after the move (without the lifted finger) and its epsilon.
+        let holding: Vec<Contact> = (0..K)
+            .filter(|&f| !step.is_some_and(|m| m.kind == MoveKind::Lift && m.finger == f))
+            .map(|f| Contact {
+                edge: after[f].edge,
+                s: after[f].s,
+                model: problem.start[f].model,
+            })
+            .collect();
+        let epsilon = Grasp::new(polygon, problem.center, &holding)
+            .map(|g| epsilon_l1(&g))
+            .unwrap_or(0.0);
+        let quality = match step {
+            Some(m) if m.kind == MoveKind::Lift => {
+                format!("the other fingers: epsilon {epsilon:.4}")
+            }
+            _ => format!("epsilon {epsilon:.4}"),
+        };
         let caption: (String, String) = match step {
             None => ("start".to_string(), String::new()),
             Some(m) => {
@@ -112,6 +146,8 @@ pub fn plan_figure<const K: usize>(
         let label = Point::new(lo.x - pad + 0.5 * cell.x, lo.y - 1.3 * pad) + shift;
         c.text(&label, (0.0, 0.0), &caption.0, 12.0, "#222", "middle");
         c.text(&label, (0.0, 15.0), &caption.1, 11.0, "#555", "middle");
+        let below = if caption.1.is_empty() { 15.0 } else { 29.0 };
+        c.text(&label, (0.0, below), &quality, 11.0, "#555", "middle");
     }
     c.legend(
         0,
@@ -141,6 +177,32 @@ pub fn plan_figure<const K: usize>(
     };
     c.scale_bar(Some(1));
     c.finish(title, &subtitle)
+}
+
+/// Finger `f`'s friction cone at its place `s` when it is frictional (half-angle `atan(mu)`),
+/// in the panel `shift`, in the finger's colour.
+fn cone(
+    c: &mut Canvas,
+    polygon: &Polygon,
+    f: usize,
+    model: ContactModel,
+    s: &Stop,
+    shift: Vector,
+    px: f64,
+) {
+    if let Some(mu) = model.mu() {
+        let e = &polygon.edges()[s.edge];
+        let a = mu.atan();
+        let d1 = e.normal * a.cos() + e.tangent * a.sin();
+        let d2 = e.normal * a.cos() - e.tangent * a.sin();
+        c.wedge(
+            &(e.point_at(s.s) + shift),
+            &d1,
+            &d2,
+            22.0 * px,
+            finger_colour(f),
+        );
+    }
 }
 
 /// A finger: a dot at its contact (hollow where it was or is lifted) and its number outside.
