@@ -1,6 +1,7 @@
 //! A drawing surface in world coordinates: the figure's frame, its y axis pointing up as the
 //! paper's figures do, and the handful of marks every figure uses.
 
+use super::layout::{around, place, Rect, Request};
 use polygrasp_geometry::{Point, Polygon, Vector};
 use svg::node::element::path::Data;
 use svg::node::element::{Circle, Group, Line, Path, Rectangle, Text};
@@ -32,6 +33,10 @@ pub struct Canvas {
     /// The world shift of the panel being drawn (a storyboard's), which the mirror leaves alone.
     panel: Vector,
     items: Vec<Box<dyn svg::Node>>,
+    /// The boxes labels must keep off: marks (dots) and texts set where they were asked.
+    taken: Vec<Rect>,
+    /// Labels to place when the figure is finished, every mark being known by then.
+    labels: Vec<Request>,
 }
 
 impl Canvas {
@@ -53,6 +58,8 @@ impl Canvas {
             mirror_axis: None,
             panel: Vector::zeros(),
             items: Vec::new(),
+            taken: Vec::new(),
+            labels: Vec::new(),
         }
     }
 
@@ -230,6 +237,8 @@ impl Canvas {
 
     /// A dot of `r` pixels.
     pub fn dot(&mut self, p: &Point, r: f64, fill: &str, stroke: &str) {
+        let (x, y) = self.px(p);
+        self.taken.push(Rect::of_dot(x, y, r + 1.5));
         let q = self.px(p);
         self.add(
             Circle::new()
@@ -242,7 +251,9 @@ impl Canvas {
         );
     }
 
-    /// Text at a world point, offset by `(dx, dy)` pixels; `anchor` `start`, `middle` or `end`.
+    /// A label at a world point, offset by `(dx, dy)` pixels; `anchor` `start`, `middle` or
+    /// `end`. It is placed when the figure is finished: there if its box overlaps no mark and
+    /// no other label, else at the first free spot around the point (see [`super::layout`]).
     pub fn text(
         &mut self,
         p: &Point,
@@ -252,12 +263,28 @@ impl Canvas {
         fill: &str,
         anchor: &str,
     ) {
-        let q = self.px(p);
-        self.text_px(q.0 + dx, q.1 + dy, s, size, fill, anchor);
+        let at = self.px(p);
+        let anchor = match anchor {
+            "middle" => "middle",
+            "end" => "end",
+            _ => "start",
+        };
+        let mut spots = vec![(dx, dy, anchor)];
+        spots.extend(around(dx.abs().max(dy.abs()).max(10.0)));
+        self.labels.push(Request {
+            at,
+            spots,
+            text: s.to_string(),
+            size,
+            fill: fill.to_string(),
+            priority: 1,
+        });
     }
 
-    /// Text at a pixel position.
+    /// Text at a pixel position, set there (a title, a legend, a caption), and kept off by the
+    /// labels placed later.
     pub fn text_px(&mut self, x: f64, y: f64, s: &str, size: f64, fill: &str, anchor: &str) {
+        self.taken.push(Rect::of_text(x, y, s, size, anchor));
         self.add(
             Text::new(s)
                 .set("x", x)
@@ -297,13 +324,28 @@ impl Canvas {
                     .fold(1.0, f64::min)
                     .min(0.2)
             };
-            // max_by keeps the last of equals: the middle, listed last, wins ties.
-            let at = [0.85, 0.15, 0.7, 0.3, 0.5]
-                .into_iter()
-                .max_by(|a, b| gap(*a).total_cmp(&gap(*b)))
-                .unwrap_or(0.5);
-            let m = e.point_at(at) - e.normal * (14.0 * px) + shift;
-            self.text(&m, (0.0, 4.0), &format!("e{i}"), 11.0, "#888", "middle");
+            // The spots along the edge, just outside it, farthest from the contacts first (a
+            // stable sort: of equals the middle, listed first, wins).
+            let mut along = [0.5, 0.3, 0.7, 0.15, 0.85];
+            along.sort_by(|a, b| gap(*b).total_cmp(&gap(*a)));
+            let spot = |s: f64| self.px(&(e.point_at(s) - e.normal * (14.0 * px) + shift));
+            let at = spot(along[0]);
+            let mut spots: Vec<(f64, f64, &'static str)> = along
+                .iter()
+                .map(|&s| {
+                    let q = spot(s);
+                    (q.0 - at.0, q.1 - at.1 + 4.0, "middle")
+                })
+                .collect();
+            spots.extend(super::layout::around(12.0));
+            self.labels.push(Request {
+                at,
+                spots,
+                text: format!("e{i}"),
+                size: 11.0,
+                fill: "#888".to_string(),
+                priority: 2,
+            });
         }
     }
 
@@ -382,9 +424,52 @@ impl Canvas {
         self.text_px(end, y, &format!("{high}  {label}"), 11.0, "#222", "start");
     }
 
+    /// Places every label (see [`super::layout`]), those of lower `priority` number first,
+    /// each keeping off the marks, the texts set in place, the title lines and the labels
+    /// placed before it, and adds them on top of the drawing.
+    fn place_labels(&mut self, title: &str, subtitle: &str, height: f64) {
+        self.taken
+            .push(Rect::of_text(16.0, 24.0, title, 16.0 * 1.08, "start"));
+        self.taken
+            .push(Rect::of_text(16.0, 44.0, subtitle, 13.0, "start"));
+        let bounds = Rect {
+            x0: 0.0,
+            y0: 0.0,
+            x1: self.width,
+            y1: height,
+        };
+        let mut labels = std::mem::take(&mut self.labels);
+        labels.sort_by_key(|l| l.priority);
+        for label in &labels {
+            let placed = place(label, &self.taken, &bounds);
+            self.taken.push(placed.rect);
+            if let Some((a, b)) = placed.leader {
+                self.add(
+                    Line::new()
+                        .set("x1", a.0)
+                        .set("y1", a.1)
+                        .set("x2", b.0)
+                        .set("y2", b.1)
+                        .set("stroke", label.fill.as_str())
+                        .set("stroke-width", 0.6),
+                );
+            }
+            self.add(
+                Text::new(label.text.as_str())
+                    .set("x", placed.x)
+                    .set("y", placed.y)
+                    .set("font-size", label.size)
+                    .set("font-family", "Helvetica, Arial, sans-serif")
+                    .set("fill", label.fill.as_str())
+                    .set("text-anchor", placed.anchor),
+            );
+        }
+    }
+
     /// The finished document, with a bold title and a second line under it.
-    pub fn finish(self, title: &str, subtitle: &str) -> Document {
+    pub fn finish(mut self, title: &str, subtitle: &str) -> Document {
         let height = self.top + self.plot_h + self.bottom;
+        self.place_labels(title, subtitle, height);
         let mut g = Group::new();
         for item in self.items {
             g = g.add(item);

@@ -61,7 +61,15 @@ pub fn grasp_figure(
         }
     }
 
-    let len = 0.1 * diag;
+    // Normals and cones scale with the drawing, and stay inside a thin object: at most 0.6 of
+    // its short side (so a cone from one long side of a 10 x 0.5 bar stops short of the other).
+    let size = {
+        let (a, b) = v
+            .iter()
+            .fold((v[0], v[0]), |(a, b), p| (a.inf(p), b.sup(p)));
+        b - a
+    };
+    let len = (0.1 * diag).min(0.6 * size.x.min(size.y) / 1.25);
     let contacts = grasp.contacts();
     if let Some(f) = focus {
         let through: Vec<usize> = match report.configuration {

@@ -436,7 +436,7 @@ pub fn atlas_figure(atlas: &Atlas, title: &str, view: &AtlasView) -> Document {
         if p == 0 {
             g = g
                 .add(text(x0 + panel, y0 + panel + 24.0, "s1", 9.0, "end"))
-                .add(text(x0 - 5.0, y0 - 4.0, "s2", 9.0, "end"));
+                .add(text(x0 - 5.0, y0 - 7.0, "s2", 9.0, "end"));
         }
     }
     let grid_width = cols as f64 * (panel + gap);

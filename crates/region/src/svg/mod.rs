@@ -5,6 +5,7 @@
 
 mod canvas;
 mod grasp;
+pub mod layout;
 mod map;
 mod plan;
 mod regions;

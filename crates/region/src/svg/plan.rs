@@ -195,11 +195,17 @@ fn cone(
         let a = mu.atan();
         let d1 = e.normal * a.cos() + e.tangent * a.sin();
         let d2 = e.normal * a.cos() - e.tangent * a.sin();
+        // As long as the figure allows, and never across a thin object.
+        let v = polygon.vertices();
+        let (lo, hi) = v
+            .iter()
+            .fold((v[0], v[0]), |(a, b), p| (a.inf(p), b.sup(p)));
+        let length = (22.0 * px).min(0.4 * (hi - lo).x.min((hi - lo).y));
         c.wedge(
             &(e.point_at(s.s) + shift),
             &d1,
             &d2,
-            22.0 * px,
+            length,
             finger_colour(f),
         );
     }

@@ -1,0 +1,174 @@
+//! Where labels go: every text's box from the shipped font's advance widths, and a placement
+//! step that puts each label where its box overlaps no other label and no mark (a contact's
+//! dot), trying the spots around its point in order, or else the spot of least overlap with a
+//! leader line back to the point.
+
+/// The advance widths of DejaVu Sans (the font figures are set in, `assets/fonts`) for ASCII
+/// 32 to 126, in 1/2048 em, read from its `hmtx` table.
+const ADVANCES: [u16; 95] = [
+    651, 821, 942, 1716, 1303, 1946, 1597, 563, 799, 799, 1024, 1716, 651, 739, 651, 690, 1303,
+    1303, 1303, 1303, 1303, 1303, 1303, 1303, 1303, 1303, 690, 690, 1716, 1716, 1716, 1087, 2048,
+    1401, 1405, 1430, 1577, 1294, 1178, 1587, 1540, 604, 604, 1343, 1141, 1767, 1532, 1612, 1235,
+    1612, 1423, 1300, 1251, 1499, 1401, 2025, 1403, 1251, 1403, 799, 690, 799, 1716, 1024, 1024,
+    1255, 1300, 1126, 1300, 1260, 721, 1300, 1298, 569, 569, 1186, 569, 1995, 1298, 1253, 1300,
+    1300, 842, 1067, 803, 1298, 1212, 1675, 1212, 1212, 1075, 1303, 690, 1303, 1716,
+];
+
+/// The width in pixels of `text` set in DejaVu Sans at `size` pixels (characters beyond ASCII
+/// counted as the widest digit's 1303 units, about what `°`, `–`, `≥` take).
+///
+/// ```
+/// use polygrasp_region::svg::layout::text_width;
+/// assert!((text_width("e0", 11.0) - 11.0 * (1260.0 + 1303.0) / 2048.0).abs() < 1e-12);
+/// ```
+pub fn text_width(text: &str, size: f64) -> f64 {
+    let units: u32 = text
+        .chars()
+        .map(|c| {
+            let code = c as u32;
+            if (32..127).contains(&code) {
+                u32::from(ADVANCES[(code - 32) as usize])
+            } else {
+                1303
+            }
+        })
+        .sum();
+    size * f64::from(units) / 2048.0
+}
+
+/// A box in pixels, `x0 <= x1`, `y0 <= y1` (y down).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rect {
+    /// Left.
+    pub x0: f64,
+    /// Top.
+    pub y0: f64,
+    /// Right.
+    pub x1: f64,
+    /// Bottom.
+    pub y1: f64,
+}
+
+impl Rect {
+    /// The box of a text at `(x, y)` (its baseline), `size` pixels, `anchor` `start`, `middle`
+    /// or `end`: from the font's cap height above the baseline to its descent below.
+    pub fn of_text(x: f64, y: f64, text: &str, size: f64, anchor: &str) -> Rect {
+        let w = text_width(text, size);
+        let x0 = match anchor {
+            "middle" => x - 0.5 * w,
+            "end" => x - w,
+            _ => x,
+        };
+        Rect {
+            x0,
+            y0: y - 0.76 * size,
+            x1: x0 + w,
+            y1: y + 0.24 * size,
+        }
+    }
+
+    /// The square about a dot of radius `r` at `(x, y)`.
+    pub fn of_dot(x: f64, y: f64, r: f64) -> Rect {
+        Rect {
+            x0: x - r,
+            y0: y - r,
+            x1: x + r,
+            y1: y + r,
+        }
+    }
+
+    /// The area two boxes share (0 when they only touch).
+    pub fn overlap(&self, other: &Rect) -> f64 {
+        let w = self.x1.min(other.x1) - self.x0.max(other.x0);
+        let h = self.y1.min(other.y1) - self.y0.max(other.y0);
+        if w > 0.0 && h > 0.0 {
+            w * h
+        } else {
+            0.0
+        }
+    }
+}
+
+/// A label to place: its point, the spots to try (pixel offsets of the baseline anchor, with
+/// their anchor), its text.
+#[derive(Debug, Clone)]
+pub(crate) struct Request {
+    pub(crate) at: (f64, f64),
+    pub(crate) spots: Vec<(f64, f64, &'static str)>,
+    pub(crate) text: String,
+    pub(crate) size: f64,
+    pub(crate) fill: String,
+    pub(crate) priority: u8,
+}
+
+/// A placed label: where its text goes, and a leader line from its point when it had to move
+/// away from every spot asked.
+#[derive(Debug, Clone)]
+pub(crate) struct Placed {
+    pub(crate) x: f64,
+    pub(crate) y: f64,
+    pub(crate) anchor: &'static str,
+    pub(crate) leader: Option<((f64, f64), (f64, f64))>,
+    pub(crate) rect: Rect,
+}
+
+/// The spots around a point at `d` pixels, after the ones asked: right, left, above, below and
+/// the four diagonals, then the same twice as far.
+pub(crate) fn around(d: f64) -> Vec<(f64, f64, &'static str)> {
+    let mut spots = Vec::new();
+    for k in [1.0, 2.0] {
+        let d = d * k;
+        spots.extend([
+            (d, 4.0, "start"),
+            (-d, 4.0, "end"),
+            (0.0, -d, "middle"),
+            (0.0, d + 8.0, "middle"),
+            (0.7 * d, -0.7 * d, "start"),
+            (-0.7 * d, -0.7 * d, "end"),
+            (0.7 * d, 0.7 * d + 8.0, "start"),
+            (-0.7 * d, 0.7 * d + 8.0, "end"),
+        ]);
+    }
+    spots
+}
+
+/// Places `request` against the boxes already taken (`taken`, labels and marks) inside
+/// `bounds`: the first spot whose box overlaps nothing and stays inside, else the spot of least
+/// overlap (out of bounds counted as overlap), with a leader line.
+pub(crate) fn place(request: &Request, taken: &[Rect], bounds: &Rect) -> Placed {
+    let (px, py) = request.at;
+    let cost = |r: &Rect| -> f64 {
+        let outside = (bounds.x0 - r.x0).max(0.0)
+            + (r.x1 - bounds.x1).max(0.0)
+            + (bounds.y0 - r.y0).max(0.0)
+            + (r.y1 - bounds.y1).max(0.0);
+        taken.iter().map(|t| t.overlap(r)).sum::<f64>() + 100.0 * outside
+    };
+    let mut best: Option<(f64, usize, Rect)> = None;
+    for (i, &(dx, dy, anchor)) in request.spots.iter().enumerate() {
+        let r = Rect::of_text(px + dx, py + dy, &request.text, request.size, anchor);
+        let c = cost(&r);
+        if c == 0.0 {
+            return Placed {
+                x: px + dx,
+                y: py + dy,
+                anchor,
+                leader: None,
+                rect: r,
+            };
+        }
+        if best.is_none_or(|(b, _, _)| c < b) {
+            best = Some((c, i, r));
+        }
+    }
+    let (_, i, rect) = best.expect("a label has at least one spot");
+    let (dx, dy, anchor) = request.spots[i];
+    let mid = ((rect.x0 + rect.x1) / 2.0, (rect.y0 + rect.y1) / 2.0);
+    Placed {
+        x: px + dx,
+        y: py + dy,
+        anchor,
+        leader: (i > 0).then_some(((px, py), mid)),
+        rect,
+    }
+}
