@@ -125,9 +125,32 @@ impl Canvas {
         );
     }
 
-    /// A segment; `dash` like `"4 3"` or empty.
+    /// Marks labels keep off along the segment `pa`-`pb` of `width` pixels: boxes a few pixels
+    /// long end to end, so that a slanted bar blocks only where it is.
+    fn mark_segment(&mut self, pa: (f64, f64), pb: (f64, f64), width: f64) {
+        let length = (pa.0 - pb.0).hypot(pa.1 - pb.1);
+        let pieces = (length / 6.0).ceil().max(1.0) as usize;
+        let h = 0.5 * width;
+        for i in 0..pieces {
+            let (t0, t1) = (i as f64 / pieces as f64, (i + 1) as f64 / pieces as f64);
+            let p = (pa.0 + t0 * (pb.0 - pa.0), pa.1 + t0 * (pb.1 - pa.1));
+            let q = (pa.0 + t1 * (pb.0 - pa.0), pa.1 + t1 * (pb.1 - pa.1));
+            self.taken.push(Rect {
+                x0: p.0.min(q.0) - h,
+                y0: p.1.min(q.1) - h,
+                x1: p.0.max(q.0) + h,
+                y1: p.1.max(q.1) + h,
+            });
+        }
+    }
+
+    /// A segment; `dash` like `"4 3"` or empty. Labels keep off a short one (a tick, under 30
+    /// pixels) and a thick one (a bar, 4 pixels or more).
     pub fn line(&mut self, a: &Point, b: &Point, stroke: &str, width: f64, dash: &str) {
         let (pa, pb) = (self.px(a), self.px(b));
+        if width >= 4.0 || (pa.0 - pb.0).hypot(pa.1 - pb.1) < 30.0 {
+            self.mark_segment(pa, pb, width);
+        }
         let mut l = Line::new()
             .set("x1", pa.0)
             .set("y1", pa.1)
@@ -146,6 +169,7 @@ impl Canvas {
     /// a segment of an edge that must not seem to run past a vertex.
     pub fn band(&mut self, a: &Point, b: &Point, stroke: &str, width: f64) {
         let (pa, pb) = (self.px(a), self.px(b));
+        self.mark_segment(pa, pb, width);
         self.add(
             Line::new()
                 .set("x1", pa.0)

@@ -39,10 +39,13 @@ pub fn grasp_figure(
     c.edge_labels(polygon, &taken);
 
     // Safe-slide intervals first, under the contacts.
-    for sl in slides {
+    for (k, sl) in slides.iter().enumerate() {
         let e = &polygon.edges()[sl.edge];
+        // Fingers sharing an edge get their bars at their own depths, side by side, neither
+        // drawn over the other.
+        let depth = slides[..k].iter().filter(|o| o.edge == sl.edge).count() as f64;
         for iv in &sl.intervals {
-            let inset = e.normal * (5.0 * px);
+            let inset = e.normal * ((5.0 + 7.0 * depth) * px);
             c.line(
                 &(e.point_at(iv.lo) + inset),
                 &(e.point_at(iv.hi) + inset),
@@ -120,7 +123,14 @@ pub fn grasp_figure(
         );
     }
     c.dot(&grasp.center(), 3.0, "#fff", "#111");
-    c.text(&grasp.center(), (6.0, 14.0), "c", 12.0, "#111", "start");
+    c.text(
+        &grasp.center(),
+        (6.0, 14.0),
+        "center",
+        11.0,
+        "#111",
+        "start",
+    );
 
     for (i, k) in contacts.iter().enumerate().take(6) {
         let model = match k.model.mu() {
