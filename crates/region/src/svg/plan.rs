@@ -115,7 +115,15 @@ pub fn plan_figure<const K: usize>(
                     MoveKind::Slide => {
                         let inset = e.normal * (7.0 * px);
                         c.line(&(from + inset), &(to + inset), colour, 6.0, "");
-                        c.arrow(&(from + inset * 2.2), &(to + inset * 2.2), colour, 1.4, 8.0);
+                        // The head at most half the slide, so a short slide's arrow stays whole.
+                        let head = (0.5 * (to - from).norm() / px).min(8.0);
+                        c.arrow(
+                            &(from + inset * 2.2),
+                            &(to + inset * 2.2),
+                            colour,
+                            1.4,
+                            head,
+                        );
                         finger(&mut c, polygon, m.finger, &from, &m.from, true, px);
                         finger(&mut c, polygon, m.finger, &to, &m.to, false, px);
                     }
