@@ -17,6 +17,17 @@ pub fn finger_colour(i: usize) -> &'static str {
     FINGER_COLOURS[i % FINGER_COLOURS.len()]
 }
 
+/// A line between two pixel positions.
+fn segment(a: (f64, f64), b: (f64, f64), stroke: &str, width: f64) -> Line {
+    Line::new()
+        .set("x1", a.0)
+        .set("y1", a.1)
+        .set("x2", b.0)
+        .set("y2", b.1)
+        .set("stroke", stroke)
+        .set("stroke-width", width)
+}
+
 /// A figure: world coordinates mapped to pixels, y up, with room above for a title and below
 /// for a legend.
 pub struct Canvas {
@@ -151,14 +162,7 @@ impl Canvas {
         if width >= 4.0 || (pa.0 - pb.0).hypot(pa.1 - pb.1) < 30.0 {
             self.mark_segment(pa, pb, width);
         }
-        let mut l = Line::new()
-            .set("x1", pa.0)
-            .set("y1", pa.1)
-            .set("x2", pb.0)
-            .set("y2", pb.1)
-            .set("stroke", stroke)
-            .set("stroke-width", width)
-            .set("stroke-linecap", "round");
+        let mut l = segment(pa, pb, stroke, width).set("stroke-linecap", "round");
         if !dash.is_empty() {
             l = l.set("stroke-dasharray", dash);
         }
@@ -170,16 +174,7 @@ impl Canvas {
     pub fn band(&mut self, a: &Point, b: &Point, stroke: &str, width: f64) {
         let (pa, pb) = (self.px(a), self.px(b));
         self.mark_segment(pa, pb, width);
-        self.add(
-            Line::new()
-                .set("x1", pa.0)
-                .set("y1", pa.1)
-                .set("x2", pb.0)
-                .set("y2", pb.1)
-                .set("stroke", stroke)
-                .set("stroke-width", width)
-                .set("stroke-linecap", "butt"),
-        );
+        self.add(segment(pa, pb, stroke, width).set("stroke-linecap", "butt"));
     }
 
     /// A scale bar: a round length (1, 2 or 5 times a power of ten, in the file's units) at most
@@ -205,15 +200,7 @@ impl Canvas {
             ((x0, y - 4.0), (x0, y + 4.0)),
             ((x1, y - 4.0), (x1, y + 4.0)),
         ] {
-            self.add(
-                Line::new()
-                    .set("x1", a.0)
-                    .set("y1", a.1)
-                    .set("x2", b.0)
-                    .set("y2", b.1)
-                    .set("stroke", "#222")
-                    .set("stroke-width", 1.2),
-            );
+            self.add(segment(a, b, "#222", 1.2));
         }
         let label = format!("{}", polygrasp_geometry::Short(length));
         match row {
@@ -468,15 +455,7 @@ impl Canvas {
             let placed = place(label, &self.taken, &bounds);
             self.taken.push(placed.rect);
             if let Some((a, b)) = placed.leader {
-                self.add(
-                    Line::new()
-                        .set("x1", a.0)
-                        .set("y1", a.1)
-                        .set("x2", b.0)
-                        .set("y2", b.1)
-                        .set("stroke", label.fill.as_str())
-                        .set("stroke-width", 0.6),
-                );
+                self.add(segment(a, b, label.fill.as_str(), 0.6));
             }
             self.add(
                 Text::new(label.text.as_str())
