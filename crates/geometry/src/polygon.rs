@@ -85,6 +85,15 @@ impl Polygon {
         if reversed {
             vertices.reverse();
         }
+        let mut polygon = Polygon::counter_clockwise(vertices, signed.abs());
+        polygon.reversed = reversed;
+        Ok(polygon)
+    }
+
+    /// The polygon of validated, counter-clockwise `vertices` enclosing `area`: its edges,
+    /// convexity and centroid.
+    fn counter_clockwise(vertices: Vec<Point>, area: f64) -> Polygon {
+        let n = vertices.len();
         let edges: Vec<Edge> = (0..n)
             .map(|i| Edge::new(vertices[i], vertices[(i + 1) % n]))
             .collect();
@@ -94,15 +103,15 @@ impl Polygon {
             crate::cross(&e.tangent, &f.tangent) >= 0.0
         });
         let centroid = area_centroid(&vertices);
-        Ok(Polygon {
+        Polygon {
             vertices,
             edges,
-            area: signed.abs(),
+            area,
             centroid,
-            reversed,
+            reversed: false,
             mirror: false,
             convex,
-        })
+        }
     }
 
     /// Builds a polygon that keeps the given numbering: edge `i` runs from the given vertex `i`
@@ -131,13 +140,11 @@ impl Polygon {
         if !polygon.reversed {
             return Ok(polygon);
         }
-        let mut mirror = Polygon::new(
-            coords
-                .iter()
-                .map(|c| Point::new(0.0 - c[0], c[1]))
-                .collect(),
-        )?;
-        debug_assert!(!mirror.reversed);
+        // Validated already: a reflection keeps simplicity, lengths and area, and turns the
+        // clockwise list counter-clockwise as it stands.
+        let mirrored = coords.iter().map(|c| Point::new(0.0 - c[0], c[1])).collect();
+        let mut mirror = Polygon::counter_clockwise(mirrored, polygon.area);
+        debug_assert!(signed_area(&mirror.vertices) > 0.0);
         mirror.mirror = true;
         Ok(mirror)
     }
