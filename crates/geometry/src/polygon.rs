@@ -142,7 +142,10 @@ impl Polygon {
         }
         // Validated already: a reflection keeps simplicity, lengths and area, and turns the
         // clockwise list counter-clockwise as it stands.
-        let mirrored = coords.iter().map(|c| Point::new(0.0 - c[0], c[1])).collect();
+        let mirrored = coords
+            .iter()
+            .map(|c| Point::new(0.0 - c[0], c[1]))
+            .collect();
         let mut mirror = Polygon::counter_clockwise(mirrored, polygon.area);
         debug_assert!(signed_area(&mirror.vertices) > 0.0);
         mirror.mirror = true;

@@ -17,6 +17,17 @@ pub fn finger_colour(i: usize) -> &'static str {
     FINGER_COLOURS[i % FINGER_COLOURS.len()]
 }
 
+/// A text at a pixel position (its baseline's anchor).
+fn text_node(x: f64, y: f64, s: &str, size: f64, fill: &str, anchor: &str) -> Text {
+    Text::new(s)
+        .set("x", x)
+        .set("y", y)
+        .set("font-size", size)
+        .set("font-family", "Helvetica, Arial, sans-serif")
+        .set("fill", fill)
+        .set("text-anchor", anchor)
+}
+
 /// A line between two pixel positions.
 fn segment(a: (f64, f64), b: (f64, f64), stroke: &str, width: f64) -> Line {
     Line::new()
@@ -296,15 +307,7 @@ impl Canvas {
     /// labels placed later.
     pub fn text_px(&mut self, x: f64, y: f64, s: &str, size: f64, fill: &str, anchor: &str) {
         self.taken.push(Rect::of_text(x, y, s, size, anchor));
-        self.add(
-            Text::new(s)
-                .set("x", x)
-                .set("y", y)
-                .set("font-size", size)
-                .set("font-family", "Helvetica, Arial, sans-serif")
-                .set("fill", fill)
-                .set("text-anchor", anchor),
-        );
+        self.add(text_node(x, y, s, size, fill, anchor));
     }
 
     /// Labels `e0`, `e1`, ... just outside each edge, each where it is farthest from the
@@ -457,15 +460,14 @@ impl Canvas {
             if let Some((a, b)) = placed.leader {
                 self.add(segment(a, b, label.fill.as_str(), 0.6));
             }
-            self.add(
-                Text::new(label.text.as_str())
-                    .set("x", placed.x)
-                    .set("y", placed.y)
-                    .set("font-size", label.size)
-                    .set("font-family", "Helvetica, Arial, sans-serif")
-                    .set("fill", label.fill.as_str())
-                    .set("text-anchor", placed.anchor),
-            );
+            self.add(text_node(
+                placed.x,
+                placed.y,
+                &label.text,
+                label.size,
+                &label.fill,
+                placed.anchor,
+            ));
         }
     }
 

@@ -22,6 +22,8 @@ pub fn grasp_figure(
         .iter()
         .fold((v[0], v[0]), |(lo, hi), p| (lo.inf(p), hi.sup(p)));
     let diag = (hi - lo).norm();
+    // The object's own extent, before a focus widens the frame.
+    let size = hi - lo;
     let focus = report.configuration.and_then(|c| c.focus());
     if let Some(f) = focus {
         // Keep a focus in the frame unless it is far away.
@@ -66,12 +68,6 @@ pub fn grasp_figure(
 
     // Normals and cones scale with the drawing, and stay inside a thin object: at most 0.6 of
     // its short side (so a cone from one long side of a 10 x 0.5 bar stops short of the other).
-    let size = {
-        let (a, b) = v
-            .iter()
-            .fold((v[0], v[0]), |(a, b), p| (a.inf(p), b.sup(p)));
-        b - a
-    };
     let len = (0.1 * diag).min(0.6 * size.x.min(size.y) / 1.25);
     let contacts = grasp.contacts();
     if let Some(f) = focus {

@@ -40,6 +40,8 @@ pub fn plan_figure<const K: usize>(
     let mut c = Canvas::new(world_lo, world_hi, 260.0 * cols as f64, 56.0, 70.0)
         .in_given_frame_panels(polygon, cell.x);
     let px = 1.0 / c.scale();
+    // Cones as long as the figure allows, and never across a thin object.
+    let cone_length = (22.0 * px).min(0.4 * size.x.min(size.y));
     let point = |s: &Stop| polygon.edges()[s.edge].point_at(s.s);
     for panel in 0..panels {
         let shift = Vector::new(
@@ -73,7 +75,15 @@ pub fn plan_figure<const K: usize>(
             if step.is_some_and(|m| m.finger == f) {
                 continue;
             }
-            cone(&mut c, polygon, f, problem.start[f].model, s, shift, px);
+            cone(
+                &mut c,
+                polygon,
+                f,
+                problem.start[f].model,
+                s,
+                shift,
+                cone_length,
+            );
             finger(&mut c, polygon, f, &at(point(s)), s, false, px);
         }
         if let Some(m) = step.filter(|m| m.kind != MoveKind::Lift) {
@@ -84,7 +94,7 @@ pub fn plan_figure<const K: usize>(
                 problem.start[m.finger].model,
                 &m.to,
                 shift,
-                px,
+                cone_length,
             );
         }
         // The grasp after the move (without the lifted finger) and its epsilon.
@@ -188,7 +198,7 @@ pub fn plan_figure<const K: usize>(
 }
 
 /// Finger `f`'s friction cone at its place `s` when it is frictional (half-angle `atan(mu)`),
-/// in the panel `shift`, in the finger's colour.
+/// `length` long, in the panel `shift`, in the finger's colour.
 fn cone(
     c: &mut Canvas,
     polygon: &Polygon,
@@ -196,19 +206,13 @@ fn cone(
     model: ContactModel,
     s: &Stop,
     shift: Vector,
-    px: f64,
+    length: f64,
 ) {
     if let Some(mu) = model.mu() {
         let e = &polygon.edges()[s.edge];
         let a = mu.atan();
         let d1 = e.normal * a.cos() + e.tangent * a.sin();
         let d2 = e.normal * a.cos() - e.tangent * a.sin();
-        // As long as the figure allows, and never across a thin object.
-        let v = polygon.vertices();
-        let (lo, hi) = v
-            .iter()
-            .fold((v[0], v[0]), |(a, b), p| (a.inf(p), b.sup(p)));
-        let length = (22.0 * px).min(0.4 * (hi - lo).x.min((hi - lo).y));
         c.wedge(
             &(e.point_at(s.s) + shift),
             &d1,
