@@ -2,7 +2,7 @@
 //! (the line the user sees, exit code included).
 
 mod util;
-use util::{assert_bad_input, polygrasp, root, scene_file};
+use util::{assert_bad_input, polygrasp, ring_vertices, root, scene_file};
 
 /// A triangle 1e-13 high: simple, edges long enough, but no area.
 #[test]
@@ -131,18 +131,11 @@ fn flags_and_the_start_of_a_plan() {
 /// meets its budget of exact sweeps and says where it stopped (exit 1, the answer printed).
 #[test]
 fn the_plan_search_budget() {
-    let n = 1000;
-    let vertices: Vec<String> = (0..n)
-        .map(|i| {
-            let a = i as f64 * std::f64::consts::TAU / n as f64;
-            format!("[{}, {}]", a.cos(), a.sin())
-        })
-        .collect();
     let f = scene_file(
         "cat-1000-gon.json",
         &format!(
-            r#"{{"vertices": [{}], "mu": 0.5, "contacts": [{{"edge": 0, "s": 0.5}}, {{"edge": 500, "s": 0.5}}, {{"edge": 250, "s": 0.5}}]}}"#,
-            vertices.join(",")
+            r#"{{"vertices": {}, "mu": 0.5, "contacts": [{{"edge": 0, "s": 0.5}}, {{"edge": 500, "s": 0.5}}, {{"edge": 250, "s": 0.5}}]}}"#,
+            ring_vertices(1000)
         ),
     );
     let r = polygrasp(&["plan", &f, "--to", "100:0.5,600:0.5,250:0.5"]);

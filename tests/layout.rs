@@ -10,16 +10,12 @@ use util::{polygrasp, root, scene_file};
 
 /// The texts (box, content) and dots (box) of an SVG made by polygrasp.
 fn boxes(svg: &str) -> (Vec<(Rect, String)>, Vec<Rect>) {
-    let attr = |tag: &str, name: &str| -> Option<f64> {
-        let key = format!(" {name}=\"");
-        let at = tag.find(&key)? + key.len();
-        tag[at..at + tag[at..].find('"')?].parse().ok()
-    };
     let word = |tag: &str, name: &str| -> Option<String> {
         let key = format!(" {name}=\"");
         let at = tag.find(&key)? + key.len();
         Some(tag[at..at + tag[at..].find('"')?].to_string())
     };
+    let attr = |tag: &str, name: &str| -> Option<f64> { word(tag, name)?.parse().ok() };
     let mut texts = Vec::new();
     let mut dots = Vec::new();
     let lines: Vec<&str> = svg.lines().collect();

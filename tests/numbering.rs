@@ -38,8 +38,8 @@ impl Twins {
         }
     }
 
-    /// `polygrasp VERB FILE ARGS --json` on both files; the reversed run's flags are `flags`
-    /// mapped by `map_flags`.
+    /// `polygrasp VERB FILE FLAGS --json` on both files: `forward`'s flags on the original,
+    /// `reversed`'s (the same flags in the reversed file's numbering) on its twin.
     fn json(&self, verb: &str, forward: &[&str], reversed: &[&str]) -> (Value, Value) {
         let run = |file: &str, flags: &[&str]| {
             let mut args = vec![verb, file];
@@ -289,8 +289,11 @@ fn sampled_scenes_are_written_as_the_file_gave_them() {
     let t = Twins::of("assets/grasps/l-shape-three.json", "l-sample");
     let r = polygrasp(&["sample", &t.reversed, "-n", "20", "--seed", "3", "--scenes"]);
     assert_eq!(r.code, 0, "{}", r.stderr);
-    let given: Value =
-        serde_json::from_str(&std::fs::read_to_string(&t.reversed).unwrap()).unwrap();
+    let read = |file: &str| -> Value {
+        serde_json::from_str(&std::fs::read_to_string(file).unwrap()).unwrap()
+    };
+    let given = read(&t.reversed);
+    let original = read(&t.forward)["vertices"].clone();
     for line in r.stdout.lines() {
         let scene: Value = serde_json::from_str(line).unwrap();
         close_all(&scene["vertices"], &given["vertices"], "vertices");
@@ -299,9 +302,7 @@ fn sampled_scenes_are_written_as_the_file_gave_them() {
         let f = scene_file("reversed-sampled.json", line);
         assert_eq!(polygrasp(&["check", &f]).code, 0, "{line}");
         let mut forward = scene.clone();
-        forward["vertices"] = json!(std::fs::read_to_string(&t.forward)
-            .map(|s| serde_json::from_str::<Value>(&s).unwrap()["vertices"].clone())
-            .unwrap());
+        forward["vertices"] = original.clone();
         for c in forward["contacts"].as_array_mut().unwrap() {
             let edge = c["edge"].as_u64().unwrap() as usize;
             c["edge"] = json!(edge_map(t.n, edge));
