@@ -2,6 +2,7 @@
 //! where the fingers may go (`--edges`) and their size (`--finger-radius`, `--min-spacing`).
 
 use super::fail::{fail, Fail};
+use super::scene_file::{parse_scene, read_scene_file};
 use clap::Args;
 use polygrasp::scene::{Scene, SceneOverrides};
 use polygrasp::synthesis::Problem;
@@ -41,15 +42,12 @@ pub struct HandArgs {
 /// holds contacts.
 pub fn load_object(args: &ObjectArgs, verb: &str) -> Result<Scene, Fail> {
     let path = args.object.display();
-    let text = super::scene_file::read_scene_file(&args.object)?;
-    let scene =
-        Scene::from_json(&text, &SceneOverrides::new(Vec::new(), args.mu)).map_err(|f| {
-            if f.error.field.starts_with("--") {
-                fail(f.error)
-            } else {
-                fail(format!("{path}: {}", f.error))
-            }
-        })?;
+    let text = read_scene_file(&args.object)?;
+    let scene = parse_scene(
+        &args.object,
+        &text,
+        &SceneOverrides::new(Vec::new(), args.mu),
+    )?;
     if !scene.contacts.is_empty() {
         eprintln!(
             "polygrasp: note: {verb} ignores the {} contacts of {path}: it places the fingers itself",

@@ -47,9 +47,20 @@ pub fn read_scene_file(path: &Path) -> Result<String, Fail> {
     String::from_utf8(bytes).map_err(|e| fail(format!("{name}: cannot read: not UTF-8 ({e})")))
 }
 
+/// The scene `text` read from `path`, with `overrides`; an error names the file, unless it is
+/// about a flag.
+pub fn parse_scene(path: &Path, text: &str, overrides: &SceneOverrides) -> Result<Scene, Fail> {
+    Scene::from_json(text, overrides).map_err(|f| {
+        if f.error.field.starts_with("--") {
+            fail(f.error)
+        } else {
+            fail(format!("{}: {}", path.display(), f.error))
+        }
+    })
+}
+
 /// The scene of the flags: the file, its contacts and `--contact`, `--mu`.
 pub fn load_scene(args: &SceneArgs) -> Result<Scene, Fail> {
-    let path = args.scene.display();
     let text = read_scene_file(&args.scene)?;
     let contacts = args
         .contacts
@@ -62,13 +73,7 @@ pub fn load_scene(args: &SceneArgs) -> Result<Scene, Fail> {
     } else {
         SceneOverrides::new(contacts, args.mu)
     };
-    Scene::from_json(&text, &overrides).map_err(|f| {
-        if f.error.field.starts_with("--") {
-            fail(f.error)
-        } else {
-            fail(format!("{path}: {}", f.error))
-        }
-    })
+    parse_scene(&args.scene, &text, &overrides)
 }
 
 /// The scene's name, or its file's.
