@@ -382,3 +382,55 @@ fn a_storyboard_gives_each_steps_epsilon_and_cones() {
     let wedges = svg.matches("fill-opacity=\"0.18\"").count();
     assert_eq!(wedges, 3 + 2 + 3 + 2 + 3, "{wedges}");
 }
+
+/// A focus far outside the object (the star's best grasp: fingers 1 and 2 nearly parallel) is
+/// not drawn somewhere off the page: the lines toward it stop at the frame, are labelled, and
+/// the legend gives its coordinates, those `check` reports.
+#[test]
+fn a_focus_off_the_figure_is_named_with_its_place() {
+    let star = asset("objects/star-10.json");
+    let grasp = [
+        "--mu",
+        "0.3",
+        "--contact",
+        "3:0.0078125",
+        "--contact",
+        "6:0.0078125",
+        "--contact",
+        "13:0.0078125",
+    ];
+    let mut args = vec!["check", star.as_str(), "--json"];
+    args.extend(grasp);
+    let v: serde_json::Value = serde_json::from_str(&polygrasp(&args).stdout).unwrap();
+    let focus = [
+        v["focus"][0].as_f64().unwrap(),
+        v["focus"][1].as_f64().unwrap(),
+    ];
+    // Far: more than twice the star's width (2) from its middle.
+    assert!(focus[0].hypot(focus[1]) > 4.0, "{focus:?}");
+    let file = out("star-far-focus.svg");
+    let mut draw = vec!["draw", star.as_str()];
+    draw.extend(grasp);
+    let svg = String::from_utf8(drawn(&draw, &file, &[])).unwrap();
+    let legend = format!(
+        "modified focus (§4) off the figure, at ({:.3}, {:.3}): the dashed lines lead to it",
+        focus[0], focus[1]
+    );
+    assert!(svg.lines().any(|l| l == legend), "{legend}");
+    assert!(svg.lines().any(|l| l == "to the modified focus"));
+    // Every circle (the contacts, the center) and every line end is on the page.
+    let (width, height) = svg_size(&svg);
+    for tag in svg
+        .lines()
+        .filter(|l| l.starts_with("<circle") || l.starts_with("<line"))
+    {
+        for key in [" cx=\"", " cy=\"", " x1=\"", " x2=\"", " y1=\"", " y2=\""] {
+            if let Some(at) = tag.find(key) {
+                let rest = &tag[at + key.len()..];
+                let value: f64 = rest[..rest.find('"').unwrap()].parse().unwrap();
+                let limit = if key.contains('x') { width } else { height };
+                assert!((0.0..=limit).contains(&value), "{tag}");
+            }
+        }
+    }
+}

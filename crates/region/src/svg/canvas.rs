@@ -1,7 +1,7 @@
 //! A drawing surface in world coordinates: the figure's frame, its y axis pointing up as the
 //! paper's figures do, and the handful of marks every figure uses.
 
-use super::layout::{around, place, Rect, Request};
+use super::layout::{around, place, wrap, Rect, Request, Stroke};
 use polygrasp_geometry::{Point, Polygon, Vector};
 use svg::node::element::path::Data;
 use svg::node::element::{Circle, Group, Line, Path, Rectangle, Text};
@@ -57,9 +57,18 @@ pub struct Canvas {
     items: Vec<Box<dyn svg::Node>>,
     /// The boxes labels must keep off: marks (dots) and texts set where they were asked.
     taken: Vec<Rect>,
+    /// The lines labels should not cross: edges, arrows, long thin lines, cones' sides.
+    strokes: Vec<Stroke>,
     /// Labels to place when the figure is finished, every mark being known by then.
     labels: Vec<Request>,
+    /// The legend's rows so far, each with the lines its longest entry was wrapped into.
+    legend_lines: Vec<usize>,
 }
+
+/// The height of a legend line, in pixels.
+const LEGEND_LINE: f64 = 20.0;
+/// The height of a line of the title or the subtitle, in pixels.
+const TITLE_LINE: f64 = 19.0;
 
 impl Canvas {
     /// A canvas `width` pixels wide showing the box `lo..hi` at one scale in x and y (the plot
@@ -81,7 +90,9 @@ impl Canvas {
             panel: Vector::zeros(),
             items: Vec::new(),
             taken: Vec::new(),
+            strokes: Vec::new(),
             labels: Vec::new(),
+            legend_lines: Vec::new(),
         }
     }
 
@@ -130,13 +141,14 @@ impl Canvas {
         self.items.push(Box::new(node));
     }
 
-    /// A closed polygon.
+    /// A closed polygon; labels keep off its edges (not its inside).
     pub fn polygon(&mut self, pts: &[Point], fill: &str, stroke: &str, width: f64) {
         let mut d = Data::new();
         for (i, p) in pts.iter().enumerate() {
             let q = self.px(p);
             d = if i == 0 { d.move_to(q) } else { d.line_to(q) };
         }
+        self.keep_off_outline(pts, width);
         self.add(
             Path::new()
                 .set("d", d.close())
@@ -145,6 +157,18 @@ impl Canvas {
                 .set("stroke-width", width)
                 .set("stroke-linejoin", "round"),
         );
+    }
+
+    /// The closed outline through `pts` as strokes labels keep off.
+    fn keep_off_outline(&mut self, pts: &[Point], width: f64) {
+        for (i, p) in pts.iter().enumerate() {
+            let q = &pts[(i + 1) % pts.len()];
+            self.strokes.push(Stroke {
+                a: self.px(p),
+                b: self.px(q),
+                width,
+            });
+        }
     }
 
     /// Marks labels keep off along the segment `pa`-`pb` of `width` pixels: boxes a few pixels
@@ -167,11 +191,17 @@ impl Canvas {
     }
 
     /// A segment; `dash` like `"4 3"` or empty. Labels keep off a short one (a tick, under 30
-    /// pixels) and a thick one (a bar, 4 pixels or more).
+    /// pixels) and a thick one (a bar, 4 pixels or more) as a mark, and do not cross others.
     pub fn line(&mut self, a: &Point, b: &Point, stroke: &str, width: f64, dash: &str) {
         let (pa, pb) = (self.px(a), self.px(b));
         if width >= 4.0 || (pa.0 - pb.0).hypot(pa.1 - pb.1) < 30.0 {
             self.mark_segment(pa, pb, width);
+        } else {
+            self.strokes.push(Stroke {
+                a: pa,
+                b: pb,
+                width,
+            });
         }
         let mut l = segment(pa, pb, stroke, width).set("stroke-linecap", "round");
         if !dash.is_empty() {
@@ -203,7 +233,7 @@ impl Canvas {
         let w = length * self.scale;
         let (x0, y) = match row {
             None => (self.width - 16.0 - w, self.top + self.plot_h - 10.0),
-            Some(r) => (16.0, self.top + self.plot_h + 22.0 + r as f64 * 20.0),
+            Some(r) => (16.0, self.legend_row(r, 1) - 4.0),
         };
         let x1 = x0 + w;
         for (a, b) in [
@@ -241,6 +271,7 @@ impl Canvas {
     /// A filled wedge (a planar friction cone): apex, two unit directions, length in world units.
     pub fn wedge(&mut self, apex: &Point, d1: &Vector, d2: &Vector, length: f64, fill: &str) {
         let pts = [*apex, apex + d1 * length, apex + d2 * length];
+        self.keep_off_outline(&pts, 1.0);
         let mut d = Data::new().move_to(self.px(&pts[0]));
         d = d
             .line_to(self.px(&pts[1]))
@@ -300,6 +331,7 @@ impl Canvas {
             size,
             fill: fill.to_string(),
             priority: 1,
+            own: 1,
         });
     }
 
@@ -351,6 +383,7 @@ impl Canvas {
                     (q.0 - at.0, q.1 - at.1 + 4.0, "middle")
                 })
                 .collect();
+            let own = spots.len();
             spots.extend(super::layout::around(12.0));
             self.labels.push(Request {
                 at,
@@ -359,15 +392,19 @@ impl Canvas {
                 size: 11.0,
                 fill: "#888".to_string(),
                 priority: 2,
+                own,
             });
         }
     }
 
     /// A legend row at the bottom: a swatch and its meaning, `row` from 0, `col` from 0 (two
     /// columns).
+    /// Rows below other rows' wrapped lines: an entry's text wider than the page is wrapped
+    /// onto lines of its own and the rows after it move down.
     pub fn legend(&mut self, row: usize, col: usize, colour: &str, kind: Swatch, label: &str) {
         let x = 16.0 + col as f64 * self.width / 2.0;
-        let y = self.top + self.plot_h + 26.0 + row as f64 * 20.0;
+        let lines = wrap(label, 12.0, self.width - 16.0 - (x + 30.0));
+        let y = self.legend_row(row, lines.len());
         match kind {
             Swatch::Line => self.add(
                 Line::new()
@@ -377,6 +414,16 @@ impl Canvas {
                     .set("y2", y - 4.0)
                     .set("stroke", colour)
                     .set("stroke-width", 5),
+            ),
+            Swatch::Dashed => self.add(
+                Line::new()
+                    .set("x1", x)
+                    .set("y1", y - 4.0)
+                    .set("x2", x + 22.0)
+                    .set("y2", y - 4.0)
+                    .set("stroke", colour)
+                    .set("stroke-width", 1)
+                    .set("stroke-dasharray", "5 4"),
             ),
             Swatch::Box => self.add(
                 Rectangle::new()
@@ -405,7 +452,26 @@ impl Canvas {
                     .set("stroke-width", 1.2),
             ),
         }
-        self.text_px(x + 30.0, y, label, 12.0, "#222", "start");
+        for (k, line) in lines.iter().enumerate() {
+            let y = y + k as f64 * (LEGEND_LINE - 4.0);
+            self.text_px(x + 30.0, y, line, 12.0, "#222", "start");
+        }
+    }
+
+    /// The baseline of legend row `row`, which takes `lines` lines: below the plot and every
+    /// row before it, with the lines those took.
+    fn legend_row(&mut self, row: usize, lines: usize) -> f64 {
+        if self.legend_lines.len() <= row {
+            self.legend_lines.resize(row + 1, 1);
+        }
+        self.legend_lines[row] = self.legend_lines[row].max(lines);
+        let above: usize = self.legend_lines[..row].iter().sum();
+        let wrapped = above - row;
+        self.top
+            + self.plot_h
+            + 26.0
+            + row as f64 * LEGEND_LINE
+            + wrapped as f64 * (LEGEND_LINE - 4.0)
     }
 
     /// A colour bar as a legend row: `colour(t)` for `t` from 0 to 1 left to right, labelled with
@@ -419,7 +485,7 @@ impl Canvas {
         label: &str,
     ) {
         let x = 16.0 + col as f64 * self.width / 2.0;
-        let y = self.top + self.plot_h + 26.0 + row as f64 * 20.0;
+        let y = self.legend_row(row, 1);
         let (steps, w) = (48, 2.5);
         self.text_px(x, y, low, 11.0, "#222", "start");
         let x = x + 8.0 + 7.0 * low.len() as f64;
@@ -439,13 +505,11 @@ impl Canvas {
     }
 
     /// Places every label (see [`super::layout`]), those of lower `priority` number first,
-    /// each keeping off the marks, the texts set in place, the title lines and the labels
-    /// placed before it, and adds them on top of the drawing.
-    fn place_labels(&mut self, title: &str, subtitle: &str, height: f64) {
-        self.taken
-            .push(Rect::of_text(16.0, 24.0, title, 16.0 * 1.08, "start"));
-        self.taken
-            .push(Rect::of_text(16.0, 44.0, subtitle, 13.0, "start"));
+    /// each keeping off the marks, the strokes, the texts set in place, the title's lines
+    /// (`heading`) and the labels (and leader lines) placed before it, and adds them on top of
+    /// the drawing.
+    fn place_labels(&mut self, heading: &[Rect], height: f64) {
+        self.taken.extend_from_slice(heading);
         let bounds = Rect {
             x0: 0.0,
             y0: 0.0,
@@ -455,9 +519,10 @@ impl Canvas {
         let mut labels = std::mem::take(&mut self.labels);
         labels.sort_by_key(|l| l.priority);
         for label in &labels {
-            let placed = place(label, &self.taken, &bounds);
+            let placed = place(label, &self.taken, &self.strokes, &bounds);
             self.taken.push(placed.rect);
             if let Some((a, b)) = placed.leader {
+                self.strokes.push(Stroke { a, b, width: 0.6 });
                 self.add(segment(a, b, label.fill.as_str(), 0.6));
             }
             self.add(text_node(
@@ -471,42 +536,68 @@ impl Canvas {
         }
     }
 
-    /// The finished document, with a bold title and a second line under it.
+    /// The finished document, with a bold title and a line under it, each wrapped to the
+    /// page's width (the drawing moving down by the lines they take beyond one each), and the
+    /// page as tall as the legend needs.
     pub fn finish(mut self, title: &str, subtitle: &str) -> Document {
-        let height = self.top + self.plot_h + self.bottom;
-        self.place_labels(title, subtitle, height);
+        let room = self.width - 32.0;
+        let (title_size, subtitle_size) = (16.0, 13.0);
+        // Bold type is about 8% wider than the advance widths of the regular face.
+        let title_lines = wrap(title, title_size * 1.08, room);
+        let subtitle_lines = wrap(subtitle, subtitle_size, room);
+        let shift = (title_lines.len() - 1) as f64 * TITLE_LINE
+            + (subtitle_lines.len() - 1) as f64 * (TITLE_LINE - 2.0);
+        let mut heading = Vec::new();
+        let mut y = 24.0;
+        for line in &title_lines {
+            heading.push((line, y, title_size, true));
+            y += TITLE_LINE;
+        }
+        y += 20.0 - TITLE_LINE;
+        for line in &subtitle_lines {
+            heading.push((line, y, subtitle_size, false));
+            y += TITLE_LINE - 2.0;
+        }
+        let legend_end = self.legend_row(self.legend_lines.len(), 1) - 4.0;
+        let height = (self.top + self.plot_h + self.bottom).max(legend_end);
+        let boxes: Vec<Rect> = heading
+            .iter()
+            .map(|&(line, y, size, bold)| {
+                let size = if bold { size * 1.08 } else { size };
+                Rect::of_text(16.0, y - shift, line, size, "start")
+            })
+            .collect();
+        self.place_labels(&boxes, height);
         let mut g = Group::new();
+        if shift > 0.0 {
+            g = g.set("transform", format!("translate(0 {shift})"));
+        }
         for item in self.items {
             g = g.add(item);
         }
-        Document::new()
-            .set("viewBox", (0, 0, self.width, height))
+        let mut document = Document::new()
+            .set("viewBox", (0.0, 0.0, self.width, height + shift))
             .set("width", self.width)
-            .set("height", height)
+            .set("height", height + shift)
             .add(
                 Rectangle::new()
                     .set("width", "100%")
                     .set("height", "100%")
                     .set("fill", "white"),
-            )
-            .add(
-                Text::new(title)
-                    .set("x", 16)
-                    .set("y", 24)
-                    .set("font-size", 16)
-                    .set("font-family", "Helvetica, Arial, sans-serif")
-                    .set("font-weight", "bold")
-                    .set("fill", "#111"),
-            )
-            .add(
-                Text::new(subtitle)
-                    .set("x", 16)
-                    .set("y", 44)
-                    .set("font-size", 13)
-                    .set("font-family", "Helvetica, Arial, sans-serif")
-                    .set("fill", "#333"),
-            )
-            .add(g)
+            );
+        for (line, y, size, bold) in heading {
+            let mut text = Text::new(line.as_str())
+                .set("x", 16)
+                .set("y", y)
+                .set("font-size", size)
+                .set("font-family", "Helvetica, Arial, sans-serif")
+                .set("fill", if bold { "#111" } else { "#333" });
+            if bold {
+                text = text.set("font-weight", "bold");
+            }
+            document = document.add(text);
+        }
+        document.add(g)
     }
 }
 
@@ -515,6 +606,8 @@ impl Canvas {
 pub enum Swatch {
     /// A thick line.
     Line,
+    /// A thin dashed line (a normal line).
+    Dashed,
     /// A translucent box.
     Box,
     /// A dot.

@@ -2,8 +2,9 @@
 
 use super::canvas::{finger_colour, Canvas, Swatch};
 use crate::SlideIntervals;
+use parry2d_f64::bounding_volume::Aabb;
 use polygrasp_closure::{CheckReport, Configuration, Grasp};
-use polygrasp_geometry::{Polygon, Vector};
+use polygrasp_geometry::{Point, Polygon, Vector};
 use svg::Document;
 
 /// Draws a grasp: the polygon with its edge numbers, the center, each numbered contact with its
@@ -25,14 +26,24 @@ pub fn grasp_figure(
     // The object's own extent, before a focus widens the frame.
     let size = hi - lo;
     let focus = report.configuration.and_then(|c| c.focus());
-    if let Some(f) = focus {
-        // Keep a focus in the frame unless it is far away.
-        if (f - lo).norm() < 2.5 * diag && (f - hi).norm() < 2.5 * diag {
-            lo = lo.inf(&f);
-            hi = hi.sup(&f);
-        }
+    // Keep a focus in the frame unless it is far away: then the lines toward it stop at the
+    // frame's edge and the legend says where it is.
+    let focus_shown =
+        focus.is_some_and(|f| (f - lo).norm() < 2.5 * diag && (f - hi).norm() < 2.5 * diag);
+    if let (Some(f), true) = (focus, focus_shown) {
+        lo = lo.inf(&f);
+        hi = hi.sup(&f);
     }
     let margin = Vector::new(0.16, 0.16) * (hi - lo).norm();
+    // Where a line from `from` toward `to` leaves the frame (`to` itself when inside it).
+    let frame = Aabb::new(lo - margin * 0.9, hi + margin * 0.9);
+    let in_frame = |from: &Point, to: &Point| -> Point {
+        let along = to - from;
+        let t = frame
+            .clip_line_parameters(from, &along)
+            .map_or(1.0, |(_, t1)| t1.clamp(0.0, 1.0));
+        from + along * t
+    };
     let mut c = Canvas::new(lo - margin, hi + margin, 720.0, 56.0, 110.0).in_given_frame(polygon);
     let px = 1.0 / c.scale();
 
@@ -79,8 +90,11 @@ pub fn grasp_figure(
             }
             _ => vec![],
         };
+        let mut exit = None;
         for i in through {
-            c.line(&contacts[i].point, &f, "#777", 1.0, "5 4");
+            let end = in_frame(&contacts[i].point, &f);
+            c.line(&contacts[i].point, &end, "#777", 1.0, "5 4");
+            exit.get_or_insert(end);
         }
         if let Some(Configuration::TwoParallel { pair, .. }) = report.configuration {
             c.line(
@@ -91,12 +105,23 @@ pub fn grasp_figure(
                 "2 3",
             );
         }
-        c.dot(&f, 4.5, "#ffcc00", "#7a5c00");
         let label = match report.configuration {
             Some(Configuration::NormalForceFocus { .. }) => "focus",
             _ => "modified focus",
         };
-        c.text(&f, (8.0, -8.0), label, 12.0, "#7a5c00", "start");
+        if focus_shown {
+            c.dot(&f, 4.5, "#ffcc00", "#7a5c00");
+            c.text(&f, (8.0, -8.0), label, 12.0, "#7a5c00", "start");
+        } else if let Some(end) = exit {
+            c.text(
+                &end,
+                (0.0, -8.0),
+                &format!("to the {label}"),
+                12.0,
+                "#7a5c00",
+                "middle",
+            );
+        }
     }
     for (i, k) in contacts.iter().enumerate() {
         let colour = finger_colour(i);
@@ -171,7 +196,17 @@ pub fn grasp_figure(
             Some(Configuration::NormalForceFocus { .. }) => "normal force focus (eq. 14)",
             _ => "modified focus (§4)",
         };
-        c.legend(3 + row, 0, "#ffcc00", Swatch::Dot, what);
+        match focus {
+            Some(f) if !focus_shown => {
+                let at = polygon.given_point(f);
+                let line = format!(
+                    "{what} off the figure, at ({:.3}, {:.3}): the dashed lines lead to it",
+                    at.x, at.y
+                );
+                c.legend(3 + row, 0, "#777", Swatch::Dashed, &line);
+            }
+            _ => c.legend(3 + row, 0, "#ffcc00", Swatch::Dot, what),
+        }
     }
     let eps = format!(
         "epsilon {:.4} ({})",

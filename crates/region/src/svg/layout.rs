@@ -1,7 +1,10 @@
 //! Where labels go: every text's box from the shipped font's advance widths, and a placement
 //! step that puts each label where its box overlaps no other label and no mark (a contact's
-//! dot), trying the spots around its point in order, or else the spot of least overlap with a
-//! leader line back to the point.
+//! dot, a bar) and crosses no stroke (an edge, an arrow, a normal line), trying the spots around
+//! its point in order, or else the spot of least overlap with a leader line back to the point.
+
+use parry2d_f64::bounding_volume::Aabb;
+use parry2d_f64::math::Point;
 
 /// The advance widths of DejaVu Sans (the font figures are set in, `assets/fonts`) for ASCII
 /// 32 to 126, in 1/2048 em, read from its `hmtx` table.
@@ -34,6 +37,30 @@ pub fn text_width(text: &str, size: f64) -> f64 {
         })
         .sum();
     size * f64::from(units) / 2048.0
+}
+
+/// `text` broken at spaces into lines at most `width` pixels wide when set at `size` pixels (a
+/// word longer than that stands alone on its line).
+///
+/// ```
+/// use polygrasp_region::svg::layout::{text_width, wrap};
+/// let lines = wrap("goal places; a hollow dot is where the finger was", 12.0, 150.0);
+/// assert_eq!(lines.join(" "), "goal places; a hollow dot is where the finger was");
+/// assert!(lines.len() > 1 && lines.iter().all(|l| text_width(l, 12.0) <= 150.0));
+/// assert_eq!(wrap("short", 12.0, 150.0), ["short"]);
+/// ```
+pub fn wrap(text: &str, size: f64, width: f64) -> Vec<String> {
+    let mut lines: Vec<String> = Vec::new();
+    for word in text.split(' ') {
+        match lines.last_mut() {
+            Some(line) if text_width(&format!("{line} {word}"), size) <= width => {
+                line.push(' ');
+                line.push_str(word);
+            }
+            _ => lines.push(word.to_string()),
+        }
+    }
+    lines
 }
 
 /// A box in pixels, `x0 <= x1`, `y0 <= y1` (y down).
@@ -89,6 +116,54 @@ impl Rect {
     }
 }
 
+/// A line a label should not cross (an edge of the object, an arrow, a dashed normal line), in
+/// pixels, with its width.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stroke {
+    /// One end.
+    pub a: (f64, f64),
+    /// The other end.
+    pub b: (f64, f64),
+    /// Its width in pixels.
+    pub width: f64,
+}
+
+impl Stroke {
+    /// How long a piece of the stroke lies in `rect` (grown by half the stroke's width): 0 when
+    /// the stroke passes by.
+    ///
+    /// ```
+    /// use polygrasp_region::svg::layout::{Rect, Stroke};
+    /// let r = Rect { x0: 0.0, y0: 0.0, x1: 10.0, y1: 4.0 };
+    /// let across = Stroke { a: (-5.0, 2.0), b: (20.0, 2.0), width: 1.0 };
+    /// assert!((across.length_in(&r) - 11.0).abs() < 1e-12);
+    /// let by = Stroke { a: (-5.0, 6.0), b: (20.0, 6.0), width: 1.0 };
+    /// assert_eq!(by.length_in(&r), 0.0);
+    /// let short = Stroke { a: (-9.0, 2.0), b: (-1.0, 2.0), width: 1.0 };
+    /// assert_eq!(short.length_in(&r), 0.0);
+    /// ```
+    pub fn length_in(&self, rect: &Rect) -> f64 {
+        let h = 0.5 * self.width;
+        let grown = Aabb::new(
+            Point::new(rect.x0 - h, rect.y0 - h),
+            Point::new(rect.x1 + h, rect.y1 + h),
+        );
+        let from = Point::new(self.a.0, self.a.1);
+        let along = Point::new(self.b.0, self.b.1) - from;
+        // The line's piece in the box, cut to the segment (parry's `clip_segment` clips the
+        // whole line, so it answers for a segment that stops short of the box too).
+        grown
+            .clip_line_parameters(&from, &along)
+            .map_or(0.0, |(t0, t1)| {
+                (t1.min(1.0) - t0.max(0.0)).max(0.0) * along.norm()
+            })
+    }
+}
+
+/// What a pixel of stroke inside a label's box costs, against a square pixel of overlap with a
+/// label or a mark: a label crosses a line sooner than it covers another text.
+const STROKE_COST: f64 = 3.0;
+
 /// A label to place: its point, the spots to try (pixel offsets of the baseline anchor, with
 /// their anchor), its text.
 #[derive(Debug, Clone)]
@@ -99,10 +174,13 @@ pub(crate) struct Request {
     pub(crate) size: f64,
     pub(crate) fill: String,
     pub(crate) priority: u8,
+    /// How many of the first spots are the label's own places (an edge's label anywhere along
+    /// it), which need no leader line however far from `at`.
+    pub(crate) own: usize,
 }
 
 /// A placed label: where its text goes, and a leader line from its point when it had to move
-/// away from every spot asked.
+/// away from the spot asked and sits far from its point.
 #[derive(Debug, Clone)]
 pub(crate) struct Placed {
     pub(crate) x: f64,
@@ -132,17 +210,25 @@ pub(crate) fn around(d: f64) -> Vec<(f64, f64, &'static str)> {
     spots
 }
 
-/// Places `request` against the boxes already taken (`taken`, labels and marks) inside
-/// `bounds`: the first spot whose box overlaps nothing and stays inside, else the spot of least
-/// overlap (out of bounds counted as overlap), with a leader line.
-pub(crate) fn place(request: &Request, taken: &[Rect], bounds: &Rect) -> Placed {
+/// Places `request` against the boxes already taken (`taken`, labels and marks) and the strokes
+/// drawn (`strokes`) inside `bounds`: the first spot whose box overlaps nothing, crosses
+/// nothing and stays inside, else the spot of least cost (out of bounds and strokes counted as
+/// overlap), with a leader line.
+pub(crate) fn place(
+    request: &Request,
+    taken: &[Rect],
+    strokes: &[Stroke],
+    bounds: &Rect,
+) -> Placed {
     let (px, py) = request.at;
     let cost = |r: &Rect| -> f64 {
         let outside = (bounds.x0 - r.x0).max(0.0)
             + (r.x1 - bounds.x1).max(0.0)
             + (bounds.y0 - r.y0).max(0.0)
             + (r.y1 - bounds.y1).max(0.0);
-        taken.iter().map(|t| t.overlap(r)).sum::<f64>() + 100.0 * outside
+        taken.iter().map(|t| t.overlap(r)).sum::<f64>()
+            + STROKE_COST * strokes.iter().map(|l| l.length_in(r)).sum::<f64>()
+            + 100.0 * outside
     };
     let mut best: Option<(f64, usize, Rect)> = None;
     for (i, &(dx, dy, anchor)) in request.spots.iter().enumerate() {
@@ -153,7 +239,11 @@ pub(crate) fn place(request: &Request, taken: &[Rect], bounds: &Rect) -> Placed 
                 x: px + dx,
                 y: py + dy,
                 anchor,
-                leader: None,
+                leader: if i < request.own {
+                    None
+                } else {
+                    leader((px, py), &r)
+                },
                 rect: r,
             };
         }
@@ -163,12 +253,26 @@ pub(crate) fn place(request: &Request, taken: &[Rect], bounds: &Rect) -> Placed 
     }
     let (_, i, rect) = best.expect("a label has at least one spot");
     let (dx, dy, anchor) = request.spots[i];
-    let mid = ((rect.x0 + rect.x1) / 2.0, (rect.y0 + rect.y1) / 2.0);
     Placed {
         x: px + dx,
         y: py + dy,
         anchor,
-        leader: (i > 0).then_some(((px, py), mid)),
+        leader: (i >= request.own)
+            .then(|| leader((px, py), &rect))
+            .flatten(),
         rect,
     }
 }
+
+/// A leader line from a label's point to the nearest point of its box, when the box is more
+/// than [`LEADER_GAP`] pixels away (a label that near reads as its point's without one).
+fn leader(point: (f64, f64), rect: &Rect) -> Option<((f64, f64), (f64, f64))> {
+    let near = (
+        point.0.clamp(rect.x0, rect.x1),
+        point.1.clamp(rect.y0, rect.y1),
+    );
+    ((near.0 - point.0).hypot(near.1 - point.1) > LEADER_GAP).then_some((point, near))
+}
+
+/// How far, in pixels, a label's box may be from its point without a leader line.
+const LEADER_GAP: f64 = 16.0;
