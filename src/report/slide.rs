@@ -1,5 +1,6 @@
 //! The record of `slide`: the exact intervals with their points and epsilon ranges, and the paper's construction where it applies.
 
+use crate::region::Interval;
 use crate::scene::Scene;
 use serde::Serialize;
 
@@ -7,7 +8,7 @@ use serde::Serialize;
 #[derive(Debug, Clone, Serialize)]
 pub struct IntervalRecord {
     /// `[s_lo, s_hi]`.
-    pub s: [f64; 2],
+    pub s: Interval,
     /// The point at `s_lo`.
     pub from: [f64; 2],
     /// The point at `s_hi`.
@@ -37,7 +38,7 @@ pub struct ComparisonRecord {
     /// The segment's name.
     pub segment: &'static str,
     /// `[s_lo, s_hi]`, or `null` when the paper's condition fails.
-    pub s: Option<[f64; 2]>,
+    pub s: Option<Interval>,
     /// `exact`, `conservative`, `outside`, or `none` (no segment).
     pub verdict: &'static str,
     /// For `conservative`: the fraction of the exact interval the segment leaves out.
@@ -75,16 +76,16 @@ pub struct SlideRecord {
     /// Its coefficient while it slides.
     pub mu: Option<f64>,
     /// The open intervals of `s` with closure, `[s_lo, s_hi]`.
-    pub intervals: Vec<[f64; 2]>,
+    pub intervals: Vec<Interval>,
     /// The same with points, lengths and epsilon ranges.
     pub details: Vec<IntervalRecord>,
     /// Every root of a determinant involving the finger: where the verdict may change.
     pub breakpoints: Vec<f64>,
     /// Pieces that could not be decided (degenerate, near-zero determinants).
-    pub undecided: Vec<[f64; 2]>,
+    pub undecided: Vec<Interval>,
     /// The paper's segments `AE`, `E'C'`, `AC`, `BD`, `BC` (each `[s_lo, s_hi]` or `null`), in
     /// the §4.1 configuration; `null` elsewhere.
-    pub segments: Option<serde_json::Map<String, serde_json::Value>>,
+    pub segments: Option<std::collections::BTreeMap<&'static str, Option<Interval>>>,
     /// The paper's construction and how its region compares with the exact intervals.
     pub paper: Option<PaperRecord>,
     /// The paper's one-internal-force regions in any configuration (§3 eqs. 6-7, §4.1, §4.2
@@ -98,7 +99,7 @@ pub struct TermRecord {
     /// Which internal force, by the paper's equations.
     pub name: String,
     /// Where it meets eq. (2), `[s_lo, s_hi]`.
-    pub intervals: Vec<[f64; 2]>,
+    pub intervals: Vec<Interval>,
     /// For each: `exact`, `conservative` or `outside`.
     pub verdicts: Vec<&'static str>,
 }
@@ -117,7 +118,7 @@ pub fn slide_record(scene: &Scene, r: &polygrasp_region::SlideIntervals) -> Slid
         .iter()
         .zip(&r.epsilon_range)
         .map(|(iv, &(lo, hi))| IntervalRecord {
-            s: [iv.lo, iv.hi],
+            s: *iv,
             from: pt(iv.lo),
             to: pt(iv.hi),
             length: iv.width() * edge.length,
@@ -125,19 +126,10 @@ pub fn slide_record(scene: &Scene, r: &polygrasp_region::SlideIntervals) -> Slid
             epsilon_max: hi,
         })
         .collect();
-    let segments = r.paper.as_ref().map(|p| {
-        p.segments
-            .iter()
-            .map(|s| {
-                (
-                    s.name.to_string(),
-                    s.range.map_or(serde_json::Value::Null, |iv| {
-                        serde_json::json!([iv.lo, iv.hi])
-                    }),
-                )
-            })
-            .collect()
-    });
+    let segments = r
+        .paper
+        .as_ref()
+        .map(|p| p.segments.iter().map(|s| (s.name, s.range)).collect());
     let paper = r.paper.as_ref().map(|p| PaperRecord {
         section: "4.1",
         phi_deg: p.phi.to_degrees(),
@@ -165,7 +157,7 @@ pub fn slide_record(scene: &Scene, r: &polygrasp_region::SlideIntervals) -> Slid
                 };
                 ComparisonRecord {
                     segment: name,
-                    s: seg.range.map(|iv| [iv.lo, iv.hi]),
+                    s: seg.range,
                     verdict,
                     shortfall,
                     reason: seg.reason.clone(),
@@ -178,7 +170,7 @@ pub fn slide_record(scene: &Scene, r: &polygrasp_region::SlideIntervals) -> Slid
         .iter()
         .map(|t| TermRecord {
             name: t.name.clone(),
-            intervals: t.intervals.iter().map(|iv| [iv.lo, iv.hi]).collect(),
+            intervals: t.intervals.clone(),
             verdicts: t
                 .intervals
                 .iter()
@@ -195,10 +187,10 @@ pub fn slide_record(scene: &Scene, r: &polygrasp_region::SlideIntervals) -> Slid
         edge: r.edge,
         model: r.model.name(),
         mu: r.model.mu(),
-        intervals: r.intervals.iter().map(|iv| [iv.lo, iv.hi]).collect(),
+        intervals: r.intervals.clone(),
         details,
         breakpoints: r.breakpoints.clone(),
-        undecided: r.undecided.iter().map(|iv| [iv.lo, iv.hi]).collect(),
+        undecided: r.undecided.clone(),
         segments,
         paper,
         terms,

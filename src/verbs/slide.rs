@@ -5,6 +5,7 @@ use super::output::emit_record;
 use super::output::Text;
 use super::scene_file::{load_scene, SceneArgs};
 use clap::Args;
+use polygrasp::region::Interval;
 use polygrasp::report::SlideRecord;
 use polygrasp::scene::parse_model;
 use std::fmt::Write as _;
@@ -66,11 +67,11 @@ impl Text for SlideRecord {
             let _ = writeln!(
                 out,
                 "  s {:.9} .. {:.9}  ({:.6}, {:.6}) to ({:.6}, {:.6})  length {:.6}  epsilon {:.6} .. {:.6}",
-                d.s[0], d.s[1], d.from[0], d.from[1], d.to[0], d.to[1], d.length, d.epsilon_min, d.epsilon_max
+                d.s.lo, d.s.hi, d.from[0], d.from[1], d.to[0], d.to[1], d.length, d.epsilon_min, d.epsilon_max
             );
         }
         for u in &self.undecided {
-            let _ = writeln!(out, "  undecided s {:.9} .. {:.9}", u[0], u[1]);
+            let _ = writeln!(out, "  undecided s {:.9} .. {:.9}", u.lo, u.hi);
         }
         let bp: Vec<String> = self.breakpoints.iter().map(|b| format!("{b:.9}")).collect();
         let _ = writeln!(
@@ -90,7 +91,7 @@ impl Text for SlideRecord {
                 .intervals
                 .iter()
                 .zip(&t.verdicts)
-                .map(|(iv, v)| format!("s {:.9} .. {:.9} {v}", iv[0], iv[1]))
+                .map(|(iv, v)| format!("s {:.9} .. {:.9} {v}", iv.lo, iv.hi))
                 .collect();
             let shown = if parts.is_empty() {
                 "none".to_string()
@@ -120,7 +121,7 @@ impl Text for SlideRecord {
             }
             for c in &p.region {
                 match (c.s, &c.reason) {
-                    (Some([lo, hi]), _) => {
+                    (Some(Interval { lo, hi }), _) => {
                         let how = match c.shortfall {
                             Some(f) => format!(
                                 "conservative: leaves out {:.1}% of the exact interval",

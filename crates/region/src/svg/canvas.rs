@@ -398,31 +398,16 @@ impl Canvas {
     }
 
     /// A legend row at the bottom: a swatch and its meaning, `row` from 0, `col` from 0 (two
-    /// columns).
-    /// Rows below other rows' wrapped lines: an entry's text wider than the page is wrapped
-    /// onto lines of its own and the rows after it move down.
+    /// columns). A text wider than the page is wrapped onto lines of its own, and the rows
+    /// after it move down.
     pub fn legend(&mut self, row: usize, col: usize, colour: &str, kind: Swatch, label: &str) {
         let x = 16.0 + col as f64 * self.width / 2.0;
         let lines = wrap(label, 12.0, self.width - 16.0 - (x + 30.0));
         let y = self.legend_row(row, lines.len());
         match kind {
-            Swatch::Line => self.add(
-                Line::new()
-                    .set("x1", x)
-                    .set("y1", y - 4.0)
-                    .set("x2", x + 22.0)
-                    .set("y2", y - 4.0)
-                    .set("stroke", colour)
-                    .set("stroke-width", 5),
-            ),
+            Swatch::Line => self.add(segment((x, y - 4.0), (x + 22.0, y - 4.0), colour, 5.0)),
             Swatch::Dashed => self.add(
-                Line::new()
-                    .set("x1", x)
-                    .set("y1", y - 4.0)
-                    .set("x2", x + 22.0)
-                    .set("y2", y - 4.0)
-                    .set("stroke", colour)
-                    .set("stroke-width", 1)
+                segment((x, y - 4.0), (x + 22.0, y - 4.0), colour, 1.0)
                     .set("stroke-dasharray", "5 4"),
             ),
             Swatch::Box => self.add(
