@@ -8,7 +8,7 @@
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use polygrasp::closure::{Contact, ContactModel, Grasp};
 use polygrasp::geometry::Polygon;
-use polygrasp::region::map::{atlas, feasibility_map, MapOptions};
+use polygrasp::region::map::{atlas, feasibility_map, AtlasOptions, MapOptions};
 use polygrasp::region::slide;
 
 fn wedge() -> (Polygon, Grasp) {
@@ -123,10 +123,8 @@ fn bench(c: &mut Criterion) {
         b.iter(|| {
             atlas(
                 &dodecagon,
-                None,
                 [ContactModel::Frictional { mu: 0.5 }; 3],
-                64,
-                &|_| {},
+                &AtlasOptions::default(),
             )
             .unwrap()
         })

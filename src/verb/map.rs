@@ -96,8 +96,12 @@ pub fn atlas(
 ) -> Result<Atlas, VerbError> {
     let models = super::three_models(scene, "--atlas")?;
     let center = scene.center_given.then(|| scene.grasp.center());
-    crate::region::map::atlas(&scene.polygon, center, models, grid.unwrap_or(64), progress)
-        .map_err(VerbError::flag)
+    let options = crate::region::map::AtlasOptions {
+        center,
+        grid: grid.unwrap_or(64),
+        progress: Some(progress),
+    };
+    crate::region::map::atlas(&scene.polygon, models, &options).map_err(VerbError::flag)
 }
 
 /// The panels an atlas figure shows, from `--min-fraction` and `--top` (see

@@ -352,16 +352,58 @@ pub struct Atlas {
     pub panels: Vec<AtlasPanel>,
 }
 
+/// What [`atlas`] computes besides the models: the center moments are taken about, the grid,
+/// and a progress callback.
+#[derive(Clone, Copy)]
+pub struct AtlasOptions<'a> {
+    /// The center moments are taken about; `None`: the polygon's centroid.
+    pub center: Option<Point>,
+    /// Cells per side of each panel (fingers 1 and 2 at cell centers).
+    pub grid: usize,
+    /// Called with the number of panels done.
+    pub progress: Option<&'a (dyn Fn(usize) + Sync)>,
+}
+
+impl Default for AtlasOptions<'_> {
+    fn default() -> Self {
+        AtlasOptions {
+            center: None,
+            grid: 64,
+            progress: None,
+        }
+    }
+}
+
 /// The atlas of a polygon: for every triple of distinct edges `i < j < k` (fingers 1, 2, 3), the
 /// fraction of the `(s1, s2, s3)` cube with closure, fingers 1 and 2 on a `grid x grid` grid of
-/// cell centers and finger 3 exact. `progress` is called with the number of panels done.
+/// cell centers and finger 3 exact ([`AtlasOptions`]). The work (triples times cells) is
+/// estimated and refused before anything is allocated when it is too large.
+///
+/// ```
+/// use polygrasp_closure::ContactModel;
+/// use polygrasp_geometry::Polygon;
+/// use polygrasp_region::map::{atlas, AtlasOptions};
+/// let square = Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// let f = ContactModel::Frictional { mu: 0.5 };
+/// let options = AtlasOptions { grid: 8, ..AtlasOptions::default() };
+/// let a = atlas(&square, [f, f, f], &options).unwrap();
+/// // The 4 triples of a square's edges, in lexicographic order.
+/// let triples: Vec<[usize; 3]> = a.panels.iter().map(|p| p.edges).collect();
+/// assert_eq!(triples, [[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]]);
+/// // A quarter turn carries edges 0, 1, 2 to 1, 2, 3, finger by finger, `s` kept.
+/// assert!((a.panels[0].fraction - a.panels[3].fraction).abs() < 1e-12);
+/// assert!(a.panels.iter().all(|p| p.fraction > 0.0 && p.fraction < 1.0));
+/// ```
 pub fn atlas(
     polygon: &Polygon,
-    center: Option<Point>,
     models: [ContactModel; 3],
-    grid: usize,
-    progress: &(dyn Fn(usize) + Sync),
+    options: &AtlasOptions,
 ) -> Result<Atlas, RegionError> {
+    let AtlasOptions {
+        center,
+        grid,
+        progress,
+    } = *options;
     check_resolution(grid, "--resolution")?;
     // The work, estimated before anything is allocated.
     let n = polygon.num_edges() as u128;
@@ -403,7 +445,10 @@ pub fn atlas(
         .map(|edges| {
             let cells = cells_of(edges)?;
             let fraction = cells.iter().fold(0.0, |acc, c| acc + c) / cells.len() as f64;
-            progress(done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1);
+            let finished = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+            if let Some(report) = progress {
+                report(finished);
+            }
             Ok(AtlasPanel {
                 edges,
                 cells,

@@ -295,11 +295,12 @@ pub struct AtlasView {
 /// ```
 /// use polygrasp_closure::ContactModel;
 /// use polygrasp_geometry::Polygon;
-/// use polygrasp_region::map::atlas;
+/// use polygrasp_region::map::{atlas, AtlasOptions};
 /// use polygrasp_region::svg::{atlas_figure, AtlasView};
 /// let square = Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
 /// let f = ContactModel::Frictional { mu: 0.5 };
-/// let a = atlas(&square, None, [f, f, f], 8, &|_| {}).unwrap();
+/// let options = AtlasOptions { grid: 8, ..AtlasOptions::default() };
+/// let a = atlas(&square, [f, f, f], &options).unwrap();
 /// let view = AtlasView { min_fraction: 0.0, top: Some(2) };
 /// let svg = atlas_figure(&a, "square", &view).to_string();
 /// assert!(svg.contains("2 of 4 edge triples shown: the 2 of largest fraction"));
