@@ -62,7 +62,7 @@ fn forces_at_the_boundary_of_closure() {
         "no forces: the grasp is at the boundary of closure: contact forces would be unbounded\n"
     );
     let r = polygrasp(&["forces", &f, "--wrench", "0,1,0", "--json"]);
-    let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    let v: serde_json::Value = r.json();
     assert_eq!(
         (r.code, &v["status"], &v["unreachable"]),
         (1, &"boundary".into(), &serde_json::Value::Null)
@@ -247,8 +247,7 @@ fn every_verb_answers_by_one_exit_rule_with_its_document() {
             args.push("--json");
             let r = polygrasp(&args);
             assert_eq!(r.code, code, "{args:?}: {}", r.stderr);
-            let v: serde_json::Value = serde_json::from_str(&r.stdout)
-                .unwrap_or_else(|e| panic!("{args:?}: not one JSON document ({e}): {}", r.stdout));
+            let v = r.json();
             assert!(v.get(key).is_some(), "{args:?}: no {key} in {v}");
             assert!(
                 r.stderr.lines().all(|l| l.starts_with("polygrasp: note: ")
@@ -279,7 +278,7 @@ fn every_verb_answers_by_one_exit_rule_with_its_document() {
         args.push("--json");
         let r = polygrasp(&args);
         assert_eq!(r.code, code, "{args:?}: {}", r.stdout);
-        let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+        let v: serde_json::Value = r.json();
         assert_eq!(v["found"], serde_json::Value::Bool(code == 0));
         assert_eq!(v["reason"].as_str(), reason, "{args:?}");
     }

@@ -37,7 +37,7 @@ fn check_exits_one_without_closure() {
 fn check_json_carries_the_contract_fields() {
     let r = polygrasp(&["check", &asset("grasps/triangle-midpoints.json"), "--json"]);
     assert_eq!(r.code, 0);
-    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let v: Value = r.json();
     assert_eq!(v["status"], "closure");
     assert_eq!(v["closure"], true);
     assert_eq!(v["method"], "hull");
@@ -73,7 +73,7 @@ fn contacts_from_flags_follow_the_files_and_take_prefixes() {
         "--json",
     ]);
     assert_eq!(r.code, 0, "{}", r.stderr);
-    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let v: Value = r.json();
     assert_eq!(v["configuration"], Value::Null);
     assert!((v["epsilon"].as_f64().unwrap() - 1.0 / (2.0 * 3f64.sqrt())).abs() < 1e-12);
     // --mu supplies the default coefficient for frictional flags.
@@ -100,7 +100,7 @@ fn linf_epsilon_is_at_least_l1() {
             "--epsilon",
             metric,
         ]);
-        let v: Value = serde_json::from_str(&r.stdout).unwrap();
+        let v: Value = r.json();
         assert_eq!(v["epsilon_metric"], metric);
         v["epsilon"].as_f64().unwrap()
     };
@@ -365,7 +365,7 @@ fn slide_reports_the_exact_interval_and_the_papers_segment() {
         "--json",
     ]);
     assert_eq!(r.code, 0, "{}", r.stderr);
-    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let v: Value = r.json();
     assert_eq!(v["finger"], 3);
     assert_eq!(v["edge"], 2);
     assert_eq!(v["model"], "frictionless");
@@ -395,7 +395,7 @@ fn slide_reports_the_exact_interval_and_the_papers_segment() {
         "frictiona",
         "--json",
     ]);
-    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let v: Value = r.json();
     assert_eq!(v["mu"], 0.5);
     assert_eq!(v["paper"]["combination"], "FNF");
     // Text output names the paper's points.
@@ -420,7 +420,7 @@ fn slide_sets_the_papers_one_force_regions_beside_the_exact_set() {
         "3",
         "--json",
     ]);
-    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let v: Value = r.json();
     assert_eq!(v["intervals"], serde_json::json!([[0.0, 1.0]]));
     let terms = v["terms"].as_array().unwrap();
     let two = terms
@@ -509,7 +509,7 @@ fn a_four_finger_map_row_is_the_slide_set_of_its_second_finger() {
     ];
     let r = polygrasp(&[&args[..], &["--json"]].concat());
     assert_eq!(r.code, 0, "{}", r.stderr);
-    let map: Value = serde_json::from_str(&r.stdout).unwrap();
+    let map: Value = r.json();
     assert_eq!(map["fingers"], serde_json::json!([1, 3]));
     assert_eq!(map["edges"], serde_json::json!([0, 1, 3, 5]));
     assert_eq!(map["s"][1], 0.5);
@@ -524,9 +524,7 @@ fn a_four_finger_map_row_is_the_slide_set_of_its_second_finger() {
             )
             .replace(r#"{"edge": 4, "s": 0.6}"#, r#"{"edge": 3, "s": 0.5}"#);
         let g = scene_file("four-moved.json", &moved);
-        let sl: Value =
-            serde_json::from_str(&polygrasp(&["slide", &g, "--finger", "3", "--json"]).stdout)
-                .unwrap();
+        let sl: Value = polygrasp(&["slide", &g, "--finger", "3", "--json"]).json();
         assert_eq!(row["intervals"], sl["intervals"], "row at s {s}");
         with_closure += usize::from(!sl["intervals"].as_array().unwrap().is_empty());
     }
@@ -540,7 +538,7 @@ fn each_map_row_is_the_exact_slide_set_at_that_position() {
     let g = asset("grasps/wedge-20-fnn.json");
     let r = polygrasp(&["map", &g, "--edges", "0,2", "--resolution", "50", "--json"]);
     assert_eq!(r.code, 0, "{}", r.stderr);
-    let map: Value = serde_json::from_str(&r.stdout).unwrap();
+    let map: Value = r.json();
     assert_eq!(map["rows"].as_array().unwrap().len(), 50);
     assert_eq!(map["edges"], serde_json::json!([0, 0, 2]));
     let mut measure = 0.0;
@@ -555,9 +553,7 @@ fn each_map_row_is_the_exact_slide_set_at_that_position() {
                 r#"{{"vertices": [[0,0],[3,0],[2.6490666646784, 0.96418141452981]], "mu": 0.5, "contacts": [{{"edge":0,"s":0.3,"model":"frictional"}},{{"edge":0,"s":{s2},"model":"frictionless"}},{{"edge":2,"s":0.6,"model":"frictionless"}}]}}"#
             ),
         );
-        let sl: Value =
-            serde_json::from_str(&polygrasp(&["slide", &f, "--finger", "3", "--json"]).stdout)
-                .unwrap();
+        let sl: Value = polygrasp(&["slide", &f, "--finger", "3", "--json"]).json();
         let (a, b) = (
             row["intervals"].as_array().unwrap(),
             sl["intervals"].as_array().unwrap(),
@@ -603,7 +599,7 @@ fn the_atlas_covers_every_edge_triple() {
     let r = polygrasp(&["map", &f, "--atlas", "--resolution", "8", "--json"]);
     // Nowhere any closure: a valid answer that is no.
     assert_eq!(r.code, 1, "{}", r.stderr);
-    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let v: Value = r.json();
     let panels = v["panels"].as_array().unwrap();
     assert_eq!(panels.len(), 4);
     assert!(panels.iter().all(|p| p["fraction"] == 0.0));
@@ -619,7 +615,7 @@ fn the_atlas_covers_every_edge_triple() {
         "0.4",
         "--json",
     ]);
-    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let v: Value = r.json();
     let panels = v["panels"].as_array().unwrap();
     assert_eq!(panels.len(), 20);
     let consecutive = panels
@@ -671,7 +667,7 @@ fn draw_writes_svg_and_maps_refuse_bad_flags() {
         "10",
     ]);
     assert_eq!(two.code, 0, "{}", two.stderr);
-    let two: Value = serde_json::from_str(&two.stdout).unwrap();
+    let two: Value = two.json();
     assert_eq!(two["fingers"], serde_json::json!([1, 2]));
     assert!(two.get("s1").is_none());
     let square = asset("grasps/square-four-frictionless.json");
@@ -728,10 +724,7 @@ fn the_paper_method_and_explain_speak_in_the_papers_terms() {
             "--method",
             "paper",
         ]);
-        let (h, p): (Value, Value) = (
-            serde_json::from_str(&hull.stdout).unwrap(),
-            serde_json::from_str(&paper.stdout).unwrap(),
-        );
+        let (h, p): (Value, Value) = (hull.json(), paper.json());
         assert_eq!(h["status"], p["status"], "{g}");
         assert_eq!(hull.code, paper.code);
         assert_eq!(p["method"], "paper");
@@ -742,7 +735,7 @@ fn the_paper_method_and_explain_speak_in_the_papers_terms() {
         "--explain",
         "--json",
     ]);
-    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let v: Value = r.json();
     let e = &v["explain"];
     assert_eq!(e["combination"], "FNN");
     assert_eq!(e["parameters"], 1);
@@ -790,7 +783,7 @@ fn forces_apply_the_wrench_or_say_which_wrench_is_impossible() {
         "--json",
     ]);
     assert_eq!(r.code, 0, "{}", r.stderr);
-    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let v: Value = r.json();
     for (k, want) in [0.0, -1.0, 0.05].iter().enumerate() {
         assert!(
             (v["applied"][k].as_f64().unwrap() - want).abs() < 1e-12,
@@ -819,7 +812,7 @@ fn forces_apply_the_wrench_or_say_which_wrench_is_impossible() {
     assert_eq!(r.stdout, format!("no forces: {reason}\n"));
     let r = polygrasp(&["forces", &frictionless, "--wrench", "0,0,1", "--json"]);
     assert_eq!(r.code, 1);
-    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let v: Value = r.json();
     assert_eq!(v["found"], Value::Bool(false));
     assert_eq!(v["status"], "no-closure");
     assert_eq!(v["reason"], reason);
@@ -906,7 +899,7 @@ fn regions_are_certified_and_drawn() {
         "--json",
     ]);
     assert_eq!(r.code, 0, "{}", r.stderr);
-    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let v: Value = r.json();
     let region = &v["regions"][0];
     assert_eq!(region.as_array().unwrap().len(), 3);
     assert_eq!(v["details"][0]["seeded_from"], "grasp");
@@ -928,7 +921,7 @@ fn regions_are_certified_and_drawn() {
         "0.4",
         "--json",
     ]);
-    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let v: Value = r.json();
     let d = v["details"].as_array().unwrap();
     assert!(d.len() >= 2);
     assert_eq!(v["found"].as_u64().unwrap() as usize, d.len());
@@ -1008,7 +1001,7 @@ fn plan_prints_the_moves_and_draws_the_storyboard() {
         "--json",
     ]);
     assert_eq!(r.code, 0, "{}", r.stderr);
-    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let v: Value = r.json();
     assert_eq!(v["found"], true);
     assert!(v.get("reason").is_none());
     let moves = v["moves"].as_array().unwrap();
@@ -1034,7 +1027,7 @@ fn plan_exits_one_with_the_reason_and_two_on_bad_flags() {
     let hex = asset("grasps/hexagon-three.json");
     let r = polygrasp(&["plan", &hex, "--to", "1:0.5,3:0.5,5:0.5", "--json"]);
     assert_eq!(r.code, 1, "{}", r.stderr);
-    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let v: Value = r.json();
     assert_eq!(v["found"], false);
     assert_eq!(v["moves"].as_array().unwrap().len(), 0);
     assert!(v["reason"]
@@ -1104,7 +1097,7 @@ fn four_fingers_gait_where_three_cannot() {
         "--json",
     ]);
     assert_eq!(r.code, 0, "{}", r.stderr);
-    let plan: Value = serde_json::from_str(&r.stdout).unwrap();
+    let plan: Value = r.json();
     assert_eq!(plan["start"].as_array().unwrap().len(), 4);
     assert_eq!(plan["moves"].as_array().unwrap().len(), 10);
     let text = polygrasp(&[
@@ -1163,7 +1156,7 @@ fn plan_keeps_a_wrench_instead_of_closure() {
         "--json",
     ]);
     assert_eq!(r.code, 0, "{}", r.stderr);
-    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let v: Value = r.json();
     assert_eq!(v["wrench"][1], 1.0);
     let m = &v["moves"][0];
     assert_eq!(
@@ -1193,7 +1186,7 @@ fn contacts_only_replaces_the_files_contacts() {
     // The shipped grasp has closure; its polygon with two frictionless fingers alone has not.
     let grasp = asset("grasps/triangle-midpoints.json");
     let with = polygrasp(&["check", &grasp, "--contact", "0:0.2:frictionless", "--json"]);
-    let v: Value = serde_json::from_str(&with.stdout).unwrap();
+    let v: Value = with.json();
     assert_eq!(v["contacts"].as_array().unwrap().len(), 4);
     let only = polygrasp(&[
         "check",
@@ -1206,7 +1199,7 @@ fn contacts_only_replaces_the_files_contacts() {
         "--json",
     ]);
     assert_eq!(only.code, 1, "{}", only.stderr);
-    let v: Value = serde_json::from_str(&only.stdout).unwrap();
+    let v: Value = only.json();
     let contacts = v["contacts"].as_array().unwrap();
     assert_eq!(contacts.len(), 2);
     assert_eq!(

@@ -209,7 +209,7 @@ fn with_json_stdout_is_the_json_alone() {
         &file,
     ]);
     assert_eq!(run.code, 0, "{}", run.stderr);
-    let doc: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();
+    let doc: serde_json::Value = run.json();
     assert_eq!(doc["found"], true);
     assert_eq!(run.stderr.trim(), format!("polygrasp: wrote {file}"));
 }
@@ -243,7 +243,7 @@ fn an_atlas_figure_shows_the_panels_asked_for() {
     ];
     let json = polygrasp(&[&base[..], &["--json"]].concat());
     assert_eq!(json.code, 0, "{}", json.stderr);
-    let doc: serde_json::Value = serde_json::from_str(&json.stdout).unwrap();
+    let doc: serde_json::Value = json.json();
     let mut all: Vec<([usize; 3], f64)> = doc["panels"]
         .as_array()
         .unwrap()
@@ -363,7 +363,7 @@ fn a_storyboard_gives_each_steps_epsilon_and_cones() {
         let mut args = vec!["check", hexagon.as_str(), "--json"];
         args.extend(extra);
         let r = polygrasp(&args);
-        let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+        let v: serde_json::Value = r.json();
         format!("{:.4}", v["epsilon"].as_f64().unwrap())
     };
     assert_eq!(epsilons[0], check(&[]));
@@ -401,7 +401,7 @@ fn a_focus_off_the_figure_is_named_with_its_place() {
     ];
     let mut args = vec!["check", star.as_str(), "--json"];
     args.extend(grasp);
-    let v: serde_json::Value = serde_json::from_str(&polygrasp(&args).stdout).unwrap();
+    let v: serde_json::Value = polygrasp(&args).json();
     let focus = [
         v["focus"][0].as_f64().unwrap(),
         v["focus"][1].as_f64().unwrap(),

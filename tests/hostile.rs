@@ -258,7 +258,7 @@ fn a_plan_on_a_thousand_gon_stops_at_its_budget() {
     );
     let r = polygrasp(&["plan", &f, "--to", "10:0.5,510:0.5,760:0.5", "--json"]);
     assert_eq!(r.code, 1, "{}", r.stderr);
-    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let v: Value = r.json();
     assert_eq!(v["found"], false);
     assert!(
         v["reason"]

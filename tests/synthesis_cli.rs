@@ -44,7 +44,7 @@ fn the_same_seed_gives_the_same_bytes_and_json_counts_what_was_tried() {
     let b = polygrasp(&args);
     assert_eq!(a.code, 0, "{}", a.stderr);
     assert_eq!(a.stdout, b.stdout);
-    let v: Value = serde_json::from_str(&a.stdout).unwrap();
+    let v: Value = a.json();
     assert_eq!(v["samples"].as_array().unwrap().len(), 700);
     assert_eq!(v["accepted"], 700);
     let tried = v["tried"].as_u64().unwrap();
@@ -67,7 +67,7 @@ fn an_empty_feasible_set_exits_one_and_says_so() {
         "{}",
         r.stderr
     );
-    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let v: Value = r.json();
     assert_eq!(v["complete"], false);
     assert_eq!(v["shortfall"], "empty");
     // A budget of tries.
@@ -121,7 +121,7 @@ fn best_reports_a_certified_bound_within_the_gap() {
         "--json",
     ]);
     assert_eq!(r.code, 0, "{}", r.stderr);
-    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let v: Value = r.json();
     let eps = v["epsilon"].as_f64().unwrap();
     let ub = v["upper_bound"].as_f64().unwrap();
     assert_eq!(v["complete"], true);
@@ -140,7 +140,7 @@ fn best_reports_a_certified_bound_within_the_gap() {
         args.push("--contact");
         args.push(c);
     }
-    let checked: Value = serde_json::from_str(&polygrasp(&args).stdout).unwrap();
+    let checked: Value = polygrasp(&args).json();
     assert_eq!(checked["epsilon"].as_f64().unwrap(), eps);
     // Three frictionless fingers: no grasp, exit 1, a bound of 0.
     let r = polygrasp(&["best", &asset("objects/hexagon.json"), "--models", "NNN"]);
@@ -171,7 +171,7 @@ fn check_says_whether_disc_fingers_reach_the_contacts() {
     ];
     let mut args = near.to_vec();
     args.extend(["--finger-radius", "0.3", "--json"]);
-    let v: Value = serde_json::from_str(&polygrasp(&args).stdout).unwrap();
+    let v: Value = polygrasp(&args).json();
     assert_eq!(v["reach"]["reachable"], false);
     assert_eq!(v["reach"]["blocked"], serde_json::json!([2]));
     let mut args = near.to_vec();
@@ -335,7 +335,7 @@ fn map_and_plan_honour_disc_fingers() {
         "--json",
     ]);
     assert_eq!(r.code, 0, "{}", r.stderr);
-    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let v: Value = r.json();
     for row in v["rows"].as_array().unwrap() {
         let s2 = row["s2"].as_f64().unwrap();
         // Edge 2 ends at the reflex corner (1, 1): within 0.25 of it finger 2 has no place.
@@ -400,7 +400,7 @@ fn map_and_plan_honour_disc_fingers() {
         "0.2",
         "--json",
     ]);
-    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let v: Value = r.json();
     let regions = v["regions"].as_array().unwrap();
     assert_eq!(regions.len(), 1);
     for region in regions {
@@ -429,7 +429,7 @@ fn check_and_batch_report_the_critical_friction() {
         "--critical-mu",
         "--json",
     ]);
-    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    let v: Value = r.json();
     assert!(
         (v["critical_mu"].as_f64().unwrap() - 0.4).abs() < 1e-12,
         "{}",
@@ -485,8 +485,7 @@ fn check_and_batch_report_the_critical_friction() {
 #[test]
 fn check_reports_a_certified_position_tolerance() {
     let hex = asset("grasps/hexagon-three.json");
-    let v: Value =
-        serde_json::from_str(&polygrasp(&["check", &hex, "--tolerance", "--json"]).stdout).unwrap();
+    let v: Value = polygrasp(&["check", &hex, "--tolerance", "--json"]).json();
     let delta = v["position_tolerance"].as_f64().unwrap();
     assert!((delta - 0.249512 / 2.0).abs() < 1e-4, "{delta}");
     assert_eq!(v["position_tolerance_tight"], false);
@@ -523,8 +522,7 @@ fn check_and_batch_report_the_metrics() {
             s = 3f64.sqrt() / 2.0
         ),
     );
-    let v: Value =
-        serde_json::from_str(&polygrasp(&["check", &tri, "--metrics", "--json"]).stdout).unwrap();
+    let v: Value = polygrasp(&["check", &tri, "--metrics", "--json"]).json();
     let m = &v["metrics"];
     assert!(
         (m["min_singular_value"].as_f64().unwrap() - 0.75f64.sqrt()).abs() < 1e-12,
@@ -553,12 +551,12 @@ fn check_reports_the_task_scale() {
     ];
     let mut args = base.to_vec();
     args.extend(["--task-wrench", "0,0.5,0"]);
-    let v: Value = serde_json::from_str(&polygrasp(&args).stdout).unwrap();
+    let v: Value = polygrasp(&args).json();
     assert!((v["task_scale"].as_f64().unwrap() - 2.0).abs() < 1e-12);
     assert_eq!(v["closure"], false);
     let mut args = base.to_vec();
     args.extend(["--task-wrench", "0,0.5,0", "--task-wrench", "0.5,0,0"]);
-    let v: Value = serde_json::from_str(&polygrasp(&args).stdout).unwrap();
+    let v: Value = polygrasp(&args).json();
     assert_eq!(
         (
             v["task_scale"].as_f64().unwrap(),

@@ -23,6 +23,19 @@ pub struct Run {
     pub args: Vec<String>,
 }
 
+impl Run {
+    /// Stdout read as one JSON document; a run that printed anything else fails the test with
+    /// its arguments and stderr.
+    pub fn json(&self) -> serde_json::Value {
+        serde_json::from_str(&self.stdout).unwrap_or_else(|e| {
+            panic!(
+                "polygrasp {:?}: stdout is not one JSON document ({e}); stderr: {}",
+                self.args, self.stderr
+            )
+        })
+    }
+}
+
 fn finish(args: &[&str], out: Output) -> Run {
     Run {
         args: args.iter().map(|a| a.to_string()).collect(),
