@@ -383,9 +383,9 @@ fn a_storyboard_gives_each_steps_epsilon_and_cones() {
     assert_eq!(wedges, 3 + 2 + 3 + 2 + 3, "{wedges}");
 }
 
-/// A focus far outside the object (the star's best grasp: fingers 1 and 2 nearly parallel) is
-/// not drawn somewhere off the page: the lines toward it stop at the frame, are labelled, and
-/// the legend gives its coordinates, those `check` reports.
+/// A focus far outside the object (the star's best grasp of FFF at mu 0.3: its modified focus
+/// lies about 9 units out) is not drawn somewhere off the page: the lines toward it stop at the
+/// frame, are labelled, and the legend gives its coordinates, those `check` reports.
 #[test]
 fn a_focus_off_the_figure_is_named_with_its_place() {
     let star = asset("objects/star-10.json");

@@ -30,7 +30,7 @@ pub fn grasp_figure(
     // frame's edge and the legend says where it is.
     let focus_shown =
         focus.is_some_and(|f| (f - lo).norm() < 2.5 * diag && (f - hi).norm() < 2.5 * diag);
-    if let (Some(f), true) = (focus, focus_shown) {
+    if let Some(f) = focus.filter(|_| focus_shown) {
         lo = lo.inf(&f);
         hi = hi.sup(&f);
     }

@@ -1,7 +1,8 @@
 //! Where labels go: every text's box from the shipped font's advance widths, and a placement
 //! step that puts each label where its box overlaps no other label and no mark (a contact's
 //! dot, a bar) and crosses no stroke (an edge, an arrow, a normal line), trying the spots around
-//! its point in order, or else the spot of least overlap with a leader line back to the point.
+//! its point in order, or else the spot of least cost; a label that ends up far from its point
+//! gets a leader line back to it.
 
 use parry2d_f64::bounding_volume::Aabb;
 use parry2d_f64::math::Point;
@@ -213,7 +214,8 @@ pub(crate) fn around(d: f64) -> Vec<(f64, f64, &'static str)> {
 /// Places `request` against the boxes already taken (`taken`, labels and marks) and the strokes
 /// drawn (`strokes`) inside `bounds`: the first spot whose box overlaps nothing, crosses
 /// nothing and stays inside, else the spot of least cost (out of bounds and strokes counted as
-/// overlap), with a leader line.
+/// overlap); with a leader line when the spot is not one of the label's own and its box is more
+/// than [`LEADER_GAP`] pixels from the point.
 pub(crate) fn place(
     request: &Request,
     taken: &[Rect],
