@@ -1,12 +1,13 @@
 //! Figures whose labels cannot collide: every shipped figure (the committed `assets/figures`,
 //! which `scripts/figures` regenerates and CI compares) and figures of a thin 10 x 0.5 bar, the
-//! ten-pointed star and the 32-edge gear, read back as SVG: every text is on the page, no two
+//! ten-pointed star and the 32-edge gear, and the bar under a name too long for a title line
+//! (draw, map, atlas, plan), read back as SVG: every text is on the page, no two
 //! texts overlap, no text covers a dot (a contact, a seed, a goal ring, the focus), and no label crosses a stroke
 //! (an edge, an arrow, a normal line, a cone's side). Boxes are computed as the layout computes
 //! them ([`Rect::of_text`] from the shipped font's advance widths).
 
 mod util;
-use polygrasp::region::svg::layout::{Rect, Stroke};
+use polygrasp::region::svg::layout::{Face, Rect, Stroke};
 use util::{polygrasp, root, scene_file};
 
 /// What an SVG made by polygrasp draws, read back: its texts (box, content), dots (box) and
@@ -79,8 +80,8 @@ fn drawn(svg: &str) -> Drawn {
             };
             let bold = line.contains("font-weight=\"bold\"");
             let anchor = word(line, "text-anchor").unwrap_or_else(|| "start".into());
-            let size = if bold { size * 1.08 } else { size };
-            let r = Rect::of_text(x, y, &content, size, &anchor);
+            let face = if bold { Face::Bold } else { Face::Regular };
+            let r = Rect::of_text_in(face, x, y, &content, size, &anchor);
             let ((tx, ty), turned) = transform(line);
             // Turned a quarter anticlockwise: (u, v) goes to (tx + v, ty - u).
             let r = if turned {
@@ -215,6 +216,11 @@ fn thin_star_and_gear_figures_do_not_collide() {
         "layout-thin.json",
         r#"{"name": "10 x 0.5 bar", "vertices": [[0,0],[10,0],[10,0.5],[0,0.5]], "mu": 0.5, "contacts": [{"edge": 0, "s": 0.3}, {"edge": 2, "s": 0.6}, {"edge": 1, "s": 0.5, "model": "frictionless"}]}"#,
     );
+    // A name too long for any page: every title wraps.
+    let long = scene_file(
+        "layout-long.json",
+        r#"{"name": "a bar ten units long and half a unit wide, named at length so that every title must wrap on its page", "vertices": [[0,0],[10,0],[10,0.5],[0,0.5]], "mu": 0.5, "contacts": [{"edge": 0, "s": 0.3}, {"edge": 2, "s": 0.6}, {"edge": 1, "s": 0.5, "model": "frictionless"}]}"#,
+    );
     let star = root("assets/objects/star-10.json")
         .to_string_lossy()
         .into_owned();
@@ -268,6 +274,16 @@ fn thin_star_and_gear_figures_do_not_collide() {
             ],
         ),
         figure("gear-best.svg", &["best", &gear, "--mu", "0.5"]),
+        figure("long.svg", &["draw", &long]),
+        figure("long-map.svg", &["map", &long]),
+        figure(
+            "long-atlas.svg",
+            &["map", &long, "--atlas", "--resolution", "8"],
+        ),
+        figure(
+            "long-plan.svg",
+            &["plan", &long, "--to", "0:0.5,2:0.4,1:0.5"],
+        ),
     ];
     let mut all = Vec::new();
     for (k, svg) in cases.iter().enumerate() {

@@ -1,7 +1,7 @@
 //! A drawing surface in world coordinates: the figure's frame, its y axis pointing up as the
 //! paper's figures do, and the handful of marks every figure uses.
 
-use super::layout::{around, place, wrap, Rect, Request, Stroke};
+use super::layout::{around, place, wrap, Face, Rect, Request, Stroke};
 use polygrasp_geometry::{Point, Polygon, Vector};
 use svg::node::element::path::Data;
 use svg::node::element::{Circle, Group, Line, Path, Rectangle, Text};
@@ -402,7 +402,7 @@ impl Canvas {
     /// after it move down.
     pub fn legend(&mut self, row: usize, col: usize, colour: &str, kind: Swatch, label: &str) {
         let x = 16.0 + col as f64 * self.width / 2.0;
-        let lines = wrap(label, 12.0, self.width - 16.0 - (x + 30.0));
+        let lines = wrap(label, Face::Regular, 12.0, self.width - 16.0 - (x + 30.0));
         let y = self.legend_row(row, lines.len());
         match kind {
             Swatch::Line => self.add(segment((x, y - 4.0), (x + 22.0, y - 4.0), colour, 5.0)),
@@ -527,9 +527,8 @@ impl Canvas {
     pub fn finish(mut self, title: &str, subtitle: &str) -> Document {
         let room = self.width - 32.0;
         let (title_size, subtitle_size) = (16.0, 13.0);
-        // Bold type is about 8% wider than the advance widths of the regular face.
-        let title_lines = wrap(title, title_size * 1.08, room);
-        let subtitle_lines = wrap(subtitle, subtitle_size, room);
+        let title_lines = wrap(title, Face::Bold, title_size, room);
+        let subtitle_lines = wrap(subtitle, Face::Regular, subtitle_size, room);
         let shift = (title_lines.len() - 1) as f64 * TITLE_LINE
             + (subtitle_lines.len() - 1) as f64 * (TITLE_LINE - 2.0);
         let mut heading = Vec::new();
@@ -548,8 +547,8 @@ impl Canvas {
         let boxes: Vec<Rect> = heading
             .iter()
             .map(|&(line, y, size, bold)| {
-                let size = if bold { size * 1.08 } else { size };
-                Rect::of_text(16.0, y - shift, line, size, "start")
+                let face = if bold { Face::Bold } else { Face::Regular };
+                Rect::of_text_in(face, 16.0, y - shift, line, size, "start")
             })
             .collect();
         self.place_labels(&boxes, height);

@@ -18,43 +18,83 @@ const ADVANCES: [u16; 95] = [
     1300, 842, 1067, 803, 1298, 1212, 1675, 1212, 1212, 1075, 1303, 690, 1303, 1716,
 ];
 
-/// The width in pixels of `text` set in DejaVu Sans at `size` pixels (characters beyond ASCII
-/// counted as the widest digit's 1303 units, about what `°`, `–`, `≥` take).
+/// The same of DejaVu Sans Bold (titles), from its `hmtx` table.
+const ADVANCES_BOLD: [u16; 95] = [
+    713, 934, 1067, 1716, 1425, 2052, 1786, 627, 936, 936, 1071, 1716, 778, 850, 778, 748, 1425,
+    1425, 1425, 1425, 1425, 1425, 1425, 1425, 1425, 1425, 819, 819, 1716, 1716, 1716, 1188, 2048,
+    1585, 1561, 1503, 1700, 1399, 1399, 1681, 1714, 762, 762, 1587, 1305, 2038, 1714, 1741, 1501,
+    1741, 1577, 1475, 1397, 1663, 1585, 2259, 1579, 1483, 1485, 936, 748, 936, 1716, 1024, 1024,
+    1382, 1466, 1214, 1466, 1389, 891, 1466, 1458, 702, 702, 1362, 702, 2134, 1458, 1407, 1466,
+    1466, 1010, 1219, 979, 1458, 1335, 1892, 1321, 1335, 1192, 1458, 748, 1458, 1716,
+];
+
+/// The two faces figures are set in, both shipped (`assets/fonts`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Face {
+    /// DejaVu Sans: labels, legends, subtitles.
+    Regular,
+    /// DejaVu Sans Bold: titles.
+    Bold,
+}
+
+impl Face {
+    /// The width in pixels of `text` set in this face at `size` pixels (characters beyond
+    /// ASCII counted as a digit, about what `°`, `–`, `≥` take).
+    ///
+    /// ```
+    /// use polygrasp_region::svg::layout::Face;
+    /// let w = |face: Face| face.width("e0", 11.0);
+    /// assert!((w(Face::Regular) - 11.0 * (1260.0 + 1303.0) / 2048.0).abs() < 1e-12);
+    /// assert!((w(Face::Bold) - 11.0 * (1389.0 + 1425.0) / 2048.0).abs() < 1e-12);
+    /// ```
+    pub fn width(self, text: &str, size: f64) -> f64 {
+        let table = match self {
+            Face::Regular => &ADVANCES,
+            Face::Bold => &ADVANCES_BOLD,
+        };
+        let digit = table[usize::from(b'0' - 32)];
+        let units: u32 = text
+            .chars()
+            .map(|c| {
+                let code = c as u32;
+                u32::from(if (32..127).contains(&code) {
+                    table[(code - 32) as usize]
+                } else {
+                    digit
+                })
+            })
+            .sum();
+        size * f64::from(units) / 2048.0
+    }
+}
+
+/// The width in pixels of `text` set in DejaVu Sans at `size` pixels ([`Face::width`] of the
+/// regular face).
 ///
 /// ```
 /// use polygrasp_region::svg::layout::text_width;
 /// assert!((text_width("e0", 11.0) - 11.0 * (1260.0 + 1303.0) / 2048.0).abs() < 1e-12);
 /// ```
 pub fn text_width(text: &str, size: f64) -> f64 {
-    let units: u32 = text
-        .chars()
-        .map(|c| {
-            let code = c as u32;
-            if (32..127).contains(&code) {
-                u32::from(ADVANCES[(code - 32) as usize])
-            } else {
-                1303
-            }
-        })
-        .sum();
-    size * f64::from(units) / 2048.0
+    Face::Regular.width(text, size)
 }
 
-/// `text` broken at spaces into lines at most `width` pixels wide when set at `size` pixels (a
-/// word longer than that stands alone on its line).
+/// `text` broken at spaces into lines at most `width` pixels wide when set in `face` at `size`
+/// pixels (a word longer than that stands alone on its line).
 ///
 /// ```
-/// use polygrasp_region::svg::layout::{text_width, wrap};
-/// let lines = wrap("goal places; a hollow dot is where the finger was", 12.0, 150.0);
-/// assert_eq!(lines.join(" "), "goal places; a hollow dot is where the finger was");
-/// assert!(lines.len() > 1 && lines.iter().all(|l| text_width(l, 12.0) <= 150.0));
-/// assert_eq!(wrap("short", 12.0, 150.0), ["short"]);
+/// use polygrasp_region::svg::layout::{wrap, Face};
+/// let text = "goal places; a hollow dot is where the finger was";
+/// let lines = wrap(text, Face::Regular, 12.0, 150.0);
+/// assert_eq!(lines.join(" "), text);
+/// assert!(lines.len() > 1 && lines.iter().all(|l| Face::Regular.width(l, 12.0) <= 150.0));
+/// assert_eq!(wrap("short", Face::Bold, 12.0, 150.0), ["short"]);
 /// ```
-pub fn wrap(text: &str, size: f64, width: f64) -> Vec<String> {
+pub fn wrap(text: &str, face: Face, size: f64, width: f64) -> Vec<String> {
     let mut lines: Vec<String> = Vec::new();
     for word in text.split(' ') {
         match lines.last_mut() {
-            Some(line) if text_width(&format!("{line} {word}"), size) <= width => {
+            Some(line) if face.width(&format!("{line} {word}"), size) <= width => {
                 line.push(' ');
                 line.push_str(word);
             }
@@ -81,7 +121,12 @@ impl Rect {
     /// The box of a text at `(x, y)` (its baseline), `size` pixels, `anchor` `start`, `middle`
     /// or `end`: from the font's cap height above the baseline to its descent below.
     pub fn of_text(x: f64, y: f64, text: &str, size: f64, anchor: &str) -> Rect {
-        let w = text_width(text, size);
+        Rect::of_text_in(Face::Regular, x, y, text, size, anchor)
+    }
+
+    /// [`Rect::of_text`] for a text set in `face`.
+    pub fn of_text_in(face: Face, x: f64, y: f64, text: &str, size: f64, anchor: &str) -> Rect {
+        let w = face.width(text, size);
         let x0 = match anchor {
             "middle" => x - 0.5 * w,
             "end" => x - w,

@@ -1,6 +1,7 @@
 //! Figures of feasibility maps (exact vector bands, epsilon as a shade) and of atlases (small
 //! multiples).
 
+use super::layout::{wrap, Face};
 use crate::map::{Atlas, FeasibilityMap};
 use svg::node::element::{Circle, Definitions, Group, Line, LinearGradient, Rectangle, Stop, Text};
 use svg::Document;
@@ -64,20 +65,50 @@ fn model_letters(models: &[polygrasp_closure::ContactModel]) -> String {
         .collect()
 }
 
-/// A white page `width x height` with a bold title and a subtitle of `size` points.
-fn page(width: f64, height: f64, title: &str, subtitle: &str, size: f64) -> Document {
-    Document::new()
-        .set("viewBox", (0, 0, width, height))
+/// A white page `width` wide with a bold title and the subtitle's lines (of `size` points, 16
+/// pixels apart) over `content`, which was laid out for a one-line title and `subtitle.len()`
+/// lines under it on a page `height` tall: a title or a line wider than the page is wrapped,
+/// and the content and the page's bottom move down by the lines that adds.
+fn page(
+    width: f64,
+    height: f64,
+    title: &str,
+    subtitle: &[String],
+    size: f64,
+    content: Group,
+) -> Document {
+    let room = width - 32.0;
+    let title_lines = wrap(title, Face::Bold, 16.0, room);
+    let lines: Vec<String> = subtitle
+        .iter()
+        .flat_map(|l| wrap(l, Face::Regular, size, room))
+        .collect();
+    let shift =
+        (title_lines.len() - 1) as f64 * 19.0 + (lines.len() - subtitle.len()) as f64 * 16.0;
+    let mut document = Document::new()
+        .set("viewBox", (0.0, 0.0, width, height + shift))
         .set("width", width)
-        .set("height", height)
+        .set("height", height + shift)
         .add(
             Rectangle::new()
                 .set("width", "100%")
                 .set("height", "100%")
                 .set("fill", "white"),
-        )
-        .add(text(16.0, 24.0, title, 16.0, "start").set("font-weight", "bold"))
-        .add(text(16.0, 44.0, subtitle, size, "start"))
+        );
+    for (k, line) in title_lines.iter().enumerate() {
+        let y = 24.0 + 19.0 * k as f64;
+        document = document.add(text(16.0, y, line, 16.0, "start").set("font-weight", "bold"));
+    }
+    let below = 44.0 + (title_lines.len() - 1) as f64 * 19.0;
+    for (k, line) in lines.iter().enumerate() {
+        document = document.add(text(16.0, below + 16.0 * k as f64, line, size, "start"));
+    }
+    let content = if shift > 0.0 {
+        content.set("transform", format!("translate(0 {shift})"))
+    } else {
+        content
+    };
+    document.add(content)
 }
 
 /// Draws a feasibility map: `s3` across, `s2` up; each row a strip, each exact interval of it a
@@ -215,7 +246,7 @@ pub fn map_figure(map: &FeasibilityMap, title: &str) -> Document {
                 "start",
             ));
     }
-    let width = left + size + 160.0;
+    let width = left + size + 180.0;
     let height = top + size + 60.0;
     let fixed: Vec<String> = (0..map.edges.len())
         .filter(|&f| f != map.fingers.0 && f != map.fingers.1)
@@ -267,12 +298,13 @@ pub fn map_figure(map: &FeasibilityMap, title: &str) -> Document {
                 "start",
             ));
     }
-    page(width, height, title, &subtitle, 13.0)
+    let content = Group::new()
         .add(gradients)
         .add(bands)
         .add(axes)
         .add(bar)
-        .add(own)
+        .add(own);
+    page(width, height, title, &[subtitle], 13.0, content)
 }
 
 /// Which panels an atlas figure shows: those whose closure fraction is at least
@@ -453,9 +485,5 @@ pub fn atlas_figure(atlas: &Atlas, title: &str, view: &AtlasView) -> Document {
         .add(text(bx, by + bh + 60.0, "white: none", 11.0, "start"));
     let width = (left + grid_width + 110.0).max(720.0);
     let height = (top + rows as f64 * (panel + gap) + 20.0).max(top + bh + 80.0);
-    let mut page = page(width, height, title, &lines[0], 11.0);
-    for (n, line) in lines.iter().enumerate().skip(1) {
-        page = page.add(text(16.0, 44.0 + 16.0 * n as f64, line, 11.0, "start"));
-    }
-    page.add(g)
+    page(width, height, title, &lines, 11.0, g)
 }
