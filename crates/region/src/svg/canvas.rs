@@ -1,7 +1,7 @@
 //! A drawing surface in world coordinates: the figure's frame, its y axis pointing up as the
 //! paper's figures do, and the handful of marks every figure uses.
 
-use super::layout::{around, place, wrap, Face, Rect, Request, Stroke};
+use super::layout::{around, place, wrap, Face, Heading, Rect, Request, Stroke};
 use polygrasp_geometry::{Point, Polygon, Vector};
 use svg::node::element::path::Data;
 use svg::node::element::{Circle, Group, Line, Path, Rectangle, Text};
@@ -67,8 +67,6 @@ pub struct Canvas {
 
 /// The height of a legend line, in pixels.
 const LEGEND_LINE: f64 = 20.0;
-/// The height of a line of the title or the subtitle, in pixels.
-const TITLE_LINE: f64 = 19.0;
 
 impl Canvas {
     /// A canvas `width` pixels wide showing the box `lo..hi` at one scale in x and y (the plot
@@ -525,33 +523,11 @@ impl Canvas {
     /// page's width (the drawing moving down by the lines they take beyond one each), and the
     /// page as tall as the legend needs.
     pub fn finish(mut self, title: &str, subtitle: &str) -> Document {
-        let room = self.width - 32.0;
-        let (title_size, subtitle_size) = (16.0, 13.0);
-        let title_lines = wrap(title, Face::Bold, title_size, room);
-        let subtitle_lines = wrap(subtitle, Face::Regular, subtitle_size, room);
-        let shift = (title_lines.len() - 1) as f64 * TITLE_LINE
-            + (subtitle_lines.len() - 1) as f64 * (TITLE_LINE - 2.0);
-        let mut heading = Vec::new();
-        let mut y = 24.0;
-        for line in &title_lines {
-            heading.push((line, y, title_size, true));
-            y += TITLE_LINE;
-        }
-        y += 20.0 - TITLE_LINE;
-        for line in &subtitle_lines {
-            heading.push((line, y, subtitle_size, false));
-            y += TITLE_LINE - 2.0;
-        }
+        let heading = Heading::new(self.width, title, &[subtitle], 13.0);
+        let shift = heading.shift;
         let legend_end = self.legend_row(self.legend_lines.len(), 1) - 4.0;
         let height = (self.top + self.plot_h + self.bottom).max(legend_end);
-        let boxes: Vec<Rect> = heading
-            .iter()
-            .map(|&(line, y, size, bold)| {
-                let face = if bold { Face::Bold } else { Face::Regular };
-                Rect::of_text_in(face, 16.0, y - shift, line, size, "start")
-            })
-            .collect();
-        self.place_labels(&boxes, height);
+        self.place_labels(&heading.boxes(), height);
         let mut g = Group::new();
         if shift > 0.0 {
             g = g.set("transform", format!("translate(0 {shift})"));
@@ -559,21 +535,13 @@ impl Canvas {
         for item in self.items {
             g = g.add(item);
         }
-        let mut document = Document::new()
-            .set("viewBox", (0.0, 0.0, self.width, height + shift))
-            .set("width", self.width)
-            .set("height", height + shift)
-            .add(
-                Rectangle::new()
-                    .set("width", "100%")
-                    .set("height", "100%")
-                    .set("fill", "white"),
-            );
-        for (line, y, size, bold) in heading {
-            let mut text = Text::new(line.as_str())
+        let mut document = white_page(self.width, height + shift);
+        for line in heading.lines {
+            let bold = line.face == Face::Bold;
+            let mut text = Text::new(line.text)
                 .set("x", 16)
-                .set("y", y)
-                .set("font-size", size)
+                .set("y", line.y)
+                .set("font-size", line.size)
                 .set("font-family", "Helvetica, Arial, sans-serif")
                 .set("fill", if bold { "#111" } else { "#333" });
             if bold {
@@ -583,6 +551,20 @@ impl Canvas {
         }
         document.add(g)
     }
+}
+
+/// A white page `width x height` pixels, its view box the same.
+pub(crate) fn white_page(width: f64, height: f64) -> Document {
+    Document::new()
+        .set("viewBox", (0.0, 0.0, width, height))
+        .set("width", width)
+        .set("height", height)
+        .add(
+            Rectangle::new()
+                .set("width", "100%")
+                .set("height", "100%")
+                .set("fill", "white"),
+        )
 }
 
 /// The shape of a legend swatch.

@@ -323,3 +323,65 @@ fn leader(point: (f64, f64), rect: &Rect) -> Option<((f64, f64), (f64, f64))> {
 
 /// How far, in pixels, a label's box may be from its point without a leader line.
 const LEADER_GAP: f64 = 16.0;
+
+/// One line of a figure's heading: its text, baseline, size in pixels and face.
+#[derive(Debug, Clone)]
+pub(crate) struct HeadingLine {
+    pub(crate) text: String,
+    pub(crate) y: f64,
+    pub(crate) size: f64,
+    pub(crate) face: Face,
+}
+
+/// A figure's title (bold, 16 px, lines 19 px apart from a baseline at 24) and subtitle lines
+/// (of `size` px, 16 px apart from 20 px under the title), each wrapped to a page `width` wide,
+/// and how far the drawing must move down for the lines the wrapping added: the drawing is laid
+/// out for one title line and one line per subtitle line asked.
+#[derive(Debug, Clone)]
+pub(crate) struct Heading {
+    pub(crate) lines: Vec<HeadingLine>,
+    pub(crate) shift: f64,
+}
+
+impl Heading {
+    pub(crate) fn new(width: f64, title: &str, subtitle: &[&str], size: f64) -> Heading {
+        let room = width - 32.0;
+        let title_lines = wrap(title, Face::Bold, 16.0, room);
+        let subtitle_lines: Vec<String> = subtitle
+            .iter()
+            .flat_map(|l| wrap(l, Face::Regular, size, room))
+            .collect();
+        let below = 44.0 + (title_lines.len() - 1) as f64 * 19.0;
+        let shift = below - 44.0 + (subtitle_lines.len() - subtitle.len()) as f64 * 16.0;
+        let titles = title_lines
+            .into_iter()
+            .enumerate()
+            .map(|(k, text)| HeadingLine {
+                text,
+                y: 24.0 + 19.0 * k as f64,
+                size: 16.0,
+                face: Face::Bold,
+            });
+        let subtitles = subtitle_lines
+            .into_iter()
+            .enumerate()
+            .map(|(k, text)| HeadingLine {
+                text,
+                y: below + 16.0 * k as f64,
+                size,
+                face: Face::Regular,
+            });
+        Heading {
+            lines: titles.chain(subtitles).collect(),
+            shift,
+        }
+    }
+
+    /// The lines' boxes in the frame of the drawing under them (which is moved by `shift`).
+    pub(crate) fn boxes(&self) -> Vec<Rect> {
+        self.lines
+            .iter()
+            .map(|l| Rect::of_text_in(l.face, 16.0, l.y - self.shift, &l.text, l.size, "start"))
+            .collect()
+    }
+}

@@ -1,7 +1,8 @@
 //! Figures of feasibility maps (exact vector bands, epsilon as a shade) and of atlases (small
 //! multiples).
 
-use super::layout::{wrap, Face};
+use super::canvas::white_page;
+use super::layout::{Face, Heading};
 use crate::map::{Atlas, FeasibilityMap};
 use svg::node::element::{Circle, Definitions, Group, Line, LinearGradient, Rectangle, Stop, Text};
 use svg::Document;
@@ -73,35 +74,19 @@ fn page(
     width: f64,
     height: f64,
     title: &str,
-    subtitle: &[String],
+    subtitle: &[&str],
     size: f64,
     content: Group,
 ) -> Document {
-    let room = width - 32.0;
-    let title_lines = wrap(title, Face::Bold, 16.0, room);
-    let lines: Vec<String> = subtitle
-        .iter()
-        .flat_map(|l| wrap(l, Face::Regular, size, room))
-        .collect();
-    let shift =
-        (title_lines.len() - 1) as f64 * 19.0 + (lines.len() - subtitle.len()) as f64 * 16.0;
-    let mut document = Document::new()
-        .set("viewBox", (0.0, 0.0, width, height + shift))
-        .set("width", width)
-        .set("height", height + shift)
-        .add(
-            Rectangle::new()
-                .set("width", "100%")
-                .set("height", "100%")
-                .set("fill", "white"),
-        );
-    for (k, line) in title_lines.iter().enumerate() {
-        let y = 24.0 + 19.0 * k as f64;
-        document = document.add(text(16.0, y, line, 16.0, "start").set("font-weight", "bold"));
-    }
-    let below = 44.0 + (title_lines.len() - 1) as f64 * 19.0;
-    for (k, line) in lines.iter().enumerate() {
-        document = document.add(text(16.0, below + 16.0 * k as f64, line, size, "start"));
+    let heading = Heading::new(width, title, subtitle, size);
+    let shift = heading.shift;
+    let mut document = white_page(width, height + shift);
+    for line in heading.lines {
+        let mut node = text(16.0, line.y, &line.text, line.size, "start");
+        if line.face == Face::Bold {
+            node = node.set("font-weight", "bold");
+        }
+        document = document.add(node);
     }
     let content = if shift > 0.0 {
         content.set("transform", format!("translate(0 {shift})"))
@@ -304,7 +289,7 @@ pub fn map_figure(map: &FeasibilityMap, title: &str) -> Document {
         .add(axes)
         .add(bar)
         .add(own);
-    page(width, height, title, &[subtitle], 13.0, content)
+    page(width, height, title, &[subtitle.as_str()], 13.0, content)
 }
 
 /// Which panels an atlas figure shows: those whose closure fraction is at least
@@ -485,5 +470,6 @@ pub fn atlas_figure(atlas: &Atlas, title: &str, view: &AtlasView) -> Document {
         .add(text(bx, by + bh + 60.0, "white: none", 11.0, "start"));
     let width = (left + grid_width + 110.0).max(720.0);
     let height = (top + rows as f64 * (panel + gap) + 20.0).max(top + bh + 80.0);
+    let lines: Vec<&str> = lines.iter().map(String::as_str).collect();
     page(width, height, title, &lines, 11.0, g)
 }
