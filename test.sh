@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The whole test suite: the Rust workspace, then the Python package built into a virtual
-# environment of its own (.venv, made on the first run and reused) and its pytest suite.
+# The whole test suite: the Rust workspace, then the Python package as users install it (the
+# abi3 wheel `maturin build` makes, installed with pip into a virtual environment of its own,
+# .venv, made on the first run and reused) and its pytest suite.
 # Needs cargo and python3 (with venv and pip); everything else comes from the registries.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -17,9 +18,14 @@ if [ ! -x .venv/bin/python ] || [ "$(cat .venv/.polygrasp-requirements 2>/dev/nu
     echo "$requirements" > .venv/.polygrasp-requirements
 fi
 cargo build --release -q --bin polygrasp
-(
-    cd python
-    VIRTUAL_ENV="$PWD/../.venv" PATH="$PWD/../.venv/bin:$PATH" CARGO_TARGET_DIR="$PWD/../target" \
-        maturin develop --release -q
-)
-POLYGRASP_BIN="$PWD/target/release/polygrasp" .venv/bin/python -m pytest -q python/tests
+# The wheel and the sdist a user would install, the wheel installed with pip (not maturin develop).
+rm -rf target/wheels
+mkdir -p target/wheels
+if ! { .venv/bin/maturin build --release -m python/Cargo.toml --out target/wheels &&
+       .venv/bin/maturin sdist -m python/Cargo.toml --out target/wheels; } > target/wheels/build.log 2>&1; then
+    cat target/wheels/build.log >&2
+    exit 1
+fi
+.venv/bin/pip install -q --force-reinstall --no-deps target/wheels/polygrasp-*.whl
+POLYGRASP_BIN="$PWD/target/release/polygrasp" POLYGRASP_WHEELS="$PWD/target/wheels" \
+    .venv/bin/python -m pytest -q python/tests

@@ -5,7 +5,7 @@
 // criterion's macros generate undocumented items.
 #![allow(missing_docs)]
 
-#[path = "../crates/closure/tests/support/mod.rs"]
+#[path = "../crates/closure/tests/it/support/mod.rs"]
 mod support;
 use support::{l_shape, regular};
 

@@ -5,8 +5,9 @@
 //! gives exactly one output line: a bad line (malformed JSON, invalid scene, empty, not UTF-8,
 //! longer than [`MAX_LINE`]) gives `{"id": ..., "line": N, "error": "..."}` and the run goes on.
 
+use crate::api::check::check_scene;
+use crate::api::Method;
 use crate::closure::CheckOptions;
-use crate::report::{check_scene, Method};
 use crate::scene::{Scene, SceneOverrides};
 use rayon::prelude::*;
 use serde::Serialize;

@@ -5,7 +5,8 @@
 
 use libfuzzer_sys::fuzz_target;
 use polygrasp::closure::CheckOptions;
-use polygrasp::report::{check_scene, Method};
+use polygrasp::api::check::check_scene;
+use polygrasp::api::Method;
 use polygrasp::scene::{Scene, SceneOverrides};
 
 fuzz_target!(|data: &[u8]| {

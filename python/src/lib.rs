@@ -5,11 +5,11 @@
 //! command line's one-line message.
 
 use numpy::{IntoPyArray, PyReadonlyArray1, PyReadonlyArray2};
+use polygrasp::api::Method;
+use polygrasp::api::VerbError;
 use polygrasp::closure::part::{Cells, Columns, Part, Wanted};
 use polygrasp::closure::EpsilonMetric;
-use polygrasp::report::Method;
 use polygrasp::scene::{Scene, SceneOverrides};
-use polygrasp::verb::VerbError;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
@@ -163,10 +163,10 @@ fn check(
             return Err(input_error("task: the task set has no wrench"));
         }
         for (i, w) in t.iter().enumerate() {
-            polygrasp::verb::check_wrench(&format!("task[{i}]"), *w).map_err(verb_error)?;
+            polygrasp::api::check_wrench(&format!("task[{i}]"), *w).map_err(verb_error)?;
         }
     }
-    let request = polygrasp::verb::check::CheckRequest {
+    let request = polygrasp::api::check::CheckRequest {
         method,
         epsilon: metric(epsilon)?,
         explain,
@@ -178,7 +178,7 @@ fn check(
         finger_radius,
         min_spacing,
     };
-    let (record, _) = polygrasp::verb::check::check(&scene, &request).map_err(verb_error)?;
+    let (record, _) = polygrasp::api::check::check(&scene, &request).map_err(verb_error)?;
     to_json(&record)
 }
 
@@ -192,7 +192,7 @@ fn slide(
     mu: Option<f64>,
 ) -> PyResult<String> {
     let scene = load(scene, mu)?;
-    to_json(&polygrasp::verb::slide::slide(&scene, finger, model).map_err(verb_error)?)
+    to_json(&polygrasp::api::slide::slide(&scene, finger, model).map_err(verb_error)?)
 }
 
 /// `forces`: the JSON of `polygrasp forces --json`, with `found: false` and the reason when no
@@ -201,7 +201,7 @@ fn slide(
 #[pyo3(signature = (scene, wrench, *, mu=None))]
 fn forces(scene: &Bound<'_, PyAny>, wrench: [f64; 3], mu: Option<f64>) -> PyResult<String> {
     let scene = load(scene, mu)?;
-    to_json(&polygrasp::verb::forces::forces(&scene, wrench).map_err(verb_error)?)
+    to_json(&polygrasp::api::forces::forces(&scene, wrench).map_err(verb_error)?)
 }
 
 /// `draw`: the SVG of `polygrasp draw`.
@@ -209,8 +209,8 @@ fn forces(scene: &Bound<'_, PyAny>, wrench: [f64; 3], mu: Option<f64>) -> PyResu
 #[pyo3(signature = (scene, *, mu=None))]
 fn draw(scene: &Bound<'_, PyAny>, mu: Option<f64>) -> PyResult<String> {
     let scene = load(scene, mu)?;
-    polygrasp::verb::require_contacts(&scene).map_err(verb_error)?;
-    let doc = polygrasp::verb::draw::grasp_figure(&scene.polygon, &scene.grasp, &title(&scene))
+    polygrasp::api::require_contacts(&scene).map_err(verb_error)?;
+    let doc = polygrasp::api::draw::grasp_figure(&scene.polygon, &scene.grasp, &title(&scene))
         .map_err(verb_error)?;
     Ok(doc.to_string())
 }
@@ -234,7 +234,7 @@ fn feasibility_map(
     min_fraction: Option<f64>,
     top: Option<usize>,
 ) -> PyResult<(String, Option<String>)> {
-    let view = polygrasp::verb::map::atlas_view(atlas, min_fraction, top).map_err(verb_error)?;
+    let view = polygrasp::api::map::atlas_view(atlas, min_fraction, top).map_err(verb_error)?;
     let scene = load(scene, mu)?;
     let name = title(&scene);
     if atlas {
@@ -249,7 +249,7 @@ fn feasibility_map(
             ));
         }
         let atlas = py
-            .detach(|| polygrasp::verb::map::atlas(&scene, resolution, &|_| {}))
+            .detach(|| polygrasp::api::map::atlas(&scene, resolution, &|_| {}))
             .map_err(verb_error)?;
         let figure =
             svg.then(|| polygrasp::region::svg::atlas_figure(&atlas, &name, &view).to_string());
@@ -265,7 +265,7 @@ fn feasibility_map(
             )))
         }
     };
-    let request = polygrasp::verb::map::MapRequest {
+    let request = polygrasp::api::map::MapRequest {
         fingers,
         edges,
         resolution,
@@ -273,7 +273,7 @@ fn feasibility_map(
         min_spacing,
     };
     let map = py
-        .detach(|| polygrasp::verb::map::feasibility_map(&scene, &request, &|_| {}))
+        .detach(|| polygrasp::api::map::feasibility_map(&scene, &request, &|_| {}))
         .map_err(verb_error)?;
     let figure = svg.then(|| polygrasp::region::svg::map_figure(&map, &name).to_string());
     Ok((to_json(&map)?, figure))
@@ -297,7 +297,7 @@ fn regions(
     svg: bool,
 ) -> PyResult<(String, Option<String>)> {
     let scene = load(scene, mu)?;
-    let request = polygrasp::verb::regions::RegionsRequest {
+    let request = polygrasp::api::regions::RegionsRequest {
         models,
         edges,
         min_epsilon,
@@ -308,7 +308,7 @@ fn regions(
     };
     let (record, figure) = py
         .detach(|| {
-            polygrasp::verb::regions::regions(&scene, &request, &|_| {})
+            polygrasp::api::regions::regions(&scene, &request, &|_| {})
                 .map(|(r, f)| (r, f.map(|d| d.to_string())))
         })
         .map_err(verb_error)?;
@@ -332,8 +332,8 @@ fn plan(
     svg: bool,
 ) -> PyResult<(String, Option<String>)> {
     let scene = load(scene, mu)?;
-    let stops = polygrasp::verb::plan::parse_goal(goal).map_err(verb_error)?;
-    let request = polygrasp::verb::plan::PlanRequest {
+    let stops = polygrasp::api::plan::parse_goal(goal).map_err(verb_error)?;
+    let request = polygrasp::api::plan::PlanRequest {
         goal: (stops, goal.to_string()),
         wrench,
         max_moves,
@@ -342,7 +342,7 @@ fn plan(
         figure: Some(title(&scene)),
     };
     let (record, figure) = py
-        .detach(|| polygrasp::verb::plan::plan(&scene, &request).map(|(r, f)| (r, f.to_string())))
+        .detach(|| polygrasp::api::plan::plan(&scene, &request).map(|(r, f)| (r, f.to_string())))
         .map_err(verb_error)?;
     Ok((to_json(&record)?, svg.then_some(figure)))
 }
@@ -353,8 +353,8 @@ fn hand(
     edges: Option<Vec<usize>>,
     finger_radius: Option<f64>,
     min_spacing: Option<f64>,
-) -> polygrasp::verb::synthesis::HandRequest {
-    polygrasp::verb::synthesis::HandRequest {
+) -> polygrasp::api::hand::HandRequest {
+    polygrasp::api::hand::HandRequest {
         models: models.to_string(),
         edges,
         finger_radius,
@@ -382,8 +382,8 @@ fn sample(
     mu: Option<f64>,
     svg: bool,
 ) -> PyResult<(String, Option<String>)> {
+    use polygrasp::api::sample::{FIGURE_SAMPLES, MAX_SAMPLES};
     use polygrasp::synthesis::sample::{sample_while, SampleOptions};
-    use polygrasp::verb::synthesis::{FIGURE_SAMPLES, MAX_SAMPLES};
     if !(1..=MAX_SAMPLES).contains(&n) {
         return Err(input_error(format!(
             "n: must be from 1 to {MAX_SAMPLES}, got {n}"
@@ -393,11 +393,9 @@ fn sample(
         return Err(input_error("max_tries: must be at least 1"));
     }
     let scene = load(scene, mu)?;
-    let mut problem = polygrasp::verb::synthesis::problem(
-        &scene,
-        &hand(models, edges, finger_radius, min_spacing),
-    )
-    .map_err(verb_error)?;
+    let mut problem =
+        polygrasp::api::hand::problem(&scene, &hand(models, edges, finger_radius, min_spacing))
+            .map_err(verb_error)?;
     if let Some(e) = min_epsilon {
         problem = problem
             .with_min_epsilon(e)
@@ -449,7 +447,7 @@ fn sample(
                 (points, s.epsilon)
             })
             .collect();
-        polygrasp::verb::synthesis::samples_figure(&problem, &placements, &title(&scene), seed)
+        polygrasp::api::sample::samples_figure(&problem, &placements, &title(&scene), seed)
             .to_string()
     });
     Ok((to_json(&doc)?, figure))
@@ -485,16 +483,14 @@ fn best(
         )));
     }
     let scene = load(scene, mu)?;
-    let problem = polygrasp::verb::synthesis::problem(
-        &scene,
-        &hand(models, edges, finger_radius, min_spacing),
-    )
-    .map_err(verb_error)?;
+    let problem =
+        polygrasp::api::hand::problem(&scene, &hand(models, edges, finger_radius, min_spacing))
+            .map_err(verb_error)?;
     let options = BestOptions::new(gap, max_boxes);
     let found = py
         .detach(|| polygrasp::synthesis::best::best(&problem, &options))
         .map_err(|e| input_error(format!("best: {e}")))?;
-    let doc = polygrasp::verb::synthesis::BestRecord {
+    let doc = polygrasp::api::best::BestRecord {
         name: scene.name.as_deref(),
         models: problem.hand().letters(),
         found: &found,
@@ -505,10 +501,10 @@ fn best(
             let g =
                 polygrasp::closure::Grasp::new(problem.polygon(), Some(problem.center()), contacts)
                     .map_err(input_error)?;
-            let words = polygrasp::verb::synthesis::hand_words(&problem);
+            let words = polygrasp::api::hand::hand_words(&problem);
             let title = format!("{}: the best grasp of {words}", title(&scene));
             Some(
-                polygrasp::verb::draw::grasp_figure(problem.polygon(), &g, &title)
+                polygrasp::api::draw::grasp_figure(problem.polygon(), &g, &title)
                     .map_err(verb_error)?
                     .to_string(),
             )

@@ -1,4 +1,6 @@
-"""The README's Python examples run as written, and say what they print."""
+"""The Python examples of the README and of the book (docs/src) run as written, and say what they
+print."""
+import glob
 import os
 import re
 
@@ -6,9 +8,12 @@ from conftest import ROOT
 
 
 def blocks():
-    with open(os.path.join(ROOT, "README.md")) as f:
-        text = f.read()
-    return re.findall(r"```python\n(.*?)```", text, re.S)
+    files = [os.path.join(ROOT, "README.md")] + sorted(glob.glob(os.path.join(ROOT, "docs", "src", "*.md")))
+    found = []
+    for name in files:
+        with open(name) as f:
+            found += re.findall(r"```python\n(.*?)```", f.read(), re.S)
+    return found
 
 
 def test_the_readme_examples_run():

@@ -5,6 +5,7 @@
 //! four contacts live inside the grasp. Critical friction keeps its buffers per thread: after its
 //! first call it allocates nothing either.
 
+#[path = "it/support/mod.rs"]
 mod support;
 use support::regular;
 

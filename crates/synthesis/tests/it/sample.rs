@@ -1,0 +1,293 @@
+//! The sampler's distribution, tested statistically with fixed seeds against closure fractions
+//! computed independently (dense grids of the exact hull test, not the sweeps the sampler uses),
+//! and every sample against both exact tests and every constraint.
+
+use crate::support::{l_shape, regular, square};
+
+use polygrasp_closure::hull::{verdict, HULL_TOL};
+use polygrasp_closure::paper::paper_verdict;
+use polygrasp_closure::{Contact, Grasp, Verdict};
+use polygrasp_geometry::Polygon;
+use polygrasp_synthesis::{sample, Hand, Problem, Sample, SampleOptions};
+
+fn draw(problem: &Problem, n: usize, seed: u64) -> Vec<Sample> {
+    let mut out = Vec::with_capacity(n);
+    let summary = sample(problem, &SampleOptions::new(n, seed), |s| {
+        out.push(s.clone())
+    });
+    assert_eq!(summary.accepted as usize, n);
+    out
+}
+
+/// Whether the hand has closure at these places, by the hull test on a fresh grasp.
+fn closes(polygon: &Polygon, hand: &Hand, places: &[(usize, f64)]) -> bool {
+    let contacts: Vec<Contact> = places
+        .iter()
+        .zip(hand.models())
+        .map(|(&(edge, s), &model)| Contact { edge, s, model })
+        .collect();
+    verdict(&Grasp::new(polygon, None, &contacts).unwrap(), HULL_TOL) == Verdict::Closure
+}
+
+/// The upper tail of the chi-square distribution with `df` degrees of freedom at `x`, by the
+/// Wilson–Hilferty cube-root normal approximation (ample for a 1e-3 threshold at df > 30).
+fn chi_square_tail(x: f64, df: f64) -> f64 {
+    let z = ((x / df).cbrt() - (1.0 - 2.0 / (9.0 * df))) / (2.0 / (9.0 * df)).sqrt();
+    0.5 * erfc(z / 2f64.sqrt())
+}
+
+fn erfc(x: f64) -> f64 {
+    // Abramowitz and Stegun 7.1.26, |error| < 1.5e-7.
+    let t = 1.0 / (1.0 + 0.3275911 * x.abs());
+    let y = t
+        * (0.254829592
+            + t * (-0.284496736 + t * (1.421413741 + t * (-1.453152027 + t * 1.061405429))));
+    let v = y * (-x * x).exp();
+    if x >= 0.0 {
+        v
+    } else {
+        2.0 - v
+    }
+}
+
+#[test]
+fn edge_triples_are_drawn_in_proportion_to_their_closure_measure() {
+    let polygon = square();
+    let hand = Hand::parse("FFF", Some(0.5)).unwrap();
+    let problem = Problem::new(polygon.clone(), None, hand.clone());
+    // Independent expectation: the fraction of a 40^3 grid of each edge triple with closure by
+    // the hull test (edges all of length 1, so the measure is the fraction).
+    let g = 40;
+    let at = |i: usize| (i as f64 + 0.5) / g as f64;
+    let mut weight = vec![0.0; 64];
+    for (t, w) in weight.iter_mut().enumerate() {
+        let edges = [t / 16, t / 4 % 4, t % 4];
+        let mut hits = 0u32;
+        for a in 0..g {
+            for b in 0..g {
+                for c in 0..g {
+                    hits += u32::from(closes(
+                        &polygon,
+                        &hand,
+                        &[(edges[0], at(a)), (edges[1], at(b)), (edges[2], at(c))],
+                    ));
+                }
+            }
+        }
+        *w = hits as f64;
+    }
+    let total: f64 = weight.iter().sum();
+    let n = 12_000;
+    let samples = draw(&problem, n, 2026);
+    let mut counts = vec![0.0; 64];
+    for s in &samples {
+        let e: Vec<usize> = s.contacts.iter().map(|c| c.edge).collect();
+        counts[e[0] * 16 + e[1] * 4 + e[2]] += 1.0;
+    }
+    let mut chi2 = 0.0;
+    let mut cells = 0;
+    for t in 0..64 {
+        let expected = n as f64 * weight[t] / total;
+        if weight[t] == 0.0 {
+            assert_eq!(counts[t], 0.0, "triple {t} has no closure but was sampled");
+            continue;
+        }
+        cells += 1;
+        chi2 += (counts[t] - expected).powi(2) / expected;
+    }
+    let p = chi_square_tail(chi2, (cells - 1) as f64);
+    assert!(p > 1e-3, "chi-square {chi2} over {cells} triples: p = {p}");
+    // And the test can fail: the same counts against a uniform choice of triple are far off.
+    let flat: f64 = (0..64)
+        .filter(|&t| weight[t] > 0.0)
+        .map(|t| {
+            let e = n as f64 / cells as f64;
+            (counts[t] - e).powi(2) / e
+        })
+        .sum();
+    assert!(chi_square_tail(flat, (cells - 1) as f64) < 1e-6, "{flat}");
+}
+
+/// The Kolmogorov–Smirnov distance between the samples' `s` of `finger` and the marginal CDF
+/// from a dense hull-test grid over the given edges (bins of width 1/g, linear inside a bin).
+fn ks_distance(
+    polygon: &Polygon,
+    hand: &Hand,
+    edges: &[usize; 3],
+    samples: &[Sample],
+    finger: usize,
+    g: usize,
+) -> f64 {
+    let at = |i: usize| (i as f64 + 0.5) / g as f64;
+    let mut hist = vec![0.0; g];
+    for a in 0..g {
+        for b in 0..g {
+            for c in 0..g {
+                let idx = [a, b, c];
+                if closes(
+                    polygon,
+                    hand,
+                    &[(edges[0], at(a)), (edges[1], at(b)), (edges[2], at(c))],
+                ) {
+                    hist[idx[finger]] += 1.0;
+                }
+            }
+        }
+    }
+    let total: f64 = hist.iter().sum();
+    let mut cdf = vec![0.0; g + 1];
+    for i in 0..g {
+        cdf[i + 1] = cdf[i] + hist[i] / total;
+    }
+    let model = |s: f64| {
+        let x = s * g as f64;
+        let i = (x.floor() as usize).min(g - 1);
+        cdf[i] + (x - i as f64) * (cdf[i + 1] - cdf[i])
+    };
+    let mut s: Vec<f64> = samples.iter().map(|x| x.contacts[finger].s).collect();
+    s.sort_by(f64::total_cmp);
+    let n = s.len() as f64;
+    s.iter()
+        .enumerate()
+        .map(|(i, &v)| {
+            let f = model(v);
+            (f - i as f64 / n).abs().max((f - (i + 1) as f64 / n).abs())
+        })
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn within_given_edges_each_finger_is_distributed_as_the_closure_set_says() {
+    // The L-shape at mu 0.3, a frictionless finger in the middle: non-convex, mixed models.
+    let polygon = l_shape();
+    let hand = Hand::parse("FNF", Some(0.3)).unwrap();
+    for edges in [[0usize, 2, 4], [0, 3, 5]] {
+        let problem = Problem::new(polygon.clone(), None, hand.clone())
+            .on_edges(&edges)
+            .unwrap();
+        let n = 6000;
+        let samples = draw(&problem, n, 7);
+        // Six KS tests here: the critical value for 1e-3 over all of them (Bonferroni, each at
+        // 1.7e-4) is 2.17 / sqrt(n). The grid's own error is far below it: at n = 64,000 (a
+        // one-off run) the distances were 0.0017 to 0.0033, a fifth of that n's critical value.
+        let critical = 2.17 / (n as f64).sqrt();
+        for finger in 0..3 {
+            let d = ks_distance(&polygon, &hand, &edges, &samples, finger, 90);
+            assert!(
+                d < critical,
+                "edges {edges:?} finger {}: KS {d} >= {critical}",
+                finger + 1
+            );
+        }
+        // Its teeth: against a uniform s the distance is far larger for some finger.
+        let uniform = (0..3)
+            .map(|f| {
+                let mut s: Vec<f64> = samples.iter().map(|x| x.contacts[f].s).collect();
+                s.sort_by(f64::total_cmp);
+                s.iter()
+                    .enumerate()
+                    .map(|(i, &v)| (v - i as f64 / n as f64).abs())
+                    .fold(0.0, f64::max)
+            })
+            .fold(0.0, f64::max);
+        assert!(uniform > 3.0 * critical, "{uniform}");
+    }
+}
+
+#[test]
+fn every_sample_has_closure_by_both_exact_tests_and_meets_every_constraint() {
+    let polygon = l_shape();
+    for (letters, radius, spacing, min_eps) in [
+        ("FFF", 0.0, 0.0, 0.0),
+        ("FNF", 0.2, 0.3, 0.0),
+        ("FFN", 0.1, 0.0, 0.05),
+        ("FF", 0.05, 0.5, 0.0),
+    ] {
+        let hand = Hand::parse(letters, Some(0.4)).unwrap();
+        let problem = Problem::new(polygon.clone(), None, hand)
+            .with_reach(radius, spacing)
+            .unwrap()
+            .with_min_epsilon(min_eps)
+            .unwrap();
+        let samples = draw(&problem, 1500, 5);
+        for s in &samples {
+            let g = Grasp::new(&polygon, None, &s.contacts).unwrap();
+            assert_eq!(verdict(&g, HULL_TOL), Verdict::Closure);
+            if s.contacts.len() <= 3 {
+                assert_eq!(paper_verdict(&g), Verdict::Closure, "{s:?}");
+            }
+            assert!(s.epsilon >= min_eps);
+            let places: Vec<(usize, f64)> = s.contacts.iter().map(|c| (c.edge, c.s)).collect();
+            assert!(problem.reach().check(&places).reachable, "{letters} {s:?}");
+        }
+    }
+}
+
+#[test]
+fn the_same_seed_gives_the_same_samples_on_one_thread_and_on_two() {
+    let problem = Problem::new(l_shape(), None, Hand::parse("FFFF", Some(0.3)).unwrap())
+        .with_reach(0.1, 0.0)
+        .unwrap();
+    let run = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| draw(&problem, 2000, 42))
+    };
+    assert_eq!(run(1), run(2));
+    assert_ne!(run(2), draw(&problem, 2000, 43));
+}
+
+#[test]
+fn a_rigid_motion_and_a_scaling_give_the_same_samples_from_the_same_seed() {
+    let coords = crate::support::L_COORDS;
+    let (c, s, k) = (0.7f64.cos(), 0.7f64.sin(), 2.5);
+    let moved: Vec<[f64; 2]> = coords
+        .iter()
+        .map(|p| {
+            [
+                k * (c * p[0] - s * p[1]) + 3.0,
+                k * (s * p[0] + c * p[1]) - 1.0,
+            ]
+        })
+        .collect();
+    let hand = Hand::parse("FNF", Some(0.4)).unwrap();
+    let a = Problem::new(l_shape(), None, hand.clone())
+        .with_reach(0.1, 0.2)
+        .unwrap();
+    let b = Problem::new(Polygon::from_coords(&moved).unwrap(), None, hand)
+        .with_reach(0.1 * k, 0.2 * k)
+        .unwrap();
+    let (sa, sb) = (draw(&a, 2000, 4), draw(&b, 2000, 4));
+    let same = sa
+        .iter()
+        .zip(&sb)
+        .filter(|(x, y)| {
+            x.contacts
+                .iter()
+                .zip(&y.contacts)
+                .all(|(p, q)| p.edge == q.edge && (p.s - q.s).abs() < 1e-9)
+                && (x.epsilon - y.epsilon).abs() < 1e-9
+        })
+        .count();
+    // Rounding may flip a draw that lands within 1e-15 of a set's end, and then the streams part.
+    assert!(same >= 1900, "{same} of 2000 the same");
+}
+
+#[test]
+fn four_and_five_fingers_sample_grasps_that_hold() {
+    let polygon = regular(6);
+    for letters in ["FFNN", "NNNNN", "FNNNN"] {
+        let hand = Hand::parse(letters, Some(0.3)).unwrap();
+        let problem = Problem::new(polygon.clone(), None, hand.clone())
+            .with_reach(0.05, 0.0)
+            .unwrap();
+        for s in draw(&problem, 300, 1) {
+            let g = Grasp::new(&polygon, None, &s.contacts).unwrap();
+            assert_eq!(verdict(&g, HULL_TOL), Verdict::Closure, "{letters}");
+            let places: Vec<(usize, f64)> = s.contacts.iter().map(|c| (c.edge, c.s)).collect();
+            assert!(closes(&polygon, &hand, &places) && problem.reach().check(&places).reachable);
+        }
+    }
+}

@@ -1,0 +1,128 @@
+//! `polygrasp regions`: certified independent contact regions.
+
+use super::fail::{in_file, Fail};
+use super::output::Text;
+use super::output::{emit_record, with_progress, write_figure, FigureArgs};
+use super::scene_file::{load_scene, scene_title, SceneArgs};
+use clap::Args;
+use polygrasp::api::regions::RegionsRecord;
+use std::fmt::Write as _;
+use std::process::ExitCode;
+
+/// Flags of `regions`.
+#[derive(Args)]
+pub struct RegionsArgs {
+    #[command(flatten)]
+    pub scene: SceneArgs,
+    /// The hand: one letter per finger, F frictional, N frictionless (2 to 5 fingers; default
+    /// the scene's contacts' models, else three frictional fingers).
+    #[arg(long, value_name = "LETTERS")]
+    pub models: Option<String>,
+    /// One edge per finger, in finger order: I for finger 1, J for finger 2, K for finger 3, and
+    /// so on, e.g. 0,2,4 (default: the best region of every choice of distinct edges).
+    #[arg(long, value_name = "I,J,K")]
+    pub edges: Option<String>,
+    /// Only regions in which every grasp has L1 epsilon at least E (certified).
+    #[arg(long, value_name = "E", allow_negative_numbers = true)]
+    pub min_epsilon: Option<f64>,
+    /// Show the K best regions (default 10 in text, all with --json).
+    #[arg(long, value_name = "K")]
+    pub top: Option<usize>,
+    /// Fingers are discs of this radius: every place of a region is reachable by them.
+    #[arg(long, value_name = "R", allow_negative_numbers = true)]
+    pub finger_radius: Option<f64>,
+    /// Contacts at least this far apart everywhere in a region.
+    #[arg(long, value_name = "D", allow_negative_numbers = true)]
+    pub min_spacing: Option<f64>,
+    #[command(flatten)]
+    pub figure: FigureArgs,
+}
+
+/// Runs `regions`.
+pub fn run(a: RegionsArgs) -> Result<ExitCode, Fail> {
+    let scene = load_scene(&a.scene)?;
+    let file = a.scene.scene.display().to_string();
+    let edges = a
+        .edges
+        .as_deref()
+        .map(super::object::edges_per_finger)
+        .transpose()?;
+    let title = scene_title(&scene, &a.scene);
+    let request = polygrasp::api::regions::RegionsRequest {
+        models: a.models.clone(),
+        edges,
+        min_epsilon: a.min_epsilon,
+        top: Some(a.top.unwrap_or(if a.scene.json { usize::MAX } else { 10 })),
+        finger_radius: a.finger_radius,
+        min_spacing: a.min_spacing,
+        figure: a.figure.output.is_some().then_some(title),
+    };
+    // The progress bar's length: the edge choices of the hand (a bad hand is reported below).
+    let fingers = polygrasp::api::regions::hand_models(&scene, &request).map_or(3, |m| m.len());
+    let choices = if request.edges.is_some() {
+        1
+    } else {
+        polygrasp::region::map::choose(scene.polygon.num_edges(), fingers)
+    };
+    let (record, figure) = with_progress(choices as u64, "edge choices", |progress| {
+        polygrasp::api::regions::regions(&scene, &request, progress)
+    })
+    .map_err(|e| in_file(&e, &file))?;
+    if let (Some(_), Some(doc)) = (&a.figure.output, &figure) {
+        write_figure(doc, &a.figure)?;
+    }
+    emit_record(a.scene.json, &record)?;
+    // Exit 1 when no region was found.
+    Ok(if record.found > 0 {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
+}
+
+impl Text for RegionsRecord {
+    fn text(&self) -> String {
+        let mut out = String::new();
+        let quality = if self.min_epsilon > 0.0 {
+            format!(" and epsilon at least {}", self.min_epsilon)
+        } else {
+            String::new()
+        };
+        if self.regions.is_empty() {
+            let _ = writeln!(
+                out,
+                "no certified region: no grasp on these edges has closure{quality} with a margin"
+            );
+        } else {
+            let _ = writeln!(
+                out,
+                "{} of {} certified regions (every grasp inside has closure{quality}), ranked by the certified lower bound of epsilon over the region, then by the shortest segment",
+                self.regions.len(),
+                self.found
+            );
+        }
+        for (k, (r, d)) in self.regions.iter().zip(&self.details).enumerate() {
+            let segs: Vec<String> = r
+                .iter()
+                .enumerate()
+                .map(|(i, s)| {
+                    format!(
+                        "finger {}: edge {} s {:.6} .. {:.6}",
+                        i + 1,
+                        s.edge,
+                        s.lo,
+                        s.hi
+                    )
+                })
+                .collect();
+            let _ = writeln!(out, "region {:>2}  {}", k + 1, segs.join("   "));
+            let lengths: Vec<String> = d.lengths.iter().map(|l| format!("{l:.6}")).collect();
+            let _ = writeln!(
+                out,
+                "        lengths {} (shortest {:.6}), epsilon >= {:.6} everywhere (certified; {:.6} at the worst corner), seed from {} (epsilon {:.6}), certificate of {} pairs",
+                lengths.join(" "), d.shortest, d.epsilon_lower_bound, d.epsilon_worst_corner, d.seeded_from, d.seed_epsilon, d.certificate.len()
+            );
+        }
+        out
+    }
+}

@@ -1,0 +1,43 @@
+//! The polygons a thread validated last, so that a batch of grasps on a few parts validates each
+//! part once.
+
+use crate::geometry::{GeometryError, Polygon};
+
+/// How many validated polygons each thread remembers.
+const POLYGON_CACHE: usize = 16;
+
+thread_local! {
+    /// The polygons this thread validated last, most recent first, by their exact coordinates.
+    static POLYGONS: std::cell::RefCell<Vec<(Vec<[f64; 2]>, Polygon)>> =
+        const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// [`Polygon::numbered_as_given`], remembering the last [`POLYGON_CACHE`] polygons validated on this
+/// thread: a batch of grasps on a few parts validates each part once, not once per line (the
+/// validation, an `O(n log n)` sweep with exact predicates and the centroid, was a tenth of a
+/// batch line's time). Coordinates are compared bit for bit, so a hit is the very same input;
+/// errors are not remembered.
+pub(super) fn validated_polygon(coords: &[[f64; 2]]) -> Result<Polygon, GeometryError> {
+    let same = |a: &[[f64; 2]]| {
+        a.len() == coords.len()
+            && a.iter()
+                .zip(coords)
+                .all(|(p, q)| p[0].to_bits() == q[0].to_bits() && p[1].to_bits() == q[1].to_bits())
+    };
+    let hit = POLYGONS.with_borrow_mut(|cache| {
+        let at = cache.iter().position(|(c, _)| same(c))?;
+        let entry = cache.remove(at);
+        let polygon = entry.1.clone();
+        cache.insert(0, entry);
+        Some(polygon)
+    });
+    if let Some(p) = hit {
+        return Ok(p);
+    }
+    let polygon = Polygon::numbered_as_given(coords)?;
+    POLYGONS.with_borrow_mut(|cache| {
+        cache.truncate(POLYGON_CACHE - 1);
+        cache.insert(0, (coords.to_vec(), polygon.clone()));
+    });
+    Ok(polygon)
+}

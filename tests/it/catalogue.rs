@@ -1,0 +1,288 @@
+//! Messages of the error catalogue that no other test drove, each produced and checked whole
+//! (the line the user sees, exit code included).
+
+use crate::util::{assert_bad_input, polygrasp, ring_vertices, root, scene_file};
+
+/// A triangle 1e-13 high: simple, edges long enough, but no area.
+#[test]
+fn a_polygon_without_area() {
+    let f = scene_file(
+        "thin.json",
+        r#"{"vertices": [[0,0],[1,0],[0.5,1e-13]], "mu": 0.5, "contacts": [{"edge": 0, "s": 0.5}]}"#,
+    );
+    let r = polygrasp(&["check", &f]);
+    assert_eq!(r.code, 2);
+    assert_eq!(
+        r.stderr,
+        format!("polygrasp: {f}: vertices: the polygon has zero area\n")
+    );
+}
+
+/// Five contacts and the L-inf epsilon (it enumerates one force per contact: at most four).
+#[test]
+fn the_linf_epsilon_contact_limit() {
+    let f = scene_file(
+        "five.json",
+        r#"{"vertices": [[0,0],[1,0],[1,1],[0,1]], "mu": 0.5, "contacts": [
+            {"edge": 0, "s": 0.2}, {"edge": 0, "s": 0.8}, {"edge": 1, "s": 0.5},
+            {"edge": 2, "s": 0.5}, {"edge": 3, "s": 0.5}]}"#,
+    );
+    let r = polygrasp(&["check", &f, "--epsilon", "linf"]);
+    assert_eq!(r.code, 2);
+    assert_eq!(
+        r.stderr,
+        format!("polygrasp: {f}: --epsilon linf: the L-inf epsilon supports at most 4 contacts, the grasp has 5\n")
+    );
+    // Four are fine.
+    let four = scene_file(
+        "four.json",
+        r#"{"vertices": [[0,0],[1,0],[1,1],[0,1]], "mu": 0.5, "contacts": [
+            {"edge": 0, "s": 0.5}, {"edge": 1, "s": 0.5}, {"edge": 2, "s": 0.5}, {"edge": 3, "s": 0.5}]}"#,
+    );
+    assert_eq!(polygrasp(&["check", &four, "--epsilon", "linf"]).code, 0);
+}
+
+/// Two fingers on the unit square whose line makes atan(0.4) with both normals, at mu 0.4
+/// exactly: the grasp is at the boundary of closure, and the forces that would hold it are
+/// unbounded (exit 1: a valid answer that is "no").
+#[test]
+fn forces_at_the_boundary_of_closure() {
+    let f = scene_file(
+        "edge.json",
+        r#"{"vertices": [[0,0],[1,0],[1,1],[0,1]], "mu": 0.4, "contacts": [{"edge": 0, "s": 0.1}, {"edge": 2, "s": 0.5}]}"#,
+    );
+    assert!(polygrasp(&["check", &f])
+        .stdout
+        .starts_with("grasp: boundary"));
+    let r = polygrasp(&["forces", &f, "--wrench", "0,1,0"]);
+    assert_eq!((r.code, r.stderr.as_str()), (1, ""));
+    assert_eq!(
+        r.stdout,
+        "no forces: the grasp is at the boundary of closure: contact forces would be unbounded\n"
+    );
+    let r = polygrasp(&["forces", &f, "--wrench", "0,1,0", "--json"]);
+    let v: serde_json::Value = r.json();
+    assert_eq!(
+        (r.code, &v["status"], &v["unreachable"]),
+        (1, &"boundary".into(), &serde_json::Value::Null)
+    );
+}
+
+/// Three fingers on the five-pointed star at mu 0.3 turned by 72 degrees: the search expands
+/// its 20,000 grasps without reaching the goal, and says so (exit 1).
+#[test]
+fn the_plan_search_limit() {
+    let f = scene_file(
+        "star-three.json",
+        r#"{"vertices": [[0.0, 1.0], [-0.264503363532, 0.364057647469], [-0.951056516295, 0.309016994375], [-0.427975432333, -0.139057647469], [-0.587785252292, -0.809016994375], [-0.0, -0.45], [0.587785252292, -0.809016994375], [0.427975432333, -0.139057647469], [0.951056516295, 0.309016994375], [0.264503363532, 0.364057647469]],
+            "mu": 0.3, "contacts": [{"edge": 2, "s": 0.28}, {"edge": 4, "s": 0.2}, {"edge": 9, "s": 0.72}]}"#,
+    );
+    let r = polygrasp(&[
+        "plan",
+        &f,
+        "--to",
+        "4:0.28,6:0.2,1:0.72",
+        "--max-moves",
+        "12",
+    ]);
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert_eq!(
+        r.stdout.lines().last(),
+        Some("no plan: the search stopped after 20001 grasps without reaching the goal")
+    );
+}
+
+/// Contacts and fingers named wrongly on the command line, and a scene's own grasp with two
+/// fingers at one place.
+#[test]
+fn flags_and_the_start_of_a_plan() {
+    let f = scene_file(
+        "cat-same.json",
+        r#"{"vertices": [[0,0],[4,0],[0,3]], "mu": 0.5, "contacts": [{"edge": 0, "s": 0.5}, {"edge": 0, "s": 0.5}, {"edge": 1, "s": 0.5}]}"#,
+    );
+    assert_bad_input(
+        &polygrasp(&["plan", &f, "--to", "0:0.3,1:0.5,2:0.5"]),
+        "start: fingers 1 and 2 are at the same place (edge 0, s 0.5)",
+    );
+    assert_bad_input(
+        &polygrasp(&["check", &f, "--contact", "x:0.5"]),
+        "--contact x:0.5: EDGE must be a whole number >= 0, got 'x'",
+    );
+    assert_bad_input(
+        &polygrasp(&["slide", &f, "--finger", "6"]),
+        "--finger: must be from 1 to 5, got 6",
+    );
+    assert_bad_input(
+        &polygrasp(&["slide", &f]),
+        "the following required arguments were not provided: --finger <N> (see polygrasp --help)",
+    );
+    let negative = scene_file(
+        "cat-negative.json",
+        r#"{"vertices": [[0,0],[4,0],[0,3]], "mu": 0.5, "contacts": [{"edge": -1, "s": 0.5}]}"#,
+    );
+    assert_bad_input(
+        &polygrasp(&["check", &negative]),
+        "contacts[0].edge: invalid value: integer `-1`, expected usize at line 1 column 69",
+    );
+}
+
+/// A regular 1000-gon at mu 0.5 whose fingers 1 and 2 must each go 100 edges round: the search
+/// meets its budget of exact sweeps and says where it stopped (exit 1, the answer printed).
+#[test]
+fn the_plan_search_budget() {
+    let f = scene_file(
+        "cat-1000-gon.json",
+        &format!(
+            r#"{{"vertices": {}, "mu": 0.5, "contacts": [{{"edge": 0, "s": 0.5}}, {{"edge": 500, "s": 0.5}}, {{"edge": 250, "s": 0.5}}]}}"#,
+            ring_vertices(1000)
+        ),
+    );
+    let r = polygrasp(&["plan", &f, "--to", "100:0.5,600:0.5,250:0.5"]);
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert_eq!(
+        r.stdout.lines().last(),
+        Some("no plan: the search stopped at its budget (501283 exact sweeps, 70524 grasps kept, at most 500000 and 2000000) after expanding 137 grasps, without reaching the goal")
+    );
+}
+
+/// Every message the README's error catalogue shows is one some test produces and checks: each
+/// piece of a message between the catalogue's `...` and `FILE` placeholders is found in the
+/// sources of the tests.
+#[test]
+fn the_readme_catalogue_is_what_the_tests_check() {
+    let readme = std::fs::read_to_string(root("docs/src/limits.md")).unwrap();
+    let start = readme.find("## Error catalogue").expect("the catalogue");
+    let end = start
+        + 1
+        + readme[start + 1..]
+            .find("\n## ")
+            .unwrap_or(readme.len() - start - 1);
+    let mut tests = String::new();
+    for dir in [
+        "tests/it",
+        "crates/closure/tests/it",
+        "crates/region/tests/it",
+        "crates/synthesis/tests/it",
+    ] {
+        for entry in std::fs::read_dir(root(dir)).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_some_and(|e| e == "rs") {
+                tests.push_str(&std::fs::read_to_string(path).unwrap().replace("\\\"", "\""));
+            }
+        }
+    }
+    let mut checked = 0;
+    for row in readme[start..end].lines().filter(|l| l.starts_with("| ")) {
+        let Some((_, cell)) = row.rsplit_once(" | ") else {
+            continue;
+        };
+        // The message cell's code spans: `...` (a span may hold backticks when written ``...``).
+        for message in code_spans(cell) {
+            for piece in message.split("...").flat_map(|p| p.split("FILE")) {
+                let piece = piece.trim_matches(|c: char| c == ' ' || c == ',' || c == ':');
+                if piece.len() < 12 {
+                    continue;
+                }
+                assert!(
+                    tests.contains(piece),
+                    "no test produces {piece:?} (the book: {message:?})"
+                );
+                checked += 1;
+            }
+        }
+    }
+    assert!(
+        checked >= 95,
+        "only {checked} pieces of the catalogue were found to check"
+    );
+}
+
+/// The code spans of a Markdown table cell: `x` and ``x with `ticks` ``.
+fn code_spans(cell: &str) -> Vec<&str> {
+    let mut spans = Vec::new();
+    let mut rest = cell;
+    while let Some(open) = rest.find('`') {
+        let ticks = rest[open..].chars().take_while(|&c| c == '`').count();
+        let fence = &rest[open..open + ticks];
+        let body = &rest[open + ticks..];
+        let Some(close) = body.find(fence) else { break };
+        spans.push(body[..close].trim());
+        rest = &body[close + ticks..];
+    }
+    spans
+}
+
+/// One rule for every verb: 0 when the answer is yes, 1 when it is a valid no, and in both
+/// cases the verb's JSON document (a single object) on stdout and nothing on stderr but notes.
+/// The frictional triangle's midpoint grasp holds; the all-frictionless one never can.
+#[test]
+fn every_verb_answers_by_one_exit_rule_with_its_document() {
+    let yes = root("assets/grasps/triangle-midpoints.json");
+    let no = root("assets/grasps/triangle-midpoints-frictionless.json");
+    let (yes, no) = (yes.to_str().unwrap(), no.to_str().unwrap());
+    let runs: [(&str, &[&str], &str, &[&str]); 8] = [
+        ("check", &[], "status", &[]),
+        ("slide", &["--finger", "2"], "intervals", &[]),
+        ("forces", &["--wrench", "0,1,0"], "found", &[]),
+        ("map", &["--resolution", "8"], "rows", &[]),
+        ("map", &["--atlas", "--resolution", "4"], "panels", &[]),
+        ("regions", &[], "regions", &[]),
+        (
+            "best",
+            &["--models", "FNN"],
+            "upper_bound",
+            &["--models", "NNN"],
+        ),
+        (
+            "sample",
+            &["--models", "FNN", "-n", "2"],
+            "samples",
+            &["--models", "NNN", "-n", "2"],
+        ),
+    ];
+    for (verb, flags, key, no_flags) in runs {
+        for (file, flags, code) in [
+            (yes, flags, 0),
+            (no, if no_flags.is_empty() { flags } else { no_flags }, 1),
+        ] {
+            let mut args = vec![verb, file];
+            args.extend(flags);
+            args.push("--json");
+            let r = polygrasp(&args);
+            assert_eq!(r.code, code, "{args:?}: {}", r.stderr);
+            let v = r.json();
+            assert!(v.get(key).is_some(), "{args:?}: no {key} in {v}");
+            assert!(
+                r.stderr.lines().all(|l| l.starts_with("polygrasp: note: ")
+                    || l.starts_with("polygrasp: no feasible placement")),
+                "{args:?}: {}",
+                r.stderr
+            );
+        }
+    }
+    // plan: found, and not (the goal has no closure; with --wrench, the goal cannot apply it).
+    let hexagon = root("assets/grasps/hexagon-antipodal.json");
+    let hexagon = hexagon.to_str().unwrap();
+    for (flags, code, reason) in [
+        (vec!["--to", "0:0.5,4:0.5,3:0.3"], 0, None),
+        (
+            vec!["--to", "0:0.1,1:0.1,2:0.1"],
+            1,
+            Some("the goal grasp has no closure: no plan can end there"),
+        ),
+        (
+            vec!["--to", "0:0.1,1:0.1,2:0.1", "--wrench", "0,1,0"],
+            1,
+            Some("the goal grasp cannot apply the wrench: no plan can end there"),
+        ),
+    ] {
+        let mut args = vec!["plan", hexagon];
+        args.extend(flags);
+        args.push("--json");
+        let r = polygrasp(&args);
+        assert_eq!(r.code, code, "{args:?}: {}", r.stdout);
+        let v: serde_json::Value = r.json();
+        assert_eq!(v["found"], serde_json::Value::Bool(code == 0));
+        assert_eq!(v["reason"].as_str(), reason, "{args:?}");
+    }
+}

@@ -1,0 +1,422 @@
+//! The hostile review's cases (issue "Hardening"), each a regression test: inputs read exactly
+//! or refused in one line, every resource bounded, whole lines on a signal.
+
+use crate::util::{assert_bad_input, polygrasp, polygrasp_stdin, ring_vertices, root, scene_file};
+use polygrasp::scene::{Scene, SceneOverrides};
+use serde_json::Value;
+use std::io::{BufRead, Write};
+use std::process::{Command, Stdio};
+use std::time::Duration;
+
+const BIN: &str = env!("CARGO_BIN_EXE_polygrasp");
+const TRI: &str = r#""vertices": [[0,0],[4,0],[0,3]], "mu": 0.5"#;
+
+fn asset(rel: &str) -> String {
+    root(&format!("assets/{rel}"))
+        .to_string_lossy()
+        .into_owned()
+}
+
+/// `polygrasp batch` with its standard input and output piped to the test.
+fn batch_child() -> std::process::Child {
+    Command::new(BIN)
+        .arg("batch")
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap()
+}
+
+fn parse(text: &str) -> Result<Scene, String> {
+    Scene::from_json(text, &SceneOverrides::default()).map_err(|f| f.error.to_string())
+}
+
+/// Item 1: Every float is read correctly rounded: 100,000 hard ones (random bit patterns in (0, 1),
+/// written shortest and with 17 and 25 digits, as other languages write them) come back bit
+/// for bit, and `s = 0.9999999999999999` is below 1.
+#[test]
+fn numbers_are_read_exactly() {
+    let mut x = 0x243f6a8885a308d3u64;
+    let mut checked = 0;
+    for _ in 0..100_000 {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        let s = f64::from_bits(0x3fe0_0000_0000_0000 | (x >> 12)) - 0.5;
+        let s = if s <= 0.0 { 0.25 } else { s };
+        for text in [format!("{s:?}"), format!("{s:.17e}"), format!("{s:.25}")] {
+            let doc = format!("{{{TRI}, \"contacts\": [{{\"edge\": 0, \"s\": {text}}}]}}");
+            let scene = parse(&doc).unwrap();
+            assert_eq!(scene.contacts[0].s.to_bits(), s.to_bits(), "{text}");
+            checked += 1;
+        }
+    }
+    assert_eq!(checked, 300_000);
+    let near_one = parse(&format!(
+        "{{{TRI}, \"contacts\": [{{\"edge\": 0, \"s\": 0.9999999999999999}}]}}"
+    ))
+    .unwrap();
+    assert!(near_one.contacts[0].s < 1.0);
+}
+
+/// Items 2, 3, 5: Only one JSON object is a scene: trailing bytes and arrays are refused; a BOM is
+/// not part of the document; a vertex of three numbers is named as such.
+#[test]
+fn a_scene_is_one_object_and_nothing_after_it() {
+    let doc = format!("{{{TRI}, \"contacts\": [{{\"edge\": 0, \"s\": 0.5}}, {{\"edge\": 1, \"s\": 0.5}}, {{\"edge\": 2, \"s\": 0.5}}]}}");
+    let f = scene_file(
+        "hostile-trailing.json",
+        &format!("{doc} this is not JSON ]["),
+    );
+    assert_bad_input(
+        &polygrasp(&["check", &f]),
+        "trailing characters after the scene: at line 1 column 129",
+    );
+    let f = scene_file("hostile-array.json", r#"[[[0,0],[4,0],[0,3]], null, 0.5]"#);
+    assert_bad_input(
+        &polygrasp(&["check", &f]),
+        "a scene is a JSON object {\"vertices\": ...}, found an array",
+    );
+    let f = scene_file("hostile-bom.json", &format!("\u{feff}{doc}"));
+    assert_eq!(polygrasp(&["check", &f]).code, 0);
+    let f = scene_file(
+        "hostile-triple.json",
+        r#"{"vertices": [[0,0,0],[4,0],[0,3]]}"#,
+    );
+    assert_bad_input(
+        &polygrasp(&["check", &f]),
+        "vertices[0]: expected [x, y], two numbers, at line 1 column 20",
+    );
+    // In batch, a line holding two scenes is an error record, not the first scene.
+    let r = polygrasp_stdin(&["batch"], format!("{doc} {doc}\n{doc}\n").as_bytes());
+    let lines: Vec<Value> = r
+        .stdout
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), 2);
+    assert!(lines[0]["error"]
+        .as_str()
+        .unwrap()
+        .starts_with("trailing characters after the scene"));
+    assert_eq!(lines[1]["status"], "closure");
+}
+
+/// Item 4: Every finite scale works or is refused saying the range; no output holds a non-finite
+/// number.
+#[test]
+fn scales_work_from_1e_minus_100_to_1e100_and_beyond_are_refused() {
+    let at = |k: f64| {
+        format!(
+            "{{\"vertices\": [[0,0],[{},0],[0,{}]], \"mu\": 0.5, \"contacts\": [{{\"edge\": 0, \"s\": 0.3}}, {{\"edge\": 1, \"s\": 0.5}}, {{\"edge\": 2, \"s\": 0.6}}]}}",
+            4.0 * k,
+            3.0 * k
+        )
+    };
+    let unit = polygrasp_stdin(&["batch"], format!("{}\n", at(1.0)).as_bytes());
+    let unit: Value = serde_json::from_str(unit.stdout.trim()).unwrap();
+    for k in [1e-99, 1e-60, 1e60, 1e99] {
+        let r = polygrasp_stdin(&["batch"], format!("{}\n", at(k)).as_bytes());
+        let v: Value = serde_json::from_str(r.stdout.trim()).unwrap();
+        assert_eq!(v["status"], unit["status"], "{k}");
+        let (e, e1) = (
+            v["epsilon"].as_f64().unwrap(),
+            unit["epsilon"].as_f64().unwrap(),
+        );
+        assert!((e - e1).abs() < 1e-12, "{k}: {e} vs {e1}");
+        let n = v["contacts"][1]["normal"].as_array().unwrap();
+        let len = n[0].as_f64().unwrap().hypot(n[1].as_f64().unwrap());
+        assert!((len - 1.0).abs() < 1e-15, "{k}: {len}");
+    }
+    let f = scene_file("hostile-huge.json", &at(1e154));
+    assert_bad_input(&polygrasp(&["check", &f]), "vertices[1]: coordinate 4e154 is beyond 1e100 in magnitude: polygrasp works with coordinates up to 1e100 and polygons from 1e-100 to 1e100 across");
+    let f = scene_file("hostile-tiny.json", &at(1e-162));
+    assert_bad_input(
+        &polygrasp(&["check", &f]),
+        "vertices: the polygon is 5e-162 across, below 1e-100: polygrasp works with polygons from 1e-100 to 1e100 across (scale the coordinates: every verdict is scale-free)",
+    );
+    let f = scene_file(
+        "hostile-center.json",
+        &format!("{{{TRI}, \"center\": [1e308, -1e308]}}"),
+    );
+    assert_bad_input(
+        &polygrasp(&["check", &f, "--contact", "0:0.5"]),
+        "center: coordinate 1e308 is beyond 1e100 in magnitude: polygrasp works with coordinates up to 1e100 and polygons from 1e-100 to 1e100 across",
+    );
+    let grasp = asset("grasps/triangle-midpoints.json");
+    assert_bad_input(
+        &polygrasp(&["forces", &grasp, "--wrench", "1e308,1e308,1e308"]),
+        "--wrench 1e308,1e308,1e308: components must be finite, at most 1e100 in magnitude",
+    );
+}
+
+/// Item 5: Messages name the flag; a tiny `s` prints in scientific notation.
+#[test]
+fn messages_name_the_flag_and_tiny_numbers_print_short() {
+    let square = asset("grasps/square-four-frictionless.json");
+    assert_bad_input(
+        &polygrasp(&[
+            "check",
+            &square,
+            "--contact",
+            "0:0.1:frictionless",
+            "--epsilon",
+            "linf",
+        ]),
+        "--epsilon linf: the L-inf epsilon supports at most 4 contacts, the grasp has 5",
+    );
+    let f = scene_file("hostile-subnormal.json", &format!("{{{TRI}, \"contacts\": [{{\"edge\": 0, \"s\": 5e-324}}, {{\"edge\": 1, \"s\": 0.5}}]}}"));
+    let r = polygrasp(&["check", &f]);
+    assert!(r.stdout.contains("edge 0  s 5e-324  point"), "{}", r.stdout);
+    assert!(r.stdout.lines().all(|l| l.len() < 200));
+}
+
+/// Item 6: `batch` echoes each `id` as it was written.
+#[test]
+fn batch_echoes_ids_verbatim() {
+    let scene = format!("{TRI}, \"contacts\": [{{\"edge\": 0, \"s\": 0.5}}]");
+    let input = format!(
+        "{{\"id\": 12345678901234567890123, {scene}}}\n{{\"id\": 1.50, {scene}}}\n{{\"id\": [1, \"a\"], \"vertices\": 3}}\n"
+    );
+    let r = polygrasp_stdin(&["batch"], input.as_bytes());
+    let lines: Vec<&str> = r.stdout.lines().collect();
+    assert!(
+        lines[0].starts_with(r#"{"id":12345678901234567890123,"#),
+        "{}",
+        lines[0]
+    );
+    assert!(lines[1].starts_with(r#"{"id":1.50,"#), "{}", lines[1]);
+    assert!(
+        lines[2].starts_with(r#"{"id":[1, "a"],"line":3,"#),
+        "{}",
+        lines[2]
+    );
+}
+
+/// Item 7: Validation is a sweep: a comb of 100,000 vertices whose teeth all overlap in x is simple,
+/// and one tooth bent across its neighbour is found (the benchmark times both).
+#[test]
+fn a_comb_of_a_hundred_thousand_vertices_is_validated() {
+    let comb = |teeth: usize, bend: Option<usize>| {
+        let mut v = vec![[0.0, 0.0], [1.0, 0.0]];
+        for i in 0..teeth {
+            let y = 4.0 * i as f64;
+            let reach = 100.0;
+            v.extend([
+                [1.0, y + 1.0],
+                [reach, y + 1.0],
+                [reach, y + 3.0],
+                [1.0, y + 3.0],
+            ]);
+            if Some(i) == bend {
+                // The tooth's top edge dips below its bottom edge: they cross.
+                let n = v.len();
+                v[n - 2] = [reach, y + 0.5];
+            }
+        }
+        v.pop();
+        v.extend([[1.0, 4.0 * teeth as f64], [0.0, 4.0 * teeth as f64]]);
+        let body: Vec<String> = v.iter().map(|p| format!("[{}, {}]", p[0], p[1])).collect();
+        format!("{{\"vertices\": [{}]}}", body.join(","))
+    };
+    let good = parse(&comb(25_000, None)).unwrap();
+    assert_eq!(good.polygon.num_edges(), 100_003);
+    let bad = parse(&comb(25_000, Some(12_345))).unwrap_err();
+    assert!(
+        bad.contains("intersect: the polygon is not simple"),
+        "{bad}"
+    );
+}
+
+/// Item 8: Work too large is refused before it is allocated, naming the flag that bounds it.
+#[test]
+fn work_too_large_is_refused_with_the_estimate() {
+    let tri = asset("objects/equilateral-triangle.json");
+    assert_bad_input(
+        &polygrasp(&["map", &tri, "--atlas", "--resolution", "100000", "--mu", "0.5"]),
+        "--atlas: 1 edge triples of 100000 x 100000 cells are 10000000000 exact sweeps, more than 20000000: lower --resolution, or map one triple with --edges",
+    );
+    let f = scene_file(
+        "hostile-2000.json",
+        &format!("{{\"vertices\": {}, \"mu\": 0.5}}", ring_vertices(2000)),
+    );
+    assert_bad_input(
+        &polygrasp(&["map", &f, "--atlas"]),
+        "--atlas: 1331334000 edge triples of 64 x 64 cells are 5453144064000 exact sweeps, more than 20000000: lower --resolution, or map one triple with --edges",
+    );
+    assert_bad_input(&polygrasp(&["regions", &f]), "regions: the polygon's 2000 edges make 1331334000 edge triples, more than 200000: give one with --edges");
+}
+
+/// Item 9: A plan on a 1,000-gon ends within its budget of work, saying so.
+#[test]
+fn a_plan_on_a_thousand_gon_stops_at_its_budget() {
+    let f = scene_file(
+        "hostile-1000.json",
+        &format!("{{\"vertices\": {}, \"mu\": 0.5, \"contacts\": [{{\"edge\": 0, \"s\": 0.5}}, {{\"edge\": 500, \"s\": 0.5}}, {{\"edge\": 250, \"s\": 0.5}}]}}", ring_vertices(1000)),
+    );
+    let r = polygrasp(&["plan", &f, "--to", "10:0.5,510:0.5,760:0.5", "--json"]);
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    let v: Value = r.json();
+    assert_eq!(v["found"], false);
+    assert!(
+        v["reason"]
+            .as_str()
+            .unwrap()
+            .starts_with("the search stopped at its budget ("),
+        "{}",
+        v["reason"]
+    );
+}
+
+/// Items 10, 11: Lines and files have one size limit, threads a cap; long lines keep memory bounded
+/// under a limit on the address space, and no line is lost.
+#[test]
+fn sizes_and_threads_are_bounded() {
+    assert_bad_input(&polygrasp(&["check", "/dev/zero"]), "/dev/zero: cannot read: the file is larger than 16777216 bytes (16 MiB), the most a scene may be");
+    assert_bad_input(
+        &polygrasp_stdin(&["batch", "--threads", "100000"], b""),
+        "--threads: must be from 1 to 256, got 100000",
+    );
+    // Forty lines of 15 MB (a scene whose name is long) under a 2 GB address space.
+    let name = "x".repeat(15 << 20);
+    let line = format!("{{\"name\": \"{name}\", {TRI}, \"contacts\": [{{\"edge\": 0, \"s\": 0.5}}, {{\"edge\": 1, \"s\": 0.5}}, {{\"edge\": 2, \"s\": 0.5}}]}}\n");
+    let mut child = Command::new("sh")
+        .args([
+            "-c",
+            &format!("ulimit -v 2000000 && exec {BIN} batch --threads 2"),
+        ])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdin = child.stdin.take().unwrap();
+    let feeder = std::thread::spawn(move || {
+        for _ in 0..40 {
+            if stdin.write_all(line.as_bytes()).is_err() {
+                break;
+            }
+        }
+    });
+    let out = child.wait_with_output().unwrap();
+    feeder.join().unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert_eq!(text.lines().count(), 40);
+    assert!(text.lines().all(|l| l.contains("\"status\":\"closure\"")));
+}
+
+/// Item 12: A signal during a batch into a pipe ends it between whole lines, with 128 + signal.
+#[test]
+fn a_signal_ends_a_batch_between_whole_lines() {
+    let scene = format!("{{{TRI}, \"contacts\": [{{\"edge\": 0, \"s\": 0.5}}, {{\"edge\": 1, \"s\": 0.5}}, {{\"edge\": 2, \"s\": 0.5}}]}}\n");
+    for (signal, code) in [("TERM", 143), ("INT", 130)] {
+        let mut child = batch_child();
+        let mut stdin = child.stdin.take().unwrap();
+        let chunk = scene.repeat(2000);
+        let feeder = std::thread::spawn(move || {
+            for _ in 0..2000 {
+                if stdin.write_all(chunk.as_bytes()).is_err() {
+                    break;
+                }
+            }
+        });
+        let mut stdout = std::io::BufReader::new(child.stdout.take().unwrap());
+        let mut first = String::new();
+        stdout.read_line(&mut first).unwrap();
+        std::thread::sleep(Duration::from_millis(100));
+        let killed = Command::new("kill")
+            .args([&format!("-{signal}"), &child.id().to_string()])
+            .status()
+            .unwrap();
+        assert!(killed.success());
+        let mut rest = Vec::new();
+        std::io::Read::read_to_end(&mut stdout, &mut rest).unwrap();
+        let status = child.wait().unwrap();
+        let _ = feeder.join();
+        assert_eq!(status.code(), Some(code), "{signal}");
+        let text = String::from_utf8(rest).unwrap();
+        assert!(
+            text.is_empty() || text.ends_with('\n'),
+            "{signal}: a partial last line"
+        );
+        for l in text.lines() {
+            serde_json::from_str::<Value>(l).unwrap();
+        }
+    }
+}
+
+/// Item 13: A script that writes one scene and waits gets its answer at once, not when input ends.
+#[test]
+fn batch_answers_a_line_while_its_input_stays_open() {
+    let mut child = batch_child();
+    let mut stdin = child.stdin.take().unwrap();
+    let (tx, rx) = std::sync::mpsc::channel();
+    let stdout = child.stdout.take().unwrap();
+    std::thread::spawn(move || {
+        for line in std::io::BufReader::new(stdout).lines() {
+            if tx.send(line.unwrap()).is_err() {
+                break;
+            }
+        }
+    });
+    for id in 0..3 {
+        writeln!(
+            stdin,
+            "{{\"id\": {id}, {TRI}, \"contacts\": [{{\"edge\": 0, \"s\": 0.5}}]}}"
+        )
+        .unwrap();
+        stdin.flush().unwrap();
+        let answer = rx
+            .recv_timeout(Duration::from_secs(20))
+            .expect("an answer while the input is open");
+        assert!(answer.starts_with(&format!("{{\"id\":{id},")), "{answer}");
+    }
+    drop(stdin);
+    assert!(child.wait().unwrap().success());
+}
+
+/// Item 14: With `--json` and `-o`, standard output is the JSON document alone.
+#[test]
+fn json_with_a_figure_is_json_alone() {
+    let svg = scene_file("hostile-figure.svg", "");
+    for args in [
+        vec![
+            "map".to_string(),
+            asset("grasps/wedge-20-fnn.json"),
+            "--json".into(),
+            "-o".into(),
+            svg.clone(),
+        ],
+        vec![
+            "regions".to_string(),
+            asset("grasps/hexagon-three.json"),
+            "--edges".into(),
+            "0,2,4".into(),
+            "--json".into(),
+            "-o".into(),
+            svg.clone(),
+        ],
+        vec![
+            "plan".to_string(),
+            asset("grasps/hexagon-antipodal.json"),
+            "--to".into(),
+            "0:0.5,4:0.5,3:0.3".into(),
+            "--json".into(),
+            "-o".into(),
+            svg.clone(),
+        ],
+    ] {
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let r = polygrasp(&args);
+        assert_eq!(r.code, 0, "{args:?}: {}", r.stderr);
+        serde_json::from_str::<Value>(&r.stdout)
+            .unwrap_or_else(|e| panic!("{args:?}: {e}: {}", r.stdout));
+        assert!(r.stderr.contains("polygrasp: wrote "));
+    }
+}

@@ -1,0 +1,19 @@
+//! The integration tests of `polygrasp`, one binary: each module is one concern (a file of
+//! tests, named as before), the helpers in modules of their own. One binary links the tree once,
+//! where a binary per file linked it once per file.
+
+mod util;
+
+mod arrays;
+mod catalogue;
+mod cli;
+mod critical;
+mod figures;
+mod golden;
+mod hostile;
+mod layout;
+mod numbering;
+mod readme;
+mod reference;
+mod slide_reference;
+mod synthesis_cli;
