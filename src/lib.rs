@@ -36,6 +36,8 @@ pub mod arrays;
 pub mod batch;
 #[cfg(feature = "figures")]
 pub mod figure;
+#[cfg(feature = "import")]
+pub mod import;
 pub mod scene;
 
 /// The README's Rust examples, compiled and run as doc-tests (`cargo test --doc`).

@@ -16,6 +16,7 @@ collections.
 from __future__ import annotations
 
 import json
+import os
 from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
@@ -26,6 +27,7 @@ from ._native import InputError, __version__
 __all__ = [
     "InputError",
     "__version__",
+    "import_part",
     "best",
     "check",
     "check_batch",
@@ -97,6 +99,29 @@ def forces(scene: Scene, wrench: Sequence[float], *, mu: Optional[float] = None)
     none, ``found`` is false and ``reason`` says why (no closure, with a wrench no forces can
     apply in ``unreachable``, or the boundary)."""
     return json.loads(_native.forces(scene, _wrench("wrench", wrench), mu=mu))
+
+
+def import_part(
+    path: "os.PathLike[str] | str",
+    *,
+    tolerance: Optional[float] = None,
+    scale: Optional[float] = None,
+    mu: Optional[float] = None,
+    name: Optional[str] = None,
+    select: "Optional[int | str]" = None,
+    threshold: Optional[float] = None,
+) -> Dict[str, Any]:
+    """The object file of a real part, as a dict: an image (.png, .pgm, .ppm, .pbm, .jpg, .bmp)
+    traced at sub-pixel precision, an SVG drawing, GeoJSON or WKT; the outline simplified within
+    ``tolerance`` (default half a pixel for images, 0 for vector files; the bound and the Hausdorff
+    distance reached are in ``result["simplified"]``), scaled by ``scale``. What ``polygrasp
+    import`` writes; every function taking a scene takes it as the object."""
+    return json.loads(
+        _native.import_part(
+            os.fspath(path), tolerance=tolerance, scale=scale, mu=mu, name=name,
+            select=select, threshold=threshold,
+        )
+    )
 
 
 def draw(scene: Scene, *, mu: Optional[float] = None) -> str:

@@ -205,6 +205,51 @@ fn forces(scene: &Bound<'_, PyAny>, wrench: [f64; 3], mu: Option<f64>) -> PyResu
 }
 
 /// `draw`: the SVG of `polygrasp draw`.
+/// `import_part`: the object file of a part in an image, SVG, GeoJSON or WKT file, as JSON text;
+/// messages name the keyword (`select=3: ...`) where the command line names its flag.
+#[pyfunction]
+#[pyo3(signature = (path, *, tolerance=None, scale=None, mu=None, name=None, select=None, threshold=None))]
+#[allow(clippy::too_many_arguments)]
+fn import_part(
+    py: Python<'_>,
+    path: std::path::PathBuf,
+    tolerance: Option<f64>,
+    scale: Option<f64>,
+    mu: Option<f64>,
+    name: Option<String>,
+    select: Option<&Bound<'_, PyAny>>,
+    threshold: Option<f64>,
+) -> PyResult<String> {
+    use polygrasp::import::{import_file, ImportOptions, Select};
+    let select = match select {
+        None => None,
+        Some(s) => match s.extract::<usize>() {
+            Ok(i) => Some(Select::Index(i)),
+            Err(_) => Some(Select::Name(s.extract::<String>().map_err(|_| {
+                input_error("select: must be an index from 0 or a feature's name")
+            })?)),
+        },
+    };
+    let options = ImportOptions {
+        tolerance,
+        scale,
+        mu,
+        name,
+        select,
+        threshold,
+    };
+    let file = path.display().to_string();
+    let imported = py.detach(|| import_file(&path, &options)).map_err(|e| {
+        let message = e.message.replacen("--", "", 1).replacen(' ', "=", 1);
+        if e.of_file {
+            input_error(format!("{file}: {}", e.message))
+        } else {
+            input_error(message)
+        }
+    })?;
+    to_json(&imported.part)
+}
+
 #[pyfunction]
 #[pyo3(signature = (scene, *, mu=None))]
 fn draw(scene: &Bound<'_, PyAny>, mu: Option<f64>) -> PyResult<String> {
@@ -682,6 +727,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(slide, m)?)?;
     m.add_function(wrap_pyfunction!(forces, m)?)?;
     m.add_function(wrap_pyfunction!(draw, m)?)?;
+    m.add_function(wrap_pyfunction!(import_part, m)?)?;
     m.add_function(wrap_pyfunction!(feasibility_map, m)?)?;
     m.add_function(wrap_pyfunction!(regions, m)?)?;
     m.add_function(wrap_pyfunction!(plan, m)?)?;

@@ -19,6 +19,7 @@ mod completions;
 mod draw;
 mod fail;
 mod forces;
+mod import;
 mod manpages;
 mod map;
 mod object;
@@ -73,6 +74,9 @@ enum Verb {
     Sample(sample::SampleArgs),
     /// The grasp of largest epsilon, with a certified upper bound over every placement.
     Best(best::BestArgs),
+    /// An object file from a real part: an image traced at sub-pixel precision, an SVG drawing,
+    /// GeoJSON or WKT; the outline simplified within a stated bound.
+    Import(import::ImportArgs),
     /// The shell completion script on stdout (bash, zsh, fish, elvish, powershell).
     Completions(completions::CompletionsArgs),
     /// The manual pages (polygrasp.1 and one per verb) written into a directory.
@@ -128,6 +132,7 @@ fn main() -> ExitCode {
         Verb::Batch(a) => batch::run(a),
         Verb::Sample(a) => sample::run(a),
         Verb::Best(a) => best::run(a),
+        Verb::Import(a) => import::run(a),
         Verb::Completions(a) => completions::run(a),
         Verb::Manpages(a) => manpages::run(a),
     };
@@ -153,6 +158,7 @@ fn figure_args(verb: &Verb) -> Option<&FigureArgs> {
         | Verb::Slide(_)
         | Verb::Forces(_)
         | Verb::Batch(_)
+        | Verb::Import(_)
         | Verb::Completions(_)
         | Verb::Manpages(_) => None,
     }

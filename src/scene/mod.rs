@@ -48,6 +48,9 @@ struct RawScene {
     center: Option<[f64; 2]>,
     mu: Option<f64>,
     contacts: Option<Vec<RawContact>>,
+    /// What `import` says of its simplification; read and not used.
+    #[allow(dead_code)]
+    simplified: Option<serde::de::IgnoredAny>,
 }
 
 #[derive(Debug, Deserialize)]

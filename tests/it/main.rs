@@ -11,6 +11,7 @@ mod critical;
 mod figures;
 mod golden;
 mod hostile;
+mod import;
 mod layout;
 mod numbering;
 mod readme;
