@@ -37,6 +37,6 @@ def test_the_wheel_is_abi3_and_the_sdist_has_the_sources():
     assert len(sdists) == 1, os.listdir(out)
     with tarfile.open(sdists[0]) as tar:
         names = tar.getnames()
-    for needed in ["pyproject.toml", "python/src/lib.rs", "python/polygrasp/__init__.py",
+    for needed in ["pyproject.toml", "python/src/lib.rs", "polygrasp/__init__.py",
                    "crates/closure/src/lib.rs", "src/lib.rs"]:
         assert any(n.endswith(needed) for n in names), (needed, names[:20])

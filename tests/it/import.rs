@@ -164,7 +164,13 @@ fn images_of_known_polygons_are_traced_back_within_half_a_pixel_away_from_corner
         ("blob", blob(), false),
     ] {
         for (part, ground) in [(0u8, 255u8), (255, 0)] {
-            let (raw, _) = traced(name, std::slice::from_ref(&ring), part, ground, &["--tolerance", "0"]);
+            let (raw, _) = traced(
+                name,
+                std::slice::from_ref(&ring),
+                part,
+                ground,
+                &["--tolerance", "0"],
+            );
             let (got, run) = traced(name, std::slice::from_ref(&ring), part, ground, &[]);
             let h = hausdorff(&got, &ring);
             let traced_only = hausdorff(&raw, &ring);
