@@ -41,12 +41,58 @@ __all__ = [
     "slide",
 ]
 
-Scene = Union[Mapping[str, Any], str]
+Scene = Any
+"""A scene or object: a dict shaped like the scene JSON, its JSON text, a path to a scene or object
+file (``str`` not starting with ``{``, or ``os.PathLike``), a shapely ``Polygon`` or anything with
+``__geo_interface__`` (its exterior ring), or an ``(N, 2)`` array of vertices."""
+
+Contacts = Optional[Sequence[Any]]
+
+
+def _scene(scene: Any, contacts: Contacts = None) -> Any:
+    """The scene as the native module reads it (a dict or JSON text): paths read, geometries and
+    arrays turned into vertex lists, ``contacts`` (dicts ``{"edge", "s", "model", "mu"}`` or
+    ``(edge, s)`` pairs) laid over the scene's own."""
+    if isinstance(scene, os.PathLike) or (isinstance(scene, str) and not scene.lstrip().startswith("{")):
+        path = os.fspath(scene)
+        try:
+            with open(path, encoding="utf-8") as f:
+                scene = f.read()
+        except OSError as e:
+            raise InputError(f"{path}: cannot read: {e.strerror}") from None
+    geo = getattr(scene, "__geo_interface__", None)
+    if geo is not None:
+        if geo.get("type") == "Feature":
+            geo = geo.get("geometry") or {}
+        if geo.get("type") != "Polygon":
+            raise InputError(f"scene: a geometry must be a Polygon, got {geo.get('type')}")
+        ring = [list(map(float, p[:2])) for p in geo["coordinates"][0]]
+        if len(ring) > 1 and ring[0] == ring[-1]:
+            ring.pop()
+        scene = {"vertices": ring}
+    elif isinstance(scene, np.ndarray) or (isinstance(scene, (list, tuple)) and scene and not isinstance(scene[0], Mapping)):
+        v = np.asarray(scene, dtype=float)
+        if v.ndim != 2 or v.shape[1] != 2:
+            raise InputError(f"scene: an array of vertices must be (N, 2), got shape {v.shape}")
+        scene = {"vertices": v.tolist()}
+    if contacts is None:
+        return scene
+    if isinstance(scene, str):
+        scene = json.loads(scene)
+    given = []
+    for c in contacts:
+        if isinstance(c, Mapping):
+            given.append(dict(c))
+        else:
+            edge, s = c
+            given.append({"edge": int(edge), "s": float(s)})
+    return dict(scene, contacts=given)
 
 
 def check(
     scene: Scene,
     *,
+    contacts: Contacts = None,
     mu: Optional[float] = None,
     method: str = "hull",
     epsilon: str = "l1",
@@ -69,7 +115,7 @@ def check(
     task_list = None if task is None else [_wrench("task", w) for w in task]
     return json.loads(
         _native.check(
-            scene,
+            _scene(scene, contacts),
             mu=mu,
             method=method,
             epsilon=epsilon,
@@ -86,19 +132,26 @@ def check(
 
 
 def slide(
-    scene: Scene, finger: int, *, model: str = "frictionless", mu: Optional[float] = None
+    scene: Scene,
+    finger: int,
+    *,
+    model: str = "frictionless",
+    mu: Optional[float] = None,
+    contacts: Contacts = None,
 ) -> Dict[str, Any]:
     """Where finger ``finger`` (from 1; grasps of two to five fingers) may slide along its edge
     with closure kept, the others fixed: ``polygrasp slide --json``."""
-    return json.loads(_native.slide(scene, int(finger), model=model, mu=mu))
+    return json.loads(_native.slide(_scene(scene, contacts), int(finger), model=model, mu=mu))
 
 
-def forces(scene: Scene, wrench: Sequence[float], *, mu: Optional[float] = None) -> Dict[str, Any]:
+def forces(
+    scene: Scene, wrench: Sequence[float], *, mu: Optional[float] = None, contacts: Contacts = None
+) -> Dict[str, Any]:
     """Contact forces that apply ``wrench`` ``(fx, fy, mz)`` (moment about the center), by the
     paper's Lemma and with the least squeeze: ``polygrasp forces --json``. When the models allow
     none, ``found`` is false and ``reason`` says why (no closure, with a wrench no forces can
     apply in ``unreachable``, or the boundary)."""
-    return json.loads(_native.forces(scene, _wrench("wrench", wrench), mu=mu))
+    return json.loads(_native.forces(_scene(scene, contacts), _wrench("wrench", wrench), mu=mu))
 
 
 def import_part(
@@ -124,14 +177,15 @@ def import_part(
     )
 
 
-def draw(scene: Scene, *, mu: Optional[float] = None) -> str:
+def draw(scene: Scene, *, mu: Optional[float] = None, contacts: Contacts = None) -> str:
     """The SVG figure of the scene's grasp (``polygrasp draw``)."""
-    return _native.draw(scene, mu=mu)
+    return _native.draw(_scene(scene, contacts), mu=mu)
 
 
 def feasibility_map(
     scene: Scene,
     *,
+    contacts: Contacts = None,
     fingers: Optional[Tuple[int, int]] = None,
     edges: Optional[Sequence[int]] = None,
     resolution: Optional[int] = None,
@@ -149,7 +203,7 @@ def feasibility_map(
     returns ``(result, svg_text)``; with ``atlas``, ``min_fraction`` and ``top`` choose the
     figure's panels (``--min-fraction``, ``--top``; the result lists every triple)."""
     record, figure = _native.feasibility_map(
-        scene,
+        _scene(scene, contacts),
         fingers=None if fingers is None else (int(fingers[0]), int(fingers[1])),
         edges=_ints("edges", edges),
         resolution=resolution,
@@ -167,6 +221,7 @@ def feasibility_map(
 def regions(
     scene: Scene,
     *,
+    contacts: Contacts = None,
     models: Optional[str] = None,
     edges: Optional[Sequence[int]] = None,
     min_epsilon: Optional[float] = None,
@@ -180,7 +235,7 @@ def regions(
     unless ``top``), for a hand of ``models`` (2 to 5 letters; default the scene's contacts').
     With ``svg=True``, returns ``(result, svg_text)`` (the best region's)."""
     record, figure = _native.regions(
-        scene,
+        _scene(scene, contacts),
         models=models,
         edges=_ints("edges", edges),
         min_epsilon=min_epsilon,
@@ -197,6 +252,7 @@ def plan(
     scene: Scene,
     goal: Union[str, Sequence[Tuple[int, float]]],
     *,
+    contacts: Contacts = None,
     wrench: Optional[Sequence[float]] = None,
     max_moves: int = 10,
     finger_radius: Optional[float] = None,
@@ -214,7 +270,7 @@ def plan(
         except (TypeError, ValueError) as e:
             raise InputError(f"goal: expected [(edge, s), ...], one pair per finger ({e})") from None
     record, figure = _native.plan(
-        scene,
+        _scene(scene, contacts),
         goal,
         wrench=None if wrench is None else _wrench("wrench", wrench),
         max_moves=max_moves,
@@ -230,6 +286,7 @@ def sample(
     scene: Scene,
     n: int,
     *,
+    contacts: Contacts = None,
     models: str = "FFF",
     edges: Optional[Sequence[int]] = None,
     seed: int = 0,
@@ -249,7 +306,7 @@ def sample(
     if max_tries is not None:
         kwargs["max_tries"] = max_tries
     record, figure = _native.sample(
-        scene,
+        _scene(scene, contacts),
         int(n),
         models=models,
         edges=_ints("edges", edges),
@@ -267,6 +324,7 @@ def sample(
 def best(
     scene: Scene,
     *,
+    contacts: Contacts = None,
     models: str = "FFF",
     edges: Optional[Sequence[int]] = None,
     gap: Optional[float] = None,
@@ -285,7 +343,7 @@ def best(
     if max_boxes is not None:
         kwargs["max_boxes"] = max_boxes
     record, figure = _native.best(
-        scene,
+        _scene(scene, contacts),
         models=models,
         edges=_ints("edges", edges),
         finger_radius=finger_radius,
@@ -334,7 +392,7 @@ def check_batch(
 ) -> Dict[str, np.ndarray]:
     """Checks ``N`` grasps of ``k`` contacts of one polygon, from arrays, on every core.
 
-    ``vertices`` is ``(V, 2)``; ``edges`` (integers, the scene's edge numbering) and ``s``
+    ``vertices`` is ``(V, 2)`` (or a shapely ``Polygon``, anything with ``__geo_interface__``); ``edges`` (integers, the scene's edge numbering) and ``s``
     (floats in ``(0, 1)``) are ``(N, k)``; ``frictional`` (bools) and ``mu`` broadcast to
     ``(N, k)`` as NumPy broadcasts (a scalar, one per contact ``(k,)``, one per grasp ``(N, 1)``,
     or ``(N, k)``); ``mu`` is read only where ``frictional``. ``center`` defaults to the area
@@ -346,6 +404,8 @@ def check_batch(
     line's JSON). The verdicts, epsilons and critical frictions are those of ``check``, bit for
     bit. No Python object is made per grasp, and the GIL is released while the grasps are checked.
     """
+    if getattr(vertices, "__geo_interface__", None) is not None:
+        vertices = _scene(vertices)["vertices"]
     verts = _float_array("vertices", vertices)
     if verts.ndim != 2 or verts.shape[1] != 2 or verts.shape[0] < 3:
         raise InputError(

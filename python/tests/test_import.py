@@ -44,3 +44,41 @@ def test_bad_options_name_the_keyword(tmp_path):
         polygrasp.import_part(f, select=3)
     with pytest.raises(polygrasp.InputError, match="unknown format '.txt'"):
         polygrasp.import_part(tmp_path / "x.txt")
+
+
+class Geometry:
+    """Anything with ``__geo_interface__``, as shapely's geometries have it."""
+
+    def __init__(self, ring):
+        self.__geo_interface__ = {"type": "Polygon", "coordinates": [ring + [ring[0]]]}
+
+
+SQUARE = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]
+GRASP = [(0, 0.5), (1, 0.5), (2, 0.5)]
+
+
+def test_geometries_arrays_and_paths_are_objects_with_contacts_as_keywords(tmp_path):
+    import numpy as np
+
+    want = polygrasp.check({"vertices": SQUARE, "mu": 0.5, "contacts": [{"edge": e, "s": s} for e, s in GRASP]})
+    for obj in [Geometry(SQUARE), np.array(SQUARE), SQUARE]:
+        assert polygrasp.check(obj, mu=0.5, contacts=GRASP) == want
+    f = tmp_path / "square.json"
+    f.write_text(json.dumps({"vertices": SQUARE, "mu": 0.5}))
+    assert polygrasp.check(f, contacts=GRASP) == want
+    assert polygrasp.check(str(f), contacts=GRASP) == want
+    as_dict = {"vertices": SQUARE, "mu": 0.5, "contacts": [{"edge": e, "s": s} for e, s in GRASP]}
+    assert polygrasp.slide(Geometry(SQUARE), 3, mu=0.5, contacts=GRASP) == polygrasp.slide(as_dict, 3)
+    out = polygrasp.check_batch(Geometry(SQUARE), np.array([[0, 1, 2]]), np.array([[0.5, 0.5, 0.5]]), mu=0.5)
+    assert out["status"][0] == 1 and abs(out["epsilon"][0] - want["epsilon"]) < 1e-12
+    with pytest.raises(polygrasp.InputError, match=r"^scene: an array of vertices must be \(N, 2\), got shape \(4, 3\)$"):
+        polygrasp.check(np.zeros((4, 3)), contacts=GRASP)
+    with pytest.raises(polygrasp.InputError, match="nowhere.json: cannot read"):
+        polygrasp.check(tmp_path / "nowhere.json")
+
+
+def test_shapely_polygons_are_objects():
+    shapely = pytest.importorskip("shapely.geometry")
+    square = shapely.Polygon(SQUARE)
+    assert polygrasp.check(square, mu=0.5, contacts=GRASP)["status"] == "closure"
+    assert polygrasp.best(square, models="FFF", mu=0.5)["upper_bound"] > 0

@@ -16,7 +16,10 @@ def blocks():
     return found
 
 
-def test_the_readme_examples_run():
+def test_the_readme_examples_run(tmp_path, monkeypatch):
+    # From a scratch directory holding the repository's assets, as the README's examples run.
+    (tmp_path / "assets").symlink_to(os.path.join(ROOT, "assets"))
+    monkeypatch.chdir(tmp_path)
     found = blocks()
     assert len(found) >= 3
     for code in found:
@@ -31,3 +34,6 @@ def test_the_readme_examples_run():
             assert polygrasp.check(scene, critical_mu=True)["critical_mu"] == 0.2500000000000001
             assert polygrasp.slide(scene, 2)["intervals"] == [[0.0, 1.0]]
             assert namespace["out"]["status"].shape == (1_000_000,)
+        if "found" in namespace and "part" in namespace:
+            assert (tmp_path / "spanner-best.png").stat().st_size > 10_000
+            assert namespace["found"]["upper_bound"] - namespace["found"]["epsilon"] <= 1e-3

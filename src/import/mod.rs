@@ -4,7 +4,8 @@
 //! - **Images** ([`raster`]: PNG, PGM/PPM/PBM, JPEG, BMP): the part is the foreground, the
 //!   background being the colour of the image's border; the outer boundary of the largest
 //!   foreground component is traced at sub-pixel precision by marching squares on the grey levels
-//!   (linear interpolation between pixel centres, not the pixel staircase), holes reported and
+//!   (linear interpolation between pixel centres, not the pixel staircase), sharp corners restored
+//!   where the iso-line cuts them ([`corners`]), holes reported and
 //!   ignored (fingers touch from outside). x to the right, **y up** (rows flipped, so the part is
 //!   not mirrored), in pixels times the scale.
 //! - **SVG** ([`svg`], usvg): filled paths, polygons, rects, circles and ellipses with every
@@ -18,6 +19,7 @@
 //! validation every verb uses; a simplification that is not simple is retried with half the
 //! tolerance, and an outline that is not simple even unsimplified is refused.
 
+pub mod corners;
 pub mod raster;
 pub mod simplify;
 pub mod svg;
@@ -189,7 +191,8 @@ impl Format {
     }
 }
 
-/// Reads the part in `path` (the format by its extension) and makes its object file.
+/// Reads the part in `path` (the format by its extension) and makes its object file, named
+/// after the file unless the options name it.
 pub fn import_file(path: &Path, options: &ImportOptions) -> Result<Imported, ImportError> {
     let format = Format::of(path)?;
     let size = std::fs::metadata(path)
@@ -200,23 +203,42 @@ pub fn import_file(path: &Path, options: &ImportOptions) -> Result<Imported, Imp
             "the file has {size} bytes, more than the {MAX_FILE_BYTES} import reads"
         )));
     }
-    let outline = match format {
-        Format::Image => raster::read(path, options)?,
-        _ => {
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| ImportError::file(format!("cannot read: {e}")))?;
-            match format {
-                Format::Svg => svg::read(&text, options)?,
-                Format::GeoJson => vector::read_geojson(&text, options)?,
-                _ => vector::read_wkt(&text, options)?,
-            }
-        }
-    };
+    let bytes = std::fs::read(path).map_err(|e| ImportError::file(format!("cannot read: {e}")))?;
     let name = options.name.clone().or_else(|| {
         path.file_stem()
             .and_then(|s| s.to_str())
             .map(str::to_string)
     });
+    import_bytes(&bytes, format, name, options)
+}
+
+/// Reads a part from a file's bytes in `format` and makes its object file named `name`.
+///
+/// ```
+/// use polygrasp::import::{import_bytes, Format, ImportOptions};
+///
+/// let wkt = b"POLYGON((0 0, 2 0, 2 1, 0 1, 0 0))";
+/// let part = import_bytes(wkt, Format::Wkt, Some("bar".into()), &ImportOptions::default()).unwrap();
+/// assert_eq!(part.part.vertices, vec![[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]]);
+/// ```
+pub fn import_bytes(
+    bytes: &[u8],
+    format: Format,
+    name: Option<String>,
+    options: &ImportOptions,
+) -> Result<Imported, ImportError> {
+    let outline = match format {
+        Format::Image => raster::read(bytes, options)?,
+        _ => {
+            let text = std::str::from_utf8(bytes)
+                .map_err(|e| ImportError::file(format!("not UTF-8 text: {e}")))?;
+            match format {
+                Format::Svg => svg::read(text, options)?,
+                Format::GeoJson => vector::read_geojson(text, options)?,
+                _ => vector::read_wkt(text, options)?,
+            }
+        }
+    };
     make_part(outline, name, options)
 }
 

@@ -13,16 +13,15 @@
 use super::{pick, ImportError, ImportOptions, Outline};
 use contour::ContourBuilder;
 use image::{DynamicImage, ImageReader, Limits};
-use std::path::Path;
 
 /// The most pixels an image may have (refused from its header, before it is decoded).
 pub const MAX_PIXELS: u64 = 64_000_000;
 
-/// Reads and traces an image file.
-pub fn read(path: &Path, options: &ImportOptions) -> Result<Outline, ImportError> {
+/// Decodes and traces an image file's bytes (the format from its content).
+pub fn read(bytes: &[u8], options: &ImportOptions) -> Result<Outline, ImportError> {
     let open = || {
-        ImageReader::open(path)
-            .and_then(|r| r.with_guessed_format())
+        ImageReader::new(std::io::Cursor::new(bytes))
+            .with_guessed_format()
             .map_err(|e| ImportError::file(format!("cannot read: {e}")))
     };
     let (w, h) = open()?
@@ -45,21 +44,39 @@ pub fn read(path: &Path, options: &ImportOptions) -> Result<Outline, ImportError
 }
 
 /// The median of a list of values.
-fn median(mut v: Vec<f32>) -> f32 {
+fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(|a, b| a.total_cmp(b));
     v[v.len() / 2]
 }
 
 /// The values of every pixel of one image, row by row, from 0 to 1: the grey level, or the opacity
-/// where the border is transparent.
-fn values(image: &DynamicImage) -> Vec<f32> {
-    let rgba = image.to_rgba32f();
-    let (w, h) = rgba.dimensions();
-    let border_alpha = median(border(w, h).map(|(x, y)| rgba.get_pixel(x, y)[3]).collect());
-    if image.color().has_alpha() && border_alpha < 0.5 {
-        return rgba.pixels().map(|p| p[3]).collect();
+/// where the image has an alpha channel and its border is transparent. Eight-bit grey images are
+/// read straight from their bytes; others through `image`'s conversions.
+fn values(image: &DynamicImage) -> Vec<f64> {
+    let (w, h) = (image.width(), image.height());
+    if image.color().has_alpha() {
+        let rgba = image.to_rgba8();
+        let alpha = median(
+            border(w, h)
+                .map(|(x, y)| f64::from(rgba.get_pixel(x, y)[3]) / 255.0)
+                .collect(),
+        );
+        if alpha < 0.5 {
+            return rgba.pixels().map(|p| f64::from(p[3]) / 255.0).collect();
+        }
     }
-    image.to_luma32f().into_raw()
+    match image {
+        DynamicImage::ImageLuma8(g) => g.as_raw().iter().map(|&v| f64::from(v) / 255.0).collect(),
+        DynamicImage::ImageLuma16(g) => {
+            g.as_raw().iter().map(|&v| f64::from(v) / 65535.0).collect()
+        }
+        _ => image
+            .to_luma16()
+            .into_raw()
+            .into_iter()
+            .map(|v| f64::from(v) / 65535.0)
+            .collect(),
+    }
 }
 
 /// The pixels of the image's border.
@@ -72,7 +89,7 @@ fn border(w: u32, h: u32) -> impl Iterator<Item = (u32, u32)> {
 /// The level between the two classes of values in 0..1 that Otsu's method separates (on a
 /// 256-bin histogram, the split maximising the variance between the classes): the midpoint of
 /// the two classes' means, which is where an anti-aliased edge covers half a pixel.
-fn otsu(values: &[f32]) -> f32 {
+fn otsu(values: &[f64]) -> f64 {
     let mut hist = [0u64; 256];
     for &v in values {
         hist[(v.clamp(0.0, 1.0) * 255.0).round() as usize] += 1;
@@ -97,7 +114,7 @@ fn otsu(values: &[f32]) -> f32 {
             (best, means) = (between, (m0, m1));
         }
     }
-    ((means.0 + means.1) / 2.0 / 255.0) as f32
+    (means.0 + means.1) / 2.0 / 255.0
 }
 
 /// Traces the part in a decoded image.
@@ -111,7 +128,7 @@ pub fn trace(image: &DynamicImage, options: &ImportOptions) -> Result<Outline, I
     let mut v = values(image);
     let (lo, hi) = v
         .iter()
-        .fold((f32::INFINITY, f32::NEG_INFINITY), |(a, b), &x| {
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
             (a.min(x), b.max(x))
         });
     if hi - lo < 1.0 / 255.0 {
@@ -120,7 +137,7 @@ pub fn trace(image: &DynamicImage, options: &ImportOptions) -> Result<Outline, I
         ));
     }
     let t = match options.threshold {
-        Some(t) if (0.0..=255.0).contains(&t) => (t / 255.0) as f32,
+        Some(t) if (0.0..=255.0).contains(&t) => t / 255.0,
         Some(t) => {
             return Err(ImportError::flag(format!(
                 "--threshold {t}: must be a grey level from 0 to 255"
@@ -137,9 +154,8 @@ pub fn trace(image: &DynamicImage, options: &ImportOptions) -> Result<Outline, I
         }
         t = 1.0 - t;
     }
-    let values: Vec<f64> = v.iter().map(|&x| f64::from(x)).collect();
     let contours = ContourBuilder::new(w as usize, h as usize, true)
-        .contours(&values, &[f64::from(t)])
+        .contours(&v, &[t])
         .map_err(|e| ImportError::file(format!("cannot trace the image: {e}")))?;
     let mut parts: Vec<(f64, Vec<[f64; 2]>, usize)> = contours
         .iter()
@@ -161,7 +177,8 @@ pub fn trace(image: &DynamicImage, options: &ImportOptions) -> Result<Outline, I
     }
     parts.sort_by(|a, b| b.0.total_cmp(&a.0));
     let at = pick(&options.select, parts.len(), "components")?;
-    let (_, ring, holes) = parts.swap_remove(at);
+    let (_, traced, holes) = parts.swap_remove(at);
+    let ring = super::corners::restore(&traced);
     let mut left_out = Vec::new();
     if holes > 0 {
         left_out.push(format!(
@@ -178,8 +195,12 @@ pub fn trace(image: &DynamicImage, options: &ImportOptions) -> Result<Outline, I
     }
     Ok(Outline {
         read: format!(
-            "traced 1 outline of {} points from {w} x {h} pixels",
-            ring.len()
+            "traced 1 outline of {} points from {w} x {h} pixels{}",
+            traced.len(),
+            match traced.len() - ring.len() {
+                0 => String::new(),
+                _ => ", sharp corners restored".to_string(),
+            }
         ),
         ring,
         left_out,

@@ -28,31 +28,45 @@ pub fn simplify_simple(
     ring: &[[f64; 2]],
     tolerance: f64,
 ) -> Result<(Vec<[f64; 2]>, f64), ImportError> {
-    if ring.len() < 3 {
+    let n = ring.len();
+    if n < 3 {
         return Err(ImportError::file(format!(
-            "the outline has {} points: no polygon",
-            ring.len()
+            "the outline has {n} points: no polygon"
         )));
     }
-    let closed = |r: &[[f64; 2]]| {
-        let mut c: Vec<Coord<f64>> = r.iter().map(|p| Coord { x: p[0], y: p[1] }).collect();
-        c.push(c[0]);
-        LineString::new(c)
+    let mut coords: Vec<Coord<f64>> = ring.iter().map(|p| Coord { x: p[0], y: p[1] }).collect();
+    coords.push(coords[0]);
+    let read = LineString::new(coords);
+    let at = |i: usize| ring[i % n];
+    // The largest distance from a read point between kept `i` and `j` (ring indices, `j` may
+    // pass `n`) to the chord `i j`.
+    let span = |i: usize, j: usize| {
+        (i + 1..j)
+            .map(|k| to_segment(at(k), at(i), at(j)))
+            .fold(0.0, f64::max)
     };
-    let read = closed(ring);
     let mut t = tolerance;
     for _ in 0..=HALVINGS {
         if t <= 0.0 {
             break;
         }
-        let idx = read.simplify_idx(t);
-        let at = |i: usize| ring[i % ring.len()];
-        let kept = super::open_ring(idx.iter().map(|&i| at(i)));
+        // Ramer–Douglas–Peucker on the closed ring (its first point is always kept); then that
+        // first point too is dropped where the chord over it stays within the bound.
+        let mut idx = read.simplify_idx(t);
+        idx.pop();
+        if idx.len() > 3 {
+            let (last, second) = (idx[idx.len() - 1], idx[1]);
+            if span(last, second + n) <= t {
+                idx.remove(0);
+            }
+        }
+        let kept: Vec<[f64; 2]> = idx.iter().map(|&i| at(i)).collect();
         if kept.len() >= 3 && Polygon::from_coords(&kept).is_ok() {
-            let h = idx
-                .windows(2)
-                .flat_map(|w| (w[0] + 1..w[1]).map(move |k| (k, w[0], w[1])))
-                .map(|(k, i, j)| to_segment(at(k), at(i), at(j)))
+            let h = (0..idx.len())
+                .map(|k| {
+                    let (i, j) = (idx[k], idx[(k + 1) % idx.len()]);
+                    span(i, if j > i { j } else { j + n })
+                })
                 .fold(0.0, f64::max);
             return Ok((kept, h));
         }

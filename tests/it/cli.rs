@@ -144,7 +144,7 @@ fn every_bad_input_is_one_line_and_exit_two() {
         (
             "unknown",
             format!("{{{tri}, \"colour\": 3}}"),
-            "colour: unknown field `colour`, expected one of `name`, `id`, `vertices`, `center`, `mu`, `contacts` at line 1 column 42",
+            "colour: unknown field `colour`, expected one of `name`, `id`, `vertices`, `center`, `mu`, `contacts`, `simplified` at line 1 column 42",
         ),
         ("missing", "{\"mu\": 1}".into(), "missing field `vertices` at line 1 column 9"),
         (

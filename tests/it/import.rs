@@ -156,12 +156,12 @@ fn traced(
 }
 
 #[test]
-fn images_of_known_polygons_are_traced_back_within_half_a_pixel_away_from_corners() {
+fn images_of_known_polygons_are_traced_back_within_half_a_pixel() {
     for (name, ring, sharp) in [
-        ("rectangle", rotated_rectangle(), true),
-        ("l-shape", l_shape(), true),
-        ("disc", disc(100.0, 100.0, 70.0, 400), false),
-        ("blob", blob(), false),
+        ("rectangle", rotated_rectangle(), Some(4)),
+        ("l-shape", l_shape(), Some(6)),
+        ("disc", disc(100.0, 100.0, 70.0, 400), None),
+        ("blob", blob(), None),
     ] {
         for (part, ground) in [(0u8, 255u8), (255, 0)] {
             let (raw, _) = traced(
@@ -175,17 +175,21 @@ fn images_of_known_polygons_are_traced_back_within_half_a_pixel_away_from_corner
             let h = hausdorff(&got, &ring);
             let traced_only = hausdorff(&raw, &ring);
             let da = (area(&got) - area(&ring)).abs() / area(&ring);
-            // The iso-line cuts a sharp corner by a 45-degree chamfer (0.35 px at a right angle
-            // on the pixel grid, 0.56 px turned): measured 0.56 px traced and 0.65 px simplified
-            // at the rectangle's corners, 0.10 to 0.12 and 0.42 to 0.44 on the smooth shapes.
-            let (traced_bound, bound) = if sharp { (0.6, 0.7) } else { (0.15, 0.5) };
+            // Measured: 0.10 to 0.13 px traced on every shape (the iso-line's chamfer at a sharp
+            // corner, 0.56 px on the turned rectangle, is restored: 0.02 px after), 0.42 to 0.44
+            // px simplified on the smooth ones.
             assert!(
-                traced_only <= traced_bound,
+                traced_only <= 0.15,
                 "{name} {part} on {ground}: traced {traced_only} px"
             );
-            assert!(h <= bound, "{name} {part} on {ground}: Hausdorff {h} px");
-            // The simplified chords lie inside a convex curve: the disc loses 0.52% of its area.
-            assert!(da <= 0.007, "{name}: area off by {da}");
+            if let Some(corners) = sharp {
+                assert_eq!(got.len(), corners, "{name}: {got:?}");
+            }
+            assert!(h <= 0.5, "{name} {part} on {ground}: Hausdorff {h} px");
+            // The simplified chords lie inside a convex curve: the disc (radius 70 px) loses
+            // 0.52% of its area at half a pixel, the others at most 0.32%.
+            let most = if name == "disc" { 0.0055 } else { 0.005 };
+            assert!(da <= most, "{name}: area off by {da}");
             assert!(area(&got) > 0.0, "{name}: not counter-clockwise");
             let simplified = &run.json()["simplified"];
             assert_eq!(simplified["tolerance"], 0.5);
@@ -230,7 +234,8 @@ fn an_image_turned_a_quarter_gives_the_part_turned() {
     let got = vertices(&polygrasp(&["import", file.to_str().unwrap()]));
     // A quarter turn clockwise of the image: (x, y) -> (y, 200 - x) with y up.
     let turned: Vec<[f64; 2]> = ring.iter().map(|p| [p[1], 200.0 - p[0]]).collect();
-    assert!(hausdorff(&got, &turned) <= 0.7);
+    assert!(hausdorff(&got, &turned) <= 0.5);
+    assert_eq!(got.len(), 6, "{got:?}");
 }
 
 #[test]
@@ -431,5 +436,36 @@ fn what_cannot_be_imported_is_refused_in_one_line() {
     assert_bad_input(
         &polygrasp(&["import", &dxf]),
         &format!("{dxf}: DXF is not read (no maintained crate parses it for us): export the drawing as SVG"),
+    );
+}
+
+#[test]
+fn the_shipped_spanner_is_traced_back_to_its_drawing() {
+    // assets/parts/spanner.png is drawn by scripts/draw_parts.py from lines and arcs, which it
+    // writes beside it (spanner-drawn.json, in pixels, y up).
+    let drawn: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(root("assets/parts/spanner-drawn.json")).unwrap(),
+    )
+    .unwrap();
+    let outline: Vec<[f64; 2]> = serde_json::from_value(drawn["outline"].clone()).unwrap();
+    let png = root("assets/parts/spanner.png");
+    let run = polygrasp(&["import", png.to_str().unwrap()]);
+    let got = vertices(&run);
+    let h = hausdorff(&got, &outline);
+    assert!(h <= 0.5, "Hausdorff {h} px");
+    assert!((area(&got) - area(&outline)).abs() / area(&outline) <= 0.005);
+    assert!(run.stderr.contains("; 1 hole ignored"), "{}", run.stderr);
+    // The shipped object file is this import at 0.5 mm a pixel.
+    let run = polygrasp(&[
+        "import",
+        png.to_str().unwrap(),
+        "--scale",
+        "0.5",
+        "--mu",
+        "0.4",
+    ]);
+    assert_eq!(
+        run.stdout,
+        std::fs::read_to_string(root("assets/parts/spanner.json")).unwrap()
     );
 }
