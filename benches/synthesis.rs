@@ -1,17 +1,19 @@
 //! Synthesis: exactly uniform sampling (100,000 accepted placements on the regular hexagon, FFF,
-//! mu 0.5, and on the L-shape at mu 0.3, 2 threads), the best grasp to a gap of 1e-3 on the
-//! hexagon, the regular 12-gon and a 32-edge gear, and quality regions on one triple.
+//! mu 0.5, on the L-shape at mu 0.3, and on star-shaped polygons of 1,000 and 10,000 edges of
+//! lengths spread 1:20, each in the regime the pilot chooses; 10,000 on the 1,000-edge polygon
+//! forced into the sweep, for the ratio; 2 threads), the best grasp to a gap of 1e-3 on the
+//! hexagon, the regular 12-gon, a 32-edge gear and the polygons of 1,000 and 10,000 edges.
 
 // criterion's macros generate undocumented items.
 #![allow(missing_docs)]
 
 #[path = "../crates/closure/tests/it/support/mod.rs"]
 mod support;
-use support::{l_shape, regular};
+use support::{l_shape, regular, spread};
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use polygrasp::geometry::Polygon;
-use polygrasp::synthesis::{best, sample, BestOptions, Hand, Problem, SampleOptions};
+use polygrasp::synthesis::{best, sample, BestOptions, Hand, Problem, Regime, SampleOptions};
 
 /// Eight teeth, four edges each: 32 edges, non-convex.
 pub fn gear() -> Polygon {
@@ -32,16 +34,32 @@ fn bench(c: &mut Criterion) {
     group.sample_size(10);
     let hexagon = Problem::new(regular(6), None, Hand::parse("FFF", Some(0.5)).unwrap());
     let l = Problem::new(l_shape(), None, Hand::parse("FFF", Some(0.3)).unwrap());
-    for (name, problem) in [
-        ("sample_100k_hexagon_fff", &hexagon),
-        ("sample_100k_l_shape_fff", &l),
+    let thousand = Problem::new(spread(1000), None, Hand::parse("FFF", Some(0.5)).unwrap());
+    let ten_thousand = Problem::new(spread(10_000), None, Hand::parse("FFF", Some(0.5)).unwrap());
+    for (name, problem, count, regime) in [
+        ("sample_100k_hexagon_fff", &hexagon, 100_000, None),
+        (
+            "sample_100k_hexagon_fff_sweep",
+            &hexagon,
+            100_000,
+            Some(Regime::Sweep),
+        ),
+        ("sample_100k_l_shape_fff", &l, 100_000, None),
+        ("sample_100k_1000_edges_fff", &thousand, 100_000, None),
+        (
+            "sample_10k_1000_edges_fff_sweep",
+            &thousand,
+            10_000,
+            Some(Regime::Sweep),
+        ),
+        ("sample_100k_10000_edges_fff", &ten_thousand, 100_000, None),
     ] {
         group.bench_function(name, |b| {
             b.iter(|| {
                 let mut n = 0usize;
-                sample(black_box(problem), &SampleOptions::new(100_000, 1), |_| {
-                    n += 1
-                });
+                let mut options = SampleOptions::new(count, 1);
+                options.regime = regime;
+                sample(black_box(problem), &options, |_| n += 1);
                 n
             })
         });
@@ -52,6 +70,8 @@ fn bench(c: &mut Criterion) {
         ("best_hexagon_fff", &hexagon),
         ("best_12gon_fff", &dodecagon),
         ("best_gear32_fff", &gear),
+        ("best_1000_edges_fff", &thousand),
+        ("best_10000_edges_fff", &ten_thousand),
     ] {
         group.bench_function(name, |b| {
             b.iter(|| best(black_box(problem), &BestOptions::default()).unwrap())

@@ -332,11 +332,14 @@ def best(
     finger_radius: Optional[float] = None,
     min_spacing: Optional[float] = None,
     mu: Optional[float] = None,
+    time_limit: Optional[float] = None,
     svg: bool = False,
 ) -> Union[Dict[str, Any], Tuple[Dict[str, Any], Optional[str]]]:
     """The grasp of largest L1 epsilon for a hand, with a certified upper bound: ``polygrasp best
-    --json`` (``contacts``, ``epsilon``, ``upper_bound``, ``gap``, ``complete``). With
-    ``svg=True``, returns ``(result, svg_text)``."""
+    --json`` (``contacts``, ``epsilon``, ``upper_bound``, ``gap``, ``complete``). ``max_boxes``
+    and ``time_limit`` (seconds) bound the work: the search then stops with the best grasp so far
+    and the bound certified so far, ``complete`` false. With ``svg=True``, returns ``(result,
+    svg_text)``."""
     kwargs: Dict[str, Any] = {}
     if gap is not None:
         kwargs["gap"] = gap
@@ -350,6 +353,7 @@ def best(
         min_spacing=min_spacing,
         mu=mu,
         svg=svg,
+        time_limit=time_limit,
         **kwargs,
     )
     return _with_figure(record, figure, svg)

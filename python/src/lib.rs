@@ -467,6 +467,7 @@ fn sample(
         acceptance: f64,
         complete: bool,
         shortfall: Option<polygrasp::synthesis::sample::Shortfall>,
+        regime: polygrasp::synthesis::Regime,
     }
     let doc = Doc {
         name: scene.name.as_deref(),
@@ -478,6 +479,7 @@ fn sample(
         acceptance: summary.acceptance,
         complete: summary.shortfall.is_none(),
         shortfall: summary.shortfall,
+        regime: summary.regime,
     };
     let figure = svg.then(|| {
         let placements: Vec<_> = samples
@@ -502,7 +504,7 @@ fn sample(
 #[pyfunction]
 #[pyo3(signature = (scene, *, models="FFF", edges=None, gap=polygrasp::synthesis::best::DEFAULT_GAP,
     max_boxes=polygrasp::synthesis::best::DEFAULT_MAX_BOXES, finger_radius=None, min_spacing=None,
-    mu=None, svg=false))]
+    mu=None, svg=false, time_limit=None))]
 #[allow(clippy::too_many_arguments)]
 fn best(
     py: Python<'_>,
@@ -515,8 +517,20 @@ fn best(
     min_spacing: Option<f64>,
     mu: Option<f64>,
     svg: bool,
+    time_limit: Option<f64>,
 ) -> PyResult<(String, Option<String>)> {
     use polygrasp::synthesis::best::{BestOptions, MAX_BOXES};
+    let time_limit = match time_limit {
+        None => None,
+        Some(s) if s.is_finite() && s > 0.0 && s <= 1e9 => {
+            Some(std::time::Duration::from_secs_f64(s))
+        }
+        Some(s) => {
+            return Err(input_error(format!(
+                "time_limit: must be a number of seconds from 0 to 1e9, got {s}"
+            )))
+        }
+    };
     if !(gap.is_finite() && gap > 0.0) {
         return Err(input_error(format!(
             "gap: must be a finite number > 0, got {gap}"
@@ -531,7 +545,8 @@ fn best(
     let problem =
         polygrasp::api::hand::problem(&scene, &hand(models, edges, finger_radius, min_spacing))
             .map_err(verb_error)?;
-    let options = BestOptions::new(gap, max_boxes);
+    let mut options = BestOptions::new(gap, max_boxes);
+    options.time_limit = time_limit;
     let found = py
         .detach(|| polygrasp::synthesis::best::best(&problem, &options))
         .map_err(|e| input_error(format!("best: {e}")))?;

@@ -256,3 +256,18 @@ def test_bad_options_raise_the_cli_message(cli):
         polygrasp.check({"vertices": [[0, 0], [1, 0], [0, 1]], "contacts": [{"edge": 0, "s": object()}]})
     with pytest.raises(polygrasp.InputError, match="epsilon: expected"):
         polygrasp.check(scene, epsilon="l2")
+
+
+def test_best_is_anytime_on_a_real_part():
+    """The shipped spanner (36 edges): past the chain threshold; a complete search is certified,
+    a search cut by its box budget keeps a bound at or above the complete one's epsilon, and a bad
+    time limit names its keyword."""
+    spanner = load(os.path.join(OBJECTS, "..", "parts", "spanner.json"))
+    full = polygrasp.best(spanner, models="FFF")
+    assert full["complete"] and full["upper_bound"] - full["epsilon"] <= 1e-3 + 1e-12
+    cut = polygrasp.best(spanner, models="FFF", max_boxes=5)
+    assert not cut["complete"] and cut["upper_bound"] >= full["epsilon"]
+    timed = polygrasp.best(spanner, models="FFF", time_limit=30.0)
+    assert timed["complete"]
+    with pytest.raises(polygrasp.InputError, match=r"^time_limit: must be a number of seconds from 0 to 1e9, got -1$"):
+        polygrasp.best(spanner, time_limit=-1.0)

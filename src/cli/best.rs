@@ -23,6 +23,10 @@ pub struct BestArgs {
     /// Stop after evaluating this many boxes of finger positions, and report the bound reached.
     #[arg(long, value_name = "N", default_value_t = DEFAULT_MAX_BOXES)]
     max_boxes: u64,
+    /// Stop after S seconds with the best grasp so far and the bound certified so far
+    /// (`complete: false`): an anytime answer.
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    time_limit: Option<f64>,
     /// Print one JSON document: contacts, epsilon, upper_bound, boxes, complete.
     #[arg(long)]
     json: bool,
@@ -45,13 +49,25 @@ pub fn run(a: BestArgs) -> Result<ExitCode, Fail> {
             a.max_boxes
         )));
     }
+    let time_limit = match a.time_limit {
+        None => None,
+        Some(s) if s.is_finite() && s > 0.0 && s <= 1e9 => {
+            Some(std::time::Duration::from_secs_f64(s))
+        }
+        Some(s) => {
+            return Err(fail(format!(
+                "--time-limit: must be a number of seconds from 0 to 1e9, got {s}"
+            )))
+        }
+    };
     let scene = load_object(&a.object, "best")?;
     let problem = problem(&scene, &a.hand)?;
     let name = scene
         .name
         .clone()
         .unwrap_or_else(|| a.object.object.display().to_string());
-    let options = BestOptions::new(a.gap, a.max_boxes);
+    let mut options = BestOptions::new(a.gap, a.max_boxes);
+    options.time_limit = time_limit;
     let found = best(&problem, &options).map_err(|e| fail(format!("best: {e}")))?;
     if let (Some(_), Some(contacts)) = (&a.figure.output, &found.contacts) {
         let g = polygrasp::closure::Grasp::new(problem.polygon(), Some(problem.center()), contacts)
@@ -75,9 +91,14 @@ pub fn run(a: BestArgs) -> Result<ExitCode, Fail> {
         emit(&text(&found, &problem, &name, &a))?;
     }
     if !found.complete {
+        let what = if found.boxes >= a.max_boxes {
+            format!("--max-boxes {}: the budget", a.max_boxes)
+        } else {
+            format!("--time-limit {}: the time", a.time_limit.unwrap_or(0.0))
+        };
         eprintln!(
-            "polygrasp: note: --max-boxes {}: the budget ended the search before the gap {}; the bound reached is {:.6}",
-            a.max_boxes, a.gap, found.upper_bound
+            "polygrasp: note: {what} ended the search before the gap {}; the bound reached is {:.6}",
+            a.gap, found.upper_bound
         );
     }
     Ok(if found.contacts.is_some() {

@@ -170,18 +170,25 @@ pub fn run(a: SampleArgs) -> Result<ExitCode, Fail> {
         write(
             &mut out,
             &format!(
-                "\n  ],\n  \"tried\": {},\n  \"accepted\": {},\n  \"acceptance\": {},\n  \"complete\": {complete},\n  \"shortfall\": {shortfall}\n}}\n",
+                "\n  ],\n  \"tried\": {},\n  \"accepted\": {},\n  \"acceptance\": {},\n  \"complete\": {complete},\n  \"shortfall\": {shortfall},\n  \"regime\": {}\n}}\n",
                 summary.tried,
                 summary.accepted,
-                serde_json::to_string(&summary.acceptance).map_err(fail)?
+                serde_json::to_string(&summary.acceptance).map_err(fail)?,
+                serde_json::to_string(&summary.regime).map_err(fail)?
             ),
         );
     } else if !a.scenes {
         write(
             &mut out,
             &format!(
-                "accepted {} of {} tried (acceptance {:.6}: the fraction of placements, uniform by arc length, that are feasible)\n",
-                summary.accepted, summary.tried, summary.acceptance
+                "accepted {} of {} tried (acceptance {:.6}: the fraction of placements, uniform by arc length, that are feasible); drawn by {}\n",
+                summary.accepted,
+                summary.tried,
+                summary.acceptance,
+                match summary.regime {
+                    polygrasp::synthesis::Regime::Rejection => "rejection",
+                    polygrasp::synthesis::Regime::Sweep => "sweeps",
+                }
             ),
         );
     }

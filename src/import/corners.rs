@@ -13,15 +13,15 @@
 use geo::{Coord, LineString, SimplifyIdx};
 
 /// How far from a chord the points of a straight run may lie (pixels).
-const STRAIGHT: f64 = 0.25;
+pub const STRAIGHT: f64 = 0.25;
 /// The least length of a straight run (pixels).
-const RUN: f64 = 4.0;
+pub const RUN: f64 = 4.0;
 /// The most outline between two runs that meet at a corner (pixels).
-const GAP: f64 = 2.5;
+pub const GAP: f64 = 2.5;
 /// The least turn at a corner (radians; 30 degrees).
-const TURN: f64 = std::f64::consts::PI / 6.0;
+pub const TURN: f64 = std::f64::consts::PI / 6.0;
 /// The farthest a restored corner may be from the traced points it replaces (pixels).
-const REACH: f64 = 1.5;
+pub const REACH: f64 = 1.5;
 
 fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
     (a[0] - b[0]).hypot(a[1] - b[1])

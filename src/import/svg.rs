@@ -6,6 +6,9 @@
 use super::{pick, ImportError, ImportOptions, Outline};
 use usvg::tiny_skia_path::{PathSegment, Point};
 
+/// A closed ring read, with the element that drew it.
+type Named = (Vec<[f64; 2]>, String);
+
 /// The flattening bound of curves when no tolerance is given, as a fraction of the drawing's
 /// diagonal.
 const CURVE_FRACTION: f64 = 1e-4;
@@ -78,16 +81,18 @@ fn flatten(p: &[[f64; 2]], tol: f64, out: &mut Vec<[f64; 2]>) {
     }
 }
 
-/// The filled rings of a group and its children, each with the element that drew it.
+/// The filled closed rings of a group and its children, each with the element that drew it;
+/// stroke-only elements and open paths are passed over, each with the reason in `passed`.
 fn rings(
     group: &usvg::Group,
     tol: f64,
-    out: &mut Vec<(Vec<[f64; 2]>, String)>,
+    out: &mut Vec<Named>,
     curves: &mut bool,
-) -> Result<(), ImportError> {
+    passed: &mut Vec<ImportError>,
+) {
     for (k, node) in group.children().iter().enumerate() {
         match node {
-            usvg::Node::Group(g) => rings(g, tol, out, curves)?,
+            usvg::Node::Group(g) => rings(g, tol, out, curves, passed),
             usvg::Node::Path(path) => {
                 let name = if path.id().is_empty() {
                     format!("path {}", k + 1)
@@ -95,63 +100,78 @@ fn rings(
                     format!("'{}'", path.id())
                 };
                 if path.fill().is_none() {
-                    return Err(ImportError::file(format!(
+                    passed.push(ImportError::file(format!(
                         "element {name} is stroked, not filled: a part is a filled closed shape"
                     )));
+                    continue;
                 }
-                let tr = path.abs_transform();
-                let map = |p: Point| {
-                    let (x, y) = (f64::from(p.x), f64::from(p.y));
-                    [
-                        f64::from(tr.sx) * x + f64::from(tr.kx) * y + f64::from(tr.tx),
-                        f64::from(tr.ky) * x + f64::from(tr.sy) * y + f64::from(tr.ty),
-                    ]
-                };
-                let mut ring: Vec<[f64; 2]> = Vec::new();
-                let mut closed = true;
-                let finish = |ring: &mut Vec<[f64; 2]>, closed: bool, out: &mut Vec<_>| {
-                    if ring.len() > 1 {
-                        let ends_at_start = ring.first() == ring.last();
-                        if !closed && !ends_at_start {
-                            return Err(ImportError::file(format!(
-                                "element {name} has an open path: a part is a filled closed shape"
-                            )));
-                        }
-                        out.push((std::mem::take(ring), name.clone()));
-                    }
-                    ring.clear();
-                    Ok(())
-                };
-                for seg in path.data().segments() {
-                    match seg {
-                        PathSegment::MoveTo(p) => {
-                            finish(&mut ring, closed, out)?;
-                            closed = false;
-                            ring.push(map(p));
-                        }
-                        PathSegment::LineTo(p) => ring.push(map(p)),
-                        PathSegment::QuadTo(a, b) => {
-                            *curves = true;
-                            let start = *ring.last().unwrap_or(&map(a));
-                            flatten(&[start, map(a), map(b)], tol, &mut ring);
-                        }
-                        PathSegment::CubicTo(a, b, c) => {
-                            *curves = true;
-                            let start = *ring.last().unwrap_or(&map(a));
-                            flatten(&[start, map(a), map(b), map(c)], tol, &mut ring);
-                        }
-                        PathSegment::Close => {
-                            closed = true;
-                            finish(&mut ring, true, out)?;
-                        }
-                    }
+                match path_rings(path, &name, tol, curves) {
+                    Ok(mut found) => out.append(&mut found),
+                    Err(e) => passed.push(e),
                 }
-                finish(&mut ring, closed, out)?;
             }
             usvg::Node::Image(_) | usvg::Node::Text(_) => {}
         }
     }
-    Ok(())
+}
+
+/// The closed rings of one filled path element, its transforms applied and curves flattened
+/// within `tol`; an open subpath refuses the element.
+fn path_rings(
+    path: &usvg::Path,
+    name: &str,
+    tol: f64,
+    curves: &mut bool,
+) -> Result<Vec<Named>, ImportError> {
+    let tr = path.abs_transform();
+    let map = |p: Point| {
+        let (x, y) = (f64::from(p.x), f64::from(p.y));
+        [
+            f64::from(tr.sx) * x + f64::from(tr.kx) * y + f64::from(tr.tx),
+            f64::from(tr.ky) * x + f64::from(tr.sy) * y + f64::from(tr.ty),
+        ]
+    };
+    let mut out = Vec::new();
+    let mut ring: Vec<[f64; 2]> = Vec::new();
+    let mut closed = true;
+    let finish = |ring: &mut Vec<[f64; 2]>, closed: bool, out: &mut Vec<_>| {
+        if ring.len() > 1 {
+            if !closed && ring.first() != ring.last() {
+                return Err(ImportError::file(format!(
+                    "element {name} has an open path: a part is a filled closed shape"
+                )));
+            }
+            out.push((std::mem::take(ring), name.to_string()));
+        }
+        ring.clear();
+        Ok(())
+    };
+    for seg in path.data().segments() {
+        match seg {
+            PathSegment::MoveTo(p) => {
+                finish(&mut ring, closed, &mut out)?;
+                closed = false;
+                ring.push(map(p));
+            }
+            PathSegment::LineTo(p) => ring.push(map(p)),
+            PathSegment::QuadTo(a, b) => {
+                *curves = true;
+                let start = *ring.last().unwrap_or(&map(a));
+                flatten(&[start, map(a), map(b)], tol, &mut ring);
+            }
+            PathSegment::CubicTo(a, b, c) => {
+                *curves = true;
+                let start = *ring.last().unwrap_or(&map(a));
+                flatten(&[start, map(a), map(b), map(c)], tol, &mut ring);
+            }
+            PathSegment::Close => {
+                closed = true;
+                finish(&mut ring, true, &mut out)?;
+            }
+        }
+    }
+    finish(&mut ring, closed, &mut out)?;
+    Ok(out)
 }
 
 /// Reads an SVG document's largest filled outline (or `--select`'s).
@@ -171,7 +191,8 @@ pub fn read(text: &str, options: &ImportOptions) -> Result<Outline, ImportError>
     };
     let mut found = Vec::new();
     let mut curves = false;
-    rings(tree.root(), tol, &mut found, &mut curves)?;
+    let mut passed = Vec::new();
+    rings(tree.root(), tol, &mut found, &mut curves, &mut passed);
     let mut found: Vec<(f64, Vec<[f64; 2]>, String)> = found
         .into_iter()
         .map(|(r, name)| {
@@ -182,7 +203,29 @@ pub fn read(text: &str, options: &ImportOptions) -> Result<Outline, ImportError>
         .filter(|(a, r, _)| *a > 0.0 && r.len() >= 3)
         .collect();
     if found.is_empty() {
-        return Err(ImportError::file("no filled closed shape in the drawing"));
+        return Err(passed
+            .into_iter()
+            .next()
+            .unwrap_or_else(|| ImportError::file("no filled closed shape in the drawing")));
+    }
+    // A background covering the whole page (a figure's white page) is not a part, where there
+    // is anything else.
+    let page = |r: &[[f64; 2]]| {
+        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+        for p in r {
+            for k in 0..2 {
+                lo[k] = lo[k].min(p[k]);
+                hi[k] = hi[k].max(p[k]);
+            }
+        }
+        let (pw, ph) = (w * per_px, h * per_px);
+        lo[0] <= 1e-6 * pw
+            && lo[1] <= 1e-6 * ph
+            && hi[0] >= pw * (1.0 - 1e-6)
+            && hi[1] >= ph * (1.0 - 1e-6)
+    };
+    if found.iter().any(|(_, r, _)| !page(r)) {
+        found.retain(|(_, r, _)| !page(r));
     }
     found.sort_by(|a, b| b.0.total_cmp(&a.0));
     let count = found.len();
@@ -201,6 +244,13 @@ pub fn read(text: &str, options: &ImportOptions) -> Result<Outline, ImportError>
     } else {
         String::new()
     };
+    if !passed.is_empty() {
+        left_out.push(format!(
+            "{} open or stroke-only element{} passed over",
+            passed.len(),
+            if passed.len() == 1 { "" } else { "s" }
+        ));
+    }
     Ok(Outline {
         read: format!("read {name} of {} points{curve_words}", ring.len()),
         ring,

@@ -469,3 +469,42 @@ fn the_shipped_spanner_is_traced_back_to_its_drawing() {
         std::fs::read_to_string(root("assets/parts/spanner.json")).unwrap()
     );
 }
+
+#[test]
+fn the_projects_own_figure_comes_back_as_the_polygon_drawn() {
+    // `draw` writes the object as a filled outline on a white page, in pixels, y down: imported,
+    // it is the object up to the figure's scale and shift (its page is passed over).
+    let figure = scratch("l-figure.svg");
+    let run = polygrasp(&[
+        "draw",
+        root("assets/grasps/l-shape-three.json").to_str().unwrap(),
+        "-o",
+        figure.to_str().unwrap(),
+    ]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let got = vertices(&polygrasp(&["import", figure.to_str().unwrap()]));
+    let scene: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(root("assets/grasps/l-shape-three.json")).unwrap(),
+    )
+    .unwrap();
+    let want: Vec<[f64; 2]> = serde_json::from_value(scene["vertices"].clone()).unwrap();
+    assert_eq!(got.len(), want.len(), "{got:?}");
+    let width = |v: &[[f64; 2]]| {
+        let xs = v.iter().map(|p| p[0]);
+        xs.clone().fold(f64::NEG_INFINITY, f64::max) - xs.fold(f64::INFINITY, f64::min)
+    };
+    let k = width(&got) / width(&want);
+    // Match the first vertex wanted with the nearest got after scaling, then every other.
+    let shift = |v: &[f64; 2], a: &[f64; 2]| [v[0] - k * a[0], v[1] - k * a[1]];
+    let d = shift(&got[0], &want[0]);
+    let offset = (0..want.len())
+        .find(|&o| {
+            (0..want.len()).all(|i| {
+                let (g, w) = (got[i], want[(i + o) % want.len()]);
+                let s = shift(&got[0], &want[o % want.len()]);
+                (g[0] - k * w[0] - s[0]).abs() < 1e-3 && (g[1] - k * w[1] - s[1]).abs() < 1e-3
+            })
+        })
+        .unwrap_or_else(|| panic!("{got:?} is not {want:?} scaled by {k} and moved by {d:?}"));
+    assert!(offset < want.len());
+}

@@ -197,7 +197,7 @@ impl Grasp {
     /// keeps them for many grasps of one polygon): `rho` must be `polygon.max_radius(&center)`
     /// and `center` finite. Up to four contacts are placed straight into the grasp, with no
     /// allocation.
-    pub(crate) fn in_frame(
+    pub fn in_frame(
         polygon: &Polygon,
         center: Point,
         rho: f64,

@@ -15,6 +15,16 @@
 //!
 //! Boxes are processed in batches of [`BATCH`] in parallel, in an order fixed by the queue
 //! alone, so the result is the same for any number of threads.
+//!
+//! **Parts of many edges.** The count of assignments is not the size of the search: beyond
+//! [`CHAIN_ABOVE`] assignments, the search starts from one node in which each finger may be
+//! anywhere on its domain, a *chain* of consecutive edges, bounded at once by [`crate::chain`]
+//! (the support function over every primitive wrench a finger can have on its chain), and splits
+//! the longest chain (by arc length) in two halves of its edges, best-first with the boxes, until
+//! every finger has one edge, where the boxes above take over. A chain tuple whose cones leave a
+//! half-turn gap is bounded by 0 and dropped whole; interchangeable fingers keep only tuples in
+//! which their edges can still be non-decreasing. With `time_limit` the search also stops when
+//! the time is up: `complete` is then false and `upper_bound` is the bound certified so far.
 
 use crate::bound::{box_bound, force_bound};
 use crate::hand::MAX_FINGERS;
@@ -38,6 +48,9 @@ pub const MAX_BOXES: u64 = 50_000_000;
 pub const MAX_ASSIGNMENTS: u64 = 2_000_000;
 /// Boxes split at once, in parallel.
 pub const BATCH: usize = 64;
+/// Beyond this many edge assignments the search starts from chains (see the module's doc);
+/// below, from every assignment, as it always did.
+pub const CHAIN_ABOVE: u128 = 20_000;
 
 /// How close to get, and how much to spend.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -47,12 +60,18 @@ pub struct BestOptions {
     pub gap: f64,
     /// Stop after evaluating this many boxes.
     pub max_boxes: u64,
+    /// Stop when this much time has passed (checked between batches).
+    pub time_limit: Option<std::time::Duration>,
 }
 
 impl BestOptions {
     /// Stop at `gap`, or after `max_boxes` boxes.
     pub fn new(gap: f64, max_boxes: u64) -> BestOptions {
-        BestOptions { gap, max_boxes }
+        BestOptions {
+            gap,
+            max_boxes,
+            time_limit: None,
+        }
     }
 }
 
@@ -61,6 +80,7 @@ impl Default for BestOptions {
         BestOptions {
             gap: DEFAULT_GAP,
             max_boxes: DEFAULT_MAX_BOXES,
+            time_limit: None,
         }
     }
 }
@@ -79,7 +99,7 @@ pub struct Best {
     pub boxes: u64,
     /// Edge assignments searched.
     pub assignments: u64,
-    /// Whether the gap was reached (else the box budget ended the search first).
+    /// Whether the gap was reached (else the box budget or the time limit ended the search first).
     pub complete: bool,
 }
 
@@ -108,25 +128,52 @@ pub fn best(problem: &Problem, options: &BestOptions) -> Result<Best, SynthesisE
             ),
         });
     }
-    let assignments = assignments(problem)?;
+    let started = std::time::Instant::now();
     let k = problem.hand().fingers();
+    let total: u128 = (0..k).map(|i| problem.domain(i).len() as u128).product();
+    let chains = total > CHAIN_ABOVE;
+    // Below CHAIN_ABOVE: every canonical assignment, one edge per finger, as the roots.
+    let roots: Vec<Node> = if chains {
+        vec![Node {
+            upper: f64::INFINITY,
+            seq: 0,
+            first: [0; MAX_FINGERS],
+            end: std::array::from_fn(|i| {
+                if i < k {
+                    problem.domain(i).len() as u32
+                } else {
+                    1
+                }
+            }),
+            lo: [0.0; MAX_FINGERS],
+            hi: [1.0; MAX_FINGERS],
+        }]
+    } else {
+        assignments(problem)?
+            .iter()
+            .map(|idx| Node {
+                upper: f64::INFINITY,
+                seq: 0,
+                first: std::array::from_fn(|i| idx[i] as u32),
+                end: std::array::from_fn(|i| idx[i] as u32 + 1),
+                lo: [0.0; MAX_FINGERS],
+                hi: [1.0; MAX_FINGERS],
+            })
+            .collect()
+    };
+    let leaf_roots = if chains { 0 } else { roots.len() as u64 };
     if !problem.hand().can_hold() {
         return Ok(Best {
             contacts: None,
             epsilon: 0.0,
             upper_bound: 0.0,
             boxes: 0,
-            assignments: assignments.len() as u64,
+            assignments: leaf_roots,
             complete: true,
         });
     }
     let rho = problem.polygon().max_radius(&problem.center());
-    let search = Search {
-        problem,
-        assignments: &assignments,
-        k,
-        rho,
-    };
+    let search = Search { problem, k, rho };
     let mut state = State {
         incumbent: None,
         best_epsilon: 0.0,
@@ -134,16 +181,8 @@ pub fn best(problem: &Problem, options: &BestOptions) -> Result<Best, SynthesisE
         queue: BinaryHeap::new(),
         seq: 0,
         boxes: 0,
+        leaves: leaf_roots,
     };
-    let roots: Vec<Node> = (0..assignments.len())
-        .map(|a| Node {
-            upper: f64::INFINITY,
-            seq: 0,
-            assignment: a as u32,
-            lo: [0.0; MAX_FINGERS],
-            hi: [1.0; MAX_FINGERS],
-        })
-        .collect();
     let evaluated: Vec<_> = roots.par_iter().map(|n| search.evaluate(n)).collect();
     state.absorb(roots.into_iter().zip(evaluated), options.gap);
     let complete = loop {
@@ -152,7 +191,11 @@ pub fn best(problem: &Problem, options: &BestOptions) -> Result<Best, SynthesisE
             Some(top) if top.upper <= state.best_epsilon + options.gap => break true,
             _ => {}
         }
-        if state.boxes >= options.max_boxes {
+        if state.boxes >= options.max_boxes
+            || options
+                .time_limit
+                .is_some_and(|limit| started.elapsed() >= limit)
+        {
             break false;
         }
         let mut batch = Vec::with_capacity(2 * BATCH);
@@ -163,6 +206,8 @@ pub fn best(problem: &Problem, options: &BestOptions) -> Result<Best, SynthesisE
             }
             let node = state.queue.pop().expect("peeked");
             let [a, b] = search.split(&node);
+            state.leaves += u64::from(a.is_leaf(k) && !node.is_leaf(k));
+            state.leaves += u64::from(b.is_leaf(k) && !node.is_leaf(k));
             batch.push(a);
             batch.push(b);
         }
@@ -172,9 +217,9 @@ pub fn best(problem: &Problem, options: &BestOptions) -> Result<Best, SynthesisE
     let left = state.queue.peek().map_or(0.0, |n| n.upper);
     let upper_bound = state.best_epsilon.max(state.set_aside).max(left);
     let (contacts, epsilon) = match state.incumbent {
-        Some((a, s)) => {
-            let places: Vec<(usize, f64)> = (0..k).map(|i| (assignments[a][i], s[i])).collect();
-            let contacts = problem.contacts(&places);
+        Some(places) => {
+            let places = &places[..k];
+            let contacts = problem.contacts(places);
             let g = Grasp::new(problem.polygon(), Some(problem.center()), &contacts)
                 .expect("a candidate is strictly inside its edges");
             let epsilon = epsilon_l1(&g);
@@ -187,13 +232,13 @@ pub fn best(problem: &Problem, options: &BestOptions) -> Result<Best, SynthesisE
         epsilon,
         upper_bound: upper_bound.max(epsilon),
         boxes: state.boxes,
-        assignments: assignments.len() as u64,
+        assignments: state.leaves,
         complete,
     })
 }
 
-/// The edge assignments to search, one edge per finger each (see the module's doc), or an error
-/// when there are more than [`MAX_ASSIGNMENTS`].
+/// The edge assignments to search, one edge per finger each (see the module's doc), as indices
+/// into each finger's domain, or an error when there are more than [`MAX_ASSIGNMENTS`].
 pub fn assignments(problem: &Problem) -> Result<Vec<[usize; MAX_FINGERS]>, SynthesisError> {
     let k = problem.hand().fingers();
     let models = problem.hand().models();
@@ -210,7 +255,7 @@ pub fn assignments(problem: &Problem) -> Result<Vec<[usize; MAX_FINGERS]>, Synth
             std::array::from_fn(|i| if i < k { problem.domain(i)[idx[i]] } else { 0 });
         let canonical = (0..k).all(|j| (0..j).all(|i| !tied(i, j) || edges[i] <= edges[j]));
         if canonical {
-            out.push(edges);
+            out.push(idx);
             if out.len() as u64 > MAX_ASSIGNMENTS {
                 return Err(SynthesisError::TooLarge {
                     message: format!(
@@ -233,14 +278,23 @@ pub fn assignments(problem: &Problem) -> Result<Vec<[usize; MAX_FINGERS]>, Synth
     Ok(out)
 }
 
-/// A box of edge parameters on one assignment, with its upper bound.
+/// Where each finger may be, with the upper bound over it: the edges `first..end` of its domain
+/// (indices into it), and on a single edge the box `lo..hi` of its parameter.
 #[derive(Debug, Clone, Copy)]
 struct Node {
     upper: f64,
     seq: u64,
-    assignment: u32,
+    first: [u32; MAX_FINGERS],
+    end: [u32; MAX_FINGERS],
     lo: [f64; MAX_FINGERS],
     hi: [f64; MAX_FINGERS],
+}
+
+impl Node {
+    /// Whether every finger has one edge.
+    fn is_leaf(&self, k: usize) -> bool {
+        (0..k).all(|i| self.end[i] == self.first[i] + 1)
+    }
 }
 
 impl PartialEq for Node {
@@ -269,30 +323,58 @@ impl Ord for Node {
 struct Evaluation {
     /// Epsilon at the middle, when the middle is an allowed placement.
     candidate: Option<f64>,
+    /// That placement: each finger's edge and parameter.
+    places: [(usize, f64); MAX_FINGERS],
     /// The box's upper bound, or `None` when no placement in it is allowed.
     upper: Option<f64>,
 }
 
+/// A node in which no placement is allowed.
+const NONE: Evaluation = Evaluation {
+    candidate: None,
+    places: [(0, 0.0); MAX_FINGERS],
+    upper: None,
+};
+
 struct Search<'a> {
     problem: &'a Problem,
-    assignments: &'a [[usize; MAX_FINGERS]],
     k: usize,
     rho: f64,
 }
 
 impl Search<'_> {
-    fn evaluate(&self, node: &Node) -> Evaluation {
+    /// Interchangeable fingers (the same model, both anywhere) must have non-decreasing edges:
+    /// whether some such choice is left in the node.
+    fn canonical_possible(&self, node: &Node) -> bool {
         let p = self.problem;
-        let edges = &self.assignments[node.assignment as usize];
+        if !p.anywhere() {
+            return true;
+        }
+        let models = p.hand().models();
+        (0..self.k).all(|j| (0..j).all(|i| models[i] != models[j] || node.first[i] < node.end[j]))
+    }
+
+    fn evaluate(&self, node: &Node) -> Evaluation {
+        if !self.canonical_possible(node) {
+            return NONE;
+        }
+        if !node.is_leaf(self.k) {
+            return self.evaluate_chains(node);
+        }
+        let p = self.problem;
+        let edges: [usize; MAX_FINGERS] = std::array::from_fn(|i| {
+            if i < self.k {
+                p.domain(i)[node.first[i] as usize]
+            } else {
+                0
+            }
+        });
         let k = self.k;
         let reach = p.reach();
         // Boxes in which nothing is allowed.
         for i in 0..k {
             if !set::meets(reach.allowed(edges[i]), node.lo[i], node.hi[i]) {
-                return Evaluation {
-                    candidate: None,
-                    upper: None,
-                };
+                return NONE;
             }
             if reach.constrains_pairs() {
                 for j in 0..i {
@@ -302,10 +384,7 @@ impl Search<'_> {
                         edges[i],
                         (node.lo[i], node.hi[i]),
                     ) {
-                        return Evaluation {
-                            candidate: None,
-                            upper: None,
-                        };
+                        return NONE;
                     }
                 }
             }
@@ -314,10 +393,7 @@ impl Search<'_> {
             .map(|i| (edges[i], 0.5 * (node.lo[i] + node.hi[i])))
             .collect();
         let Some(g) = p.grasp(&places) else {
-            return Evaluation {
-                candidate: None,
-                upper: None,
-            };
+            return NONE;
         };
         let wrenches = g.primitive_wrenches();
         let w = wrenches.as_slice();
@@ -339,14 +415,86 @@ impl Search<'_> {
                 || (0..k).all(|i| (0..i).all(|j| reach.pair_ok(places[j], places[i]))));
         Evaluation {
             candidate: allowed.then_some(bound.epsilon),
+            places: std::array::from_fn(|i| places.get(i).copied().unwrap_or((0, 0.0))),
             upper: Some(bound.upper),
         }
     }
 
-    /// The two halves of a box, across the finger whose arc in it is longest.
+    /// A node of chains: a certified bound over all of it ([`crate::chain`]) and the epsilon of
+    /// its representative grasp (each finger at the middle edge of its chain, at the middle of
+    /// its box), when that grasp is allowed.
+    fn evaluate_chains(&self, node: &Node) -> Evaluation {
+        let p = self.problem;
+        let k = self.k;
+        let reach = p.reach();
+        let mut places = Vec::with_capacity(k);
+        for i in 0..k {
+            let edges = &p.domain(i)[node.first[i] as usize..node.end[i] as usize];
+            if !edges
+                .iter()
+                .any(|&e| set::meets(reach.allowed(e), node.lo[i], node.hi[i]))
+            {
+                return NONE;
+            }
+            places.push((edges[edges.len() / 2], 0.5 * (node.lo[i] + node.hi[i])));
+        }
+        let grasp = p.grasp(&places);
+        let wrenches = grasp.as_ref().map(|g| g.primitive_wrenches());
+        let directions = crate::chain::directions(wrenches.as_ref().map(|w| w.as_slice()));
+        let models = p.hand().models();
+        let chains: Vec<crate::chain::Chain> = (0..k)
+            .map(|i| crate::chain::Chain {
+                edges: &p.domain(i)[node.first[i] as usize..node.end[i] as usize],
+                lo: node.lo[i],
+                hi: node.hi[i],
+                model: models[i],
+            })
+            .collect();
+        let upper =
+            crate::chain::chain_bound(p.polygon(), &p.center(), self.rho, &chains, &directions);
+        let allowed = places.iter().all(|&(e, s)| reach.is_clear(e, s))
+            && (!reach.constrains_pairs()
+                || (0..k).all(|i| (0..i).all(|j| reach.pair_ok(places[j], places[i]))));
+        let candidate = match &grasp {
+            Some(g) if allowed => Some(epsilon_l1(g)),
+            _ => None,
+        };
+        Evaluation {
+            candidate,
+            places: std::array::from_fn(|i| places.get(i).copied().unwrap_or((0, 0.0))),
+            upper: Some(upper),
+        }
+    }
+
+    /// The two halves of a node: of the longest chain (by arc length) across its edges, or of a
+    /// box across the finger whose arc in it is longest.
     fn split(&self, node: &Node) -> [Node; 2] {
-        let edges = &self.assignments[node.assignment as usize];
-        let lengths = self.problem.polygon().edges();
+        let p = self.problem;
+        let lengths = p.polygon().edges();
+        if !node.is_leaf(self.k) {
+            let arc = |i: usize| -> f64 {
+                p.domain(i)[node.first[i] as usize..node.end[i] as usize]
+                    .iter()
+                    .map(|&e| lengths[e].length)
+                    .sum()
+            };
+            let longest = (0..self.k)
+                .filter(|&i| node.end[i] > node.first[i] + 1)
+                .max_by(|&a, &b| arc(a).total_cmp(&arc(b)).then(b.cmp(&a)))
+                .expect("a node of chains has one");
+            let mid = (node.first[longest] + node.end[longest]) / 2;
+            let (mut a, mut b) = (*node, *node);
+            a.end[longest] = mid;
+            b.first[longest] = mid;
+            return [a, b];
+        }
+        let edges: [usize; MAX_FINGERS] = std::array::from_fn(|i| {
+            if i < self.k {
+                p.domain(i)[node.first[i] as usize]
+            } else {
+                0
+            }
+        });
         let widest = (0..self.k)
             .max_by(|&a, &b| {
                 let wa = (node.hi[a] - node.lo[a]) * lengths[edges[a]].length;
@@ -363,27 +511,28 @@ impl Search<'_> {
 }
 
 struct State {
-    /// The best candidate: its assignment and edge parameters.
-    incumbent: Option<(usize, [f64; MAX_FINGERS])>,
+    /// The best candidate: each finger's edge and parameter.
+    incumbent: Option<[(usize, f64); MAX_FINGERS]>,
     best_epsilon: f64,
     /// The largest bound of a box set aside because it could not beat the best by the gap.
     set_aside: f64,
     queue: BinaryHeap<Node>,
     seq: u64,
     boxes: u64,
+    /// Edge assignments reached (nodes with one edge per finger made).
+    leaves: u64,
 }
 
 impl State {
     fn absorb(&mut self, evaluated: impl IntoIterator<Item = (Node, Evaluation)>, gap: f64) {
         let evaluated: Vec<(Node, Evaluation)> = evaluated.into_iter().collect();
         // Candidates first, so that every box of the batch is judged against the best of it.
-        for (node, e) in &evaluated {
+        for (_, e) in &evaluated {
             self.boxes += 1;
             if let Some(eps) = e.candidate {
                 if eps > self.best_epsilon || (self.incumbent.is_none() && eps > 0.0) {
                     self.best_epsilon = eps;
-                    let mid = std::array::from_fn(|i| 0.5 * (node.lo[i] + node.hi[i]));
-                    self.incumbent = Some((node.assignment as usize, mid));
+                    self.incumbent = Some(e.places);
                 }
             }
         }

@@ -33,6 +33,7 @@
 
 pub mod best;
 pub mod bound;
+pub mod chain;
 mod error;
 pub mod hand;
 pub mod problem;
@@ -46,7 +47,10 @@ pub use hand::Hand;
 pub use polygrasp_region::reach::{self, Reach, Reachability};
 pub use polygrasp_region::set;
 pub use problem::Problem;
-pub use sample::{sample, sample_while, Sample, SampleOptions, SampleSummary, Sampler, Shortfall};
+pub use sample::{
+    choose_regime, sample, sample_while, Regime, Sample, SampleOptions, SampleSummary, Sampler,
+    Shortfall,
+};
 
 /// Contacts as the scene JSON writes them: `{"edge", "s", "model", "mu"}` (no `mu` for a
 /// frictionless one, as a scene requires), for serializing.

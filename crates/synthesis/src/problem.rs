@@ -28,10 +28,15 @@ use polygrasp_region::reach::Reach;
 pub struct Problem {
     polygon: Polygon,
     center: Point,
+    /// The largest distance from the center to a vertex, computed once (`O(n)`), not per grasp.
+    rho: f64,
     center_given: bool,
     hand: Hand,
     domains: Vec<Vec<usize>>,
     domain_lengths: Vec<f64>,
+    /// Per finger, the running sums of its domain's edge lengths: entry `i` is the arc length
+    /// up to the end of `domains[finger][i]`.
+    cumulative: Vec<Vec<f64>>,
     reach: Reach,
     min_epsilon: f64,
 }
@@ -41,13 +46,18 @@ impl Problem {
     /// area centroid when `None`), no required epsilon.
     pub fn new(polygon: Polygon, center: Option<Point>, hand: Hand) -> Problem {
         let all: Vec<usize> = (0..polygon.num_edges()).collect();
-        let perimeter = polygon.edges().iter().map(|e| e.length).sum();
+        let cumulative = running(&polygon, &all);
+        let perimeter = cumulative.last().copied().unwrap_or(0.0);
         let reach = Reach::points(&polygon);
+        let center_given = center.is_some();
+        let center = center.unwrap_or_else(|| polygon.centroid());
         Problem {
-            center: center.unwrap_or_else(|| polygon.centroid()),
-            center_given: center.is_some(),
+            rho: polygon.max_radius(&center),
+            center,
+            center_given,
             domains: vec![all; hand.fingers()],
             domain_lengths: vec![perimeter; hand.fingers()],
+            cumulative: vec![cumulative; hand.fingers()],
             polygon,
             hand,
             reach,
@@ -71,6 +81,11 @@ impl Problem {
         self.domain_lengths = edges
             .iter()
             .map(|&e| self.polygon.edges()[e].length)
+            .collect();
+        self.cumulative = self
+            .domains
+            .iter()
+            .map(|d| running(&self.polygon, d))
             .collect();
         Ok(self)
     }
@@ -145,6 +160,18 @@ impl Problem {
         self.min_epsilon
     }
 
+    /// The place at arc length `t` along finger `finger`'s domain (`0 <= t < domain_length`),
+    /// found by bisection of the running lengths (`O(log n)`), or `None` for the null event of a
+    /// vertex.
+    pub fn locate(&self, finger: usize, t: f64) -> Option<(usize, f64)> {
+        let cumulative = &self.cumulative[finger];
+        let i = cumulative.partition_point(|&c| c <= t);
+        let &e = self.domains[finger].get(i)?;
+        let start = if i == 0 { 0.0 } else { cumulative[i - 1] };
+        let s = (t - start) / self.polygon.edges()[e].length;
+        (s > 0.0 && s < 1.0).then_some((e, s))
+    }
+
     /// The contacts of the hand at `places` (edge and `s` per finger, finger 1 first).
     pub fn contacts(&self, places: &[(usize, f64)]) -> Vec<Contact> {
         places
@@ -156,6 +183,18 @@ impl Problem {
 
     /// The grasp of the hand at `places`, or `None` when a place is not strictly inside its edge.
     pub fn grasp(&self, places: &[(usize, f64)]) -> Option<Grasp> {
-        Grasp::new(&self.polygon, Some(self.center), &self.contacts(places)).ok()
+        Grasp::in_frame(&self.polygon, self.center, self.rho, &self.contacts(places)).ok()
     }
+}
+
+/// The running sums of the edges' lengths.
+fn running(polygon: &Polygon, edges: &[usize]) -> Vec<f64> {
+    let mut sum = 0.0;
+    edges
+        .iter()
+        .map(|&e| {
+            sum += polygon.edges()[e].length;
+            sum
+        })
+        .collect()
 }

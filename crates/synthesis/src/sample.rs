@@ -35,6 +35,21 @@
 //! placements, times a constant: the conditional distribution, exactly, with no grid and no
 //! approximation beyond the floating-point roots of the sweep.
 //!
+//! # Two regimes, one distribution
+//!
+//! Plain rejection is itself an exact sampler of the same distribution: draw every finger
+//! uniformly by arc length (an edge by bisection of the running lengths, `O(log n)`), keep the
+//! placement when the constraints hold, the exact hull test says closure and the epsilon is
+//! high enough. A try costs one verdict (tens of nanoseconds) whatever the number of edges,
+//! where a sweep try costs a sweep of every edge of the last finger's domain up to the one drawn:
+//! on a part of a thousand edges, hundreds of sweeps. The sweep pays off only where acceptance
+//! is tiny. So each run first makes [`PILOT_TRIES`] rejection tries on a stream of its own (from
+//! the seed: the choice is the same on every machine and thread count) and takes
+//! [`Regime::Rejection`] when the estimated acceptance `p` is at least `1 / (SWEEP_COST m)`,
+//! `m` the number of edges of the last finger's domain and [`SWEEP_COST`] the measured cost of
+//! one edge's sweep in verdicts (a rejection try costs `1 / p` verdicts per placement, a sweep
+//! try at most `SWEEP_COST m`, accepted at most always); else [`Regime::Sweep`].
+//!
 //! # Reproducibility
 //!
 //! Tries run in chunks; chunk `c` draws from `ChaCha8Rng::seed_from_u64(seed)` on stream `c`
@@ -71,6 +86,42 @@ pub const FLOOR_TRIES: u64 = 1_000_000;
 pub const FLOOR_ACCEPTANCE: f64 = 1e-5;
 /// The default largest number of tries.
 pub const DEFAULT_MAX_TRIES: u64 = 1_000_000_000;
+/// The rejection tries of the pilot that chooses the regime.
+pub const PILOT_TRIES: u64 = 4_000;
+/// What one edge's sweep costs, in rejection tries (measured: `cargo bench --bench synthesis`).
+pub const SWEEP_COST: f64 = 2.0;
+
+/// How the placements are drawn (the same distribution either way; see the module's doc).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
+pub enum Regime {
+    /// Every finger drawn, the placement kept when feasible.
+    Rejection,
+    /// The last finger's feasible set swept exactly given the others.
+    Sweep,
+}
+
+/// The regime a run of `problem` from `seed` takes: [`PILOT_TRIES`] rejection tries on a stream
+/// of their own, and rejection where their acceptance makes it the cheaper (see the module's doc).
+pub fn choose_regime(problem: &Problem, seed: u64) -> Regime {
+    if !problem.hand().can_hold() {
+        return Regime::Sweep;
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    rng.set_stream(u64::MAX);
+    let mut sampler = Sampler::new(problem);
+    let accepted = (0..PILOT_TRIES)
+        .filter(|_| sampler.try_reject(&mut rng).is_some())
+        .count();
+    let p = accepted as f64 / PILOT_TRIES as f64;
+    let m = problem.domain(problem.hand().fingers() - 1).len() as f64;
+    if accepted > 0 && p * SWEEP_COST * m >= 1.0 {
+        Regime::Rejection
+    } else {
+        Regime::Sweep
+    }
+}
 
 /// How many placements to draw, from which seed.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -82,6 +133,8 @@ pub struct SampleOptions {
     pub seed: u64,
     /// The most tries to make.
     pub max_tries: u64,
+    /// The regime, or `None` to choose it by [`choose_regime`].
+    pub regime: Option<Regime>,
 }
 
 impl SampleOptions {
@@ -91,6 +144,7 @@ impl SampleOptions {
             count,
             seed,
             max_tries: DEFAULT_MAX_TRIES,
+            regime: None,
         }
     }
 }
@@ -132,6 +186,8 @@ pub struct SampleSummary {
     pub acceptance: f64,
     /// Why the run stopped early, if it did.
     pub shortfall: Option<Shortfall>,
+    /// How the placements were drawn.
+    pub regime: Regime,
 }
 
 /// Draws `options.count` feasible placements of `problem` (see the module's doc for the
@@ -169,11 +225,15 @@ pub fn sample_while(
     options: &SampleOptions,
     mut sink: impl FnMut(&Sample) -> bool,
 ) -> SampleSummary {
+    let regime = options
+        .regime
+        .unwrap_or_else(|| choose_regime(problem, options.seed));
     let mut summary = SampleSummary {
         tried: 0,
         accepted: 0,
         acceptance: 0.0,
         shortfall: None,
+        regime,
     };
     let wanted = options.count as u64;
     if !problem.hand().can_hold() {
@@ -188,7 +248,7 @@ pub fn sample_while(
         let chunks = (left.div_ceil(CHUNK_SAMPLES as u64) as usize).clamp(1, per_round);
         let done: Vec<Chunk> = (next..next + chunks as u64)
             .into_par_iter()
-            .map(|c| run_chunk(problem, options.seed, c))
+            .map(|c| run_chunk(problem, options.seed, c, regime))
             .collect();
         next += chunks as u64;
         for chunk in done {
@@ -234,7 +294,7 @@ struct Chunk {
     tail_tries: u64,
 }
 
-fn run_chunk(problem: &Problem, seed: u64, index: u64) -> Chunk {
+fn run_chunk(problem: &Problem, seed: u64, index: u64, regime: Regime) -> Chunk {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     rng.set_stream(index);
     let mut sampler = Sampler::new(problem);
@@ -244,7 +304,11 @@ fn run_chunk(problem: &Problem, seed: u64, index: u64) -> Chunk {
     while samples.len() < CHUNK_SAMPLES && total < CHUNK_TRIES {
         tries += 1;
         total += 1;
-        if let Some(s) = sampler.try_once(&mut rng) {
+        let found = match regime {
+            Regime::Rejection => sampler.try_reject(&mut rng),
+            Regime::Sweep => sampler.try_once(&mut rng),
+        };
+        if let Some(s) = found {
             samples.push((s, tries));
             tries = 0;
         }
@@ -279,7 +343,8 @@ pub struct Sampler<'a> {
     places: Vec<(usize, f64)>,
     /// The directions of the fixed fingers' primitive forces.
     angles: Vec<f64>,
-    /// Per edge, the directions of the last finger's primitive forces there.
+    /// Per edge, the directions of the last finger's primitive forces there (made on the first
+    /// sweep try: rejection tries need none, and they cost `O(n)`).
     edge_angles: Vec<Vec<f64>>,
     /// A buffer.
     all: Vec<f64>,
@@ -288,9 +353,21 @@ pub struct Sampler<'a> {
 impl<'a> Sampler<'a> {
     /// A sampler for `problem`.
     pub fn new(problem: &'a Problem) -> Sampler<'a> {
-        let last = problem.hand().fingers() - 1;
-        let model = problem.hand().models()[last];
-        let edge_angles = problem
+        Sampler {
+            problem,
+            sweeper: Sweeper::pieces_only(),
+            places: Vec::with_capacity(problem.hand().fingers()),
+            angles: Vec::new(),
+            edge_angles: Vec::new(),
+            all: Vec::new(),
+        }
+    }
+
+    /// The directions of the last finger's primitive forces on every edge.
+    fn make_edge_angles(&mut self) {
+        let p = self.problem;
+        let model = p.hand().models()[p.hand().fingers() - 1];
+        self.edge_angles = p
             .polygon()
             .edges()
             .iter()
@@ -305,14 +382,6 @@ impl<'a> Sampler<'a> {
                 }
             })
             .collect();
-        Sampler {
-            problem,
-            sweeper: Sweeper::pieces_only(),
-            places: Vec::with_capacity(problem.hand().fingers()),
-            angles: Vec::new(),
-            edge_angles,
-            all: Vec::new(),
-        }
     }
 
     /// A necessary condition for closure with the last finger on edge `e`, cheap to test: the
@@ -333,14 +402,15 @@ impl<'a> Sampler<'a> {
         widest <= std::f64::consts::PI + 1e-9
     }
 
-    /// One try: an accepted placement, or `None` when the try is rejected.
-    pub fn try_once(&mut self, rng: &mut impl Rng) -> Option<Sample> {
+    /// Fingers `0..count` drawn independently, uniformly by arc length over their domains, into
+    /// `places`; `None` (the try rejected) when one lands on a vertex, where its disc cannot be,
+    /// or too close to another.
+    fn draw_fingers(&mut self, rng: &mut impl Rng, count: usize) -> Option<()> {
         let p = self.problem;
-        let k = p.hand().fingers();
         let reach = p.reach();
         self.places.clear();
-        for i in 0..k - 1 {
-            let (e, s) = draw_on(p, i, uniform(rng))?;
+        for i in 0..count {
+            let (e, s) = p.locate(i, uniform(rng) * p.domain_length(i))?;
             if !reach.is_clear(e, s) {
                 return None;
             }
@@ -349,6 +419,37 @@ impl<'a> Sampler<'a> {
             }
             self.places.push((e, s));
         }
+        Some(())
+    }
+
+    /// One rejection try: every finger drawn uniformly by arc length, the placement returned
+    /// when every constraint holds, the exact hull test says closure and the epsilon is at least
+    /// the one required.
+    pub fn try_reject(&mut self, rng: &mut impl Rng) -> Option<Sample> {
+        let p = self.problem;
+        self.draw_fingers(rng, p.hand().fingers())?;
+        let g = p.grasp(&self.places)?;
+        if hull::verdict(&g, HULL_TOL) != Verdict::Closure {
+            return None;
+        }
+        let epsilon = epsilon_l1(&g);
+        if epsilon < p.min_epsilon() {
+            return None;
+        }
+        Some(Sample {
+            contacts: p.contacts(&self.places),
+            epsilon,
+        })
+    }
+
+    /// One sweep try: an accepted placement, or `None` when the try is rejected.
+    pub fn try_once(&mut self, rng: &mut impl Rng) -> Option<Sample> {
+        if self.edge_angles.is_empty() {
+            self.make_edge_angles();
+        }
+        let p = self.problem;
+        let k = p.hand().fingers();
+        self.draw_fingers(rng, k - 1)?;
         let last = k - 1;
         let domain = p.domain(last);
         let v = uniform(rng) * p.domain_length(last);
@@ -430,22 +531,6 @@ impl<'a> Sampler<'a> {
     }
 }
 
-/// The place at arc length `u |D|` along finger `finger`'s domain (`u` uniform in `[0, 1)`), or
-/// `None` for the null event of a vertex.
-fn draw_on(p: &Problem, finger: usize, u: f64) -> Option<(usize, f64)> {
-    let domain = p.domain(finger);
-    let mut t = u * p.domain_length(finger);
-    for &e in domain {
-        let length = p.polygon().edges()[e].length;
-        if t < length {
-            let s = t / length;
-            return (s > 0.0 && s < 1.0).then_some((e, s));
-        }
-        t -= length;
-    }
-    None
-}
-
 #[cfg(feature = "serde")]
 impl serde::Serialize for Sample {
     fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
@@ -479,6 +564,7 @@ mod tests {
         for letters in ["FFF", "FNN", "NNF", "FF", "NNNF"] {
             let problem = Problem::new(l.clone(), None, Hand::parse(letters, Some(0.3)).unwrap());
             let mut sampler = Sampler::new(&problem);
+            sampler.make_edge_angles();
             let mut rng = ChaCha8Rng::seed_from_u64(3);
             let k = problem.hand().fingers();
             for _ in 0..400 {

@@ -219,3 +219,177 @@ fn four_fingers_on_the_square_beat_a_grid() {
         "{found:?} {grid}"
     );
 }
+
+/// The spanner of `assets/parts/` as `import` writes it (36 edges, non-convex, a jaw).
+fn spanner() -> Polygon {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../assets/parts/spanner.json"
+    ))
+    .unwrap();
+    let doc: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let v: Vec<[f64; 2]> = serde_json::from_value(doc["vertices"].clone()).unwrap();
+    poly(&v)
+}
+
+/// The chain bound is a bound: on random chain tuples of a 60-edge polygon (three to five
+/// fingers, chains of 1 to 12 consecutive edges, frictional and frictionless), no grasp drawn
+/// inside the tuple has a larger epsilon (200 tuples, 40 grasps each). Dropping a moment's other
+/// end, or a cone's other side, from the bound makes this fail.
+#[test]
+fn the_chain_bound_is_at_or_above_every_grasp_of_its_chains() {
+    use polygrasp_closure::ContactModel;
+    use polygrasp_synthesis::chain::{chain_bound, directions, Chain};
+    let polygon = crate::support::spread(60);
+    let center = polygon.centroid();
+    let rho = polygon.max_radius(&center);
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    let uniform = |rng: &mut ChaCha8Rng| (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+    let all: Vec<usize> = (0..60).chain(0..60).collect();
+    let mut checked = 0;
+    for t in 0..200 {
+        let k = 3 + t % 3;
+        let chains: Vec<(usize, usize, ContactModel)> = (0..k)
+            .map(|i| {
+                let start = (rng.next_u64() % 60) as usize;
+                let len = 1 + (rng.next_u64() % 12) as usize;
+                let model = if i == 0 || rng.next_u64() % 3 > 0 {
+                    ContactModel::Frictional {
+                        mu: 0.2 + 0.6 * uniform(&mut rng),
+                    }
+                } else {
+                    ContactModel::Frictionless
+                };
+                (start, len, model)
+            })
+            .collect();
+        let tuple: Vec<Chain> = chains
+            .iter()
+            .map(|&(start, len, model)| Chain {
+                edges: &all[start..start + len],
+                lo: 0.0,
+                hi: 1.0,
+                model,
+            })
+            .collect();
+        let rep: Vec<Contact> = chains
+            .iter()
+            .map(|&(start, len, model)| Contact {
+                edge: all[start + len / 2],
+                s: 0.5,
+                model,
+            })
+            .collect();
+        let g = Grasp::new(&polygon, Some(center), &rep).unwrap();
+        let w = g.primitive_wrenches();
+        let bound = chain_bound(
+            &polygon,
+            &center,
+            rho,
+            &tuple,
+            &directions(Some(w.as_slice())),
+        );
+        for _ in 0..40 {
+            let contacts: Vec<Contact> = chains
+                .iter()
+                .map(|&(start, len, model)| Contact {
+                    edge: all[start + (rng.next_u64() % len as u64) as usize],
+                    s: 0.001 + 0.998 * uniform(&mut rng),
+                    model,
+                })
+                .collect();
+            let eps = epsilon_l1(&Grasp::new(&polygon, Some(center), &contacts).unwrap());
+            assert!(
+                eps <= bound,
+                "tuple {t}: epsilon {eps} above the bound {bound}"
+            );
+            checked += usize::from(eps > 0.0);
+        }
+    }
+    assert!(checked > 500, "only {checked} grasps with closure");
+}
+
+/// On parts whose edge assignments exceed `CHAIN_ABOVE` (the search starts from chains): the
+/// spanner (36 edges) and star-shaped polygons of 120 and 300 edges, three fingers. The certified
+/// bound is at or above the epsilon of every grasp a random search finds (20,000 exactly uniform
+/// feasible placements, and those drawn with epsilon at least 0.9 of the best found, near the
+/// optimum, in 200,000 tries), and the best found is within the gap of the best of them.
+#[test]
+fn on_many_edges_the_chain_search_is_certified_against_a_random_search() {
+    use polygrasp_synthesis::{sample, SampleOptions};
+    for (name, polygon, letters) in [
+        ("spanner", spanner(), "FFF"),
+        ("spread 120", crate::support::spread(120), "FFN"),
+        ("spread 300", crate::support::spread(300), "FFF"),
+    ] {
+        let hand = Hand::parse(letters, Some(0.4)).unwrap();
+        let problem = Problem::new(polygon.clone(), None, hand.clone());
+        let found = best(&problem, &BestOptions::default()).unwrap();
+        assert!(found.complete, "{name}: {found:?}");
+        assert!(
+            found.upper_bound - found.epsilon <= 1e-3 + 1e-12,
+            "{name}: {found:?}"
+        );
+        let mut most = 0.0f64;
+        sample(&problem, &SampleOptions::new(20_000, 3), |s| {
+            most = most.max(s.epsilon)
+        });
+        let near = problem
+            .clone()
+            .with_min_epsilon(0.9 * found.epsilon)
+            .unwrap();
+        let mut options = SampleOptions::new(1_000, 4);
+        options.max_tries = 200_000;
+        options.regime = Some(polygrasp_synthesis::Regime::Rejection);
+        let mut close = 0;
+        sample(&near, &options, |s| {
+            most = most.max(s.epsilon);
+            close += 1;
+        });
+        assert!(
+            close > 20,
+            "{name}: only {close} grasps near the optimum drawn"
+        );
+        assert!(
+            most <= found.upper_bound,
+            "{name}: a grasp of {most} above the bound {}",
+            found.upper_bound
+        );
+        assert!(
+            found.epsilon >= most - 1e-3,
+            "{name}: best {} below a sampled {most} by more than the gap",
+            found.epsilon
+        );
+        // Its grasp is what it says.
+        let g = Grasp::new(&polygon, None, found.contacts.as_ref().unwrap()).unwrap();
+        assert!((epsilon_l1(&g) - found.epsilon).abs() < 1e-12);
+    }
+}
+
+/// The anytime answer: with a budget far too small, the search stops with `complete: false`, a
+/// grasp whose epsilon is what it says, and a bound still at or above the optimum (the complete
+/// search's epsilon).
+#[test]
+fn an_interrupted_search_keeps_a_sound_bound() {
+    let problem = Problem::new(
+        crate::support::spread(500),
+        None,
+        Hand::parse("FFF", Some(0.5)).unwrap(),
+    );
+    let full = best(&problem, &BestOptions::default()).unwrap();
+    for budget in [1, 10, 200] {
+        let cut = best(&problem, &BestOptions::new(1e-3, budget)).unwrap();
+        assert!(!cut.complete, "{budget}");
+        assert!(
+            cut.upper_bound >= full.epsilon,
+            "{budget}: {} below {}",
+            cut.upper_bound,
+            full.epsilon
+        );
+        assert!(cut.epsilon <= full.upper_bound);
+    }
+    let mut timed = BestOptions::default();
+    timed.time_limit = Some(std::time::Duration::ZERO);
+    let cut = best(&problem, &timed).unwrap();
+    assert!(!cut.complete && cut.upper_bound >= full.epsilon);
+}

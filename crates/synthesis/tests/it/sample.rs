@@ -2,13 +2,13 @@
 //! computed independently (dense grids of the exact hull test, not the sweeps the sampler uses),
 //! and every sample against both exact tests and every constraint.
 
-use crate::support::{l_shape, regular, square};
+use crate::support::{l_shape, regular, spread, square};
 
 use polygrasp_closure::hull::{verdict, HULL_TOL};
 use polygrasp_closure::paper::paper_verdict;
 use polygrasp_closure::{Contact, Grasp, Verdict};
 use polygrasp_geometry::Polygon;
-use polygrasp_synthesis::{sample, Hand, Problem, Sample, SampleOptions};
+use polygrasp_synthesis::{choose_regime, sample, Hand, Problem, Regime, Sample, SampleOptions};
 
 fn draw(problem: &Problem, n: usize, seed: u64) -> Vec<Sample> {
     let mut out = Vec::with_capacity(n);
@@ -289,5 +289,138 @@ fn four_and_five_fingers_sample_grasps_that_hold() {
             let places: Vec<(usize, f64)> = s.contacts.iter().map(|c| (c.edge, c.s)).collect();
             assert!(closes(&polygon, &hand, &places) && problem.reach().check(&places).reachable);
         }
+    }
+}
+
+/// `n` placements in the given regime, with the summary.
+fn draw_in(
+    problem: &Problem,
+    n: usize,
+    seed: u64,
+    regime: Regime,
+) -> (Vec<Sample>, polygrasp_synthesis::SampleSummary) {
+    let mut options = SampleOptions::new(n, seed);
+    options.regime = Some(regime);
+    let mut out = Vec::with_capacity(n);
+    let summary = sample(problem, &options, |s| out.push(s.clone()));
+    assert_eq!((summary.accepted as usize, summary.regime), (n, regime));
+    (out, summary)
+}
+
+/// The two-sample Kolmogorov–Smirnov distance between two lists of numbers.
+fn ks_two(mut a: Vec<f64>, mut b: Vec<f64>) -> f64 {
+    a.sort_by(f64::total_cmp);
+    b.sort_by(f64::total_cmp);
+    let (mut i, mut j, mut d) = (0, 0, 0.0f64);
+    while i < a.len() && j < b.len() {
+        let x = a[i].min(b[j]);
+        while i < a.len() && a[i] <= x {
+            i += 1;
+        }
+        while j < b.len() && b[j] <= x {
+            j += 1;
+        }
+        d = d.max((i as f64 / a.len() as f64 - j as f64 / b.len() as f64).abs());
+    }
+    d
+}
+
+/// Rejection and the exact sweep are two samplers of one distribution: on a 1,000-edge polygon
+/// with edges of lengths spread 1:20, each finger's position (arc length along the boundary)
+/// drawn by one is distributed as by the other (two-sample KS over 6,000 placements each: at
+/// significance 1e-3 the critical distance is 1.95 sqrt(2 / 6000) = 0.036, so a regime whose
+/// cumulative distribution were off by 0.05 anywhere would fail with power above 0.99), their
+/// edges fall into 20 groups of 50 alike (chi-square homogeneity, 19 degrees of freedom), and
+/// their acceptances estimate the same feasible fraction (within 4.5 standard errors).
+#[test]
+fn rejection_and_the_sweep_draw_one_distribution_on_a_thousand_edges() {
+    let polygon = spread(1000);
+    let problem = Problem::new(
+        polygon.clone(),
+        None,
+        Hand::parse("FFF", Some(0.5)).unwrap(),
+    );
+    let n = 6000;
+    let (rej, rs) = draw_in(&problem, n, 11, Regime::Rejection);
+    let (swp, ss) = draw_in(&problem, n, 12, Regime::Sweep);
+    let starts: Vec<f64> = std::iter::once(0.0)
+        .chain(polygon.edges().iter().scan(0.0, |acc, e| {
+            *acc += e.length;
+            Some(*acc)
+        }))
+        .collect();
+    let arc = |c: &Contact| starts[c.edge] + c.s * polygon.edges()[c.edge].length;
+    for finger in 0..3 {
+        let a = rej.iter().map(|x| arc(&x.contacts[finger])).collect();
+        let b = swp.iter().map(|x| arc(&x.contacts[finger])).collect();
+        let d = ks_two(a, b);
+        assert!(d < 0.036, "finger {}: KS distance {d}", finger + 1);
+    }
+    let groups = |s: &[Sample]| {
+        let mut g = [0.0f64; 20];
+        for x in s {
+            g[x.contacts[0].edge / 50] += 1.0;
+        }
+        g
+    };
+    let (ga, gb) = (groups(&rej), groups(&swp));
+    let chi2: f64 = ga
+        .iter()
+        .zip(&gb)
+        .filter(|(a, b)| **a + **b > 0.0)
+        .map(|(a, b)| (a - b).powi(2) / (a + b))
+        .sum();
+    assert!(chi_square_tail(chi2, 19.0) > 1e-3, "chi-square {chi2}");
+    let (pa, pb) = (rs.acceptance, ss.acceptance);
+    let se = (pa * (1.0 - pa) / rs.tried as f64 + pb * (1.0 - pb) / ss.tried as f64).sqrt();
+    assert!(
+        (pa - pb).abs() < 4.5 * se,
+        "acceptances {pa} and {pb}, se {se}"
+    );
+    // Every placement of either regime holds by the exact test.
+    for x in rej.iter().chain(&swp).step_by(7) {
+        assert_eq!(
+            verdict(&Grasp::new(&polygon, None, &x.contacts).unwrap(), HULL_TOL),
+            Verdict::Closure
+        );
+    }
+}
+
+/// The regime is chosen from the pilot: rejection where acceptance is high (the hexagon, and the
+/// 1,000-edge polygon, where one sweep try costs hundreds of verdicts), the sweep where one sweep
+/// costs less than the rejections it saves (each finger on its own edge of the hexagon, 0, 1 and
+/// 3, at mu 0.1: one edge to sweep, and a third of the placements hold); the run says which it took,
+/// and the same seed gives the same bytes either way on one thread and on two.
+#[test]
+fn the_regime_is_chosen_by_the_pilot_and_reported() {
+    let hexagon = Problem::new(regular(6), None, Hand::parse("FFF", Some(0.5)).unwrap());
+    assert_eq!(choose_regime(&hexagon, 1), Regime::Rejection);
+    let big = Problem::new(spread(1000), None, Hand::parse("FFF", Some(0.5)).unwrap());
+    assert_eq!(choose_regime(&big, 1), Regime::Rejection);
+    let thin = Problem::new(regular(6), None, Hand::parse("FFF", Some(0.1)).unwrap())
+        .on_edges(&[0, 1, 3])
+        .unwrap();
+    assert_eq!(choose_regime(&thin, 1), Regime::Sweep);
+    let (_, by_rejection) = draw_in(&thin, 2000, 3, Regime::Rejection);
+    assert!(
+        by_rejection.acceptance < 0.45 && by_rejection.acceptance > 0.05,
+        "{}",
+        by_rejection.acceptance
+    );
+    for problem in [&hexagon, &thin] {
+        let run = |threads: usize| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap()
+                .install(|| {
+                    let mut out = Vec::new();
+                    let summary = sample(problem, &SampleOptions::new(300, 5), |s| {
+                        out.push(s.clone())
+                    });
+                    (out, summary.regime)
+                })
+        };
+        assert_eq!(run(1), run(2));
     }
 }

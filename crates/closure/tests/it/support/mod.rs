@@ -95,3 +95,23 @@ pub fn pointed_star(points: usize, inner: f64) -> Polygon {
         .collect();
     Polygon::from_coords(&v).unwrap()
 }
+
+/// A star-shaped polygon of `n` edges whose lengths spread from about 1 to 20 (the angles between
+/// vertices wander), radius about 10.
+pub fn spread(n: usize) -> Polygon {
+    let mut weights: Vec<f64> = (0..n)
+        .map(|i| 1.0 + 19.0 * (0.5 + 0.5 * (i as f64 * 0.37).sin()).powi(3))
+        .collect();
+    let total: f64 = weights.iter().sum();
+    let mut angle = 0.0;
+    let coords: Vec<[f64; 2]> = weights
+        .iter_mut()
+        .map(|w| {
+            let a = angle;
+            angle += *w / total * std::f64::consts::TAU;
+            let r = 10.0 + 1.5 * (3.0 * a).sin();
+            [r * a.cos(), r * a.sin()]
+        })
+        .collect();
+    Polygon::from_coords(&coords).unwrap()
+}
