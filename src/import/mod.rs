@@ -177,15 +177,18 @@ impl Format {
             "svg" => Format::Svg,
             "geojson" | "json" => Format::GeoJson,
             "wkt" => Format::Wkt,
-            "dxf" => {
-                return Err(ImportError::file(
-                    "DXF is not read (no maintained crate parses it for us): export the drawing as SVG",
-                ))
-            }
+            "dxf" => return Err(ImportError::file(
+                "DXF is not read (no maintained crate parses it for us): export the drawing as SVG",
+            )),
             _ => {
+                let which = if ext.is_empty() {
+                    "no extension to tell the format by".to_string()
+                } else {
+                    format!("unknown format '.{ext}'")
+                };
                 return Err(ImportError::file(format!(
-                    "unknown format '.{ext}': import reads .png, .pgm, .ppm, .pbm, .jpg, .bmp, .svg, .geojson, .json and .wkt"
-                )))
+                    "{which}: import reads .png, .pgm, .ppm, .pbm, .jpg, .bmp, .svg, .geojson, .json and .wkt"
+                )));
             }
         })
     }

@@ -394,6 +394,11 @@ fn what_cannot_be_imported_is_refused_in_one_line() {
         &polygrasp(&["import", &txt]),
         &format!("{txt}: unknown format '.txt': import reads .png, .pgm, .ppm, .pbm, .jpg, .bmp, .svg, .geojson, .json and .wkt"),
     );
+    let bare = f("part", b"0 0 1 0 1 1");
+    assert_bad_input(
+        &polygrasp(&["import", &bare]),
+        &format!("{bare}: no extension to tell the format by: import reads .png, .pgm, .ppm, .pbm, .jpg, .bmp, .svg, .geojson, .json and .wkt"),
+    );
     let stroked = f("stroked.svg", br#"<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10"><rect id="r" width="5" height="5" fill="none" stroke="black"/></svg>"#);
     assert_bad_input(
         &polygrasp(&["import", &stroked]),
