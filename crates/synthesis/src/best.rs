@@ -44,8 +44,6 @@ pub const DEFAULT_GAP: f64 = 1e-3;
 pub const DEFAULT_MAX_BOXES: u64 = 2_000_000;
 /// The most boxes a search may be allowed (a box in the queue takes about 100 bytes).
 pub const MAX_BOXES: u64 = 50_000_000;
-/// The most edge assignments a search takes on: beyond, give one edge per finger.
-pub const MAX_ASSIGNMENTS: u64 = 2_000_000;
 /// Boxes split at once, in parallel.
 pub const BATCH: usize = 64;
 /// Beyond this many edge assignments the search starts from chains (see the module's doc);
@@ -134,30 +132,22 @@ pub fn best(problem: &Problem, options: &BestOptions) -> Result<Best, SynthesisE
     let chains = total > CHAIN_ABOVE;
     // Below CHAIN_ABOVE: every canonical assignment, one edge per finger, as the roots.
     let roots: Vec<Node> = if chains {
-        vec![Node {
-            upper: f64::INFINITY,
-            seq: 0,
-            first: [0; MAX_FINGERS],
-            end: std::array::from_fn(|i| {
-                if i < k {
-                    problem.domain(i).len() as u32
-                } else {
-                    1
-                }
-            }),
-            lo: [0.0; MAX_FINGERS],
-            hi: [1.0; MAX_FINGERS],
-        }]
+        let end = std::array::from_fn(|i| {
+            if i < k {
+                problem.domain(i).len() as u32
+            } else {
+                1
+            }
+        });
+        vec![Node::root([0; MAX_FINGERS], end)]
     } else {
-        assignments(problem)?
+        assignments(problem)
             .iter()
-            .map(|idx| Node {
-                upper: f64::INFINITY,
-                seq: 0,
-                first: std::array::from_fn(|i| idx[i] as u32),
-                end: std::array::from_fn(|i| idx[i] as u32 + 1),
-                lo: [0.0; MAX_FINGERS],
-                hi: [1.0; MAX_FINGERS],
+            .map(|idx| {
+                Node::root(
+                    std::array::from_fn(|i| idx[i] as u32),
+                    std::array::from_fn(|i| idx[i] as u32 + 1),
+                )
             })
             .collect()
     };
@@ -172,8 +162,11 @@ pub fn best(problem: &Problem, options: &BestOptions) -> Result<Best, SynthesisE
             complete: true,
         });
     }
-    let rho = problem.polygon().max_radius(&problem.center());
-    let search = Search { problem, k, rho };
+    let search = Search {
+        problem,
+        k,
+        rho: problem.rho(),
+    };
     let mut state = State {
         incumbent: None,
         best_epsilon: 0.0,
@@ -238,31 +231,21 @@ pub fn best(problem: &Problem, options: &BestOptions) -> Result<Best, SynthesisE
 }
 
 /// The edge assignments to search, one edge per finger each (see the module's doc), as indices
-/// into each finger's domain, or an error when there are more than [`MAX_ASSIGNMENTS`].
-pub fn assignments(problem: &Problem) -> Result<Vec<[usize; MAX_FINGERS]>, SynthesisError> {
+/// into each finger's domain: every one, less those of interchangeable fingers whose edges
+/// decrease. The search takes them as its roots below [`CHAIN_ABOVE`], and chains beyond.
+pub fn assignments(problem: &Problem) -> Vec<[usize; MAX_FINGERS]> {
     let k = problem.hand().fingers();
     let models = problem.hand().models();
-    let total: u128 = (0..k).map(|i| problem.domain(i).len() as u128).product();
     let symmetric = problem.anywhere();
     // Interchangeable fingers: the same model, both anywhere.
     let tied = |i: usize, j: usize| symmetric && models[i] == models[j];
     let mut out = Vec::new();
     let mut idx = [0usize; MAX_FINGERS];
-    let mut count: u128 = 0;
     'all: loop {
-        count += 1;
         let edges: [usize; MAX_FINGERS] =
             std::array::from_fn(|i| if i < k { problem.domain(i)[idx[i]] } else { 0 });
-        let canonical = (0..k).all(|j| (0..j).all(|i| !tied(i, j) || edges[i] <= edges[j]));
-        if canonical {
+        if (0..k).all(|j| (0..j).all(|i| !tied(i, j) || edges[i] <= edges[j])) {
             out.push(idx);
-            if out.len() as u64 > MAX_ASSIGNMENTS {
-                return Err(SynthesisError::TooLarge {
-                    message: format!(
-                        "more than {MAX_ASSIGNMENTS} assignments of fingers to edges ({total} in all): give one edge per finger with --edges"
-                    ),
-                });
-            }
         }
         // The next index, odometer-wise.
         for i in (0..k).rev() {
@@ -274,8 +257,7 @@ pub fn assignments(problem: &Problem) -> Result<Vec<[usize; MAX_FINGERS]>, Synth
         }
         break;
     }
-    debug_assert_eq!(count, total);
-    Ok(out)
+    out
 }
 
 /// Where each finger may be, with the upper bound over it: the edges `first..end` of its domain
@@ -291,6 +273,18 @@ struct Node {
 }
 
 impl Node {
+    /// A root: finger `i` on the edges `first[i]..end[i]` of its domain, each box `[0, 1]`.
+    fn root(first: [u32; MAX_FINGERS], end: [u32; MAX_FINGERS]) -> Node {
+        Node {
+            upper: f64::INFINITY,
+            seq: 0,
+            first,
+            end,
+            lo: [0.0; MAX_FINGERS],
+            hi: [1.0; MAX_FINGERS],
+        }
+    }
+
     /// Whether every finger has one edge.
     fn is_leaf(&self, k: usize) -> bool {
         (0..k).all(|i| self.end[i] == self.first[i] + 1)

@@ -138,6 +138,11 @@ impl Problem {
         &self.domains[finger]
     }
 
+    /// The largest distance from the center to a vertex: the grasps' torque scale.
+    pub fn rho(&self) -> f64 {
+        self.rho
+    }
+
     /// The total length of finger `finger`'s domain.
     pub fn domain_length(&self, finger: usize) -> f64 {
         self.domain_lengths[finger]
