@@ -35,6 +35,16 @@ def spanner():
     return ring, [hole]
 
 
+def bracket():
+    """An L bracket: legs 160 and 120 long, 30 thick, its outer corner rounded (radius 20), its
+    inner corner filleted (radius 10). Units: pixels."""
+    ring = [(20.0, 0.0), (160.0, 0.0), (160.0, 30.0)]
+    ring += arc(40, 40, 10, 270, 180)
+    ring += [(30.0, 120.0), (0.0, 120.0)]
+    ring += arc(20, 20, 20, 180, 270)
+    return ring[:-1], []
+
+
 def rasterise(ring, holes, width, height, offset):
     """The part black on white, y up, anti-aliased by 4 x 4 samples a pixel."""
     outer = Path([(x + offset[0], y + offset[1]) for x, y in ring])
@@ -52,13 +62,18 @@ def rasterise(ring, holes, width, height, offset):
     return grey[::-1]  # rows from the top
 
 
-if __name__ == "__main__":
-    ring, holes = spanner()
-    image = rasterise(ring, holes, 300, 100, (16.0, 50.0))
-    plt.imsave(os.path.join(HERE, "spanner.png"), image, cmap="gray", vmin=0, vmax=1)
-    # The drawn outline in the image's pixel frame (y up), for the tests to compare the trace with.
+def write(name, ring, holes, width, height, offset):
+    """The part's image and its drawn outline in the image's pixel frame (y up), for the tests
+    to compare the trace with."""
     import json
-    moved = lambda pts: [[x + 16.0, y + 50.0] for x, y in pts]
-    with open(os.path.join(HERE, "spanner-drawn.json"), "w") as f:
+    image = rasterise(ring, holes, width, height, offset)
+    plt.imsave(os.path.join(HERE, name + ".png"), image, cmap="gray", vmin=0, vmax=1)
+    moved = lambda pts: [[x + offset[0], y + offset[1]] for x, y in pts]
+    with open(os.path.join(HERE, name + "-drawn.json"), "w") as f:
         json.dump({"outline": moved(ring), "holes": [moved(h) for h in holes]}, f)
         f.write("\n")
+
+
+if __name__ == "__main__":
+    write("spanner", *spanner(), 300, 100, (16.0, 50.0))
+    write("bracket", *bracket(), 200, 160, (20.0, 20.0))

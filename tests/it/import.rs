@@ -445,34 +445,40 @@ fn what_cannot_be_imported_is_refused_in_one_line() {
 }
 
 #[test]
-fn the_shipped_spanner_is_traced_back_to_its_drawing() {
-    // assets/parts/spanner.png is drawn by scripts/draw_parts.py from lines and arcs, which it
-    // writes beside it (spanner-drawn.json, in pixels, y up).
-    let drawn: serde_json::Value = serde_json::from_str(
-        &std::fs::read_to_string(root("assets/parts/spanner-drawn.json")).unwrap(),
-    )
-    .unwrap();
-    let outline: Vec<[f64; 2]> = serde_json::from_value(drawn["outline"].clone()).unwrap();
-    let png = root("assets/parts/spanner.png");
-    let run = polygrasp(&["import", png.to_str().unwrap()]);
-    let got = vertices(&run);
-    let h = hausdorff(&got, &outline);
-    assert!(h <= 0.5, "Hausdorff {h} px");
-    assert!((area(&got) - area(&outline)).abs() / area(&outline) <= 0.005);
-    assert!(run.stderr.contains("; 1 hole ignored"), "{}", run.stderr);
-    // The shipped object file is this import at 0.5 mm a pixel.
-    let run = polygrasp(&[
-        "import",
-        png.to_str().unwrap(),
-        "--scale",
-        "0.5",
-        "--mu",
-        "0.4",
-    ]);
-    assert_eq!(
-        run.stdout,
-        std::fs::read_to_string(root("assets/parts/spanner.json")).unwrap()
-    );
+fn the_shipped_parts_are_traced_back_to_their_drawings() {
+    // The images of assets/parts/ are drawn by scripts/draw_parts.py from lines and arcs, which it
+    // writes beside them (NAME-drawn.json, in pixels, y up).
+    for (name, scale, mu, holes) in [("spanner", "0.5", "0.4", 1), ("bracket", "0.25", "0.3", 0)] {
+        let drawn: serde_json::Value = serde_json::from_str(
+            &std::fs::read_to_string(root(&format!("assets/parts/{name}-drawn.json"))).unwrap(),
+        )
+        .unwrap();
+        let outline: Vec<[f64; 2]> = serde_json::from_value(drawn["outline"].clone()).unwrap();
+        let png = root(&format!("assets/parts/{name}.png"));
+        let run = polygrasp(&["import", png.to_str().unwrap()]);
+        let got = vertices(&run);
+        let h = hausdorff(&got, &outline);
+        assert!(h <= 0.5, "{name}: Hausdorff {h} px");
+        let da = (area(&got) - area(&outline)).abs() / area(&outline);
+        assert!(da <= 0.005, "{name}: area off by {da}");
+        assert_eq!(
+            run.stderr.contains("; 1 hole ignored"),
+            holes == 1,
+            "{}",
+            run.stderr
+        );
+        // The shipped object file is this import at the scale and mu of assets/parts/README.md.
+        let run = polygrasp(&[
+            "import",
+            png.to_str().unwrap(),
+            "--scale",
+            scale,
+            "--mu",
+            mu,
+        ]);
+        let shipped = std::fs::read_to_string(root(&format!("assets/parts/{name}.json"))).unwrap();
+        assert_eq!(run.stdout, shipped, "{name}");
+    }
 }
 
 #[test]
