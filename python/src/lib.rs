@@ -520,17 +520,9 @@ fn best(
     time_limit: Option<f64>,
 ) -> PyResult<(String, Option<String>)> {
     use polygrasp::synthesis::best::{BestOptions, MAX_BOXES};
-    let time_limit = match time_limit {
-        None => None,
-        Some(s) if s.is_finite() && s > 0.0 && s <= 1e9 => {
-            Some(std::time::Duration::from_secs_f64(s))
-        }
-        Some(s) => {
-            return Err(input_error(format!(
-                "time_limit: must be a number of seconds from 0 to 1e9, got {s}"
-            )))
-        }
-    };
+    let time_limit = time_limit
+        .map(|s| BestOptions::time_limit_of(s).map_err(|e| input_error(format!("time_limit: {e}"))))
+        .transpose()?;
     if !(gap.is_finite() && gap > 0.0) {
         return Err(input_error(format!(
             "gap: must be a finite number > 0, got {gap}"

@@ -49,17 +49,10 @@ pub fn run(a: BestArgs) -> Result<ExitCode, Fail> {
             a.max_boxes
         )));
     }
-    let time_limit = match a.time_limit {
-        None => None,
-        Some(s) if s.is_finite() && s > 0.0 && s <= 1e9 => {
-            Some(std::time::Duration::from_secs_f64(s))
-        }
-        Some(s) => {
-            return Err(fail(format!(
-                "--time-limit: must be a number of seconds from 0 to 1e9, got {s}"
-            )))
-        }
-    };
+    let time_limit = a
+        .time_limit
+        .map(|s| BestOptions::time_limit_of(s).map_err(|e| fail(format!("--time-limit: {e}"))))
+        .transpose()?;
     let scene = load_object(&a.object, "best")?;
     let problem = problem(&scene, &a.hand)?;
     let name = scene

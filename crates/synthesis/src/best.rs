@@ -63,6 +63,24 @@ pub struct BestOptions {
 }
 
 impl BestOptions {
+    /// A time limit given in seconds, as the command line and Python take it: a number from 0
+    /// (exclusive) to 1e9, or the message (after the flag's or keyword's name) saying it is not.
+    ///
+    /// ```
+    /// use polygrasp_synthesis::BestOptions;
+    /// assert_eq!(BestOptions::time_limit_of(2.5).unwrap().as_millis(), 2500);
+    /// assert!(BestOptions::time_limit_of(-1.0).is_err());
+    /// ```
+    pub fn time_limit_of(seconds: f64) -> Result<std::time::Duration, String> {
+        if seconds.is_finite() && seconds > 0.0 && seconds <= 1e9 {
+            Ok(std::time::Duration::from_secs_f64(seconds))
+        } else {
+            Err(format!(
+                "must be a number of seconds from 0 to 1e9, got {seconds}"
+            ))
+        }
+    }
+
     /// Stop at `gap`, or after `max_boxes` boxes.
     pub fn new(gap: f64, max_boxes: u64) -> BestOptions {
         BestOptions {
