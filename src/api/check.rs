@@ -93,7 +93,15 @@ pub fn check(scene: &Scene, request: &CheckRequest) -> Result<(CheckRecord, Verd
             .collect();
         let t = task_scale(&scene.grasp, &task, bound)
             .map_err(|e| VerbError::flag(format!("{name}: {e}")))?;
-        record.task_scale = Some(t.scale);
+        // With closure the scale is positive; where it holds by a margin below the rounding of
+        // the unit normals the wrench set on rounded wrenches may touch the origin: reported as
+        // the smallest positive float, as epsilon is.
+        let scale = if record.closure {
+            t.scale.max(f64::MIN_POSITIVE)
+        } else {
+            t.scale
+        };
+        record.task_scale = Some(scale);
         record.task_limiting = Some(t.limiting + 1);
     }
     if request.tolerance || request.tolerance_epsilon.is_some() {
@@ -238,6 +246,10 @@ pub struct CheckRecord {
     pub status: &'static str,
     /// Whether the status is `closure`.
     pub closure: bool,
+    /// With `boundary`: the move that shows it (no closure at the grasp as written, closure after
+    /// an arbitrarily small move of the named fingers or rise of `mu`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub boundary_reason: Option<String>,
     /// Ferrari–Canny epsilon; 0 without closure.
     pub epsilon: f64,
     /// `l1` or `linf`.
@@ -388,6 +400,10 @@ pub fn check_scene(
         name: scene.name.clone(),
         status: report.verdict.as_str(),
         closure: report.verdict.is_closure(),
+        boundary_reason: (report.verdict == crate::closure::Verdict::Boundary)
+            .then(|| crate::closure::input::boundary_move(g))
+            .flatten()
+            .map(|m| m.to_string()),
         epsilon: report.epsilon,
         epsilon_metric: report.metric.name(),
         configuration: report.configuration.map(|c| c.name()),

@@ -142,6 +142,7 @@ pub fn forces_record(
             asked,
             status: match e {
                 ForcesError::Boundary => "boundary",
+                ForcesError::BelowRounding => "closure",
                 _ => "no-closure",
             },
             reason: e.to_string(),

@@ -214,6 +214,9 @@ impl Text for CheckRecord {
         let mut out = String::new();
         let title = self.name.as_deref().unwrap_or("grasp");
         let _ = writeln!(out, "{title}: {}", self.status);
+        if let Some(why) = &self.boundary_reason {
+            let _ = writeln!(out, "  boundary       no closure here, but {why}");
+        }
         let _ = writeln!(
             out,
             "  epsilon        {:.6} ({})",

@@ -42,18 +42,27 @@ fn the_linf_epsilon_contact_limit() {
     assert_eq!(polygrasp(&["check", &four, "--epsilon", "linf"]).code, 0);
 }
 
-/// Two fingers on the unit square whose line makes atan(0.4) with both normals, at mu 0.4
-/// exactly: the grasp is at the boundary of closure, and the forces that would hold it are
-/// unbounded (exit 1: a valid answer that is "no").
+/// Two fingers on the unit square, at x = 0.25 below and x = 0.75 above, whose line makes
+/// atan(0.5) with both normals, at mu 0.5: every number exact in binary, so the input is exactly
+/// on the boundary of closure (a larger mu closes it), and the forces that would hold it are
+/// unbounded (exit 1: a valid answer that is "no"). (With s 0.1 and mu 0.4 the floats' exact
+/// values put the line inside the cones: closure.)
 #[test]
 fn forces_at_the_boundary_of_closure() {
     let f = scene_file(
         "edge.json",
+        r#"{"vertices": [[0,0],[1,0],[1,1],[0,1]], "mu": 0.5, "contacts": [{"edge": 0, "s": 0.25}, {"edge": 2, "s": 0.25}]}"#,
+    );
+    assert!(polygrasp(&["check", &f]).stdout.starts_with(
+        "grasp: boundary\n  boundary       no closure here, but an arbitrarily small rise of mu gives closure\n"
+    ));
+    let near = scene_file(
+        "inside.json",
         r#"{"vertices": [[0,0],[1,0],[1,1],[0,1]], "mu": 0.4, "contacts": [{"edge": 0, "s": 0.1}, {"edge": 2, "s": 0.5}]}"#,
     );
-    assert!(polygrasp(&["check", &f])
+    assert!(polygrasp(&["check", &near])
         .stdout
-        .starts_with("grasp: boundary"));
+        .starts_with("grasp: closure"));
     let r = polygrasp(&["forces", &f, "--wrench", "0,1,0"]);
     assert_eq!((r.code, r.stderr.as_str()), (1, ""));
     assert_eq!(
@@ -141,7 +150,7 @@ fn the_plan_search_budget() {
     assert_eq!(r.code, 1, "{}", r.stderr);
     assert_eq!(
         r.stdout.lines().last(),
-        Some("no plan: the search stopped at its budget (501283 exact sweeps, 70524 grasps kept, at most 500000 and 2000000) after expanding 137 grasps, without reaching the goal")
+        Some("no plan: the search stopped at its budget (501752 exact sweeps, 70522 grasps kept, at most 500000 and 2000000) after expanding 137 grasps, without reaching the goal")
     );
 }
 

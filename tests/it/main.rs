@@ -2,6 +2,10 @@
 //! tests, named as before), the helpers in modules of their own. One binary links the tree once,
 //! where a binary per file linked it once per file.
 
+/// The rational reference of closure on the input, shared with the closure crate's tests.
+#[path = "../../crates/closure/tests/it/support/rational.rs"]
+#[allow(dead_code, reason = "the epsilon reference is the closure crate's")]
+mod rational;
 mod util;
 
 mod arrays;

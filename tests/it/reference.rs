@@ -147,18 +147,27 @@ fn convex_7gon() {
     run("convex_7gon.json");
 }
 
-/// The cases the reference flags as within 1e-5 of a verdict change: polygrasp may call them
-/// `boundary`, but when it decides one it must decide it as the reference does.
+/// The cases the reference flags as within 1e-5 of a verdict change. The reference decides the
+/// rounded float wrenches (unit normals), polygrasp the input as written (DESIGN §7): within
+/// rounding of a change the two may differ. Each is decided as the rational reference of the
+/// input decides it (`crates/closure/tests/it/support/rational.rs`), `boundary` included, and the
+/// differences from the float-wrench reference are counted.
 #[test]
-fn near_boundary_cases_are_never_decided_wrongly() {
+fn near_boundary_cases_are_decided_on_the_input() {
+    let (mut compared, mut differ) = (0, 0);
     for case in FILES.iter().flat_map(|f| cases(f)).filter(|c| c.boundary) {
         let v = check(&case.grasp, &CheckOptions::default())
             .unwrap()
             .verdict;
-        if v != Verdict::Boundary {
-            assert_eq!(v.is_closure(), case.closure, "{}", case.label);
-        }
+        assert_eq!(v, crate::rational::verdict(&case.grasp), "{}", case.label);
+        differ += usize::from(v.is_closure() != case.closure);
+        compared += 1;
     }
+    eprintln!("{compared} flagged cases, {differ} decided otherwise on the rounded wrenches");
+    assert!(
+        compared > 50 && differ * 4 < compared,
+        "{differ} of {compared}"
+    );
 }
 
 /// The paper's test, which shares no decision code with the hull test, decides every

@@ -1,7 +1,7 @@
 //! One call that answers "does this grasp hold?": verdict, epsilon and configuration class.
 
 use crate::configuration::Configuration;
-use crate::epsilon::{epsilon_linf, inner_radius};
+use crate::epsilon::{epsilon_l1, epsilon_linf};
 use crate::hull::{self, Verdict, HULL_TOL};
 use crate::{ClosureError, Grasp};
 
@@ -70,11 +70,14 @@ pub struct CheckReport {
 /// Checks a grasp by the hull test and measures it.
 pub fn check(grasp: &Grasp, options: &CheckOptions) -> Result<CheckReport, ClosureError> {
     let verdict = hull::verdict(grasp, options.tolerance);
+    // Epsilon's wrenches are about the center (the verdict's were in the local frame). Without
+    // closure it is 0; with closure it is positive, the smallest positive float where the true
+    // value is below the rounding of the unit normals and tangents it is computed from (so that
+    // closure iff epsilon > 0 holds on every input).
     let epsilon = match (verdict, options.metric) {
-        (Verdict::NoClosure, _) => 0.0,
-        // Epsilon's wrenches are about the center (the verdict's were in the local frame).
-        (_, EpsilonMetric::L1) => inner_radius(grasp.primitive_wrenches().as_slice()),
-        (_, EpsilonMetric::LInf) => epsilon_linf(grasp)?,
+        (Verdict::NoClosure | Verdict::Boundary, _) => 0.0,
+        (Verdict::Closure, EpsilonMetric::L1) => epsilon_l1(grasp).max(f64::MIN_POSITIVE),
+        (Verdict::Closure, EpsilonMetric::LInf) => epsilon_linf(grasp)?.max(f64::MIN_POSITIVE),
     };
     Ok(CheckReport {
         verdict,

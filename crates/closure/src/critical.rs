@@ -345,10 +345,100 @@ pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
             CriticalMu::Never
         };
     }
-    SCRATCH.with(|cell| match cell.try_borrow_mut() {
+    let found = SCRATCH.with(|cell| match cell.try_borrow_mut() {
         Ok(mut scratch) => solve(&mut scratch, polygon, grasp),
         Err(_) => solve(&mut Scratch::default(), polygon, grasp),
-    })
+    });
+    // The grasp with every frictional mu replaced, on one copy (no allocation for up to four
+    // contacts).
+    let mut moved = grasp.clone();
+    let mut closes = |mu: f64| {
+        for (i, c) in grasp.contacts().iter().enumerate() {
+            if c.model.is_frictional()
+                && moved
+                    .with_model(i, ContactModel::Frictional { mu })
+                    .map(|g| moved = g)
+                    .is_err()
+            {
+                return false;
+            }
+        }
+        hull::verdict(&moved, HULL_TOL) == Verdict::Closure
+    };
+    consistent(found, &mut closes)
+}
+
+/// The next float above a positive finite `x`.
+fn next_above(x: f64) -> f64 {
+    f64::from_bits(x.to_bits() + 1)
+}
+
+/// `found` made exactly consistent with the exact verdict `closes(mu)` (monotone in `mu`) on every
+/// float `mu` from [`MU_MIN`] to [`MU_MAX`]: `Zero` iff closure at `MU_MIN`, `Never` iff none at
+/// `MU_MAX`, else `At(c)` with no closure at `c` and closure at the next float above it, so that
+/// closure holds iff `mu > c`. The roots of the cubics are computed in floating point; this
+/// confirms them with two exact verdicts, and where a root is off by some units in the last place
+/// (or a cluster of roots was decided on rounded values) finds the float by bisection over the
+/// floats' bit patterns (ordered as the positive floats are), at most 64 exact verdicts.
+fn consistent(found: CriticalMu, closes: &mut impl FnMut(f64) -> bool) -> CriticalMu {
+    match found {
+        CriticalMu::Zero if closes(MU_MIN) => return CriticalMu::Zero,
+        CriticalMu::Never if !closes(MU_MAX) => return CriticalMu::Never,
+        CriticalMu::At(c) if (MU_MIN..MU_MAX).contains(&c) => {
+            // A root off by a few units in the last place: walk to the float.
+            let mut c = c;
+            if closes(c) {
+                for _ in 0..8 {
+                    let below = f64::from_bits(c.to_bits() - 1);
+                    if below < MU_MIN {
+                        break;
+                    }
+                    if !closes(below) {
+                        return CriticalMu::At(below);
+                    }
+                    c = below;
+                }
+            } else {
+                for _ in 0..8 {
+                    let above = next_above(c);
+                    if above > MU_MAX {
+                        break;
+                    }
+                    if closes(above) {
+                        return CriticalMu::At(c);
+                    }
+                    c = above;
+                }
+            }
+        }
+        _ => {}
+    }
+    if !closes(MU_MAX) {
+        return CriticalMu::Never;
+    }
+    if closes(MU_MIN) {
+        return CriticalMu::Zero;
+    }
+    // No closure at lo, closure at hi.
+    let (mut lo, mut hi) = (MU_MIN, MU_MAX);
+    if let CriticalMu::At(c) = found {
+        if c > lo && c < hi {
+            if closes(c) {
+                hi = c;
+            } else {
+                lo = c;
+            }
+        }
+    }
+    while next_above(lo) < hi {
+        let mid = f64::from_bits(lo.to_bits() + (hi.to_bits() - lo.to_bits()) / 2);
+        if closes(mid) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    CriticalMu::At(lo)
 }
 
 /// One call's buffers, kept per thread so that a batch allocates them once.

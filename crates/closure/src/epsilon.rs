@@ -12,8 +12,10 @@
 //!
 //! Both are 0 without closure.
 
+use crate::facets::ExactPoint;
 use crate::wrench::Wrench;
-use crate::{ClosureError, Grasp};
+use crate::{ClosureError, ContactModel, Grasp};
+use polygrasp_geometry::cross;
 
 /// Relative tolerance of the facet test: a point within `FACET_TOL * scale` of a plane counts
 /// as on it, `scale` the largest norm among the points.
@@ -109,9 +111,66 @@ pub fn inner_radius(points: &[Wrench]) -> f64 {
     }
 }
 
-/// Ferrari–Canny L1 epsilon of a grasp: [`inner_radius`] of its primitive wrenches.
+/// Each contact's wrench-space points as [`ExactPoint`]s, `A + sigma mu B` with
+/// `A = (n, r x n / rho)` and `B = (t, r x t / rho)` about the center (one per frictionless
+/// contact, two per frictional one), with the contact each belongs to, passed to `f` (on the
+/// stack for up to six contacts).
+pub(crate) fn with_exact_points<R>(
+    grasp: &Grasp,
+    f: impl FnOnce(&[(usize, ExactPoint)]) -> R,
+) -> R {
+    let (center, rho) = (grasp.center(), grasp.rho());
+    let mut inline = [(0usize, ExactPoint::origin()); 12];
+    let mut heap = Vec::new();
+    let contacts = grasp.contacts();
+    let mut n = 0;
+    let mut push = |p: (usize, ExactPoint)| {
+        if contacts.len() <= 6 {
+            inline[n] = p;
+        } else {
+            heap.push(p);
+        }
+        n += 1;
+    };
+    for (i, c) in contacts.iter().enumerate() {
+        let r = c.point - center;
+        let a = Wrench::new(c.normal.x, c.normal.y, cross(&r, &c.normal) / rho);
+        let b = Wrench::new(c.tangent.x, c.tangent.y, cross(&r, &c.tangent) / rho);
+        match c.model {
+            ContactModel::Frictional { mu } => {
+                push((i, ExactPoint::ray(&a, &b, mu)));
+                push((i, ExactPoint::ray(&a, &b, -mu)));
+            }
+            ContactModel::Frictionless => push((i, ExactPoint::ray(&a, &b, 0.0))),
+        }
+    }
+    if contacts.len() <= 6 {
+        f(&inline[..n])
+    } else {
+        f(&heap)
+    }
+}
+
+/// Ferrari–Canny L1 epsilon of a grasp: the inner radius of the hull of its primitive wrenches
+/// (about the center, torques divided by `rho`), with exact facet signs and offsets correct to
+/// `1e-11` relative at any `mu` (the facet enumeration of `facets.rs`); 0 when the origin is not strictly inside.
+///
+/// The wrenches are the contacts' unit normals and tangents, rounded once, so at a grasp whose
+/// exact verdict is closure by a margin below that rounding this can be 0:
+/// [`check`](crate::check()) reports such an epsilon as the smallest positive float instead.
 pub fn epsilon_l1(grasp: &Grasp) -> f64 {
-    inner_radius(grasp.primitive_wrenches().as_slice())
+    with_exact_points(grasp, |points| {
+        let mut only = [ExactPoint::origin(); 12];
+        if points.len() <= only.len() {
+            for (o, (_, p)) in only.iter_mut().zip(points) {
+                *o = *p;
+            }
+            crate::facets::inner_radius(&only[..points.len()])
+        } else {
+            let all: Vec<ExactPoint> = points.iter().map(|(_, p)| *p).collect();
+            crate::facets::inner_radius(&all)
+        }
+    })
 }
 
 /// Ferrari–Canny L-inf epsilon of a grasp: [`inner_radius`] of the Minkowski sum of each
@@ -125,26 +184,25 @@ pub fn epsilon_linf(grasp: &Grasp) -> Result<f64, ClosureError> {
             found: contacts.len(),
         });
     }
-    let wrenches = grasp.primitive_wrenches();
-    let all = wrenches.as_slice();
-    // Each contact's choices: zero, or one of its primitives.
-    let mut groups: Vec<&[Wrench]> = Vec::with_capacity(contacts.len());
-    let mut at = 0;
-    for c in contacts {
-        let k = c.model.num_primitives();
-        groups.push(&all[at..at + k]);
-        at += k;
-    }
-    let mut sums = vec![Wrench::zeros()];
-    for g in groups {
-        let mut next = Vec::with_capacity(sums.len() * (g.len() + 1));
-        for s in &sums {
-            next.push(*s);
-            next.extend(g.iter().map(|w| s + w));
+    let sums = with_exact_points(grasp, |points| {
+        // Each contact's choices: zero, or one of its primitives.
+        let mut sums = vec![ExactPoint::origin()];
+        for i in 0..contacts.len() {
+            let mut next = Vec::with_capacity(sums.len() * 3);
+            for s in &sums {
+                next.push(*s);
+                next.extend(
+                    points
+                        .iter()
+                        .filter(|(c, _)| *c == i)
+                        .filter_map(|(_, w)| s.plus(w)),
+                );
+            }
+            sums = next;
         }
-        sums = next;
-    }
-    Ok(inner_radius(&sums))
+        sums
+    });
+    Ok(crate::facets::inner_radius(&sums))
 }
 
 #[cfg(test)]

@@ -31,9 +31,14 @@ pub enum ForcesError {
         /// Moment about the center.
         mz: f64,
     },
-    /// The grasp is within the band of the closure tests.
+    /// The grasp is exactly on the boundary of closure (no closure; closure after an
+    /// arbitrarily small move).
     #[error("the grasp is at the boundary of closure: contact forces would be unbounded")]
     Boundary,
+    /// The grasp has closure (decided exactly on the input), by a margin below the rounding of
+    /// floating point: the paper's internal force, and so the forces, cannot be computed.
+    #[error("the grasp has closure, but by a margin below floating-point rounding: the contact forces that hold it are too large to compute")]
+    BelowRounding,
     /// A wrench component is not finite.
     #[error("the wrench has a component that is not a finite number")]
     NonFinite,
@@ -153,6 +158,7 @@ pub fn contact_forces(grasp: &Grasp, wrench: [f64; 3]) -> Result<ForcesReport, F
     }
     let witness = match (&paper.witness, paper.verdict, hull) {
         (Some(w), Verdict::Closure, Verdict::Closure) => w.clone(),
+        (None, Verdict::Closure, Verdict::Closure) => return Err(ForcesError::BelowRounding),
         _ => return Err(ForcesError::Boundary),
     };
     let (cols, at) = columns(grasp);

@@ -430,6 +430,15 @@ impl Grasp {
     }
 }
 
+/// A bound on how far the float point `p` of a contact on the edge from `a` to `b` is from the
+/// exact `a + s (b - a)`: one rounded difference, product and sum, each within `eps` of its
+/// result, so within `4 eps (|p|_1 + |b - a|_1)` in all (a margin over `3 eps`).
+#[inline]
+pub(crate) fn point_drift(p: &Point, a: &Point, b: &Point) -> f64 {
+    const EPS: f64 = f64::EPSILON / 2.0;
+    4.0 * EPS * (p.x.abs() + p.y.abs() + (b.x - a.x).abs() + (b.y - a.y).abs())
+}
+
 /// The frame of [`Grasp::fast_frame`] for contacts at `points`, `fallback` (the center and
 /// `rho`) when there are none, they coincide, or the scale would leave the normal range.
 #[inline]

@@ -110,7 +110,7 @@ fn exact_det(a: &Wrench, b: &Wrench, c: &Wrench, d: f64) -> f64 {
 /// The wrenches must be scaled to unit length (see
 /// [`WrenchSet::normalized`](crate::WrenchSet::normalized)): the sign filter assumes it.
 pub fn decide(unit: &[Wrench], tol: f64) -> Verdict {
-    decide_firm(unit, tol).unwrap_or_else(|| decide_full(unit, tol))
+    decide_firm(unit, tol, 0.0).unwrap_or_else(|| decide_full(unit, tol))
 }
 
 /// [`decide`] without its fast path: every pair, each determinant with its exact sign, and the
@@ -236,6 +236,13 @@ impl<'a> ExactDets<'a> {
 /// float sign is exact. The wrenches need not be unit, and the band takes no square root (`q^(1/2)`
 /// is bounded by a power of two read off `q`'s exponent) and no division.
 ///
+/// For wrenches computed from a grasp, the float sign must also be the sign on the input as
+/// written: `drift` bounds how far the float contact points are from the exact ones, relative
+/// to the frame's scale ([`crate::grasp::point_drift`] over the scale), and the band is widened
+/// by `4 drift` (three unit columns each moved by at most `drift`, with a margin; the rounding
+/// of the normals, tangents and moments, a few units of `eps`, is far inside `tol`). Zero for
+/// wrenches taken as they are.
+///
 /// Each of the `C(m, 3)` determinants is its expansion along the moment row,
 /// `tau_a D_bc - tau_b D_ac + tau_c D_ab` with `D_bc = f_b x f_c` the planar cross of the force
 /// parts (one per pair, reused by `m - 2` determinants); its sign is kept as a bit. With every
@@ -244,7 +251,7 @@ impl<'a> ExactDets<'a> {
 /// wrenches ([`spans_from_signs`]). `None` when some determinant is in the band (the full test
 /// decides).
 #[inline]
-pub(crate) fn decide_firm(w: &[Wrench], tol: f64) -> Option<Verdict> {
+pub(crate) fn decide_firm(w: &[Wrench], tol: f64, drift: f64) -> Option<Verdict> {
     if tol < SIGN_FILTER {
         return None;
     }
@@ -253,11 +260,11 @@ pub(crate) fn decide_firm(w: &[Wrench], tol: f64) -> Option<Verdict> {
     match w.len() {
         // Fewer than four vectors never positively span R^3.
         0..=3 => Some(Verdict::NoClosure),
-        4 => decide_firm_of::<4>(w, tol),
-        5 => decide_firm_of::<5>(w, tol),
-        6 => decide_firm_of::<6>(w, tol),
-        7 => decide_firm_of::<7>(w, tol),
-        8 => decide_firm_of::<8>(w, tol),
+        4 => decide_firm_of::<4>(w, tol + 4.0 * drift),
+        5 => decide_firm_of::<5>(w, tol + 4.0 * drift),
+        6 => decide_firm_of::<6>(w, tol + 4.0 * drift),
+        7 => decide_firm_of::<7>(w, tol + 4.0 * drift),
+        8 => decide_firm_of::<8>(w, tol + 4.0 * drift),
         _ => None,
     }
 }
@@ -496,20 +503,15 @@ fn planar(unit: &[Wrench], tol: f64) -> Verdict {
     Verdict::Boundary
 }
 
-/// How far, in edge parameter, [`verdict`] moves each contact to resolve a fragile decision.
-pub const BOUNDARY_STEP: f64 = 1e-9;
-
-/// The closure verdict of a grasp by the hull test, three-valued.
+/// The closure verdict of a grasp by the hull test, exact on its input as written
+/// (DESIGN §7): `closure`, `no-closure`, or `boundary` when there is no closure but an
+/// arbitrarily small move of the contacts or rise of `mu` gives closure
+/// ([`crate::input::boundary_move`] names the move).
 ///
-/// A decision that rests on a determinant in the band ([`decide`]) is resolved on the grasp
-/// itself: the exact decision is taken at the grasp and at every corner of the box that moves
-/// each contact by [`BOUNDARY_STEP`] along its edge (one-sided next to a vertex). If all agree,
-/// that is the verdict: the tiny determinants were coupled and cannot change it (two
-/// frictionless fingers on one normal line, say, whose determinants flip together); otherwise
-/// the grasp is within `BOUNDARY_STEP` of a verdict change and is `boundary`. It is `boundary`
-/// too when the step moves some contact less than the band beside the grasp (`BOUNDARY_STEP`
-/// times its edge's length below `tol` times the contacts' spread): such a step shows only what
-/// the rounding of the wrenches does.
+/// The fast path decides when every determinant of the float wrenches is beyond `tol` (use
+/// [`HULL_TOL`]) of the largest product of lengths, plus the bound on the rounding of the contact
+/// points (`decide_firm`): each such float sign is the exact sign. Everything else is decided
+/// exactly ([`crate::input`]). The verdict does not depend on `tol`, only the speed does.
 pub fn verdict(grasp: &crate::Grasp, tol: f64) -> Verdict {
     // The common case straight from the wrenches, unscaled, on the stack, in a frame that costs
     // nothing to find: every determinant the fast path decides on is far beyond the rounding,
@@ -517,18 +519,22 @@ pub fn verdict(grasp: &crate::Grasp, tol: f64) -> Verdict {
     let (origin, scale) = grasp.fast_frame();
     let mut raw = [Wrench::zeros(); FIRM_MAX];
     if let Some(m) = grasp.primitive_wrenches_into(&origin, scale, &mut raw) {
-        if let Some(v) = decide_firm(&raw[..m], tol) {
+        let drift = grasp
+            .contacts()
+            .iter()
+            .map(|c| crate::grasp::point_drift(&c.point, &c.edge_start, &c.edge_end))
+            .fold(0.0, f64::max);
+        if let Some(v) = decide_firm(&raw[..m], tol, drift / scale) {
             return v;
         }
     }
-    verdict_full(grasp, tol)
+    verdict_full(grasp)
 }
 
-/// [`verdict`] without its fast path: the full test (every determinant with its exact sign, the
-/// band honoured) in the grasp's local frame, and the band resolved on the grasp as [`verdict`]
-/// does. The same verdict as [`verdict`] wherever the fast path decides (its decisions are exact);
-/// for tests and comparisons that must reach the full path, which the fast path otherwise hides
-/// on almost every grasp.
+/// [`verdict`] without its fast path: every determinant signed exactly on the input
+/// ([`crate::input::exact_verdict`]). The same verdict as [`verdict`] on every grasp; for tests
+/// and comparisons that must reach the full path, which the fast path otherwise hides on almost
+/// every grasp. `tol` is ignored (kept for the signature's sake).
 ///
 /// ```
 /// use polygrasp_closure::hull::{verdict, verdict_without_fast_path, Verdict, HULL_TOL};
@@ -541,71 +547,13 @@ pub fn verdict(grasp: &crate::Grasp, tol: f64) -> Verdict {
 /// assert_eq!(verdict(&g, HULL_TOL), Verdict::Closure);
 /// ```
 pub fn verdict_without_fast_path(grasp: &crate::Grasp, tol: f64) -> Verdict {
-    verdict_full(grasp, tol)
+    let _ = tol;
+    verdict_full(grasp)
 }
 
-/// [`verdict_without_fast_path`], the full path of [`verdict`].
-fn verdict_full(grasp: &crate::Grasp, tol: f64) -> Verdict {
-    let (origin, scale) = grasp.local_frame();
-    let unit = |g: &crate::Grasp| g.unit_wrenches_about(&origin, scale);
-    let own = unit(grasp);
-    let dets = ExactDets::new(own.as_slice());
-    let first = dets.decide(tol);
-    if first != Verdict::Boundary {
-        return first;
-    }
-    // A step that moves a contact less than the band beside the grasp's size (an edge tiny
-    // beside the contacts' spread) shows only what the rounding does: it cannot resolve.
-    let reach = |c: &crate::PlacedContact| BOUNDARY_STEP * (c.edge_end - c.edge_start).norm();
-    if grasp.contacts().iter().any(|c| reach(c) < tol * scale) {
-        return Verdict::Boundary;
-    }
-    // The exact verdict (no band): where every determinant is beyond the sign filter its float
-    // sign is exact and the verdict is the sign pattern's, which the fast path reads (a step
-    // off a coincidence, as of three lines of action through one point, makes its determinants
-    // that large); else every determinant's exact sign.
-    let exact = |g: &crate::Grasp| {
-        let unit = unit(g);
-        decide_firm(unit.as_slice(), SIGN_FILTER)
-            .unwrap_or_else(|| decide_full(unit.as_slice(), 0.0))
-    };
-    // The grasp's own exact verdict, from the determinants the first decision computed.
-    let at = dets.decide(0.0);
-    let m = grasp.contacts().len();
-    let mut moved = grasp.clone();
-    let steps = |s: f64| {
-        [
-            (s - BOUNDARY_STEP > 0.0).then_some(-BOUNDARY_STEP),
-            (s + BOUNDARY_STEP < 1.0).then_some(BOUNDARY_STEP),
-        ]
-    };
-    if m <= 6 {
-        for corner in 0..(1usize << m) {
-            let mut valid = true;
-            for i in 0..m {
-                let c = &grasp.contacts()[i];
-                match steps(c.s)[(corner >> i) & 1] {
-                    Some(ds) => moved.move_contact(i, c.s + ds),
-                    None => valid = false,
-                }
-            }
-            if valid && exact(&moved) != at {
-                return Verdict::Boundary;
-            }
-        }
-    } else {
-        for i in 0..m {
-            let c = grasp.contacts()[i];
-            for ds in steps(c.s).into_iter().flatten() {
-                moved.move_contact(i, c.s + ds);
-                if exact(&moved) != at {
-                    return Verdict::Boundary;
-                }
-            }
-            moved.move_contact(i, c.s);
-        }
-    }
-    at
+/// The full path of [`verdict`].
+fn verdict_full(grasp: &crate::Grasp) -> Verdict {
+    crate::input::exact_verdict(grasp).0
 }
 
 #[cfg(test)]
@@ -863,7 +811,7 @@ mod tests {
                 let unit: Vec<Wrench> = raw.iter().map(|w| w.normalize()).collect();
                 let full = decide_full(&unit, HULL_TOL);
                 total += 1;
-                if let Some(fast) = decide_firm(&raw, HULL_TOL) {
+                if let Some(fast) = decide_firm(&raw, HULL_TOL, 0.0) {
                     assert_eq!(fast, full, "{raw:?}");
                     decided += 1;
                     closures += usize::from(fast == Verdict::Closure);
@@ -940,7 +888,7 @@ mod tests {
                 });
                 let g = g.with_demand(demand);
                 let v = verdict(&g, HULL_TOL);
-                assert_eq!(v, verdict_full(&g, HULL_TOL), "{:?}", g.contacts());
+                assert_eq!(v, verdict_full(&g), "{:?}", g.contacts());
                 total += 1;
                 match v {
                     Verdict::Closure => closures += 1,

@@ -8,7 +8,10 @@
 //! - [`grasp`]: contacts placed on a polygon, moments about a center (eq. 3);
 //! - [`wrench`]: the primitive wrenches `(n ± mu t, r x (n ± mu t) / rho)` of the planar friction
 //!   cones, torques divided by the characteristic length `rho`;
-//! - [`hull`]: the exact, three-valued closure decision (DESIGN §3), for any number of contacts;
+//! - [`hull`]: the closure decision on wrenches (DESIGN §3), for any number of contacts, and its
+//!   fast path;
+//! - [`input`]: the verdict decided exactly on the input as written, `boundary` only exactly
+//!   on the boundary (DESIGN §7), with big-integer arithmetic where floats cannot sign;
 //! - [`epsilon`]: the Ferrari–Canny quality, L1 and L-inf;
 //! - [`configuration`]: the paper's classes of three-contact grasps (general, normal force focus
 //!   eq. 14, two parallel §4.1, two opposite §4.2, all parallel §5);
@@ -31,9 +34,12 @@ pub mod configuration;
 pub mod critical;
 pub mod epsilon;
 mod error;
+mod exact;
+mod facets;
 pub mod forces;
 pub mod grasp;
 pub mod hull;
+pub mod input;
 pub mod metrics;
 pub mod model;
 pub mod paper;

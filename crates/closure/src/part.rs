@@ -418,6 +418,7 @@ fn firm_verdict_of<const K: usize>(part: &Part, row: &Row, tol: f64) -> Option<V
     let edges = part.polygon.edges();
     let k = if K == FIRM_MAX { row.edges.len() } else { K };
     let mut points = [Point::origin(); K];
+    let mut drift = 0.0f64;
     let mut valid = true;
     for (j, point) in points.iter_mut().enumerate().take(k) {
         let edge = edges.get(usize::try_from(row.edges[j]).ok()?)?;
@@ -425,6 +426,7 @@ fn firm_verdict_of<const K: usize>(part: &Part, row: &Row, tol: f64) -> Option<V
         valid &= s > 0.0 && s < 1.0;
         valid &= !row.frictional[j] || (mu.is_finite() && (MU_MIN..=MU_MAX).contains(&mu));
         *point = edge.point_at(s);
+        drift = drift.max(crate::grasp::point_drift(point, &edge.a, &edge.b));
     }
     if !valid {
         return None;
@@ -448,5 +450,5 @@ fn firm_verdict_of<const K: usize>(part: &Part, row: &Row, tol: f64) -> Option<V
         );
         m += 1 + f as usize;
     }
-    hull::decide_firm(raw.get(..m)?, tol)
+    hull::decide_firm(raw.get(..m)?, tol, drift * inv)
 }

@@ -18,7 +18,7 @@
 //! scale is still positive when every task wrench lies in the cone of the primitive wrenches
 //! (a grasp holding an object against gravity without closure), and 0 when one does not.
 
-use crate::epsilon::supporting_planes;
+use crate::facets::{visit_facets, ExactPoint};
 use crate::wrench::Wrench;
 use crate::{ClosureError, Grasp};
 use polygrasp_geometry::na;
@@ -74,11 +74,11 @@ pub fn task_scale(
         });
     }
     let rho = grasp.rho();
-    let primitives = grasp.primitive_wrenches();
-    let all = primitives.as_slice();
-    let mut points: Vec<Wrench> = vec![Wrench::zeros()];
+    let mut points: Vec<ExactPoint> = vec![ExactPoint::origin()];
     match bound {
-        ForceBound::L1 => points.extend_from_slice(all),
+        ForceBound::L1 => {
+            crate::epsilon::with_exact_points(grasp, |p| points.extend(p.iter().map(|(_, w)| *w)))
+        }
         ForceBound::LInf => {
             let contacts = grasp.contacts();
             if contacts.len() > crate::epsilon::LINF_MAX_CONTACTS {
@@ -87,26 +87,31 @@ pub fn task_scale(
                     found: contacts.len(),
                 });
             }
-            let mut at = 0;
-            for c in contacts {
-                let k = c.model.num_primitives();
-                let group = &all[at..at + k];
-                at += k;
-                let mut next = Vec::with_capacity(points.len() * (k + 1));
-                for p in &points {
-                    next.push(*p);
-                    next.extend(group.iter().map(|w| p + w));
+            crate::epsilon::with_exact_points(grasp, |all| {
+                for i in 0..contacts.len() {
+                    let mut next = Vec::with_capacity(points.len() * 3);
+                    for p in &points {
+                        next.push(*p);
+                        next.extend(
+                            all.iter()
+                                .filter(|(c, _)| *c == i)
+                                .filter_map(|(_, w)| p.plus(w)),
+                        );
+                    }
+                    points = next;
                 }
-                points = next;
-            }
+            });
         }
     }
+    let floats: Vec<Wrench> = points.iter().map(|p| p.f).collect();
     let v: Vec<Wrench> = task
         .iter()
         .map(|w| Wrench::new(w[0], w[1], w[2] / rho))
         .collect();
     let mut reach = vec![f64::INFINITY; v.len()];
-    let solid = supporting_planes(&points, |plane| {
+    // The facets with exact signs (crate::facets): an offset is 0 exactly when the origin is on
+    // the facet, so that a task scale is positive for every task iff the grasp has closure.
+    let solid = visit_facets(&points, |plane| {
         for (r, vk) in reach.iter_mut().zip(&v) {
             let along = plane.normal.dot(vk);
             if along > 0.0 {
@@ -119,7 +124,7 @@ pub fn task_scale(
         // facets say nothing, so each ray is followed within the set's own span, through every
         // segment and triangle of its points (a vertex of the largest `t` lies on one).
         for (r, vk) in reach.iter_mut().zip(&v) {
-            *r = flat_reach(&points, vk);
+            *r = flat_reach(&floats, vk);
         }
     }
     let (limiting, scale) =

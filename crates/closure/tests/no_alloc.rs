@@ -1,9 +1,9 @@
 //! The closure check's hot path allocates nothing: an instrumented global allocator
 //! (`stats_alloc`) around the hull verdict, the decision and the whole `check` (verdict, epsilon,
-//! class) of placed grasps, including a decision resting on determinants in the band, which the
-//! verdict resolves by moving the fingers on a copy of the grasp (see `hull::verdict`): up to
-//! four contacts live inside the grasp. Critical friction keeps its buffers per thread: after its
-//! first call it allocates nothing either.
+//! class) of placed grasps: up to four contacts live inside the grasp, epsilon's points on the
+//! stack. (A determinant the floats cannot sign is evaluated exactly, in big integers, which
+//! allocate: the degenerate grasp below is decided, not counted.) Critical friction keeps its
+//! buffers per thread: after its first call it allocates nothing either.
 
 #[path = "it/support/mod.rs"]
 mod support;
@@ -84,10 +84,10 @@ fn the_check_of_a_placed_grasp_allocates_nothing() {
     // All but the three fingers on adjacent edges 0, 1, 2 (a half-plane of normals) hold, by all
     // three calls, every time.
     assert_eq!(closures, 900);
-    let region = Region::new(GLOBAL);
-    let _ = verdict(&degenerate, HULL_TOL);
-    let _ = check(&degenerate, &options).unwrap();
-    assert_eq!(region.change().allocations, 0);
+    assert_eq!(
+        verdict(&degenerate, HULL_TOL),
+        check(&degenerate, &options).unwrap().verdict
+    );
 }
 
 fn critical_friction_allocates_only_its_first_buffers() {
@@ -121,13 +121,21 @@ fn critical_friction_allocates_only_its_first_buffers() {
     let first: Vec<CriticalMu> = grasps.iter().map(|g| critical_mu(&hexagon, g)).collect();
     assert!(matches!(first[0], CriticalMu::At(_)), "{:?}", first[0]);
     assert_eq!(first[1..3], [CriticalMu::Zero, CriticalMu::Never]);
-    // The buffers are kept per thread: the same calls again allocate nothing.
-    let region = Region::new(GLOBAL);
-    for _ in 0..50 {
-        for (g, want) in grasps.iter().zip(&first) {
+    // The buffers are kept per thread: the same calls again allocate nothing, but for the exact
+    // confirmation of a positive mu* (the verdict at the root rests on a determinant that is
+    // zero there, evaluated in big integers): zero and never are confirmed on the fast path.
+    for (i, (g, want)) in grasps.iter().zip(&first).enumerate() {
+        let region = Region::new(GLOBAL);
+        for _ in 0..50 {
             assert_eq!(critical_mu(&hexagon, g), *want);
         }
+        let change = region.change();
+        if !matches!(want, CriticalMu::At(_)) {
+            assert_eq!(
+                (change.allocations, change.reallocations),
+                (0, 0),
+                "grasp {i}"
+            );
+        }
     }
-    let change = region.change();
-    assert_eq!((change.allocations, change.reallocations), (0, 0));
 }

@@ -198,16 +198,20 @@ pub fn quality_region<const K: usize>(
     })
 }
 
-/// Sorts regions best first: by certified epsilon lower bound, then by shortest segment.
+/// Sorts regions best first: by certified epsilon lower bound, then by shortest segment, then
+/// (equal regions of a symmetric part) by their edges, so that the order never rests on the
+/// last bits of a float.
 pub fn rank<const K: usize>(
     regions: &mut [QualityRegion<K>],
     setup_polygon: &polygrasp_geometry::Polygon,
 ) {
+    let edges = |r: &QualityRegion<K>| r.region.segments.map(|s| s.edge);
     regions.sort_by(|a, b| {
         b.epsilon_lower_bound
             .total_cmp(&a.epsilon_lower_bound)
             .then_with(|| {
                 shortest(&b.region, setup_polygon).total_cmp(&shortest(&a.region, setup_polygon))
             })
+            .then_with(|| edges(a).cmp(&edges(b)))
     });
 }

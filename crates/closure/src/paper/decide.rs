@@ -18,7 +18,7 @@
 use super::appendix::{a2, det3};
 use super::cone::best_margin;
 use crate::configuration::Configuration;
-use crate::hull::{Verdict, BOUNDARY_STEP};
+use crate::hull::Verdict;
 use crate::wrench::Wrench;
 use crate::{ContactModel, Grasp};
 
@@ -143,77 +143,76 @@ fn equations_for(config: Option<Configuration>, combination: &str, m: usize) -> 
     eq
 }
 
-/// The paper's test of a grasp of two or three contacts (any models), three-valued with
-/// [`PAPER_TOL`], with its reasons in the paper's terms.
+/// The paper's test of a grasp of two or three contacts (any models), with its reasons in the
+/// paper's terms.
 ///
-/// An undecided first look (a margin in the band, or an inequality that is zero on the whole
-/// family, which floating point cannot tell structural from coincidental) is resolved on the
-/// grasp: the test is repeated with every contact moved by [`BOUNDARY_STEP`] either way (each
-/// corner of that box); if every corner is decided alike, that is the verdict, else `boundary`.
+/// The paper's inequalities are evaluated in floating point on the closed forms of the null
+/// space ([`paper_verdict_in_floats`]); a margin beyond [`PAPER_TOL`] decides. That evaluation
+/// has no rigorous error bound: on a grasp within rounding of a verdict change (fingers a few
+/// units of rounding from antipodal, say) its margin can exceed the band with the wrong sign. So
+/// its answer is confirmed by the exact test on the input ([`crate::input::exact_verdict`]), and
+/// where the float evaluation is undecided or contradicted the exact verdict is the verdict, the
+/// reason saying so: the paper's test agrees with the hull test on every input, `boundary`
+/// included (exactly on the boundary, with the move that shows it).
 ///
 /// # Panics
 /// With more than three contacts (the families of internal forces then have more than three
 /// parameters).
 pub fn paper_check(grasp: &Grasp) -> PaperReport {
     let mut report = analyse(grasp, true);
-    if report.verdict == Verdict::Boundary {
-        if let Some(v) = resolve(grasp) {
-            report.verdict = v;
-            let why = report.reason.take().unwrap_or_default();
-            report.reason = Some(format!(
-                "{why}; every corner of the fingers moved by {BOUNDARY_STEP:e} decides {}, so the grasp does too",
-                v.as_str()
-            ));
+    let (v, mv) = crate::input::exact_verdict(grasp);
+    if report.verdict != v {
+        let why = report.reason.take().unwrap_or_default();
+        let first = if report.verdict == Verdict::Boundary {
+            "within the band of the paper's inequalities in floating point".to_string()
+        } else {
+            format!(
+                "the paper's inequalities in floating point say {} (margin {:.3e}), which their rounding can reach here",
+                report.verdict.as_str(),
+                report.margin
+            )
+        };
+        let why = if why.is_empty() {
+            first
+        } else {
+            format!("{why}; {first}")
+        };
+        report.reason = Some(match mv {
+            Some(mv) => {
+                format!("{why}; decided exactly on the input: no closure, on the boundary ({mv})")
+            }
+            None => format!("{why}; decided exactly on the input: {}", v.as_str()),
+        });
+        report.verdict = v;
+        if v != Verdict::Closure {
+            report.witness = None;
         }
     }
     report
 }
 
-/// The verdict of [`paper_check`] alone, without building its explanation: allocation-free.
+/// The verdict of [`paper_check`] alone, without building its explanation.
 ///
 /// # Panics
 /// With more than three contacts.
 pub fn paper_verdict(grasp: &Grasp) -> Verdict {
-    match analyse(grasp, false).verdict {
-        Verdict::Boundary => resolve(grasp).unwrap_or(Verdict::Boundary),
-        v => v,
+    let v = analyse(grasp, false).verdict;
+    let exact = crate::hull::verdict(grasp, crate::hull::HULL_TOL);
+    if v == exact {
+        v
+    } else {
+        exact
     }
 }
 
-/// The common verdict of the corners of the box that moves every contact by [`BOUNDARY_STEP`],
-/// if they all agree and none is in the band. An inequality that stays zero on the whole family
-/// at every corner is structural: it can never hold strictly, so there is no closure there.
-fn resolve(grasp: &Grasp) -> Option<Verdict> {
-    let m = grasp.contacts().len();
-    let mut moved = grasp.clone();
-    let mut seen: Option<Verdict> = None;
-    for corner in 0..(1usize << m) {
-        let mut valid = true;
-        for i in 0..m {
-            let s = grasp.contacts()[i].s;
-            let ds = if (corner >> i) & 1 == 1 {
-                BOUNDARY_STEP
-            } else {
-                -BOUNDARY_STEP
-            };
-            valid &= s + ds > 0.0 && s + ds < 1.0;
-            moved.move_contact(i, s + ds);
-        }
-        if !valid {
-            continue;
-        }
-        let r = analyse(&moved, false);
-        let v = if r.dead {
-            Verdict::NoClosure
-        } else {
-            r.verdict
-        };
-        if v == Verdict::Boundary || seen.is_some_and(|w| w != v) {
-            return None;
-        }
-        seen = Some(v);
-    }
-    seen
+/// The paper's test evaluated in floating point alone, three-valued: `boundary` when its margin
+/// is within [`PAPER_TOL`] or an inequality is zero on the whole family within rounding. For the
+/// agreement tests, which compare it with the hull test as a second, independent method.
+///
+/// # Panics
+/// With more than three contacts.
+pub fn paper_verdict_in_floats(grasp: &Grasp) -> Verdict {
+    analyse(grasp, false).verdict
 }
 
 /// One evaluation of the paper's test, without resolving the band; the text fields are filled
@@ -433,7 +432,9 @@ fn analyse(grasp: &Grasp, explain: bool) -> PaperReport {
         )),
         _ => None,
     };
-    if report.verdict == Verdict::Closure {
+    // A witness wherever the float margin is positive: with closure decided exactly (a margin
+    // within the band) the forces of the Lemma still follow from it.
+    if margin > 0.0 && dead.is_none() {
         report.witness = Some(force);
     }
     report

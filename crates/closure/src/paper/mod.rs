@@ -7,4 +7,6 @@ pub mod cone;
 mod decide;
 pub mod forms;
 
-pub use decide::{paper_check, paper_verdict, Inequality, PaperReport, PAPER_TOL};
+pub use decide::{
+    paper_check, paper_verdict, paper_verdict_in_floats, Inequality, PaperReport, PAPER_TOL,
+};

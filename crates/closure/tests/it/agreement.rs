@@ -8,30 +8,40 @@ use crate::support::{fig2b_wedge, model, star};
 
 use polygrasp_closure::geometry::{normal_foot, Point, Polygon};
 use polygrasp_closure::hull::{verdict, verdict_without_fast_path, Verdict, HULL_TOL};
-use polygrasp_closure::paper::{paper_check, paper_verdict};
+use polygrasp_closure::paper::{paper_check, paper_verdict, paper_verdict_in_floats};
 use polygrasp_closure::{Contact, Grasp};
 use proptest::prelude::*;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-/// Grasps of each crafted family that either test called `boundary` (the agreement skips them),
-/// bounded at every case so that a change turning decisions into `boundary` fails.
+/// Grasps of each crafted family exactly on the boundary (the hull test's `boundary`, which the
+/// paper's test as reported shares), bounded at every case so that a change turning decisions
+/// into `boundary` fails.
 static CONCURRENT_BOUNDARY: AtomicUsize = AtomicUsize::new(0);
 static SHARED_BOUNDARY: AtomicUsize = AtomicUsize::new(0);
 static OPPOSITE_BOUNDARY: AtomicUsize = AtomicUsize::new(0);
 
-/// Both verdicts; a disagreement between decided ones fails. The hull test's full path alone
-/// (which its fast path hides on almost every grasp) must agree with it too wherever it decides.
+/// Firm verdicts of the paper's test in floating point that the exact test contradicts, in the
+/// crafted families (grasps within rounding of a verdict change, where the float evaluation has
+/// no error bound): counted and bounded. The random grasps must have none.
+static FLOAT_CONTRADICTED: AtomicUsize = AtomicUsize::new(0);
+
+/// Both verdicts: the hull test's (exact on the input), and the paper's evaluated in floating
+/// point alone (the second, independent method: `boundary` within its band). A firm float verdict
+/// the exact one contradicts is counted; the paper's test as reported (confirmed exactly) must
+/// equal the hull test's, and so must the hull test's full path alone (which its fast path hides
+/// on almost every grasp).
 fn agree(p: &Polygon, contacts: &[Contact]) -> Result<(Verdict, Verdict), TestCaseError> {
     let g = Grasp::new(p, None, contacts).unwrap();
     let h = verdict(&g, HULL_TOL);
-    let q = paper_verdict(&g);
-    if h != Verdict::Boundary && q != Verdict::Boundary {
-        prop_assert_eq!(h, q, "contacts {:?}", contacts);
+    let q = paper_verdict_in_floats(&g);
+    if q != Verdict::Boundary && q != h {
+        FLOAT_CONTRADICTED.fetch_add(1, Ordering::Relaxed);
     }
+    prop_assert_eq!(paper_verdict(&g), h, "contacts {:?}", contacts);
     let full = verdict_without_fast_path(&g, HULL_TOL);
-    if h != Verdict::Boundary && full != Verdict::Boundary {
-        prop_assert_eq!(h, full, "the full path alone, contacts {:?}", contacts);
-    }
+    prop_assert_eq!(h, full, "the full path alone, contacts {:?}", contacts);
+    // A handful in about 9,000 crafted grasps when written.
+    prop_assert!(FLOAT_CONTRADICTED.load(Ordering::Relaxed) <= 30);
     Ok((h, q))
 }
 
@@ -54,6 +64,7 @@ fn random_grasps() {
     };
     let (mut compared, mut boundary, mut convex_count, mut closures) =
         (0usize, [0usize; 2], 0usize, 0usize);
+    let mut own = 0;
     for case in 0..100_000 {
         let n = 3 + (u() * 6.0) as usize;
         // Gaps of 0.55 to 1 scaled to a full turn: each under half a turn (so the polygon is
@@ -88,7 +99,9 @@ fn random_grasps() {
                 }
             })
             .collect();
+        let g = Grasp::new(&p, None, &c).unwrap();
         let (h, q) = agree(&p, &c).unwrap();
+        own += usize::from(q != Verdict::Boundary && q != verdict(&g, HULL_TOL));
         closures += usize::from(h == Verdict::Closure);
         boundary[0] += usize::from(h == Verdict::Boundary);
         boundary[1] += usize::from(q == Verdict::Boundary);
@@ -99,6 +112,10 @@ fn random_grasps() {
         boundary[0], boundary[1]
     );
     assert_eq!(compared, 100_000);
+    assert_eq!(
+        own, 0,
+        "random grasps whose float paper verdict the exact test contradicts"
+    );
     // Both verdicts, many times; random grasps almost never sit within the band of a change.
     assert!((10_000..90_000).contains(&closures), "{closures}");
     assert!(boundary[0] <= 10 && boundary[1] <= 10, "{boundary:?}");
@@ -129,7 +146,8 @@ proptest! {
             c.push(Contact { edge: e, s, model: model(mus[i]) });
         }
         let (h, q) = agree(&p, &c)?;
-        if h == Verdict::Boundary || q == Verdict::Boundary {
+        if h == Verdict::Boundary {
+            let _ = q;
             CONCURRENT_BOUNDARY.fetch_add(1, Ordering::Relaxed);
         }
         // 260 of about 2,900 when written: built on degeneracies, many sit on a verdict change.
@@ -171,7 +189,8 @@ proptest! {
             .map(|i| Contact { edge: if i < same { e[0] % n } else { e[i] % n }, s: s[i], model: model(mus[i]) })
             .collect();
         let (h, q) = agree(&p, &c)?;
-        if h == Verdict::Boundary || q == Verdict::Boundary {
+        if h == Verdict::Boundary {
+            let _ = q;
             SHARED_BOUNDARY.fetch_add(1, Ordering::Relaxed);
         }
         // none of 3,000 when written.
@@ -212,7 +231,8 @@ proptest! {
             Contact { edge: third % n, s: s3, model: model(mus[2]) },
         ];
         let (h, q) = agree(&p, &c)?;
-        if h == Verdict::Boundary || q == Verdict::Boundary {
+        if h == Verdict::Boundary {
+            let _ = q;
             OPPOSITE_BOUNDARY.fetch_add(1, Ordering::Relaxed);
         }
         // 575 of about 2,750 when written: built on degeneracies, many sit on a verdict change.
@@ -221,7 +241,8 @@ proptest! {
 }
 
 /// Regression: with one parameter every unit inequality is +-1, so the paper's test once decided
-/// a grasp at the end of a slide interval by the sign of rounding. Its depth now says boundary.
+/// a grasp at the end of a slide interval by the sign of rounding. Its depth now sends it to the
+/// exact test on the input, which decides it as the hull test and the rational reference do.
 #[test]
 fn a_one_parameter_family_at_its_limit_is_boundary() {
     let phi = 20f64.to_radians();
@@ -237,7 +258,22 @@ fn a_one_parameter_family_at_its_limit_is_boundary() {
         ];
         paper_check(&Grasp::new(&p, None, &c).unwrap())
     };
-    assert_eq!(at(s_e).verdict, Verdict::Boundary, "{:?}", at(s_e));
+    let g = Grasp::new(
+        &p,
+        None,
+        &[
+            Contact::frictional(0, 0.3, 0.5),
+            Contact::frictionless(0, 0.7),
+            Contact::frictionless(2, s_e),
+        ],
+    )
+    .unwrap();
+    let want = crate::rational::verdict(&g);
+    assert_eq!(at(s_e).verdict, want, "{:?}", at(s_e));
+    assert_eq!(
+        polygrasp_closure::hull::verdict(&g, polygrasp_closure::hull::HULL_TOL),
+        want
+    );
     assert_eq!(at(s_e + 1e-4).verdict, Verdict::Closure);
     assert_eq!(at(s_e - 1e-4).verdict, Verdict::NoClosure);
     assert_eq!(at(0.7 - 1e-4).verdict, Verdict::Closure);

@@ -161,12 +161,11 @@ fn a_center_far_from_the_contacts_costs_no_precision() {
 }
 
 /// A needle of unit length beside a vertex 4e9 away, two fingers at the needle's middle on its
-/// two sides (found by the fuzzer): the band's resolution would move them by 1e-9 of the needle,
-/// 1e-18 of the grasp, which only the rounding sees; the hull and the paper's test disagreed on
-/// the verdict the rounding gave. Now `boundary` (that a band on ordinary polygons still
-/// resolves is `tests/reference.rs`'s concurrent cases).
+/// two sides (found by the fuzzer): the hull and the paper's test once disagreed on the verdict
+/// the rounding gave, then both said `boundary`. On the input as written it is decided exactly,
+/// as the rational reference decides it, by both tests.
 #[test]
-fn a_step_too_small_beside_the_grasp_resolves_nothing() {
+fn a_needle_beside_a_far_vertex_is_decided_as_written() {
     for tip in [-0.00050003, -0.00012003] {
         let polygon = Polygon::from_coords(&[
             [0.0, 0.0],
@@ -179,6 +178,8 @@ fn a_step_too_small_beside_the_grasp_resolves_nothing() {
         let contacts =
             [(0, 0.305), (3, 0.5), (4, 0.5)].map(|(e, s)| Contact::frictional(e, s, 5.4));
         let g = Grasp::new(&polygon, None, &contacts).unwrap();
-        assert_eq!(verdict(&g, HULL_TOL), Verdict::Boundary, "tip {tip}");
+        let want = crate::rational::verdict(&g);
+        assert_eq!(verdict(&g, HULL_TOL), want, "tip {tip}");
+        assert_eq!(paper_verdict(&g), want, "tip {tip}");
     }
 }

@@ -147,7 +147,14 @@ fn the_bounds_hold_at_random_points_of_random_boxes() {
             }
             let forces: Vec<Vector> = w.as_slice().iter().map(|x| Vector::new(x.x, x.y)).collect();
             let b = box_bound(w.as_slice(), &moves, force_bound(&forces));
-            assert_eq!(b.epsilon, epsilon_l1(&g));
+            // The box's own epsilon is the float facet enumeration's, epsilon_l1 the exact one's:
+            // equal to the rounding.
+            let exact = epsilon_l1(&g);
+            assert!(
+                (b.epsilon - exact).abs() <= 1e-12 * exact.max(1e-300),
+                "{} {exact}",
+                b.epsilon
+            );
             let widest = moves.iter().copied().fold(0.0, f64::max);
             let low = lower_bound(b.epsilon, widest);
             for _ in 0..40 {

@@ -1,0 +1,373 @@
+//! The closure verdict of a grasp decided exactly on its input as written (DESIGN §7): the
+//! full path of [`hull::verdict`](crate::hull::verdict), where its fast path cannot sign every
+//! determinant.
+//!
+//! # The semantics
+//!
+//! A grasp is its polygon's vertices, each contact's edge, `s` and `mu`, and the demand, all
+//! floats. Its primitive wrenches are exact rational functions of them (`exact.rs`), and
+//! closure is that they positively span `R^3` (DESIGN §3): for every pair `(j, k)` of wrenches
+//! with `w_j x w_k != 0`, the determinants `det(w_j, w_k, w_l)` take both strict signs, and some
+//! determinant is nonzero (rank 3).
+//!
+//! Each determinant is first evaluated in floating point on unit wrenches in the grasp's local
+//! frame, with a rigorous bound on what the rounding of the wrenches and of the evaluation can
+//! have changed (`sign_band`); beyond it the float sign is the exact sign. Within it the
+//! determinant is evaluated exactly. So the verdict is the exact one, `closure` or no closure,
+//! whatever the input.
+//!
+//! # The boundary
+//!
+//! No closure is `boundary` when the input lies exactly on the boundary of the closure set: an
+//! arbitrarily small move gives closure. Closure is open (a positive span survives a small
+//! change of its wrenches), so a grasp with closure is never on it, and a grasp whose every
+//! determinant is nonzero keeps its signs, hence its verdict, nearby: only a grasp with a zero
+//! determinant can be on the boundary, and only if every pair of wrenches that proves no closure
+//! (one-signed determinants) rests on a zero. Those are tried under infinitesimal moves
+//! ([`BoundaryMove`]): the contacts along their edges, each `-1`, `0` or `+1`, and every
+//! frictional `mu` upward (closure is monotone in `mu`, so a fall never helps), each decided
+//! exactly by the sign of the first nonzero coefficient of the determinant's polynomial in the
+//! infinitesimal. The moves tried are every combination for up to three contacts, single-contact
+//! moves and every corner for up to eight, single-contact moves beyond: a `boundary` verdict is
+//! always exactly true, with the move that shows it; a boundary point that only a move outside
+//! that set reaches is reported `no-closure`, which is also exactly true.
+
+use crate::exact::Exact;
+use crate::grasp::point_drift;
+use crate::hull::Verdict;
+use crate::Grasp;
+use std::fmt;
+
+/// The band within which the float determinant of three unit wrenches of `grasp` in its local
+/// frame (`scale` its size) may differ in sign from the exact one.
+///
+/// Each float contact point is within `E = 4 eps (|p|_1 + |u|_1)` of `a + s u` (`u = b - a`:
+/// one rounded difference, product and sum), its unit normal and tangent within `5 eps` of the
+/// exact ones, so each float wrench (torque divided by `scale`, then normalised) is within
+/// `E / scale + 30 eps` of the exact wrench's direction. Three such perturbations of unit vectors
+/// change their determinant by at most `3.1` times that, and its evaluation by `16 eps` more.
+/// The band below is that bound with a margin.
+pub(crate) fn sign_band(grasp: &Grasp, scale: f64) -> f64 {
+    let drift = grasp
+        .contacts()
+        .iter()
+        .map(|c| point_drift(&c.point, &c.edge_start, &c.edge_end))
+        .fold(0.0, f64::max);
+    4.0 * drift / scale + 1e-13
+}
+
+/// `C(n, 2)`, `C(n, 3)`.
+fn c2(n: usize) -> usize {
+    n * n.saturating_sub(1) / 2
+}
+
+fn c3(n: usize) -> usize {
+    n * n.saturating_sub(1) * n.saturating_sub(2) / 6
+}
+
+/// The exact sign of every determinant of sorted triples `a < b < c` of `m` wrenches, at index
+/// `C(c, 3) + C(b, 2) + a`.
+#[derive(Debug, Clone)]
+struct Signs {
+    m: usize,
+    sign: Vec<i8>,
+}
+
+impl Signs {
+    fn index(a: usize, b: usize, c: usize) -> usize {
+        c3(c) + c2(b) + a
+    }
+
+    /// The sign of `det(w_j, w_k, w_l)` for distinct indices in any order.
+    fn get(&self, j: usize, k: usize, l: usize) -> i8 {
+        let mut v = [j, k, l];
+        let mut flip = false;
+        // Three elements: at most three swaps sort them; each swap flips the sign.
+        for (x, y) in [(0, 1), (1, 2), (0, 1)] {
+            if v[x] > v[y] {
+                v.swap(x, y);
+                flip = !flip;
+            }
+        }
+        let s = self.sign[Signs::index(v[0], v[1], v[2])];
+        if flip {
+            -s
+        } else {
+            s
+        }
+    }
+
+    /// Whether the wrenches positively span `R^3`: rank 3, and every pair sees both strict signs
+    /// or only zeros.
+    fn spans(&self) -> bool {
+        if self.m < 4 || self.sign.iter().all(|&s| s == 0) {
+            return false;
+        }
+        (0..self.m).all(|j| {
+            (j + 1..self.m).all(|k| {
+                let (pos, neg) = self.pair(j, k);
+                pos == neg
+            })
+        })
+    }
+
+    /// Whether the pair `(j, k)` has a positive and a negative determinant.
+    fn pair(&self, j: usize, k: usize) -> (bool, bool) {
+        let (mut pos, mut neg) = (false, false);
+        for l in (0..self.m).filter(|&l| l != j && l != k) {
+            match self.get(j, k, l) {
+                1 => pos = true,
+                -1 => neg = true,
+                _ => {}
+            }
+        }
+        (pos, neg)
+    }
+
+    /// Whether some pair's determinants are all nonzero and of one sign: a facet that every
+    /// small move keeps (the wrenches stay on one open side of its plane but for the pair).
+    fn strict_facet(&self) -> bool {
+        (0..self.m).any(|j| {
+            (j + 1..self.m).any(|k| {
+                let mut signs = (0..self.m)
+                    .filter(|&l| l != j && l != k)
+                    .map(|l| self.get(j, k, l));
+                let Some(first) = signs.next() else {
+                    return false;
+                };
+                first != 0 && signs.all(|s| s == first)
+            })
+        })
+    }
+}
+
+/// A move that shows a grasp to be on the boundary of closure: an arbitrarily small move of the
+/// contacts along their edges, or an arbitrarily small rise of the friction coefficients, or
+/// both, gives closure.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct BoundaryMove {
+    /// Per contact (finger order): -1 towards `s = 0`, 0 staying, 1 towards `s = 1`.
+    pub ds: Vec<i8>,
+    /// Whether every frictional contact's `mu` rises.
+    pub mu_rises: bool,
+}
+
+impl fmt::Display for BoundaryMove {
+    /// "a larger mu gives closure", "moving finger 2 towards s = 1 gives closure", ...
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let moves: Vec<String> = self
+            .ds
+            .iter()
+            .enumerate()
+            .filter(|(_, &d)| d != 0)
+            .map(|(i, &d)| format!("finger {} towards s = {}", i + 1, u8::from(d > 0)))
+            .collect();
+        match (moves.is_empty(), self.mu_rises) {
+            (true, _) => write!(f, "an arbitrarily small rise of mu gives closure"),
+            (false, false) => write!(
+                f,
+                "an arbitrarily small move of {} gives closure",
+                moves.join(" and ")
+            ),
+            (false, true) => write!(
+                f,
+                "an arbitrarily small move of {} with a rise of mu gives closure",
+                moves.join(" and ")
+            ),
+        }
+    }
+}
+
+/// The moves [`boundary_move`] tries, most telling first: `mu` alone, one contact, then
+/// combinations (see the module's doc).
+fn moves(k: usize, frictional: bool) -> Vec<BoundaryMove> {
+    let mus: &[bool] = if frictional { &[false, true] } else { &[false] };
+    let mut out = Vec::new();
+    if frictional {
+        out.push(BoundaryMove {
+            ds: vec![0; k],
+            mu_rises: true,
+        });
+    }
+    let push = |ds: Vec<i8>, out: &mut Vec<BoundaryMove>| {
+        for &mu_rises in mus {
+            let m = BoundaryMove {
+                ds: ds.clone(),
+                mu_rises,
+            };
+            if m.ds.iter().any(|&d| d != 0) && !out.contains(&m) {
+                out.push(m);
+            }
+        }
+    };
+    for i in 0..k {
+        for d in [-1, 1] {
+            let mut ds = vec![0; k];
+            ds[i] = d;
+            push(ds, &mut out);
+        }
+    }
+    if k <= 3 {
+        // Every combination of -1, 0, 1.
+        for code in 0..3usize.pow(k as u32) {
+            let ds = (0..k)
+                .map(|i| (code / 3usize.pow(i as u32) % 3) as i8 - 1)
+                .collect();
+            push(ds, &mut out);
+        }
+    } else if k <= 8 {
+        for corner in 0..1usize << k {
+            let ds = (0..k)
+                .map(|i| if corner >> i & 1 == 1 { 1 } else { -1 })
+                .collect();
+            push(ds, &mut out);
+        }
+    }
+    out
+}
+
+/// The exact analysis of a grasp: every determinant's sign, and the exact wrenches when any was
+/// needed.
+struct Analysis {
+    signs: Signs,
+}
+
+impl Analysis {
+    fn of(grasp: &Grasp) -> Option<Analysis> {
+        let (origin, scale) = grasp.local_frame();
+        let unit = grasp.unit_wrenches_about(&origin, scale);
+        let unit = unit.as_slice();
+        let m = unit.len();
+        let band = sign_band(grasp, scale);
+        let mut exact: Option<Exact> = None;
+        let mut sign = vec![0i8; c3(m)];
+        for c in 2..m {
+            for b in 1..c {
+                for a in 0..b {
+                    let d = unit[a].cross(&unit[b]).dot(&unit[c]);
+                    sign[Signs::index(a, b, c)] = if d.is_finite() && d.abs() > band {
+                        if d > 0.0 {
+                            1
+                        } else {
+                            -1
+                        }
+                    } else {
+                        if exact.is_none() {
+                            exact = Some(Exact::of(grasp, &[], 0)?);
+                        }
+                        exact.as_ref()?.det_sign(a, b, c)
+                    };
+                }
+            }
+        }
+        Some(Analysis {
+            signs: Signs { m, sign },
+        })
+    }
+
+    /// A move that gives closure, if the grasp (without closure) is on the boundary.
+    fn boundary_move(&self, grasp: &Grasp) -> Option<BoundaryMove> {
+        let zeros: Vec<usize> = (0..self.signs.sign.len())
+            .filter(|&t| self.signs.sign[t] == 0)
+            .collect();
+        if zeros.is_empty() || self.signs.strict_facet() {
+            return None;
+        }
+        let triples = triples_of(self.signs.m);
+        let frictional = grasp.contacts().iter().any(|c| c.model.is_frictional());
+        for mv in moves(grasp.contacts().len(), frictional) {
+            let moved = Exact::of(grasp, &mv.ds, i8::from(mv.mu_rises))?;
+            let mut signs = self.signs.clone();
+            for &t in &zeros {
+                let (a, b, c) = triples[t];
+                signs.sign[t] = moved.det_sign(a, b, c);
+            }
+            if signs.spans() {
+                return Some(mv);
+            }
+        }
+        None
+    }
+}
+
+/// The sorted triples of `0..m`, by their index.
+fn triples_of(m: usize) -> Vec<(usize, usize, usize)> {
+    let mut out = vec![(0, 0, 0); c3(m)];
+    for c in 2..m {
+        for b in 1..c {
+            for a in 0..b {
+                out[Signs::index(a, b, c)] = (a, b, c);
+            }
+        }
+    }
+    out
+}
+
+/// The exact verdict of `grasp` on its input (see the module's doc): `Closure`, `Boundary` with
+/// the move that shows it, or `NoClosure`. A grasp with a non-finite number (a demand of
+/// infinite size) has no closure.
+pub fn exact_verdict(grasp: &Grasp) -> (Verdict, Option<BoundaryMove>) {
+    let Some(analysis) = Analysis::of(grasp) else {
+        return (Verdict::NoClosure, None);
+    };
+    if analysis.signs.spans() {
+        return (Verdict::Closure, None);
+    }
+    match analysis.boundary_move(grasp) {
+        Some(mv) => (Verdict::Boundary, Some(mv)),
+        None => (Verdict::NoClosure, None),
+    }
+}
+
+/// The move that shows `grasp` to be on the boundary of closure, when its verdict is
+/// `boundary`; `None` otherwise.
+///
+/// ```
+/// use polygrasp_closure::input::boundary_move;
+/// use polygrasp_closure::{Contact, Grasp};
+/// use polygrasp_geometry::Polygon;
+///
+/// // Two fingers on opposite sides of the unit square, their line at tangent exactly 0.5 to the
+/// // normals, with mu = 0.5: on the boundary, and a larger mu gives closure.
+/// let square = Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// let g = Grasp::new(&square, None, &[Contact::frictional(0, 0.25, 0.5), Contact::frictional(2, 0.25, 0.5)]).unwrap();
+/// let mv = boundary_move(&g).unwrap();
+/// assert!(mv.mu_rises);
+/// assert_eq!(mv.to_string(), "an arbitrarily small rise of mu gives closure");
+/// ```
+pub fn boundary_move(grasp: &Grasp) -> Option<BoundaryMove> {
+    exact_verdict(grasp).1
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn signs_read_every_order_with_the_permutation_sign() {
+        let m = 5;
+        let mut sign = vec![0i8; c3(m)];
+        for (t, s) in sign.iter_mut().enumerate() {
+            *s = if t % 2 == 0 { 1 } else { -1 };
+        }
+        let signs = Signs { m, sign };
+        for (a, b, c) in triples_of(m) {
+            let s = signs.get(a, b, c);
+            assert_eq!(signs.get(b, a, c), -s);
+            assert_eq!(signs.get(a, c, b), -s);
+            assert_eq!(signs.get(c, a, b), s);
+            assert_eq!(signs.get(b, c, a), s);
+            assert_eq!(signs.get(c, b, a), -s);
+        }
+    }
+
+    #[test]
+    fn the_moves_tried_cover_every_combination_for_three_contacts() {
+        // mu alone, then 26 nonzero combinations with and without a rise: 53.
+        assert_eq!(moves(3, true).len(), 53);
+        assert_eq!(moves(3, false).len(), 26);
+        // Four contacts: 8 single moves and 16 corners, each with and without mu, and mu alone.
+        assert_eq!(moves(4, true).len(), 1 + 2 * (8 + 16));
+        assert_eq!(moves(12, false).len(), 24);
+    }
+}
