@@ -104,6 +104,18 @@ fn bench(c: &mut Criterion) {
             }
         })
     });
+    // The full path alone: every determinant signed on the input, exactly where the float
+    // bound does not clear it (what a grasp the fast path cannot decide costs).
+    group.bench_function("hull_verdict_full_path", |b| {
+        b.iter(|| {
+            for g in &grasps {
+                black_box(hull::verdict_without_fast_path(
+                    black_box(g),
+                    hull::HULL_TOL,
+                ));
+            }
+        })
+    });
     let units: Vec<_> = grasps
         .iter()
         .map(|g| g.primitive_wrenches().normalized())

@@ -153,7 +153,7 @@ pub(crate) fn with_exact_points<R>(
 
 /// Ferrari–Canny L1 epsilon of a grasp: the inner radius of the hull of its primitive wrenches
 /// (about the center, torques divided by `rho`), with exact facet signs and offsets correct to
-/// `1e-11` relative at any `mu` (the facet enumeration of `facets.rs`); 0 when the origin is not strictly inside.
+/// `1e-10` relative at any `mu` (the facet enumeration of `facets.rs`); 0 when the origin is not strictly inside.
 ///
 /// The wrenches are the contacts' unit normals and tangents, rounded once, so at a grasp whose
 /// exact verdict is closure by a margin below that rounding this can be 0:

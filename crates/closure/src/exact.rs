@@ -231,10 +231,17 @@ impl Poly {
 /// The exact primitive wrenches of a grasp, in the order of
 /// [`Grasp::primitive_wrenches_about`] (two rays `n + mu t`, `n - mu t` per frictional contact,
 /// `n` per frictionless one, then the demand's `-w`), moments about the origin, each component a
-/// polynomial in the infinitesimal of a move.
-#[derive(Debug, Clone)]
-pub(crate) struct Exact {
-    wrenches: Vec<[Poly; 3]>,
+/// polynomial in the infinitesimal of a move. Each contact's wrenches are formed when a
+/// determinant first asks for one of them (a verdict usually needs a few).
+#[derive(Debug)]
+pub(crate) struct Exact<'a> {
+    grasp: &'a Grasp,
+    ds: &'a [i8],
+    dmu: i8,
+    /// Per wrench: its contact (the demand's is the contact count) and its place there.
+    owner: Vec<(usize, usize)>,
+    /// Per contact (and the demand), its wrenches once formed.
+    formed: Vec<std::cell::OnceCell<Option<Vec<[Poly; 3]>>>>,
 }
 
 /// The exact numbers of a contact's edge (start, end) and position `s`, or `None` for a non-finite one.
@@ -248,57 +255,228 @@ fn contact_numbers(c: &PlacedContact) -> Option<[Dyadic; 5]> {
     ])
 }
 
-impl Exact {
+/// The exact wrenches of contact `c` moved by `ds` along its edge and `dmu` in `mu`.
+fn contact_wrenches(c: &PlacedContact, ds: i8, dmu: i8) -> Option<Vec<[Poly; 3]>> {
+    let [ax, ay, bx, by, s] = contact_numbers(c)?;
+    let (ux, uy) = (bx.sub(&ax), by.sub(&ay));
+    let s = Poly::moving(s, ds);
+    let (ux, uy) = (Poly::constant(ux), Poly::constant(uy));
+    // p = a + s u.
+    let px = Poly::constant(ax).add(&s.mul(&ux));
+    let py = Poly::constant(ay).add(&s.mul(&uy));
+    // n = (-u_y, u_x).
+    let (nx, ny) = (uy.neg(), ux.clone());
+    let force = |fx: Poly, fy: Poly| {
+        let tau = px.mul(&fy).sub(&py.mul(&fx));
+        [fx, fy, tau]
+    };
+    Some(match c.model {
+        ContactModel::Frictional { mu } => {
+            let mu = Poly::moving(Dyadic::of(mu)?, dmu);
+            let (tx, ty) = (mu.mul(&ux), mu.mul(&uy));
+            vec![
+                force(nx.add(&tx), ny.add(&ty)),
+                force(nx.sub(&tx), ny.sub(&ty)),
+            ]
+        }
+        ContactModel::Frictionless => vec![force(nx, ny)],
+    })
+}
+
+impl<'a> Exact<'a> {
     /// The exact wrenches of `grasp` moved infinitesimally: contact `i` by `ds[i]` (-1, 0 or 1;
-    /// 0 beyond the list) along its edge, every frictional `mu` by `dmu` (0 or 1). `None` when
-    /// a number of the grasp is not finite.
-    pub(crate) fn of(grasp: &Grasp, ds: &[i8], dmu: i8) -> Option<Exact> {
-        let mut wrenches = Vec::with_capacity(2 * grasp.contacts().len() + 1);
-        for (i, c) in grasp.contacts().iter().enumerate() {
-            let [ax, ay, bx, by, s] = contact_numbers(c)?;
-            let ds = ds.get(i).copied().unwrap_or(0);
-            let (ux, uy) = (bx.sub(&ax), by.sub(&ay));
-            let s = Poly::moving(s, ds);
-            let (ux, uy) = (Poly::constant(ux), Poly::constant(uy));
-            // p = a + s u.
-            let px = Poly::constant(ax).add(&s.mul(&ux));
-            let py = Poly::constant(ay).add(&s.mul(&uy));
-            // n = (-u_y, u_x).
-            let (nx, ny) = (uy.neg(), ux.clone());
-            let force = |fx: Poly, fy: Poly| {
-                let tau = px.mul(&fy).sub(&py.mul(&fx));
-                [fx, fy, tau]
-            };
-            match c.model {
-                ContactModel::Frictional { mu } => {
-                    let mu = Poly::moving(Dyadic::of(mu)?, dmu);
-                    let (tx, ty) = (mu.mul(&ux), mu.mul(&uy));
-                    wrenches.push(force(nx.add(&tx), ny.add(&ty)));
-                    wrenches.push(force(nx.sub(&tx), ny.sub(&ty)));
-                }
-                ContactModel::Frictionless => wrenches.push(force(nx, ny)),
+    /// 0 beyond the list) along its edge, every frictional `mu` by `dmu` (0 or 1).
+    pub(crate) fn of(grasp: &'a Grasp, ds: &'a [i8], dmu: i8) -> Exact<'a> {
+        let contacts = grasp.contacts();
+        let mut owner = Vec::with_capacity(2 * contacts.len() + 1);
+        for (i, c) in contacts.iter().enumerate() {
+            for k in 0..c.model.num_primitives() {
+                owner.push((i, k));
             }
         }
-        if let Some(d) = grasp.demand() {
-            wrenches.push(demand_wrench(&d, grasp)?);
+        if grasp.demand().is_some() {
+            owner.push((contacts.len(), 0));
         }
-        Some(Exact { wrenches })
+        Exact {
+            grasp,
+            ds,
+            dmu,
+            owner,
+            formed: (0..=contacts.len())
+                .map(|_| std::cell::OnceCell::new())
+                .collect(),
+        }
+    }
+
+    /// Wrench `j`, or `None` when a number of the grasp is not finite.
+    fn wrench(&self, j: usize) -> Option<&[Poly; 3]> {
+        let (i, k) = self.owner[j];
+        let contacts = self.grasp.contacts();
+        self.formed[i]
+            .get_or_init(|| match contacts.get(i) {
+                Some(c) => contact_wrenches(c, self.ds.get(i).copied().unwrap_or(0), self.dmu),
+                None => self
+                    .grasp
+                    .demand()
+                    .and_then(|d| demand_wrench(&d, self.grasp))
+                    .map(|w| vec![w]),
+            })
+            .as_ref()
+            .map(|w| &w[k])
     }
 
     /// The exact polynomial `det(w_a, w_b, w_c)`, expanded along the moment row.
-    fn det(&self, a: usize, b: usize, c: usize) -> Poly {
-        let (wa, wb, wc) = (&self.wrenches[a], &self.wrenches[b], &self.wrenches[c]);
+    fn det(&self, a: usize, b: usize, c: usize) -> Option<Poly> {
+        let (wa, wb, wc) = (self.wrench(a)?, self.wrench(b)?, self.wrench(c)?);
         let cross = |p: &[Poly; 3], q: &[Poly; 3]| p[0].mul(&q[1]).sub(&p[1].mul(&q[0]));
-        wa[2]
-            .mul(&cross(wb, wc))
-            .sub(&wb[2].mul(&cross(wa, wc)))
-            .add(&wc[2].mul(&cross(wa, wb)))
+        Some(
+            wa[2]
+                .mul(&cross(wb, wc))
+                .sub(&wb[2].mul(&cross(wa, wc)))
+                .add(&wc[2].mul(&cross(wa, wb))),
+        )
     }
 
-    /// The exact sign of `det(w_a, w_b, w_c)` just after the move (at it, without one).
-    pub(crate) fn det_sign(&self, a: usize, b: usize, c: usize) -> i8 {
-        self.det(a, b, c).sign_above_zero()
+    /// The exact sign of `det(w_a, w_b, w_c)` just after the move (at it, without one); `None`
+    /// when a number of the grasp is not finite.
+    pub(crate) fn det_sign(&self, a: usize, b: usize, c: usize) -> Option<i8> {
+        Some(self.det(a, b, c)?.sign_above_zero())
     }
+}
+
+/// A double-double number `hi + lo` with a rigorous bound `err` on its distance from the exact
+/// value it stands for: the filter between the float determinant and the big integers. Each
+/// operation's rounding is bounded by [`DD_U`] times its operands' magnitudes (the double-double
+/// sum and product, with the last cross term dropped, are within a few `2^-106` of them).
+#[derive(Debug, Clone, Copy)]
+struct Dd {
+    hi: f64,
+    lo: f64,
+    err: f64,
+}
+
+/// The relative rounding bound of one double-double operation, with a wide margin.
+const DD_U: f64 = 1.0 / (1u64 << 50) as f64 / (1u64 << 50) as f64;
+
+/// The factor that covers the float rounding of the error bounds' own arithmetic (a few units
+/// of `2^-53` per operation).
+const UP: f64 = 1.0 + 1e-15;
+
+fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let bb = s - a;
+    (s, (a - (s - bb)) + (b - bb))
+}
+
+impl Dd {
+    fn of(x: f64) -> Dd {
+        Dd {
+            hi: x,
+            lo: 0.0,
+            err: 0.0,
+        }
+    }
+
+    fn abs(&self) -> f64 {
+        self.hi.abs() + self.lo.abs()
+    }
+
+    fn add(&self, o: &Dd) -> Dd {
+        let (s, e) = two_sum(self.hi, o.hi);
+        let (hi, lo) = two_sum(s, e + self.lo + o.lo);
+        Dd {
+            hi,
+            lo,
+            err: (self.err + o.err + DD_U * (self.abs() + o.abs())) * UP,
+        }
+    }
+
+    fn neg(&self) -> Dd {
+        Dd {
+            hi: -self.hi,
+            lo: -self.lo,
+            err: self.err,
+        }
+    }
+
+    fn sub(&self, o: &Dd) -> Dd {
+        self.add(&o.neg())
+    }
+
+    fn mul(&self, o: &Dd) -> Dd {
+        let p = self.hi * o.hi;
+        let e = self.hi.mul_add(o.hi, -p);
+        let (hi, lo) = two_sum(p, e + self.hi * o.lo + self.lo * o.hi);
+        let (x, y) = (self.abs(), o.abs());
+        Dd {
+            hi,
+            lo,
+            err: (self.err * (y + o.err) + o.err * x + DD_U * x * y) * UP,
+        }
+    }
+
+    /// The exact sign when the bound decides it.
+    fn sign(&self) -> Option<i8> {
+        // |hi| beyond |lo| and the error: the exact value has hi's sign.
+        let bound = (self.lo.abs() + self.err) * UP;
+        (self.hi.is_finite() && bound.is_finite() && self.hi.abs() > bound)
+            .then_some(if self.hi > 0.0 { 1 } else { -1 })
+    }
+}
+
+/// The wrenches of contact `c` (as [`contact_wrenches`] without a move) in double-double.
+fn contact_wrenches_dd(c: &PlacedContact, out: &mut [[Dd; 3]; 2]) -> usize {
+    let (ax, ay) = (Dd::of(c.edge_start.x), Dd::of(c.edge_start.y));
+    let (ux, uy) = (Dd::of(c.edge_end.x).sub(&ax), Dd::of(c.edge_end.y).sub(&ay));
+    let s = Dd::of(c.s);
+    let (px, py) = (ax.add(&s.mul(&ux)), ay.add(&s.mul(&uy)));
+    let (nx, ny) = (uy.neg(), ux);
+    let force = |fx: Dd, fy: Dd| [fx, fy, px.mul(&fy).sub(&py.mul(&fx))];
+    match c.model {
+        ContactModel::Frictional { mu } => {
+            let mu = Dd::of(mu);
+            let (tx, ty) = (mu.mul(&ux), mu.mul(&uy));
+            out[0] = force(nx.add(&tx), ny.add(&ty));
+            out[1] = force(nx.sub(&tx), ny.sub(&ty));
+            2
+        }
+        ContactModel::Frictionless => {
+            out[0] = force(nx, ny);
+            1
+        }
+    }
+}
+
+/// The exact sign of `det(w_a, w_b, w_c)` of the grasp's exact wrenches (no move) from a
+/// double-double evaluation with its error bound, when the bound decides it; `None` otherwise
+/// (the big integers decide) and for the demand's wrench.
+pub(crate) fn det_sign_dd(grasp: &Grasp, a: usize, b: usize, c: usize) -> Option<i8> {
+    let mut w = [[Dd::of(0.0); 3]; 3];
+    let mut at = 0;
+    let mut found = 0;
+    let mut buf = [[Dd::of(0.0); 3]; 2];
+    for contact in grasp.contacts() {
+        let n = contact.model.num_primitives();
+        if [a, b, c].iter().any(|&j| (at..at + n).contains(&j)) {
+            contact_wrenches_dd(contact, &mut buf);
+            for (slot, &j) in [a, b, c].iter().enumerate() {
+                if (at..at + n).contains(&j) {
+                    w[slot] = buf[j - at];
+                    found += 1;
+                }
+            }
+        }
+        at += n;
+    }
+    if found < 3 {
+        return None;
+    }
+    let cross = |p: &[Dd; 3], q: &[Dd; 3]| p[0].mul(&q[1]).sub(&p[1].mul(&q[0]));
+    w[0][2]
+        .mul(&cross(&w[1], &w[2]))
+        .sub(&w[1][2].mul(&cross(&w[0], &w[2])))
+        .add(&w[2][2].mul(&cross(&w[0], &w[1])))
+        .sign()
 }
 
 /// The demand's wrench, negated (the grasp must supply `-w`), its moment `m + c x f` about the
@@ -358,6 +536,40 @@ mod tests {
         let big = Dyadic::of(1e300).unwrap();
         let small = Dyadic::of(1e-300).unwrap();
         assert_eq!(big.add(&small).sub(&big), small);
+    }
+
+    /// Where the double-double filter signs a determinant, its sign is the big integers'; and
+    /// it signs most of them, also those the float filter cannot (exact zeros excepted).
+    #[test]
+    fn the_double_double_filter_signs_only_what_the_big_integers_say() {
+        use crate::Contact;
+        use polygrasp_geometry::Polygon;
+        let square =
+            Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+        let near = [1e-12, 0.25, 0.5, 0.75, 1.0 - 1e-12, 0.1, 0.3];
+        let (mut signed, mut total) = (0, 0);
+        for i in 0..400usize {
+            let pick = |k: usize| near[(i / 7usize.pow(k as u32)) % near.len()];
+            let contacts = [
+                Contact::frictional(0, pick(0), 0.5),
+                Contact::frictional(2, pick(1), [0.5, 0.25, 1e-6][i % 3]),
+                Contact::frictionless(1 + 2 * (i % 2), pick(2)),
+            ];
+            let g = Grasp::new(&square, None, &contacts).unwrap();
+            let exact = Exact::of(&g, &[], 0);
+            for a in 0..5 {
+                for b in a + 1..5 {
+                    for c in b + 1..5 {
+                        total += 1;
+                        if let Some(sign) = det_sign_dd(&g, a, b, c) {
+                            assert_eq!(Some(sign), exact.det_sign(a, b, c), "{contacts:?}");
+                            signed += 1;
+                        }
+                    }
+                }
+            }
+        }
+        assert!(signed * 2 > total, "{signed} of {total}");
     }
 
     #[test]

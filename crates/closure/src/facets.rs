@@ -11,7 +11,7 @@
 //! also known exactly (dyadic, from `A`, `B` and `mu`), every side test is signed exactly (a float
 //! evaluation beyond its rigorous error bound, the exact value otherwise), and an offset whose
 //! float value's bound exceeds [`OFFSET_REL`] is computed exactly and rounded once. So the value
-//! is the inner radius of the hull of the exactly known points to within `1e-11` relative, and
+//! is the inner radius of the hull of the exactly known points to within `1e-10` relative, and
 //! its sign (the origin strictly inside or not) is exact.
 
 use crate::exact::Dyadic;
@@ -21,7 +21,7 @@ use crate::wrench::Wrench;
 const EPS: f64 = f64::EPSILON / 2.0;
 
 /// The relative error bound above which a facet's offset is recomputed exactly.
-pub(crate) const OFFSET_REL: f64 = 1e-11;
+pub(crate) const OFFSET_REL: f64 = 1e-10;
 
 /// The most terms `A + sigma mu B` a point sums ([`crate::epsilon::LINF_MAX_CONTACTS`]).
 const TERMS: usize = 4;
@@ -84,6 +84,23 @@ impl ExactPoint {
         }
     }
 
+    /// Whether the two points' force parts (`x`, `y`) are exactly equal by construction: the
+    /// same terms' `x` and `y` numbers, bit for bit (two contacts on one edge with the same
+    /// `sigma mu`), so that their difference is exactly along the moment axis.
+    fn same_force(&self, other: &ExactPoint) -> bool {
+        self.n == other.n
+            && self.terms[..self.n]
+                .iter()
+                .zip(&other.terms[..other.n])
+                .all(|((a, b, m), (c, d, k))| {
+                    m.to_bits() == k.to_bits()
+                        && [a.x, a.y, b.x, b.y]
+                            .iter()
+                            .zip([c.x, c.y, d.x, d.y])
+                            .all(|(x, y)| x.to_bits() == y.to_bits())
+                })
+    }
+
     /// The exact value (every number of the terms is finite: the callers' wrenches are).
     fn exact(&self) -> [Dyadic; 3] {
         let d = |x: f64| Dyadic::of(x).unwrap_or_else(|| Dyadic::of(0.0).expect("finite"));
@@ -114,16 +131,26 @@ fn dot3(a: &[Dyadic; 3], b: &[Dyadic; 3]) -> Dyadic {
     a[0].mul(&b[0]).add(&a[1].mul(&b[1])).add(&a[2].mul(&b[2]))
 }
 
-/// A difference of two points: its float value, a bound on its error in length, its length.
+/// A difference of two points: its float value, a bound on its error in length, a bound on its
+/// length.
+#[derive(Clone, Copy)]
 struct Diff {
     f: Wrench,
     delta: f64,
     norm: f64,
 }
 
+/// An unset [`Diff`].
+const EMPTY: Diff = Diff {
+    f: Wrench::new(0.0, 0.0, 0.0),
+    delta: 0.0,
+    norm: 0.0,
+};
+
 fn diff(p: &ExactPoint, q: &ExactPoint) -> Diff {
     let f = p.f - q.f;
-    let norm = f.norm();
+    // The 1-norm bounds the length, without a square root.
+    let norm = f.abs().sum();
     // Each component within p.err + q.err + eps |f_i|; the length within sqrt(3) times that.
     let delta = (1.733 * (p.err + q.err) + 2.0 * EPS * norm) * 1.01;
     Diff {
@@ -151,32 +178,57 @@ pub(crate) fn visit_facets(points: &[ExactPoint], mut visit: impl FnMut(Facet)) 
     if m < 4 {
         return false;
     }
+    let exact = ExactCache {
+        points,
+        cache: std::cell::RefCell::new(Vec::new()),
+    };
+    // The differences from point `a`, once per `a` (on the stack for up to 12 points).
+    let mut inline = [EMPTY; 12];
+    let mut heap = Vec::new();
     for a in 0..m {
+        let rel: &mut [Diff] = if m <= inline.len() {
+            &mut inline[..m]
+        } else {
+            heap.resize(m, EMPTY);
+            &mut heap
+        };
+        for (q, r) in rel.iter_mut().enumerate() {
+            *r = diff(&points[q], &points[a]);
+        }
+        let rel = &*rel;
         for b in a + 1..m {
-            let d1 = diff(&points[b], &points[a]);
+            let d1 = &rel[b];
             for c in b + 1..m {
-                let d2 = diff(&points[c], &points[a]);
+                let d2 = &rel[c];
                 let normal = d1.f.cross(&d2.f);
                 let n_bound =
                     d1.delta * d2.norm + d1.norm * d2.delta + 4.0 * EPS * d1.norm * d2.norm;
+                let normal_cell = std::cell::OnceCell::new();
                 let exact_normal = || {
-                    let pa = points[a].exact();
-                    cross3(
-                        &sub3(&points[b].exact(), &pa),
-                        &sub3(&points[c].exact(), &pa),
-                    )
+                    normal_cell
+                        .get_or_init(|| {
+                            let pa = exact.get(a);
+                            cross3(&sub3(&exact.get(b), &pa), &sub3(&exact.get(c), &pa))
+                        })
+                        .clone()
                 };
                 let clear = normal.norm() > n_bound; // false for a NaN too
-                if !clear && exact_normal().iter().all(Dyadic::is_zero) {
+                let vertical = [
+                    points[b].same_force(&points[a]),
+                    points[c].same_force(&points[a]),
+                ];
+                // Two differences along the moment axis: the three points are on a line.
+                if !clear
+                    && (vertical == [true, true] || exact_normal().iter().all(Dyadic::is_zero))
+                {
                     // Three points on a line: no plane.
                     continue;
                 }
                 let (mut above, mut below) = (false, false);
-                for (q, point) in points.iter().enumerate() {
+                for (q, d3) in rel.iter().enumerate() {
                     if q == a || q == b || q == c {
                         continue;
                     }
-                    let d3 = diff(point, &points[a]);
                     let v = normal.dot(&d3.f);
                     let bound = (d1.delta * d2.norm * d3.norm
                         + d1.norm * d2.delta * d3.norm
@@ -185,8 +237,13 @@ pub(crate) fn visit_facets(points: &[ExactPoint], mut visit: impl FnMut(Facet)) 
                         + 8.0 * EPS * d1.norm * d2.norm * d3.norm;
                     let sign = if v.is_finite() && v.abs() > bound {
                         v.signum() as i8
+                    } else if coplanar_by_construction([
+                        &points[a], &points[b], &points[c], &points[q],
+                    ]) {
+                        // Coplanar by construction: a zero determinant exactly.
+                        0
                     } else {
-                        dot3(&exact_normal(), &sub3(&point.exact(), &points[a].exact())).signum()
+                        dot3(&exact_normal(), &sub3(&exact.get(q), &exact.get(a))).signum()
                     };
                     above |= sign > 0;
                     below |= sign < 0;
@@ -207,14 +264,14 @@ pub(crate) fn visit_facets(points: &[ExactPoint], mut visit: impl FnMut(Facet)) 
                 let pa = &points[a];
                 let dot = normal.dot(&pa.f);
                 let length = normal.norm();
-                let dot_bound = n_bound * pa.f.norm()
-                    + length * 1.733 * pa.err
-                    + 4.0 * EPS * length * pa.f.norm();
+                let pa_norm = pa.f.abs().sum();
+                let dot_bound =
+                    n_bound * pa_norm + length * 1.733 * pa.err + 4.0 * EPS * length * pa_norm;
                 let offset = if dot.is_finite() && dot.abs() * OFFSET_REL > dot_bound {
                     outward * dot / length
                 } else {
                     let n = exact_normal();
-                    let d = dot3(&n, &pa.exact());
+                    let d = dot3(&n, &exact.get(a));
                     if d.is_zero() {
                         0.0
                     } else {
@@ -238,6 +295,55 @@ pub(crate) fn visit_facets(points: &[ExactPoint], mut visit: impl FnMut(Facet)) 
         }
     }
     true
+}
+
+/// Whether four points are coplanar by construction: on at most two lines along the moment axis
+/// (their force parts exactly equal in classes, [`ExactPoint::same_force`]: one class of three,
+/// or two of two), or all four on one edge's vertical plane (one term each with the same `A` and
+/// `B` force parts, bit for bit, whatever `sigma mu`: their forces `n + lambda t` on one line).
+/// Two contacts on one edge, frictional or not, give such sets.
+fn coplanar_by_construction(p: [&ExactPoint; 4]) -> bool {
+    let same = |i: usize, j: usize| p[i].same_force(p[j]);
+    let (ab, ac, ad, bc, bd, cd) = (
+        same(0, 1),
+        same(0, 2),
+        same(0, 3),
+        same(1, 2),
+        same(1, 3),
+        same(2, 3),
+    );
+    // Two disjoint pairs, or three of one class (every triangle of four points holds ab or cd).
+    let lines = (ab && cd)
+        || (ac && bd)
+        || (ad && bc)
+        || (ab && (ac || ad || bc || bd))
+        || (cd && (ac || ad || bc || bd));
+    let edge = |q: &ExactPoint| {
+        (q.n == 1).then(|| {
+            let (a, b, _) = q.terms[0];
+            [a.x, a.y, b.x, b.y].map(f64::to_bits)
+        })
+    };
+    let first = edge(p[0]);
+    lines || (first.is_some() && p[1..].iter().all(|q| edge(q) == first))
+}
+
+/// The points' exact values, each formed once, when first asked for.
+struct ExactCache<'a> {
+    points: &'a [ExactPoint],
+    cache: std::cell::RefCell<Vec<Option<[Dyadic; 3]>>>,
+}
+
+impl ExactCache<'_> {
+    fn get(&self, i: usize) -> [Dyadic; 3] {
+        let mut cache = self.cache.borrow_mut();
+        if cache.is_empty() {
+            cache.resize(self.points.len(), None);
+        }
+        cache[i]
+            .get_or_insert_with(|| self.points[i].exact())
+            .clone()
+    }
 }
 
 /// The inner radius of the hull of `points` (see the module's doc): the distance from the origin

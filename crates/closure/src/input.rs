@@ -239,7 +239,7 @@ impl Analysis {
         let unit = unit.as_slice();
         let m = unit.len();
         let band = sign_band(grasp, scale);
-        let mut exact: Option<Exact> = None;
+        let exact = Exact::of(grasp, &[], 0);
         let mut sign = vec![0i8; c3(m)];
         for c in 2..m {
             for b in 1..c {
@@ -251,11 +251,10 @@ impl Analysis {
                         } else {
                             -1
                         }
+                    } else if let Some(sign) = crate::exact::det_sign_dd(grasp, a, b, c) {
+                        sign
                     } else {
-                        if exact.is_none() {
-                            exact = Some(Exact::of(grasp, &[], 0)?);
-                        }
-                        exact.as_ref()?.det_sign(a, b, c)
+                        exact.det_sign(a, b, c)?
                     };
                 }
             }
@@ -276,11 +275,11 @@ impl Analysis {
         let triples = triples_of(self.signs.m);
         let frictional = grasp.contacts().iter().any(|c| c.model.is_frictional());
         for mv in moves(grasp.contacts().len(), frictional) {
-            let moved = Exact::of(grasp, &mv.ds, i8::from(mv.mu_rises))?;
+            let moved = Exact::of(grasp, &mv.ds, i8::from(mv.mu_rises));
             let mut signs = self.signs.clone();
             for &t in &zeros {
                 let (a, b, c) = triples[t];
-                signs.sign[t] = moved.det_sign(a, b, c);
+                signs.sign[t] = moved.det_sign(a, b, c)?;
             }
             if signs.spans() {
                 return Some(mv);

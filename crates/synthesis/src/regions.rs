@@ -199,8 +199,7 @@ pub fn quality_region<const K: usize>(
 }
 
 /// Sorts regions best first: by certified epsilon lower bound, then by shortest segment, then
-/// (equal regions of a symmetric part) by their edges, so that the order never rests on the
-/// last bits of a float.
+/// by their edges (regions equal to the last bit).
 pub fn rank<const K: usize>(
     regions: &mut [QualityRegion<K>],
     setup_polygon: &polygrasp_geometry::Polygon,
