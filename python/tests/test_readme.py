@@ -31,7 +31,7 @@ def test_the_readme_examples_run(tmp_path, monkeypatch):
             import polygrasp
 
             scene = namespace["scene"]
-            assert polygrasp.check(scene, critical_mu=True)["critical_mu"] == 0.2500000000000001
+            assert polygrasp.check(scene, critical_mu=True)["critical_mu"] == 0.25
             assert polygrasp.slide(scene, 2)["intervals"] == [[0.0, 1.0]]
             assert namespace["out"]["status"].shape == (1_000_000,)
         if "found" in namespace and "part" in namespace:

@@ -365,6 +365,24 @@ impl Grasp {
     }
 
     /// The negated demand as a wrench about `origin`, divided by `scale`.
+    /// A bound on the rounding of the demand's wrench about `origin` (its moment
+    /// `m + (c - o) x f` over `scale`, two products and two sums) relative to its length: 0
+    /// without a demand. The hull test's bands add it to the contacts' drift.
+    pub(crate) fn demand_drift(&self, origin: &Point, scale: f64) -> f64 {
+        const EPS: f64 = f64::EPSILON / 2.0;
+        self.demand.map_or(0.0, |d| {
+            let lever = (self.center.x - origin.x).abs() + (self.center.y - origin.y).abs();
+            let force = d.fx.abs() + d.fy.abs();
+            let moment = d.mz + cross(&(self.center - origin), &Vector::new(d.fx, d.fy));
+            let length = (d.fx * d.fx + d.fy * d.fy).sqrt().max(moment.abs() / scale);
+            if length > 0.0 {
+                8.0 * EPS * (d.mz.abs() + lever * force) / (scale * length) + 8.0 * EPS
+            } else {
+                f64::INFINITY
+            }
+        })
+    }
+
     fn demand_about(&self, origin: &Point, scale: f64) -> Option<Wrench> {
         self.demand.map(|d| {
             // The moment about `origin` of `(f, m)` given about the center: `m + (c - o) x f`.

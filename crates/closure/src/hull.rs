@@ -524,7 +524,8 @@ pub fn verdict(grasp: &crate::Grasp, tol: f64) -> Verdict {
             .iter()
             .map(|c| crate::grasp::point_drift(&c.point, &c.edge_start, &c.edge_end))
             .fold(0.0, f64::max);
-        if let Some(v) = decide_firm(&raw[..m], tol, drift / scale) {
+        let drift = (drift / scale).max(grasp.demand_drift(&origin, scale));
+        if let Some(v) = decide_firm(&raw[..m], tol, drift) {
             return v;
         }
     }

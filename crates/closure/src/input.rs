@@ -46,14 +46,15 @@ use std::fmt;
 /// exact ones, so each float wrench (torque divided by `scale`, then normalised) is within
 /// `E / scale + 30 eps` of the exact wrench's direction. Three such perturbations of unit vectors
 /// change their determinant by at most `3.1` times that, and its evaluation by `16 eps` more.
-/// The band below is that bound with a margin.
-pub(crate) fn sign_band(grasp: &Grasp, scale: f64) -> f64 {
+/// The band below is that bound with a margin (the demand's wrench, whose moment is moved to the
+/// frame's origin, adds its own rounding: [`Grasp::demand_drift`]).
+pub(crate) fn sign_band(grasp: &Grasp, origin: &polygrasp_geometry::Point, scale: f64) -> f64 {
     let drift = grasp
         .contacts()
         .iter()
         .map(|c| point_drift(&c.point, &c.edge_start, &c.edge_end))
         .fold(0.0, f64::max);
-    4.0 * drift / scale + 1e-13
+    4.0 * (drift / scale).max(grasp.demand_drift(origin, scale)) + 1e-13
 }
 
 /// `C(n, 2)`, `C(n, 3)`.
@@ -238,7 +239,7 @@ impl Analysis {
         let unit = grasp.unit_wrenches_about(&origin, scale);
         let unit = unit.as_slice();
         let m = unit.len();
-        let band = sign_band(grasp, scale);
+        let band = sign_band(grasp, &origin, scale);
         let exact = Exact::of(grasp, &[], 0);
         let mut sign = vec![0i8; c3(m)];
         for c in 2..m {
