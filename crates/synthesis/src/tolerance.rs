@@ -27,10 +27,11 @@ pub const RESOLUTION: f64 = 1e-6;
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Tolerance {
-    /// The largest certified arc length (object units); 0 when the grasp itself does not hold.
+    /// The largest certified arc length (object units); 0 when the grasp itself does not hold,
+    /// or the certificate covers no box around it.
     pub delta: f64,
     /// Whether a corner of the box `1.01 delta` fails: the true tolerance is then below
-    /// `1.01 delta`.
+    /// `1.01 delta` (at `delta = 0`: whether the grasp itself fails).
     pub tight: bool,
 }
 
@@ -76,9 +77,14 @@ pub fn position_tolerance(
             && min_epsilon.is_none_or(|e| epsilon_range(&setup, &lo, &hi, Some(e)).0 >= e)
     };
     if !holds(0.0) {
+        // Nothing certified. Tight only when the grasp itself fails: a grasp with closure that
+        // the certificate cannot cover even at its own place (coincident fingers, whose
+        // determinants vanish there) may well hold in a box around it.
+        let fails = hull::verdict(grasp, HULL_TOL) != Verdict::Closure
+            || min_epsilon.is_some_and(|e| epsilon_l1(grasp) < e);
         return Some(Tolerance {
             delta: 0.0,
-            tight: true,
+            tight: fails,
         });
     }
     let longest = lengths.iter().copied().fold(0.0, f64::max);

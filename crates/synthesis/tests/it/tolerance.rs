@@ -93,7 +93,26 @@ fn on_the_symmetric_hexagon_grasp_it_is_the_certified_regions_half_length() {
         ],
     )
     .unwrap();
-    assert_eq!(position_tolerance(&hex, &loose, None).unwrap().delta, 0.0);
+    let none = position_tolerance(&hex, &loose, None).unwrap();
+    assert_eq!((none.delta, none.tight), (0.0, true));
+    // Two coincident fingers and an antipodal one on the square: closure, but the certificate
+    // covers no box (its determinants vanish at the grasp), so the tolerance is 0 and not tight:
+    // every corner of the box of 0.1 holds (the case).
+    let square = crate::support::square();
+    let coincident = [(0, 0.5), (0, 0.5), (2, 0.5)].map(|(e, s)| Contact::frictional(e, s, 0.5));
+    let g = Grasp::new(&square, None, &coincident).unwrap();
+    let t = position_tolerance(&square, &g, None).unwrap();
+    assert_eq!((t.delta, t.tight), (0.0, false));
+    for corner in 0..8usize {
+        let moved: Vec<Contact> = (0..3)
+            .map(|i| {
+                let d = if corner >> i & 1 == 1 { 0.1 } else { -0.1 };
+                Contact::frictional(coincident[i].edge, 0.5 + d, 0.5)
+            })
+            .collect();
+        let h = Grasp::new(&square, None, &moved).unwrap();
+        assert_eq!(verdict(&h, HULL_TOL), Verdict::Closure, "{moved:?}");
+    }
     let four = Grasp::new(
         &hex,
         None,
