@@ -353,16 +353,7 @@ pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
     // contacts).
     let mut moved = grasp.clone();
     let mut closes = |mu: f64| {
-        for (i, c) in grasp.contacts().iter().enumerate() {
-            if c.model.is_frictional()
-                && moved
-                    .with_model(i, ContactModel::Frictional { mu })
-                    .map(|g| moved = g)
-                    .is_err()
-            {
-                return false;
-            }
-        }
+        moved.set_friction(mu);
         hull::verdict(&moved, HULL_TOL) == Verdict::Closure
     };
     consistent(found, &mut closes)

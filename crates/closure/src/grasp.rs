@@ -270,6 +270,16 @@ impl Grasp {
         Ok(g)
     }
 
+    /// Every frictional contact's coefficient set to `mu` in place (a valid `mu` is the
+    /// caller's promise: critical friction tries values from `MU_MIN` to `MU_MAX`).
+    pub(crate) fn set_friction(&mut self, mu: f64) {
+        for c in self.contacts.iter_mut() {
+            if c.model.is_frictional() {
+                c.model = ContactModel::Frictional { mu };
+            }
+        }
+    }
+
     /// Moves contact `index` to parameter `s` of its own edge, without validation: the sweeps'
     /// inner loop. `s` outside `(0, 1)` gives a point off the edge; callers keep it inside.
     ///

@@ -104,10 +104,33 @@ impl Signs {
         if self.m < 4 || self.sign.iter().all(|&s| s == 0) {
             return false;
         }
+        if self.m <= crate::signs::FIRM_MAX {
+            return self.spans_by_masks();
+        }
         (0..self.m).all(|j| {
             (j + 1..self.m).all(|k| {
                 let (pos, neg) = self.pair(j, k);
                 pos == neg
+            })
+        })
+    }
+
+    /// [`Signs::spans`] for up to [`crate::signs::FIRM_MAX`] wrenches, on bit masks (the sorted
+    /// triples' index is the one [`crate::signs::PAIR_MASKS`] uses), rank 3 given.
+    fn spans_by_masks(&self) -> bool {
+        let (mut pos, mut neg) = (0u64, 0u64);
+        for (t, &s) in self.sign.iter().enumerate() {
+            pos |= u64::from(s > 0) << t;
+            neg |= u64::from(s < 0) << t;
+        }
+        let all = (1u64 << self.sign.len()) - 1;
+        (0..self.m).all(|j| {
+            (j + 1..self.m).all(|k| {
+                let (same, flip) = crate::signs::PAIR_MASKS[j * crate::signs::FIRM_MAX + k];
+                let held = (same | flip) & all;
+                let p = ((pos & same) | (neg & flip)) & held;
+                let n = ((neg & same) | (pos & flip)) & held;
+                (p != 0) == (n != 0)
             })
         })
     }
@@ -240,7 +263,9 @@ impl Analysis {
         let unit = unit.as_slice();
         let m = unit.len();
         let band = sign_band(grasp, &origin, scale);
-        let exact = Exact::of(grasp, &[], 0);
+        // The exact wrenches only if a determinant needs them (most full-path verdicts sign every
+        // one in floats or double-double).
+        let exact = std::cell::OnceCell::new();
         let mut sign = vec![0i8; c3(m)];
         for c in 2..m {
             for b in 1..c {
@@ -255,7 +280,9 @@ impl Analysis {
                     } else if let Some(sign) = crate::exact::det_sign_dd(grasp, a, b, c) {
                         sign
                     } else {
-                        exact.det_sign(a, b, c)?
+                        exact
+                            .get_or_init(|| Exact::of(grasp, &[], 0))
+                            .det_sign(a, b, c)?
                     };
                 }
             }
@@ -358,6 +385,30 @@ mod tests {
             assert_eq!(signs.get(c, a, b), s);
             assert_eq!(signs.get(b, c, a), s);
             assert_eq!(signs.get(c, b, a), -s);
+        }
+    }
+
+    #[test]
+    fn the_masks_decide_as_the_pairs_do() {
+        let mut x = 0x9e3779b97f4a7c15u64;
+        for case in 0..20_000 {
+            let m = 4 + case % 5;
+            let sign: Vec<i8> = (0..c3(m))
+                .map(|_| {
+                    x ^= x << 13;
+                    x ^= x >> 7;
+                    x ^= x << 17;
+                    (x % 3) as i8 - 1
+                })
+                .collect();
+            let signs = Signs { m, sign };
+            let pairs = (0..m).all(|j| {
+                (j + 1..m).all(|k| {
+                    let (pos, neg) = signs.pair(j, k);
+                    pos == neg
+                })
+            });
+            assert_eq!(signs.spans_by_masks(), pairs, "{signs:?}");
         }
     }
 
