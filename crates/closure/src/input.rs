@@ -250,8 +250,8 @@ fn moves(k: usize, frictional: bool) -> Vec<BoundaryMove> {
     out
 }
 
-/// The exact analysis of a grasp: every determinant's sign, and the exact wrenches when any was
-/// needed.
+/// The exact analysis of a grasp: every determinant's exact sign (floats beyond the band,
+/// double-double within it, big integers where that cannot tell).
 struct Analysis {
     signs: Signs,
 }
