@@ -30,9 +30,8 @@
 
 use crate::grasp::Grasp;
 use crate::hull::{self, Verdict, HULL_TOL};
-use crate::model::{ContactModel, MU_MAX, MU_MIN};
+use crate::model::{MU_MAX, MU_MIN};
 use crate::wrench::Wrench;
-use crate::Contact;
 
 /// Below this, a determinant of unit wrenches from its cubic is left to the exact test.
 pub const FAST_MARGIN: f64 = 1e-9;
@@ -60,22 +59,16 @@ impl CriticalMu {
     }
 }
 
-/// The grasp `grasp` (its contacts on `polygon`) with every frictional contact's coefficient set
-/// to `mu`.
-fn with_mu(polygon: &Polygon, grasp: &Grasp, mu: f64) -> Option<Grasp> {
-    let contacts: Vec<Contact> = grasp
-        .contacts()
-        .iter()
-        .map(|c| Contact {
-            edge: c.edge,
-            s: c.s,
-            model: match c.model {
-                ContactModel::Frictional { .. } => ContactModel::Frictional { mu },
-                ContactModel::Frictionless => ContactModel::Frictionless,
-            },
-        })
-        .collect();
-    Grasp::new(polygon, Some(grasp.center()), &contacts).ok()
+/// Whether `grasp` has closure with every frictional contact's coefficient set to `mu` (no
+/// closure for an invalid `mu`): the exact verdict, on a copy of the grasp (no allocation for up
+/// to four contacts).
+fn closes_at(grasp: &Grasp, mu: f64) -> bool {
+    if crate::model::check_mu(mu).is_err() {
+        return false;
+    }
+    let mut moved = grasp.clone();
+    moved.set_friction(mu);
+    hull::verdict(&moved, HULL_TOL) == Verdict::Closure
 }
 
 /// The cubic `c0 + c1 mu + c2 mu^2 + c3 mu^3`.
@@ -345,18 +338,13 @@ pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
             CriticalMu::Never
         };
     }
+    // The grasp carries its edges; `polygon` is the one it was placed on.
+    let _ = polygon;
     let found = SCRATCH.with(|cell| match cell.try_borrow_mut() {
-        Ok(mut scratch) => solve(&mut scratch, polygon, grasp),
-        Err(_) => solve(&mut Scratch::default(), polygon, grasp),
+        Ok(mut scratch) => solve(&mut scratch, grasp),
+        Err(_) => solve(&mut Scratch::default(), grasp),
     });
-    // The grasp with every frictional mu replaced, on one copy (no allocation for up to four
-    // contacts).
-    let mut moved = grasp.clone();
-    let mut closes = |mu: f64| {
-        moved.set_friction(mu);
-        hull::verdict(&moved, HULL_TOL) == Verdict::Closure
-    };
-    consistent(found, &mut closes)
+    consistent(found, &mut |mu| closes_at(grasp, mu))
 }
 
 /// The next float above a positive finite `x`.
@@ -488,7 +476,7 @@ fn inverse_norms(a: &[Wrench], b: &[Wrench], mu: f64, inv: &mut [f64]) {
 }
 
 /// [`critical_mu`] of a grasp with a frictional contact, in `scratch`'s buffers.
-fn solve(scratch: &mut Scratch, polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
+fn solve(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
     let Scratch {
         a,
         b,
@@ -500,9 +488,7 @@ fn solve(scratch: &mut Scratch, polygon: &Polygon, grasp: &Grasp) -> CriticalMu 
         sweep: state,
         roots,
     } = scratch;
-    let exact = |mu: f64| {
-        with_mu(polygon, grasp, mu).is_some_and(|g| hull::verdict(&g, HULL_TOL) == Verdict::Closure)
-    };
+    let exact = |mu: f64| closes_at(grasp, mu);
     // The wrenches' parts: w(mu) = a + mu b, in the grasp's local frame.
     let (origin, scale) = grasp.local_frame();
     a.clear();

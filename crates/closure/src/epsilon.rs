@@ -151,6 +151,29 @@ pub(crate) fn with_exact_points<R>(
     }
 }
 
+/// The points whose hull is the L-inf wrench set, the Minkowski sum over the contacts of
+/// `conv{0, primitives}`: every sum of one choice per contact (zero, or one of its primitives),
+/// `prod (k_i + 1)` of them, the origin first.
+pub(crate) fn minkowski_points(grasp: &Grasp) -> Vec<ExactPoint> {
+    with_exact_points(grasp, |points| {
+        let mut sums = vec![ExactPoint::origin()];
+        for i in 0..grasp.contacts().len() {
+            let mut next = Vec::with_capacity(sums.len() * 3);
+            for s in &sums {
+                next.push(*s);
+                next.extend(
+                    points
+                        .iter()
+                        .filter(|(c, _)| *c == i)
+                        .filter_map(|(_, w)| s.plus(w)),
+                );
+            }
+            sums = next;
+        }
+        sums
+    })
+}
+
 /// Ferrari–Canny L1 epsilon of a grasp: the inner radius of the hull of its primitive wrenches
 /// (about the center, torques divided by `rho`), with exact facet signs and offsets correct to
 /// `1e-10` relative at any `mu` (the facet enumeration of `facets.rs`); 0 when the origin is not strictly inside.
@@ -184,24 +207,7 @@ pub fn epsilon_linf(grasp: &Grasp) -> Result<f64, ClosureError> {
             found: contacts.len(),
         });
     }
-    let sums = with_exact_points(grasp, |points| {
-        // Each contact's choices: zero, or one of its primitives.
-        let mut sums = vec![ExactPoint::origin()];
-        for i in 0..contacts.len() {
-            let mut next = Vec::with_capacity(sums.len() * 3);
-            for s in &sums {
-                next.push(*s);
-                next.extend(
-                    points
-                        .iter()
-                        .filter(|(c, _)| *c == i)
-                        .filter_map(|(_, w)| s.plus(w)),
-                );
-            }
-            sums = next;
-        }
-        sums
-    });
+    let sums = minkowski_points(grasp);
     Ok(crate::facets::inner_radius(&sums))
 }
 

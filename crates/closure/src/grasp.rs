@@ -379,7 +379,6 @@ impl Grasp {
     /// `m + (c - o) x f` over `scale`, two products and two sums) relative to its length: 0
     /// without a demand. The hull test's bands add it to the contacts' drift.
     pub(crate) fn demand_drift(&self, origin: &Point, scale: f64) -> f64 {
-        const EPS: f64 = f64::EPSILON / 2.0;
         self.demand.map_or(0.0, |d| {
             let lever = (self.center.x - origin.x).abs() + (self.center.y - origin.y).abs();
             let force = d.fx.abs() + d.fy.abs();
@@ -391,6 +390,15 @@ impl Grasp {
                 f64::INFINITY
             }
         })
+    }
+
+    /// The largest [`point_drift`] of the contacts: how far any float contact point may be from
+    /// the exact one.
+    pub(crate) fn contact_drift(&self) -> f64 {
+        self.contacts
+            .iter()
+            .map(|c| point_drift(&c.point, &c.edge_start, &c.edge_end))
+            .fold(0.0, f64::max)
     }
 
     fn demand_about(&self, origin: &Point, scale: f64) -> Option<Wrench> {
@@ -458,12 +466,14 @@ impl Grasp {
     }
 }
 
+/// Unit roundoff of `f64`.
+const EPS: f64 = f64::EPSILON / 2.0;
+
 /// A bound on how far the float point `p` of a contact on the edge from `a` to `b` is from the
 /// exact `a + s (b - a)`: one rounded difference, product and sum, each within `eps` of its
 /// result, so within `4 eps (|p|_1 + |b - a|_1)` in all (a margin over `3 eps`).
 #[inline]
 pub(crate) fn point_drift(p: &Point, a: &Point, b: &Point) -> f64 {
-    const EPS: f64 = f64::EPSILON / 2.0;
     4.0 * EPS * (p.x.abs() + p.y.abs() + (b.x - a.x).abs() + (b.y - a.y).abs())
 }
 

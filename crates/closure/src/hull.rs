@@ -519,12 +519,7 @@ pub fn verdict(grasp: &crate::Grasp, tol: f64) -> Verdict {
     let (origin, scale) = grasp.fast_frame();
     let mut raw = [Wrench::zeros(); FIRM_MAX];
     if let Some(m) = grasp.primitive_wrenches_into(&origin, scale, &mut raw) {
-        let drift = grasp
-            .contacts()
-            .iter()
-            .map(|c| crate::grasp::point_drift(&c.point, &c.edge_start, &c.edge_end))
-            .fold(0.0, f64::max);
-        let drift = (drift / scale).max(grasp.demand_drift(&origin, scale));
+        let drift = (grasp.contact_drift() / scale).max(grasp.demand_drift(&origin, scale));
         if let Some(v) = decide_firm(&raw[..m], tol, drift) {
             return v;
         }

@@ -33,7 +33,6 @@
 //! that set reaches is reported `no-closure`, which is also exactly true.
 
 use crate::exact::Exact;
-use crate::grasp::point_drift;
 use crate::hull::Verdict;
 use crate::Grasp;
 use std::fmt;
@@ -49,12 +48,7 @@ use std::fmt;
 /// The band below is that bound with a margin (the demand's wrench, whose moment is moved to the
 /// frame's origin, adds its own rounding: [`Grasp::demand_drift`]).
 pub(crate) fn sign_band(grasp: &Grasp, origin: &polygrasp_geometry::Point, scale: f64) -> f64 {
-    let drift = grasp
-        .contacts()
-        .iter()
-        .map(|c| point_drift(&c.point, &c.edge_start, &c.edge_end))
-        .fold(0.0, f64::max);
-    4.0 * (drift / scale).max(grasp.demand_drift(origin, scale)) + 1e-13
+    4.0 * (grasp.contact_drift() / scale).max(grasp.demand_drift(origin, scale)) + 1e-13
 }
 
 /// `C(n, 2)`, `C(n, 3)`.

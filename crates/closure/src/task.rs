@@ -87,20 +87,7 @@ pub fn task_scale(
                     found: contacts.len(),
                 });
             }
-            crate::epsilon::with_exact_points(grasp, |all| {
-                for i in 0..contacts.len() {
-                    let mut next = Vec::with_capacity(points.len() * 3);
-                    for p in &points {
-                        next.push(*p);
-                        next.extend(
-                            all.iter()
-                                .filter(|(c, _)| *c == i)
-                                .filter_map(|(_, w)| p.plus(w)),
-                        );
-                    }
-                    points = next;
-                }
-            });
+            points = crate::epsilon::minkowski_points(grasp);
         }
     }
     let floats: Vec<Wrench> = points.iter().map(|p| p.f).collect();
