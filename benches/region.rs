@@ -124,7 +124,10 @@ fn bench(c: &mut Criterion) {
             atlas(
                 &dodecagon,
                 [ContactModel::Frictional { mu: 0.5 }; 3],
-                &AtlasOptions::default(),
+                &AtlasOptions {
+                    grid: Some(64),
+                    ..AtlasOptions::default()
+                },
             )
             .unwrap()
         })

@@ -196,12 +196,15 @@ def feasibility_map(
     svg: bool = False,
     min_fraction: Optional[float] = None,
     top: Optional[int] = None,
+    feature_angle: Optional[float] = None,
 ) -> Union[Dict[str, Any], Tuple[Dict[str, Any], Optional[str]]]:
     """The feasibility map of two of the scene's fingers (``fingers``, from 1; default the last
     two: the first along its edge, the second's exact feasible set at each place, the others
-    fixed): ``polygrasp map --json``; with ``atlas``, every triple of edges. With ``svg=True``,
-    returns ``(result, svg_text)``; with ``atlas``, ``min_fraction`` and ``top`` choose the
-    figure's panels (``--min-fraction``, ``--top``; the result lists every triple)."""
+    fixed): ``polygrasp map --json``; with ``atlas``, every triple of features (runs of edges
+    whose normal turns less than ``feature_angle`` degrees, default 25; one edge each on a
+    polygon of sharp corners). With ``svg=True``, returns ``(result, svg_text)``; with
+    ``atlas``, ``min_fraction`` and ``top`` choose the figure's panels (``--min-fraction``,
+    ``--top``; the result lists every triple)."""
     record, figure = _native.feasibility_map(
         _scene(scene, contacts),
         fingers=None if fingers is None else (int(fingers[0]), int(fingers[1])),
@@ -214,6 +217,7 @@ def feasibility_map(
         svg=svg,
         min_fraction=min_fraction,
         top=top,
+        feature_angle=feature_angle,
     )
     return _with_figure(record, figure, svg)
 
@@ -230,10 +234,15 @@ def regions(
     min_spacing: Optional[float] = None,
     mu: Optional[float] = None,
     svg: bool = False,
+    time_limit: Optional[float] = None,
+    gap: Optional[float] = None,
 ) -> Union[Dict[str, Any], Tuple[Dict[str, Any], Optional[str]]]:
     """Independent regions of contact, best first: ``polygrasp regions --json`` (all regions
-    unless ``top``), for a hand of ``models`` (2 to 5 letters; default the scene's contacts').
-    With ``svg=True``, returns ``(result, svg_text)`` (the best region's)."""
+    unless ``top``; the 10 best on a part of more than 200,000 choices of edges), for a hand of
+    ``models`` (2 to 5 letters; default the scene's contacts'), found best-first over chains of
+    edges and certified the best to within ``gap`` (default 1e-3); ``time_limit`` (seconds)
+    stops the search with the regions so far (``complete`` false). With ``svg=True``, returns
+    ``(result, svg_text)`` (the best region's)."""
     record, figure = _native.regions(
         _scene(scene, contacts),
         models=models,
@@ -244,6 +253,8 @@ def regions(
         min_spacing=min_spacing,
         mu=mu,
         svg=svg,
+        time_limit=time_limit,
+        gap=gap,
     )
     return _with_figure(record, figure, svg)
 

@@ -263,7 +263,8 @@ fn draw(scene: &Bound<'_, PyAny>, mu: Option<f64>) -> PyResult<String> {
 /// `map`: the JSON of `polygrasp map --json` (or `--atlas`), and the figure when asked.
 #[pyfunction]
 #[pyo3(signature = (scene, *, fingers=None, edges=None, resolution=None, atlas=false,
-    finger_radius=None, min_spacing=None, mu=None, svg=false, min_fraction=None, top=None))]
+    finger_radius=None, min_spacing=None, mu=None, svg=false, min_fraction=None, top=None,
+    feature_angle=None))]
 #[allow(clippy::too_many_arguments)]
 fn feasibility_map(
     py: Python<'_>,
@@ -278,8 +279,14 @@ fn feasibility_map(
     svg: bool,
     min_fraction: Option<f64>,
     top: Option<usize>,
+    feature_angle: Option<f64>,
 ) -> PyResult<(String, Option<String>)> {
     let view = polygrasp::api::map::atlas_view(atlas, min_fraction, top).map_err(verb_error)?;
+    if feature_angle.is_some() && !atlas {
+        return Err(input_error(
+            "feature_angle: cuts an atlas's features: give atlas=True",
+        ));
+    }
     let scene = load(scene, mu)?;
     let name = title(&scene);
     if atlas {
@@ -294,7 +301,7 @@ fn feasibility_map(
             ));
         }
         let atlas = py
-            .detach(|| polygrasp::api::map::atlas(&scene, resolution, &|_| {}))
+            .detach(|| polygrasp::api::map::atlas(&scene, resolution, feature_angle, &|_| {}))
             .map_err(verb_error)?;
         let figure =
             svg.then(|| polygrasp::region::svg::atlas_figure(&atlas, &name, &view).to_string());
@@ -327,7 +334,7 @@ fn feasibility_map(
 /// `regions`: the JSON of `polygrasp regions --json`, and the best region's figure when asked.
 #[pyfunction]
 #[pyo3(signature = (scene, *, models=None, edges=None, min_epsilon=None, top=None,
-    finger_radius=None, min_spacing=None, mu=None, svg=false))]
+    finger_radius=None, min_spacing=None, mu=None, svg=false, time_limit=None, gap=None))]
 #[allow(clippy::too_many_arguments)]
 fn regions(
     py: Python<'_>,
@@ -340,13 +347,21 @@ fn regions(
     min_spacing: Option<f64>,
     mu: Option<f64>,
     svg: bool,
+    time_limit: Option<f64>,
+    gap: Option<f64>,
 ) -> PyResult<(String, Option<String>)> {
+    use polygrasp::synthesis::best::BestOptions;
+    let time_limit = time_limit
+        .map(|s| BestOptions::time_limit_of(s).map_err(|e| input_error(format!("time_limit: {e}"))))
+        .transpose()?;
     let scene = load(scene, mu)?;
     let request = polygrasp::api::regions::RegionsRequest {
         models,
         edges,
         min_epsilon,
         top,
+        time_limit,
+        gap,
         finger_radius,
         min_spacing,
         figure: svg.then(|| title(&scene)),

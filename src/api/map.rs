@@ -77,18 +77,22 @@ pub fn feasibility_map(
         .map_err(VerbError::flag)
 }
 
-/// The atlas: every triple of distinct edges, fingers 1 and 2 on a `grid` (default 64) per side,
-/// finger 3 exact; models from the scene's three contacts, else all frictional with its mu.
+/// The atlas: every triple of distinct features (runs of edges whose normal turns less than
+/// `feature_angle` degrees, default 30; one edge each on the paper's polygons), fingers 1 and 2 on
+/// a `grid` per side (default 64, or less as the work allows), finger 3 exact; models from the
+/// scene's three contacts, else all frictional with its mu.
 pub fn atlas(
     scene: &Scene,
     grid: Option<usize>,
+    feature_angle: Option<f64>,
     progress: &(dyn Fn(usize) + Sync),
 ) -> Result<Atlas, VerbError> {
     let models = super::three_models(scene, "--atlas")?;
     let center = scene.center_given.then(|| scene.grasp.center());
     let options = crate::region::map::AtlasOptions {
         center,
-        grid: grid.unwrap_or(64),
+        grid,
+        feature_angle: feature_angle.unwrap_or(crate::region::features::DEFAULT_FEATURE_ANGLE),
         progress: Some(progress),
     };
     crate::region::map::atlas(&scene.polygon, models, &options).map_err(VerbError::flag)

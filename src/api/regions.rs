@@ -6,11 +6,16 @@ use super::VerbError;
 use crate::closure::ContactModel;
 use crate::region::certify::Setup;
 use crate::region::certify::{Segment, Witness};
-use crate::region::map::{choose, edge_tuples};
+use crate::region::map::choose;
 use crate::region::reach::Reach;
 use crate::region::svg::Document;
 use crate::scene::Scene;
+use crate::synthesis::region_search::{top_regions, SearchOptions};
 use crate::synthesis::regions::{best_seed, quality_region, rank, QualityRegion, MAX_TRIPLES};
+
+/// The regions listed when `top` is not given and the choices of edges are more than
+/// [`MAX_TRIPLES`] (below, all of them).
+pub const LARGE_TOP: usize = 10;
 use serde::Serialize;
 
 /// What `regions` is asked.
@@ -23,8 +28,16 @@ pub struct RegionsRequest {
     pub edges: Option<Vec<usize>>,
     /// Every grasp of a region has L1 epsilon at least this (`--min-epsilon`; default 0).
     pub min_epsilon: Option<f64>,
-    /// The best this many (`--top`; default all).
+    /// The best this many (`--top`; default all, or [`LARGE_TOP`] when the choices of edges
+    /// are more than [`MAX_TRIPLES`]).
     pub top: Option<usize>,
+    /// Stop searching when this much time has passed (`--time-limit`): the regions found so far,
+    /// `complete: false`.
+    pub time_limit: Option<std::time::Duration>,
+    /// The regions listed are the best to within this (`--gap`; default
+    /// [`DEFAULT_GAP`](crate::synthesis::region_search::DEFAULT_GAP)): no region not listed has
+    /// a certified lower bound above the last one's by more.
+    pub gap: Option<f64>,
     /// Disc fingers of this radius (`--finger-radius`).
     pub finger_radius: Option<f64>,
     /// Contacts at least this far apart (`--min-spacing`).
@@ -109,12 +122,22 @@ fn regions_of<const K: usize>(
     if request.top == Some(0) {
         return Err(VerbError::flag("--top: must be at least 1"));
     }
+    let gap = request
+        .gap
+        .unwrap_or(crate::synthesis::region_search::DEFAULT_GAP);
+    if !(gap.is_finite() && gap >= 0.0) {
+        return Err(VerbError::flag(format!(
+            "--gap {gap}: must be a finite number >= 0"
+        )));
+    }
     let (radius, spacing) = (
         request.finger_radius.unwrap_or(0.0),
         request.min_spacing.unwrap_or(0.0),
     );
     let reach = super::reach(scene, radius, spacing)?;
     let mut found: Vec<(QualityRegion<K>, &'static str)> = Vec::new();
+    // The chain search's (complete, edge choices sought, bound of the unsought, regions grown).
+    let mut search = None;
     match &request.edges {
         Some(edges) => {
             let text = edges
@@ -148,28 +171,25 @@ fn regions_of<const K: usize>(
         }
         None => {
             let count = choose(n, K);
-            if count > MAX_TRIPLES {
-                let what = if K == 3 {
-                    "edge triples".to_string()
-                } else {
-                    format!("choices of {K} edges")
-                };
-                return Err(VerbError::flag(format!(
-                    "regions: the polygon's {n} edges make {count} {what}, more than {MAX_TRIPLES}: give one with --edges"
-                )));
-            }
-            let tuples = edge_tuples::<K>(n);
-            let done = std::sync::atomic::AtomicUsize::new(0);
-            use rayon::prelude::*;
-            let regions: Vec<_> = tuples
-                .par_iter()
-                .filter_map(|&t| {
-                    let r = seeded(&setup(t), min_epsilon, &reach);
-                    progress(done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1);
-                    r
-                })
-                .collect();
-            found.extend(regions);
+            let top = match request.top {
+                Some(t) => t,
+                None if count <= MAX_TRIPLES => usize::MAX,
+                None => LARGE_TOP,
+            };
+            let options = SearchOptions {
+                top,
+                min_epsilon,
+                gap,
+                time_limit: request.time_limit,
+            };
+            let result = top_regions(&scene.polygon, center, models, &reach, &options, progress);
+            search = Some((
+                result.complete,
+                result.seeded,
+                result.unsearched_bound,
+                result.found,
+            ));
+            found.extend(result.regions.into_iter().map(|r| (r, "best grasp")));
         }
     }
     let total = found.len();
@@ -192,6 +212,13 @@ fn regions_of<const K: usize>(
     let mut record = regions_record(&scene.polygon, &found);
     record.found = total;
     record.min_epsilon = min_epsilon;
+    if let Some((complete, seeded, unsearched, grown)) = search {
+        record.found = grown;
+        record.complete = complete;
+        record.gap = gap;
+        record.searched = seeded;
+        record.unsearched_bound = unsearched;
+    }
     let figure = match (&request.figure, found.first()) {
         (Some(title), Some((best, _))) => Some(crate::region::svg::regions_figure(
             &scene.polygon,
@@ -248,6 +275,16 @@ pub struct RegionsRecord {
     pub found: usize,
     /// The epsilon every grasp of every region has at least (`--min-epsilon`, 0 for closure).
     pub min_epsilon: f64,
+    /// Whether the regions listed are certified the best to within `gap` (else the time limit or
+    /// the queue's size ended the search; always true with `--edges`).
+    pub complete: bool,
+    /// See `complete` (0 with `--edges`).
+    pub gap: f64,
+    /// Choices of edges whose region was sought (1 with `--edges`).
+    pub searched: u64,
+    /// A certified upper bound of epsilon over every grasp on the choices of edges not sought,
+    /// so of the lower bound of any region not found (0 when every choice was sought).
+    pub unsearched_bound: f64,
 }
 
 /// Makes the record of certified regions, each with where its seed came from.
@@ -258,6 +295,10 @@ pub fn regions_record<const K: usize>(
     RegionsRecord {
         found: regions.len(),
         min_epsilon: 0.0,
+        complete: true,
+        gap: 0.0,
+        searched: 1,
+        unsearched_bound: 0.0,
         regions: regions
             .iter()
             .map(|(q, _)| q.region.segments.to_vec())

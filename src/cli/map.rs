@@ -24,13 +24,19 @@ pub struct MapArgs {
     #[arg(long, value_name = "J,K")]
     pub edges: Option<String>,
     /// Rows of the map (finger 2 positions), or cells per side of each atlas panel
-    /// (default: 200 for a map, 64 for an atlas).
+    /// (default: 200 for a map; 64 for an atlas, or less down to 8 as its work allows).
     #[arg(long, value_name = "N")]
     pub resolution: Option<usize>,
-    /// Every triple of distinct edges instead of one map: fingers 1 and 2 on a grid, finger 3
-    /// exact. Models from the scene's three contacts, else all frictional with the default mu.
+    /// Every triple of distinct features (runs of edges whose normal turns less than
+    /// --feature-angle; one edge each on a polygon of sharp corners) instead of one map: fingers 1
+    /// and 2 on a grid, finger 3 exact. Models from the scene's three contacts, else all
+    /// frictional with the default mu.
     #[arg(long)]
     pub atlas: bool,
+    /// With --atlas: features are cut where the outward normal turns this many degrees (more
+    /// than 0, less than 180; default 25).
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    pub feature_angle: Option<f64>,
     /// Fingers are discs of this radius: places out of their reach are left out of the map and
     /// drawn as such (not with --atlas).
     #[arg(long, value_name = "R", allow_negative_numbers = true)]
@@ -68,6 +74,11 @@ pub fn run(a: MapArgs) -> Result<ExitCode, Fail> {
         return run_atlas(a);
     }
     polygrasp::api::map::atlas_view(false, a.min_fraction, a.top).map_err(|e| fail(e.message))?;
+    if a.feature_angle.is_some() {
+        return Err(fail(
+            "--feature-angle cuts an atlas's features: give --atlas",
+        ));
+    }
     let scene = load_scene(&a.scene)?;
     let file = a.scene.scene.display().to_string();
     polygrasp::api::require_fingers(&scene, "map").map_err(|e| in_file(&e, &file))?;
@@ -138,10 +149,13 @@ fn run_atlas(a: MapArgs) -> Result<ExitCode, Fail> {
     let file = a.scene.scene.display().to_string();
     polygrasp::api::three_models(&scene, "--atlas").map_err(|e| in_file(&e, &file))?;
     // Counted, not listed: the library refuses an atlas too large before listing anything.
-    let n = scene.polygon.num_edges();
-    let triples = n * n.saturating_sub(1) * n.saturating_sub(2) / 6;
-    let atlas = with_progress(triples as u64, "edge triples", |progress| {
-        polygrasp::api::map::atlas(&scene, a.resolution, progress)
+    let angle = a
+        .feature_angle
+        .unwrap_or(polygrasp::region::features::DEFAULT_FEATURE_ANGLE);
+    let features = polygrasp::region::features::features(&scene.polygon, angle).len();
+    let triples = polygrasp::region::map::choose(features, 3);
+    let atlas = with_progress(triples as u64, "triples", |progress| {
+        polygrasp::api::map::atlas(&scene, a.resolution, a.feature_angle, progress)
     })
     .map_err(|e| in_file(&e, &file))?;
     if a.figure.output.is_some() {
@@ -201,6 +215,37 @@ impl Text for Atlas {
     fn text(&self) -> String {
         let mut panels: Vec<&AtlasPanel> = self.panels.iter().collect();
         panels.sort_by(|a, b| b.fraction.total_cmp(&a.fraction));
+        if !self.per_edge() {
+            let mut out = format!(
+                "atlas: {} feature triples ({} features: runs of edges whose normal turns less than {} degrees), {} x {} grid over fingers 1 and 2 along theirs, finger 3 exact along its own\n",
+                self.panels.len(),
+                self.features.len(),
+                self.feature_angle,
+                self.grid,
+                self.grid
+            );
+            for (i, f) in self.features.iter().enumerate() {
+                let _ = writeln!(
+                    out,
+                    "  feature F{i}: edges {}..{} ({} of them, length {:.6})",
+                    f.edges[0],
+                    f.edges[f.edges.len() - 1],
+                    f.edges.len(),
+                    f.length
+                );
+            }
+            for p in panels {
+                let _ = writeln!(
+                    out,
+                    "  features F{},F{},F{}  closure on {:.4}% of the cube",
+                    p.features[0],
+                    p.features[1],
+                    p.features[2],
+                    100.0 * p.fraction
+                );
+            }
+            return out;
+        }
         let mut out = format!(
             "atlas: {} edge triples, {} x {} grid over fingers 1 and 2, finger 3 exact\n",
             self.panels.len(),

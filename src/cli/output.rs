@@ -99,12 +99,20 @@ pub fn with_progress<T>(
     work: impl FnOnce(&(dyn Fn(usize) + Sync)) -> T,
 ) -> T {
     let bar = io::stderr().is_terminal().then(|| {
-        let bar = indicatif::ProgressBar::new(len);
+        // A length of 0: unknown beforehand, a counter.
+        let (bar, template) = if len == 0 {
+            (
+                indicatif::ProgressBar::new_spinner(),
+                format!("{{spinner}} {{pos}} {what} {{elapsed}}"),
+            )
+        } else {
+            (
+                indicatif::ProgressBar::new(len),
+                format!("{{bar:40}} {{pos}}/{{len}} {what} {{elapsed}}"),
+            )
+        };
         bar.set_style(
-            indicatif::ProgressStyle::with_template(&format!(
-                "{{bar:40}} {{pos}}/{{len}} {what} {{elapsed}}"
-            ))
-            .expect("a valid template"),
+            indicatif::ProgressStyle::with_template(&template).expect("a valid template"),
         );
         bar
     });

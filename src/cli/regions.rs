@@ -25,9 +25,18 @@ pub struct RegionsArgs {
     /// Only regions in which every grasp has L1 epsilon at least E (certified).
     #[arg(long, value_name = "E", allow_negative_numbers = true)]
     pub min_epsilon: Option<f64>,
-    /// Show the K best regions (default 10 in text, all with --json).
+    /// Show the K best regions (default 10 in text; all with --json, or 10 when the part's
+    /// choices of edges are more than 200000).
     #[arg(long, value_name = "K")]
     pub top: Option<usize>,
+    /// The regions listed are certified the best to within T: no region not listed has a
+    /// certified epsilon lower bound above the last one's by more than T.
+    #[arg(long, value_name = "T", allow_negative_numbers = true)]
+    pub gap: Option<f64>,
+    /// Stop searching after S seconds with the regions found so far (`complete: false`): an
+    /// anytime answer.
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub time_limit: Option<f64>,
     /// Fingers are discs of this radius: every place of a region is reachable by them.
     #[arg(long, value_name = "R", allow_negative_numbers = true)]
     pub finger_radius: Option<f64>,
@@ -48,21 +57,36 @@ pub fn run(a: RegionsArgs) -> Result<ExitCode, Fail> {
         .map(super::object::edges_per_finger)
         .transpose()?;
     let title = scene_title(&scene, &a.scene);
+    let time_limit = a
+        .time_limit
+        .map(|s| {
+            polygrasp::synthesis::BestOptions::time_limit_of(s)
+                .map_err(|e| super::fail::fail(format!("--time-limit: {e}")))
+        })
+        .transpose()?;
     let request = polygrasp::api::regions::RegionsRequest {
         models: a.models.clone(),
         edges,
         min_epsilon: a.min_epsilon,
-        top: Some(a.top.unwrap_or(if a.scene.json { usize::MAX } else { 10 })),
+        top: a.top.or((!a.scene.json).then_some(10)),
+        time_limit,
+        gap: a.gap,
         finger_radius: a.finger_radius,
         min_spacing: a.min_spacing,
         figure: a.figure.output.is_some().then_some(title),
     };
     // The progress bar's length: the edge choices of the hand (a bad hand is reported below).
     let fingers = polygrasp::api::regions::hand_models(&scene, &request).map_or(3, |m| m.len());
+    // Unknown (0: a counter) when the search is best-first over chains.
     let choices = if request.edges.is_some() {
         1
     } else {
-        polygrasp::region::map::choose(scene.polygon.num_edges(), fingers)
+        let all = polygrasp::region::map::choose(scene.polygon.num_edges(), fingers);
+        if request.top.is_none() && all <= polygrasp::synthesis::regions::MAX_TRIPLES {
+            all
+        } else {
+            0
+        }
     };
     let (record, figure) = with_progress(choices as u64, "edge choices", |progress| {
         polygrasp::api::regions::regions(&scene, &request, progress)
@@ -121,6 +145,19 @@ impl Text for RegionsRecord {
                 out,
                 "        lengths {} (shortest {:.6}), epsilon >= {:.6} everywhere (certified; {:.6} at the worst corner), seed from {} (epsilon {:.6}), certificate of {} pairs",
                 lengths.join(" "), d.shortest, d.epsilon_lower_bound, d.epsilon_worst_corner, d.seeded_from, d.seed_epsilon, d.certificate.len()
+            );
+        }
+        if self.complete && self.gap > 0.0 {
+            let _ = writeln!(
+                out,
+                "{} choices of edges searched, best-first over chains of edges: no region not listed is better than the last by more than {}",
+                self.searched, self.gap
+            );
+        } else if !self.complete {
+            let _ = writeln!(
+                out,
+                "incomplete: the search stopped after {} choices of edges (--time-limit, or its queue full); every grasp on a choice not searched has epsilon at most {:.6}",
+                self.searched, self.unsearched_bound
             );
         }
         out

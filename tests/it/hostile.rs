@@ -234,17 +234,24 @@ fn work_too_large_is_refused_with_the_estimate() {
     let tri = asset("objects/equilateral-triangle.json");
     assert_bad_input(
         &polygrasp(&["map", &tri, "--atlas", "--resolution", "100000", "--mu", "0.5"]),
-        "--atlas: 1 edge triples of 100000 x 100000 cells are 10000000000 exact sweeps, more than 20000000: lower --resolution, or map one triple with --edges",
+        "--atlas: 3 features at 25 degrees make 1 triple of 100000 x 100000 cells, 10000000000 cells and 10000000000 exact sweeps, more than 20000000 cells or 100000000 sweeps: raise --feature-angle, lower --resolution, or map one triple with --edges",
     );
     let f = scene_file(
         "hostile-2000.json",
         &format!("{{\"vertices\": {}, \"mu\": 0.5}}", ring_vertices(2000)),
     );
+    // Features are few on a regular 2000-gon, but cells of a thousand a side are too many.
     assert_bad_input(
-        &polygrasp(&["map", &f, "--atlas"]),
-        "--atlas: 1331334000 edge triples of 64 x 64 cells are 5453144064000 exact sweeps, more than 20000000: lower --resolution, or map one triple with --edges",
+        &polygrasp(&["map", &f, "--atlas", "--resolution", "1000"]),
+        "--atlas: 14 features at 25 degrees make 364 triples of 1000 x 1000 cells, 364000000 cells and 52637000000 exact sweeps, more than 20000000 cells or 100000000 sweeps: raise --feature-angle, lower --resolution, or map one triple with --edges",
     );
-    assert_bad_input(&polygrasp(&["regions", &f]), "regions: the polygon's 2000 edges make 1331334000 edge triples, more than 200000: give one with --edges");
+    // Size alone is not refused: regions on the 2000-gon answer within their time limit, an
+    // anytime answer (every rotation of a regular polygon ties, so the search cannot finish).
+    let run = polygrasp(&["regions", &f, "--json", "--time-limit", "1"]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let v = run.json();
+    assert_eq!(v["complete"], false);
+    assert!(v["unsearched_bound"].as_f64().unwrap() >= 0.5 - 1e-9);
 }
 
 /// Item 9: A plan on a 1,000-gon ends within its budget of work, saying so.

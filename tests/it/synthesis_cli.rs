@@ -307,15 +307,22 @@ fn every_bad_synthesis_flag_is_one_line_and_exit_two() {
     ] {
         assert_bad_input(&polygrasp(&args), needle);
     }
-    // Work too large is refused before it starts, with the estimate and the flag that bounds it.
+    // A part of many edges is searched best-first, not refused; bad search flags are.
     let big = scene_file(
         "ring-200.json",
         &format!("{{\"vertices\": {}, \"mu\": 0.5}}", ring_vertices(200)),
     );
     assert_bad_input(
-        &polygrasp(&["regions", &big]),
-        "regions: the polygon's 200 edges make 1313400 edge triples, more than 200000: give one with --edges",
+        &polygrasp(&["regions", &big, "--gap", "-1"]),
+        "--gap -1: must be a finite number >= 0",
     );
+    assert_bad_input(
+        &polygrasp(&["regions", &big, "--time-limit", "0"]),
+        "--time-limit: must be a number of seconds from 0 to 1e9, got 0",
+    );
+    let run = polygrasp(&["regions", &big, "--top", "2", "--time-limit", "1"]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert!(run.stdout.starts_with("2 of "), "{}", run.stdout);
 }
 
 #[test]

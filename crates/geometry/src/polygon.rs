@@ -19,6 +19,8 @@ pub struct Polygon {
     edges: Vec<Edge>,
     area: f64,
     centroid: Point,
+    /// `max_radius` about the centroid, kept: the common torque scale, else `O(n)` a grasp.
+    centroid_radius: f64,
     reversed: bool,
     mirror: bool,
     convex: bool,
@@ -103,11 +105,13 @@ impl Polygon {
             crate::cross(&e.tangent, &f.tangent) >= 0.0
         });
         let centroid = area_centroid(&vertices);
+        let centroid_radius = farthest(&vertices, &centroid);
         Polygon {
             vertices,
             edges,
             area,
             centroid,
+            centroid_radius,
             reversed: false,
             mirror: false,
             convex,
@@ -248,10 +252,11 @@ impl Polygon {
     /// The largest distance from `center` to a vertex: the characteristic length by which
     /// torques are divided (DESIGN §3).
     pub fn max_radius(&self, center: &Point) -> f64 {
-        self.vertices
-            .iter()
-            .map(|v| (v - center).norm())
-            .fold(0.0, f64::max)
+        if *center == self.centroid {
+            self.centroid_radius
+        } else {
+            farthest(&self.vertices, center)
+        }
     }
 }
 
@@ -271,6 +276,14 @@ fn signed_area(v: &[Point]) -> f64 {
         .map(|i| crate::cross(&(v[i] - o), &(v[i + 1] - o)))
         .sum::<f64>()
         * 0.5
+}
+
+/// The largest distance from `center` to a vertex.
+fn farthest(vertices: &[Point], center: &Point) -> f64 {
+    vertices
+        .iter()
+        .map(|v| (v - center).norm())
+        .fold(0.0, f64::max)
 }
 
 fn area_centroid(v: &[Point]) -> Point {

@@ -5,8 +5,9 @@
 //!   roots of the affine determinants (DESIGN §3, "the key fact"), with no sampling;
 //! - [`sweep`]: the closure set of one finger, the core every sweep shares;
 //! - [`certify`]: certified independent contact regions, grown maximal from a seed;
-//! - [`map`]: feasibility maps over two fingers' positions, rows exact, and the atlas of a
-//!   polygon's edge triples;
+//! - [`map`]: feasibility maps over two fingers' positions, rows exact; [`atlas`](mod@atlas): the
+//!   atlas of a polygon's triples of [`features`] (runs of edges whose normal turns little; one
+//!   edge each on the paper's polygons);
 //! - [`segments`]: the paper's points A to E' and segments AE, E'C', AC, BD, BC of §4.1, to set
 //!   beside the exact intervals;
 //! - [`terms`]: the paper's one-internal-force regions (§3, §4.1, §4.2, (37), §5) as exact
@@ -17,8 +18,10 @@
 //!   spacing, as exact sets of allowed edge parameters; [`set`]: unions of open intervals;
 //! - [`svg`]: figures of grasps, drawn with the `svg` crate.
 
+pub mod atlas;
 pub mod certify;
 mod error;
+pub mod features;
 pub mod map;
 #[cfg(feature = "serde")]
 mod map_json;

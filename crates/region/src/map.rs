@@ -1,7 +1,7 @@
 //! Feasibility maps: two fingers mapped, one over edge J (rows), the other over edge K, each
 //! row's closure set computed exactly as intervals, every other finger fixed (of a three-finger
-//! grasp, fingers 2 and 3 by default, finger 1 fixed); and the atlas over the edge triples of a
-//! polygon.
+//! grasp, fingers 2 and 3 by default, finger 1 fixed); the atlas over a polygon's feature
+//! triples is in [`crate::atlas`], re-exported here.
 
 use crate::reach::Reach;
 use crate::set::{self, WHOLE};
@@ -9,15 +9,13 @@ use crate::sweep::{ClosureSet, Sweeper};
 use crate::{Interval, RegionError};
 use polygrasp_closure::epsilon::epsilon_l1;
 use polygrasp_closure::{Contact, ContactModel, Grasp};
-use polygrasp_geometry::{Point, Polygon};
+use polygrasp_geometry::Polygon;
 use rayon::prelude::*;
 
 /// The most rows (or atlas grid cells per side) a map accepts.
 pub const MAX_RESOLUTION: usize = 100_000;
 
-/// The most cells an atlas computes (edge triples times cells per panel): each is one exact
-/// sweep and 8 bytes, so this bounds an atlas to about 20 seconds on one core and 160 MB.
-pub const MAX_ATLAS_CELLS: u128 = 20_000_000;
+pub use crate::atlas::{atlas, Atlas, AtlasOptions, AtlasPanel, MAX_ATLAS_CELLS, MAX_ATLAS_SWEEPS};
 
 /// One row of a map: the first mapped finger (finger 2 by default) at `s2`, the second's exact
 /// closure set on its edge.
@@ -56,7 +54,7 @@ pub struct FeasibilityMap {
     pub max_epsilon: f64,
 }
 
-fn check_resolution(n: usize, what: &'static str) -> Result<(), RegionError> {
+pub(crate) fn check_resolution(n: usize, what: &'static str) -> Result<(), RegionError> {
     if n == 0 || n > MAX_RESOLUTION {
         return Err(RegionError::Resolution {
             what,
@@ -327,138 +325,4 @@ pub fn edge_triples(n: usize) -> Vec<[usize; 3]> {
         }
     }
     triples
-}
-
-/// One panel of an atlas: fingers on edges `edges`, the measure of finger 3's closure set at each
-/// cell center of a `grid x grid` grid over `(s1, s2)`.
-#[derive(Debug, Clone, PartialEq)]
-pub struct AtlasPanel {
-    /// The edges of fingers 1, 2, 3.
-    pub edges: [usize; 3],
-    /// Row-major (`s2` rows, `s1` columns) measures in `[0, 1]`.
-    pub cells: Vec<f64>,
-    /// The fraction of the `(s1, s2, s3)` cube with closure.
-    pub fraction: f64,
-}
-
-/// Closure fractions over every triple of distinct edges.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Atlas {
-    /// Cells per side of each panel.
-    pub grid: usize,
-    /// The models of fingers 1, 2, 3.
-    pub models: [ContactModel; 3],
-    /// One panel per triple `i < j < k`, in lexicographic order.
-    pub panels: Vec<AtlasPanel>,
-}
-
-/// What [`atlas`] computes besides the models: the center moments are taken about, the grid,
-/// and a progress callback.
-#[derive(Clone, Copy)]
-pub struct AtlasOptions<'a> {
-    /// The center moments are taken about; `None`: the polygon's centroid.
-    pub center: Option<Point>,
-    /// Cells per side of each panel (fingers 1 and 2 at cell centers).
-    pub grid: usize,
-    /// Called with the number of panels done.
-    pub progress: Option<&'a (dyn Fn(usize) + Sync)>,
-}
-
-impl Default for AtlasOptions<'_> {
-    fn default() -> Self {
-        AtlasOptions {
-            center: None,
-            grid: 64,
-            progress: None,
-        }
-    }
-}
-
-/// The atlas of a polygon: for every triple of distinct edges `i < j < k` (fingers 1, 2, 3), the
-/// fraction of the `(s1, s2, s3)` cube with closure, fingers 1 and 2 on a `grid x grid` grid of
-/// cell centers and finger 3 exact ([`AtlasOptions`]). The work (triples times cells) is
-/// estimated and refused before anything is allocated when it is too large.
-///
-/// ```
-/// use polygrasp_closure::ContactModel;
-/// use polygrasp_geometry::Polygon;
-/// use polygrasp_region::map::{atlas, AtlasOptions};
-/// let square = Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
-/// let f = ContactModel::Frictional { mu: 0.5 };
-/// let options = AtlasOptions { grid: 8, ..AtlasOptions::default() };
-/// let a = atlas(&square, [f, f, f], &options).unwrap();
-/// // The 4 triples of a square's edges, in lexicographic order.
-/// let triples: Vec<[usize; 3]> = a.panels.iter().map(|p| p.edges).collect();
-/// assert_eq!(triples, [[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]]);
-/// // A quarter turn carries edges 0, 1, 2 to 1, 2, 3, finger by finger, `s` kept.
-/// assert!((a.panels[0].fraction - a.panels[3].fraction).abs() < 1e-12);
-/// assert!(a.panels.iter().all(|p| p.fraction > 0.0 && p.fraction < 1.0));
-/// ```
-pub fn atlas(
-    polygon: &Polygon,
-    models: [ContactModel; 3],
-    options: &AtlasOptions,
-) -> Result<Atlas, RegionError> {
-    let AtlasOptions {
-        center,
-        grid,
-        progress,
-    } = *options;
-    check_resolution(grid, "--resolution")?;
-    // The work, estimated before anything is allocated.
-    let n = polygon.num_edges() as u128;
-    let count = n * n.saturating_sub(1) * n.saturating_sub(2) / 6;
-    let cells = count * (grid as u128) * (grid as u128);
-    if cells > MAX_ATLAS_CELLS {
-        return Err(RegionError::TooLarge {
-            message: format!(
-                "--atlas: {count} edge triples of {grid} x {grid} cells are {cells} exact sweeps, more than {MAX_ATLAS_CELLS}: lower --resolution, or map one triple with --edges"
-            ),
-        });
-    }
-    let triples = edge_triples(polygon.num_edges());
-    let done = std::sync::atomic::AtomicUsize::new(0);
-    let cells_of = |edges: [usize; 3]| -> Result<Vec<f64>, RegionError> {
-        let contacts: Vec<Contact> = (0..3)
-            .map(|f| Contact {
-                edge: edges[f],
-                s: 0.5,
-                model: models[f],
-            })
-            .collect();
-        let base = Grasp::new(polygon, center, &contacts)?;
-        Ok((0..grid * grid)
-            .into_par_iter()
-            .map_init(
-                || (Sweeper::new(), base.clone()),
-                |(sweeper, g), cell| {
-                    let (row, col) = (cell / grid, cell % grid);
-                    g.move_contact(0, (col as f64 + 0.5) / grid as f64);
-                    g.move_contact(1, (row as f64 + 0.5) / grid as f64);
-                    sweeper.closure_set(g, 2).measure()
-                },
-            )
-            .collect())
-    };
-    let panels = triples
-        .into_iter()
-        .map(|edges| {
-            let cells = cells_of(edges)?;
-            let fraction = cells.iter().fold(0.0, |acc, c| acc + c) / cells.len() as f64;
-            let finished = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-            if let Some(report) = progress {
-                report(finished);
-            }
-            Ok(AtlasPanel {
-                edges,
-                cells,
-                fraction,
-            })
-        })
-        .collect::<Result<Vec<_>, RegionError>>()?;
-    Ok(Atlas {
-        grid,
-        models,
-        panels,
-    })
 }

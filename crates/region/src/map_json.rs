@@ -3,6 +3,7 @@
 //! rows' exact intervals and blocked pieces, not the epsilon samples that shade its figure; an
 //! atlas its panels' fractions, not their cells.
 
+use crate::features::Feature;
 use crate::map::{Atlas, AtlasPanel, FeasibilityMap, MapRow};
 use serde::ser::{Serialize, SerializeStruct, Serializer};
 
@@ -46,23 +47,49 @@ impl Serialize for FeasibilityMap {
     }
 }
 
-impl Serialize for AtlasPanel {
-    /// `{"edges": [i, j, k], "fraction"}`.
+/// A panel as the atlas writes it: by its edges when every feature is one edge, else by its
+/// features.
+struct Panel<'a>(&'a AtlasPanel, bool);
+
+impl Serialize for Panel<'_> {
+    /// `{"edges": [i, j, k], "fraction"}`, or `{"features": [a, b, c], "fraction"}`.
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
         let mut s = serializer.serialize_struct("AtlasPanel", 2)?;
+        if self.1 {
+            s.serialize_field("edges", &self.0.edges)?;
+        } else {
+            s.serialize_field("features", &self.0.features)?;
+        }
+        s.serialize_field("fraction", &self.0.fraction)?;
+        s.end()
+    }
+}
+
+impl Serialize for Feature {
+    /// `{"edges": [...], "length"}`.
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut s = serializer.serialize_struct("Feature", 2)?;
         s.serialize_field("edges", &self.edges)?;
-        s.serialize_field("fraction", &self.fraction)?;
+        s.serialize_field("length", &self.length)?;
         s.end()
     }
 }
 
 impl Serialize for Atlas {
-    /// `{"grid", "models": [names], "panels": [...]}`.
+    /// `{"grid", "models": [names], "panels": [...]}`, and when some feature has more than one
+    /// edge `"feature_angle"` and `"features": [{"edges", "length"}, ...]` before the panels
+    /// (each then `{"features": [a, b, c], "fraction"}`).
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let mut s = serializer.serialize_struct("Atlas", 3)?;
+        let per_edge = self.per_edge();
+        let mut s = serializer.serialize_struct("Atlas", if per_edge { 3 } else { 5 })?;
         s.serialize_field("grid", &self.grid)?;
         s.serialize_field("models", &self.models.map(|m| m.name()))?;
-        s.serialize_field("panels", &self.panels)?;
+        if !per_edge {
+            s.serialize_field("feature_angle", &self.feature_angle)?;
+            s.serialize_field("features", &self.features)?;
+        }
+        let panels: Vec<Panel> = self.panels.iter().map(|p| Panel(p, per_edge)).collect();
+        s.serialize_field("panels", &panels)?;
         s.end()
     }
 }

@@ -184,6 +184,16 @@ pub fn best(problem: &Problem, options: &BestOptions) -> Result<Best, SynthesisE
         problem,
         k,
         rho: problem.rho(),
+        index: if chains {
+            crate::chain_index::ChainIndex::new(
+                problem.polygon(),
+                &problem.center(),
+                problem.rho(),
+                problem.hand().models(),
+            )
+        } else {
+            None
+        },
     };
     let mut state = State {
         incumbent: None,
@@ -352,6 +362,8 @@ struct Search<'a> {
     problem: &'a Problem,
     k: usize,
     rho: f64,
+    /// The chain bound's trees (searches from chains).
+    index: Option<crate::chain_index::ChainIndex>,
 }
 
 impl Search<'_> {
@@ -462,8 +474,12 @@ impl Search<'_> {
                 model: models[i],
             })
             .collect();
-        let upper =
-            crate::chain::chain_bound(p.polygon(), &p.center(), self.rho, &chains, &directions);
+        let upper = match &self.index {
+            Some(index) => index.bound(p.polygon(), &p.center(), self.rho, &chains, &directions),
+            None => {
+                crate::chain::chain_bound(p.polygon(), &p.center(), self.rho, &chains, &directions)
+            }
+        };
         let allowed = places.iter().all(|&(e, s)| reach.is_clear(e, s))
             && (!reach.constrains_pairs()
                 || (0..k).all(|i| (0..i).all(|j| reach.pair_ok(places[j], places[i]))));

@@ -59,7 +59,7 @@ pub fn directions(representative: Option<&[Wrench]>) -> Vec<Wrench> {
 }
 
 /// The largest `u . w` over every primitive wrench of a finger anywhere on `chain`.
-fn reach(polygon: &Polygon, center: &Point, rho: f64, chain: &Chain, u: &Wrench) -> f64 {
+pub(crate) fn reach(polygon: &Polygon, center: &Point, rho: f64, chain: &Chain, u: &Wrench) -> f64 {
     let mut best = f64::NEG_INFINITY;
     for &e in chain.edges {
         let edge = &polygon.edges()[e];

@@ -12,6 +12,8 @@
 //!   certified upper bound over every placement;
 //! - [`regions`]: certified independent regions ranked by quality: every grasp in them has
 //!   epsilon at least a required value, seeded from the best grasp of their edges;
+//! - [`region_search`]: the best regions of a part of any size, best-first over chains of
+//!   edges;
 //! - [`tolerance`]: how far each finger of a grasp may be misplaced before it can fail,
 //!   certified;
 //! - [`bound`]: the certified bounds of epsilon over a box of finger positions that both use.
@@ -34,9 +36,11 @@
 pub mod best;
 pub mod bound;
 pub mod chain;
+pub mod chain_index;
 mod error;
 pub mod hand;
 pub mod problem;
+pub mod region_search;
 pub mod regions;
 pub mod sample;
 pub mod tolerance;

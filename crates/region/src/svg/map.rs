@@ -303,8 +303,9 @@ pub struct AtlasView {
     pub top: Option<usize>,
 }
 
-/// Draws an atlas as small multiples: one panel per edge triple (those `view` keeps), each cell
-/// the fraction of finger 3's edge with closure for fingers 1 and 2 at that cell (shown at up to
+/// Draws an atlas as small multiples: one panel per edge or feature triple (those `view` keeps;
+/// at most 64, the best, when it keeps more), each cell the fraction of finger 3's edge (or
+/// feature) with closure for fingers 1 and 2 at that cell (shown at up to
 /// 16 x 16 cells, averaged), titled with the triple and its fraction of the cube; ticks at 0,
 /// 0.5 and 1 on every panel, named on the first; a colour bar of the fraction; the models and mu
 /// and what was left out in the subtitle, one line per clause.
@@ -316,19 +317,23 @@ pub struct AtlasView {
 /// use polygrasp_region::svg::{atlas_figure, AtlasView};
 /// let square = Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
 /// let f = ContactModel::Frictional { mu: 0.5 };
-/// let options = AtlasOptions { grid: 8, ..AtlasOptions::default() };
+/// let options = AtlasOptions { grid: Some(8), ..AtlasOptions::default() };
 /// let a = atlas(&square, [f, f, f], &options).unwrap();
 /// let view = AtlasView { min_fraction: 0.0, top: Some(2) };
 /// let svg = atlas_figure(&a, "square", &view).to_string();
 /// assert!(svg.contains("2 of 4 edge triples shown: the 2 of largest fraction"));
 /// ```
 pub fn atlas_figure(atlas: &Atlas, title: &str, view: &AtlasView) -> Document {
+    const MAX_PANELS: usize = 64;
     let mut shown: Vec<&crate::map::AtlasPanel> = atlas
         .panels
         .iter()
         .filter(|p| p.fraction >= view.min_fraction)
         .collect();
-    if let Some(top) = view.top {
+    let per_edge = atlas.per_edge();
+    // A figure shows at most MAX_PANELS panels, the best.
+    let bounded = view.top.is_none() && shown.len() > MAX_PANELS;
+    if let Some(top) = view.top.or(bounded.then_some(MAX_PANELS)) {
         shown.sort_by(|a, b| b.fraction.total_cmp(&a.fraction));
         shown.truncate(top);
     }
@@ -356,16 +361,45 @@ pub fn atlas_figure(atlas: &Atlas, title: &str, view: &AtlasView) -> Document {
         _ => format!(", mu {}", mu.join(", ")),
     };
     let total = atlas.panels.len();
-    let mut lines = vec![
-        format!(
-            "fingers 1, 2, 3 on the edges named under each panel (models {}{friction}); closure fraction of the (s1, s2, s3) cube after them",
-            model_letters(&atlas.models)
-        ),
-        format!(
-            "in each panel s1 across, s2 up ({0} x {0} grid), shade: the fraction of finger 3's edge with closure (s3 exact)",
-            atlas.grid
-        ),
-    ];
+    let mut lines = if per_edge {
+        vec![
+            format!(
+                "fingers 1, 2, 3 on the edges named under each panel (models {}{friction}); closure fraction of the (s1, s2, s3) cube after them",
+                model_letters(&atlas.models)
+            ),
+            format!(
+                "in each panel s1 across, s2 up ({0} x {0} grid), shade: the fraction of finger 3's edge with closure (s3 exact)",
+                atlas.grid
+            ),
+        ]
+    } else {
+        let list: Vec<String> = atlas
+            .features
+            .iter()
+            .enumerate()
+            .map(|(i, f)| match f.edges[..] {
+                [one] => format!("F{i} {one}"),
+                _ => format!("F{i} {}-{}", f.edges[0], f.edges[f.edges.len() - 1]),
+            })
+            .collect();
+        vec![
+            format!(
+                "fingers 1, 2, 3 on the features named under each panel (models {}{friction}); closure fraction of the (t1, t2, t3) cube after them",
+                model_letters(&atlas.models)
+            ),
+            format!(
+                "in each panel t1 across, t2 up: arc-length fractions along the features ({0} x {0} grid); shade: the fraction of feature 3 with closure (exact)",
+                atlas.grid
+            ),
+            format!(
+                "{} features, runs of edges whose normal turns less than {} degrees (edges): {}",
+                atlas.features.len(),
+                atlas.feature_angle,
+                list.join(", ")
+            ),
+        ]
+    };
+    let what = if per_edge { "edge" } else { "feature" };
     if shown.len() < total {
         let mut why = Vec::new();
         if view.min_fraction > 0.0 {
@@ -376,9 +410,13 @@ pub fn atlas_figure(atlas: &Atlas, title: &str, view: &AtlasView) -> Document {
         }
         if let Some(top) = view.top {
             why.push(format!("the {top} of largest fraction"));
+        } else if bounded {
+            why.push(format!(
+                "the {MAX_PANELS} of largest fraction (a figure's most)"
+            ));
         }
         lines.push(format!(
-            "{} of {total} edge triples shown: {}",
+            "{} of {total} {what} triples shown: {}",
             shown.len(),
             why.join(", ")
         ));
@@ -423,7 +461,13 @@ pub fn atlas_figure(atlas: &Atlas, title: &str, view: &AtlasView) -> Document {
                 }
             }
         }
-        let [i, j, k] = pan.edges;
+        let label = if per_edge {
+            let [i, j, k] = pan.edges;
+            format!("{i},{j},{k}  {:.1}%", 100.0 * pan.fraction)
+        } else {
+            let [a, b, c] = pan.features;
+            format!("F{a},F{b},F{c}  {:.1}%", 100.0 * pan.fraction)
+        };
         g = g
             .add(
                 Rectangle::new()
@@ -434,13 +478,7 @@ pub fn atlas_figure(atlas: &Atlas, title: &str, view: &AtlasView) -> Document {
                     .set("fill", "none")
                     .set("stroke", "#666"),
             )
-            .add(text(
-                x0,
-                y0 + panel + 14.0,
-                &format!("{i},{j},{k}  {:.1}%", 100.0 * pan.fraction),
-                11.0,
-                "start",
-            ));
+            .add(text(x0, y0 + panel + 14.0, &label, 11.0, "start"));
         // Ticks at 0, 0.5, 1 along the bottom and the left; numbered on the first panel.
         for t in [0.0, 0.5, 1.0] {
             let (x, y) = (x0 + t * panel, y0 + panel - t * panel);
@@ -465,7 +503,17 @@ pub fn atlas_figure(atlas: &Atlas, title: &str, view: &AtlasView) -> Document {
         .add(text(bx + 20.0, by + 8.0, "1", 11.0, "start"))
         .add(text(bx + 20.0, by + bh, "0", 11.0, "start"))
         .add(text(bx, by + bh + 18.0, "fraction of", 11.0, "start"))
-        .add(text(bx, by + bh + 32.0, "edge 3 with", 11.0, "start"))
+        .add(text(
+            bx,
+            by + bh + 32.0,
+            if per_edge {
+                "edge 3 with"
+            } else {
+                "feature 3 with"
+            },
+            11.0,
+            "start",
+        ))
         .add(text(bx, by + bh + 46.0, "closure;", 11.0, "start"))
         .add(text(bx, by + bh + 60.0, "white: none", 11.0, "start"));
     let width = (left + grid_width + 110.0).max(720.0);

@@ -400,3 +400,93 @@ fn an_interrupted_search_keeps_a_sound_bound() {
     let cut = best(&problem, &timed).unwrap();
     assert!(!cut.complete && cut.upper_bound >= full.epsilon);
 }
+
+/// The chain index's trees hold, for every range of consecutive edges, the same maxima as the
+/// direct loop over the range (a maximum of maxima), for random ranges of a
+/// 2,000-edge part and two models (to rounding: the loop below is written apart); its bound over chain tuples longer than the direct loop takes
+/// is at or above every grasp drawn inside them. Keeping one child of a tree node, or one end of
+/// a leaf's edge, breaks the first.
+#[test]
+fn the_chain_index_holds_the_maxima_of_every_range_and_bounds_its_chains() {
+    use polygrasp_closure::ContactModel;
+    use polygrasp_synthesis::chain::{directions, Chain};
+    use polygrasp_synthesis::chain_index::{ChainIndex, DIRECT_EDGES};
+    let n = 2000;
+    let polygon = crate::support::spread(n);
+    let center = polygon.centroid();
+    let rho = polygon.max_radius(&center);
+    let f = ContactModel::Frictional { mu: 0.4 };
+    let models = [f, ContactModel::Frictionless];
+    let index = ChainIndex::new(&polygon, &center, rho, &models).unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(17);
+    let uniform = |rng: &mut ChaCha8Rng| (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+    let all: Vec<usize> = (0..n).collect();
+    for t in 0..300 {
+        let model = models[t % 2];
+        let first = (rng.next_u64() % n as u64) as usize;
+        let end = first + 1 + (rng.next_u64() % (n - first) as u64) as usize;
+        let tree = index.support(model, first, end).unwrap();
+        for (j, u) in index.directions().iter().enumerate() {
+            let direct = (first..end)
+                .flat_map(|e| {
+                    let edge = &polygon.edges()[e];
+                    let forces = match model {
+                        ContactModel::Frictional { mu } => {
+                            vec![
+                                edge.normal + edge.tangent * mu,
+                                edge.normal - edge.tangent * mu,
+                            ]
+                        }
+                        ContactModel::Frictionless => vec![edge.normal],
+                    };
+                    [0.0, 1.0].into_iter().flat_map(move |s| {
+                        let r = edge.point_at(s) - center;
+                        forces.clone().into_iter().map(move |f| (r, f))
+                    })
+                })
+                .map(|(r, f)| u.x * f.x + u.y * f.y + u.z * (r.x * f.y - r.y * f.x) / rho)
+                .fold(f64::NEG_INFINITY, f64::max);
+            assert!(
+                (tree[j] - direct).abs() <= 1e-14 * (1.0 + direct.abs()),
+                "range {first}..{end}, direction {j}: {} against {direct}",
+                tree[j]
+            );
+        }
+    }
+    let mut checked = 0;
+    for t in 0..60 {
+        let chains: Vec<(usize, usize)> = (0..3 + t % 3)
+            .map(|_| {
+                let len = DIRECT_EDGES / 2 + (rng.next_u64() % 400) as usize;
+                ((rng.next_u64() % (n - len) as u64) as usize, len)
+            })
+            .collect();
+        let tuple: Vec<Chain> = chains
+            .iter()
+            .map(|&(start, len)| Chain {
+                edges: &all[start..start + len],
+                lo: 0.0,
+                hi: 1.0,
+                model: f,
+            })
+            .collect();
+        let bound = index.bound(&polygon, &center, rho, &tuple, &directions(None));
+        for _ in 0..40 {
+            let contacts: Vec<Contact> = chains
+                .iter()
+                .map(|&(start, len)| Contact {
+                    edge: start + (rng.next_u64() % len as u64) as usize,
+                    s: 0.001 + 0.998 * uniform(&mut rng),
+                    model: f,
+                })
+                .collect();
+            let eps = epsilon_l1(&Grasp::new(&polygon, Some(center), &contacts).unwrap());
+            assert!(
+                eps <= bound,
+                "tuple {t}: epsilon {eps} above the bound {bound}"
+            );
+            checked += usize::from(eps > 0.0);
+        }
+    }
+    assert!(checked > 200, "only {checked} grasps with closure");
+}

@@ -6,6 +6,7 @@
 mod support;
 
 mod best;
+mod region_search;
 mod regions;
 mod regions_fingers;
 mod sample;
