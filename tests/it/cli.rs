@@ -625,6 +625,71 @@ fn the_atlas_covers_every_edge_triple() {
     assert_eq!(consecutive["fraction"], 0.0);
 }
 
+/// On a traced part the atlas is over features: the JSON names each feature's edges (consecutive,
+/// covering the boundary once) and each panel its three features; the flag is checked.
+#[test]
+fn the_atlas_of_a_traced_part_is_over_its_features() {
+    let part = asset("parts/spanner.json");
+    let r = polygrasp(&[
+        "map",
+        &part,
+        "--atlas",
+        "--mu",
+        "0.5",
+        "--json",
+        "--resolution",
+        "4",
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let v: Value = r.json();
+    assert_eq!(v["feature_angle"], 25.0);
+    let features = v["features"].as_array().unwrap();
+    let mut edges: Vec<u64> = features
+        .iter()
+        .flat_map(|f| {
+            f["edges"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|e| e.as_u64().unwrap())
+        })
+        .collect();
+    edges.sort_unstable();
+    assert_eq!(edges, (0..36).collect::<Vec<u64>>());
+    assert!(
+        features.len() >= 10 && features.len() < 36,
+        "{}",
+        features.len()
+    );
+    let m = features.len();
+    let panels = v["panels"].as_array().unwrap();
+    assert_eq!(panels.len(), m * (m - 1) * (m - 2) / 6);
+    assert!(
+        panels[0]["features"] == serde_json::json!([0, 1, 2]) && panels[0].get("edges").is_none()
+    );
+    assert_bad_input(
+        &polygrasp(&[
+            "map",
+            &part,
+            "--atlas",
+            "--mu",
+            "0.5",
+            "--feature-angle",
+            "0",
+        ]),
+        "--feature-angle 0: must be more than 0 and less than 180 degrees",
+    );
+    assert_bad_input(
+        &polygrasp(&[
+            "map",
+            &asset("grasps/hexagon-three.json"),
+            "--feature-angle",
+            "10",
+        ]),
+        "--feature-angle cuts an atlas's features: give --atlas",
+    );
+}
+
 #[test]
 fn draw_writes_svg_and_maps_refuse_bad_flags() {
     let g = asset("grasps/wedge-20-fnn.json");

@@ -400,6 +400,7 @@ pub fn atlas_figure(atlas: &Atlas, title: &str, view: &AtlasView) -> Document {
         ]
     };
     let what = if per_edge { "edge" } else { "feature" };
+    let axes = if per_edge { ("s1", "s2") } else { ("t1", "t2") };
     if shown.len() < total {
         let mut why = Vec::new();
         if view.min_fraction > 0.0 {
@@ -491,8 +492,8 @@ pub fn atlas_figure(atlas: &Atlas, title: &str, view: &AtlasView) -> Document {
         }
         if p == 0 {
             g = g
-                .add(text(x0 + panel, y0 + panel + 24.0, "s1", 9.0, "end"))
-                .add(text(x0 - 5.0, y0 - 7.0, "s2", 9.0, "end"));
+                .add(text(x0 + panel, y0 + panel + 24.0, axes.0, 9.0, "end"))
+                .add(text(x0 - 5.0, y0 - 7.0, axes.1, 9.0, "end"));
         }
     }
     let grid_width = cols as f64 * (panel + gap);

@@ -7,6 +7,7 @@ mod recheck;
 #[path = "../../../closure/tests/it/support/mod.rs"]
 mod support;
 
+mod atlas;
 mod certify;
 mod gaiting;
 mod map_fingers;
