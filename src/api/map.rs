@@ -78,7 +78,7 @@ pub fn feasibility_map(
 }
 
 /// The atlas: every triple of distinct features (runs of edges whose normal turns less than
-/// `feature_angle` degrees, default 30; one edge each on the paper's polygons), fingers 1 and 2 on
+/// `feature_angle` degrees, default 25 and raised while the work is too large; one edge each on the paper's polygons), fingers 1 and 2 on
 /// a `grid` per side (default 64, or less as the work allows), finger 3 exact; models from the
 /// scene's three contacts, else all frictional with its mu.
 pub fn atlas(
@@ -92,7 +92,7 @@ pub fn atlas(
     let options = crate::region::map::AtlasOptions {
         center,
         grid,
-        feature_angle: feature_angle.unwrap_or(crate::region::features::DEFAULT_FEATURE_ANGLE),
+        feature_angle,
         progress: Some(progress),
     };
     crate::region::map::atlas(&scene.polygon, models, &options).map_err(VerbError::flag)

@@ -34,7 +34,8 @@ pub struct MapArgs {
     #[arg(long)]
     pub atlas: bool,
     /// With --atlas: features are cut where the outward normal turns this many degrees (more
-    /// than 0, less than 180; default 25).
+    /// than 0, less than 180; default 25, raised by a quarter at a time while the atlas would be
+    /// too large).
     #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
     pub feature_angle: Option<f64>,
     /// Fingers are discs of this radius: places out of their reach are left out of the map and

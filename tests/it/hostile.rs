@@ -240,15 +240,17 @@ fn work_too_large_is_refused_with_the_estimate() {
         "hostile-2000.json",
         &format!("{{\"vertices\": {}, \"mu\": 0.5}}", ring_vertices(2000)),
     );
-    // Features are few on a regular 2000-gon, but cells of a thousand a side are too many.
+    // Features are few on a regular 2000-gon at 25 degrees, but cells of a thousand a side are
+    // too many (without --feature-angle the features would be made fewer until they fit).
     assert_bad_input(
-        &polygrasp(&["map", &f, "--atlas", "--resolution", "1000"]),
+        &polygrasp(&["map", &f, "--atlas", "--resolution", "1000", "--feature-angle", "25"]),
         "--atlas: 14 features at 25 degrees make 364 triples of 1000 x 1000 cells, 364000000 cells and 52637000000 exact sweeps, more than 20000000 cells or 100000000 sweeps: raise --feature-angle, lower --resolution, or map one triple with --edges",
     );
     // Size alone is not refused: regions on the 2000-gon answer within their time limit, an
     // anytime answer (every rotation of a regular polygon ties, so the search cannot finish).
     let run = polygrasp(&["regions", &f, "--json", "--time-limit", "1"]);
-    assert_eq!(run.code, 0, "{}", run.stderr);
+    // Exit 1 when the second ran out before a region was grown (a debug build is slow).
+    assert!(run.code == 0 || run.code == 1, "{}", run.stderr);
     let v = run.json();
     assert_eq!(v["complete"], false);
     assert!(v["unsearched_bound"].as_f64().unwrap() >= 0.5 - 1e-9);

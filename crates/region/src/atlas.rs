@@ -9,7 +9,7 @@
 //! is one edge, `t` is `s` and this is the atlas of every edge triple, as before. The panel's
 //! fraction is the mean of its cells: the closure fraction of the `(t1, t2, t3)` cube.
 
-use crate::features::{features, Feature, DEFAULT_FEATURE_ANGLE};
+use crate::features::{features_at, Feature, COARSE, DEFAULT_FEATURE_ANGLE};
 use crate::map::{check_resolution, choose};
 use crate::sweep::Sweeper;
 use crate::RegionError;
@@ -27,6 +27,10 @@ pub const MAX_ATLAS_SWEEPS: u128 = 100_000_000;
 pub const DEFAULT_GRID: usize = 64;
 /// See [`DEFAULT_GRID`].
 pub const MIN_DEFAULT_GRID: usize = 8;
+/// The coarsest outline the default features are read on, as a share of the diagonal.
+pub const MAX_COARSE: f64 = 0.08;
+/// The most features the default angle is raised to stay within.
+pub const MAX_DEFAULT_FEATURES: usize = 40;
 /// The sweeps a default grid is chosen to stay within (a few seconds).
 pub const DEFAULT_SWEEPS: u128 = 20_000_000;
 
@@ -51,8 +55,11 @@ pub struct Atlas {
     pub grid: usize,
     /// The models of fingers 1, 2, 3.
     pub models: [ContactModel; 3],
-    /// The angle the features were cut at, in degrees.
+    /// The angle the features were cut at, in degrees (the default may have been raised).
     pub feature_angle: f64,
+    /// The coarse outline's tolerance the features were read on, as a share of the bounding
+    /// diagonal ([`COARSE`], or coarser for a wiggly outline).
+    pub coarse: f64,
     /// The features, in order along the boundary.
     pub features: Vec<Feature>,
     /// One panel per triple of features `a < b < c`, in lexicographic order.
@@ -68,7 +75,7 @@ impl Atlas {
 
 /// What [`atlas`] computes besides the models: the center moments are taken about, the grid,
 /// the feature angle and a progress callback.
-#[derive(Clone, Copy)]
+#[derive(Clone, Copy, Default)]
 pub struct AtlasOptions<'a> {
     /// The center moments are taken about; `None`: the polygon's centroid.
     pub center: Option<Point>,
@@ -76,22 +83,13 @@ pub struct AtlasOptions<'a> {
     /// or less, as the work allows.
     pub grid: Option<usize>,
     /// Features are cut where the normal turns this much, in degrees (more than 0, less than
-    /// 180).
-    pub feature_angle: f64,
+    /// 180); `None`: [`DEFAULT_FEATURE_ANGLE`], raised by a quarter at a time while the work is
+    /// too large or the features more than [`MAX_DEFAULT_FEATURES`].
+    pub feature_angle: Option<f64>,
     /// Called with the number of panels done.
     pub progress: Option<&'a (dyn Fn(usize) + Sync)>,
 }
 
-impl Default for AtlasOptions<'_> {
-    fn default() -> Self {
-        AtlasOptions {
-            center: None,
-            grid: None,
-            feature_angle: DEFAULT_FEATURE_ANGLE,
-            progress: None,
-        }
-    }
-}
 
 /// The atlas of a polygon over its features (see the module's doc). The work (cells kept and
 /// sweeps made) is estimated and refused before anything is allocated when it is too large;
@@ -124,47 +122,44 @@ pub fn atlas(
         feature_angle,
         progress,
     } = *options;
-    if !(feature_angle > 0.0 && feature_angle < 180.0) {
-        return Err(RegionError::TooLarge {
-            message: format!(
-                "--feature-angle {feature_angle}: must be more than 0 and less than 180 degrees"
-            ),
-        });
+    if let Some(angle) = feature_angle {
+        if !(angle > 0.0 && angle < 180.0) {
+            return Err(RegionError::TooLarge {
+                message: format!(
+                    "--feature-angle {angle}: must be more than 0 and less than 180 degrees"
+                ),
+            });
+        }
     }
-    let features = features(polygon, feature_angle);
+    if let Some(g) = grid {
+        check_resolution(g, "--resolution")?;
+    }
+    // Without an angle, the default; while the work is too large or the features more than
+    // MAX_DEFAULT_FEATURES (a wiggly coastline has a hundred), the coarse outline is made coarser
+    // (doubled up to MAX_COARSE), then the angle raised by a quarter at a time.
+    let mut angle = feature_angle.unwrap_or(DEFAULT_FEATURE_ANGLE);
+    let mut coarse = COARSE;
+    let (features, grid, triples, cells, sweeps) = loop {
+        let plan = work(polygon, angle, coarse, grid);
+        let (ref f, _, _, cells, sweeps) = plan;
+        let fits = cells <= MAX_ATLAS_CELLS
+            && sweeps <= MAX_ATLAS_SWEEPS
+            && f.len() <= MAX_DEFAULT_FEATURES;
+        // Ten features or fewer are not made fewer: the grid is then what is too large.
+        if fits || feature_angle.is_some() || f.len() <= 10 || angle * 1.25 >= 180.0 {
+            break plan;
+        }
+        if coarse * 2.0 <= MAX_COARSE {
+            coarse *= 2.0;
+        } else {
+            angle *= 1.25;
+        }
+    };
     let m = features.len();
-    let triples = choose(m, 3) as u128;
-    // Sweeps a cell: the edges of finger 3's feature, summed over the triples a < b < c
-    // (feature c is finger 3's in (c choose 2) of them).
-    let per_cell: u128 = features
-        .iter()
-        .enumerate()
-        .map(|(c, f)| choose(c, 2) as u128 * f.edges.len() as u128)
-        .sum();
-    let cost = |g: usize| {
-        let cells = (g as u128) * (g as u128);
-        (triples * cells, per_cell * cells)
-    };
-    let grid = match grid {
-        Some(g) => {
-            check_resolution(g, "--resolution")?;
-            g
-        }
-        None => {
-            let mut g = DEFAULT_GRID;
-            while g > MIN_DEFAULT_GRID
-                && (cost(g).0 > MAX_ATLAS_CELLS || cost(g).1 > DEFAULT_SWEEPS)
-            {
-                g /= 2;
-            }
-            g
-        }
-    };
-    let (cells, sweeps) = cost(grid);
     if cells > MAX_ATLAS_CELLS || sweeps > MAX_ATLAS_SWEEPS {
         return Err(RegionError::TooLarge {
             message: format!(
-                "--atlas: {m} features at {feature_angle} degrees make {triples} {} of {grid} x {grid} cells, {cells} cells and {sweeps} exact sweeps, more than {MAX_ATLAS_CELLS} cells or {MAX_ATLAS_SWEEPS} sweeps: raise --feature-angle, lower --resolution, or map one triple with --edges",
+                "--atlas: {m} features at {angle} degrees make {triples} {} of {grid} x {grid} cells, {cells} cells and {sweeps} exact sweeps, more than {MAX_ATLAS_CELLS} cells or {MAX_ATLAS_SWEEPS} sweeps: raise --feature-angle, lower --resolution, or map one triple with --edges",
                 if triples == 1 { "triple" } else { "triples" }
             ),
         });
@@ -230,8 +225,42 @@ pub fn atlas(
     Ok(Atlas {
         grid,
         models,
-        feature_angle,
+        feature_angle: angle,
+        coarse,
         features,
         panels,
     })
+}
+
+/// The features at `angle` (on the coarse outline to within `coarse` of the diagonal), the grid (given, else [`DEFAULT_GRID`] halved down to
+/// [`MIN_DEFAULT_GRID`] while the work exceeds [`MAX_ATLAS_CELLS`] or [`DEFAULT_SWEEPS`]), and the
+/// work: triples, cells kept, sweeps made.
+fn work(
+    polygon: &Polygon,
+    angle: f64,
+    coarse: f64,
+    grid: Option<usize>,
+) -> (Vec<Feature>, usize, u128, u128, u128) {
+    let features = features_at(polygon, angle, coarse);
+    let triples = choose(features.len(), 3) as u128;
+    // Sweeps a cell: the edges of finger 3's feature, summed over the triples a < b < c
+    // (feature c is finger 3's in (c choose 2) of them).
+    let per_cell: u128 = features
+        .iter()
+        .enumerate()
+        .map(|(c, f)| choose(c, 2) as u128 * f.edges.len() as u128)
+        .sum();
+    let cost = |g: usize| {
+        let cells = (g as u128) * (g as u128);
+        (triples * cells, per_cell * cells)
+    };
+    let grid = grid.unwrap_or_else(|| {
+        let mut g = DEFAULT_GRID;
+        while g > MIN_DEFAULT_GRID && (cost(g).0 > MAX_ATLAS_CELLS || cost(g).1 > DEFAULT_SWEEPS) {
+            g /= 2;
+        }
+        g
+    });
+    let (cells, sweeps) = cost(grid);
+    (features, grid, triples, cells, sweeps)
 }

@@ -126,6 +126,12 @@ fn coarse(polygon: &Polygon, tolerance: f64) -> Vec<usize> {
 /// assert_eq!(f.iter().map(|x| x.edges.len()).sum::<usize>(), 48);
 /// ```
 pub fn features(polygon: &Polygon, angle_deg: f64) -> Vec<Feature> {
+    features_at(polygon, angle_deg, COARSE)
+}
+
+/// [`features`] with the coarse outline to within `coarse` of the bounding diagonal (in place of
+/// [`COARSE`]).
+pub fn features_at(polygon: &Polygon, angle_deg: f64, coarse_share: f64) -> Vec<Feature> {
     let n = polygon.num_edges();
     let angle = angle_deg.to_radians();
     let (lo, hi) = polygon.vertices().iter().fold(
@@ -137,7 +143,7 @@ pub fn features(polygon: &Polygon, angle_deg: f64) -> Vec<Feature> {
             )
         },
     );
-    let keep = coarse(polygon, COARSE * (hi - lo).norm());
+    let keep = coarse(polygon, coarse_share * (hi - lo).norm());
     let m = keep.len();
     let v = polygon.vertices();
     // The coarse edges' directions, and the turn at each coarse vertex.

@@ -77,15 +77,17 @@ impl Serialize for Feature {
 
 impl Serialize for Atlas {
     /// `{"grid", "models": [names], "panels": [...]}`, and when some feature has more than one
-    /// edge `"feature_angle"` and `"features": [{"edges", "length"}, ...]` before the panels
+    /// edge `"feature_angle"`, `"coarse"` and `"features": [{"edges", "length"}, ...]` before the
+    /// panels
     /// (each then `{"features": [a, b, c], "fraction"}`).
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
         let per_edge = self.per_edge();
-        let mut s = serializer.serialize_struct("Atlas", if per_edge { 3 } else { 5 })?;
+        let mut s = serializer.serialize_struct("Atlas", if per_edge { 3 } else { 6 })?;
         s.serialize_field("grid", &self.grid)?;
         s.serialize_field("models", &self.models.map(|m| m.name()))?;
         if !per_edge {
             s.serialize_field("feature_angle", &self.feature_angle)?;
+            s.serialize_field("coarse", &self.coarse)?;
             s.serialize_field("features", &self.features)?;
         }
         let panels: Vec<Panel> = self.panels.iter().map(|p| Panel(p, per_edge)).collect();

@@ -41,6 +41,22 @@ pub struct Chain<'a> {
     pub model: ContactModel,
 }
 
+/// The force plane's directions and `+-z`, computed once.
+fn fixed_directions() -> &'static [Wrench] {
+    static FIXED: std::sync::OnceLock<Vec<Wrench>> = std::sync::OnceLock::new();
+    FIXED.get_or_init(|| {
+        let mut out: Vec<Wrench> = (0..FORCE_DIRECTIONS)
+            .map(|k| {
+                let a = std::f64::consts::TAU * k as f64 / FORCE_DIRECTIONS as f64;
+                Wrench::new(a.cos(), a.sin(), 0.0)
+            })
+            .collect();
+        out.push(Wrench::new(0.0, 0.0, 1.0));
+        out.push(Wrench::new(0.0, 0.0, -1.0));
+        out
+    })
+}
+
 /// The directions the bound is taken over: the supporting planes of `representative` (the
 /// primitive wrenches of one grasp of the tuple, if one could be placed), the force plane and
 /// `+-z`.
@@ -49,18 +65,22 @@ pub fn directions(representative: Option<&[Wrench]>) -> Vec<Wrench> {
     if let Some(w) = representative {
         supporting_planes(w, |plane| out.push(plane.normal));
     }
-    for k in 0..FORCE_DIRECTIONS {
-        let a = std::f64::consts::TAU * k as f64 / FORCE_DIRECTIONS as f64;
-        out.push(Wrench::new(a.cos(), a.sin(), 0.0));
-    }
-    out.push(Wrench::new(0.0, 0.0, 1.0));
-    out.push(Wrench::new(0.0, 0.0, -1.0));
+    out.extend_from_slice(fixed_directions());
     out
 }
 
-/// The largest `u . w` over every primitive wrench of a finger anywhere on `chain`.
-pub(crate) fn reach(polygon: &Polygon, center: &Point, rho: f64, chain: &Chain, u: &Wrench) -> f64 {
-    let mut best = f64::NEG_INFINITY;
+/// Folds into `h[j]` (by maximum) the largest `u_j . w` over every primitive wrench of a finger
+/// anywhere on `chain`, for each direction `u_j`: each wrench formed once, then dotted with every
+/// direction.
+pub(crate) fn fold_chain(
+    polygon: &Polygon,
+    center: &Point,
+    rho: f64,
+    chain: &Chain,
+    directions: &[Wrench],
+    h: &mut [f64],
+) {
+    let count = chain.model.num_primitives();
     for &e in chain.edges {
         let edge = &polygon.edges()[e];
         let forces = match chain.model {
@@ -70,16 +90,16 @@ pub(crate) fn reach(polygon: &Polygon, center: &Point, rho: f64, chain: &Chain, 
             ],
             ContactModel::Frictionless => [edge.normal, edge.normal],
         };
-        let count = chain.model.num_primitives();
         for s in [chain.lo, chain.hi] {
             let r = edge.point_at(s) - center;
             for f in &forces[..count] {
                 let moment = (r.x * f.y - r.y * f.x) / rho;
-                best = best.max(u.x * f.x + u.y * f.y + u.z * moment);
+                for (best, u) in h.iter_mut().zip(directions) {
+                    *best = best.max(u.x * f.x + u.y * f.y + u.z * moment);
+                }
             }
         }
     }
-    best
 }
 
 /// A certified upper bound of L1 epsilon over every grasp of the chain tuple, taken over
@@ -105,16 +125,14 @@ pub fn chain_bound(
     chains: &[Chain],
     directions: &[Wrench],
 ) -> f64 {
-    let mut upper = f64::INFINITY;
-    for u in directions {
-        let h = chains
-            .iter()
-            .map(|c| reach(polygon, center, rho, c, u))
-            .fold(f64::NEG_INFINITY, f64::max);
-        upper = upper.min(h.max(0.0));
-        if upper == 0.0 {
-            return 0.0;
-        }
+    let mut h = vec![f64::NEG_INFINITY; directions.len()];
+    for c in chains {
+        fold_chain(polygon, center, rho, c, directions, &mut h);
     }
-    upper + SLACK
+    let upper = h.iter().fold(f64::INFINITY, |m, &x| m.min(x.max(0.0)));
+    if upper == 0.0 {
+        0.0
+    } else {
+        upper + SLACK
+    }
 }

@@ -97,9 +97,7 @@ impl ChainIndex {
                         hi: 1.0,
                         model,
                     };
-                    for (j, u) in directions.iter().enumerate() {
-                        leaf[j] = crate::chain::reach(polygon, center, rho, &chain, u);
-                    }
+                    crate::chain::fold_chain(polygon, center, rho, &chain, &directions, leaf);
                 }
                 for node in (1..n).rev() {
                     for j in 0..d {
