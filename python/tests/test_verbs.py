@@ -153,6 +153,26 @@ def test_map_regions_plan_equal_the_cli(cli):
     close(polygrasp.plan(scene, text), want)
 
 
+def test_large_part_regions_and_feature_atlas_equal_the_cli(cli):
+    """On a traced part, regions searched best-first over chains and the atlas over features
+    give the command line's JSON, with their new keywords checked."""
+    from conftest import ROOT
+
+    spanner = os.path.join(ROOT, "assets", "parts", "spanner.json")
+    _, want, _ = cli("regions", spanner, "--json", "--mu", "0.5", "--top", "2", "--gap", "0.01")
+    got = polygrasp.regions(load(spanner), mu=0.5, top=2, gap=0.01)
+    close(got, want)
+    assert got["complete"] and got["gap"] == 0.01 and got["searched"] >= 2
+    _, want, _ = cli("map", spanner, "--json", "--atlas", "--mu", "0.5", "--resolution", "4", "--feature-angle", "30")
+    got = polygrasp.feasibility_map(load(spanner), atlas=True, mu=0.5, resolution=4, feature_angle=30)
+    close(got, want)
+    assert got["feature_angle"] == 30 and all("features" in p for p in got["panels"])
+    with pytest.raises(polygrasp.InputError, match="time_limit: must be a number of seconds"):
+        polygrasp.regions(load(spanner), mu=0.5, time_limit=-1)
+    with pytest.raises(polygrasp.InputError, match="feature_angle: cuts an atlas's features"):
+        polygrasp.feasibility_map(load(spanner), mu=0.5, feature_angle=30)
+
+
 def test_sample_and_best_equal_the_cli(cli):
     path = os.path.join(OBJECTS, "l-shape.json")
     obj = load(path)

@@ -90,7 +90,6 @@ pub struct AtlasOptions<'a> {
     pub progress: Option<&'a (dyn Fn(usize) + Sync)>,
 }
 
-
 /// The atlas of a polygon over its features (see the module's doc). The work (cells kept and
 /// sweeps made) is estimated and refused before anything is allocated when it is too large;
 /// without a grid the largest that fits is taken.

@@ -20,8 +20,9 @@
 //! [`CHAIN_ABOVE`] assignments, the search starts from one node in which each finger may be
 //! anywhere on its domain, a *chain* of consecutive edges, bounded at once by [`crate::chain`]
 //! (the support function over every primitive wrench a finger can have on its chain), and splits
-//! the longest chain (by arc length) in two halves of its edges, best-first with the boxes, until
-//! every finger has one edge, where the boxes above take over. A chain tuple whose cones leave a
+//! the chain of largest *spread* (its length over rho plus the turn of the normal inside it, what
+//! loosens the bound) where its spread is halved, so that chains are cut at corners first,
+//! best-first with the boxes, until every finger has one edge, where the boxes above take over. A chain tuple whose cones leave a
 //! half-turn gap is bounded by 0 and dropped whole; interchangeable fingers keep only tuples in
 //! which their edges can still be non-decreasing. With `time_limit` the search also stops when
 //! the time is up: `complete` is then false and `upper_bound` is the bound certified so far.
@@ -184,6 +185,26 @@ pub fn best(problem: &Problem, options: &BestOptions) -> Result<Best, SynthesisE
         problem,
         k,
         rho: problem.rho(),
+        spread: (0..k)
+            .map(|i| {
+                let d = problem.domain(i);
+                let edges = problem.polygon().edges();
+                let mut sum = 0.0;
+                let mut out = Vec::with_capacity(d.len() + 1);
+                out.push(0.0);
+                for (j, &e) in d.iter().enumerate() {
+                    let turn = if j == 0 {
+                        0.0
+                    } else {
+                        let (a, b) = (&edges[d[j - 1]].normal, &edges[e].normal);
+                        (a.x * b.y - a.y * b.x).atan2(a.x * b.x + a.y * b.y).abs()
+                    };
+                    sum += edges[e].length / problem.rho() + turn;
+                    out.push(sum);
+                }
+                out
+            })
+            .collect(),
         index: if chains {
             crate::chain_index::ChainIndex::new(
                 problem.polygon(),
@@ -235,6 +256,7 @@ pub fn best(problem: &Problem, options: &BestOptions) -> Result<Best, SynthesisE
         let evaluated: Vec<_> = batch.par_iter().map(|n| search.evaluate(n)).collect();
         state.absorb(batch.into_iter().zip(evaluated), options.gap);
     };
+
     let left = state.queue.peek().map_or(0.0, |n| n.upper);
     let upper_bound = state.best_epsilon.max(state.set_aside).max(left);
     let (contacts, epsilon) = match state.incumbent {
@@ -364,6 +386,9 @@ struct Search<'a> {
     rho: f64,
     /// The chain bound's trees (searches from chains).
     index: Option<crate::chain_index::ChainIndex>,
+    /// Per finger, along its domain, the running sum of each edge's *spread*: its length over
+    /// rho plus the turn of the normal from the edge before it in the domain (radians), from 0.
+    spread: Vec<Vec<f64>>,
 }
 
 impl Search<'_> {
@@ -494,23 +519,32 @@ impl Search<'_> {
         }
     }
 
-    /// The two halves of a node: of the longest chain (by arc length) across its edges, or of a
-    /// box across the finger whose arc in it is longest.
+    /// The two halves of a node: of the chain of largest spread where its spread is halved, or
+    /// of a box across the finger whose arc in it is longest.
     fn split(&self, node: &Node) -> [Node; 2] {
         let p = self.problem;
         let lengths = p.polygon().edges();
         if !node.is_leaf(self.k) {
-            let arc = |i: usize| -> f64 {
-                p.domain(i)[node.first[i] as usize..node.end[i] as usize]
-                    .iter()
-                    .map(|&e| lengths[e].length)
-                    .sum()
+            // The chain of largest spread (length over rho plus the normal's turn inside it),
+            // cut where its spread is halved: chains are cut at corners first.
+            let spread = |i: usize| -> f64 {
+                let sp = &self.spread[i];
+                sp[node.end[i] as usize] - sp[node.first[i] as usize + 1]
+                    + lengths[p.domain(i)[node.first[i] as usize]].length / self.rho
             };
             let longest = (0..self.k)
                 .filter(|&i| node.end[i] > node.first[i] + 1)
-                .max_by(|&a, &b| arc(a).total_cmp(&arc(b)).then(b.cmp(&a)))
+                .max_by(|&a, &b| spread(a).total_cmp(&spread(b)).then(b.cmp(&a)))
                 .expect("a node of chains has one");
-            let mid = (node.first[longest] + node.end[longest]) / 2;
+            let (first, end) = (node.first[longest] as usize, node.end[longest] as usize);
+            let sp = &self.spread[longest];
+            let half = 0.5 * (sp[first + 1] + sp[end]);
+            // The cut: the first edge whose running spread passes the half, kept inside.
+            let cut = (first + 1..end)
+                .find(|&j| sp[j + 1] > half)
+                .unwrap_or(end - 1)
+                .clamp(first + 1, end - 1);
+            let mid = cut as u32;
             let (mut a, mut b) = (*node, *node);
             a.end[longest] = mid;
             b.first[longest] = mid;
