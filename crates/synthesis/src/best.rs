@@ -187,22 +187,7 @@ pub fn best(problem: &Problem, options: &BestOptions) -> Result<Best, SynthesisE
         rho: problem.rho(),
         spread: (0..k)
             .map(|i| {
-                let d = problem.domain(i);
-                let edges = problem.polygon().edges();
-                let mut sum = 0.0;
-                let mut out = Vec::with_capacity(d.len() + 1);
-                out.push(0.0);
-                for (j, &e) in d.iter().enumerate() {
-                    let turn = if j == 0 {
-                        0.0
-                    } else {
-                        let (a, b) = (&edges[d[j - 1]].normal, &edges[e].normal);
-                        (a.x * b.y - a.y * b.x).atan2(a.x * b.x + a.y * b.y).abs()
-                    };
-                    sum += edges[e].length / problem.rho() + turn;
-                    out.push(sum);
-                }
-                out
+                crate::chain::spread_prefix(problem.polygon(), problem.rho(), problem.domain(i))
             })
             .collect(),
         index: if chains {
@@ -386,8 +371,7 @@ struct Search<'a> {
     rho: f64,
     /// The chain bound's trees (searches from chains).
     index: Option<crate::chain_index::ChainIndex>,
-    /// Per finger, along its domain, the running sum of each edge's *spread*: its length over
-    /// rho plus the turn of the normal from the edge before it in the domain (radians), from 0.
+    /// Per finger, the running spread along its domain ([`crate::chain::spread_prefix`]).
     spread: Vec<Vec<f64>>,
 }
 
@@ -528,23 +512,24 @@ impl Search<'_> {
             // The chain of largest spread (length over rho plus the normal's turn inside it),
             // cut where its spread is halved: chains are cut at corners first.
             let spread = |i: usize| -> f64 {
-                let sp = &self.spread[i];
-                sp[node.end[i] as usize] - sp[node.first[i] as usize + 1]
-                    + lengths[p.domain(i)[node.first[i] as usize]].length / self.rho
+                crate::chain::spread(
+                    &self.spread[i],
+                    p.polygon(),
+                    self.rho,
+                    p.domain(i),
+                    node.first[i] as usize,
+                    node.end[i] as usize,
+                )
             };
             let longest = (0..self.k)
                 .filter(|&i| node.end[i] > node.first[i] + 1)
                 .max_by(|&a, &b| spread(a).total_cmp(&spread(b)).then(b.cmp(&a)))
                 .expect("a node of chains has one");
-            let (first, end) = (node.first[longest] as usize, node.end[longest] as usize);
-            let sp = &self.spread[longest];
-            let half = 0.5 * (sp[first + 1] + sp[end]);
-            // The cut: the first edge whose running spread passes the half, kept inside.
-            let cut = (first + 1..end)
-                .find(|&j| sp[j + 1] > half)
-                .unwrap_or(end - 1)
-                .clamp(first + 1, end - 1);
-            let mid = cut as u32;
+            let mid = crate::chain::cut(
+                &self.spread[longest],
+                node.first[longest] as usize,
+                node.end[longest] as usize,
+            ) as u32;
             let (mut a, mut b) = (*node, *node);
             a.end[longest] = mid;
             b.first[longest] = mid;

@@ -136,3 +136,59 @@ pub fn chain_bound(
         upper + SLACK
     }
 }
+
+/// The running sum along `domain` (edge numbers, in order) of each edge's *spread*: its length
+/// over `rho` plus the turn of its normal from the edge before it in the domain (radians), from
+/// 0; entry `j` covers the domain's first `j` edges. What loosens the chain bound is a chain's
+/// extent (the moment's range) and the spread of its normals: searches cut chains where this is
+/// halved ([`cut`]).
+pub fn spread_prefix(polygon: &Polygon, rho: f64, domain: &[usize]) -> Vec<f64> {
+    let edges = polygon.edges();
+    let mut sum = 0.0;
+    let mut out = Vec::with_capacity(domain.len() + 1);
+    out.push(0.0);
+    for (j, &e) in domain.iter().enumerate() {
+        let turn = if j == 0 {
+            0.0
+        } else {
+            let (a, b) = (&edges[domain[j - 1]].normal, &edges[e].normal);
+            (a.x * b.y - a.y * b.x).atan2(a.x * b.x + a.y * b.y).abs()
+        };
+        sum += edges[e].length / rho + turn;
+        out.push(sum);
+    }
+    out
+}
+
+/// The spread of the chain `first..end` of the domain (its edges' lengths over rho and the turns
+/// inside it, not the turn into its first edge).
+pub fn spread(
+    prefix: &[f64],
+    polygon: &Polygon,
+    rho: f64,
+    domain: &[usize],
+    first: usize,
+    end: usize,
+) -> f64 {
+    prefix[end] - prefix[first + 1] + polygon.edges()[domain[first]].length / rho
+}
+
+/// Where to cut the chain `first..end` (at least two edges) in two: the first index whose
+/// running spread passes half the chain's, kept inside (`first + 1..end`).
+///
+/// ```
+/// use polygrasp_geometry::Polygon;
+/// use polygrasp_synthesis::chain::{cut, spread_prefix};
+/// // An L of six edges: the long arms are cut at the corner, not at the middle edge.
+/// let l = Polygon::from_coords(&[[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [1.0, 1.0], [1.0, 2.0], [0.0, 2.0]]).unwrap();
+/// let prefix = spread_prefix(&l, 2.0, &[0, 1, 2, 3, 4, 5]);
+/// assert_eq!(cut(&prefix, 0, 2), 1);
+/// assert!((1..6).contains(&cut(&prefix, 0, 6)));
+/// ```
+pub fn cut(prefix: &[f64], first: usize, end: usize) -> usize {
+    let half = 0.5 * (prefix[first + 1] + prefix[end]);
+    (first + 1..end)
+        .find(|&j| prefix[j + 1] > half)
+        .unwrap_or(end - 1)
+        .clamp(first + 1, end - 1)
+}

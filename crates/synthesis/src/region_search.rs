@@ -6,7 +6,7 @@
 //! of any grasp on its edges, so at most the certified bound [`crate::chain::chain_bound`] of any
 //! chain tuple that holds those edges. The search keeps chain tuples (finger `i` anywhere on a run
 //! of consecutive edges) in a queue by that bound, splits the one of largest bound across its
-//! longest chain (by arc length), and, when every finger has one edge, grows the region about the
+//! chain of largest spread (as `best` does: corners first), and, when every finger has one edge, grows the region about the
 //! best grasp of those edges ([`crate::regions::best_seed`], [`crate::regions::quality_region`]).
 //! It stops when no tuple left can beat the `top`-th region found by more than the gap (its bound
 //! is at most that region's lower bound plus `gap`): the regions listed are then certified the
@@ -123,6 +123,8 @@ struct Search<'a, const K: usize> {
     rho: f64,
     edges: Vec<usize>,
     index: Option<ChainIndex>,
+    /// The running spread along the edges ([`crate::chain::spread_prefix`]).
+    spread: Vec<f64>,
 }
 
 impl<const K: usize> Search<'_, K> {
@@ -198,20 +200,24 @@ impl<const K: usize> Search<'_, K> {
         (upper > 0.0).then_some((upper, candidate))
     }
 
-    /// The two halves of a node across its longest chain (by arc length).
+    /// The two halves of a node: its chain of largest spread, cut where the spread is halved
+    /// ([`crate::chain::cut`]: corners first).
     fn split(&self, node: &Node<K>) -> [Node<K>; 2] {
-        let lengths = self.polygon.edges();
-        let arc = |i: usize| -> f64 {
-            self.edges[node.first[i]..node.end[i]]
-                .iter()
-                .map(|&e| lengths[e].length)
-                .sum()
+        let spread = |i: usize| {
+            crate::chain::spread(
+                &self.spread,
+                self.polygon,
+                self.rho,
+                &self.edges,
+                node.first[i],
+                node.end[i],
+            )
         };
         let longest = (0..K)
             .filter(|&i| node.end[i] > node.first[i] + 1)
-            .max_by(|&a, &b| arc(a).total_cmp(&arc(b)).then(b.cmp(&a)))
+            .max_by(|&a, &b| spread(a).total_cmp(&spread(b)).then(b.cmp(&a)))
             .expect("a node of chains has one");
-        let mid = (node.first[longest] + node.end[longest]) / 2;
+        let mid = crate::chain::cut(&self.spread, node.first[longest], node.end[longest]);
         let (mut a, mut b) = (*node, *node);
         a.end[longest] = mid;
         b.first[longest] = mid;
@@ -227,13 +233,18 @@ impl<const K: usize> Search<'_, K> {
 /// use polygrasp_geometry::Polygon;
 /// use polygrasp_region::reach::Reach;
 /// use polygrasp_synthesis::region_search::{top_regions, SearchOptions};
-/// let hexagon = Polygon::regular(6, 1.0).unwrap();
+/// let v: Vec<[f64; 2]> = (0..6)
+///     .map(|i| std::f64::consts::TAU * i as f64 / 6.0)
+///     .map(|a| [a.cos(), a.sin()])
+///     .collect();
+/// let hexagon = Polygon::from_coords(&v).unwrap();
 /// let f = ContactModel::Frictional { mu: 0.5 };
 /// let options = SearchOptions { top: 2, min_epsilon: 0.0, gap: 0.0, time_limit: None };
 /// let found = top_regions(&hexagon, None, [f, f, f], &Reach::points(&hexagon), &options, &|_| {});
 /// assert!(found.complete && found.regions.len() == 2);
 /// // The two best are on alternate sides, and nothing unsought could beat them.
-/// let edges: Vec<_> = found.regions.iter().map(|r| r.region.segments.map(|s| s.edge)).collect();
+/// let mut edges: Vec<_> = found.regions.iter().map(|r| r.region.segments.map(|s| s.edge)).collect();
+/// edges.sort();
 /// assert_eq!(edges, [[0, 2, 4], [1, 3, 5]]);
 /// assert!(found.unsearched_bound <= found.regions[1].epsilon_lower_bound);
 /// ```
@@ -257,6 +268,7 @@ pub fn top_regions<const K: usize>(
         rho,
         edges: (0..n).collect(),
         index: ChainIndex::new(polygon, &c, rho, &models),
+        spread: crate::chain::spread_prefix(polygon, rho, &(0..n).collect::<Vec<_>>()),
     };
     let top = options.top.max(1);
     let fingers_can_hold = models.iter().map(|m| m.num_primitives()).sum::<usize>() >= 4;
