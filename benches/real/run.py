@@ -95,15 +95,32 @@ def rings(topo, obj):
             yield name, clean
 
 
-def spread(shapes, n, lo=0, hi=None):
-    """n shapes spread evenly over the sizes (edges) of those from lo to hi edges."""
+def spread(shapes, n, lo=0, hi=None, valid=lambda s: True):
+    """n shapes spread over the sizes (edges) of those from lo to hi edges: for each of n sizes
+    spaced evenly in log from the smallest to the largest, the nearest valid shape not yet
+    taken (and the count of invalid ones met on the way)."""
+    import math
+
     pool = sorted(
         (s for s in shapes if len(s[1]) >= lo and (hi is None or len(s[1]) <= hi)),
         key=lambda s: (len(s[1]), s[0]),
     )
-    if len(pool) <= n:
-        return pool
-    return [pool[round(i * (len(pool) - 1) / (n - 1))] for i in range(n)] if n > 1 else pool[-1:]
+    if not pool:
+        return [], 0
+    small, large = math.log(len(pool[0][1])), math.log(len(pool[-1][1]))
+    taken, refused, invalid = [], set(), 0
+    for i in range(n):
+        target = small + (large - small) * i / max(1, n - 1)
+        for s in sorted(
+            (s for s in pool if s[0] not in refused and s not in taken),
+            key=lambda s: (abs(math.log(len(s[1])) - target), s[0]),
+        ):
+            if valid(s):
+                taken.append(s)
+                break
+            refused.add(s[0])
+            invalid += 1
+    return sorted(taken, key=lambda s: len(s[1])), invalid
 
 
 def run(binary, args, timeout):
@@ -173,6 +190,7 @@ def percentile(values, q):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--per-set", type=int, default=6, help="shapes from each data set (default 6)")
+    ap.add_argument("--only", help="run only the data sets whose name holds this")
     ap.add_argument("--time-limit", type=float, default=20.0, help="best's and regions' --time-limit")
     ap.add_argument("--binary", default=str(ROOT / "target" / "release" / "polygrasp"))
     ap.add_argument("--json", help="write every run's figures to this file")
@@ -185,19 +203,30 @@ def main():
         doc = json.loads(f.read_text())
         if "-drawn" not in f.name:
             parts.append((f.stem, doc["vertices"]))
+    tmpdir = tempfile.mkdtemp()
+
+    def valid(shape):
+        """Whether the outline is a simple polygon as given (the exact check of every verb)."""
+        f = pathlib.Path(tmpdir) / "valid.json"
+        f.write_text(json.dumps({"vertices": shape[1]}))
+        check = [a.binary, "check", str(f), "--mu", "0.5", "--contact", "0:0.5"]
+        return subprocess.run(check, capture_output=True).returncode != 2
+
     sets = {
-        "world-atlas countries-50m": spread(countries, a.per_set, lo=50),
-        "world-atlas countries-10m (1,000 to 12,000 edges)": spread(large, max(2, a.per_set // 2), lo=1000, hi=12000),
-        "us-atlas counties-10m": spread(counties, a.per_set, lo=50),
-        "assets/parts": parts,
+        "world-atlas countries-50m": spread(countries, a.per_set, lo=50, valid=valid),
+        "world-atlas countries-10m (1,000 to 12,000 edges)": spread(large, a.per_set, lo=1000, hi=12000, valid=valid),
+        "us-atlas counties-10m": spread(counties, a.per_set, lo=50, valid=valid),
+        "assets/parts": (parts, 0),
     }
     verbs = ["check", "sample", "best", "regions", "map --atlas", "plan"]
     record = {}
     print(f"| data set | shapes | edges (median, max) | " + " | ".join(verbs) + " |")
     print("| --- | --- | --- | " + " | ".join("---" for _ in verbs) + " |")
     with tempfile.TemporaryDirectory() as tmp:
-        for name, shapes in sets.items():
-            results, invalid = [], 0
+        for name, (shapes, invalid) in sets.items():
+            if a.only and a.only not in name:
+                continue
+            results = []
             for shape_name, vertices in shapes:
                 r = shape_runs(a.binary, shape_name, vertices, a.time_limit, pathlib.Path(tmp))
                 if r is None:
@@ -221,7 +250,7 @@ def main():
                 if v == "best" and gaps:
                     cell += f"; gap {statistics.median(gaps):.1e}"
                 cells.append(cell)
-            shapes_cell = f"{len(results)}" + (f" (+{invalid} not simple)" if invalid else "")
+            shapes_cell = f"{len(results)}" + (f" ({invalid} passed over: not simple)" if invalid else "")
             edges_cell = f"{statistics.median(edges):.0f}, {max(edges)}" if edges else ""
             print(f"| {name} | {shapes_cell} | {edges_cell} | " + " | ".join(cells) + " |")
             record[name] = {"invalid": invalid, "shapes": [

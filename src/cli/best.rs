@@ -86,6 +86,11 @@ pub fn run(a: BestArgs) -> Result<ExitCode, Fail> {
     if !found.complete {
         let what = if found.boxes >= a.max_boxes {
             format!("--max-boxes {}: the budget", a.max_boxes)
+        } else if a.time_limit.is_none() {
+            format!(
+                "the queue's limit ({} boxes)",
+                polygrasp::synthesis::best::MAX_QUEUE
+            )
         } else {
             format!("--time-limit {}: the time", a.time_limit.unwrap_or(0.0))
         };

@@ -41,8 +41,12 @@ use std::collections::BinaryHeap;
 
 /// The default gap between the best epsilon and the certified bound.
 pub const DEFAULT_GAP: f64 = 1e-3;
-/// The default largest number of boxes to evaluate.
-pub const DEFAULT_MAX_BOXES: u64 = 2_000_000;
+/// The default largest number of boxes to evaluate (about 20 seconds on two cores; the queue
+/// of a real outline holds a few hundred thousand of them at most).
+pub const DEFAULT_MAX_BOXES: u64 = 20_000_000;
+/// The most boxes the queue holds (about 140 bytes each: 560 MB); the search stops there,
+/// incomplete, whatever the budget.
+pub const MAX_QUEUE: usize = 4_000_000;
 /// The most boxes a search may be allowed (a box in the queue takes about 100 bytes).
 pub const MAX_BOXES: u64 = 50_000_000;
 /// Boxes split at once, in parallel.
@@ -219,6 +223,7 @@ pub fn best(problem: &Problem, options: &BestOptions) -> Result<Best, SynthesisE
             _ => {}
         }
         if state.boxes >= options.max_boxes
+            || state.queue.len() >= MAX_QUEUE
             || options
                 .time_limit
                 .is_some_and(|limit| started.elapsed() >= limit)
