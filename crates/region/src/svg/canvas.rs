@@ -12,6 +12,9 @@ use svg::Document;
 /// vermillion, blue, bluish green, orange, reddish purple.
 pub const FINGER_COLOURS: [&str; 5] = ["#d55e00", "#0072b2", "#009e73", "#e69f00", "#cc79a7"];
 
+/// The most edges a figure labels every one of (beyond, only the edges the fingers touch).
+pub const MAX_EDGE_LABELS: usize = 64;
+
 /// The colour of finger `i` (from 0).
 pub fn finger_colour(i: usize) -> &'static str {
     FINGER_COLOURS[i % FINGER_COLOURS.len()]
@@ -341,7 +344,9 @@ impl Canvas {
     }
 
     /// Labels `e0`, `e1`, ... just outside each edge, each where it is farthest from the
-    /// `(edge, s)` places in `taken` (contacts, whose own labels sit there).
+    /// `(edge, s)` places in `taken` (contacts, whose own labels sit there). On a polygon of more
+    /// than [`MAX_EDGE_LABELS`] edges only the edges in `taken` are labelled (a traced part's
+    /// thousand labels would cover it, and placing them costs the square of their number).
     pub fn edge_labels(&mut self, polygon: &Polygon, taken: &[(usize, f64)]) {
         self.edge_labels_of(polygon, taken, Vector::zeros(), |_| true);
     }
@@ -356,8 +361,9 @@ impl Canvas {
         which: impl Fn(usize) -> bool,
     ) {
         let px = 1.0 / self.scale;
+        let many = polygon.num_edges() > MAX_EDGE_LABELS;
         for (i, e) in polygon.edges().iter().enumerate() {
-            if !which(i) {
+            if !which(i) || (many && !taken.iter().any(|t| t.0 == i)) {
                 continue;
             }
             let gap = |s: f64| {

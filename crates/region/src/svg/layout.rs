@@ -190,6 +190,15 @@ impl Stroke {
     /// ```
     pub fn length_in(&self, rect: &Rect) -> f64 {
         let h = 0.5 * self.width;
+        // A stroke whose own box misses the grown rectangle passes by (the common case on an
+        // outline of thousands of edges: skip the clip).
+        if self.a.0.max(self.b.0) < rect.x0 - h
+            || self.a.0.min(self.b.0) > rect.x1 + h
+            || self.a.1.max(self.b.1) < rect.y0 - h
+            || self.a.1.min(self.b.1) > rect.y1 + h
+        {
+            return 0.0;
+        }
         let grown = Aabb::new(
             Point::new(rect.x0 - h, rect.y0 - h),
             Point::new(rect.x1 + h, rect.y1 + h),
