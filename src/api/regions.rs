@@ -12,11 +12,11 @@ use crate::region::svg::Document;
 use crate::scene::Scene;
 use crate::synthesis::region_search::{top_regions, SearchOptions};
 use crate::synthesis::regions::{best_seed, quality_region, rank, QualityRegion, MAX_TRIPLES};
+use serde::Serialize;
 
 /// The regions listed when `top` is not given and the choices of edges are more than
 /// [`MAX_TRIPLES`] (below, all of them).
 pub const LARGE_TOP: usize = 10;
-use serde::Serialize;
 
 /// What `regions` is asked.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -283,7 +283,8 @@ pub struct RegionsRecord {
     /// Choices of edges whose region was sought (1 with `--edges`).
     pub searched: u64,
     /// A certified upper bound of epsilon over every grasp on the choices of edges not sought,
-    /// so of the lower bound of any region not found (0 when every choice was sought).
+    /// so of the lower bound of any region not found: the largest bound the search left (0 with
+    /// `--edges`).
     pub unsearched_bound: f64,
 }
 

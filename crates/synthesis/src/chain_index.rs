@@ -2,7 +2,7 @@
 //! tree over the edges holding, for each of a fixed set of directions `u`, the largest `u . w`
 //! over the primitive wrenches a finger can have on the edges below each node.
 //!
-//! [`chain_bound`](crate::chain::chain_bound) loops over every edge of every chain, for every
+//! [`chain_bound`] loops over every edge of every chain, for every
 //! direction: on a part of 10,000 edges the first nodes of a search (chains of thousands of edges)
 //! cost milliseconds each, and the profile of `regions` with five fingers had 95% of its time
 //! there. Here a chain's largest `u . w` for each fixed direction is the largest over the

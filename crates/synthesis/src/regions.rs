@@ -31,7 +31,8 @@ pub const LOWER_RESOLUTION: f64 = 1e-3;
 pub const LOWER_BUDGET: usize = 4096;
 /// The gap to which a seed is the best grasp of its edges.
 pub const SEED_GAP: f64 = 1e-2;
-/// The most edge triples a search of every triple takes on (beyond, give `--edges`).
+/// Up to this many choices of edges, `regions` without `--top` lists every region there is;
+/// beyond, the best few (the search itself has no limit: [`crate::region_search`]).
 pub const MAX_TRIPLES: usize = 200_000;
 /// The box budget of a seed's search.
 pub const SEED_BOXES: u64 = 20_000;

@@ -345,7 +345,7 @@ impl Canvas {
 
     /// Labels `e0`, `e1`, ... just outside each edge, each where it is farthest from the
     /// `(edge, s)` places in `taken` (contacts, whose own labels sit there). On a polygon of more
-    /// than [`MAX_EDGE_LABELS`] edges only the edges in `taken` are labelled (a traced part's
+    /// than `MAX_EDGE_LABELS` (64) edges only the edges in `taken` are labelled (a traced part's
     /// thousand labels would cover it, and placing them costs the square of their number).
     pub fn edge_labels(&mut self, polygon: &Polygon, taken: &[(usize, f64)]) {
         self.edge_labels_of(polygon, taken, Vector::zeros(), |_| true);
