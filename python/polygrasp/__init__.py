@@ -234,14 +234,15 @@ def regions(
     min_spacing: Optional[float] = None,
     mu: Optional[float] = None,
     svg: bool = False,
-    time_limit: Optional[float] = None,
+    time_limit: Optional[float] = 60.0,
     gap: Optional[float] = None,
 ) -> Union[Dict[str, Any], Tuple[Dict[str, Any], Optional[str]]]:
     """Independent regions of contact, best first: ``polygrasp regions --json`` (all regions
     unless ``top``; the 10 best on a part of more than 200,000 choices of edges), for a hand of
     ``models`` (2 to 5 letters; default the scene's contacts'), found best-first over chains of
-    edges and certified the best to within ``gap`` (default 1e-3); ``time_limit`` (seconds)
-    stops the search with the regions so far (``complete`` false). With ``svg=True``, returns
+    edges and certified the best to within ``gap`` (default 1e-3); ``time_limit`` (seconds,
+    default 60 as on the command line; ``None`` for none) stops the search with the regions so
+    far (``complete`` false). With ``svg=True``, returns
     ``(result, svg_text)`` (the best region's)."""
     record, figure = _native.regions(
         _scene(scene, contacts),
@@ -343,13 +344,14 @@ def best(
     finger_radius: Optional[float] = None,
     min_spacing: Optional[float] = None,
     mu: Optional[float] = None,
-    time_limit: Optional[float] = None,
+    time_limit: Optional[float] = 60.0,
     svg: bool = False,
 ) -> Union[Dict[str, Any], Tuple[Dict[str, Any], Optional[str]]]:
     """The grasp of largest L1 epsilon for a hand, with a certified upper bound: ``polygrasp best
     --json`` (``contacts``, ``epsilon``, ``upper_bound``, ``gap``, ``complete``). ``max_boxes``
-    and ``time_limit`` (seconds) bound the work: the search then stops with the best grasp so far
-    and the bound certified so far, ``complete`` false. With ``svg=True``, returns ``(result,
+    and ``time_limit`` (seconds, default 60 as on the command line; ``None`` for none) bound the
+    work: the search then stops with the best grasp so far and the bound certified so far,
+    ``complete`` false. With ``svg=True``, returns ``(result,
     svg_text)``."""
     kwargs: Dict[str, Any] = {}
     if gap is not None:

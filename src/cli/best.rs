@@ -25,8 +25,8 @@ pub struct BestArgs {
     max_boxes: u64,
     /// Stop after S seconds with the best grasp so far and the bound certified so far
     /// (`complete: false`): an anytime answer.
-    #[arg(long, value_name = "S", allow_negative_numbers = true)]
-    time_limit: Option<f64>,
+    #[arg(long, value_name = "S", allow_negative_numbers = true, default_value_t = polygrasp::synthesis::best::DEFAULT_TIME_LIMIT)]
+    time_limit: f64,
     /// Print one JSON document: contacts, epsilon, upper_bound, boxes, complete.
     #[arg(long)]
     json: bool,
@@ -49,10 +49,8 @@ pub fn run(a: BestArgs) -> Result<ExitCode, Fail> {
             a.max_boxes
         )));
     }
-    let time_limit = a
-        .time_limit
-        .map(|s| BestOptions::time_limit_of(s).map_err(|e| fail(format!("--time-limit: {e}"))))
-        .transpose()?;
+    let time_limit =
+        BestOptions::time_limit_of(a.time_limit).map_err(|e| fail(format!("--time-limit: {e}")))?;
     let scene = load_object(&a.object, "best")?;
     let problem = problem(&scene, &a.hand)?;
     let name = scene
@@ -60,7 +58,8 @@ pub fn run(a: BestArgs) -> Result<ExitCode, Fail> {
         .clone()
         .unwrap_or_else(|| a.object.object.display().to_string());
     let mut options = BestOptions::new(a.gap, a.max_boxes);
-    options.time_limit = time_limit;
+    options.time_limit = Some(time_limit);
+    let started = std::time::Instant::now();
     let found = best(&problem, &options).map_err(|e| fail(format!("best: {e}")))?;
     if let (Some(_), Some(contacts)) = (&a.figure.output, &found.contacts) {
         let g = polygrasp::closure::Grasp::new(problem.polygon(), Some(problem.center()), contacts)
@@ -86,13 +85,13 @@ pub fn run(a: BestArgs) -> Result<ExitCode, Fail> {
     if !found.complete {
         let what = if found.boxes >= a.max_boxes {
             format!("--max-boxes {}: the budget", a.max_boxes)
-        } else if a.time_limit.is_none() {
+        } else if started.elapsed() >= time_limit {
+            format!("--time-limit {}: the time", a.time_limit)
+        } else {
             format!(
                 "the queue's limit ({} boxes)",
                 polygrasp::synthesis::best::MAX_QUEUE
             )
-        } else {
-            format!("--time-limit {}: the time", a.time_limit.unwrap_or(0.0))
         };
         eprintln!(
             "polygrasp: note: {what} ended the search before the gap {}; the bound reached is {:.6}",

@@ -35,8 +35,8 @@ pub struct RegionsArgs {
     pub gap: Option<f64>,
     /// Stop searching after S seconds with the regions found so far (`complete: false`): an
     /// anytime answer.
-    #[arg(long, value_name = "S", allow_negative_numbers = true)]
-    pub time_limit: Option<f64>,
+    #[arg(long, value_name = "S", allow_negative_numbers = true, default_value_t = polygrasp::synthesis::best::DEFAULT_TIME_LIMIT)]
+    pub time_limit: f64,
     /// Fingers are discs of this radius: every place of a region is reachable by them.
     #[arg(long, value_name = "R", allow_negative_numbers = true)]
     pub finger_radius: Option<f64>,
@@ -57,13 +57,10 @@ pub fn run(a: RegionsArgs) -> Result<ExitCode, Fail> {
         .map(super::object::edges_per_finger)
         .transpose()?;
     let title = scene_title(&scene, &a.scene);
-    let time_limit = a
-        .time_limit
-        .map(|s| {
-            polygrasp::synthesis::BestOptions::time_limit_of(s)
-                .map_err(|e| super::fail::fail(format!("--time-limit: {e}")))
-        })
-        .transpose()?;
+    let time_limit = Some(
+        polygrasp::synthesis::BestOptions::time_limit_of(a.time_limit)
+            .map_err(|e| super::fail::fail(format!("--time-limit: {e}")))?,
+    );
     let request = polygrasp::api::regions::RegionsRequest {
         models: a.models.clone(),
         edges,

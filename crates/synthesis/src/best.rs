@@ -44,6 +44,9 @@ pub const DEFAULT_GAP: f64 = 1e-3;
 /// The default largest number of boxes to evaluate (about 20 seconds on two cores; the queue
 /// of a real outline holds a few hundred thousand of them at most).
 pub const DEFAULT_MAX_BOXES: u64 = 20_000_000;
+/// The time limit the command line and Python give `best` and `regions` unless told otherwise, in
+/// seconds: an anytime answer within a minute on any part (the library's default is none).
+pub const DEFAULT_TIME_LIMIT: f64 = 60.0;
 /// The most boxes the queue holds (about 140 bytes each: 560 MB); the search stops there,
 /// incomplete, whatever the budget.
 pub const MAX_QUEUE: usize = 4_000_000;
