@@ -402,10 +402,10 @@ fn an_interrupted_search_keeps_a_sound_bound() {
 }
 
 /// The chain index's trees hold, for every range of consecutive edges, the same maxima as the
-/// direct loop over the range (a maximum of maxima), for random ranges of a
-/// 2,000-edge part and two models (to rounding: the loop below is written apart); its bound over chain tuples longer than the direct loop takes
-/// is at or above every grasp drawn inside them. Keeping one child of a tree node, or one end of
-/// a leaf's edge, breaks the first.
+/// direct loop over the range (to the bit: a maximum of maxima of the same products), for random
+/// ranges of a 2,000-edge part and two models; its bound over chain tuples longer than the direct
+/// loop takes is at or above every grasp drawn inside them. Keeping one child of a tree node, or
+/// one end of a leaf's edge, breaks the first.
 #[test]
 fn the_chain_index_holds_the_maxima_of_every_range_and_bounds_its_chains() {
     use polygrasp_closure::ContactModel;
@@ -444,13 +444,12 @@ fn the_chain_index_holds_the_maxima_of_every_range_and_bounds_its_chains() {
                         forces.clone().into_iter().map(move |f| (r, f))
                     })
                 })
-                .map(|(r, f)| u.x * f.x + u.y * f.y + u.z * (r.x * f.y - r.y * f.x) / rho)
+                .map(|(r, f)| {
+                    let moment = (r.x * f.y - r.y * f.x) / rho;
+                    u.x * f.x + u.y * f.y + u.z * moment
+                })
                 .fold(f64::NEG_INFINITY, f64::max);
-            assert!(
-                (tree[j] - direct).abs() <= 1e-14 * (1.0 + direct.abs()),
-                "range {first}..{end}, direction {j}: {} against {direct}",
-                tree[j]
-            );
+            assert_eq!(tree[j], direct, "range {first}..{end}, direction {j}");
         }
     }
     let mut checked = 0;
