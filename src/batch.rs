@@ -58,6 +58,142 @@ pub struct BatchOptions {
     pub critical_mu: bool,
     /// Add `metrics` to every line.
     pub metrics: bool,
+    /// Only these fields, in this order, on each answer line (`--fields`); every field when
+    /// `None`. Error lines are the same either way.
+    pub fields: Option<Vec<Field>>,
+}
+
+/// A field of a batch answer line, as `--fields` names it (the JSON key).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Field {
+    /// `id`, the line's own, when it has one.
+    Id,
+    /// `name`, the scene's, when it has one.
+    Name,
+    /// `status`.
+    Status,
+    /// `closure`.
+    Closure,
+    /// `boundary_reason`, at the boundary.
+    BoundaryReason,
+    /// `epsilon`.
+    Epsilon,
+    /// `epsilon_metric`.
+    EpsilonMetric,
+    /// `configuration`.
+    Configuration,
+    /// `focus`.
+    Focus,
+    /// `method`.
+    Method,
+    /// `center`.
+    Center,
+    /// `rho`.
+    Rho,
+    /// `contacts`.
+    Contacts,
+    /// `critical_mu` (computed when named).
+    CriticalMu,
+    /// `metrics` (computed when named).
+    Metrics,
+}
+
+impl Field {
+    /// Every field with its name, in the full line's order.
+    pub const ALL: [(&'static str, Field); 15] = [
+        ("id", Field::Id),
+        ("name", Field::Name),
+        ("status", Field::Status),
+        ("closure", Field::Closure),
+        ("boundary_reason", Field::BoundaryReason),
+        ("epsilon", Field::Epsilon),
+        ("epsilon_metric", Field::EpsilonMetric),
+        ("configuration", Field::Configuration),
+        ("focus", Field::Focus),
+        ("method", Field::Method),
+        ("center", Field::Center),
+        ("rho", Field::Rho),
+        ("contacts", Field::Contacts),
+        ("critical_mu", Field::CriticalMu),
+        ("metrics", Field::Metrics),
+    ];
+
+    /// The fields of a comma-separated list, or the message saying which name is not one.
+    ///
+    /// ```
+    /// use polygrasp::batch::Field;
+    /// assert_eq!(Field::parse_list("id,status,epsilon").unwrap(), [Field::Id, Field::Status, Field::Epsilon]);
+    /// assert!(Field::parse_list("id,colour").unwrap_err().contains("'colour' is not a field"));
+    /// ```
+    pub fn parse_list(text: &str) -> Result<Vec<Field>, String> {
+        let names: Vec<&str> = Field::ALL.iter().map(|(n, _)| *n).collect();
+        let mut out = Vec::new();
+        for name in text.split(',').map(str::trim) {
+            let Some(&(_, f)) = Field::ALL.iter().find(|(n, _)| *n == name) else {
+                return Err(format!(
+                    "'{name}' is not a field of an answer line: use {}",
+                    names.join(", ")
+                ));
+            };
+            if out.contains(&f) {
+                return Err(format!("'{name}' is named twice"));
+            }
+            out.push(f);
+        }
+        Ok(out)
+    }
+}
+
+/// A record written with only some of its fields, in their order (absent optional ones left out,
+/// as the full line leaves them out).
+struct Selected<'a>(&'a crate::api::check::CheckRecord, &'a [Field]);
+
+impl Serialize for Selected<'_> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let r = self.0;
+        let mut m = serializer.serialize_map(None)?;
+        for f in self.1 {
+            match f {
+                Field::Id => {
+                    if let Some(id) = &r.id {
+                        m.serialize_entry("id", id)?;
+                    }
+                }
+                Field::Name => {
+                    if let Some(name) = &r.name {
+                        m.serialize_entry("name", name)?;
+                    }
+                }
+                Field::Status => m.serialize_entry("status", r.status)?,
+                Field::Closure => m.serialize_entry("closure", &r.closure)?,
+                Field::BoundaryReason => {
+                    if let Some(reason) = &r.boundary_reason {
+                        m.serialize_entry("boundary_reason", reason)?;
+                    }
+                }
+                Field::Epsilon => m.serialize_entry("epsilon", &r.epsilon)?,
+                Field::EpsilonMetric => m.serialize_entry("epsilon_metric", r.epsilon_metric)?,
+                Field::Configuration => m.serialize_entry("configuration", &r.configuration)?,
+                Field::Focus => m.serialize_entry("focus", &r.focus)?,
+                Field::Method => m.serialize_entry("method", r.method)?,
+                Field::Center => m.serialize_entry("center", &r.center)?,
+                Field::Rho => m.serialize_entry("rho", &r.rho)?,
+                Field::Contacts => m.serialize_entry("contacts", &r.contacts)?,
+                Field::CriticalMu => {
+                    if let Some(c) = &r.critical_mu {
+                        m.serialize_entry("critical_mu", c)?;
+                    }
+                }
+                Field::Metrics => {
+                    if let Some(x) = &r.metrics {
+                        m.serialize_entry("metrics", x)?;
+                    }
+                }
+            }
+        }
+        m.end()
+    }
 }
 
 impl BatchOptions {
@@ -69,6 +205,7 @@ impl BatchOptions {
             method: Method::default(),
             critical_mu: false,
             metrics: false,
+            fields: None,
         }
     }
 }
@@ -194,15 +331,20 @@ fn process(line: Option<&[u8]>, number: u64, options: &BatchOptions, out: &mut V
     }
     match check_scene(&scene, options.method, &options.check, false) {
         Ok((mut record, _)) => {
-            if options.metrics {
+            let named = |f: Field| options.fields.as_ref().is_some_and(|x| x.contains(&f));
+            if options.metrics || named(Field::Metrics) {
                 record.metrics = Some(crate::closure::metrics::metrics(&scene.grasp));
             }
-            if options.critical_mu {
+            if options.critical_mu || named(Field::CriticalMu) {
                 record.critical_mu = Some(
                     crate::closure::critical::critical_mu(&scene.polygon, &scene.grasp).value(),
                 );
             }
-            serde_json::to_writer(&mut *out, &record).expect("records serialise");
+            match &options.fields {
+                Some(fields) => serde_json::to_writer(&mut *out, &Selected(&record, fields)),
+                None => serde_json::to_writer(&mut *out, &record),
+            }
+            .expect("records serialise");
             out.push(b'\n');
             false
         }

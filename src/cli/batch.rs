@@ -27,6 +27,12 @@ pub struct BatchArgs {
     /// Add the metrics beside epsilon (`metrics`) to every line.
     #[arg(long)]
     pub metrics: bool,
+    /// Only these fields on each answer line, in this order, e.g. id,status,epsilon (of id, name,
+    /// status, closure, boundary_reason, epsilon, epsilon_metric, configuration, focus, method,
+    /// center, rho, contacts, critical_mu, metrics; the last two computed when named). Error
+    /// lines are unchanged.
+    #[arg(long, value_name = "LIST")]
+    pub fields: Option<String>,
 }
 
 /// Standard output for `batch`, written a whole buffer of lines at a time under a lock that a
@@ -100,6 +106,14 @@ pub fn run(a: BatchArgs) -> Result<ExitCode, Fail> {
     );
     options.critical_mu = a.critical_mu;
     options.metrics = a.metrics;
+    options.fields = a
+        .fields
+        .as_deref()
+        .map(|text| {
+            polygrasp::batch::Field::parse_list(text)
+                .map_err(|e| fail(format!("--fields {text}: {e}")))
+        })
+        .transpose()?;
     if let Some(mu) = a.mu {
         polygrasp::closure::model::check_mu(mu).map_err(|e| fail(format!("--mu: {e}")))?;
     }

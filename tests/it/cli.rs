@@ -318,6 +318,61 @@ fn batch_answers_every_line_in_order_and_loses_none() {
     }
 }
 
+/// `--fields`: each answer line is the full line's chosen fields, in the order named (absent
+/// optional ones left out), the error lines unchanged; `critical_mu` is computed when named.
+#[test]
+fn batch_fields_are_the_full_lines_chosen_fields() {
+    let mut input = String::new();
+    for i in 0..300 {
+        let line = match i % 5 {
+            4 => "{\"id\": 1, \"vertices\": [[0,0],".to_string(),
+            _ => SQUARE_LINE.replace("ID", &i.to_string()),
+        };
+        input.push_str(&line);
+        input.push('\n');
+    }
+    let full = polygrasp_stdin(&["batch", "--critical-mu"], input.as_bytes());
+    let fields = ["epsilon", "id", "critical_mu", "boundary_reason", "status"];
+    let short = polygrasp_stdin(&["batch", "--fields", &fields.join(",")], input.as_bytes());
+    assert_eq!(short.code, 0, "{}", short.stderr);
+    let (full, short): (Vec<&str>, Vec<&str>) = (
+        full.stdout.lines().collect(),
+        short.stdout.lines().collect(),
+    );
+    assert_eq!(full.len(), 300);
+    assert_eq!(short.len(), 300);
+    for (f, s) in full.iter().zip(&short) {
+        let f: serde_json::Map<String, Value> = serde_json::from_str(f).unwrap();
+        if f.contains_key("error") {
+            assert_eq!(serde_json::from_str::<Value>(s).unwrap(), Value::Object(f));
+            continue;
+        }
+        let mut want = serde_json::Map::new();
+        for k in fields {
+            if let Some(v) = f.get(k) {
+                want.insert(k.to_string(), v.clone());
+            }
+        }
+        let got: serde_json::Map<String, Value> = serde_json::from_str(s).unwrap();
+        assert_eq!(got, want);
+        // In the order named (the map above sorts its keys: read the line itself).
+        let at: Vec<usize> = fields
+            .iter()
+            .filter(|k| want.contains_key(**k))
+            .map(|k| s.find(&format!("\"{k}\":")).unwrap())
+            .collect();
+        assert!(at.windows(2).all(|w| w[0] < w[1]), "{s}");
+    }
+    assert_bad_input(
+        &polygrasp_stdin(&["batch", "--fields", "id,colour"], b""),
+        "--fields id,colour: 'colour' is not a field of an answer line: use id, name, status, closure, boundary_reason, epsilon, epsilon_metric, configuration, focus, method, center, rho, contacts, critical_mu, metrics",
+    );
+    assert_bad_input(
+        &polygrasp_stdin(&["batch", "--fields", "id,id"], b""),
+        "--fields id,id: 'id' is named twice",
+    );
+}
+
 #[test]
 fn batch_ends_quietly_when_stdout_closes() {
     use std::io::{BufRead, BufReader, Write};
