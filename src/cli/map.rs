@@ -235,16 +235,7 @@ impl Text for Atlas {
                     f.length
                 );
             }
-            for p in panels {
-                let _ = writeln!(
-                    out,
-                    "  features F{},F{},F{}  closure on {:.4}% of the cube",
-                    p.features[0],
-                    p.features[1],
-                    p.features[2],
-                    100.0 * p.fraction
-                );
-            }
+            panel_lines(&mut out, &panels, "features", "F", |p| p.features);
             return out;
         }
         let mut out = format!(
@@ -253,16 +244,26 @@ impl Text for Atlas {
             self.grid,
             self.grid
         );
-        for p in panels {
-            let _ = writeln!(
-                out,
-                "  edges {},{},{}  closure on {:.4}% of the cube",
-                p.edges[0],
-                p.edges[1],
-                p.edges[2],
-                100.0 * p.fraction
-            );
-        }
+        panel_lines(&mut out, &panels, "edges", "", |p| p.edges);
         out
+    }
+}
+
+/// One line per atlas panel: `  {word} {prefix}a,{prefix}b,{prefix}c  closure on X% of the cube`,
+/// the panel named by `ids` (its edges, or its features).
+fn panel_lines(
+    out: &mut String,
+    panels: &[&AtlasPanel],
+    word: &str,
+    prefix: &str,
+    ids: impl Fn(&AtlasPanel) -> [usize; 3],
+) {
+    for p in panels {
+        let [a, b, c] = ids(p);
+        let _ = writeln!(
+            out,
+            "  {word} {prefix}{a},{prefix}{b},{prefix}{c}  closure on {:.4}% of the cube",
+            100.0 * p.fraction
+        );
     }
 }

@@ -249,6 +249,22 @@ impl Polygon {
         self.convex
     }
 
+    /// The diagonal of the bounding box of the vertices: the polygon's size, what scale-free
+    /// tolerances are fractions of.
+    ///
+    /// ```
+    /// use polygrasp_geometry::Polygon;
+    /// let r = Polygon::from_coords(&[[0.0, 0.0], [4.0, 0.0], [4.0, 3.0], [0.0, 3.0]]).unwrap();
+    /// assert_eq!(r.diagonal(), 5.0);
+    /// ```
+    pub fn diagonal(&self) -> f64 {
+        let v = &self.vertices;
+        let (lo, hi) = v
+            .iter()
+            .fold((v[0], v[0]), |(lo, hi), p| (lo.inf(p), hi.sup(p)));
+        (hi - lo).norm()
+    }
+
     /// The largest distance from `center` to a vertex: the characteristic length by which
     /// torques are divided (DESIGN §3).
     pub fn max_radius(&self, center: &Point) -> f64 {

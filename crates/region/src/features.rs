@@ -142,16 +142,7 @@ pub fn features(polygon: &Polygon, angle_deg: f64) -> Vec<Feature> {
 pub fn features_at(polygon: &Polygon, angle_deg: f64, coarse_share: f64) -> Vec<Feature> {
     let n = polygon.num_edges();
     let angle = angle_deg.to_radians();
-    let (lo, hi) = polygon.vertices().iter().fold(
-        (polygon.vertices()[0], polygon.vertices()[0]),
-        |(lo, hi), p| {
-            (
-                polygrasp_geometry::Point::new(lo.x.min(p.x), lo.y.min(p.y)),
-                polygrasp_geometry::Point::new(hi.x.max(p.x), hi.y.max(p.y)),
-            )
-        },
-    );
-    let keep = coarse(polygon, coarse_share * (hi - lo).norm());
+    let keep = coarse(polygon, coarse_share * polygon.diagonal());
     let m = keep.len();
     let v = polygon.vertices();
     // The coarse edges' directions, and the turn at each coarse vertex.

@@ -139,13 +139,7 @@ impl Reach {
         if !(spacing.is_finite() && spacing >= 0.0) {
             return Err(RegionError::Spacing { value: spacing });
         }
-        let v = polygon.vertices();
-        let (mut lo, mut hi) = (v[0], v[0]);
-        for p in v {
-            lo = lo.inf(p);
-            hi = hi.sup(p);
-        }
-        let diagonal = (hi - lo).norm();
+        let diagonal = polygon.diagonal();
         if radius > diagonal {
             return Err(RegionError::Radius {
                 message: format!(

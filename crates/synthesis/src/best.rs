@@ -481,7 +481,6 @@ impl Search<'_> {
         }
         let grasp = p.grasp(&places);
         let wrenches = grasp.as_ref().map(|g| g.primitive_wrenches());
-        let directions = crate::chain::directions(wrenches.as_ref().map(|w| w.as_slice()));
         let models = p.hand().models();
         let chains: Vec<crate::chain::Chain> = (0..k)
             .map(|i| crate::chain::Chain {
@@ -491,12 +490,14 @@ impl Search<'_> {
                 model: models[i],
             })
             .collect();
-        let upper = match &self.index {
-            Some(index) => index.bound(p.polygon(), &p.center(), self.rho, &chains, &directions),
-            None => {
-                crate::chain::chain_bound(p.polygon(), &p.center(), self.rho, &chains, &directions)
-            }
-        };
+        let upper = crate::chain_index::tuple_bound(
+            self.index.as_ref(),
+            p.polygon(),
+            &p.center(),
+            self.rho,
+            &chains,
+            wrenches.as_ref().map(|w| w.as_slice()),
+        );
         let allowed = places.iter().all(|&(e, s)| reach.is_clear(e, s))
             && (!reach.constrains_pairs()
                 || (0..k).all(|i| (0..i).all(|j| reach.pair_ok(places[j], places[i]))));

@@ -42,7 +42,7 @@ pub struct Chain<'a> {
 }
 
 /// The force plane's directions and `+-z`, computed once.
-fn fixed_directions() -> &'static [Wrench] {
+pub(crate) fn fixed_directions() -> &'static [Wrench] {
     static FIXED: std::sync::OnceLock<Vec<Wrench>> = std::sync::OnceLock::new();
     FIXED.get_or_init(|| {
         let mut out: Vec<Wrench> = (0..FORCE_DIRECTIONS)
@@ -61,11 +61,19 @@ fn fixed_directions() -> &'static [Wrench] {
 /// primitive wrenches of one grasp of the tuple, if one could be placed), the force plane and
 /// `+-z`.
 pub fn directions(representative: Option<&[Wrench]>) -> Vec<Wrench> {
+    let mut out = facet_directions(representative);
+    out.extend_from_slice(fixed_directions());
+    out
+}
+
+/// The normals of the supporting planes of `representative`'s wrenches (none without one): the
+/// directions that make the bound tight as the chains shrink, [`directions`] without the fixed
+/// ones.
+pub fn facet_directions(representative: Option<&[Wrench]>) -> Vec<Wrench> {
     let mut out = Vec::with_capacity(FORCE_DIRECTIONS + 32);
     if let Some(w) = representative {
         supporting_planes(w, |plane| out.push(plane.normal));
     }
-    out.extend_from_slice(fixed_directions());
     out
 }
 

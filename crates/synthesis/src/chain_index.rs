@@ -31,15 +31,11 @@ pub const DIRECT_EDGES: usize = 256;
 /// The most bytes the trees may take; beyond, the bound is the direct loop's alone.
 pub const MAX_BYTES: usize = 256 << 20;
 
-/// The fixed directions, unit vectors.
+/// The fixed directions, unit vectors: the chain bound's own ([`crate::chain::directions`] without
+/// a representative), then the tilted rings.
 fn fixed_directions() -> Vec<Wrench> {
     let mut out = Vec::with_capacity(FIXED_DIRECTIONS);
-    for k in 0..FORCE_DIRECTIONS {
-        let a = std::f64::consts::TAU * k as f64 / FORCE_DIRECTIONS as f64;
-        out.push(Wrench::new(a.cos(), a.sin(), 0.0));
-    }
-    out.push(Wrench::new(0.0, 0.0, 1.0));
-    out.push(Wrench::new(0.0, 0.0, -1.0));
+    out.extend_from_slice(crate::chain::fixed_directions());
     for elevation in ELEVATIONS {
         let (z, r) = (elevation.to_radians().sin(), elevation.to_radians().cos());
         for k in 0..RING {
@@ -158,7 +154,9 @@ impl ChainIndex {
     /// A certified upper bound of L1 epsilon over every grasp of the chain tuple: the least of
     /// the fixed directions' bound (from the trees, for chains of consecutive edges over their
     /// whole parameter range) and, when the chains are short or not of that form, the direct
-    /// bound over `facets` (the representative's directions, [`crate::chain::directions`]).
+    /// bound over `facets` (the representative's facet normals,
+    /// [`crate::chain::facet_directions`]; with the chain bound's fixed directions added where
+    /// the chains are not of that form, the trees then not answering for them).
     ///
     /// ```
     /// use polygrasp_closure::ContactModel;
@@ -204,10 +202,38 @@ impl ChainIndex {
         if fixed <= SLACK {
             return 0.0;
         }
-        if !indexed || total <= DIRECT_EDGES {
+        if !indexed {
+            let mut all = facets.to_vec();
+            all.extend_from_slice(crate::chain::fixed_directions());
+            chain_bound(polygon, center, rho, chains, &all)
+        } else if total <= DIRECT_EDGES {
+            // The chain bound's fixed directions are among the trees' (the same maxima): only
+            // the facet normals are left to the direct loop.
             fixed.min(chain_bound(polygon, center, rho, chains, facets))
         } else {
             fixed
+        }
+    }
+}
+
+/// The certified bound of a chain tuple ([`crate::chain`]), from the trees when there are some,
+/// else by the direct loop, over the facet normals of `representative` (the primitive wrenches of
+/// one grasp of the tuple, when one could be placed) and the fixed directions.
+pub fn tuple_bound(
+    index: Option<&ChainIndex>,
+    polygon: &Polygon,
+    center: &Point,
+    rho: f64,
+    chains: &[Chain],
+    representative: Option<&[Wrench]>,
+) -> f64 {
+    let facets = crate::chain::facet_directions(representative);
+    match index {
+        Some(index) => index.bound(polygon, center, rho, chains, &facets),
+        None => {
+            let mut all = facets;
+            all.extend_from_slice(crate::chain::fixed_directions());
+            chain_bound(polygon, center, rho, chains, &all)
         }
     }
 }

@@ -20,7 +20,7 @@
 //! the same for any number of threads. With a time limit, the search stops when the time is up:
 //! `complete` is then false and `unsearched_bound` bounds what was not searched.
 
-use crate::chain::{directions, Chain};
+use crate::chain::Chain;
 use crate::chain_index::ChainIndex;
 use crate::regions::{best_seed, quality_region, rank, QualityRegion};
 use polygrasp_closure::epsilon::epsilon_l1;
@@ -172,7 +172,6 @@ impl<const K: usize> Search<'_, K> {
             .collect();
         let representative = Grasp::in_frame(self.polygon, self.c, self.rho, &contacts).ok();
         let wrenches = representative.as_ref().map(|g| g.primitive_wrenches());
-        let dirs = directions(wrenches.as_ref().map(|w| w.as_slice()));
         let chains: Vec<Chain> = (0..K)
             .map(|i| Chain {
                 edges: &self.edges[node.first[i]..node.end[i]],
@@ -181,10 +180,14 @@ impl<const K: usize> Search<'_, K> {
                 model: self.models[i],
             })
             .collect();
-        let upper = match &self.index {
-            Some(index) => index.bound(self.polygon, &self.c, self.rho, &chains, &dirs),
-            None => crate::chain::chain_bound(self.polygon, &self.c, self.rho, &chains, &dirs),
-        };
+        let upper = crate::chain_index::tuple_bound(
+            self.index.as_ref(),
+            self.polygon,
+            &self.c,
+            self.rho,
+            &chains,
+            wrenches.as_ref().map(|w| w.as_slice()),
+        );
         let leaf = Node {
             first: middle,
             end: middle.map(|e| e + 1),
@@ -260,15 +263,16 @@ pub fn top_regions<const K: usize>(
     let n = polygon.num_edges();
     let c = center.unwrap_or_else(|| polygon.centroid());
     let rho = polygon.max_radius(&c);
+    let edges: Vec<usize> = (0..n).collect();
     let search = Search {
         polygon,
         models,
         reach,
         c,
         rho,
-        edges: (0..n).collect(),
+        spread: crate::chain::spread_prefix(polygon, rho, &edges),
+        edges,
         index: ChainIndex::new(polygon, &c, rho, &models),
-        spread: crate::chain::spread_prefix(polygon, rho, &(0..n).collect::<Vec<_>>()),
     };
     let top = options.top.max(1);
     let fingers_can_hold = models.iter().map(|m| m.num_primitives()).sum::<usize>() >= 4;
