@@ -252,31 +252,65 @@ impl<'a> ExactDets<'a> {
 /// decides).
 #[inline]
 pub(crate) fn decide_firm(w: &[Wrench], tol: f64, drift: f64) -> Option<Verdict> {
+    if w.len() < 4 {
+        // Fewer than four vectors never positively span R^3.
+        return (tol >= SIGN_FILTER).then_some(Verdict::NoClosure);
+    }
+    let signs = firm_signs(w, tol, drift)?;
+    (signs.weak == 0).then(|| signs.verdict())
+}
+
+/// The signs of the fast path's determinants: bit `C(c, 3) + C(b, 2) + a` of `negative` set
+/// where `det(w_a, w_b, w_c)` is negative, of `weak` where it is within the band (its sign bit
+/// then meaningless).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct FirmSigns {
+    pub m: usize,
+    pub negative: u64,
+    pub weak: u64,
+}
+
+impl FirmSigns {
+    /// The verdict when no determinant is weak: a function of the sign pattern alone.
+    #[inline]
+    pub(crate) fn verdict(&self) -> Verdict {
+        if spans_from_signs(self.m, self.negative) {
+            Verdict::Closure
+        } else {
+            Verdict::NoClosure
+        }
+    }
+}
+
+/// The float signs of [`decide_firm`], with the band widened by `4 drift`; `None` when the band
+/// is below the sign filter, for fewer than 4 or more than [`FIRM_MAX`] wrenches, or when their
+/// lengths are not finite and normal.
+#[inline]
+pub(crate) fn firm_signs(w: &[Wrench], tol: f64, drift: f64) -> Option<FirmSigns> {
     if tol < SIGN_FILTER {
         return None;
     }
     // One body per count, so that every loop below has constant bounds (unrolled, with its
     // masks constant) and the only branch on the count is this one.
+    let tol = tol + 4.0 * drift;
     match w.len() {
-        // Fewer than four vectors never positively span R^3.
-        0..=3 => Some(Verdict::NoClosure),
-        4 => decide_firm_of::<4>(w, tol + 4.0 * drift),
-        5 => decide_firm_of::<5>(w, tol + 4.0 * drift),
-        6 => decide_firm_of::<6>(w, tol + 4.0 * drift),
-        7 => decide_firm_of::<7>(w, tol + 4.0 * drift),
-        8 => decide_firm_of::<8>(w, tol + 4.0 * drift),
+        4 => firm_signs_of::<4>(w, tol),
+        5 => firm_signs_of::<5>(w, tol),
+        6 => firm_signs_of::<6>(w, tol),
+        7 => firm_signs_of::<7>(w, tol),
+        8 => firm_signs_of::<8>(w, tol),
         _ => None,
     }
 }
 
-/// [`decide_firm`] for exactly `M` wrenches (`4 <= M <= FIRM_MAX`), with no branch on the data
-/// but the band's: a batch of grasps whose verdicts vary costs no mispredicted early exit.
+/// [`firm_signs`] for exactly `M` wrenches (`4 <= M <= FIRM_MAX`), with no branch on the data:
+/// a batch of grasps whose verdicts vary costs no mispredicted early exit.
 #[inline]
 #[expect(
     clippy::neg_cmp_op_on_partial_ord,
     reason = "`!(|d| > bound)` holds for a NaN, which must count as within the band"
 )]
-fn decide_firm_of<const M: usize>(w: &[Wrench], tol: f64) -> Option<Verdict> {
+fn firm_signs_of<const M: usize>(w: &[Wrench], tol: f64) -> Option<FirmSigns> {
     let w: &[Wrench; M] = w.try_into().ok()?;
     // One band for all: `|a| |b| |c| <= q^(3/2)` with `q` the largest squared length, so a
     // determinant beyond `tol q^(3/2)` is beyond its own band (a NaN makes the bound NaN: no
@@ -298,29 +332,62 @@ fn decide_firm_of<const M: usize>(w: &[Wrench], tol: f64) -> Option<Verdict> {
             cross[b][c] = w[b].x * w[c].y - w[b].y * w[c].x;
         }
     }
-    // The sign bits (bit `C(c, 3) + C(b, 2) + a`, the loops' order), and whether any magnitude
+    // The sign bits (bit `C(c, 3) + C(b, 2) + a`, the loops' order), and those whose magnitude
     // is within the bound or NaN.
     let mut negative = 0u64;
-    let mut weak = false;
+    let mut weak = 0u64;
     let mut t = 0;
     for c in 2..M {
         for b in 1..c {
             for a in 0..b {
                 let d = w[a].z * cross[b][c] - w[b].z * cross[a][c] + w[c].z * cross[a][b];
                 negative |= (d.to_bits() >> 63) << t;
-                weak |= !(d.abs() > bound);
+                weak |= u64::from(!(d.abs() > bound)) << t;
                 t += 1;
             }
         }
     }
-    if weak {
+    Some(FirmSigns {
+        m: M,
+        negative,
+        weak,
+    })
+}
+
+/// The verdict from exact signs, zeros among them: bit `C(c, 3) + C(b, 2) + a` of `zero` set
+/// where `det(w_a, w_b, w_c)` is exactly zero, of `negative` where it is negative. Closure when
+/// every pair with a nonzero determinant has both strict signs (a pair whose determinants are
+/// all zero is then a pair of parallel wrenches, the rank being 3); no closure when some pair's
+/// determinants are all nonzero and of one sign (a facet every small move keeps, so not the
+/// boundary). `None` otherwise: all zero (rank 2 at most), or a facet resting on a zero, which
+/// may be the boundary ([`crate::input`] decides).
+pub(crate) fn decide_exact_signs(m: usize, negative: u64, zero: u64) -> Option<Verdict> {
+    if !(4..=FIRM_MAX).contains(&m) {
         return None;
     }
-    Some(if spans_from_signs(M, negative) {
-        Verdict::Closure
-    } else {
-        Verdict::NoClosure
-    })
+    let all = (1u64 << C3[m]) - 1;
+    let nonzero = !zero & all;
+    if nonzero == 0 {
+        return None;
+    }
+    let (pos, neg) = (!negative & nonzero, negative & nonzero);
+    let mut closure = true;
+    for j in 0..m {
+        for k in j + 1..m {
+            let (same, flip) = crate::signs::PAIR_MASKS[j * FIRM_MAX + k];
+            let held = (same | flip) & all;
+            let p = ((pos & same) | (neg & flip)) & held;
+            let n = ((neg & same) | (pos & flip)) & held;
+            if (p != 0) == (n != 0) {
+                continue;
+            }
+            if (p | n) == held {
+                return Some(Verdict::NoClosure);
+            }
+            closure = false;
+        }
+    }
+    closure.then_some(Verdict::Closure)
 }
 
 /// [`spans_by_pairs`], tabulated for four to six wrenches (one bit per sign pattern).
@@ -520,11 +587,61 @@ pub fn verdict(grasp: &crate::Grasp, tol: f64) -> Verdict {
     let mut raw = [Wrench::zeros(); FIRM_MAX];
     if let Some(m) = grasp.primitive_wrenches_into(&origin, scale, &mut raw) {
         let drift = (grasp.contact_drift() / scale).max(grasp.demand_drift(&origin, scale));
-        if let Some(v) = decide_firm(&raw[..m], tol, drift) {
-            return v;
+        if m < 4 {
+            if let Some(v) = decide_firm(&raw[..m], tol, drift) {
+                return v;
+            }
+        } else if let Some(signs) = firm_signs(&raw[..m], tol, drift) {
+            if signs.weak == 0 {
+                return signs.verdict();
+            }
+            if let Some(v) = resolve_parallel(grasp, &signs) {
+                return v;
+            }
         }
     }
     verdict_full(grasp)
+}
+
+/// The weak determinants of a grasp's fast path signed in closed form where its rays are
+/// parallel ([`crate::parallel`]), the edges' cross products signed exactly from the contacts'
+/// vertices. `None` with a demand (its wrench is no ray) or where the closed forms do not
+/// decide.
+fn resolve_parallel(grasp: &crate::Grasp, signs: &FirmSigns) -> Option<Verdict> {
+    if grasp.demand().is_some() {
+        return None;
+    }
+    let contacts = grasp.contacts();
+    let mut rays = [crate::parallel::Ray::default(); FIRM_MAX];
+    let mut m = 0;
+    for c in contacts.iter() {
+        let (mu, sides) = match c.model {
+            crate::ContactModel::Frictional { mu } => (mu, 2),
+            crate::ContactModel::Frictionless => (0.0, 1),
+        };
+        for side in 0..sides {
+            *rays.get_mut(m)? = crate::parallel::Ray {
+                edge: c.edge,
+                s: c.s,
+                mu: mu.to_bits(),
+                plus: side == 0,
+            };
+            m += 1;
+        }
+    }
+    if m != signs.m {
+        return None;
+    }
+    let cross = |e: usize, f: usize| {
+        if e == f {
+            return Some(0);
+        }
+        // The contacts on edges `e` and `f` carry their vertices.
+        let on = |edge: usize| contacts.iter().find(|c| c.edge == edge);
+        let (p, q) = (on(e)?, on(f)?);
+        crate::parallel::cross_sign(&p.edge_start, &p.edge_end, &q.edge_start, &q.edge_end)
+    };
+    crate::parallel::resolve(&rays[..m], signs.negative, signs.weak, cross)
 }
 
 /// [`verdict`] without its fast path: every determinant signed exactly on the input

@@ -43,6 +43,7 @@ pub mod input;
 pub mod metrics;
 pub mod model;
 pub mod paper;
+pub mod parallel;
 pub mod part;
 mod pow2;
 mod signs;

@@ -8,6 +8,7 @@ use crate::grasp::{cone_wrenches, fast_frame_of};
 use crate::grasp::{Contact, Grasp};
 use crate::hull::{self, Verdict};
 use crate::model::{ContactModel, MU_MAX, MU_MIN};
+use crate::parallel::{ParallelEdges, Ray};
 use crate::pow2;
 use crate::signs::FIRM_MAX;
 use crate::ClosureError;
@@ -32,6 +33,8 @@ pub struct Part<'a> {
     polygon: &'a Polygon,
     center: Point,
     rho: f64,
+    /// Its edges within rounding of parallel, signed exactly: the fast path's structural zeros.
+    parallel: ParallelEdges,
 }
 
 impl<'a> Part<'a> {
@@ -46,6 +49,7 @@ impl<'a> Part<'a> {
             polygon,
             center,
             rho: polygon.max_radius(&center),
+            parallel: ParallelEdges::new(polygon),
         })
     }
 
@@ -384,6 +388,43 @@ pub fn check_columns(
     Ok(())
 }
 
+/// The verdict of [`check_columns`]'s fast path alone for one grasp of `part` (the contacts'
+/// edges, `s`, models and `mu` as a row of [`Columns`] holds them), `None` where it leaves the
+/// grasp to the exact path: for tests and benchmarks that must see which path decides. Where it
+/// decides, it is the verdict [`hull::verdict`] gives.
+///
+/// ```
+/// use polygrasp_closure::part::{fast_verdict, Part};
+/// use polygrasp_closure::hull::Verdict;
+/// use polygrasp_geometry::Polygon;
+///
+/// let square = Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// let part = Part::new(&square, None).unwrap();
+/// // Two fingers on the bottom side, one on the top, one mu: three parallel rays in each
+/// // direction, their determinants exactly zero, decided on the fast path.
+/// let v = fast_verdict(&part, &[0, 0, 2], &[0.25, 0.75, 0.5], &[true; 3], &[0.5; 3]);
+/// assert_eq!(v, Some(Verdict::Closure));
+/// ```
+pub fn fast_verdict(
+    part: &Part,
+    edges: &[i64],
+    s: &[f64],
+    frictional: &[bool],
+    mu: &[f64],
+) -> Option<Verdict> {
+    let k = edges.len();
+    if s.len() != k || frictional.len() != k || mu.len() != k {
+        return None;
+    }
+    let row = Row {
+        edges,
+        s,
+        frictional,
+        mu,
+    };
+    firm_verdict(part, &row, CheckOptions::default().tolerance)
+}
+
 /// One row of [`Columns`]: its contacts' cells.
 struct Row<'a> {
     edges: &'a [i64],
@@ -450,5 +491,30 @@ fn firm_verdict_of<const K: usize>(part: &Part, row: &Row, tol: f64) -> Option<V
         );
         m += 1 + f as usize;
     }
-    hull::decide_firm(raw.get(..m)?, tol, drift * inv)
+    if m < 4 {
+        return hull::decide_firm(raw.get(..m)?, tol, drift * inv);
+    }
+    let signs = hull::firm_signs(raw.get(..m)?, tol, drift * inv)?;
+    if signs.weak == 0 {
+        return Some(signs.verdict());
+    }
+    // Two fingers on one edge, or on parallel ones: the weak determinants in closed form.
+    let mut rays = [Ray::default(); FIRM_MAX];
+    let mut n = 0;
+    for j in 0..k {
+        let f = row.frictional[j];
+        let mu = if f { row.mu[j] } else { 0.0 };
+        for side in 0..1 + f as usize {
+            *rays.get_mut(n)? = Ray {
+                edge: row.edges[j] as usize,
+                s: row.s[j],
+                mu: mu.to_bits(),
+                plus: side == 0,
+            };
+            n += 1;
+        }
+    }
+    crate::parallel::resolve(&rays[..n], signs.negative, signs.weak, |e, f| {
+        part.parallel.sign(part.polygon, e, f)
+    })
 }

@@ -14,4 +14,5 @@ mod degeneracy;
 mod exactness;
 mod forces;
 mod metrics;
+mod parallel;
 mod task;

@@ -1,0 +1,321 @@
+//! Determinants of three parallel forces, signed from the edges alone: the fast path's
+//! structural zeros (DESIGN §3, issue #29).
+//!
+//! Two fingers on one edge, or on exactly parallel or antiparallel edges, with one coefficient
+//! of friction: their friction rays `n ± mu t` on the same side are parallel, and a determinant
+//! of three such wrenches is zero, or so near zero that no float evaluation signs it. They are
+//! how people grasp (two fingers on a long side: 11% of uniform random grasps of a hexagon),
+//! and they used to leave the fast path for the exact expansion at twelve times its cost.
+//! Their exact sign follows from the input in closed form.
+//!
+//! With the unnormalised edge vector `u`, a friction ray is `F = (J + sigma mu) u` (`J` the
+//! quarter turn, `sigma = ±1` the side; [`crate::exact`]'s rays), so two rays of one side and
+//! one `mu` have `F_1 x F_2 = det(J + sigma mu) (u_1 x u_2) = (1 + mu^2) (u_1 x u_2)`. For wrenches
+//! `W_i = (F_i, (p_i - o) x F_i)` (eq. 3) of which `i` and `j` share an edge (`F_i = F_j = F`,
+//! `p_i - p_j = (s_i - s_j) u`),
+//!
+//! `det(W_i, W_j, W_l) = (tau_i - tau_j) (F x F_l) = (s_i - s_j) |u|^2 (1 + mu^2) (u x u_l)`,
+//!
+//! so its sign is `sign(s_i - s_j) sign(u x u_l)`: the edges' exact cross product, a property
+//! of the polygon found once ([`ParallelEdges`]). Three rays on pairwise exactly parallel edges
+//! have every planar cross zero: the determinant is exactly zero. Anything else within the band
+//! is left to the exact path.
+
+use crate::exact::Dyadic;
+use crate::hull::{decide_exact_signs, Verdict};
+use crate::signs::{C3, FIRM_MAX};
+use polygrasp_geometry::{Point, Polygon};
+
+/// The unit roundoff.
+const EPS: f64 = f64::EPSILON / 2.0;
+
+/// Where a float cross product of edge vectors is too small to be signed: below this many units
+/// of its terms' size, the exact sign is computed (a generous bound: the two differences, the
+/// two products and the subtraction round at most five times).
+const CROSS_FILTER: f64 = 16.0 * EPS;
+
+/// The float value of `(b - a) x (d - c)` when its sign is certainly its exact sign, else `None`.
+#[inline]
+fn float_cross(a: &Point, b: &Point, c: &Point, d: &Point) -> Option<f64> {
+    let (ux, uy, vx, vy) = (b.x - a.x, b.y - a.y, d.x - c.x, d.y - c.y);
+    let (p, q) = (ux * vy, uy * vx);
+    let size = p.abs() + q.abs();
+    // Below the normal range the products' rounding is absolute, not relative: exact path.
+    let x = p - q;
+    (x.abs() > CROSS_FILTER * size && size > 1e-250 && size.is_finite()).then_some(x)
+}
+
+/// The exact sign of `(b - a) x (d - c)` for finite points: the float sign where it is certain,
+/// else big-integer arithmetic on the floats as written.
+pub(crate) fn cross_sign(a: &Point, b: &Point, c: &Point, d: &Point) -> Option<i8> {
+    if let Some(x) = float_cross(a, b, c, d) {
+        return Some(if x > 0.0 { 1 } else { -1 });
+    }
+    let [ax, ay, bx, by, cx, cy, dx, dy] = [a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y].map(Dyadic::of);
+    let u = (bx?.sub(ax.as_ref()?), by?.sub(ay.as_ref()?));
+    let v = (dx?.sub(cx.as_ref()?), dy?.sub(cy.as_ref()?));
+    Some(u.0.mul(&v.1).sub(&u.1.mul(&v.0)).signum())
+}
+
+/// The most pairs of edges within rounding of parallel that [`ParallelEdges`] keeps (each one
+/// signed exactly when the polygon is read); pairs beyond it are left to the exact path.
+pub const MAX_PARALLEL_PAIRS: usize = 1 << 16;
+
+/// Angles (of edge directions modulo a half turn) closer than this are tried as a pair within
+/// rounding of parallel: far wider than any pair whose float cross product cannot be signed.
+const ANGLE_WINDOW: f64 = 1e-9;
+
+/// The pairs of a polygon's edges whose float cross product cannot be signed, with their exact
+/// signs: found once per polygon by sorting the edges' directions (`O(n log n)` and the pairs).
+#[derive(Debug, Clone, Default)]
+pub struct ParallelEdges {
+    /// `(i, j, sign of u_i x u_j)` for `i < j`, sorted.
+    pairs: Vec<(u32, u32, i8)>,
+    /// Whether every pair within the angle window was signed (else [`MAX_PARALLEL_PAIRS`] cut
+    /// the table short, and a pair not in it may still be one the floats cannot sign).
+    complete: bool,
+}
+
+impl ParallelEdges {
+    /// The table of `polygon`.
+    pub fn new(polygon: &Polygon) -> ParallelEdges {
+        let edges = polygon.edges();
+        let half_turn = std::f64::consts::PI;
+        let mut angles: Vec<(f64, u32)> = edges
+            .iter()
+            .enumerate()
+            .map(|(i, e)| {
+                let a = e.tangent.y.atan2(e.tangent.x);
+                (if a < 0.0 { a + half_turn } else { a }, i as u32)
+            })
+            .collect();
+        angles.sort_by(|x, y| x.0.total_cmp(&y.0));
+        let mut out = ParallelEdges {
+            pairs: Vec::new(),
+            complete: true,
+        };
+        let n = angles.len();
+        'scan: for i in 0..n {
+            // Each edge with those after it in angle, wrapping once past the half turn.
+            for step in 1..n {
+                let (ai, ei) = angles[i];
+                let (aj, ej) = angles[(i + step) % n];
+                let gap = if i + step < n {
+                    aj - ai
+                } else {
+                    aj + half_turn - ai
+                };
+                if gap > ANGLE_WINDOW {
+                    break;
+                }
+                let (x, y) = (ei.min(ej), ei.max(ej));
+                let (p, q) = (&edges[x as usize], &edges[y as usize]);
+                if float_cross(&p.a, &p.b, &q.a, &q.b).is_some() {
+                    continue;
+                }
+                if out.pairs.len() == MAX_PARALLEL_PAIRS {
+                    out.complete = false;
+                    break 'scan;
+                }
+                if let Some(sign) = cross_sign(&p.a, &p.b, &q.a, &q.b) {
+                    out.pairs.push((x, y, sign));
+                }
+            }
+        }
+        out.pairs.sort_unstable();
+        out.pairs.dedup_by_key(|p| (p.0, p.1));
+        out
+    }
+
+    /// The exact sign of `u_i x u_j` for edges `i`, `j` of the polygon it was built from, or
+    /// `None` where the table was cut short.
+    #[inline]
+    pub fn sign(&self, polygon: &Polygon, i: usize, j: usize) -> Option<i8> {
+        if i == j {
+            return Some(0);
+        }
+        let edges = polygon.edges();
+        let (p, q) = (edges.get(i)?, edges.get(j)?);
+        if let Some(x) = float_cross(&p.a, &p.b, &q.a, &q.b) {
+            return Some(if x > 0.0 { 1 } else { -1 });
+        }
+        let (x, y, flip) = if i < j { (i, j, 1) } else { (j, i, -1) };
+        match self
+            .pairs
+            .binary_search_by_key(&(x as u32, y as u32), |p| (p.0, p.1))
+        {
+            Ok(at) => Some(flip * self.pairs[at].2),
+            Err(_) if self.complete => {
+                // Outside the angle window yet unsigned by the float filter: only for edges so
+                // short that the filter's normal range failed; sign it exactly.
+                cross_sign(&p.a, &p.b, &q.a, &q.b).map(|s| flip * s)
+            }
+            Err(_) => None,
+        }
+    }
+
+    /// How many pairs the table holds.
+    pub fn len(&self) -> usize {
+        self.pairs.len()
+    }
+
+    /// Whether it holds none.
+    pub fn is_empty(&self) -> bool {
+        self.pairs.is_empty()
+    }
+}
+
+/// One primitive wrench as the fast path made it: its contact's edge and `s`, and its ray's
+/// `mu` (0 for a frictionless contact) and side.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct Ray {
+    pub edge: usize,
+    pub s: f64,
+    /// The bits of `mu` (of `0.0` for a frictionless contact): rays compare as the input wrote
+    /// them.
+    pub mu: u64,
+    /// `n + mu t` (true) or `n - mu t`.
+    pub plus: bool,
+}
+
+impl Ray {
+    fn parallel_to(&self, other: &Ray) -> bool {
+        self.mu == other.mu && self.plus == other.plus
+    }
+}
+
+/// The sorted triples `(a, b, c)` in the order of the fast path's sign bits.
+const TRIPLES: [(u8, u8, u8); C3[FIRM_MAX]] = {
+    let mut out = [(0u8, 0u8, 0u8); C3[FIRM_MAX]];
+    let (mut t, mut c) = (0, 2);
+    while c < FIRM_MAX {
+        let mut b = 1;
+        while b < c {
+            let mut a = 0;
+            while a < b {
+                out[t] = (a as u8, b as u8, c as u8);
+                t += 1;
+                a += 1;
+            }
+            b += 1;
+        }
+        c += 1;
+    }
+    out
+};
+
+/// The exact sign of `det(W_x, W_y, W_z)` where the module's closed forms give it, from the
+/// rays and `cross(e, f)`, the exact sign of `u_e x u_f`.
+fn triple_sign(
+    x: &Ray,
+    y: &Ray,
+    z: &Ray,
+    cross: &impl Fn(usize, usize) -> Option<i8>,
+) -> Option<i8> {
+    if !(x.parallel_to(y) && x.parallel_to(z)) {
+        return None;
+    }
+    let order = |p: f64, q: f64| -> i8 {
+        if p > q {
+            1
+        } else if p < q {
+            -1
+        } else {
+            0
+        }
+    };
+    // det(i, j, l) = sign(s_i - s_j) sign(u_i x u_l) for i, j on one edge; the determinant is
+    // alternating, so each sharing pair is brought to the front by an even permutation or
+    // negated.
+    if x.edge == y.edge {
+        return Some(order(x.s, y.s) * cross(x.edge, z.edge)?);
+    }
+    if y.edge == z.edge {
+        return Some(order(y.s, z.s) * cross(y.edge, x.edge)?);
+    }
+    if x.edge == z.edge {
+        return Some(-order(x.s, z.s) * cross(x.edge, y.edge)?);
+    }
+    (cross(x.edge, y.edge)? == 0 && cross(x.edge, z.edge)? == 0).then_some(0)
+}
+
+/// The verdict of the fast path's signs with its weak determinants (bits of `weak`) signed in
+/// closed form where the rays allow: `None` unless every weak one is, and the signs then decide
+/// firmly ([`decide_exact_signs`]: closure, or a facet none of whose determinants is zero).
+pub(crate) fn resolve(
+    rays: &[Ray],
+    negative: u64,
+    weak: u64,
+    cross: impl Fn(usize, usize) -> Option<i8>,
+) -> Option<Verdict> {
+    let m = rays.len();
+    if !(4..=FIRM_MAX).contains(&m) {
+        return None;
+    }
+    let (mut negative, mut zero) = (negative & !weak, 0u64);
+    let mut left = weak;
+    while left != 0 {
+        let t = left.trailing_zeros() as usize;
+        left &= left - 1;
+        let (a, b, c) = TRIPLES[t];
+        match triple_sign(
+            &rays[a as usize],
+            &rays[b as usize],
+            &rays[c as usize],
+            &cross,
+        )? {
+            0 => zero |= 1 << t,
+            s if s < 0 => negative |= 1 << t,
+            _ => {}
+        }
+    }
+    decide_exact_signs(m, negative, zero)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_triples_are_in_the_bit_order() {
+        assert_eq!(TRIPLES[0], (0, 1, 2));
+        assert_eq!(TRIPLES[1], (0, 1, 3));
+        assert_eq!(TRIPLES[3], (1, 2, 3));
+        assert_eq!(TRIPLES[C3[FIRM_MAX] - 1], (5, 6, 7));
+    }
+
+    #[test]
+    fn the_exact_cross_signs_what_the_floats_cannot() {
+        let p = |x: f64, y: f64| Point::new(x, y);
+        // Opposite sides of the shipped hexagon: antiparallel within rounding, exactly not.
+        let (a, b) = (p(1.0, 0.0), p(0.5000000000000001, 0.8660254037844386));
+        let (c, d) = (
+            p(-1.0, 1.2e-16),
+            p(-0.5000000000000004, -0.8660254037844384),
+        );
+        assert!(float_cross(&a, &b, &c, &d).is_none());
+        let want = {
+            use num_rational::BigRational;
+            let q = |x: f64| BigRational::from_float(x).unwrap();
+            let v = (q(b.x) - q(a.x)) * (q(d.y) - q(c.y)) - (q(b.y) - q(a.y)) * (q(d.x) - q(c.x));
+            if v > BigRational::from_integer(0.into()) {
+                1
+            } else if v < BigRational::from_integer(0.into()) {
+                -1
+            } else {
+                0
+            }
+        };
+        assert_eq!(cross_sign(&a, &b, &c, &d), Some(want));
+        assert_ne!(want, 0);
+        // Exactly antiparallel: zero; plainly crossing: the float sign.
+        assert_eq!(
+            cross_sign(&p(0., 0.), &p(2., 0.), &p(3., 1.), &p(1., 1.)),
+            Some(0)
+        );
+        assert_eq!(
+            cross_sign(&p(0., 0.), &p(1., 0.), &p(0., 0.), &p(0., 1.)),
+            Some(1)
+        );
+    }
+}
