@@ -402,14 +402,14 @@ fn spans_from_signs(m: usize, negative: u64) -> bool {
 }
 
 /// [`spans_by_pairs`] for four wrenches, for each of the 16 sign patterns.
-const SPANS_4: [u64; 1] = tabulate(4);
+pub(crate) const SPANS_4: [u64; 1] = tabulate(4);
 
 /// [`spans_by_pairs`] for five wrenches, for each of the 1024 sign patterns.
 const SPANS_5: [u64; 16] = tabulate(5);
 
 /// [`spans_by_pairs`] for six wrenches, for each of the `2^20` sign patterns, from the build
 /// script (`build.rs`).
-static SPANS_6: [u64; 1 << 14] = include!(concat!(env!("OUT_DIR"), "/spans_6.rs"));
+pub(crate) static SPANS_6: [u64; 1 << 14] = include!(concat!(env!("OUT_DIR"), "/spans_6.rs"));
 
 /// The decision of [`decide`] from a determinant oracle: `det(j, k, l)` must return
 /// `det(w_j, w_k, w_l)` of the unit wrenches with its exact sign, for `j < k` and any `l` other

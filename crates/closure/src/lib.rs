@@ -40,6 +40,7 @@ pub mod forces;
 pub mod grasp;
 pub mod hull;
 pub mod input;
+pub mod lanes;
 pub mod metrics;
 pub mod model;
 pub mod paper;

@@ -7,6 +7,7 @@ use crate::critical::critical_mu;
 use crate::grasp::{cone_wrenches, fast_frame_of};
 use crate::grasp::{Contact, Grasp};
 use crate::hull::{self, Verdict};
+use crate::lanes::{firm_block, Isa, BLOCK, LANES};
 use crate::model::{ContactModel, MU_MAX, MU_MIN};
 use crate::parallel::{ParallelEdges, Ray};
 use crate::pow2;
@@ -51,6 +52,13 @@ impl<'a> Part<'a> {
             rho: polygon.max_radius(&center),
             parallel: ParallelEdges::new(polygon),
         })
+    }
+
+    /// The exact sign of the cross product of edges `e` and `f`'s vectors, from the polygon's
+    /// table of edges within rounding of parallel.
+    #[inline]
+    pub(crate) fn parallel_sign(&self, e: usize, f: usize) -> Option<i8> {
+        self.parallel.sign(self.polygon, e, f)
     }
 
     /// The polygon.
@@ -278,10 +286,18 @@ pub fn status_code(v: Verdict) -> i8 {
 /// assert_eq!(status, [1, 0]);
 /// assert_eq!(mu_star, [0.0, 1.0]);
 /// ```
-pub fn check_columns(
+pub fn check_columns(part: &Part, columns: &Columns, answers: Answers) -> Result<(), ColumnError> {
+    check_columns_on(part, columns, answers, Isa::Best)
+}
+
+/// [`check_columns`] with the fast path's lanes on a chosen instruction set ([`Isa`]): for
+/// tests that force each width in turn and the scalar fallback, and for benchmarks that compare
+/// them. The answers are the same on every one.
+pub fn check_columns_on(
     part: &Part,
     columns: &Columns,
     mut answers: Answers,
+    isa: Isa,
 ) -> Result<(), ColumnError> {
     let rows = columns.rows();
     // An error about a whole row (or, row 0, the columns themselves).
@@ -311,81 +327,116 @@ pub fn check_columns(
     let mut contacts = [Contact::frictionless(0, 0.5); MAX_COLUMNS];
     let (mut frictional, mut frictional_filled) = ([false; MAX_COLUMNS], false);
     let (mut mu, mut mu_filled) = ([0.0; MAX_COLUMNS], false);
-    for row in 0..rows {
-        let at = row * k;
-        let cells = Row {
-            edges: &columns.edges[at..at + k],
-            s: &columns.s[at..at + k],
-            frictional: columns
-                .frictional
-                .row(row, k, &mut frictional, &mut frictional_filled),
-            mu: columns.mu.row(row, k, &mut mu, &mut mu_filled),
-        };
-        if verdicts_only {
-            if let Some(v) = firm_verdict(part, &cells, options.tolerance) {
-                answers.status[row] = status_code(v);
-                continue;
+    let lanes = verdicts_only && (2..=4).contains(&k) && isa != Isa::RowByRow;
+    {
+        let mut one_row = |answers: &mut Answers, row: usize| -> Result<(), ColumnError> {
+            let at = row * k;
+            let cells = Row {
+                edges: &columns.edges[at..at + k],
+                s: &columns.s[at..at + k],
+                frictional: columns
+                    .frictional
+                    .row(row, k, &mut frictional, &mut frictional_filled),
+                mu: columns.mu.row(row, k, &mut mu, &mut mu_filled),
+            };
+            if verdicts_only {
+                if let Some(v) = firm_verdict(part, &cells, options.tolerance) {
+                    answers.status[row] = status_code(v);
+                    return Ok(());
+                }
             }
-        }
-        for (j, c) in contacts[..k].iter_mut().enumerate() {
-            let e = cells.edges[j];
-            let edges = part.polygon.num_edges();
-            let edge = usize::try_from(e)
-                .ok()
-                .filter(|&e| e < edges)
-                .ok_or_else(|| ColumnError {
-                    column: "edges",
+            for (j, c) in contacts[..k].iter_mut().enumerate() {
+                let e = cells.edges[j];
+                let edges = part.polygon.num_edges();
+                let edge = usize::try_from(e)
+                    .ok()
+                    .filter(|&e| e < edges)
+                    .ok_or_else(|| ColumnError {
+                        column: "edges",
+                        row,
+                        contact: j,
+                        // The words of `GeometryError::EdgeOutOfRange`, for a negative edge too.
+                        message: format!(
+                            "edge {e} is out of range: the polygon has {edges} edges (0 to {})",
+                            edges - 1
+                        ),
+                    })?;
+                let model = if cells.frictional[j] {
+                    ContactModel::Frictional { mu: cells.mu[j] }
+                } else {
+                    ContactModel::Frictionless
+                };
+                *c = Contact {
+                    edge,
+                    s: cells.s[j],
+                    model,
+                };
+            }
+            let grasp = part.grasp(&contacts[..k]).map_err(|e| match e {
+                ClosureError::Contact { index, source } => ColumnError {
+                    column: "s",
                     row,
-                    contact: j,
-                    // The words of `GeometryError::EdgeOutOfRange`, for a negative edge too.
-                    message: format!(
-                        "edge {e} is out of range: the polygon has {edges} edges (0 to {})",
-                        edges - 1
-                    ),
-                })?;
-            let model = if cells.frictional[j] {
-                ContactModel::Frictional { mu: cells.mu[j] }
-            } else {
-                ContactModel::Frictionless
+                    contact: index,
+                    message: source.to_string(),
+                },
+                ClosureError::InvalidMu { index, mu } => ColumnError {
+                    column: "mu",
+                    row,
+                    contact: index,
+                    message: crate::model::check_mu(mu).err().unwrap_or_default(),
+                },
+                other => wrong(row, other.to_string()),
+            })?;
+            let verdict = match answers.epsilon.as_deref_mut() {
+                Some(eps) => {
+                    // `check` itself: the verdict and the epsilon the CLI reports, bit for bit.
+                    let report = check(&grasp, &options).map_err(|e| wrong(row, e.to_string()))?;
+                    eps[row] = report.epsilon;
+                    report.verdict
+                }
+                None => hull::verdict(&grasp, options.tolerance),
             };
-            *c = Contact {
-                edge,
-                s: cells.s[j],
-                model,
-            };
-        }
-        let grasp = part.grasp(&contacts[..k]).map_err(|e| match e {
-            ClosureError::Contact { index, source } => ColumnError {
-                column: "s",
-                row,
-                contact: index,
-                message: source.to_string(),
-            },
-            ClosureError::InvalidMu { index, mu } => ColumnError {
-                column: "mu",
-                row,
-                contact: index,
-                message: crate::model::check_mu(mu).err().unwrap_or_default(),
-            },
-            other => wrong(row, other.to_string()),
-        })?;
-        let verdict = match answers.epsilon.as_deref_mut() {
-            Some(eps) => {
-                // `check` itself: the verdict and the epsilon the CLI reports, bit for bit.
-                let report = check(&grasp, &options).map_err(|e| wrong(row, e.to_string()))?;
-                eps[row] = report.epsilon;
-                report.verdict
+            answers.status[row] = status_code(verdict);
+            if let Some(out) = answers.critical_mu.as_deref_mut() {
+                out[row] = critical_mu(part.polygon, &grasp)
+                    .value()
+                    .unwrap_or(f64::INFINITY);
             }
-            None => hull::verdict(&grasp, options.tolerance),
+            Ok(())
         };
-        answers.status[row] = status_code(verdict);
-        if let Some(out) = answers.critical_mu.as_deref_mut() {
-            out[row] = critical_mu(part.polygon, &grasp)
-                .value()
-                .unwrap_or(f64::INFINITY);
+        let mut row = 0;
+        if lanes {
+            let (mut status, mut decided) = ([0i8; BLOCK], [0u32; BLOCK / LANES]);
+            while row + LANES <= rows {
+                let batches = ((rows - row) / LANES).min(BLOCK / LANES);
+                firm_block(
+                    isa,
+                    k,
+                    part,
+                    columns,
+                    row,
+                    &mut status,
+                    &mut decided[..batches],
+                );
+                for (c, &mask) in decided[..batches].iter().enumerate() {
+                    for l in 0..LANES {
+                        let at = row + c * LANES + l;
+                        if mask >> l & 1 == 1 {
+                            answers.status[at] = status[c * LANES + l];
+                        } else {
+                            one_row(&mut answers, at)?;
+                        }
+                    }
+                }
+                row += batches * LANES;
+            }
         }
+        while row < rows {
+            one_row(&mut answers, row)?;
+            row += 1;
+        }
+        Ok(())
     }
-    Ok(())
 }
 
 /// The verdict of [`check_columns`]'s fast path alone for one grasp of `part` (the contacts'
@@ -515,6 +566,6 @@ fn firm_verdict_of<const K: usize>(part: &Part, row: &Row, tol: f64) -> Option<V
         }
     }
     crate::parallel::resolve(&rays[..n], signs.negative, signs.weak, |e, f| {
-        part.parallel.sign(part.polygon, e, f)
+        part.parallel_sign(e, f)
     })
 }

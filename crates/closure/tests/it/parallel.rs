@@ -209,3 +209,125 @@ fn parallel_fingers_are_decided_on_the_fast_path_as_the_exact_path_decides() {
         }
     }
 }
+
+/// Every instruction set the lanes run on, forced in turn, and the row-by-row path: the same
+/// status on every row, the same error on a bad row, and each decided row's verdict the exact
+/// path's (`polygrasp_closure::lanes`). Two to four contacts, all frictional or mixed, `mu` per
+/// cell, per row or one for all; row counts not a multiple of the lanes.
+#[test]
+fn every_instruction_set_gives_the_row_by_row_answers() {
+    use polygrasp_closure::lanes::Isa;
+    use polygrasp_closure::part::check_columns_on;
+    let isas = [
+        Isa::RowByRow,
+        Isa::Scalar,
+        Isa::Avx2,
+        Isa::Avx512,
+        Isa::Best,
+    ];
+    let polygons = [
+        Polygon::from_coords(&HEXAGON).unwrap(),
+        turned(&HEXAGON, 1.234),
+        l_shape(),
+    ];
+    let mut seed = 100;
+    for polygon in &polygons {
+        let part = Part::new(polygon, None).unwrap();
+        for k in 2..=4 {
+            for (mixed, broadcast) in [(false, 0), (false, 1), (false, 2), (true, 0)] {
+                seed += 1;
+                let r = rows(polygon, k, 523, mixed, seed % 3 == 0, seed);
+                let n = r.edges.len() / k;
+                let one_mu = [0.35];
+                let row_mu: Vec<f64> = (0..n).map(|i| r.mu[i * k]).collect();
+                let mu = match broadcast {
+                    0 => Cells::each(&r.mu),
+                    1 => Cells {
+                        data: &row_mu,
+                        per_row: true,
+                        per_contact: false,
+                    },
+                    _ => Cells::all(&one_mu),
+                };
+                let columns = Columns {
+                    contacts: k,
+                    edges: &r.edges,
+                    s: &r.s,
+                    frictional: Cells::each(&r.frictional),
+                    mu,
+                };
+                let mut answers: Vec<Vec<i8>> = Vec::new();
+                for &isa in &isas {
+                    let mut status = vec![9i8; n];
+                    let out = Answers {
+                        status: &mut status,
+                        epsilon: None,
+                        critical_mu: None,
+                    };
+                    check_columns_on(&part, &columns, out, isa).unwrap();
+                    answers.push(status);
+                }
+                for (i, a) in answers.iter().enumerate() {
+                    assert_eq!(a, &answers[0], "{:?} k {k} mixed {mixed}", isas[i]);
+                }
+                // A sample of rows against the exact path.
+                for row in (0..n).step_by(7) {
+                    let c: Vec<Contact> = (0..k)
+                        .map(|j| {
+                            let i = row * k + j;
+                            let m = match broadcast {
+                                0 => r.mu[i],
+                                1 => row_mu[row],
+                                _ => one_mu[0],
+                            };
+                            if r.frictional[i] {
+                                Contact::frictional(r.edges[i] as usize, r.s[i], m)
+                            } else {
+                                Contact::frictionless(r.edges[i] as usize, r.s[i])
+                            }
+                        })
+                        .collect();
+                    let want =
+                        verdict_without_fast_path(&Grasp::new(polygon, None, &c).unwrap(), 0.0);
+                    let code = match want {
+                        Verdict::Closure => 1,
+                        Verdict::NoClosure => 0,
+                        Verdict::Boundary => -1,
+                    };
+                    assert_eq!(answers[0][row], code, "row {row}: {c:?}");
+                }
+            }
+        }
+    }
+    // A bad cell inside a batch of lanes: the same error from every path, rows before it answered.
+    let polygon = Polygon::from_coords(&HEXAGON).unwrap();
+    let part = Part::new(&polygon, None).unwrap();
+    let mut r = rows(&polygon, 3, 40, false, false, 7);
+    r.s[3 * 21 + 1] = 1.5;
+    let columns = Columns {
+        contacts: 3,
+        edges: &r.edges,
+        s: &r.s,
+        frictional: Cells::each(&r.frictional),
+        mu: Cells::each(&r.mu),
+    };
+    let mut first: Option<(String, Vec<i8>)> = None;
+    for &isa in &isas {
+        let mut status = vec![9i8; 40];
+        let out = Answers {
+            status: &mut status,
+            epsilon: None,
+            critical_mu: None,
+        };
+        let e = check_columns_on(&part, &columns, out, isa)
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("s[21, 1]"), "{e}");
+        let head = status[..21].to_vec();
+        assert!(head.iter().all(|&v| v != 9));
+        match &first {
+            None => first = Some((e, head)),
+            Some(f) => assert_eq!(f, &(e, head), "{isa:?}"),
+        }
+    }
+}

@@ -1,0 +1,470 @@
+//! Many grasps at once: the hull test's fast path (`hull::firm_signs`, DESIGN §3) for [`LANES`]
+//! rows of one polygon side by side, so that each arithmetic instruction serves a row per SIMD
+//! lane (issue #29).
+//!
+//! The rows are gathered into structure-of-arrays form (`[[f64; LANES]; K]`: a contact's numbers
+//! for every lane in a row of memory) and every step is a loop over the lanes with no branch,
+//! which the compiler turns into vector instructions: eight rows per instruction with AVX-512,
+//! four with AVX2, two with SSE2 or NEON. [`Isa`] chooses the instruction set at run time
+//! (the `pulp` crate: the best the processor has unless a test forces one). Each lane does the
+//! scalar fast path's arithmetic in the same order, so its float values are the scalar path's
+//! to the bit and it decides exactly the rows the scalar path decides, with the same verdicts;
+//! a lane it cannot decide (a determinant in the band, an invalid contact, a frame out of the
+//! normal range) is left to the caller, which checks that row alone (parallel rays in closed
+//! form, then the exact path).
+//!
+//! Rows of two to four contacts all frictional (four, six or eight wrenches); other rows take
+//! the scalar path.
+
+use crate::hull::{Verdict, HULL_TOL};
+use crate::model::{MU_MAX, MU_MIN};
+use crate::parallel::{resolve, Ray};
+use crate::part::{Cells, Columns, Part};
+use crate::signs::{lookup, spans_by_pairs, C3, FIRM_MAX};
+
+/// Whether enough of the rows `row0 .. row0 + LANES` have all `K` contacts frictional for the
+/// lanes to pay (the others are checked one by one after them).
+#[inline(always)]
+fn worth_lanes<const K: usize>(columns: &Columns, row0: usize) -> bool {
+    let c = &columns.frictional;
+    if !c.per_row && !c.per_contact {
+        return c.data[0];
+    }
+    let mut all = 0;
+    for l in 0..LANES {
+        let mut f = true;
+        for j in 0..K {
+            f &= cell(c, row0 + l, j, K);
+        }
+        all += usize::from(f);
+    }
+    all * 2 > LANES
+}
+
+/// Rows per batch: one AVX-512 register of doubles.
+pub const LANES: usize = 8;
+
+/// The unit roundoff.
+const EPS: f64 = f64::EPSILON / 2.0;
+
+/// The instruction set the lanes run on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Isa {
+    /// The best the processor has (AVX-512, AVX2 with FMA, NEON, else scalar).
+    #[default]
+    Best,
+    /// Plain scalar code (the compiler's baseline: SSE2 on x86-64), the fallback everywhere.
+    Scalar,
+    /// AVX2 and FMA (x86-64-v3), when the processor has them (else scalar).
+    Avx2,
+    /// AVX-512 (x86-64-v4), when the processor has it (else scalar).
+    Avx512,
+    /// No lanes at all: every row on its own (the path before lanes, for comparisons).
+    RowByRow,
+}
+
+impl Isa {
+    /// Runs `op` compiled for the instruction set (falling back to scalar where the processor
+    /// lacks it).
+    #[inline(always)]
+    pub(crate) fn run<Op: pulp::WithSimd>(self, op: Op) -> Op::Output {
+        use pulp::Simd;
+        match self {
+            Isa::Best => pulp::Arch::new().dispatch(op),
+            #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+            Isa::Avx2 => match pulp::x86::V3::try_new() {
+                Some(simd) => Simd::vectorize(simd, op),
+                None => Simd::vectorize(pulp::Scalar::new(), op),
+            },
+            #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+            Isa::Avx512 => match pulp::x86::V4::try_new() {
+                Some(simd) => Simd::vectorize(simd, op),
+                None => Simd::vectorize(pulp::Scalar::new(), op),
+            },
+            _ => Simd::vectorize(pulp::Scalar::new(), op),
+        }
+    }
+
+    /// The instruction set [`Isa::Best`] picks on this processor, as a name.
+    pub fn best_name() -> &'static str {
+        #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+        {
+            if pulp::x86::V4::try_new().is_some() {
+                return "avx512";
+            }
+            if pulp::x86::V3::try_new().is_some() {
+                return "avx2";
+            }
+            "scalar"
+        }
+        #[cfg(target_arch = "aarch64")]
+        {
+            "neon"
+        }
+        #[cfg(not(any(target_arch = "x86", target_arch = "x86_64", target_arch = "aarch64")))]
+        {
+            "scalar"
+        }
+    }
+}
+
+/// One cell of a broadcast column.
+#[inline(always)]
+fn cell<T: Copy>(c: &Cells<T>, row: usize, j: usize, k: usize) -> T {
+    let at = if c.per_row { row } else { 0 };
+    c.data[if c.per_contact { at * k + j } else { at }]
+}
+
+/// `2^k` and `2^-k` for the smallest `k` with `4^k > q` ([`crate::pow2::above_sqrt`] and its
+/// reciprocal), read off `q`'s bits; `(NaN, NaN)` when `q` is not positive and normal.
+#[inline(always)]
+fn above_sqrt_pair(q: f64) -> (f64, f64) {
+    let biased = ((q.to_bits() >> 52) & 0x7ff) as i64;
+    let k = (biased - 1023 + 2).div_euclid(2);
+    let normal = q > 0.0 && (1..=2046).contains(&biased);
+    let up = f64::from_bits(((k + 1023) as u64) << 52);
+    let down = f64::from_bits(((1023 - k) as u64) << 52);
+    if normal {
+        (up, down)
+    } else {
+        (f64::NAN, f64::NAN)
+    }
+}
+
+/// The fast path for rows `row0 .. row0 + LANES` of `K` contacts, all frictional (`M = 2 K`
+/// wrenches): the status code of each lane it decides (1 closure, 0 none) in `status`, and a
+/// mask of those lanes.
+#[inline(always)]
+#[expect(
+    clippy::neg_cmp_op_on_partial_ord,
+    reason = "`!(|d| > bound)` holds for a NaN, which must count as within the band"
+)]
+fn firm_lanes<const K: usize, const M: usize>(
+    part: &Part,
+    columns: &Columns,
+    row0: usize,
+    status: &mut [i8; LANES],
+) -> u32 {
+    debug_assert_eq!(M, 2 * K);
+    let edges = part.polygon().edges();
+    let Some(fallback) = edges.first() else {
+        return 0;
+    };
+    // Gathered: each contact's edge start, edge vector, normal, tangent, s and mu, per lane.
+    let mut ok = [true; LANES];
+    let (mut ax, mut ay, mut ux, mut uy) = (
+        [[0.0; LANES]; K],
+        [[0.0; LANES]; K],
+        [[0.0; LANES]; K],
+        [[0.0; LANES]; K],
+    );
+    let (mut nx, mut ny, mut tx, mut ty) = (
+        [[0.0; LANES]; K],
+        [[0.0; LANES]; K],
+        [[0.0; LANES]; K],
+        [[0.0; LANES]; K],
+    );
+    let (mut s, mut mu) = ([[0.5; LANES]; K], [[0.5; LANES]; K]);
+    let mut index = [[0usize; LANES]; K];
+    for l in 0..LANES {
+        let row = row0 + l;
+        for j in 0..K {
+            let at = row * K + j;
+            let edge = usize::try_from(columns.edges[at])
+                .ok()
+                .and_then(|e| edges.get(e));
+            let (sv, fv, mv) = (
+                columns.s[at],
+                cell(&columns.frictional, row, j, K),
+                cell(&columns.mu, row, j, K),
+            );
+            ok[l] &= edge.is_some() && sv > 0.0 && sv < 1.0 && fv;
+            ok[l] &= mv.is_finite() && (MU_MIN..=MU_MAX).contains(&mv);
+            let e = edge.unwrap_or(fallback);
+            index[j][l] = columns.edges[at] as usize;
+            ax[j][l] = e.a.x;
+            ay[j][l] = e.a.y;
+            ux[j][l] = e.b.x - e.a.x;
+            uy[j][l] = e.b.y - e.a.y;
+            nx[j][l] = e.normal.x;
+            ny[j][l] = e.normal.y;
+            tx[j][l] = e.tangent.x;
+            ty[j][l] = e.tangent.y;
+            s[j][l] = sv;
+            mu[j][l] = mv;
+        }
+    }
+    // The contact points (`Edge::point_at`), their drift (`grasp::point_drift`) and the fast
+    // frame (`grasp::fast_frame_of`): origin at the middle of their box, scale the power of two
+    // above their farthest distance from it.
+    let (mut px, mut py) = ([[0.0; LANES]; K], [[0.0; LANES]; K]);
+    let mut drift = [0.0f64; LANES];
+    for j in 0..K {
+        for l in 0..LANES {
+            px[j][l] = ax[j][l] + ux[j][l] * s[j][l];
+            py[j][l] = ay[j][l] + uy[j][l] * s[j][l];
+            let d = 4.0 * EPS * (px[j][l].abs() + py[j][l].abs() + ux[j][l].abs() + uy[j][l].abs());
+            drift[l] = drift[l].max(d);
+        }
+    }
+    let (mut ox, mut oy) = ([0.0; LANES], [0.0; LANES]);
+    for l in 0..LANES {
+        let (mut lox, mut loy, mut hix, mut hiy) = (px[0][l], py[0][l], px[0][l], py[0][l]);
+        for j in 1..K {
+            lox = lox.min(px[j][l]);
+            loy = loy.min(py[j][l]);
+            hix = hix.max(px[j][l]);
+            hiy = hiy.max(py[j][l]);
+        }
+        ox[l] = (lox + hix) * 0.5;
+        oy[l] = (loy + hiy) * 0.5;
+    }
+    let mut inv = [0.0; LANES];
+    for l in 0..LANES {
+        let mut far = 0.0f64;
+        for j in 0..K {
+            let (dx, dy) = (px[j][l] - ox[l], py[j][l] - oy[l]);
+            let d = dx * dx + dy * dy;
+            far = if d > far { d } else { far };
+        }
+        inv[l] = above_sqrt_pair(far).1;
+    }
+    // The wrenches: rays `n + mu t` then `n - mu t` of each contact, moments about the origin
+    // times `inv` (`grasp::cone_wrenches`).
+    let (mut wx, mut wy, mut wz) = ([[0.0; LANES]; M], [[0.0; LANES]; M], [[0.0; LANES]; M]);
+    for j in 0..K {
+        for l in 0..LANES {
+            let (rx, ry) = (px[j][l] - ox[l], py[j][l] - oy[l]);
+            let (tmx, tmy) = (tx[j][l] * mu[j][l], ty[j][l] * mu[j][l]);
+            let (fx, fy) = (nx[j][l] + tmx, ny[j][l] + tmy);
+            let (gx, gy) = (nx[j][l] - tmx, ny[j][l] - tmy);
+            wx[2 * j][l] = fx;
+            wy[2 * j][l] = fy;
+            wz[2 * j][l] = (rx * fy - ry * fx) * inv[l];
+            wx[2 * j + 1][l] = gx;
+            wy[2 * j + 1][l] = gy;
+            wz[2 * j + 1][l] = (rx * gy - ry * gx) * inv[l];
+        }
+    }
+    // The band (`hull::firm_signs_of`): `tol q^(3/2)` bounded by a power of two, `q` the largest
+    // squared length, `tol` the hull band plus four times the drift in the frame's units.
+    let mut bound = [0.0; LANES];
+    for l in 0..LANES {
+        let mut q = 0.0f64;
+        for w in 0..M {
+            let n = wx[w][l] * wx[w][l] + wy[w][l] * wy[w][l] + wz[w][l] * wz[w][l];
+            q = if n > q { n } else { q };
+        }
+        let tol = HULL_TOL + 4.0 * (drift[l] * inv[l]);
+        bound[l] = tol * q * above_sqrt_pair(q).0;
+    }
+    // The planar crosses of the force parts, then every determinant along the moment row, its
+    // sign and whether it is within the band (or NaN) as bits.
+    let mut cross = [[[0.0; LANES]; M]; M];
+    for b in 0..M {
+        for c in b + 1..M {
+            for l in 0..LANES {
+                cross[b][c][l] = wx[b][l] * wy[c][l] - wy[b][l] * wx[c][l];
+            }
+        }
+    }
+    let mut dets = [[0.0f64; LANES]; C3[FIRM_MAX]];
+    let mut t = 0;
+    for c in 2..M {
+        for b in 1..c {
+            for a in 0..b {
+                for l in 0..LANES {
+                    dets[t][l] = wz[a][l] * cross[b][c][l] - wz[b][l] * cross[a][c][l]
+                        + wz[c][l] * cross[a][b][l];
+                }
+                t += 1;
+            }
+        }
+    }
+    let (mut negative, mut weak) = ([0u64; LANES], [0u64; LANES]);
+    for (t, d) in dets[..C3[M]].iter().enumerate() {
+        for l in 0..LANES {
+            negative[l] |= (d[l].to_bits() >> 63) << t;
+            weak[l] |= u64::from(!(d[l].abs() > bound[l])) << t;
+        }
+    }
+    debug_assert_eq!(t, C3[M]);
+    let mut decided = 0u32;
+    for l in 0..LANES {
+        if !ok[l] {
+            continue;
+        }
+        let verdict = if weak[l] == 0 {
+            let spans = match M {
+                4 => lookup(&crate::hull::SPANS_4, negative[l]),
+                6 => lookup(&crate::hull::SPANS_6, negative[l]),
+                _ => spans_by_pairs(M, negative[l]),
+            };
+            Some(if spans {
+                Verdict::Closure
+            } else {
+                Verdict::NoClosure
+            })
+        } else {
+            // Parallel rays: the weak determinants in closed form, as the row path does.
+            let mut rays = [Ray::default(); M];
+            for j in 0..K {
+                for side in 0..2 {
+                    rays[2 * j + side] = Ray {
+                        edge: index[j][l],
+                        s: s[j][l],
+                        mu: mu[j][l].to_bits(),
+                        plus: side == 0,
+                    };
+                }
+            }
+            resolve(&rays, negative[l], weak[l], |e, f| part.parallel_sign(e, f))
+        };
+        if let Some(v) = verdict {
+            status[l] = crate::part::status_code(v);
+            decided |= 1 << l;
+        }
+    }
+    decided
+}
+
+/// Rows per block of [`firm_block`]: 32 batches of [`LANES`].
+pub(crate) const BLOCK: usize = 32 * LANES;
+
+/// [`firm_lanes`] over the batches of a block, as one operation compiled for the chosen
+/// instruction set (inlined into `pulp`'s target-feature function, so that every loop of the
+/// lanes is vectorized for it).
+struct Block<'a, 'b, const K: usize, const M: usize> {
+    part: &'a Part<'a>,
+    columns: &'a Columns<'a>,
+    row0: usize,
+    status: &'b mut [i8],
+    decided: &'b mut [u32],
+}
+
+impl<const K: usize, const M: usize> pulp::WithSimd for Block<'_, '_, K, M> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) {
+        for (c, decided) in self.decided.iter_mut().enumerate() {
+            let row = self.row0 + c * LANES;
+            *decided = 0;
+            if !worth_lanes::<K>(self.columns, row) {
+                continue;
+            }
+            let mut codes = [0i8; LANES];
+            *decided = firm_lanes::<K, M>(self.part, self.columns, row, &mut codes);
+            for (l, &code) in codes.iter().enumerate() {
+                if *decided >> l & 1 == 1 {
+                    self.status[c * LANES + l] = code;
+                }
+            }
+        }
+    }
+}
+
+/// The fast path in lanes for the `decided.len()` batches of [`LANES`] rows from `row0` (each
+/// row of `k` contacts, 2 to 4): the status of every row it decides in `status` (from `row0`'s
+/// slot), and per batch the mask of its decided rows in `decided` (0 where no lane was tried).
+pub(crate) fn firm_block(
+    isa: Isa,
+    k: usize,
+    part: &Part,
+    columns: &Columns,
+    row0: usize,
+    status: &mut [i8],
+    decided: &mut [u32],
+) {
+    match k {
+        2 => isa.run(Block::<2, 4> {
+            part,
+            columns,
+            row0,
+            status,
+            decided,
+        }),
+        3 => isa.run(Block::<3, 6> {
+            part,
+            columns,
+            row0,
+            status,
+            decided,
+        }),
+        4 => isa.run(Block::<4, 8> {
+            part,
+            columns,
+            row0,
+            status,
+            decided,
+        }),
+        _ => decided.fill(0),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::part::fast_verdict;
+    use polygrasp_geometry::Polygon;
+
+    /// The lanes decide nearly every all-frictional row of a regular hexagon on every
+    /// instruction set (the rest are left to the row path), each as the row path's fast path
+    /// decides it.
+    #[test]
+    fn the_lanes_decide_what_the_row_fast_path_decides() {
+        let hexagon: Vec<[f64; 2]> = (0..6)
+            .map(|i| {
+                let a = std::f64::consts::TAU * i as f64 / 6.0;
+                [a.cos(), a.sin()]
+            })
+            .collect();
+        let polygon = Polygon::from_coords(&hexagon).unwrap();
+        let part = Part::new(&polygon, None).unwrap();
+        let mut x = 0x853c49e6748fea9bu64;
+        let mut u = move || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for k in 2..=4 {
+            let rows = BLOCK;
+            let edges: Vec<i64> = (0..rows * k).map(|_| (u() * 6.0) as i64).collect();
+            let s: Vec<f64> = (0..rows * k).map(|_| 0.01 + 0.98 * u()).collect();
+            let mu: Vec<f64> = (0..rows).map(|_| 0.1 + 0.9 * u()).collect();
+            let frictional = [true];
+            let columns = Columns {
+                contacts: k,
+                edges: &edges,
+                s: &s,
+                frictional: Cells::all(&frictional),
+                mu: Cells {
+                    data: &mu,
+                    per_row: true,
+                    per_contact: false,
+                },
+            };
+            for isa in [Isa::Scalar, Isa::Avx2, Isa::Avx512, Isa::Best] {
+                let mut status = [9i8; BLOCK];
+                let mut decided = [0u32; BLOCK / LANES];
+                firm_block(isa, k, &part, &columns, 0, &mut status, &mut decided);
+                let count: u32 = decided.iter().map(|m| m.count_ones()).sum();
+                assert!(count as usize > rows * 95 / 100, "{isa:?} k {k}: {count}");
+                for row in 0..rows {
+                    if decided[row / LANES] >> (row % LANES) & 1 == 1 {
+                        let want = fast_verdict(
+                            &part,
+                            &edges[row * k..row * k + k],
+                            &s[row * k..row * k + k],
+                            &vec![true; k],
+                            &vec![mu[row]; k],
+                        )
+                        .map(crate::part::status_code);
+                        assert_eq!(Some(status[row]), want, "{isa:?} k {k} row {row}");
+                    }
+                }
+            }
+        }
+    }
+}
