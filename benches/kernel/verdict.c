@@ -9,7 +9,8 @@
  *
  * It is the same decision as polygrasp's fast path without what makes that exact on the input
  * (the contact points' rounding bound, a frame whose scale is a power of two, the errors and
- * fallbacks): a floor for the cost of the arithmetic. Built and called by
+ * fallbacks, the rows whose fingers share an edge): a floor for the cost of the arithmetic.
+ * Built and called by
  * python/benches/check_batch.py --c-kernel:
  *
  *     cc -O3 -march=native -shared -fPIC benches/kernel/verdict.c -o verdict.so
@@ -51,46 +52,75 @@ static void tabulate(void) {
     ready = 1;
 }
 
+#define LANES 8
+
 /*
  * vertices: n x 2 (counter-clockwise); edges, s, mu: rows x 3; out: rows (1 closure, 0 none, -2
- * undecided). The moments are taken about `center` and divided by `rho`.
+ * undecided). The moments are taken about `center` and divided by `rho`. Each edge's start,
+ * vector, unit normal and tangent are found once; the rows go by blocks of LANES, every step a
+ * loop over the block's rows (structure of arrays), which the compiler vectorizes.
  */
 void verdicts(const double *vertices, int64_t n, const int64_t *edges, const double *s,
               const double *mu, int64_t rows, double cx, double cy, double rho, int8_t *out) {
     if (!ready) tabulate();
     const double tol = 1e-12, inv = 1.0 / rho;
-    for (int64_t r = 0; r < rows; r++) {
-        double wx[6], wy[6], wz[6];
+    double *table = malloc(sizeof(double) * 8 * (size_t)n);
+    for (int64_t e = 0; e < n; e++) {
+        const double *a = vertices + 2 * e, *b = vertices + 2 * ((e + 1) % n);
+        double ux = b[0] - a[0], uy = b[1] - a[1], len = sqrt(ux * ux + uy * uy);
+        double *t = table + 8 * e;
+        t[0] = a[0]; t[1] = a[1]; t[2] = ux; t[3] = uy;
+        t[4] = -uy / len; t[5] = ux / len; t[6] = ux / len; t[7] = uy / len;
+    }
+    int64_t r0 = 0;
+    for (; r0 + LANES <= rows; r0 += LANES) {
+        double wx[6][LANES], wy[6][LANES], wz[6][LANES];
         for (int j = 0; j < 3; j++) {
-            int64_t e = edges[r * 3 + j];
-            const double *a = vertices + 2 * e, *b = vertices + 2 * ((e + 1) % n);
-            double ux = b[0] - a[0], uy = b[1] - a[1];
-            double len = sqrt(ux * ux + uy * uy);
-            double tx = ux / len, ty = uy / len, nx = -ty, ny = tx;
-            double t = s[r * 3 + j], m = mu[r * 3 + j];
-            double px = a[0] + ux * t - cx, py = a[1] + uy * t - cy;
-            double fx = nx + m * tx, fy = ny + m * ty, gx = nx - m * tx, gy = ny - m * ty;
-            wx[2 * j] = fx; wy[2 * j] = fy; wz[2 * j] = (px * fy - py * fx) * inv;
-            wx[2 * j + 1] = gx; wy[2 * j + 1] = gy; wz[2 * j + 1] = (px * gy - py * gx) * inv;
+            double ax[LANES], ay[LANES], ux[LANES], uy[LANES], nx[LANES], ny[LANES], tx[LANES], ty[LANES];
+            for (int l = 0; l < LANES; l++) {
+                const double *t = table + 8 * edges[(r0 + l) * 3 + j];
+                ax[l] = t[0]; ay[l] = t[1]; ux[l] = t[2]; uy[l] = t[3];
+                nx[l] = t[4]; ny[l] = t[5]; tx[l] = t[6]; ty[l] = t[7];
+            }
+            for (int l = 0; l < LANES; l++) {
+                double t = s[(r0 + l) * 3 + j], m = mu[(r0 + l) * 3 + j];
+                double px = ax[l] + ux[l] * t - cx, py = ay[l] + uy[l] * t - cy;
+                double fx = nx[l] + m * tx[l], fy = ny[l] + m * ty[l];
+                double gx = nx[l] - m * tx[l], gy = ny[l] - m * ty[l];
+                wx[2 * j][l] = fx; wy[2 * j][l] = fy; wz[2 * j][l] = (px * fy - py * fx) * inv;
+                wx[2 * j + 1][l] = gx; wy[2 * j + 1][l] = gy; wz[2 * j + 1][l] = (px * gy - py * gx) * inv;
+            }
         }
-        double q = 0.0;
-        for (int w = 0; w < 6; w++) {
-            double v = wx[w] * wx[w] + wy[w] * wy[w] + wz[w] * wz[w];
-            q = v > q ? v : q;
+        double bound[LANES];
+        for (int l = 0; l < LANES; l++) {
+            double q = 0.0;
+            for (int w = 0; w < 6; w++) {
+                double v = wx[w][l] * wx[w][l] + wy[w][l] * wy[w][l] + wz[w][l] * wz[w][l];
+                q = v > q ? v : q;
+            }
+            bound[l] = tol * q * sqrt(q);
         }
-        double bound = tol * q * sqrt(q);
-        double cross[6][6];
+        double cross[6][6][LANES];
         for (int b = 0; b < 6; b++)
-            for (int c = b + 1; c < 6; c++) cross[b][c] = wx[b] * wy[c] - wy[b] * wx[c];
-        uint32_t negative = 0, weak = 0;
+            for (int c = b + 1; c < 6; c++)
+                for (int l = 0; l < LANES; l++)
+                    cross[b][c][l] = wx[b][l] * wy[c][l] - wy[b][l] * wx[c][l];
+        uint32_t negative[LANES] = {0}, weak[LANES] = {0};
         int t = 0;
         for (int c = 2; c < 6; c++)
             for (int b = 1; b < c; b++)
-                for (int a = 0; a < b; a++, t++) {
-                    double d = wz[a] * cross[b][c] - wz[b] * cross[a][c] + wz[c] * cross[a][b];
-                    negative |= (uint32_t)(d < 0.0) << t;
-                    weak |= (uint32_t)(!(fabs(d) > bound)) << t;
-                }
-        out[r] = weak ? -2 : (int8_t)((spans6[negative >> 6] >> (negative & 63)) & 1);
+                for (int a = 0; a < b; a++, t++)
+                    for (int l = 0; l < LANES; l++) {
+                        double d = wz[a][l] * cross[b][c][l] - wz[b][l] * cross[a][c][l]
+                                 + wz[c][l] * cross[a][b][l];
+                        negative[l] |= (uint32_t)(d < 0.0) << t;
+                        weak[l] |= (uint32_t)(!(fabs(d) > bound[l])) << t;
+                    }
+        for (int l = 0; l < LANES; l++) {
+            uint32_t p = negative[l];
+            out[r0 + l] = weak[l] ? -2 : (int8_t)((spans6[p >> 6] >> (p & 63)) & 1);
+        }
     }
+    for (; r0 < rows; r0++) out[r0] = -2; /* the tail: left undecided */
+    free(table);
 }

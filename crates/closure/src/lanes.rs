@@ -20,7 +20,7 @@ use crate::hull::{Verdict, HULL_TOL};
 use crate::model::{MU_MAX, MU_MIN};
 use crate::parallel::{resolve, Ray};
 use crate::part::{Cells, Columns, Part};
-use crate::signs::{lookup, spans_by_pairs, C3, FIRM_MAX};
+use crate::signs::{lookup, spans_by_pairs, C3};
 
 /// Whether enough of the rows `row0 .. row0 + LANES` have all `K` contacts frictional for the
 /// lanes to pay (the others are checked one by one after them).
@@ -139,19 +139,48 @@ fn above_sqrt_pair(q: f64) -> (f64, f64) {
     clippy::neg_cmp_op_on_partial_ord,
     reason = "`!(|d| > bound)` holds for a NaN, which must count as within the band"
 )]
-fn firm_lanes<const K: usize, const M: usize>(
+fn firm_lanes<const K: usize, const M: usize, const D: usize>(
     part: &Part,
     columns: &Columns,
     row0: usize,
     status: &mut [i8; LANES],
 ) -> u32 {
     debug_assert_eq!(M, 2 * K);
-    let edges = part.polygon().edges();
-    let Some(fallback) = edges.first() else {
+    debug_assert_eq!(D, C3[M]);
+    let table = part.edge_rows();
+    let n = table.len() as u64;
+    if n == 0 {
         return 0;
-    };
-    // Gathered: each contact's edge start, edge vector, normal, tangent, s and mu, per lane.
+    }
+    // Gathered: each contact's edge start, edge vector, normal and tangent (one row of the
+    // part's table, one cache line), then its s and mu, per lane; then the checks, branch-free.
     let mut ok = [true; LANES];
+    let mut rows = [[[0.0; 8]; LANES]; K];
+    let mut index = [[0usize; LANES]; K];
+    for l in 0..LANES {
+        for j in 0..K {
+            let e = columns.edges[(row0 + l) * K + j];
+            let valid = (e as u64) < n;
+            ok[l] &= valid;
+            let i = if valid { e as usize } else { 0 };
+            index[j][l] = i;
+            rows[j][l] = table[i];
+        }
+    }
+    let (mut s, mut mu) = ([[0.5; LANES]; K], [[0.5; LANES]; K]);
+    for j in 0..K {
+        for l in 0..LANES {
+            s[j][l] = columns.s[(row0 + l) * K + j];
+            mu[j][l] = cell(&columns.mu, row0 + l, j, K);
+            ok[l] &= cell(&columns.frictional, row0 + l, j, K);
+        }
+    }
+    for j in 0..K {
+        for l in 0..LANES {
+            let (sv, mv) = (s[j][l], mu[j][l]);
+            ok[l] &= sv > 0.0 && sv < 1.0 && mv >= MU_MIN && mv <= MU_MAX;
+        }
+    }
     let (mut ax, mut ay, mut ux, mut uy) = (
         [[0.0; LANES]; K],
         [[0.0; LANES]; K],
@@ -164,34 +193,17 @@ fn firm_lanes<const K: usize, const M: usize>(
         [[0.0; LANES]; K],
         [[0.0; LANES]; K],
     );
-    let (mut s, mut mu) = ([[0.5; LANES]; K], [[0.5; LANES]; K]);
-    let mut index = [[0usize; LANES]; K];
-    for l in 0..LANES {
-        let row = row0 + l;
-        for j in 0..K {
-            let at = row * K + j;
-            let edge = usize::try_from(columns.edges[at])
-                .ok()
-                .and_then(|e| edges.get(e));
-            let (sv, fv, mv) = (
-                columns.s[at],
-                cell(&columns.frictional, row, j, K),
-                cell(&columns.mu, row, j, K),
-            );
-            ok[l] &= edge.is_some() && sv > 0.0 && sv < 1.0 && fv;
-            ok[l] &= mv.is_finite() && (MU_MIN..=MU_MAX).contains(&mv);
-            let e = edge.unwrap_or(fallback);
-            index[j][l] = columns.edges[at] as usize;
-            ax[j][l] = e.a.x;
-            ay[j][l] = e.a.y;
-            ux[j][l] = e.b.x - e.a.x;
-            uy[j][l] = e.b.y - e.a.y;
-            nx[j][l] = e.normal.x;
-            ny[j][l] = e.normal.y;
-            tx[j][l] = e.tangent.x;
-            ty[j][l] = e.tangent.y;
-            s[j][l] = sv;
-            mu[j][l] = mv;
+    for j in 0..K {
+        for l in 0..LANES {
+            let r = &rows[j][l];
+            ax[j][l] = r[0];
+            ay[j][l] = r[1];
+            ux[j][l] = r[2];
+            uy[j][l] = r[3];
+            nx[j][l] = r[4];
+            ny[j][l] = r[5];
+            tx[j][l] = r[6];
+            ty[j][l] = r[7];
         }
     }
     // The contact points (`Edge::point_at`), their drift (`grasp::point_drift`) and the fast
@@ -268,7 +280,7 @@ fn firm_lanes<const K: usize, const M: usize>(
             }
         }
     }
-    let mut dets = [[0.0f64; LANES]; C3[FIRM_MAX]];
+    let mut dets = [[0.0f64; LANES]; D];
     let mut t = 0;
     for c in 2..M {
         for b in 1..c {
@@ -282,7 +294,7 @@ fn firm_lanes<const K: usize, const M: usize>(
         }
     }
     let (mut negative, mut weak) = ([0u64; LANES], [0u64; LANES]);
-    for (t, d) in dets[..C3[M]].iter().enumerate() {
+    for (t, d) in dets.iter().enumerate() {
         for l in 0..LANES {
             negative[l] |= (d[l].to_bits() >> 63) << t;
             weak[l] |= u64::from(!(d[l].abs() > bound[l])) << t;
@@ -334,7 +346,7 @@ pub(crate) const BLOCK: usize = 32 * LANES;
 /// [`firm_lanes`] over the batches of a block, as one operation compiled for the chosen
 /// instruction set (inlined into `pulp`'s target-feature function, so that every loop of the
 /// lanes is vectorized for it).
-struct Block<'a, 'b, const K: usize, const M: usize> {
+struct Block<'a, 'b, const K: usize, const M: usize, const D: usize> {
     part: &'a Part<'a>,
     columns: &'a Columns<'a>,
     row0: usize,
@@ -342,7 +354,7 @@ struct Block<'a, 'b, const K: usize, const M: usize> {
     decided: &'b mut [u32],
 }
 
-impl<const K: usize, const M: usize> pulp::WithSimd for Block<'_, '_, K, M> {
+impl<const K: usize, const M: usize, const D: usize> pulp::WithSimd for Block<'_, '_, K, M, D> {
     type Output = ();
 
     #[inline(always)]
@@ -354,7 +366,7 @@ impl<const K: usize, const M: usize> pulp::WithSimd for Block<'_, '_, K, M> {
                 continue;
             }
             let mut codes = [0i8; LANES];
-            *decided = firm_lanes::<K, M>(self.part, self.columns, row, &mut codes);
+            *decided = firm_lanes::<K, M, D>(self.part, self.columns, row, &mut codes);
             for (l, &code) in codes.iter().enumerate() {
                 if *decided >> l & 1 == 1 {
                     self.status[c * LANES + l] = code;
@@ -377,21 +389,21 @@ pub(crate) fn firm_block(
     decided: &mut [u32],
 ) {
     match k {
-        2 => isa.run(Block::<2, 4> {
+        2 => isa.run(Block::<2, 4, 4> {
             part,
             columns,
             row0,
             status,
             decided,
         }),
-        3 => isa.run(Block::<3, 6> {
+        3 => isa.run(Block::<3, 6, 20> {
             part,
             columns,
             row0,
             status,
             decided,
         }),
-        4 => isa.run(Block::<4, 8> {
+        4 => isa.run(Block::<4, 8, 56> {
             part,
             columns,
             row0,

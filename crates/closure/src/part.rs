@@ -36,6 +36,8 @@ pub struct Part<'a> {
     rho: f64,
     /// Its edges within rounding of parallel, signed exactly: the fast path's structural zeros.
     parallel: ParallelEdges,
+    /// Per edge, what the lanes read: start, vector `b - a`, unit normal, unit tangent.
+    edge_rows: Vec<[f64; 8]>,
 }
 
 impl<'a> Part<'a> {
@@ -51,6 +53,23 @@ impl<'a> Part<'a> {
             center,
             rho: polygon.max_radius(&center),
             parallel: ParallelEdges::new(polygon),
+            edge_rows: polygon
+                .edges()
+                .iter()
+                .map(|e| {
+                    let (n, t) = (e.normal, e.tangent);
+                    [
+                        e.a.x,
+                        e.a.y,
+                        e.b.x - e.a.x,
+                        e.b.y - e.a.y,
+                        n.x,
+                        n.y,
+                        t.x,
+                        t.y,
+                    ]
+                })
+                .collect(),
         })
     }
 
@@ -59,6 +78,12 @@ impl<'a> Part<'a> {
     #[inline]
     pub(crate) fn parallel_sign(&self, e: usize, f: usize) -> Option<i8> {
         self.parallel.sign(self.polygon, e, f)
+    }
+
+    /// Per edge: start, vector `b - a`, unit normal and tangent ([`crate::lanes`] reads them).
+    #[inline]
+    pub(crate) fn edge_rows(&self) -> &[[f64; 8]] {
+        &self.edge_rows
     }
 
     /// The polygon.
