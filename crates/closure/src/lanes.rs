@@ -178,7 +178,7 @@ fn firm_lanes<const K: usize, const M: usize, const D: usize>(
     for j in 0..K {
         for l in 0..LANES {
             let (sv, mv) = (s[j][l], mu[j][l]);
-            ok[l] &= sv > 0.0 && sv < 1.0 && mv >= MU_MIN && mv <= MU_MAX;
+            ok[l] &= sv > 0.0 && sv < 1.0 && (MU_MIN..=MU_MAX).contains(&mv);
         }
     }
     let (mut ax, mut ay, mut ux, mut uy) = (
