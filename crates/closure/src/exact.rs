@@ -424,23 +424,51 @@ impl Dd {
     }
 }
 
+/// A contact as the exact arithmetic reads it: its edge's vertices, `s`, and `mu` (`None`
+/// frictionless).
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct ContactInput {
+    pub start: polygrasp_geometry::Point,
+    pub end: polygrasp_geometry::Point,
+    pub s: f64,
+    pub mu: Option<f64>,
+}
+
+impl ContactInput {
+    pub(crate) fn of(c: &PlacedContact) -> ContactInput {
+        ContactInput {
+            start: c.edge_start,
+            end: c.edge_end,
+            s: c.s,
+            mu: match c.model {
+                ContactModel::Frictional { mu } => Some(mu),
+                ContactModel::Frictionless => None,
+            },
+        }
+    }
+
+    fn primitives(&self) -> usize {
+        1 + usize::from(self.mu.is_some())
+    }
+}
+
 /// The wrenches of contact `c` (as [`contact_wrenches`] without a move) in double-double.
-fn contact_wrenches_dd(c: &PlacedContact, out: &mut [[Dd; 3]; 2]) -> usize {
-    let (ax, ay) = (Dd::of(c.edge_start.x), Dd::of(c.edge_start.y));
-    let (ux, uy) = (Dd::of(c.edge_end.x).sub(&ax), Dd::of(c.edge_end.y).sub(&ay));
+fn contact_wrenches_dd(c: &ContactInput, out: &mut [[Dd; 3]; 2]) -> usize {
+    let (ax, ay) = (Dd::of(c.start.x), Dd::of(c.start.y));
+    let (ux, uy) = (Dd::of(c.end.x).sub(&ax), Dd::of(c.end.y).sub(&ay));
     let s = Dd::of(c.s);
     let (px, py) = (ax.add(&s.mul(&ux)), ay.add(&s.mul(&uy)));
     let (nx, ny) = (uy.neg(), ux);
     let force = |fx: Dd, fy: Dd| [fx, fy, px.mul(&fy).sub(&py.mul(&fx))];
-    match c.model {
-        ContactModel::Frictional { mu } => {
+    match c.mu {
+        Some(mu) => {
             let mu = Dd::of(mu);
             let (tx, ty) = (mu.mul(&ux), mu.mul(&uy));
             out[0] = force(nx.add(&tx), ny.add(&ty));
             out[1] = force(nx.sub(&tx), ny.sub(&ty));
             2
         }
-        ContactModel::Frictionless => {
+        None => {
             out[0] = force(nx, ny);
             1
         }
@@ -451,12 +479,32 @@ fn contact_wrenches_dd(c: &PlacedContact, out: &mut [[Dd; 3]; 2]) -> usize {
 /// double-double evaluation with its error bound, when the bound decides it; `None` otherwise
 /// (the big integers decide) and for the demand's wrench.
 pub(crate) fn det_sign_dd(grasp: &Grasp, a: usize, b: usize, c: usize) -> Option<i8> {
+    let mut inputs = [ContactInput::default(); 8];
+    let contacts = grasp.contacts();
+    if contacts.len() > inputs.len() {
+        let all: Vec<ContactInput> = contacts.iter().map(ContactInput::of).collect();
+        return det_sign_dd_of(&all, a, b, c);
+    }
+    for (slot, c) in inputs.iter_mut().zip(contacts) {
+        *slot = ContactInput::of(c);
+    }
+    det_sign_dd_of(&inputs[..contacts.len()], a, b, c)
+}
+
+/// [`det_sign_dd`] of the wrenches of `contacts` in order (each frictional one's `n + mu u`,
+/// then `n - mu u`).
+pub(crate) fn det_sign_dd_of(
+    contacts: &[ContactInput],
+    a: usize,
+    b: usize,
+    c: usize,
+) -> Option<i8> {
     let mut w = [[Dd::of(0.0); 3]; 3];
     let mut at = 0;
     let mut found = 0;
     let mut buf = [[Dd::of(0.0); 3]; 2];
-    for contact in grasp.contacts() {
-        let n = contact.model.num_primitives();
+    for contact in contacts {
+        let n = contact.primitives();
         if [a, b, c].iter().any(|&j| (at..at + n).contains(&j)) {
             contact_wrenches_dd(contact, &mut buf);
             for (slot, &j) in [a, b, c].iter().enumerate() {
@@ -471,12 +519,48 @@ pub(crate) fn det_sign_dd(grasp: &Grasp, a: usize, b: usize, c: usize) -> Option
     if found < 3 {
         return None;
     }
+    det_dd(&w[0], &w[1], &w[2]).sign()
+}
+
+/// `det(p, q, r)` along the moment row, in double-double.
+fn det_dd(p: &[Dd; 3], q: &[Dd; 3], r: &[Dd; 3]) -> Dd {
     let cross = |p: &[Dd; 3], q: &[Dd; 3]| p[0].mul(&q[1]).sub(&p[1].mul(&q[0]));
-    w[0][2]
-        .mul(&cross(&w[1], &w[2]))
-        .sub(&w[1][2].mul(&cross(&w[0], &w[2])))
-        .add(&w[2][2].mul(&cross(&w[0], &w[1])))
-        .sign()
+    p[2].mul(&cross(q, r))
+        .sub(&q[2].mul(&cross(p, r)))
+        .add(&r[2].mul(&cross(p, q)))
+}
+
+/// Every wrench of up to eight contacts in double-double, formed once, for the exact signs of
+/// several of their determinants ([`det_sign_dd_of`] forms the three it needs each time).
+#[derive(Debug, Clone)]
+pub(crate) struct DdWrenches {
+    w: [[Dd; 3]; 16],
+    m: usize,
+}
+
+impl DdWrenches {
+    /// The wrenches of `contacts` (at most eight) in order.
+    pub(crate) fn of(contacts: &[ContactInput]) -> DdWrenches {
+        let mut out = DdWrenches {
+            w: [[Dd::of(0.0); 3]; 16],
+            m: 0,
+        };
+        let mut buf = [[Dd::of(0.0); 3]; 2];
+        for c in contacts.iter().take(8) {
+            let n = contact_wrenches_dd(c, &mut buf);
+            out.w[out.m..out.m + n].copy_from_slice(&buf[..n]);
+            out.m += n;
+        }
+        out
+    }
+
+    /// The exact sign of `det(w_a, w_b, w_c)` when the error bound decides it.
+    pub(crate) fn det_sign(&self, a: usize, b: usize, c: usize) -> Option<i8> {
+        if a.max(b).max(c) >= self.m {
+            return None;
+        }
+        det_dd(&self.w[a], &self.w[b], &self.w[c]).sign()
+    }
 }
 
 /// The demand's wrench, negated (the grasp must supply `-w`), its moment `m + c x f` about the

@@ -641,7 +641,17 @@ fn resolve_parallel(grasp: &crate::Grasp, signs: &FirmSigns) -> Option<Verdict> 
         let (p, q) = (on(e)?, on(f)?);
         crate::parallel::cross_sign(&p.edge_start, &p.edge_end, &q.edge_start, &q.edge_end)
     };
-    crate::parallel::resolve(&rays[..m], signs.negative, signs.weak, cross)
+    let mut dd = None;
+    crate::parallel::resolve(&rays[..m], signs.negative, signs.weak, cross, |a, b, c| {
+        dd.get_or_insert_with(|| {
+            let mut inputs = [crate::exact::ContactInput::default(); FIRM_MAX];
+            for (slot, c) in inputs.iter_mut().zip(contacts) {
+                *slot = crate::exact::ContactInput::of(c);
+            }
+            crate::exact::DdWrenches::of(&inputs[..contacts.len().min(FIRM_MAX)])
+        })
+        .det_sign(a, b, c)
+    })
 }
 
 /// [`verdict`] without its fast path: every determinant signed exactly on the input

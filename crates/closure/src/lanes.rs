@@ -16,6 +16,7 @@
 //! Rows of two to four contacts all frictional (four, six or eight wrenches); other rows take
 //! the scalar path.
 
+use crate::exact::{ContactInput, DdWrenches};
 use crate::hull::{Verdict, HULL_TOL};
 use crate::model::{MU_MAX, MU_MIN};
 use crate::parallel::{resolve, Ray};
@@ -330,7 +331,24 @@ fn firm_lanes<const K: usize, const M: usize, const D: usize>(
                     };
                 }
             }
-            resolve(&rays, negative[l], weak[l], |e, f| part.parallel_sign(e, f))
+            let edges = part.polygon().edges();
+            let inputs: [ContactInput; K] = std::array::from_fn(|j| ContactInput {
+                start: edges[index[j][l]].a,
+                end: edges[index[j][l]].b,
+                s: s[j][l],
+                mu: Some(mu[j][l]),
+            });
+            let mut dd = None;
+            resolve(
+                &rays,
+                negative[l],
+                weak[l],
+                |e, f| part.parallel_sign(e, f),
+                |a, b, c| {
+                    dd.get_or_insert_with(|| DdWrenches::of(&inputs))
+                        .det_sign(a, b, c)
+                },
+            )
         };
         if let Some(v) = verdict {
             status[l] = crate::part::status_code(v);

@@ -18,8 +18,10 @@
 //!
 //! so its sign is `sign(s_i - s_j) sign(u x u_l)`: the edges' exact cross product, a property
 //! of the polygon found once ([`ParallelEdges`]). Three rays on pairwise exactly parallel edges
-//! have every planar cross zero: the determinant is exactly zero. Anything else within the band
-//! is left to the exact path.
+//! have every planar cross zero: the determinant is exactly zero. Any other determinant within
+//! the band is signed by the double-double evaluation on the input (a grasp within rounding of
+//! a verdict change, as at its critical friction); what that cannot sign (a true zero) is left
+//! to the exact path.
 
 use crate::exact::Dyadic;
 use crate::hull::{decide_exact_signs, Verdict};
@@ -239,14 +241,17 @@ fn triple_sign(
     (cross(x.edge, y.edge)? == 0 && cross(x.edge, z.edge)? == 0).then_some(0)
 }
 
-/// The verdict of the fast path's signs with its weak determinants (bits of `weak`) signed in
-/// closed form where the rays allow: `None` unless every weak one is, and the signs then decide
-/// firmly ([`decide_exact_signs`]: closure, or a facet none of whose determinants is zero).
+/// The verdict of the fast path's signs with its weak determinants (bits of `weak`) signed
+/// exactly: in closed form where the rays are parallel, else by `exact(a, b, c)` (the
+/// double-double evaluation on the input with its error bound, [`crate::exact`]). `None` unless
+/// every weak one is signed, and the signs then decide firmly ([`decide_exact_signs`]:
+/// closure, or a facet none of whose determinants is zero); the exact path decides the rest.
 pub(crate) fn resolve(
     rays: &[Ray],
     negative: u64,
     weak: u64,
     cross: impl Fn(usize, usize) -> Option<i8>,
+    mut exact: impl FnMut(usize, usize, usize) -> Option<i8>,
 ) -> Option<Verdict> {
     let m = rays.len();
     if !(4..=FIRM_MAX).contains(&m) {
@@ -258,12 +263,9 @@ pub(crate) fn resolve(
         let t = left.trailing_zeros() as usize;
         left &= left - 1;
         let (a, b, c) = TRIPLES[t];
-        match triple_sign(
-            &rays[a as usize],
-            &rays[b as usize],
-            &rays[c as usize],
-            &cross,
-        )? {
+        let (a, b, c) = (a as usize, b as usize, c as usize);
+        let sign = triple_sign(&rays[a], &rays[b], &rays[c], &cross).or_else(|| exact(a, b, c));
+        match sign? {
             0 => zero |= 1 << t,
             s if s < 0 => negative |= 1 << t,
             _ => {}

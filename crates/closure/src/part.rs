@@ -4,6 +4,7 @@
 
 use crate::check::{check, CheckOptions};
 use crate::critical::critical_mu;
+use crate::exact::{ContactInput, DdWrenches};
 use crate::grasp::{cone_wrenches, fast_frame_of};
 use crate::grasp::{Contact, Grasp};
 use crate::hull::{self, Verdict};
@@ -590,7 +591,25 @@ fn firm_verdict_of<const K: usize>(part: &Part, row: &Row, tol: f64) -> Option<V
             n += 1;
         }
     }
-    crate::parallel::resolve(&rays[..n], signs.negative, signs.weak, |e, f| {
-        part.parallel_sign(e, f)
-    })
+    let mut inputs = [ContactInput::default(); FIRM_MAX];
+    for (j, slot) in inputs.iter_mut().enumerate().take(k) {
+        let edge = &edges[row.edges[j] as usize];
+        *slot = ContactInput {
+            start: edge.a,
+            end: edge.b,
+            s: row.s[j],
+            mu: row.frictional[j].then_some(row.mu[j]),
+        };
+    }
+    let mut dd = None;
+    crate::parallel::resolve(
+        &rays[..n],
+        signs.negative,
+        signs.weak,
+        |e, f| part.parallel_sign(e, f),
+        |a, b, c| {
+            dd.get_or_insert_with(|| DdWrenches::of(&inputs[..k]))
+                .det_sign(a, b, c)
+        },
+    )
 }

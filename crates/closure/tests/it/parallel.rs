@@ -331,3 +331,51 @@ fn every_instruction_set_gives_the_row_by_row_answers() {
         }
     }
 }
+
+/// At a grasp's critical friction one determinant is within rounding of zero by construction:
+/// the fast path signs it by the double-double evaluation on the input (no longer the whole
+/// exact path), and the verdicts at `mu*` and at the next float above it are the exact path's:
+/// none, then closure.
+#[test]
+fn at_the_critical_friction_the_fast_path_signs_the_vanishing_determinant() {
+    use polygrasp_closure::critical::{critical_mu, CriticalMu};
+    let polygon = turned(&HEXAGON, 0.77);
+    let part = Part::new(&polygon, None).unwrap();
+    let mut u = stream(99);
+    let (mut tried, mut fast) = (0, 0);
+    for _ in 0..400 {
+        // Three fingers on three different sides: no parallel rays.
+        let mut e = [0usize; 3];
+        e[0] = (u() * 6.0) as usize;
+        e[1] = (e[0] + 1 + (u() * 2.0) as usize) % 6;
+        e[2] = (e[0] + 3 + (u() * 2.0) as usize) % 6;
+        let s: Vec<f64> = (0..3).map(|_| 0.05 + 0.9 * u()).collect();
+        let c: Vec<Contact> = (0..3)
+            .map(|j| Contact::frictional(e[j], s[j], 0.5))
+            .collect();
+        let g = Grasp::new(&polygon, None, &c).unwrap();
+        let CriticalMu::At(star) = critical_mu(&polygon, &g) else {
+            continue;
+        };
+        let above = f64::from_bits(star.to_bits() + 1);
+        for (mu, want) in [(star, Verdict::NoClosure), (above, Verdict::Closure)] {
+            let at: Vec<Contact> = (0..3)
+                .map(|j| Contact::frictional(e[j], s[j], mu))
+                .collect();
+            let grasp = Grasp::new(&polygon, None, &at).unwrap();
+            assert_eq!(verdict_without_fast_path(&grasp, 0.0), want, "{at:?}");
+            let edges: Vec<i64> = e.iter().map(|&x| x as i64).collect();
+            let got = fast_verdict(&part, &edges, &s, &[true; 3], &[mu; 3]);
+            if let Some(v) = got {
+                assert_eq!(v, want, "{at:?}");
+            }
+            tried += 1;
+            fast += usize::from(got.is_some());
+        }
+    }
+    assert!(tried > 200, "{tried}");
+    assert!(
+        fast * 100 >= tried * 95,
+        "{fast} of {tried} on the fast path"
+    );
+}
