@@ -3,6 +3,10 @@
 //! lengths spread 1:20, each in the regime the pilot chooses; 10,000 on the 1,000-edge polygon
 //! forced into the sweep, for the ratio; 2 threads), the best grasp to a gap of 1e-3 on the
 //! hexagon, the regular 12-gon, a 32-edge gear and the polygons of 1,000 and 10,000 edges.
+//!
+//! Beside `sample`, the plain rejection loop a user would write over the project's own array
+//! kernel (`check_arrays`, as Python's `check_batch`): every finger drawn uniformly by arc
+//! length, batches of 65,536 checked with epsilon, the closures kept, until as many placements.
 
 // criterion's macros generate undocumented items.
 #![allow(missing_docs)]
@@ -12,8 +16,58 @@ mod support;
 use support::{l_shape, regular, spread};
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use polygrasp::arrays::check_arrays;
+use polygrasp::closure::part::{Cells, Columns, Part, Wanted};
 use polygrasp::geometry::Polygon;
 use polygrasp::synthesis::{best, sample, BestOptions, Hand, Problem, Regime, SampleOptions};
+use rand_chacha::rand_core::{Rng, SeedableRng};
+
+/// `count` closures of three frictional fingers at `mu` on `polygon` by rejection over
+/// `check_arrays` (epsilon computed, as `sample` computes it), each finger uniform by arc
+/// length: the accepted rows' epsilons summed (so that nothing is optimised away).
+fn reject_over_arrays(polygon: &Polygon, mu: f64, count: usize, seed: u64) -> f64 {
+    const BATCH: usize = 65_536;
+    let part = Part::new(polygon, None).unwrap();
+    let mut running = Vec::with_capacity(polygon.num_edges());
+    let mut total = 0.0;
+    for e in polygon.edges() {
+        total += e.length;
+        running.push(total);
+    }
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let (mut edges, mut s) = (vec![0i64; 3 * BATCH], vec![0.0; 3 * BATCH]);
+    let (frictional, mus) = ([true], [mu]);
+    let (mut found, mut sum) = (0, 0.0);
+    while found < count {
+        for (e, t) in edges.iter_mut().zip(s.iter_mut()) {
+            let at = (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64 * total;
+            let i = running.partition_point(|&r| r <= at).min(running.len() - 1);
+            let start = if i == 0 { 0.0 } else { running[i - 1] };
+            *e = i as i64;
+            *t = ((at - start) / polygon.edges()[i].length).clamp(1e-12, 1.0 - 1e-12);
+        }
+        let columns = Columns {
+            contacts: 3,
+            edges: &edges,
+            s: &s,
+            frictional: Cells::all(&frictional),
+            mu: Cells::all(&mus),
+        };
+        let wanted = Wanted {
+            epsilon: true,
+            critical_mu: false,
+        };
+        let out = check_arrays(&part, &columns, wanted).unwrap();
+        let eps = out.epsilon.unwrap();
+        for (&v, &e) in out.status.iter().zip(&eps) {
+            if v == 1 && found < count {
+                found += 1;
+                sum += e;
+            }
+        }
+    }
+    sum
+}
 
 /// Eight teeth, four edges each: 32 edges, non-convex.
 pub fn gear() -> Polygon {
@@ -62,6 +116,19 @@ fn bench(c: &mut Criterion) {
                 sample(black_box(problem), &options, |_| n += 1);
                 n
             })
+        });
+    }
+    let (hexagon_polygon, thousand_polygon) = (regular(6), spread(1000));
+    for (name, polygon, mu) in [
+        ("reject_over_arrays_100k_hexagon_fff", &hexagon_polygon, 0.5),
+        (
+            "reject_over_arrays_100k_1000_edges_fff",
+            &thousand_polygon,
+            0.5,
+        ),
+    ] {
+        group.bench_function(name, |b| {
+            b.iter(|| reject_over_arrays(black_box(polygon), mu, 100_000, 1))
         });
     }
     let dodecagon = Problem::new(regular(12), None, Hand::parse("FFF", Some(0.5)).unwrap());

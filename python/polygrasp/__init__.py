@@ -308,16 +308,20 @@ def sample(
     max_tries: Optional[int] = None,
     mu: Optional[float] = None,
     svg: bool = False,
+    arrays: bool = False,
 ) -> Union[Dict[str, Any], Tuple[Dict[str, Any], Optional[str]]]:
     """``n`` feasible placements of a hand (``models``: one letter per finger, F frictional,
     N frictionless), exactly uniform by arc length given closure: ``polygrasp sample --json``
     (``samples``, ``tried``, ``accepted``, ``acceptance``, ``complete``, ``shortfall``). The same
     ``seed`` gives the same placements on every machine. With ``svg=True``, returns
-    ``(result, svg_text)``."""
+    ``(result, svg_text)``. With ``arrays=True``, the placements come as NumPy arrays in place of
+    ``samples``: ``edges`` (``int64``, ``(n, k)``), ``s`` (``(n, k)``) and ``epsilon`` (``(n,)``),
+    the same placements in the same order, without a Python object per placement (ready for
+    ``check_batch``; at a million placements, several times faster)."""
     kwargs: Dict[str, Any] = {}
     if max_tries is not None:
         kwargs["max_tries"] = max_tries
-    record, figure = _native.sample(
+    record, figure, columns = _native.sample(
         _scene(scene, contacts),
         int(n),
         models=models,
@@ -328,8 +332,14 @@ def sample(
         min_spacing=min_spacing,
         mu=mu,
         svg=svg,
+        arrays=arrays,
         **kwargs,
     )
+    if columns is not None:
+        result = json.loads(record)
+        del result["samples"]
+        result.update(columns)
+        return (result, figure) if svg else result
     return _with_figure(record, figure, svg)
 
 

@@ -4,7 +4,7 @@
 //! released while every core works. Errors are `polygrasp.InputError`, a `ValueError`, with the
 //! command line's one-line message.
 
-use numpy::{IntoPyArray, PyReadonlyArray1, PyReadonlyArray2};
+use numpy::{IntoPyArray, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use polygrasp::api::Method;
 use polygrasp::api::VerbError;
 use polygrasp::closure::part::{Cells, Columns, Part, Wanted};
@@ -426,10 +426,10 @@ fn hand(
 #[pyfunction]
 #[pyo3(signature = (scene, n, *, models="FFF", edges=None, seed=0, min_epsilon=None,
     finger_radius=None, min_spacing=None, max_tries=polygrasp::synthesis::sample::DEFAULT_MAX_TRIES,
-    mu=None, svg=false))]
+    mu=None, svg=false, arrays=false))]
 #[allow(clippy::too_many_arguments)]
-fn sample(
-    py: Python<'_>,
+fn sample<'py>(
+    py: Python<'py>,
     scene: &Bound<'_, PyAny>,
     n: usize,
     models: &str,
@@ -441,7 +441,8 @@ fn sample(
     max_tries: u64,
     mu: Option<f64>,
     svg: bool,
-) -> PyResult<(String, Option<String>)> {
+    arrays: bool,
+) -> PyResult<(String, Option<String>, Option<Bound<'py, PyDict>>)> {
     use polygrasp::api::sample::{FIGURE_SAMPLES, MAX_SAMPLES};
     use polygrasp::synthesis::sample::{sample_while, SampleOptions};
     if !(1..=MAX_SAMPLES).contains(&n) {
@@ -488,7 +489,8 @@ fn sample(
         name: scene.name.as_deref(),
         models: problem.hand().letters(),
         seed,
-        samples: &samples,
+        // With arrays, the placements go as NumPy arrays, not JSON.
+        samples: if arrays { &[] } else { &samples },
         tried: summary.tried,
         accepted: summary.accepted,
         acceptance: summary.acceptance,
@@ -512,7 +514,28 @@ fn sample(
         polygrasp::api::sample::samples_figure(&problem, &placements, &title(&scene), seed)
             .to_string()
     });
-    Ok((to_json(&doc)?, figure))
+    let columns = if arrays {
+        let k = problem.hand().fingers();
+        let (mut edges, mut s, mut epsilon) = (
+            Vec::with_capacity(samples.len() * k),
+            Vec::with_capacity(samples.len() * k),
+            Vec::with_capacity(samples.len()),
+        );
+        for p in &samples {
+            edges.extend(p.contacts.iter().map(|c| c.edge as i64));
+            s.extend(p.contacts.iter().map(|c| c.s));
+            epsilon.push(p.epsilon);
+        }
+        let rows = samples.len();
+        let out = PyDict::new(py);
+        out.set_item("edges", edges.into_pyarray(py).reshape([rows, k])?)?;
+        out.set_item("s", s.into_pyarray(py).reshape([rows, k])?)?;
+        out.set_item("epsilon", epsilon.into_pyarray(py))?;
+        Some(out)
+    } else {
+        None
+    };
+    Ok((to_json(&doc)?, figure, columns))
 }
 
 /// `best`: the JSON of `polygrasp best --json`, and the best grasp's figure when asked.

@@ -7,6 +7,7 @@ import tempfile
 
 import pytest
 
+import numpy as np
 import polygrasp
 from conftest import GRASPS, OBJECTS, grasp_files, load, object_files, reference_scenes
 
@@ -186,6 +187,26 @@ def test_sample_and_best_equal_the_cli(cli):
     want.pop("name")
     got.pop("name")
     close(got, want)
+
+
+def test_sample_arrays_are_the_samples():
+    # The same placements as the list of dicts, as arrays, in order; and every one has closure
+    # with the epsilon check_batch computes, to the bit.
+    obj = load(os.path.join(OBJECTS, "l-shape.json"))
+    listed = polygrasp.sample(obj, 300, models="FFN", seed=5, mu=0.4)
+    arrays = polygrasp.sample(obj, 300, models="FFN", seed=5, mu=0.4, arrays=True)
+    assert "samples" not in arrays
+    assert arrays["edges"].shape == (300, 3) and arrays["edges"].dtype == np.int64
+    assert arrays["s"].shape == (300, 3) and arrays["epsilon"].shape == (300,)
+    for key in ("tried", "accepted", "acceptance", "regime"):
+        assert arrays[key] == listed[key]
+    for i, sample in enumerate(listed["samples"]):
+        assert [c["edge"] for c in sample["contacts"]] == list(arrays["edges"][i])
+        assert [c["s"] for c in sample["contacts"]] == list(arrays["s"][i])
+        assert sample["epsilon"] == arrays["epsilon"][i]
+    out = polygrasp.check_batch(obj["vertices"], arrays["edges"], arrays["s"], [True, True, False], 0.4)
+    assert (out["status"] == 1).all()
+    assert (out["epsilon"] == arrays["epsilon"]).all()
 
 
 def test_figures_are_svg():

@@ -182,18 +182,38 @@ pub(crate) fn minkowski_points(grasp: &Grasp) -> Vec<ExactPoint> {
 /// exact verdict is closure by a margin below that rounding this can be 0:
 /// [`check`](crate::check()) reports such an epsilon as the smallest positive float instead.
 pub fn epsilon_l1(grasp: &Grasp) -> f64 {
-    with_exact_points(grasp, |points| {
-        let mut only = [ExactPoint::origin(); 12];
-        if points.len() <= only.len() {
-            for (o, (_, p)) in only.iter_mut().zip(points) {
-                *o = *p;
+    // The points straight into one small array (no contact tags, no second copy: the copies of
+    // these 264-byte points were a sixth of `sample`'s time, under `perf`).
+    const INLINE: usize = 8;
+    let (center, rho) = (grasp.center(), grasp.rho());
+    let contacts = grasp.contacts();
+    let count: usize = contacts.iter().map(|c| c.model.num_primitives()).sum();
+    let mut inline = [ExactPoint::origin(); INLINE];
+    let mut heap = Vec::new();
+    let mut n = 0;
+    for c in contacts {
+        let r = c.point - center;
+        let a = Wrench::new(c.normal.x, c.normal.y, cross(&r, &c.normal) / rho);
+        let b = Wrench::new(c.tangent.x, c.tangent.y, cross(&r, &c.tangent) / rho);
+        let rays = match c.model {
+            ContactModel::Frictional { mu } => [Some(mu), Some(-mu)],
+            ContactModel::Frictionless => [Some(0.0), None],
+        };
+        for sigma_mu in rays.into_iter().flatten() {
+            let p = ExactPoint::ray(&a, &b, sigma_mu);
+            if count <= INLINE {
+                inline[n] = p;
+            } else {
+                heap.push(p);
             }
-            crate::facets::inner_radius(&only[..points.len()])
-        } else {
-            let all: Vec<ExactPoint> = points.iter().map(|(_, p)| *p).collect();
-            crate::facets::inner_radius(&all)
+            n += 1;
         }
-    })
+    }
+    if count <= INLINE {
+        crate::facets::inner_radius(&inline[..n])
+    } else {
+        crate::facets::inner_radius(&heap)
+    }
 }
 
 /// Ferrari–Canny L-inf epsilon of a grasp: [`inner_radius`] of the Minkowski sum of each
