@@ -267,7 +267,7 @@ fn read_line(input: &mut impl BufRead, data: &mut Vec<u8>) -> io::Result<Option<
             break;
         }
         any = true;
-        let (take, done) = match available.iter().position(|&b| b == b'\n') {
+        let (take, done) = match memchr::memchr(b'\n', available) {
             Some(i) => (i + 1, true),
             None => (available.len(), false),
         };

@@ -22,7 +22,7 @@ mod polygon_cache;
 pub use contact::{parse_model, ContactSpec};
 pub use error::{SceneError, SceneFailure};
 pub use overrides::SceneOverrides;
-use polygon_cache::validated_polygon;
+use polygon_cache::{validated_polygon, validated_polygon_text};
 
 use crate::closure::model::check_mu;
 use crate::closure::{ClosureError, Contact, ContactModel, Grasp};
@@ -38,13 +38,15 @@ pub const MAX_CONTACTS: usize = 32;
 pub const RANGE: &str =
     "polygrasp works with coordinates up to 1e100 and polygons from 1e-100 to 1e100 across";
 
-/// The raw document, as serde reads it.
+/// The raw document, as serde reads it: the vertices as numbers (`V = Vec<[f64; 2]>`), or as
+/// their JSON text (`V = &RawValue`) for the polygon cache to recognise before any number is
+/// read.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct RawScene {
+struct RawScene<V = Vec<[f64; 2]>> {
     name: Option<String>,
     id: Option<Box<RawValue>>,
-    vertices: Vec<[f64; 2]>,
+    vertices: V,
     center: Option<[f64; 2]>,
     mu: Option<f64>,
     contacts: Option<Vec<RawContact>>,
@@ -152,9 +154,18 @@ impl Scene {
         }
         // The plain parse first; the path-tracking one only to word an error (it costs on every
         // field, and batches are mostly good lines).
+        // The vertices' text first: a batch of grasps on one part reads its numbers once.
+        if let Ok(raw) = serde_json::from_str::<RawScene<&RawValue>>(text) {
+            if let Some(polygon) = validated_polygon_text(raw.vertices.get()) {
+                let id = raw.id.clone();
+                return Scene::from_raw(raw, overrides, |_| polygon)
+                    .map_err(|error| SceneFailure { id, error });
+            }
+        }
         if let Ok(raw) = serde_json::from_str::<RawScene>(text) {
             let id = raw.id.clone();
-            return Scene::from_raw(raw, overrides).map_err(|error| SceneFailure { id, error });
+            return Scene::from_raw(raw, overrides, |v| validated_polygon(v))
+                .map_err(|error| SceneFailure { id, error });
         }
         let mut de = serde_json::Deserializer::from_str(text);
         let raw: RawScene = match serde_path_to_error::deserialize(&mut de) {
@@ -197,11 +208,17 @@ impl Scene {
             });
         }
         let id = raw.id.clone();
-        Scene::from_raw(raw, overrides).map_err(|error| SceneFailure { id, error })
+        Scene::from_raw(raw, overrides, |v| validated_polygon(v))
+            .map_err(|error| SceneFailure { id, error })
     }
 
-    fn from_raw(raw: RawScene, overrides: &SceneOverrides) -> Result<Scene, SceneError> {
-        let polygon = validated_polygon(&raw.vertices).map_err(|e| match e {
+    /// The scene of a raw document, its polygon from `polygon` (validated from the vertices).
+    fn from_raw<V>(
+        raw: RawScene<V>,
+        overrides: &SceneOverrides,
+        polygon: impl FnOnce(&V) -> Result<Polygon, GeometryError>,
+    ) -> Result<Scene, SceneError> {
+        let polygon = polygon(&raw.vertices).map_err(|e| match e {
             GeometryError::NonFiniteVertex { index } => SceneError::new(
                 format!("vertices[{index}]"),
                 "coordinate is not a finite number",

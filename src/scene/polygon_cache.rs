@@ -41,3 +41,36 @@ pub(super) fn validated_polygon(coords: &[[f64; 2]]) -> Result<Polygon, Geometry
     });
     Ok(polygon)
 }
+
+thread_local! {
+    /// The polygons this thread validated last, most recent first, by their vertices' JSON text.
+    static TEXTS: std::cell::RefCell<Vec<(String, Polygon)>> =
+        const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// [`validated_polygon`] of the vertices whose JSON text is `text`, remembered by that text: a
+/// hit reads no number (parsing the vertices' numbers was a fifth of a batch line's time on a
+/// hexagon, under `perf`). `None` when the text is not a list of coordinate pairs (the caller's
+/// own parse then words the error); errors of a valid list are returned, not remembered.
+pub(super) fn validated_polygon_text(text: &str) -> Option<Result<Polygon, GeometryError>> {
+    let hit = TEXTS.with_borrow_mut(|cache| {
+        let at = cache.iter().position(|(t, _)| t == text)?;
+        if at > 0 {
+            let entry = cache.remove(at);
+            cache.insert(0, entry);
+        }
+        Some(cache[0].1.clone())
+    });
+    if let Some(p) = hit {
+        return Some(Ok(p));
+    }
+    let coords: Vec<[f64; 2]> = serde_json::from_str(text).ok()?;
+    let polygon = validated_polygon(&coords);
+    if let Ok(p) = &polygon {
+        TEXTS.with_borrow_mut(|cache| {
+            cache.truncate(POLYGON_CACHE - 1);
+            cache.insert(0, (text.to_owned(), p.clone()));
+        });
+    }
+    Some(polygon)
+}
