@@ -116,6 +116,36 @@ fn cell<T: Copy>(c: &Cells<T>, row: usize, j: usize, k: usize) -> T {
     c.data[if c.per_contact { at * k + j } else { at }]
 }
 
+/// A broadcast column's cells for the rows `row0 .. row0 + LANES`, per contact and lane, with the
+/// broadcast decided once (not per cell).
+#[inline(always)]
+fn gather<T: Copy, const K: usize>(c: &Cells<T>, row0: usize, fill: T) -> [[T; LANES]; K] {
+    let mut out = [[fill; LANES]; K];
+    match (c.per_row, c.per_contact) {
+        (true, true) => {
+            for (j, lanes) in out.iter_mut().enumerate() {
+                for (l, x) in lanes.iter_mut().enumerate() {
+                    *x = c.data[(row0 + l) * K + j];
+                }
+            }
+        }
+        (true, false) => {
+            for lanes in out.iter_mut() {
+                for (l, x) in lanes.iter_mut().enumerate() {
+                    *x = c.data[row0 + l];
+                }
+            }
+        }
+        (false, true) => {
+            for (j, lanes) in out.iter_mut().enumerate() {
+                *lanes = [c.data[j]; LANES];
+            }
+        }
+        (false, false) => out = [[c.data[0]; LANES]; K],
+    }
+    out
+}
+
 /// `2^k` and `2^-k` for the smallest `k` with `4^k > q` ([`crate::pow2::above_sqrt`] and its
 /// reciprocal), read off `q`'s bits; `(NaN, NaN)` when `q` is not positive and normal.
 #[inline(always)]
@@ -154,34 +184,10 @@ fn firm_lanes<const K: usize, const M: usize, const D: usize>(
         return 0;
     }
     // Gathered: each contact's edge start, edge vector, normal and tangent (one row of the
-    // part's table, one cache line), then its s and mu, per lane; then the checks, branch-free.
+    // part's table, one cache line) straight into the lanes' arrays, then its s and mu; then
+    // the checks, branch-free.
     let mut ok = [true; LANES];
-    let mut rows = [[[0.0; 8]; LANES]; K];
     let mut index = [[0usize; LANES]; K];
-    for l in 0..LANES {
-        for j in 0..K {
-            let e = columns.edges[(row0 + l) * K + j];
-            let valid = (e as u64) < n;
-            ok[l] &= valid;
-            let i = if valid { e as usize } else { 0 };
-            index[j][l] = i;
-            rows[j][l] = table[i];
-        }
-    }
-    let (mut s, mut mu) = ([[0.5; LANES]; K], [[0.5; LANES]; K]);
-    for j in 0..K {
-        for l in 0..LANES {
-            s[j][l] = columns.s[(row0 + l) * K + j];
-            mu[j][l] = cell(&columns.mu, row0 + l, j, K);
-            ok[l] &= cell(&columns.frictional, row0 + l, j, K);
-        }
-    }
-    for j in 0..K {
-        for l in 0..LANES {
-            let (sv, mv) = (s[j][l], mu[j][l]);
-            ok[l] &= sv > 0.0 && sv < 1.0 && (MU_MIN..=MU_MAX).contains(&mv);
-        }
-    }
     let (mut ax, mut ay, mut ux, mut uy) = (
         [[0.0; LANES]; K],
         [[0.0; LANES]; K],
@@ -196,7 +202,12 @@ fn firm_lanes<const K: usize, const M: usize, const D: usize>(
     );
     for j in 0..K {
         for l in 0..LANES {
-            let r = &rows[j][l];
+            let e = columns.edges[(row0 + l) * K + j];
+            let valid = (e as u64) < n;
+            ok[l] &= valid;
+            let i = if valid { e as usize } else { 0 };
+            index[j][l] = i;
+            let r = &table[i];
             ax[j][l] = r[0];
             ay[j][l] = r[1];
             ux[j][l] = r[2];
@@ -205,6 +216,20 @@ fn firm_lanes<const K: usize, const M: usize, const D: usize>(
             ny[j][l] = r[5];
             tx[j][l] = r[6];
             ty[j][l] = r[7];
+        }
+    }
+    let mut s = [[0.5; LANES]; K];
+    for j in 0..K {
+        for l in 0..LANES {
+            s[j][l] = columns.s[(row0 + l) * K + j];
+        }
+    }
+    let mu = gather::<f64, K>(&columns.mu, row0, 0.5);
+    let frictional = gather::<bool, K>(&columns.frictional, row0, false);
+    for j in 0..K {
+        for l in 0..LANES {
+            let (sv, mv) = (s[j][l], mu[j][l]);
+            ok[l] &= frictional[j][l] && sv > 0.0 && sv < 1.0 && (MU_MIN..=MU_MAX).contains(&mv);
         }
     }
     // The contact points (`Edge::point_at`), their drift (`grasp::point_drift`) and the fast
