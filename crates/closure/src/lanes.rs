@@ -170,6 +170,10 @@ fn above_sqrt_pair(q: f64) -> (f64, f64) {
     clippy::neg_cmp_op_on_partial_ord,
     reason = "`!(|d| > bound)` holds for a NaN, which must count as within the band"
 )]
+#[allow(
+    clippy::needless_range_loop,
+    reason = "loops over the lanes, each index into several arrays: the shape that vectorizes"
+)]
 fn firm_lanes<const K: usize, const M: usize, const D: usize>(
     part: &Part,
     columns: &Columns,
