@@ -530,36 +530,59 @@ fn det_dd(p: &[Dd; 3], q: &[Dd; 3], r: &[Dd; 3]) -> Dd {
         .add(&r[2].mul(&cross(p, q)))
 }
 
-/// Every wrench of up to eight contacts in double-double, formed once, for the exact signs of
-/// several of their determinants ([`det_sign_dd_of`] forms the three it needs each time).
+/// The wrenches of up to eight contacts in double-double, each contact's formed when a
+/// determinant first needs it and kept, for the exact signs of several determinants
+/// ([`det_sign_dd_of`] forms the three it needs each time).
 #[derive(Debug, Clone)]
-pub(crate) struct DdWrenches {
-    w: [[Dd; 3]; 16],
+pub(crate) struct DdWrenches<'a> {
+    contacts: &'a [ContactInput],
+    /// Per wrench: its contact and its index among the contact's wrenches.
+    owner: [(u8, u8); 16],
     m: usize,
+    w: [[Dd; 3]; 16],
+    formed: u8,
 }
 
-impl DdWrenches {
-    /// The wrenches of `contacts` (at most eight) in order.
-    pub(crate) fn of(contacts: &[ContactInput]) -> DdWrenches {
-        let mut out = DdWrenches {
-            w: [[Dd::of(0.0); 3]; 16],
-            m: 0,
-        };
-        let mut buf = [[Dd::of(0.0); 3]; 2];
-        for c in contacts.iter().take(8) {
-            let n = contact_wrenches_dd(c, &mut buf);
-            out.w[out.m..out.m + n].copy_from_slice(&buf[..n]);
-            out.m += n;
+impl<'a> DdWrenches<'a> {
+    /// The wrenches of `contacts` (at most eight) in order, none formed yet.
+    pub(crate) fn of(contacts: &'a [ContactInput]) -> DdWrenches<'a> {
+        let contacts = &contacts[..contacts.len().min(8)];
+        let mut owner = [(0u8, 0u8); 16];
+        let mut m = 0;
+        for (i, c) in contacts.iter().enumerate() {
+            for k in 0..c.primitives() {
+                owner[m] = (i as u8, k as u8);
+                m += 1;
+            }
         }
-        out
+        DdWrenches {
+            contacts,
+            owner,
+            m,
+            w: [[Dd::of(0.0); 3]; 16],
+            formed: 0,
+        }
+    }
+
+    fn wrench(&mut self, j: usize) -> [Dd; 3] {
+        let (i, k) = self.owner[j];
+        if self.formed >> i & 1 == 0 {
+            let mut buf = [[Dd::of(0.0); 3]; 2];
+            let n = contact_wrenches_dd(&self.contacts[i as usize], &mut buf);
+            let first = j - k as usize;
+            self.w[first..first + n].copy_from_slice(&buf[..n]);
+            self.formed |= 1 << i;
+        }
+        self.w[j]
     }
 
     /// The exact sign of `det(w_a, w_b, w_c)` when the error bound decides it.
-    pub(crate) fn det_sign(&self, a: usize, b: usize, c: usize) -> Option<i8> {
+    pub(crate) fn det_sign(&mut self, a: usize, b: usize, c: usize) -> Option<i8> {
         if a.max(b).max(c) >= self.m {
             return None;
         }
-        det_dd(&self.w[a], &self.w[b], &self.w[c]).sign()
+        let (p, q, r) = (self.wrench(a), self.wrench(b), self.wrench(c));
+        det_dd(&p, &q, &r).sign()
     }
 }
 

@@ -641,16 +641,13 @@ fn resolve_parallel(grasp: &crate::Grasp, signs: &FirmSigns) -> Option<Verdict> 
         let (p, q) = (on(e)?, on(f)?);
         crate::parallel::cross_sign(&p.edge_start, &p.edge_end, &q.edge_start, &q.edge_end)
     };
-    let mut dd = None;
+    let mut inputs = [crate::exact::ContactInput::default(); FIRM_MAX];
+    for (slot, c) in inputs.iter_mut().zip(contacts) {
+        *slot = crate::exact::ContactInput::of(c);
+    }
+    let mut dd = crate::exact::DdWrenches::of(&inputs[..contacts.len().min(FIRM_MAX)]);
     crate::parallel::resolve(&rays[..m], signs.negative, signs.weak, cross, |a, b, c| {
-        dd.get_or_insert_with(|| {
-            let mut inputs = [crate::exact::ContactInput::default(); FIRM_MAX];
-            for (slot, c) in inputs.iter_mut().zip(contacts) {
-                *slot = crate::exact::ContactInput::of(c);
-            }
-            crate::exact::DdWrenches::of(&inputs[..contacts.len().min(FIRM_MAX)])
-        })
-        .det_sign(a, b, c)
+        dd.det_sign(a, b, c)
     })
 }
 

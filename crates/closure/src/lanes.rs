@@ -367,16 +367,13 @@ fn firm_lanes<const K: usize, const M: usize, const D: usize>(
                 s: s[j][l],
                 mu: Some(mu[j][l]),
             });
-            let mut dd = None;
+            let mut dd = DdWrenches::of(&inputs[..]);
             resolve(
                 &rays,
                 negative[l],
                 weak[l],
                 |e, f| part.parallel_sign(e, f),
-                |a, b, c| {
-                    dd.get_or_insert_with(|| DdWrenches::of(&inputs))
-                        .det_sign(a, b, c)
-                },
+                |a, b, c| dd.det_sign(a, b, c),
             )
         };
         if let Some(v) = verdict {

@@ -601,15 +601,12 @@ fn firm_verdict_of<const K: usize>(part: &Part, row: &Row, tol: f64) -> Option<V
             mu: row.frictional[j].then_some(row.mu[j]),
         };
     }
-    let mut dd = None;
+    let mut dd = DdWrenches::of(&inputs[..k]);
     crate::parallel::resolve(
         &rays[..n],
         signs.negative,
         signs.weak,
         |e, f| part.parallel_sign(e, f),
-        |a, b, c| {
-            dd.get_or_insert_with(|| DdWrenches::of(&inputs[..k]))
-                .det_sign(a, b, c)
-        },
+        |a, b, c| dd.det_sign(a, b, c),
     )
 }
