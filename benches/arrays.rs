@@ -1,13 +1,17 @@
 //! The array path of the Python package's `check_batch`: one million random three-contact grasps
 //! of the regular pentagon, verdicts only (mixed models, then all frictional with one mu) and
-//! with epsilon, on every core.
+//! with epsilon, on every core. Then one thread, the shipped hexagon, every finger frictional with
+//! one mu per grasp (edges and `s` uniform: 11% of the rows put fingers on one side or on
+//! opposite sides): the verdicts row by row and in SIMD lanes on each instruction set, and the
+//! critical friction.
 
 // criterion's macros generate undocumented items.
 #![allow(missing_docs)]
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
 use polygrasp::arrays::check_arrays;
-use polygrasp::closure::part::{Cells, Columns, Part, Wanted};
+use polygrasp::closure::lanes::Isa;
+use polygrasp::closure::part::{check_columns_on, Answers, Cells, Columns, Part, Wanted};
 use polygrasp::geometry::Polygon;
 use rand_chacha::rand_core::{Rng, SeedableRng};
 
@@ -131,6 +135,67 @@ fn bench(c: &mut Criterion) {
             )
         })
     });
+    // One thread, the shipped hexagon, all frictional, one mu per grasp.
+    let hexagon: Vec<[f64; 2]> = {
+        let path = format!("{}/assets/objects/hexagon.json", env!("CARGO_MANIFEST_DIR"));
+        let d: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+        d["vertices"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| [p[0].as_f64().unwrap(), p[1].as_f64().unwrap()])
+            .collect()
+    };
+    let hexagon = Polygon::from_coords(&hexagon).unwrap();
+    let hexagon_part = Part::new(&hexagon, None).unwrap();
+    let hex_edges: Vec<i64> = (0..n).map(|_| (rng.next_u64() % 6) as i64).collect();
+    let hex_s: Vec<f64> = (0..n).map(|_| 0.01 + 0.98 * unit(&mut rng)).collect();
+    let hex_mu: Vec<f64> = (0..ROWS).map(|_| 0.1 + 0.9 * unit(&mut rng)).collect();
+    let hex_columns = Columns {
+        contacts: K,
+        edges: &hex_edges,
+        s: &hex_s,
+        frictional: Cells::all(&[true]),
+        mu: Cells {
+            data: &hex_mu,
+            per_row: true,
+            per_contact: false,
+        },
+    };
+    let mut status = vec![0i8; ROWS];
+    for (name, isa) in [
+        ("hexagon_verdict_1m_one_thread_row_by_row", Isa::RowByRow),
+        ("hexagon_verdict_1m_one_thread_lanes_scalar", Isa::Scalar),
+        ("hexagon_verdict_1m_one_thread_lanes_avx2", Isa::Avx2),
+        ("hexagon_verdict_1m_one_thread_lanes_best", Isa::Best),
+    ] {
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                let answers = Answers {
+                    status: &mut status,
+                    epsilon: None,
+                    critical_mu: None,
+                };
+                check_columns_on(&hexagon_part, black_box(&hex_columns), answers, isa).unwrap();
+            })
+        });
+    }
+    let few = 100_000;
+    let hex_few = hex_columns.slice(0, few);
+    let mut critical = vec![0.0; few];
+    group.throughput(Throughput::Elements(few as u64));
+    group.bench_function("hexagon_critical_mu_100k_one_thread", |b| {
+        b.iter(|| {
+            let answers = Answers {
+                status: &mut status[..few],
+                epsilon: None,
+                critical_mu: Some(&mut critical),
+            };
+            check_columns_on(&hexagon_part, black_box(&hex_few), answers, Isa::Best).unwrap();
+        })
+    });
+    group.throughput(Throughput::Elements(ROWS as u64));
     let with_epsilon = Wanted {
         epsilon: true,
         critical_mu: false,
