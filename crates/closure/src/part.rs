@@ -607,6 +607,8 @@ fn firm_verdict_of<const K: usize>(part: &Part, row: &Row, tol: f64) -> Option<V
         signs.negative,
         signs.weak,
         |e, f| part.parallel_sign(e, f),
-        |a, b, c| dd.det_sign(a, b, c),
+        |a, b, c| {
+            (signs.zero & crate::parallel::bit(a, b, c) == 0).then(|| dd.det_sign(a, b, c))?
+        },
     )
 }
