@@ -155,7 +155,7 @@ pub fn run(a: SampleArgs) -> Result<ExitCode, Fail> {
             figure.push((points, s.epsilon));
         }
         if let Some(b) = &bar {
-            if index % 1024 == 0 {
+            if index.is_multiple_of(1024) {
                 b.set_position(index as u64);
             }
         }

@@ -268,9 +268,6 @@ pub(crate) struct FirmSigns {
     pub m: usize,
     pub negative: u64,
     pub weak: u64,
-    /// Those whose float value is exactly zero: most often a true zero, which no double-double
-    /// evaluation can sign (the exact path must).
-    pub zero: u64,
 }
 
 impl FirmSigns {
@@ -339,7 +336,6 @@ fn firm_signs_of<const M: usize>(w: &[Wrench], tol: f64) -> Option<FirmSigns> {
     // is within the bound or NaN.
     let mut negative = 0u64;
     let mut weak = 0u64;
-    let mut zero = 0u64;
     let mut t = 0;
     for c in 2..M {
         for b in 1..c {
@@ -347,7 +343,6 @@ fn firm_signs_of<const M: usize>(w: &[Wrench], tol: f64) -> Option<FirmSigns> {
                 let d = w[a].z * cross[b][c] - w[b].z * cross[a][c] + w[c].z * cross[a][b];
                 negative |= (d.to_bits() >> 63) << t;
                 weak |= u64::from(!(d.abs() > bound)) << t;
-                zero |= u64::from(d == 0.0) << t;
                 t += 1;
             }
         }
@@ -356,7 +351,6 @@ fn firm_signs_of<const M: usize>(w: &[Wrench], tol: f64) -> Option<FirmSigns> {
         m: M,
         negative,
         weak,
-        zero,
     })
 }
 
@@ -652,9 +646,8 @@ fn resolve_parallel(grasp: &crate::Grasp, signs: &FirmSigns) -> Option<Verdict> 
         *slot = crate::exact::ContactInput::of(c);
     }
     let mut dd = crate::exact::DdWrenches::of(&inputs[..contacts.len().min(FIRM_MAX)]);
-    let zero = signs.zero;
     crate::parallel::resolve(&rays[..m], signs.negative, signs.weak, cross, |a, b, c| {
-        (zero & crate::parallel::bit(a, b, c) == 0).then(|| dd.det_sign(a, b, c))?
+        dd.det_sign(a, b, c)
     })
 }
 

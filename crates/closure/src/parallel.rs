@@ -206,12 +206,6 @@ const TRIPLES: [(u8, u8, u8); C3[FIRM_MAX]] = {
     out
 };
 
-/// The bit of the sorted triple `a < b < c` among the fast path's signs.
-#[inline]
-pub(crate) fn bit(a: usize, b: usize, c: usize) -> u64 {
-    1 << (C3[c] + crate::signs::C2[b] + a)
-}
-
 /// The exact sign of `det(W_x, W_y, W_z)` where the module's closed forms give it, from the
 /// rays and `cross(e, f)`, the exact sign of `u_e x u_f`.
 fn triple_sign(

@@ -218,7 +218,7 @@ impl<'a> Columns<'a> {
         let n = self.edges.len();
         let k = self.contacts;
         (1..=MAX_COLUMNS).contains(&k)
-            && n % k == 0
+            && n.is_multiple_of(k)
             && self.s.len() == n
             && self.frictional.data.len() == self.frictional.expected(n / k, k)
             && self.mu.data.len() == self.mu.expected(n / k, k)
@@ -607,8 +607,6 @@ fn firm_verdict_of<const K: usize>(part: &Part, row: &Row, tol: f64) -> Option<V
         signs.negative,
         signs.weak,
         |e, f| part.parallel_sign(e, f),
-        |a, b, c| {
-            (signs.zero & crate::parallel::bit(a, b, c) == 0).then(|| dd.det_sign(a, b, c))?
-        },
+        |a, b, c| dd.det_sign(a, b, c),
     )
 }

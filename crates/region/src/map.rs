@@ -251,7 +251,7 @@ fn map_of(
                     })
                     .collect();
                 let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-                if n % 64 == 0 || n == rows {
+                if n.is_multiple_of(64) || n == rows {
                     progress(n);
                 }
                 MapRow {

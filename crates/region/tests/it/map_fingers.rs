@@ -42,7 +42,7 @@ fn random_grasp(p: &Polygon, k: usize, rng: &mut ChaCha8Rng) -> Grasp {
         .map(|_| Contact {
             edge: (rng.next_u64() % p.num_edges() as u64) as usize,
             s: 0.05 + 0.9 * unit(rng),
-            model: if rng.next_u64() % 3 == 0 {
+            model: if rng.next_u64().is_multiple_of(3) {
                 ContactModel::Frictionless
             } else {
                 ContactModel::Frictional {
