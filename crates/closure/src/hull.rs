@@ -405,7 +405,7 @@ fn spans_from_signs(m: usize, negative: u64) -> bool {
 pub(crate) const SPANS_4: [u64; 1] = tabulate(4);
 
 /// [`spans_by_pairs`] for five wrenches, for each of the 1024 sign patterns.
-const SPANS_5: [u64; 16] = tabulate(5);
+pub(crate) const SPANS_5: [u64; 16] = tabulate(5);
 
 /// [`spans_by_pairs`] for six wrenches, for each of the `2^20` sign patterns, from the build
 /// script (`build.rs`).

@@ -13,8 +13,9 @@
 //! normal range) is left to the caller, which checks that row alone (parallel rays in closed
 //! form, then the exact path).
 //!
-//! Rows of two to four contacts all frictional (four, six or eight wrenches); other rows take
-//! the scalar path.
+//! Rows of two to four contacts (four, six or eight wrenches: a frictionless contact is a
+//! frictional one with `mu = 0` whose second ray, the same wrench, is dropped, with the
+//! determinants that hold it); more contacts take the row path.
 
 use crate::exact::{ContactInput, DdWrenches};
 use crate::hull::{Verdict, HULL_TOL};
@@ -23,23 +24,56 @@ use crate::parallel::{resolve, Ray};
 use crate::part::{Cells, Columns, Part};
 use crate::signs::{lookup, spans_by_pairs, C3};
 
-/// Whether enough of the rows `row0 .. row0 + LANES` have all `K` contacts frictional for the
-/// lanes to pay (the others are checked one by one after them).
-#[inline(always)]
-fn worth_lanes<const K: usize>(columns: &Columns, row0: usize) -> bool {
-    let c = &columns.frictional;
-    if !c.per_row && !c.per_contact {
-        return c.data[0];
-    }
-    let mut all = 0;
-    for l in 0..LANES {
-        let mut f = true;
-        for j in 0..K {
-            f &= cell(c, row0 + l, j, K);
+/// For each wrench `w < 8`, the sign bits (sorted triples) of the determinants holding it.
+const HOLDING: [u64; 8] = {
+    let mut out = [0u64; 8];
+    let (mut t, mut c) = (0, 2);
+    while c < 8 {
+        let mut b = 1;
+        while b < c {
+            let mut a = 0;
+            while a < b {
+                out[a] |= 1 << t;
+                out[b] |= 1 << t;
+                out[c] |= 1 << t;
+                t += 1;
+                a += 1;
+            }
+            b += 1;
         }
-        all += usize::from(f);
+        c += 1;
     }
-    all * 2 > LANES
+    out
+};
+
+/// The verdict of the `count` wrenches kept of `m` (`dropped` is the union of [`HOLDING`] of
+/// the wrenches dropped) from the signs of their determinants, all firm: the kept triples' sign bits
+/// compressed to the kept wrenches' own numbering (removing wrenches keeps the triples' order,
+/// so the compression is a bit extraction), then the table of that many wrenches.
+fn spans_kept(m: usize, count: usize, negative: u64, dropped: u64) -> Verdict {
+    let all = (1u64 << C3[m]) - 1;
+    let kept = all & !dropped;
+    if count < 4 {
+        return Verdict::NoClosure;
+    }
+    let (mut pattern, mut at, mut left) = (0u64, 0, kept);
+    while left != 0 {
+        let bit = left & left.wrapping_neg();
+        pattern |= u64::from(negative & bit != 0) << at;
+        at += 1;
+        left ^= bit;
+    }
+    let spans = match count {
+        4 => lookup(&crate::hull::SPANS_4, pattern),
+        5 => lookup(&crate::hull::SPANS_5, pattern),
+        6 => lookup(&crate::hull::SPANS_6, pattern),
+        _ => spans_by_pairs(count, pattern),
+    };
+    if spans {
+        Verdict::Closure
+    } else {
+        Verdict::NoClosure
+    }
 }
 
 /// Rows per batch: one AVX-512 register of doubles.
@@ -107,13 +141,6 @@ impl Isa {
             "scalar"
         }
     }
-}
-
-/// One cell of a broadcast column.
-#[inline(always)]
-fn cell<T: Copy>(c: &Cells<T>, row: usize, j: usize, k: usize) -> T {
-    let at = if c.per_row { row } else { 0 };
-    c.data[if c.per_contact { at * k + j } else { at }]
 }
 
 /// A broadcast column's cells for the rows `row0 .. row0 + LANES`, per contact and lane, with the
@@ -233,7 +260,19 @@ fn firm_lanes<const K: usize, const M: usize, const D: usize>(
     for j in 0..K {
         for l in 0..LANES {
             let (sv, mv) = (s[j][l], mu[j][l]);
-            ok[l] &= frictional[j][l] && sv > 0.0 && sv < 1.0 && (MU_MIN..=MU_MAX).contains(&mv);
+            ok[l] &= sv > 0.0 && sv < 1.0 && (!frictional[j][l] || (MU_MIN..=MU_MAX).contains(&mv));
+        }
+    }
+    // A frictionless contact is a frictional one with mu 0 whose second ray, the same wrench,
+    // is dropped: the determinants holding it are left out of the decision.
+    let (mut dropped, mut frictionless) = ([0u64; LANES], [0usize; LANES]);
+    let mut mu = mu;
+    for j in 0..K {
+        for l in 0..LANES {
+            let f = frictional[j][l];
+            mu[j][l] = if f { mu[j][l] } else { 0.0 };
+            dropped[l] |= u64::from(!f).wrapping_neg() & HOLDING[2 * j + 1];
+            frictionless[l] += usize::from(!f);
         }
     }
     // The contact points (`Edge::point_at`), their drift (`grasp::point_drift`) and the fast
@@ -336,7 +375,11 @@ fn firm_lanes<const K: usize, const M: usize, const D: usize>(
         if !ok[l] {
             continue;
         }
-        let verdict = if weak[l] == 0 {
+        let verdict = if dropped[l] != 0 {
+            // Frictionless contacts: the signs of the determinants of the wrenches kept.
+            (weak[l] & !dropped[l] == 0)
+                .then(|| spans_kept(M, M - frictionless[l], negative[l], dropped[l]))
+        } else if weak[l] == 0 {
             let spans = match M {
                 4 => lookup(&crate::hull::SPANS_4, negative[l]),
                 6 => lookup(&crate::hull::SPANS_6, negative[l]),
@@ -406,9 +449,6 @@ impl<const K: usize, const M: usize, const D: usize> pulp::WithSimd for Block<'_
         for (c, decided) in self.decided.iter_mut().enumerate() {
             let row = self.row0 + c * LANES;
             *decided = 0;
-            if !worth_lanes::<K>(self.columns, row) {
-                continue;
-            }
             let mut codes = [0i8; LANES];
             *decided = firm_lanes::<K, M, D>(self.part, self.columns, row, &mut codes);
             for (l, &code) in codes.iter().enumerate() {
@@ -464,9 +504,9 @@ mod tests {
     use crate::part::fast_verdict;
     use polygrasp_geometry::Polygon;
 
-    /// The lanes decide nearly every all-frictional row of a regular hexagon on every
+    /// The lanes decide nearly every row of a regular hexagon, all frictional or mixed, on every
     /// instruction set (the rest are left to the row path), each as the row path's fast path
-    /// decides it.
+    /// decides it, closures and others many times.
     #[test]
     fn the_lanes_decide_what_the_row_fast_path_decides() {
         let hexagon: Vec<[f64; 2]> = (0..6)
@@ -484,17 +524,18 @@ mod tests {
             x ^= x << 17;
             (x >> 11) as f64 / (1u64 << 53) as f64
         };
-        for k in 2..=4 {
+        for (k, mixed) in [(2, false), (3, false), (4, false), (3, true), (4, true)] {
             let rows = BLOCK;
             let edges: Vec<i64> = (0..rows * k).map(|_| (u() * 6.0) as i64).collect();
             let s: Vec<f64> = (0..rows * k).map(|_| 0.01 + 0.98 * u()).collect();
             let mu: Vec<f64> = (0..rows).map(|_| 0.1 + 0.9 * u()).collect();
-            let frictional = [true];
+            // Mixed: each contact frictional with probability 0.7.
+            let frictional: Vec<bool> = (0..rows * k).map(|_| !mixed || u() < 0.7).collect();
             let columns = Columns {
                 contacts: k,
                 edges: &edges,
                 s: &s,
-                frictional: Cells::all(&frictional),
+                frictional: Cells::each(&frictional),
                 mu: Cells {
                     data: &mu,
                     per_row: true,
@@ -506,21 +547,89 @@ mod tests {
                 let mut decided = [0u32; BLOCK / LANES];
                 firm_block(isa, k, &part, &columns, 0, &mut status, &mut decided);
                 let count: u32 = decided.iter().map(|m| m.count_ones()).sum();
-                assert!(count as usize > rows * 95 / 100, "{isa:?} k {k}: {count}");
+                let least = if mixed { 85 } else { 95 };
+                assert!(
+                    count as usize > rows * least / 100,
+                    "{isa:?} k {k}: {count}"
+                );
+                let (mut closures, mut none) = (0, 0);
                 for row in 0..rows {
                     if decided[row / LANES] >> (row % LANES) & 1 == 1 {
                         let want = fast_verdict(
                             &part,
                             &edges[row * k..row * k + k],
                             &s[row * k..row * k + k],
-                            &vec![true; k],
+                            &frictional[row * k..row * k + k],
                             &vec![mu[row]; k],
                         )
                         .map(crate::part::status_code);
                         assert_eq!(Some(status[row]), want, "{isa:?} k {k} row {row}");
+                        closures += usize::from(status[row] == 1);
+                        none += usize::from(status[row] == 0);
+                    }
+                }
+                assert!(
+                    closures > rows / 10 && none > rows / 10,
+                    "{closures} {none}"
+                );
+            }
+        }
+    }
+}
+#[cfg(test)]
+mod kept {
+    use super::*;
+
+    /// The table of the kept wrenches (their sign bits extracted) decides as the pairwise rule
+    /// on the kept wrenches does, for random sign patterns of six wrenches and every set of
+    /// dropped second rays.
+    #[test]
+    fn the_kept_wrenches_decide_as_their_pairs_do() {
+        let mut x = 12345u64;
+        for _ in 0..100000 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let negative = x & ((1 << 20) - 1);
+            let drops = [
+                0u64,
+                HOLDING[1],
+                HOLDING[3],
+                HOLDING[5],
+                HOLDING[1] | HOLDING[3],
+                HOLDING[1] | HOLDING[5],
+                HOLDING[3] | HOLDING[5],
+            ];
+            let d = drops[(x >> 40) as usize % drops.len()];
+            let all = (1u64 << 20) - 1;
+            // reference: pairs
+            let keep = |w: usize| HOLDING[w] & all & !d != 0;
+            let positive = !negative & all & !d;
+            let mut want = Verdict::Closure;
+            let count = (0..6).filter(|&w| keep(w)).count();
+            if count < 4 {
+                want = Verdict::NoClosure;
+            } else {
+                'o: for j in 0..6 {
+                    for k in j + 1..6 {
+                        if !(keep(j) && keep(k)) {
+                            continue;
+                        }
+                        let (same, flip) = crate::signs::PAIR_MASKS[j * crate::signs::FIRM_MAX + k];
+                        let held = (same | flip) & all & !d;
+                        let p = (positive ^ flip) & held;
+                        if p == 0 || p == held {
+                            want = Verdict::NoClosure;
+                            break 'o;
+                        }
                     }
                 }
             }
+            assert_eq!(
+                spans_kept(6, count, negative, d),
+                want,
+                "neg {negative:b} d {d:b}"
+            );
         }
     }
 }
