@@ -68,6 +68,7 @@
 use crate::problem::Problem;
 use polygrasp_closure::epsilon::epsilon_l1;
 use polygrasp_closure::hull::{self, Verdict, HULL_TOL};
+use polygrasp_closure::part::{check_columns, Answers, Cells, Columns, Part};
 use polygrasp_closure::{Contact, Grasp};
 use polygrasp_region::set;
 use polygrasp_region::sweep::Sweeper;
@@ -242,13 +243,17 @@ pub fn sample_while(
     }
     let per_round = 2 * rayon::current_num_threads().max(1);
     let mut next = 0u64;
+    // Rejection decides the tries' verdicts in batches on the array kernel's lanes.
+    let part = (regime == Regime::Rejection)
+        .then(|| Part::new(problem.polygon(), Some(problem.center())).ok())
+        .flatten();
     'rounds: while summary.accepted < wanted {
         // Enough chunks for what is left (at the acceptance so far), at least one per thread.
         let left = wanted - summary.accepted;
         let chunks = (left.div_ceil(CHUNK_SAMPLES as u64) as usize).clamp(1, per_round);
         let done: Vec<Chunk> = (next..next + chunks as u64)
             .into_par_iter()
-            .map(|c| run_chunk(problem, options.seed, c, regime))
+            .map(|c| run_chunk(problem, part.as_ref(), options.seed, c, regime))
             .collect();
         next += chunks as u64;
         for chunk in done {
@@ -294,10 +299,19 @@ struct Chunk {
     tail_tries: u64,
 }
 
-fn run_chunk(problem: &Problem, seed: u64, index: u64, regime: Regime) -> Chunk {
+fn run_chunk(
+    problem: &Problem,
+    part: Option<&Part>,
+    seed: u64,
+    index: u64,
+    regime: Regime,
+) -> Chunk {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     rng.set_stream(index);
     let mut sampler = Sampler::new(problem);
+    if let (Regime::Rejection, Some(part)) = (regime, part) {
+        return sampler.reject_in_batches(part, &mut rng);
+    }
     let mut samples = Vec::with_capacity(CHUNK_SAMPLES);
     let mut tries = 0;
     let mut total = 0;
@@ -318,6 +332,9 @@ fn run_chunk(problem: &Problem, seed: u64, index: u64, regime: Regime) -> Chunk 
         tail_tries: tries,
     }
 }
+
+/// Tries per batch of [`Sampler::reject_in_batches`].
+const BATCH_TRIES: usize = 128;
 
 /// A uniform number in `[0, 1)`: the top 53 bits of one 64-bit draw (portable and exact).
 pub fn uniform(rng: &mut impl Rng) -> f64 {
@@ -440,6 +457,117 @@ impl<'a> Sampler<'a> {
             contacts: p.contacts(&self.places),
             epsilon,
         })
+    }
+
+    /// A chunk of rejection tries, the same tries as [`Sampler::try_reject`] one after another
+    /// (the same draws from `rng`, in order, the same placements accepted, so the same output),
+    /// with the verdicts of each batch of [`BATCH_TRIES`] decided at once on the array kernel's
+    /// SIMD lanes (`part`: the problem's polygon and center); the grasp and its epsilon are made
+    /// only for the placements with closure.
+    fn reject_in_batches(&mut self, part: &Part, rng: &mut impl Rng) -> Chunk {
+        let p = self.problem;
+        let k = p.hand().fingers();
+        let frictional: Vec<bool> = p
+            .hand()
+            .models()
+            .iter()
+            .map(|m| m.is_frictional())
+            .collect();
+        let mu: Vec<f64> = p
+            .hand()
+            .models()
+            .iter()
+            .map(|m| m.mu().unwrap_or(0.0))
+            .collect();
+        let (mut edges, mut s) = (
+            Vec::with_capacity(BATCH_TRIES * k),
+            Vec::with_capacity(BATCH_TRIES * k),
+        );
+        let mut ordinals = Vec::with_capacity(BATCH_TRIES);
+        let mut status = vec![0i8; BATCH_TRIES];
+        let mut samples = Vec::with_capacity(CHUNK_SAMPLES);
+        let (mut total, mut last) = (0u64, 0u64);
+        while samples.len() < CHUNK_SAMPLES && total < CHUNK_TRIES {
+            edges.clear();
+            s.clear();
+            ordinals.clear();
+            while ordinals.len() < BATCH_TRIES && total < CHUNK_TRIES {
+                total += 1;
+                if self.draw_fingers(rng, k).is_some() {
+                    for &(e, t) in &self.places {
+                        edges.push(e as i64);
+                        s.push(t);
+                    }
+                    ordinals.push(total);
+                }
+            }
+            let n = ordinals.len();
+            let columns = Columns {
+                contacts: k,
+                edges: &edges,
+                s: &s,
+                frictional: Cells {
+                    data: &frictional,
+                    per_row: false,
+                    per_contact: true,
+                },
+                mu: Cells {
+                    data: &mu,
+                    per_row: false,
+                    per_contact: true,
+                },
+            };
+            let answers = Answers {
+                status: &mut status[..n],
+                epsilon: None,
+                critical_mu: None,
+            };
+            if check_columns(part, &columns, answers).is_err() {
+                // Not for places drawn on the polygon's edges; the grasps themselves decide.
+                for (i, v) in status[..n].iter_mut().enumerate() {
+                    let places: Vec<(usize, f64)> = (0..k)
+                        .map(|j| (edges[i * k + j] as usize, s[i * k + j]))
+                        .collect();
+                    *v = p.grasp(&places).map_or(0, |g| {
+                        polygrasp_closure::part::status_code(hull::verdict(&g, HULL_TOL))
+                    });
+                }
+            }
+            for (i, &ordinal) in ordinals.iter().enumerate() {
+                if status[i] != 1 {
+                    continue;
+                }
+                self.places.clear();
+                self.places
+                    .extend((0..k).map(|j| (edges[i * k + j] as usize, s[i * k + j])));
+                let Some(g) = p.grasp(&self.places) else {
+                    continue;
+                };
+                let epsilon = epsilon_l1(&g);
+                if epsilon < p.min_epsilon() {
+                    continue;
+                }
+                samples.push((
+                    Sample {
+                        contacts: p.contacts(&self.places),
+                        epsilon,
+                    },
+                    ordinal - last,
+                ));
+                last = ordinal;
+                if samples.len() == CHUNK_SAMPLES {
+                    // The tries after this one were never made, as far as the output goes.
+                    return Chunk {
+                        samples,
+                        tail_tries: 0,
+                    };
+                }
+            }
+        }
+        Chunk {
+            samples,
+            tail_tries: total - last,
+        }
     }
 
     /// One sweep try: an accepted placement, or `None` when the try is rejected.
