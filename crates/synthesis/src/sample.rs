@@ -484,7 +484,7 @@ impl<'a> Sampler<'a> {
             Vec::with_capacity(BATCH_TRIES * k),
         );
         let mut ordinals = Vec::with_capacity(BATCH_TRIES);
-        let mut status = vec![0i8; BATCH_TRIES];
+        let mut status = [0i8; BATCH_TRIES];
         let mut samples = Vec::with_capacity(CHUNK_SAMPLES);
         let (mut total, mut last) = (0u64, 0u64);
         while samples.len() < CHUNK_SAMPLES && total < CHUNK_TRIES {
