@@ -45,14 +45,20 @@ def grasps(vertices, rows, seed=7, all_frictional=False):
     return edges, s, frictional, mu
 
 
-def cpu_of(runs, f):
-    """The least CPU time (every thread of the process) of `runs` calls."""
+def best_of(runs, f, clock=time.perf_counter):
+    """The least time of `runs` calls of `f` on `clock` (wall time; `time.process_time` for the
+    CPU time of every thread of the process)."""
     times = []
     for _ in range(runs):
-        t = time.process_time()
+        t = clock()
         f()
-        times.append(time.process_time() - t)
+        times.append(clock() - t)
     return min(times)
+
+
+def cpu_of(runs, f):
+    """The least CPU time (every thread of the process) of `runs` calls."""
+    return best_of(runs, f, time.process_time)
 
 
 def c_kernel(v, edges, s, mu, runs):
@@ -86,15 +92,6 @@ def c_kernel(v, edges, s, mu, runs):
         call()  # the table, once
         results[name] = (cpu_of(runs, call) / len(e), out.copy())
     return results
-
-
-def best_of(runs, f):
-    times = []
-    for _ in range(runs):
-        t = time.perf_counter()
-        f()
-        times.append(time.perf_counter() - t)
-    return min(times)
 
 
 def main():

@@ -13,12 +13,14 @@ import argparse
 import json
 import os
 import sys
-import time
 
 import numpy as np
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+sys.path.insert(0, os.path.dirname(__file__))
+
 import polygrasp  # noqa: E402
+from check_batch import best_of  # noqa: E402  (the least of several runs)
 
 
 def rejection(vertices, mu, n, seed=1, batch=65536):
@@ -40,15 +42,6 @@ def rejection(vertices, mu, n, seed=1, batch=65536):
         eps_out.append(out["epsilon"][keep])
         found += int(keep.sum())
     return np.concatenate(edges_out)[:n], np.concatenate(s_out)[:n], np.concatenate(eps_out)[:n]
-
-
-def best_of(runs, f):
-    times = []
-    for _ in range(runs):
-        t = time.perf_counter()
-        f()
-        times.append(time.perf_counter() - t)
-    return min(times)
 
 
 def main():
