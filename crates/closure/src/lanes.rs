@@ -8,10 +8,11 @@
 //! four with AVX2, two with SSE2 or NEON. [`Isa`] chooses the instruction set at run time
 //! (the `pulp` crate: the best the processor has unless a test forces one). Each lane does the
 //! scalar fast path's arithmetic in the same order, so its float values are the scalar path's
-//! to the bit and it decides exactly the rows the scalar path decides, with the same verdicts;
-//! a lane it cannot decide (a determinant in the band, an invalid contact, a frame out of the
-//! normal range) is left to the caller, which checks that row alone (parallel rays in closed
-//! form, then the exact path).
+//! to the bit and every row it decides, the row path decides the same way. A determinant in the
+//! band is signed as the row path signs it (parallel rays in closed form, else double-double)
+//! when every contact of the row is frictional; a lane it cannot decide (such a determinant
+//! with a frictionless contact, or one that only the exact path signs, an invalid contact, a
+//! frame out of the normal range) is left to the caller, which checks that row alone.
 //!
 //! Rows of two to four contacts (four, six or eight wrenches: a frictionless contact is a
 //! frictional one with `mu = 0` whose second ray, the same wrench, is dropped, with the
