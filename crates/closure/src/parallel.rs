@@ -9,7 +9,7 @@
 //! Their exact sign follows from the input in closed form.
 //!
 //! With the unnormalised edge vector `u`, a friction ray is `F = (J + sigma mu) u` (`J` the
-//! quarter turn, `sigma = ±1` the side; [`crate::exact`]'s rays), so two rays of one side and
+//! quarter turn, `sigma = ±1` the side; the exact path's rays), so two rays of one side and
 //! one `mu` have `F_1 x F_2 = det(J + sigma mu) (u_1 x u_2) = (1 + mu^2) (u_1 x u_2)`. For wrenches
 //! `W_i = (F_i, (p_i - o) x F_i)` (eq. 3) of which `i` and `j` share an edge (`F_i = F_j = F`,
 //! `p_i - p_j = (s_i - s_j) u`),
@@ -47,11 +47,40 @@ fn float_cross(a: &Point, b: &Point, c: &Point, d: &Point) -> Option<f64> {
     (x.abs() > CROSS_FILTER * size && size > 1e-250 && size.is_finite()).then_some(x)
 }
 
+/// The exact sign of `(b - a) x (d - c)` when one of the two is exactly horizontal or vertical:
+/// the cross product is then one product of two differences (`u_x v_y` for a horizontal `u`),
+/// and the sign of a float difference is the sign of the exact one. The common case of traced
+/// parts, whose outlines have thousands of axis-parallel edges.
+#[inline]
+fn axis_cross(a: &Point, b: &Point, c: &Point, d: &Point) -> Option<i8> {
+    let sign = |x: f64| -> i8 {
+        if x > 0.0 {
+            1
+        } else if x < 0.0 {
+            -1
+        } else {
+            0
+        }
+    };
+    if a.y == b.y || c.x == d.x {
+        // u_y = 0 or v_x = 0: the cross is u_x v_y.
+        Some(sign(b.x - a.x) * sign(d.y - c.y))
+    } else if c.y == d.y || a.x == b.x {
+        // v_y = 0 or u_x = 0: the cross is -u_y v_x.
+        Some(-sign(b.y - a.y) * sign(d.x - c.x))
+    } else {
+        None
+    }
+}
+
 /// The exact sign of `(b - a) x (d - c)` for finite points: the float sign where it is certain,
 /// else big-integer arithmetic on the floats as written.
 pub(crate) fn cross_sign(a: &Point, b: &Point, c: &Point, d: &Point) -> Option<i8> {
     if let Some(x) = float_cross(a, b, c, d) {
         return Some(if x > 0.0 { 1 } else { -1 });
+    }
+    if let Some(sign) = axis_cross(a, b, c, d) {
+        return Some(sign);
     }
     let [ax, ay, bx, by, cx, cy, dx, dy] = [a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y].map(Dyadic::of);
     let u = (bx?.sub(ax.as_ref()?), by?.sub(ay.as_ref()?));
@@ -68,7 +97,8 @@ pub const MAX_PARALLEL_PAIRS: usize = 1 << 16;
 const ANGLE_WINDOW: f64 = 1e-9;
 
 /// The pairs of a polygon's edges whose float cross product cannot be signed, with their exact
-/// signs: found once per polygon by sorting the edges' directions (`O(n log n)` and the pairs).
+/// signs: found once per polygon by sorting the edges' directions (`O(n log n)` and the pairs;
+/// an exactly horizontal or vertical edge needs no table, `axis_cross`).
 #[derive(Debug, Clone, Default)]
 pub struct ParallelEdges {
     /// `(i, j, sign of u_i x u_j)` for `i < j`, sorted.
@@ -83,9 +113,11 @@ impl ParallelEdges {
     pub fn new(polygon: &Polygon) -> ParallelEdges {
         let edges = polygon.edges();
         let half_turn = std::f64::consts::PI;
+        // Axis-parallel edges are left out: their pairs are signed in closed form (`axis_cross`).
         let mut angles: Vec<(f64, u32)> = edges
             .iter()
             .enumerate()
+            .filter(|(_, e)| e.a.x != e.b.x && e.a.y != e.b.y)
             .map(|(i, e)| {
                 let a = e.tangent.y.atan2(e.tangent.x);
                 (if a < 0.0 { a + half_turn } else { a }, i as u32)
@@ -140,6 +172,9 @@ impl ParallelEdges {
         let (p, q) = (edges.get(i)?, edges.get(j)?);
         if let Some(x) = float_cross(&p.a, &p.b, &q.a, &q.b) {
             return Some(if x > 0.0 { 1 } else { -1 });
+        }
+        if let Some(sign) = axis_cross(&p.a, &p.b, &q.a, &q.b) {
+            return Some(sign);
         }
         let (x, y, flip) = if i < j { (i, j, 1) } else { (j, i, -1) };
         match self
@@ -243,7 +278,7 @@ fn triple_sign(
 
 /// The verdict of the fast path's signs with its weak determinants (bits of `weak`) signed
 /// exactly: in closed form where the rays are parallel, else by `exact(a, b, c)` (the
-/// double-double evaluation on the input with its error bound, [`crate::exact`]). `None` unless
+/// double-double evaluation on the input with its error bound). `None` unless
 /// every weak one is signed, and the signs then decide firmly ([`decide_exact_signs`]:
 /// closure, or a facet none of whose determinants is zero); the exact path decides the rest.
 pub(crate) fn resolve(
@@ -319,5 +354,45 @@ mod tests {
             cross_sign(&p(0., 0.), &p(1., 0.), &p(0., 0.), &p(0., 1.)),
             Some(1)
         );
+    }
+
+    /// A staircase of 400 axis-parallel edges: no pair is kept (each is signed in closed form),
+    /// two horizontal edges cross to exactly zero, a horizontal and a vertical one to the sign
+    /// of their product.
+    #[test]
+    fn axis_parallel_edges_need_no_table() {
+        let steps = 100;
+        let mut v = vec![[0.0, 0.0]];
+        for i in 0..steps {
+            let (x, y) = (i as f64, i as f64);
+            v.push([x + 1.0, y]);
+            v.push([x + 1.0, y + 1.0]);
+        }
+        let top = steps as f64;
+        v.push([0.0, top]);
+        let polygon = Polygon::from_coords(&v).unwrap();
+        let table = ParallelEdges::new(&polygon);
+        assert!(table.is_empty(), "{}", table.len());
+        let edges = polygon.edges();
+        let horizontal: Vec<usize> = (0..edges.len())
+            .filter(|&i| edges[i].a.y == edges[i].b.y)
+            .collect();
+        let vertical: Vec<usize> = (0..edges.len())
+            .filter(|&i| edges[i].a.x == edges[i].b.x)
+            .collect();
+        assert!(horizontal.len() > 50 && vertical.len() > 50);
+        for &h in &horizontal[..10] {
+            for &g in &horizontal[..10] {
+                assert_eq!(table.sign(&polygon, h, g), Some(0));
+            }
+            for &u in &vertical[..10] {
+                let (e, f) = (&edges[h], &edges[u]);
+                let want = (e.b.x - e.a.x) * (f.b.y - f.a.y);
+                assert_eq!(
+                    table.sign(&polygon, h, u),
+                    Some(if want > 0.0 { 1 } else { -1 })
+                );
+            }
+        }
     }
 }

@@ -35,8 +35,10 @@ pub struct Part<'a> {
     polygon: &'a Polygon,
     center: Point,
     rho: f64,
-    /// Its edges within rounding of parallel, signed exactly: the fast path's structural zeros.
-    parallel: ParallelEdges,
+    /// Its edges within rounding of parallel, signed exactly: the fast path's structural zeros,
+    /// found when first needed (most batches never need them; a part of many edges pays the
+    /// sort only then).
+    parallel: std::sync::OnceLock<ParallelEdges>,
     /// Per edge, what the lanes read: start, vector `b - a`, unit normal, unit tangent.
     edge_rows: Vec<[f64; 8]>,
 }
@@ -53,7 +55,7 @@ impl<'a> Part<'a> {
             polygon,
             center,
             rho: polygon.max_radius(&center),
-            parallel: ParallelEdges::new(polygon),
+            parallel: std::sync::OnceLock::new(),
             edge_rows: polygon
                 .edges()
                 .iter()
@@ -78,7 +80,9 @@ impl<'a> Part<'a> {
     /// table of edges within rounding of parallel.
     #[inline]
     pub(crate) fn parallel_sign(&self, e: usize, f: usize) -> Option<i8> {
-        self.parallel.sign(self.polygon, e, f)
+        self.parallel
+            .get_or_init(|| ParallelEdges::new(self.polygon))
+            .sign(self.polygon, e, f)
     }
 
     /// Per edge: start, vector `b - a`, unit normal and tangent ([`crate::lanes`] reads them).
