@@ -473,6 +473,14 @@ pub(crate) fn firm_block(
     status: &mut [i8],
     decided: &mut [u32],
 ) {
+    // Four contacts (eight wrenches, 56 determinants): the compiler's AVX-512 code for them
+    // measured slower than its AVX2 code (one thread, random hexagon rows: 176 against 132 ns a
+    // row), so the best there is AVX2.
+    let isa = if k == 4 && isa == Isa::Best && Isa::best_name() == "avx512" {
+        Isa::Avx2
+    } else {
+        isa
+    };
     match k {
         2 => isa.run(Block::<2, 4, 4> {
             part,
