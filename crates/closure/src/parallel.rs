@@ -53,33 +53,36 @@ fn float_cross(a: &Point, b: &Point, c: &Point, d: &Point) -> Option<f64> {
 /// parts, whose outlines have thousands of axis-parallel edges.
 #[inline]
 fn axis_cross(a: &Point, b: &Point, c: &Point, d: &Point) -> Option<i8> {
-    let sign = |x: f64| -> i8 {
-        if x > 0.0 {
-            1
-        } else if x < 0.0 {
-            -1
-        } else {
-            0
-        }
-    };
     if a.y == b.y || c.x == d.x {
         // u_y = 0 or v_x = 0: the cross is u_x v_y.
-        Some(sign(b.x - a.x) * sign(d.y - c.y))
+        Some(sign_of(b.x - a.x) * sign_of(d.y - c.y))
     } else if c.y == d.y || a.x == b.x {
         // v_y = 0 or u_x = 0: the cross is -u_y v_x.
-        Some(-sign(b.y - a.y) * sign(d.x - c.x))
+        Some(-sign_of(b.y - a.y) * sign_of(d.x - c.x))
     } else {
         None
     }
 }
 
-/// The exact sign of `(b - a) x (d - c)` for finite points: the float sign where it is certain,
+/// -1, 0 or 1.
+#[inline]
+fn sign_of(x: f64) -> i8 {
+    i8::from(x > 0.0) - i8::from(x < 0.0)
+}
+
+/// The exact sign of `(b - a) x (d - c)` where no big integer is needed: the float sign where it
+/// is certain ([`float_cross`]), or one product's sign ([`axis_cross`]).
+#[inline]
+fn quick_sign(a: &Point, b: &Point, c: &Point, d: &Point) -> Option<i8> {
+    float_cross(a, b, c, d)
+        .map(sign_of)
+        .or_else(|| axis_cross(a, b, c, d))
+}
+
+/// The exact sign of `(b - a) x (d - c)` for finite points: [`quick_sign`] where it decides,
 /// else big-integer arithmetic on the floats as written.
 pub(crate) fn cross_sign(a: &Point, b: &Point, c: &Point, d: &Point) -> Option<i8> {
-    if let Some(x) = float_cross(a, b, c, d) {
-        return Some(if x > 0.0 { 1 } else { -1 });
-    }
-    if let Some(sign) = axis_cross(a, b, c, d) {
+    if let Some(sign) = quick_sign(a, b, c, d) {
         return Some(sign);
     }
     let [ax, ay, bx, by, cx, cy, dx, dy] = [a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y].map(Dyadic::of);
@@ -144,7 +147,7 @@ impl ParallelEdges {
                 }
                 let (x, y) = (ei.min(ej), ei.max(ej));
                 let (p, q) = (&edges[x as usize], &edges[y as usize]);
-                if float_cross(&p.a, &p.b, &q.a, &q.b).is_some() {
+                if quick_sign(&p.a, &p.b, &q.a, &q.b).is_some() {
                     continue;
                 }
                 if out.pairs.len() == MAX_PARALLEL_PAIRS {
@@ -170,10 +173,7 @@ impl ParallelEdges {
         }
         let edges = polygon.edges();
         let (p, q) = (edges.get(i)?, edges.get(j)?);
-        if let Some(x) = float_cross(&p.a, &p.b, &q.a, &q.b) {
-            return Some(if x > 0.0 { 1 } else { -1 });
-        }
-        if let Some(sign) = axis_cross(&p.a, &p.b, &q.a, &q.b) {
+        if let Some(sign) = quick_sign(&p.a, &p.b, &q.a, &q.b) {
             return Some(sign);
         }
         let (x, y, flip) = if i < j { (i, j, 1) } else { (j, i, -1) };
@@ -182,11 +182,10 @@ impl ParallelEdges {
             .binary_search_by_key(&(x as u32, y as u32), |p| (p.0, p.1))
         {
             Ok(at) => Some(flip * self.pairs[at].2),
-            Err(_) if self.complete => {
-                // Outside the angle window yet unsigned by the float filter: only for edges so
-                // short that the filter's normal range failed; sign it exactly.
-                cross_sign(&p.a, &p.b, &q.a, &q.b).map(|s| flip * s)
-            }
+            // Outside the angle window yet unsigned by the float filter: only for edges so short
+            // that the filter's normal range failed; signed exactly, `p` and `q` in the order
+            // asked (no flip).
+            Err(_) if self.complete => cross_sign(&p.a, &p.b, &q.a, &q.b),
             Err(_) => None,
         }
     }
@@ -252,15 +251,8 @@ fn triple_sign(
     if !(x.parallel_to(y) && x.parallel_to(z)) {
         return None;
     }
-    let order = |p: f64, q: f64| -> i8 {
-        if p > q {
-            1
-        } else if p < q {
-            -1
-        } else {
-            0
-        }
-    };
+    // The sign of a difference of two floats is the sign of the exact difference.
+    let order = |p: f64, q: f64| sign_of(p - q);
     // det(i, j, l) = sign(s_i - s_j) sign(u_i x u_l) for i, j on one edge; the determinant is
     // alternating, so each sharing pair is brought to the front by an even permutation or
     // negated.
