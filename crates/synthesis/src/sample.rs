@@ -449,12 +449,15 @@ impl<'a> Sampler<'a> {
         if hull::verdict(&g, HULL_TOL) != Verdict::Closure {
             return None;
         }
-        let epsilon = epsilon_l1(&g);
-        if epsilon < p.min_epsilon() {
-            return None;
-        }
-        Some(Sample {
-            contacts: p.contacts(&self.places),
+        self.keep(&g)
+    }
+
+    /// The placement at `self.places`, whose grasp `g` has closure, when its L1 epsilon is at
+    /// least the one required.
+    fn keep(&self, g: &Grasp) -> Option<Sample> {
+        let epsilon = epsilon_l1(g);
+        (epsilon >= self.problem.min_epsilon()).then(|| Sample {
+            contacts: self.problem.contacts(&self.places),
             epsilon,
         })
     }
@@ -540,20 +543,10 @@ impl<'a> Sampler<'a> {
                 self.places.clear();
                 self.places
                     .extend((0..k).map(|j| (edges[i * k + j] as usize, s[i * k + j])));
-                let Some(g) = p.grasp(&self.places) else {
+                let Some(sample) = p.grasp(&self.places).and_then(|g| self.keep(&g)) else {
                     continue;
                 };
-                let epsilon = epsilon_l1(&g);
-                if epsilon < p.min_epsilon() {
-                    continue;
-                }
-                samples.push((
-                    Sample {
-                        contacts: p.contacts(&self.places),
-                        epsilon,
-                    },
-                    ordinal - last,
-                ));
+                samples.push((sample, ordinal - last));
                 last = ordinal;
                 if samples.len() == CHUNK_SAMPLES {
                     // The tries after this one were never made, as far as the output goes.
@@ -646,16 +639,8 @@ impl<'a> Sampler<'a> {
         if hull::verdict(g, HULL_TOL) != Verdict::Closure {
             return None;
         }
-        let epsilon = epsilon_l1(g);
-        if epsilon < self.problem.min_epsilon() {
-            return None;
-        }
-        self.places[last].0 = g.contacts()[last].edge;
-        self.places[last].1 = s;
-        Some(Sample {
-            contacts: self.problem.contacts(&self.places),
-            epsilon,
-        })
+        self.places[last] = (g.contacts()[last].edge, s);
+        self.keep(g)
     }
 }
 
