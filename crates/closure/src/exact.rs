@@ -428,6 +428,8 @@ impl Dd {
 /// frictionless).
 #[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct ContactInput {
+    /// The edge's number (for the closed forms of parallel rays, `crate::parallel`).
+    pub edge: usize,
     pub start: polygrasp_geometry::Point,
     pub end: polygrasp_geometry::Point,
     pub s: f64,
@@ -437,6 +439,7 @@ pub(crate) struct ContactInput {
 impl ContactInput {
     pub(crate) fn of(c: &PlacedContact) -> ContactInput {
         ContactInput {
+            edge: c.edge,
             start: c.edge_start,
             end: c.edge_end,
             s: c.s,
@@ -447,7 +450,7 @@ impl ContactInput {
         }
     }
 
-    fn primitives(&self) -> usize {
+    pub(crate) fn primitives(&self) -> usize {
         1 + usize::from(self.mu.is_some())
     }
 }

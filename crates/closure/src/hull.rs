@@ -612,26 +612,6 @@ fn resolve_parallel(grasp: &crate::Grasp, signs: &FirmSigns) -> Option<Verdict> 
         return None;
     }
     let contacts = grasp.contacts();
-    let mut rays = [crate::parallel::Ray::default(); FIRM_MAX];
-    let mut m = 0;
-    for c in contacts.iter() {
-        let (mu, sides) = match c.model {
-            crate::ContactModel::Frictional { mu } => (mu, 2),
-            crate::ContactModel::Frictionless => (0.0, 1),
-        };
-        for side in 0..sides {
-            *rays.get_mut(m)? = crate::parallel::Ray {
-                edge: c.edge,
-                s: c.s,
-                mu: mu.to_bits(),
-                plus: side == 0,
-            };
-            m += 1;
-        }
-    }
-    if m != signs.m {
-        return None;
-    }
     let cross = |e: usize, f: usize| {
         if e == f {
             return Some(0);
@@ -645,10 +625,8 @@ fn resolve_parallel(grasp: &crate::Grasp, signs: &FirmSigns) -> Option<Verdict> 
     for (slot, c) in inputs.iter_mut().zip(contacts) {
         *slot = crate::exact::ContactInput::of(c);
     }
-    let mut dd = crate::exact::DdWrenches::of(&inputs[..contacts.len().min(FIRM_MAX)]);
-    crate::parallel::resolve(&rays[..m], signs.negative, signs.weak, cross, |a, b, c| {
-        dd.det_sign(a, b, c)
-    })
+    let inputs = inputs.get(..contacts.len())?;
+    crate::parallel::resolve_contacts(inputs, signs.m, signs.negative, signs.weak, cross)
 }
 
 /// [`verdict`] without its fast path: every determinant signed exactly on the input

@@ -18,10 +18,10 @@
 //! frictional one with `mu = 0` whose second ray, the same wrench, is dropped, with the
 //! determinants that hold it); more contacts take the row path.
 
-use crate::exact::{ContactInput, DdWrenches};
+use crate::exact::ContactInput;
 use crate::hull::{Verdict, HULL_TOL};
 use crate::model::{MU_MAX, MU_MIN};
-use crate::parallel::{resolve, Ray};
+use crate::parallel::resolve_contacts;
 use crate::part::{Cells, Columns, Part};
 use crate::signs::{lookup, spans_by_pairs, C3};
 
@@ -393,32 +393,17 @@ fn firm_lanes<const K: usize, const M: usize, const D: usize>(
             })
         } else {
             // Parallel rays: the weak determinants in closed form, as the row path does.
-            let mut rays = [Ray::default(); M];
-            for j in 0..K {
-                for side in 0..2 {
-                    rays[2 * j + side] = Ray {
-                        edge: index[j][l],
-                        s: s[j][l],
-                        mu: mu[j][l].to_bits(),
-                        plus: side == 0,
-                    };
-                }
-            }
             let edges = part.polygon().edges();
             let inputs: [ContactInput; K] = std::array::from_fn(|j| ContactInput {
+                edge: index[j][l],
                 start: edges[index[j][l]].a,
                 end: edges[index[j][l]].b,
                 s: s[j][l],
                 mu: Some(mu[j][l]),
             });
-            let mut dd = DdWrenches::of(&inputs[..]);
-            resolve(
-                &rays,
-                negative[l],
-                weak[l],
-                |e, f| part.parallel_sign(e, f),
-                |a, b, c| dd.det_sign(a, b, c),
-            )
+            resolve_contacts(&inputs, M, negative[l], weak[l], |e, f| {
+                part.parallel_sign(e, f)
+            })
         };
         if let Some(v) = verdict {
             status[l] = crate::part::status_code(v);

@@ -23,7 +23,7 @@
 //! a verdict change, as at its critical friction); what that cannot sign (a true zero) is left
 //! to the exact path.
 
-use crate::exact::Dyadic;
+use crate::exact::{ContactInput, DdWrenches, Dyadic};
 use crate::hull::{decide_exact_signs, Verdict};
 use crate::signs::{C3, FIRM_MAX};
 use polygrasp_geometry::{Point, Polygon};
@@ -273,7 +273,7 @@ fn triple_sign(
 /// double-double evaluation on the input with its error bound). `None` unless
 /// every weak one is signed, and the signs then decide firmly ([`decide_exact_signs`]:
 /// closure, or a facet none of whose determinants is zero); the exact path decides the rest.
-pub(crate) fn resolve(
+fn resolve(
     rays: &[Ray],
     negative: u64,
     weak: u64,
@@ -299,6 +299,39 @@ pub(crate) fn resolve(
         }
     }
     decide_exact_signs(m, negative, zero)
+}
+
+/// [`resolve`] for contacts as the exact arithmetic reads them (each frictional one's rays
+/// `n + mu t` then `n - mu t`, a frictionless one's `n`): their rays, and the double-double
+/// signs of their wrenches, formed when a determinant first needs them. `None` unless they make
+/// the `m` wrenches the signs are of.
+pub(crate) fn resolve_contacts(
+    contacts: &[ContactInput],
+    m: usize,
+    negative: u64,
+    weak: u64,
+    cross: impl Fn(usize, usize) -> Option<i8>,
+) -> Option<Verdict> {
+    let mut rays = [Ray::default(); FIRM_MAX];
+    let mut n = 0;
+    for c in contacts {
+        for side in 0..c.primitives() {
+            *rays.get_mut(n)? = Ray {
+                edge: c.edge,
+                s: c.s,
+                mu: c.mu.unwrap_or(0.0).to_bits(),
+                plus: side == 0,
+            };
+            n += 1;
+        }
+    }
+    if n != m {
+        return None;
+    }
+    let mut dd = DdWrenches::of(contacts);
+    resolve(&rays[..n], negative, weak, cross, |a, b, c| {
+        dd.det_sign(a, b, c)
+    })
 }
 
 #[cfg(test)]

@@ -4,13 +4,13 @@
 
 use crate::check::{check, CheckOptions};
 use crate::critical::critical_mu;
-use crate::exact::{ContactInput, DdWrenches};
+use crate::exact::ContactInput;
 use crate::grasp::{cone_wrenches, fast_frame_of};
 use crate::grasp::{Contact, Grasp};
 use crate::hull::{self, Verdict};
 use crate::lanes::{firm_block, Isa, BLOCK, LANES};
 use crate::model::{ContactModel, MU_MAX, MU_MIN};
-use crate::parallel::{ParallelEdges, Ray};
+use crate::parallel::ParallelEdges;
 use crate::pow2;
 use crate::signs::FIRM_MAX;
 use crate::ClosureError;
@@ -580,37 +580,18 @@ fn firm_verdict_of<const K: usize>(part: &Part, row: &Row, tol: f64) -> Option<V
         return Some(signs.verdict());
     }
     // Two fingers on one edge, or on parallel ones: the weak determinants in closed form.
-    let mut rays = [Ray::default(); FIRM_MAX];
-    let mut n = 0;
-    for j in 0..k {
-        let f = row.frictional[j];
-        let mu = if f { row.mu[j] } else { 0.0 };
-        for side in 0..1 + f as usize {
-            *rays.get_mut(n)? = Ray {
-                edge: row.edges[j] as usize,
-                s: row.s[j],
-                mu: mu.to_bits(),
-                plus: side == 0,
-            };
-            n += 1;
-        }
-    }
     let mut inputs = [ContactInput::default(); FIRM_MAX];
     for (j, slot) in inputs.iter_mut().enumerate().take(k) {
-        let edge = &edges[row.edges[j] as usize];
+        let e = row.edges[j] as usize;
         *slot = ContactInput {
-            start: edge.a,
-            end: edge.b,
+            edge: e,
+            start: edges[e].a,
+            end: edges[e].b,
             s: row.s[j],
             mu: row.frictional[j].then_some(row.mu[j]),
         };
     }
-    let mut dd = DdWrenches::of(&inputs[..k]);
-    crate::parallel::resolve(
-        &rays[..n],
-        signs.negative,
-        signs.weak,
-        |e, f| part.parallel_sign(e, f),
-        |a, b, c| dd.det_sign(a, b, c),
-    )
+    crate::parallel::resolve_contacts(&inputs[..k], m, signs.negative, signs.weak, |e, f| {
+        part.parallel_sign(e, f)
+    })
 }
