@@ -23,29 +23,7 @@ use crate::hull::{Verdict, HULL_TOL};
 use crate::model::{MU_MAX, MU_MIN};
 use crate::parallel::resolve_contacts;
 use crate::part::{Cells, Columns, Part};
-use crate::signs::{lookup, spans_by_pairs, C3};
-
-/// For each wrench `w < 8`, the sign bits (sorted triples) of the determinants holding it.
-const HOLDING: [u64; 8] = {
-    let mut out = [0u64; 8];
-    let (mut t, mut c) = (0, 2);
-    while c < 8 {
-        let mut b = 1;
-        while b < c {
-            let mut a = 0;
-            while a < b {
-                out[a] |= 1 << t;
-                out[b] |= 1 << t;
-                out[c] |= 1 << t;
-                t += 1;
-                a += 1;
-            }
-            b += 1;
-        }
-        c += 1;
-    }
-    out
-};
+use crate::signs::{lookup, spans_by_pairs, C3, HOLDING};
 
 /// The verdict of the `count` wrenches kept of `m` (`dropped` is the union of [`HOLDING`] of
 /// the wrenches dropped) from the signs of their determinants, all firm: the kept triples' sign bits

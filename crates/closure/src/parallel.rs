@@ -25,7 +25,7 @@
 
 use crate::exact::{ContactInput, DdWrenches, Dyadic};
 use crate::hull::{decide_exact_signs, Verdict};
-use crate::signs::{C3, FIRM_MAX};
+use crate::signs::{FIRM_MAX, TRIPLES};
 use polygrasp_geometry::{Point, Polygon};
 
 /// The unit roundoff.
@@ -220,26 +220,6 @@ impl Ray {
     }
 }
 
-/// The sorted triples `(a, b, c)` in the order of the fast path's sign bits.
-const TRIPLES: [(u8, u8, u8); C3[FIRM_MAX]] = {
-    let mut out = [(0u8, 0u8, 0u8); C3[FIRM_MAX]];
-    let (mut t, mut c) = (0, 2);
-    while c < FIRM_MAX {
-        let mut b = 1;
-        while b < c {
-            let mut a = 0;
-            while a < b {
-                out[t] = (a as u8, b as u8, c as u8);
-                t += 1;
-                a += 1;
-            }
-            b += 1;
-        }
-        c += 1;
-    }
-    out
-};
-
 /// The exact sign of `det(W_x, W_y, W_z)` where the module's closed forms give it, from the
 /// rays and `cross(e, f)`, the exact sign of `u_e x u_f`.
 fn triple_sign(
@@ -343,7 +323,12 @@ mod tests {
         assert_eq!(TRIPLES[0], (0, 1, 2));
         assert_eq!(TRIPLES[1], (0, 1, 3));
         assert_eq!(TRIPLES[3], (1, 2, 3));
-        assert_eq!(TRIPLES[C3[FIRM_MAX] - 1], (5, 6, 7));
+        assert_eq!(TRIPLES[TRIPLES.len() - 1], (5, 6, 7));
+        // Wrench 0 is in the first triple, not in (1, 2, 3); wrench 7 only from bit 35 on.
+        use crate::signs::HOLDING;
+        assert_eq!((HOLDING[0] & 1, HOLDING[0] >> 3 & 1), (1, 0));
+        assert_eq!(HOLDING[7].trailing_zeros(), 35);
+        assert_eq!(HOLDING[7].count_ones(), 21);
     }
 
     #[test]

@@ -13,6 +13,40 @@ pub(crate) const FIRM_MAX: usize = 8;
 pub(crate) const C2: [usize; FIRM_MAX] = [0, 0, 1, 3, 6, 10, 15, 21];
 pub(crate) const C3: [usize; FIRM_MAX + 1] = [0, 0, 0, 1, 4, 10, 20, 35, 56];
 
+/// The sorted triples `(a, b, c)` in the order of the sign bits: triple `t` is bit `t`.
+pub(crate) const TRIPLES: [(u8, u8, u8); C3[FIRM_MAX]] = {
+    let mut out = [(0u8, 0u8, 0u8); C3[FIRM_MAX]];
+    let (mut t, mut c) = (0, 2);
+    while c < FIRM_MAX {
+        let mut b = 1;
+        while b < c {
+            let mut a = 0;
+            while a < b {
+                out[t] = (a as u8, b as u8, c as u8);
+                t += 1;
+                a += 1;
+            }
+            b += 1;
+        }
+        c += 1;
+    }
+    out
+};
+
+/// For each wrench `w < FIRM_MAX`, the bits of the sorted triples holding it.
+pub(crate) const HOLDING: [u64; FIRM_MAX] = {
+    let mut out = [0u64; FIRM_MAX];
+    let mut t = 0;
+    while t < C3[FIRM_MAX] {
+        let (a, b, c) = TRIPLES[t];
+        out[a as usize] |= 1 << t;
+        out[b as usize] |= 1 << t;
+        out[c as usize] |= 1 << t;
+        t += 1;
+    }
+    out
+};
+
 /// For each pair `(j, k)`, `j < k < FIRM_MAX`, the sorted triples holding it: `same` those where
 /// `det(j, k, l)` equals the sorted triple's determinant (`l > k`, or `l < j`: an even
 /// permutation), `flip` those where it is its negative (`j < l < k`). Indexed `j * FIRM_MAX + k`.
