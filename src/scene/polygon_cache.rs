@@ -24,22 +24,30 @@ pub(super) fn validated_polygon(coords: &[[f64; 2]]) -> Result<Polygon, Geometry
                 .zip(coords)
                 .all(|(p, q)| p[0].to_bits() == q[0].to_bits() && p[1].to_bits() == q[1].to_bits())
     };
-    let hit = POLYGONS.with_borrow_mut(|cache| {
-        let at = cache.iter().position(|(c, _)| same(c))?;
-        let entry = cache.remove(at);
-        let polygon = entry.1.clone();
-        cache.insert(0, entry);
-        Some(polygon)
-    });
-    if let Some(p) = hit {
+    if let Some(p) = POLYGONS.with_borrow_mut(|cache| recall(cache, |c| same(c))) {
         return Ok(p);
     }
     let polygon = Polygon::numbered_as_given(coords)?;
-    POLYGONS.with_borrow_mut(|cache| {
-        cache.truncate(POLYGON_CACHE - 1);
-        cache.insert(0, (coords.to_vec(), polygon.clone()));
-    });
+    POLYGONS.with_borrow_mut(|cache| remember(cache, coords.to_vec(), &polygon));
     Ok(polygon)
+}
+
+/// The polygon of the first entry whose key `is` the one sought, moved to the front (most
+/// recent first).
+fn recall<K>(cache: &mut Vec<(K, Polygon)>, is: impl Fn(&K) -> bool) -> Option<Polygon> {
+    let at = cache.iter().position(|(k, _)| is(k))?;
+    if at > 0 {
+        let entry = cache.remove(at);
+        cache.insert(0, entry);
+    }
+    Some(cache[0].1.clone())
+}
+
+/// `polygon` remembered under `key`, at the front, the oldest entry dropped beyond
+/// [`POLYGON_CACHE`].
+fn remember<K>(cache: &mut Vec<(K, Polygon)>, key: K, polygon: &Polygon) {
+    cache.truncate(POLYGON_CACHE - 1);
+    cache.insert(0, (key, polygon.clone()));
 }
 
 thread_local! {
@@ -53,24 +61,13 @@ thread_local! {
 /// hexagon, under `perf`). `None` when the text is not a list of coordinate pairs (the caller's
 /// own parse then words the error); errors of a valid list are returned, not remembered.
 pub(super) fn validated_polygon_text(text: &str) -> Option<Result<Polygon, GeometryError>> {
-    let hit = TEXTS.with_borrow_mut(|cache| {
-        let at = cache.iter().position(|(t, _)| t == text)?;
-        if at > 0 {
-            let entry = cache.remove(at);
-            cache.insert(0, entry);
-        }
-        Some(cache[0].1.clone())
-    });
-    if let Some(p) = hit {
+    if let Some(p) = TEXTS.with_borrow_mut(|cache| recall(cache, |t| t == text)) {
         return Some(Ok(p));
     }
     let coords: Vec<[f64; 2]> = serde_json::from_str(text).ok()?;
     let polygon = validated_polygon(&coords);
     if let Ok(p) = &polygon {
-        TEXTS.with_borrow_mut(|cache| {
-            cache.truncate(POLYGON_CACHE - 1);
-            cache.insert(0, (text.to_owned(), p.clone()));
-        });
+        TEXTS.with_borrow_mut(|cache| remember(cache, text.to_owned(), p));
     }
     Some(polygon)
 }
