@@ -99,25 +99,15 @@ impl Isa {
         }
     }
 
-    /// The instruction set [`Isa::Best`] picks on this processor, as a name.
-    pub fn best_name() -> &'static str {
+    /// Whether [`Isa::Best`] is AVX-512 on this processor.
+    fn best_is_avx512() -> bool {
         #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
         {
-            if pulp::x86::V4::try_new().is_some() {
-                return "avx512";
-            }
-            if pulp::x86::V3::try_new().is_some() {
-                return "avx2";
-            }
-            "scalar"
+            pulp::x86::V4::try_new().is_some()
         }
-        #[cfg(target_arch = "aarch64")]
+        #[cfg(not(any(target_arch = "x86", target_arch = "x86_64")))]
         {
-            "neon"
-        }
-        #[cfg(not(any(target_arch = "x86", target_arch = "x86_64", target_arch = "aarch64")))]
-        {
-            "scalar"
+            false
         }
     }
 }
@@ -439,7 +429,7 @@ pub(crate) fn firm_block(
     // Four contacts (eight wrenches, 56 determinants): the compiler's AVX-512 code for them
     // measured slower than its AVX2 code (one thread, random hexagon rows: 176 against 132 ns a
     // row), so the best there is AVX2.
-    let isa = if k == 4 && isa == Isa::Best && Isa::best_name() == "avx512" {
+    let isa = if k == 4 && isa == Isa::Best && Isa::best_is_avx512() {
         Isa::Avx2
     } else {
         isa
