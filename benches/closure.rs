@@ -86,6 +86,7 @@ fn bench(c: &mut Criterion) {
                     &pentagon,
                     black_box(g),
                     None,
+                    0.0,
                 ));
             }
         })

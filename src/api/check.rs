@@ -116,6 +116,7 @@ pub fn check(scene: &Scene, request: &CheckRequest) -> Result<(CheckRecord, Verd
             &scene.polygon,
             &scene.grasp,
             request.tolerance_epsilon,
+            0.0,
         )
         .ok_or_else(|| {
             VerbError::scene(format!(
@@ -125,6 +126,8 @@ pub fn check(scene: &Scene, request: &CheckRequest) -> Result<(CheckRecord, Verd
         })?;
         record.position_tolerance = Some(t.delta);
         record.position_tolerance_tight = Some(t.tight);
+        record.position_tolerance_upper = Some(t.upper);
+        record.position_tolerance_counterexample = t.counterexample.map(|c| c.to_vec());
         record.tolerance_epsilon = request.tolerance_epsilon;
     }
     if request.critical_mu {
@@ -280,10 +283,18 @@ pub struct CheckRecord {
     /// The certified position tolerance, when asked (`--tolerance`, `--tolerance-epsilon`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub position_tolerance: Option<f64>,
-    /// Whether the box 1% larger has a corner that fails (the tolerance is then within 1% of
-    /// the true one).
+    /// Whether `position_tolerance_upper` is within 1% above the tolerance (which is then within
+    /// 1% of the true one).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub position_tolerance_tight: Option<bool>,
+    /// The smallest misplacement found to fail: some grasp with each finger within this of its
+    /// place has no closure (or an epsilon below the one kept), so the true tolerance is below
+    /// it; `null` when nothing up to the longest edge fails (the whole edges hold).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub position_tolerance_upper: Option<Option<f64>>,
+    /// That grasp's contacts' `s` (finger 1 first), when what fails is closure.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub position_tolerance_counterexample: Option<Vec<f64>>,
     /// The epsilon the tolerance keeps (`--tolerance-epsilon`); closure when absent.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tolerance_epsilon: Option<f64>,
@@ -421,6 +432,8 @@ pub fn check_scene(
         critical_mu: None,
         position_tolerance: None,
         position_tolerance_tight: None,
+        position_tolerance_upper: None,
+        position_tolerance_counterexample: None,
         tolerance_epsilon: None,
         metrics: None,
         task_scale: None,

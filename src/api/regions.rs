@@ -24,7 +24,8 @@ pub struct RegionsRequest {
     /// The fingers' models, one letter each (`--models`; default the scene's contacts', else
     /// three frictional fingers with the scene's mu).
     pub models: Option<String>,
-    /// One edge per finger (`--edges`; default every choice of distinct edges).
+    /// One edge per finger (`--edges`; default every choice of edges, two fingers on one edge
+    /// among them).
     pub edges: Option<Vec<usize>>,
     /// Every grasp of a region has L1 epsilon at least this (`--min-epsilon`; default 0).
     pub min_epsilon: Option<f64>,
@@ -170,7 +171,8 @@ fn regions_of<const K: usize>(
             }
         }
         None => {
-            let count = choose(n, K);
+            // Choices with repetition: C(n + K - 1, K).
+            let count = choose(n + K - 1, K);
             let top = match request.top {
                 Some(t) => t,
                 None if count <= MAX_TRIPLES => usize::MAX,
@@ -258,9 +260,16 @@ pub struct RegionDetail {
     pub epsilon_lower_bound: f64,
     /// The seed grasp's L1 epsilon.
     pub seed_epsilon: f64,
-    /// For each pair of primitive wrenches `[j, k]`, the witnesses `[l, smallest unit
-    /// determinant]` positive and `[l', largest]` negative on the whole box.
+    /// For each pair of primitive wrenches `[j, k]` proven on the whole box at once (every pair
+    /// when `cover_boxes` is 1), the witnesses `[l, smallest unit determinant]` positive and
+    /// `[l', largest]` negative there.
     pub certificate: Vec<Witness>,
+    /// The boxes of the cover proving closure everywhere in the region: the cube the growth
+    /// began with and each slab a face added, split where their pairs needed it.
+    pub cover_boxes: usize,
+    /// How far from maximal, in arc length: every end of a segment that has room to move,
+    /// moved out this far, takes in a grasp that fails (`null`: some end could not be refuted).
+    pub maximal_within: Option<f64>,
 }
 
 /// The result of `regions`.
@@ -316,6 +325,8 @@ pub fn regions_record<const K: usize>(
                 seed: r.seed.to_vec(),
                 seeded_from: from,
                 certificate: r.certificate.clone(),
+                cover_boxes: r.cover_boxes,
+                maximal_within: r.maximal_within,
             })
             .collect(),
     }

@@ -270,14 +270,16 @@ impl Text for CheckRecord {
                 Some(e) => format!("epsilon at least {e}"),
                 None => "closure".to_string(),
             };
-            let tight = if self.position_tolerance_tight == Some(true) {
-                "within 1% of the largest: a corner 1% further fails"
-            } else {
-                "sufficient: the certificate may be conservative here"
+            let bound = match self.position_tolerance_upper {
+                Some(Some(u)) if self.position_tolerance_tight == Some(true) => {
+                    format!("within 1% of the largest: a grasp {u:.6} away fails")
+                }
+                Some(Some(u)) => format!("the largest is below {u:.6}, where a grasp fails"),
+                _ => "the whole edges hold".to_string(),
             };
             let _ = writeln!(
                 out,
-                "  tolerance      {delta:.6} (each finger anywhere within {delta:.6} of its place along its edge: {what}; certified, {tight})"
+                "  tolerance      {delta:.6} (each finger anywhere within {delta:.6} of its place along its edge: {what}; certified, {bound})"
             );
         }
         if let (Some(t), Some(k)) = (self.task_scale, self.task_limiting) {

@@ -19,7 +19,8 @@ pub struct RegionsArgs {
     #[arg(long, value_name = "LETTERS")]
     pub models: Option<String>,
     /// One edge per finger, in finger order: I for finger 1, J for finger 2, K for finger 3, and
-    /// so on, e.g. 0,2,4 (default: the best region of every choice of distinct edges).
+    /// so on, e.g. 0,2,4 (default: the best region of every choice of edges, two fingers on one edge
+    /// among them).
     #[arg(long, value_name = "I,J,K")]
     pub edges: Option<String>,
     /// Only regions in which every grasp has L1 epsilon at least E (certified).
@@ -117,7 +118,7 @@ impl Text for RegionsRecord {
         } else {
             let _ = writeln!(
                 out,
-                "{} of {} certified regions (every grasp inside has closure{quality}), ranked by the certified lower bound of epsilon over the region, then by the shortest segment",
+                "{} of {} certified regions (every grasp inside has closure{quality}), ranked by the epsilon of the best grasp in the region, then by the shortest segment",
                 self.regions.len(),
                 self.found
             );
@@ -138,10 +139,19 @@ impl Text for RegionsRecord {
                 .collect();
             let _ = writeln!(out, "region {:>2}  {}", k + 1, segs.join("   "));
             let lengths: Vec<String> = d.lengths.iter().map(|l| format!("{l:.6}")).collect();
+            let cover = match d.cover_boxes {
+                1 => "certified on one box".to_string(),
+                n => format!("certified on a cover of {n} boxes"),
+            };
+            let maximal = match d.maximal_within {
+                Some(0.0) => "maximal: every segment spans its edge".to_string(),
+                Some(m) => format!("maximal within {m:.6}"),
+                None => "maximality not proven".to_string(),
+            };
             let _ = writeln!(
                 out,
-                "        lengths {} (shortest {:.6}), epsilon >= {:.6} everywhere (certified; {:.6} at the worst corner), seed from {} (epsilon {:.6}), certificate of {} pairs",
-                lengths.join(" "), d.shortest, d.epsilon_lower_bound, d.epsilon_worst_corner, d.seeded_from, d.seed_epsilon, d.certificate.len()
+                "        lengths {} (shortest {:.6}), epsilon >= {:.6} everywhere (certified; {:.6} at the worst corner), seed from {} (epsilon {:.6}), {cover}, {maximal}",
+                lengths.join(" "), d.shortest, d.epsilon_lower_bound, d.epsilon_worst_corner, d.seeded_from, d.seed_epsilon
             );
         }
         if self.complete && self.gap > 0.0 {

@@ -1043,10 +1043,10 @@ fn regions_are_certified_and_drawn() {
     let d = v["details"].as_array().unwrap();
     assert!(d.len() >= 2);
     assert_eq!(v["found"].as_u64().unwrap() as usize, d.len());
-    // Ranked by the certified epsilon lower bound, then by the shortest segment.
+    // Ranked by the epsilon of the best grasp in the region, then by the shortest segment.
     let key = |x: &Value| {
         (
-            x["epsilon_lower_bound"].as_f64().unwrap(),
+            x["seed_epsilon"].as_f64().unwrap(),
             x["shortest"].as_f64().unwrap(),
         )
     };

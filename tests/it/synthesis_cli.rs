@@ -492,8 +492,46 @@ fn check_reports_a_certified_position_tolerance() {
     let hex = asset("grasps/hexagon-three.json");
     let v: Value = polygrasp(&["check", &hex, "--tolerance", "--json"]).json();
     let delta = v["position_tolerance"].as_f64().unwrap();
-    assert!((delta - 0.249512 / 2.0).abs() < 1e-4, "{delta}");
-    assert_eq!(v["position_tolerance_tight"], false);
+    // The hexagon's symmetric grasp: a grasp just beyond fails, the one named.
+    let upper = v["position_tolerance_upper"].as_f64().unwrap();
+    assert!(
+        delta > 0.3 && upper >= delta && upper < delta * 1.0001,
+        "{delta} {upper}"
+    );
+    assert_eq!(v["position_tolerance_tight"], true);
+    let at: Vec<f64> = v["position_tolerance_counterexample"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    let flags: Vec<String> = [0, 2, 4]
+        .iter()
+        .zip(&at)
+        .flat_map(|(e, s)| ["--contact".to_string(), format!("{e}:{s:?}")])
+        .collect();
+    let mut args = vec!["check", &hex, "--contacts-only", "--json"];
+    args.extend(flags.iter().map(String::as_str));
+    let fails: Value = polygrasp(&args).json();
+    assert_ne!(fails["status"], "closure", "{at:?}");
+    // The C-part (edges 1, 5, 7 are the arms' end faces and the back): every grasp on
+    // the three whole edges holds.
+    let c = asset("objects/c-part.json");
+    let r = polygrasp(&[
+        "check",
+        &c,
+        "--contact",
+        "1:0.5",
+        "--contact",
+        "5:0.5",
+        "--contact",
+        "7:0.5",
+        "--tolerance",
+        "--json",
+    ]);
+    let v: Value = r.json();
+    assert_eq!(v["position_tolerance"], 3.0);
+    assert_eq!(v["position_tolerance_upper"], Value::Null);
     let r = polygrasp(&["check", &asset("grasps/wedge-20-fnn.json"), "--tolerance"]);
     assert!(r.stdout.contains("  tolerance      0.01"), "{}", r.stdout);
     assert!(

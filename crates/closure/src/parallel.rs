@@ -91,6 +91,18 @@ pub(crate) fn cross_sign(a: &Point, b: &Point, c: &Point, d: &Point) -> Option<i
     Some(u.0.mul(&v.1).sub(&u.1.mul(&v.0)).signum())
 }
 
+/// The exact sign of `u_i x u_j` for edges `i` and `j` of `polygon` (the edge vectors as the
+/// vertices are written): 0 exactly when the edges are parallel. `None` for an edge out of range
+/// or a coordinate that is not finite.
+pub fn edge_cross_sign(polygon: &Polygon, i: usize, j: usize) -> Option<i8> {
+    let edges = polygon.edges();
+    let (p, q) = (edges.get(i)?, edges.get(j)?);
+    if i == j {
+        return Some(0);
+    }
+    cross_sign(&p.a, &p.b, &q.a, &q.b)
+}
+
 /// The most pairs of edges within rounding of parallel that [`ParallelEdges`] keeps (each one
 /// signed exactly when the polygon is read); pairs beyond it are left to the exact path.
 pub const MAX_PARALLEL_PAIRS: usize = 1 << 16;

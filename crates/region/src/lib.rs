@@ -4,7 +4,10 @@
 //!   `s` on its edge where the grasp has closure, a finite union of open intervals found from the
 //!   roots of the affine determinants (DESIGN §3, "the key fact"), with no sampling;
 //! - [`sweep`]: the closure set of one finger, the core every sweep shares;
-//! - [`certify`]: certified independent contact regions, grown maximal from a seed;
+//! - [`certify`]: certified independent contact regions, grown maximal from a seed ([`combination`]:
+//!   the determinants' positive combinations its witnesses may be); [`decide`]:
+//!   whether every grasp of a box has closure, by the corner certificate on a cover, or a grasp
+//!   of it without;
 //! - [`map`]: feasibility maps over two fingers' positions, rows exact; [`atlas`](mod@atlas): the
 //!   atlas of a polygon's triples of [`features`] (runs of edges whose normal turns little; one
 //!   edge each on the paper's polygons);
@@ -20,6 +23,8 @@
 
 pub mod atlas;
 pub mod certify;
+pub mod combination;
+pub mod decide;
 mod error;
 pub mod features;
 pub mod map;

@@ -14,8 +14,9 @@
 //! more than `gap`; with a gap of 0, one could at most tie). Tuples bounded below `min_epsilon`, or by 0 (their cones leave a
 //! half-turn gap), or whose fingers' chains are out of reach, are dropped whole.
 //!
-//! Fingers with the same model are interchangeable: only tuples whose edges increase among them
-//! are searched; every finger is on its own edge (as in [`polygrasp_region::certify`]).
+//! Fingers with the same model are interchangeable: only tuples whose edges do not decrease among
+//! them are searched. Two fingers may share an edge (two fingers on one long side of a bar, the
+//! grasp a person would use); their region is certified as any other.
 //! Tuples are taken in batches of [`BATCH`] in an order fixed by the queue alone, so the answer is
 //! the same for any number of threads. With a time limit, the search stops when the time is up:
 //! `complete` is then false and `unsearched_bound` bounds what was not searched.
@@ -128,20 +129,11 @@ struct Search<'a, const K: usize> {
 }
 
 impl<const K: usize> Search<'_, K> {
-    /// Whether some choice of edges in the node is canonical: distinct, increasing among
-    /// interchangeable fingers.
+    /// Whether some choice of edges in the node is canonical: not decreasing among
+    /// interchangeable fingers (two fingers may share an edge).
     fn possible(&self, node: &Node<K>) -> bool {
         (0..K).all(|j| {
-            (0..j).all(|i| {
-                if self.models[i] == self.models[j] {
-                    node.first[i] + 1 < node.end[j]
-                } else {
-                    // Distinct unless both are the same single edge.
-                    !(node.end[i] == node.first[i] + 1
-                        && node.end[j] == node.first[j] + 1
-                        && node.first[i] == node.first[j])
-                }
-            })
+            (0..j).all(|i| self.models[i] != self.models[j] || node.first[i] < node.end[j])
         })
     }
 
@@ -249,7 +241,7 @@ impl<const K: usize> Search<'_, K> {
 /// let mut edges: Vec<_> = found.regions.iter().map(|r| r.region.segments.map(|s| s.edge)).collect();
 /// edges.sort();
 /// assert_eq!(edges, [[0, 2, 4], [1, 3, 5]]);
-/// assert!(found.unsearched_bound <= found.regions[1].epsilon_lower_bound);
+/// assert!(found.unsearched_bound <= found.regions[1].seed_epsilon);
 /// ```
 pub fn top_regions<const K: usize>(
     polygon: &Polygon,
@@ -301,7 +293,7 @@ pub fn top_regions<const K: usize>(
     // A tuple is worth taking when its bound can beat the `top`-th region and reach the floor.
     let threshold = |found: &[QualityRegion<K>]| -> f64 {
         if found.len() >= top {
-            found[top - 1].epsilon_lower_bound + options.gap
+            found[top - 1].seed_epsilon + options.gap
         } else {
             f64::NEG_INFINITY
         }

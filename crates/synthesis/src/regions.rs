@@ -173,23 +173,32 @@ pub fn quality_region<const K: usize>(
     min_epsilon: f64,
     reach: &Reach,
 ) -> Option<QualityRegion<K>> {
-    let accept = |lo: &[f64; K], hi: &[f64; K]| {
-        reach.box_ok(&setup.edges, lo, hi)
-            && (min_epsilon <= 0.0
-                || epsilon_range(setup, lo, hi, Some(min_epsilon)).0 >= min_epsilon)
+    let accept = |lo: &[f64; K], hi: &[f64; K]| -> Option<bool> {
+        if !reach.box_ok(&setup.edges, lo, hi) {
+            // Not every place of the box is reachable (the reachable sets are exact).
+            return Some(false);
+        }
+        if min_epsilon <= 0.0 {
+            return Some(true);
+        }
+        let (lower, upper) = epsilon_range(setup, lo, hi, Some(min_epsilon));
+        if lower >= min_epsilon {
+            Some(true)
+        } else if upper < min_epsilon {
+            Some(false)
+        } else {
+            None
+        }
     };
     let region = grow_where(setup, seed, &accept)?;
     let lo = region.segments.map(|s| s.lo);
     let hi = region.segments.map(|s| s.hi);
     let (mut lower, _) = epsilon_range(setup, &lo, &hi, None);
     if min_epsilon > 0.0 {
-        // The growth certified `min_epsilon` on this very box (its last step accepted it), a
-        // bound the search to a resolution may not reach again: keep the better of the two.
-        let (at_least, _) = epsilon_range(setup, &lo, &hi, Some(min_epsilon));
-        if at_least < min_epsilon {
-            return None;
-        }
-        lower = lower.max(at_least);
+        // The growth certified `min_epsilon` on each piece of this box (the cube it began with
+        // and each slab a face added), so on the box: a bound the search over the whole box, to
+        // a resolution, may not reach again. Keep the better of the two.
+        lower = lower.max(min_epsilon);
     }
     let seed_epsilon = epsilon_range(setup, &seed, &seed, None).1;
     Some(QualityRegion {
@@ -199,16 +208,19 @@ pub fn quality_region<const K: usize>(
     })
 }
 
-/// Sorts regions best first: by certified epsilon lower bound, then by shortest segment, then
-/// by their edges (regions equal to the last bit).
+/// Sorts regions best first: by their best grasp's epsilon (the seed's: the best grasp of their
+/// edges, to [`SEED_GAP`]), then by shortest segment, then by their edges (regions equal to the
+/// last bit). A maximal region reaches where closure (or the required epsilon) ends, so its
+/// certified lower bound is that of the edge of the set, about the same for every region: the
+/// quality of a region is that of the grasps it is grown about, and its size.
 pub fn rank<const K: usize>(
     regions: &mut [QualityRegion<K>],
     setup_polygon: &polygrasp_geometry::Polygon,
 ) {
     let edges = |r: &QualityRegion<K>| r.region.segments.map(|s| s.edge);
     regions.sort_by(|a, b| {
-        b.epsilon_lower_bound
-            .total_cmp(&a.epsilon_lower_bound)
+        b.seed_epsilon
+            .total_cmp(&a.seed_epsilon)
             .then_with(|| {
                 shortest(&b.region, setup_polygon).total_cmp(&shortest(&a.region, setup_polygon))
             })

@@ -3,22 +3,24 @@
 //!
 //! For a three-finger grasp, the tolerance is the largest arc length `delta` such that every
 //! grasp with each finger anywhere within `delta` of its place on its own edge (clipped to the
-//! edge) has closure, or, with a required epsilon `E`, epsilon at least `E`. The box of those
-//! grasps is decided as certified regions are (`polygrasp_region::certify`: every determinant is
-//! multi-affine in the three `s`, so a sign held at the eight corners holds on the box), and for
-//! `E` by the certified lower bound of [`crate::regions::epsilon_range`]. The boxes are nested, so
-//! the largest `delta` is found by bisection to [`RESOLUTION`] of the longest edge.
+//! edge, or to the edge less a margin at each end) has closure, or, with a required epsilon `E`,
+//! epsilon at least `E`. Each cube of those grasps is decided exactly for closure
+//! ([`polygrasp_region::decide`]: the corner certificate on a cover of the cube, or a grasp of
+//! it without closure), and for `E` by the certified cover of [`crate::regions::epsilon_range`]
+//! (a lower bound at least `E`, or a grasp below it). The cubes are nested, so the largest
+//! `delta` is found by bisection to [`RESOLUTION`] of the longest edge.
 //!
-//! The certificate is sufficient, not necessary: at `delta (1 + 1e-2)` it fails by construction,
-//! and [`Tolerance::tight`] says whether some corner of that larger box really has no closure
-//! (or an epsilon below `E`), in which case the true tolerance is within 1% of `delta`.
+//! Both ends are reported: `delta`, certified, and `upper`, the smallest cube found to hold a
+//! grasp that fails (the true tolerance is below it). Only a cube neither proven nor refuted
+//! within the decision's budget can separate them by more than the resolution.
 
 use crate::regions::epsilon_range;
 use polygrasp_closure::epsilon::epsilon_l1;
 use polygrasp_closure::hull::{self, Verdict, HULL_TOL};
-use polygrasp_closure::{Contact, Grasp};
+use polygrasp_closure::Grasp;
 use polygrasp_geometry::Polygon;
-use polygrasp_region::certify::{certify, Setup, VERTEX_GAP};
+use polygrasp_region::certify::{Setup, VERTEX_GAP};
+use polygrasp_region::decide::{decide, Decision, DEFAULT_BOXES};
 
 /// The bisection's resolution, relative to the longest edge of the grasp.
 pub const RESOLUTION: f64 = 1e-6;
@@ -28,16 +30,24 @@ pub const RESOLUTION: f64 = 1e-6;
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Tolerance {
     /// The largest certified arc length (object units); 0 when the grasp itself does not hold,
-    /// or the certificate covers no box around it.
+    /// or no cube around it could be proven.
     pub delta: f64,
-    /// Whether a corner of the box `1.01 delta` fails: the true tolerance is then below
-    /// `1.01 delta` (at `delta = 0`: whether the grasp itself fails).
+    /// The smallest arc length at which a grasp within it was found to fail (no closure, or an
+    /// epsilon below the one required): the true tolerance is below it. `None` when no cube up
+    /// to the longest edge was refuted.
+    pub upper: Option<f64>,
+    /// A grasp without closure in the cube of `upper` (edge parameters of fingers 1 to 3), when
+    /// that is what failed there (`None` for an epsilon below the one required).
+    pub counterexample: Option<[f64; 3]>,
+    /// Whether `upper` is within 1% above `delta` (at `delta = 0`: whether the grasp itself
+    /// fails).
     pub tight: bool,
 }
 
 /// The tolerance of the three-contact `grasp` on `polygon`: closure everywhere when
 /// `min_epsilon` is `None`, else epsilon at least that. `None` when the grasp does not have three
-/// contacts.
+/// contacts. No cube reaches within `edge_margin` (arc length) of a vertex, beyond the grasp's own
+/// places.
 ///
 /// ```
 /// use polygrasp_closure::{Contact, Grasp};
@@ -46,13 +56,14 @@ pub struct Tolerance {
 /// let square = Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
 /// let g = Grasp::new(&square, None, &[Contact::frictional(0, 0.5, 0.5), Contact::frictional(1, 0.5, 0.5),
 ///     Contact::frictional(2, 0.5, 0.5)]).unwrap();
-/// let t = position_tolerance(&square, &g, None).unwrap();
+/// let t = position_tolerance(&square, &g, None, 0.0).unwrap();
 /// assert!(t.delta > 0.1 && t.delta < 0.5);
 /// ```
 pub fn position_tolerance(
     polygon: &Polygon,
     grasp: &Grasp,
     min_epsilon: Option<f64>,
+    edge_margin: f64,
 ) -> Option<Tolerance> {
     let c = grasp.contacts();
     if c.len() != 3 {
@@ -66,56 +77,79 @@ pub fn position_tolerance(
     };
     let s = [c[0].s, c[1].s, c[2].s];
     let lengths = setup.edges.map(|e| polygon.edges()[e].length);
+    let gap = lengths.map(|l| (edge_margin / l).max(VERTEX_GAP));
     let boxed = |delta: f64| {
-        let lo = [0, 1, 2].map(|i| (s[i] - delta / lengths[i]).max(VERTEX_GAP).min(s[i]));
-        let hi = [0, 1, 2].map(|i| (s[i] + delta / lengths[i]).min(1.0 - VERTEX_GAP).max(s[i]));
+        let lo = [0, 1, 2].map(|i| (s[i] - delta / lengths[i]).max(gap[i]).min(s[i]));
+        let hi = [0, 1, 2].map(|i| (s[i] + delta / lengths[i]).min(1.0 - gap[i]).max(s[i]));
         (lo, hi)
     };
-    let holds = |delta: f64| {
+    // Some(Ok(())): every grasp of the cube holds; Some(Err(at)): one was found that fails
+    // (`at` the grasp without closure, if that is the failure).
+    let decided = |delta: f64| -> Option<Result<(), Option<[f64; 3]>>> {
         let (lo, hi) = boxed(delta);
-        certify(&setup, lo, hi).is_some()
-            && min_epsilon.is_none_or(|e| epsilon_range(&setup, &lo, &hi, Some(e)).0 >= e)
+        match decide(&setup, lo, hi, DEFAULT_BOXES) {
+            Decision::Holds { .. } => {}
+            Decision::Fails { at } => return Some(Err(Some(at))),
+            Decision::Unknown => return None,
+        }
+        let Some(e) = min_epsilon else {
+            return Some(Ok(()));
+        };
+        let (lower, upper) = epsilon_range(&setup, &lo, &hi, Some(e));
+        if lower >= e {
+            Some(Ok(()))
+        } else if upper < e {
+            Some(Err(None))
+        } else {
+            None
+        }
     };
-    if !holds(0.0) {
+    if decided(0.0) != Some(Ok(())) {
         // Nothing certified. Tight only when the grasp itself fails: a grasp with closure that
-        // the certificate cannot cover even at its own place (coincident fingers, whose
-        // determinants vanish there) may well hold in a box around it.
+        // no cover can prove at its own place (coincident fingers, whose determinants vanish
+        // there) may well hold in a cube around it.
         let fails = hull::verdict(grasp, HULL_TOL) != Verdict::Closure
             || min_epsilon.is_some_and(|e| epsilon_l1(grasp) < e);
+        let no_closure = hull::verdict(grasp, HULL_TOL) != Verdict::Closure;
         return Some(Tolerance {
             delta: 0.0,
+            upper: fails.then_some(0.0),
+            counterexample: no_closure.then_some(s),
             tight: fails,
         });
     }
     let longest = lengths.iter().copied().fold(0.0, f64::max);
     let (mut good, mut bad) = (0.0, longest);
-    if holds(bad) {
+    let mut upper: Option<f64> = None;
+    let mut counterexample = None;
+    let mut refute = |delta: f64, d: Option<Result<(), Option<[f64; 3]>>>| {
+        if let Some(Err(at)) = d {
+            if upper.is_none_or(|u| delta < u) {
+                upper = Some(delta);
+                counterexample = at;
+            }
+        }
+    };
+    let at_longest = decided(bad);
+    refute(bad, at_longest);
+    if at_longest == Some(Ok(())) {
         good = bad;
     } else {
         while bad - good > RESOLUTION * longest {
             let mid = 0.5 * (good + bad);
-            if holds(mid) {
+            let d = decided(mid);
+            refute(mid, d);
+            if d == Some(Ok(())) {
                 good = mid;
             } else {
                 bad = mid;
             }
         }
     }
-    // Is the certificate also necessary here? A corner of the box 1% larger that fails.
-    let (lo, hi) = boxed(good * 1.01);
-    let tight = (0..8).any(|corner| {
-        let contacts: Vec<Contact> = (0..3)
-            .map(|i| Contact {
-                edge: setup.edges[i],
-                s: if (corner >> i) & 1 == 1 { hi[i] } else { lo[i] },
-                model: setup.models[i],
-            })
-            .collect();
-        let Ok(g) = Grasp::new(polygon, setup.center, &contacts) else {
-            return false;
-        };
-        hull::verdict(&g, HULL_TOL) != Verdict::Closure
-            || min_epsilon.is_some_and(|e| epsilon_l1(&g) < e)
-    });
-    Some(Tolerance { delta: good, tight })
+    Some(Tolerance {
+        delta: good,
+        upper,
+        counterexample,
+        tight: upper.is_some_and(|u| u <= 1.01 * good),
+    })
 }

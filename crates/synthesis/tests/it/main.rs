@@ -2,6 +2,10 @@
 //! tests, named as before), the helpers in modules of their own. One binary links the tree once,
 //! where a binary per file linked it once per file.
 
+/// The rational reference of exactness (the verdict is what these tests use of it).
+#[allow(dead_code)]
+#[path = "../../../closure/tests/it/support/rational.rs"]
+mod rational;
 #[path = "../../../closure/tests/it/support/mod.rs"]
 mod support;
 

@@ -30,9 +30,10 @@ fn every_choice<const K: usize>(
     let mut out = Vec::new();
     let mut edges = [0usize; K];
     'all: loop {
-        let distinct = (0..K).all(|j| (0..j).all(|i| edges[i] != edges[j]));
-        let ordered = (0..K).all(|j| (0..j).all(|i| models[i] != models[j] || edges[i] < edges[j]));
-        if distinct && ordered {
+        // Two fingers may share an edge; interchangeable fingers in order.
+        let ordered =
+            (0..K).all(|j| (0..j).all(|i| models[i] != models[j] || edges[i] <= edges[j]));
+        if ordered {
             let setup = Setup {
                 polygon,
                 center: None,
@@ -67,8 +68,8 @@ fn options(top: usize, min_epsilon: f64, gap: f64) -> SearchOptions {
     }
 }
 
-/// With a gap of 0 the search lists the same lower bounds as ranking every choice of edges, in
-/// order; frictionless fingers between frictional ones are sought in every order (a hand FNF
+/// With a gap of 0 the search lists the same best grasps' epsilons as ranking every choice of
+/// edges (two fingers on one edge among them), in order; frictionless fingers between frictional ones are sought in every order (a hand FNF
 /// has regions a sorted choice of edges misses).
 #[test]
 fn the_search_lists_the_best_regions_of_every_choice_of_edges() {
@@ -96,12 +97,8 @@ fn the_search_lists_the_best_regions_of_every_choice_of_edges() {
             &|_| {},
         );
         assert!(found.complete, "{name}");
-        let listed: Vec<f64> = found
-            .regions
-            .iter()
-            .map(|r| r.epsilon_lower_bound)
-            .collect();
-        let expected: Vec<f64> = all[..4].iter().map(|r| r.epsilon_lower_bound).collect();
+        let listed: Vec<f64> = found.regions.iter().map(|r| r.seed_epsilon).collect();
+        let expected: Vec<f64> = all[..4].iter().map(|r| r.seed_epsilon).collect();
         assert_eq!(listed, expected, "{name}");
         assert!(found.unsearched_bound <= listed[3], "{name}");
     }
@@ -161,7 +158,7 @@ fn on_a_thousand_edges_few_choices_are_sought_and_every_region_holds() {
         "{}",
         three.seeded
     );
-    assert!(three.unsearched_bound <= three.regions[4].epsilon_lower_bound + gap);
+    assert!(three.unsearched_bound <= three.regions[4].seed_epsilon + gap);
     check_regions(&polygon, [f; 3], &three, &mut rng);
     let four = top_regions(
         &polygon,

@@ -115,3 +115,20 @@ pub fn spread(n: usize) -> Polygon {
         .collect();
     Polygon::from_coords(&coords).unwrap()
 }
+
+/// The C-shaped part of issue #30: a 3 x 3 square less a notch, arms 0.8 thick; edge 1 is the
+/// end face of the lower arm (x = 3, y 0 to 0.8), edge 5 that of the upper arm (x = 3, y 2.2 to
+/// 3), edge 7 the back (x = 0, from y = 3 down to 0).
+pub fn c_part() -> Polygon {
+    Polygon::from_coords(&[
+        [0.0, 0.0],
+        [3.0, 0.0],
+        [3.0, 0.8],
+        [0.8, 0.8],
+        [0.8, 2.2],
+        [3.0, 2.2],
+        [3.0, 3.0],
+        [0.0, 3.0],
+    ])
+    .unwrap()
+}
