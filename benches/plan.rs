@@ -69,6 +69,7 @@ fn bench(c: &mut Criterion) {
             goal,
             demand: None,
             max_moves: DEFAULT_MAX_MOVES,
+            budget: Default::default(),
             reach: None,
         };
         group.bench_function(name, |b| b.iter(|| plan(black_box(&problem)).unwrap()));
@@ -110,6 +111,7 @@ fn bench(c: &mut Criterion) {
             goal,
             demand: None,
             max_moves: 12,
+            budget: Default::default(),
             reach: None,
         };
         group.bench_function(name, |b| b.iter(|| plan(black_box(&problem)).unwrap()));
@@ -121,6 +123,7 @@ fn bench(c: &mut Criterion) {
         goal: stops([(1, 0.5), (2, 0.5), (5, 0.5), (8, 0.5), (9, 0.5)]),
         demand: None,
         max_moves: DEFAULT_MAX_MOVES,
+        budget: Default::default(),
         reach: None,
     };
     group.bench_function("five_fingers_12gon_two_to_the_next_edge", |b| {

@@ -39,6 +39,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         goal,
         demand: None,
         max_moves: DEFAULT_MAX_MOVES,
+        budget: Default::default(),
         reach: None,
     };
     let result = plan(&problem)?;

@@ -104,13 +104,15 @@ def check(
     metrics: bool = False,
     finger_radius: Optional[float] = None,
     min_spacing: Optional[float] = None,
+    edge_margin: Optional[float] = None,
 ) -> Dict[str, Any]:
     """Closure of the scene's grasp: ``polygrasp check --json``.
 
     ``status`` is ``"closure"``, ``"no-closure"`` or ``"boundary"``; ``epsilon`` the Ferrari-Canny
     quality (``"l1"`` or ``"linf"``). ``critical_mu``, ``tolerance``/``tolerance_epsilon``,
-    ``task`` (wrenches ``[fx, fy, mz]``), ``metrics``, ``finger_radius``/``min_spacing`` add the
-    fields of the flags of the same names.
+    ``task`` (wrenches ``[fx, fy, mz]``), ``metrics``, ``finger_radius``/``min_spacing``/``edge_margin`` add
+    the fields of the flags of the same names (``edge_margin`` also keeps ``tolerance``'s cube
+    that far from the vertices).
     """
     task_list = None if task is None else [_wrench("task", w) for w in task]
     return json.loads(
@@ -127,6 +129,7 @@ def check(
             metrics=metrics,
             finger_radius=finger_radius,
             min_spacing=min_spacing,
+            edge_margin=edge_margin,
         )
     )
 
@@ -192,6 +195,7 @@ def feasibility_map(
     atlas: bool = False,
     finger_radius: Optional[float] = None,
     min_spacing: Optional[float] = None,
+    edge_margin: Optional[float] = None,
     mu: Optional[float] = None,
     svg: bool = False,
     min_fraction: Optional[float] = None,
@@ -213,6 +217,7 @@ def feasibility_map(
         atlas=atlas,
         finger_radius=finger_radius,
         min_spacing=min_spacing,
+        edge_margin=edge_margin,
         mu=mu,
         svg=svg,
         min_fraction=min_fraction,
@@ -232,6 +237,7 @@ def regions(
     top: Optional[int] = None,
     finger_radius: Optional[float] = None,
     min_spacing: Optional[float] = None,
+    edge_margin: Optional[float] = None,
     mu: Optional[float] = None,
     svg: bool = False,
     time_limit: Optional[float] = 60.0,
@@ -252,6 +258,7 @@ def regions(
         top=top,
         finger_radius=finger_radius,
         min_spacing=min_spacing,
+        edge_margin=edge_margin,
         mu=mu,
         svg=svg,
         time_limit=time_limit,
@@ -269,13 +276,18 @@ def plan(
     max_moves: int = 10,
     finger_radius: Optional[float] = None,
     min_spacing: Optional[float] = None,
+    edge_margin: Optional[float] = None,
     mu: Optional[float] = None,
     svg: bool = False,
+    max_nodes: int = 20_000,
+    max_sweeps: int = 500_000,
 ) -> Union[Dict[str, Any], Tuple[Dict[str, Any], Optional[str]]]:
     """A regrasp plan from the scene's grasp (two to five fingers: finger gaiting) to ``goal``
     (``[(edge, s), ...]``, one place per finger, or the command line's ``"E:S,E:S,E:S"``),
-    closure (or ``wrench``) kept at every instant: ``polygrasp plan --json``. With
-    ``svg=True``, returns ``(result, svg_text)``."""
+    closure (or ``wrench``) kept at every instant: ``polygrasp plan --json``. A search that stops
+    at ``max_nodes`` grasps expanded or ``max_sweeps`` exact sweeps has ``complete: False`` and
+    ``stopped_by: "budget"`` (no proof that no plan exists). With ``svg=True``, returns
+    ``(result, svg_text)``."""
     if not isinstance(goal, str):
         try:
             goal = ",".join(f"{int(e)}:{float(s)!r}" for e, s in goal)
@@ -288,8 +300,11 @@ def plan(
         max_moves=max_moves,
         finger_radius=finger_radius,
         min_spacing=min_spacing,
+        edge_margin=edge_margin,
         mu=mu,
         svg=svg,
+        max_nodes=max_nodes,
+        max_sweeps=max_sweeps,
     )
     return _with_figure(record, figure, svg)
 
@@ -305,6 +320,7 @@ def sample(
     min_epsilon: Optional[float] = None,
     finger_radius: Optional[float] = None,
     min_spacing: Optional[float] = None,
+    edge_margin: Optional[float] = None,
     max_tries: Optional[int] = None,
     mu: Optional[float] = None,
     svg: bool = False,
@@ -330,6 +346,7 @@ def sample(
         min_epsilon=min_epsilon,
         finger_radius=finger_radius,
         min_spacing=min_spacing,
+        edge_margin=edge_margin,
         mu=mu,
         svg=svg,
         arrays=arrays,
@@ -353,6 +370,7 @@ def best(
     max_boxes: Optional[int] = None,
     finger_radius: Optional[float] = None,
     min_spacing: Optional[float] = None,
+    edge_margin: Optional[float] = None,
     mu: Optional[float] = None,
     time_limit: Optional[float] = 60.0,
     svg: bool = False,
@@ -374,6 +392,7 @@ def best(
         edges=_ints("edges", edges),
         finger_radius=finger_radius,
         min_spacing=min_spacing,
+        edge_margin=edge_margin,
         mu=mu,
         svg=svg,
         time_limit=time_limit,

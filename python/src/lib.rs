@@ -132,7 +132,7 @@ fn title(scene: &Scene) -> String {
 #[pyfunction]
 #[pyo3(signature = (scene, *, mu=None, method="hull", epsilon="l1", explain=false, critical_mu=false,
     tolerance=false, tolerance_epsilon=None, task=None, metrics=false, finger_radius=None,
-    min_spacing=None))]
+    min_spacing=None, edge_margin=None))]
 #[allow(clippy::too_many_arguments)]
 fn check(
     scene: &Bound<'_, PyAny>,
@@ -147,6 +147,7 @@ fn check(
     metrics: bool,
     finger_radius: Option<f64>,
     min_spacing: Option<f64>,
+    edge_margin: Option<f64>,
 ) -> PyResult<String> {
     let scene = load(scene, mu)?;
     let method = match method {
@@ -177,6 +178,7 @@ fn check(
         critical_mu,
         finger_radius,
         min_spacing,
+        edge_margin,
     };
     let (record, _) = polygrasp::api::check::check(&scene, &request).map_err(verb_error)?;
     to_json(&record)
@@ -263,7 +265,7 @@ fn draw(scene: &Bound<'_, PyAny>, mu: Option<f64>) -> PyResult<String> {
 /// `map`: the JSON of `polygrasp map --json` (or `--atlas`), and the figure when asked.
 #[pyfunction]
 #[pyo3(signature = (scene, *, fingers=None, edges=None, resolution=None, atlas=false,
-    finger_radius=None, min_spacing=None, mu=None, svg=false, min_fraction=None, top=None,
+    finger_radius=None, min_spacing=None, edge_margin=None, mu=None, svg=false, min_fraction=None, top=None,
     feature_angle=None))]
 #[allow(clippy::too_many_arguments)]
 fn feasibility_map(
@@ -275,6 +277,7 @@ fn feasibility_map(
     atlas: bool,
     finger_radius: Option<f64>,
     min_spacing: Option<f64>,
+    edge_margin: Option<f64>,
     mu: Option<f64>,
     svg: bool,
     min_fraction: Option<f64>,
@@ -290,6 +293,11 @@ fn feasibility_map(
     let scene = load(scene, mu)?;
     let name = title(&scene);
     if atlas {
+        if edge_margin.is_some() {
+            return Err(input_error(
+                "atlas: an edge margin is not drawn in an atlas; map one triple with edges",
+            ));
+        }
         if finger_radius.is_some() || min_spacing.is_some() {
             return Err(input_error(
                 "atlas: fingers with a size are not drawn in an atlas; map one triple with edges",
@@ -323,6 +331,7 @@ fn feasibility_map(
         resolution,
         finger_radius,
         min_spacing,
+        edge_margin,
     };
     let map = py
         .detach(|| polygrasp::api::map::feasibility_map(&scene, &request, &|_| {}))
@@ -334,7 +343,7 @@ fn feasibility_map(
 /// `regions`: the JSON of `polygrasp regions --json`, and the best region's figure when asked.
 #[pyfunction]
 #[pyo3(signature = (scene, *, models=None, edges=None, min_epsilon=None, top=None,
-    finger_radius=None, min_spacing=None, mu=None, svg=false, time_limit=None, gap=None))]
+    finger_radius=None, min_spacing=None, edge_margin=None, mu=None, svg=false, time_limit=None, gap=None))]
 #[allow(clippy::too_many_arguments)]
 fn regions(
     py: Python<'_>,
@@ -345,6 +354,7 @@ fn regions(
     top: Option<usize>,
     finger_radius: Option<f64>,
     min_spacing: Option<f64>,
+    edge_margin: Option<f64>,
     mu: Option<f64>,
     svg: bool,
     time_limit: Option<f64>,
@@ -364,6 +374,7 @@ fn regions(
         gap,
         finger_radius,
         min_spacing,
+        edge_margin,
         figure: svg.then(|| title(&scene)),
     };
     let (record, figure) = py
@@ -378,7 +389,8 @@ fn regions(
 /// `plan`: the JSON of `polygrasp plan --json`, and its storyboard when asked.
 #[pyfunction]
 #[pyo3(signature = (scene, goal, *, wrench=None, max_moves=polygrasp::region::plan::DEFAULT_MAX_MOVES,
-    finger_radius=None, min_spacing=None, mu=None, svg=false))]
+    finger_radius=None, min_spacing=None, edge_margin=None, mu=None, svg=false,
+    max_nodes=polygrasp::region::plan::MAX_EXPANSIONS, max_sweeps=polygrasp::region::plan::MAX_SWEEPS))]
 #[allow(clippy::too_many_arguments)]
 fn plan(
     py: Python<'_>,
@@ -388,9 +400,23 @@ fn plan(
     max_moves: usize,
     finger_radius: Option<f64>,
     min_spacing: Option<f64>,
+    edge_margin: Option<f64>,
     mu: Option<f64>,
     svg: bool,
+    max_nodes: usize,
+    max_sweeps: usize,
 ) -> PyResult<(String, Option<String>)> {
+    use polygrasp::region::plan::{EXPANSIONS_CEILING, SWEEPS_CEILING};
+    if max_nodes == 0 || max_nodes > EXPANSIONS_CEILING {
+        return Err(input_error(format!(
+            "max_nodes: must be from 1 to {EXPANSIONS_CEILING}, got {max_nodes}"
+        )));
+    }
+    if max_sweeps == 0 || max_sweeps > SWEEPS_CEILING {
+        return Err(input_error(format!(
+            "max_sweeps: must be from 1 to {SWEEPS_CEILING}, got {max_sweeps}"
+        )));
+    }
     let scene = load(scene, mu)?;
     let stops = polygrasp::api::plan::parse_goal(goal).map_err(verb_error)?;
     let request = polygrasp::api::plan::PlanRequest {
@@ -399,6 +425,11 @@ fn plan(
         max_moves,
         finger_radius,
         min_spacing,
+        edge_margin,
+        budget: polygrasp::region::plan::Budget {
+            expansions: max_nodes,
+            sweeps: max_sweeps,
+        },
         figure: Some(title(&scene)),
     };
     let (record, figure) = py
@@ -413,19 +444,21 @@ fn hand(
     edges: Option<Vec<usize>>,
     finger_radius: Option<f64>,
     min_spacing: Option<f64>,
+    edge_margin: Option<f64>,
 ) -> polygrasp::api::hand::HandRequest {
     polygrasp::api::hand::HandRequest {
         models: models.to_string(),
         edges,
         finger_radius,
         min_spacing,
+        edge_margin,
     }
 }
 
 /// `sample`: the JSON of `polygrasp sample --json`, and its figure when asked.
 #[pyfunction]
 #[pyo3(signature = (scene, n, *, models="FFF", edges=None, seed=0, min_epsilon=None,
-    finger_radius=None, min_spacing=None, max_tries=polygrasp::synthesis::sample::DEFAULT_MAX_TRIES,
+    finger_radius=None, min_spacing=None, edge_margin=None, max_tries=polygrasp::synthesis::sample::DEFAULT_MAX_TRIES,
     mu=None, svg=false, arrays=false))]
 #[allow(clippy::too_many_arguments)]
 fn sample<'py>(
@@ -438,6 +471,7 @@ fn sample<'py>(
     min_epsilon: Option<f64>,
     finger_radius: Option<f64>,
     min_spacing: Option<f64>,
+    edge_margin: Option<f64>,
     max_tries: u64,
     mu: Option<f64>,
     svg: bool,
@@ -454,9 +488,11 @@ fn sample<'py>(
         return Err(input_error("max_tries: must be at least 1"));
     }
     let scene = load(scene, mu)?;
-    let mut problem =
-        polygrasp::api::hand::problem(&scene, &hand(models, edges, finger_radius, min_spacing))
-            .map_err(verb_error)?;
+    let mut problem = polygrasp::api::hand::problem(
+        &scene,
+        &hand(models, edges, finger_radius, min_spacing, edge_margin),
+    )
+    .map_err(verb_error)?;
     if let Some(e) = min_epsilon {
         problem = problem
             .with_min_epsilon(e)
@@ -541,7 +577,7 @@ fn sample<'py>(
 /// `best`: the JSON of `polygrasp best --json`, and the best grasp's figure when asked.
 #[pyfunction]
 #[pyo3(signature = (scene, *, models="FFF", edges=None, gap=polygrasp::synthesis::best::DEFAULT_GAP,
-    max_boxes=polygrasp::synthesis::best::DEFAULT_MAX_BOXES, finger_radius=None, min_spacing=None,
+    max_boxes=polygrasp::synthesis::best::DEFAULT_MAX_BOXES, finger_radius=None, min_spacing=None, edge_margin=None,
     mu=None, svg=false, time_limit=None))]
 #[allow(clippy::too_many_arguments)]
 fn best(
@@ -553,6 +589,7 @@ fn best(
     max_boxes: u64,
     finger_radius: Option<f64>,
     min_spacing: Option<f64>,
+    edge_margin: Option<f64>,
     mu: Option<f64>,
     svg: bool,
     time_limit: Option<f64>,
@@ -572,9 +609,11 @@ fn best(
         )));
     }
     let scene = load(scene, mu)?;
-    let problem =
-        polygrasp::api::hand::problem(&scene, &hand(models, edges, finger_radius, min_spacing))
-            .map_err(verb_error)?;
+    let problem = polygrasp::api::hand::problem(
+        &scene,
+        &hand(models, edges, finger_radius, min_spacing, edge_margin),
+    )
+    .map_err(verb_error)?;
     let mut options = BestOptions::new(gap, max_boxes);
     options.time_limit = time_limit;
     let found = py
@@ -585,6 +624,11 @@ fn best(
         models: problem.hand().letters(),
         found: &found,
         requested_gap: gap,
+        at_vertex: found
+            .contacts
+            .as_deref()
+            .map(polygrasp::api::best::at_vertex)
+            .unwrap_or_default(),
     };
     let figure = match (&found.contacts, svg) {
         (Some(contacts), true) => {

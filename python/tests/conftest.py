@@ -29,7 +29,7 @@ def cli():
     def run(*args, json_out=True, stdin=None):
         p = subprocess.run([binary, *args], capture_output=True, text=True, input=stdin)
         out = p.stdout
-        if json_out and p.returncode in (0, 1) and out.strip():
+        if json_out and p.returncode in (0, 1, 3) and out.strip():
             out = json.loads(out)
         return p.returncode, out, p.stderr.strip()
 

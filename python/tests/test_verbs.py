@@ -134,7 +134,7 @@ def test_map_regions_plan_equal_the_cli(cli):
     # still lists every triple.
     got, figure = polygrasp.feasibility_map(load(hexagon), atlas=True, resolution=8, top=3, svg=True)
     close(got, want)
-    assert "3 of 20 edge triples shown: the 3 of largest fraction" in figure
+    assert "3 of 50 edge triples shown: the 3 of largest fraction" in figure
     _, figure = polygrasp.feasibility_map(load(hexagon), atlas=True, resolution=8, min_fraction=0.95, svg=True)
     assert "fraction at least 95.00%" in figure
     with pytest.raises(polygrasp.InputError, match="--min-fraction: must be a fraction from 0 to 1, got 1.5"):
@@ -187,6 +187,34 @@ def test_sample_and_best_equal_the_cli(cli):
     want.pop("name")
     got.pop("name")
     close(got, want)
+
+
+def test_edge_margin_and_budgets_equal_the_cli(cli):
+    """The keywords of the flags of issue 30: edge_margin in every verb that places fingers
+    (the same JSON as the command line), and a plan that stops at its budget."""
+    path = os.path.join(OBJECTS, "l-shape.json")
+    obj = load(path)
+    _, want, _ = cli("sample", path, "--json", "-n", "40", "--seed", "1", "--mu", "0.4", "--edge-margin", "0.2")
+    got = polygrasp.sample(obj, 40, seed=1, mu=0.4, edge_margin=0.2)
+    close(got, want)
+    for c in (c for s in got["samples"] for c in s["contacts"]):
+        assert 0.1 <= c["s"] <= 0.9  # edges of length 1 and 2: 0.2 is at least a tenth
+    _, want, _ = cli("best", path, "--json", "--mu", "0.4", "--edge-margin", "0.2")
+    got = polygrasp.best(obj, mu=0.4, edge_margin=0.2)
+    got.pop("name"), want.pop("name")
+    close(got, want)
+    assert got["at_vertex"] == []
+    _, want, _ = cli("regions", path, "--json", "--mu", "0.4", "--top", "2", "--edge-margin", "0.2")
+    close(polygrasp.regions(obj, mu=0.4, top=2, edge_margin=0.2), want)
+    with pytest.raises(polygrasp.InputError, match="--edge-margin -1: must be a finite number >= 0"):
+        polygrasp.sample(obj, 5, mu=0.4, edge_margin=-1)
+    antipodal = os.path.join(GRASPS, "hexagon-antipodal.json")
+    code, want, _ = cli("plan", antipodal, "--json", "--to", "0:0.5,4:0.5,3:0.3", "--max-nodes", "1")
+    got = polygrasp.plan(load(antipodal), "0:0.5,4:0.5,3:0.3", max_nodes=1)
+    close(got, want)
+    assert code == 3 and not got["complete"] and got["stopped_by"] == "budget"
+    with pytest.raises(polygrasp.InputError, match="max_sweeps: must be from 1 to 4000000, got 0"):
+        polygrasp.plan(load(antipodal), "0:0.5,4:0.5,3:0.3", max_sweeps=0)
 
 
 def test_sample_arrays_are_the_samples():

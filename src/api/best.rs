@@ -15,4 +15,27 @@ pub struct BestRecord<'a> {
     pub found: &'a crate::synthesis::Best,
     /// The gap asked for (`--gap`).
     pub requested_gap: f64,
+    /// Fingers (from 1) within [`AT_VERTEX`] of an edge's length of a vertex: the supremum of
+    /// epsilon often sits at a corner, where no real finger can stand (`--edge-margin D` keeps
+    /// every contact D from the vertices).
+    pub at_vertex: Vec<usize>,
+}
+
+/// How close to a vertex, as a share of the edge's length, a contact of `best` is flagged.
+pub const AT_VERTEX: f64 = 0.01;
+
+/// The fingers (from 1) of `contacts` within [`AT_VERTEX`] of a vertex along their edges.
+///
+/// ```
+/// use polygrasp::closure::Contact;
+/// let c = [Contact::frictional(0, 0.5, 0.4), Contact::frictional(1, 0.998, 0.4)];
+/// assert_eq!(polygrasp::api::best::at_vertex(&c), [2]);
+/// ```
+pub fn at_vertex(contacts: &[crate::closure::Contact]) -> Vec<usize> {
+    contacts
+        .iter()
+        .enumerate()
+        .filter(|(_, c)| c.s.min(1.0 - c.s) < AT_VERTEX)
+        .map(|(i, _)| i + 1)
+        .collect()
 }

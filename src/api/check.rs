@@ -31,6 +31,8 @@ pub struct CheckRequest {
     pub finger_radius: Option<f64>,
     /// Contacts at least this far apart (`--min-spacing`).
     pub min_spacing: Option<f64>,
+    /// No contact closer than this to a vertex, along its edge (`--edge-margin`).
+    pub edge_margin: Option<f64>,
 }
 
 impl Default for CheckRequest {
@@ -46,6 +48,7 @@ impl Default for CheckRequest {
             critical_mu: false,
             finger_radius: None,
             min_spacing: None,
+            edge_margin: None,
         }
     }
 }
@@ -75,7 +78,12 @@ pub fn check(scene: &Scene, request: &CheckRequest) -> Result<(CheckRecord, Verd
             }) => VerbError::scene(format!("--epsilon linf: {e}")),
             e => VerbError::flag(e),
         })?;
-    if let Some(reach) = super::reach_if(scene, request.finger_radius, request.min_spacing)? {
+    if let Some(reach) = super::reach_if(
+        scene,
+        request.finger_radius,
+        request.min_spacing,
+        request.edge_margin,
+    )? {
         let places: Vec<(usize, f64)> = scene.contacts.iter().map(|c| (c.edge, c.s)).collect();
         record.reach = Some(ReachRecord::new(&reach, &places));
     }
@@ -116,7 +124,7 @@ pub fn check(scene: &Scene, request: &CheckRequest) -> Result<(CheckRecord, Verd
             &scene.polygon,
             &scene.grasp,
             request.tolerance_epsilon,
-            0.0,
+            request.edge_margin.unwrap_or(0.0),
         )
         .ok_or_else(|| {
             VerbError::scene(format!(
@@ -317,6 +325,8 @@ pub struct ReachRecord {
     pub finger_radius: f64,
     /// The smallest spacing of the contact points.
     pub min_spacing: f64,
+    /// The edge margin (`--edge-margin`; 0 for none).
+    pub edge_margin: f64,
     /// Whether every condition holds, and which fail.
     #[serde(flatten)]
     pub reachability: polygrasp_region::reach::Reachability,
@@ -332,6 +342,7 @@ impl ReachRecord {
         ReachRecord {
             finger_radius: reach.radius(),
             min_spacing: reach.spacing(),
+            edge_margin: reach.edge_margin(),
             words: reachability.describe(reach),
             reachability,
         }

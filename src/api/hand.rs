@@ -16,6 +16,8 @@ pub struct HandRequest {
     pub finger_radius: Option<f64>,
     /// Contacts at least this far apart (`--min-spacing`).
     pub min_spacing: Option<f64>,
+    /// No contact closer than this to a vertex, along its edge (`--edge-margin`).
+    pub edge_margin: Option<f64>,
 }
 
 /// The synthesis problem: the scene's polygon and center (its contacts are not used), the hand
@@ -49,10 +51,21 @@ pub fn problem(scene: &Scene, hand: &HandRequest) -> Result<Problem, VerbError> 
     }
     let radius = hand.finger_radius.unwrap_or(0.0);
     let spacing = hand.min_spacing.unwrap_or(0.0);
-    problem.with_reach(radius, spacing).map_err(|e| match e {
+    let problem = problem.with_reach(radius, spacing).map_err(|e| match e {
         SynthesisError::Reach(e) => super::reach_error(radius, spacing, &e),
         e => VerbError::flag(format!("--finger-radius {radius}: {e}")),
-    })
+    })?;
+    match hand.edge_margin {
+        None => Ok(problem),
+        Some(margin) => {
+            let reach = problem
+                .reach()
+                .clone()
+                .with_edge_margin(margin)
+                .map_err(|e| VerbError::flag(format!("--edge-margin {margin}: {e}")))?;
+            Ok(problem.with_given_reach(reach))
+        }
+    }
 }
 
 /// The hand in words: `FFN (mu 0.5)`.

@@ -20,6 +20,8 @@ pub struct MapRequest {
     pub finger_radius: Option<f64>,
     /// Contacts at least this far apart (`--min-spacing`).
     pub min_spacing: Option<f64>,
+    /// No contact closer than this to a vertex, along its edge (`--edge-margin`).
+    pub edge_margin: Option<f64>,
 }
 
 /// The feasibility map of the scene's grasp (two to five fingers) over two of its fingers, the
@@ -64,7 +66,12 @@ pub fn feasibility_map(
         None => (scene.contacts[a - 1].edge, scene.contacts[b - 1].edge),
     };
     let rows = request.resolution.unwrap_or(200);
-    let reach = super::reach_if(scene, request.finger_radius, request.min_spacing)?;
+    let reach = super::reach_if(
+        scene,
+        request.finger_radius,
+        request.min_spacing,
+        request.edge_margin,
+    )?;
     let options = crate::region::map::MapOptions {
         fingers: (a - 1, b - 1),
         edges: Some(edges),

@@ -71,19 +71,31 @@ impl fmt::Display for VerbError {
 
 impl std::error::Error for VerbError {}
 
-/// Disc fingers of `radius` and contacts at least `spacing` apart, with the flags' errors.
-pub fn reach(scene: &Scene, radius: f64, spacing: f64) -> Result<Reach, VerbError> {
-    Reach::new(&scene.polygon, radius, spacing).map_err(|e| reach_error(radius, spacing, &e))
+/// Disc fingers of `radius`, contacts at least `spacing` apart and at least `margin` from every
+/// vertex (`--edge-margin`; 0 for none), with the flags' errors.
+pub fn reach(scene: &Scene, radius: f64, spacing: f64, margin: f64) -> Result<Reach, VerbError> {
+    Reach::new(&scene.polygon, radius, spacing)
+        .map_err(|e| reach_error(radius, spacing, &e))?
+        .with_edge_margin(margin)
+        .map_err(|e| VerbError::flag(format!("--edge-margin {margin}: {e}")))
 }
 
-/// [`reach`] when either size is given, else `None` (points, anywhere).
+/// [`reach`] when any of them is given, else `None` (points, anywhere).
 pub fn reach_if(
     scene: &Scene,
     radius: Option<f64>,
     spacing: Option<f64>,
+    margin: Option<f64>,
 ) -> Result<Option<Reach>, VerbError> {
-    (radius.is_some() || spacing.is_some())
-        .then(|| reach(scene, radius.unwrap_or(0.0), spacing.unwrap_or(0.0)))
+    (radius.is_some() || spacing.is_some() || margin.is_some())
+        .then(|| {
+            reach(
+                scene,
+                radius.unwrap_or(0.0),
+                spacing.unwrap_or(0.0),
+                margin.unwrap_or(0.0),
+            )
+        })
         .transpose()
 }
 

@@ -21,6 +21,10 @@ pub struct PlanRequest {
     pub finger_radius: Option<f64>,
     /// Contacts at least this far apart (`--min-spacing`).
     pub min_spacing: Option<f64>,
+    /// No contact closer than this to a vertex, along its edge (`--edge-margin`).
+    pub edge_margin: Option<f64>,
+    /// The search's work budget (`--max-nodes`, `--max-sweeps`; default today's limits).
+    pub budget: crate::region::plan::Budget,
     /// The storyboard's title.
     pub figure: Option<String>,
 }
@@ -98,7 +102,12 @@ fn plan_of<const K: usize>(
     scene: &Scene,
     request: &PlanRequest,
 ) -> Result<(PlanRecord, Document), VerbError> {
-    let reach = super::reach_if(scene, request.finger_radius, request.min_spacing)?;
+    let reach = super::reach_if(
+        scene,
+        request.finger_radius,
+        request.min_spacing,
+        request.edge_margin,
+    )?;
     let (goal, text) = &request.goal;
     let goal: [Stop; K] = std::array::from_fn(|f| goal[f]);
     let c = &scene.contacts;
@@ -112,6 +121,7 @@ fn plan_of<const K: usize>(
             crate::closure::Demand { fx, fy, mz }
         }),
         max_moves: request.max_moves,
+        budget: request.budget,
         reach: reach.as_ref(),
     };
     let found = search(&problem).map_err(|e| match e {
@@ -143,6 +153,13 @@ pub struct PlanRecord {
     /// Why not, when none was.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub reason: Option<String>,
+    /// Whether the search ended by its own criterion: a plan, or a proof there is none within
+    /// the moves; false when it stopped at its budget (`--max-nodes`, `--max-sweeps`, or the
+    /// grasps it can keep), which proves nothing (exit 3).
+    pub complete: bool,
+    /// What stopped it early: `"budget"`; absent when complete.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stopped_by: Option<&'static str>,
     /// The moves, in order.
     pub moves: Vec<Move>,
     /// The total arc length swept.
@@ -166,6 +183,8 @@ pub fn plan_record<const K: usize>(
     PlanRecord {
         found: plan.found(),
         reason: plan.reason.as_ref().map(|r| r.to_string()),
+        complete: !plan.stopped_at_budget(),
+        stopped_by: plan.stopped_at_budget().then_some("budget"),
         moves: plan.moves.clone(),
         swept: plan.swept,
         start: plan.states[0].to_vec(),

@@ -43,6 +43,8 @@ pub struct RegionsRequest {
     pub finger_radius: Option<f64>,
     /// Contacts at least this far apart (`--min-spacing`).
     pub min_spacing: Option<f64>,
+    /// No contact closer than this to a vertex, along its edge (`--edge-margin`).
+    pub edge_margin: Option<f64>,
     /// The title of the best region's figure, when one is wanted.
     pub figure: Option<String>,
 }
@@ -135,7 +137,7 @@ fn regions_of<const K: usize>(
         request.finger_radius.unwrap_or(0.0),
         request.min_spacing.unwrap_or(0.0),
     );
-    let reach = super::reach(scene, radius, spacing)?;
+    let reach = super::reach(scene, radius, spacing, request.edge_margin.unwrap_or(0.0))?;
     let mut found: Vec<(QualityRegion<K>, &'static str)> = Vec::new();
     // The chain search's (complete, edge choices sought, bound of the unsought, regions grown).
     let mut search = None;

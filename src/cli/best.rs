@@ -2,7 +2,7 @@
 
 use super::fail::{fail, Fail};
 use super::object::{hand_words, load_object, problem, HandArgs, ObjectArgs};
-use super::output::{emit, write_figure, FigureArgs};
+use super::output::{emit, outcome, write_figure, FigureArgs};
 use clap::Args;
 use polygrasp::synthesis::best::{best, BestOptions, DEFAULT_GAP, DEFAULT_MAX_BOXES};
 use std::fmt::Write as _;
@@ -75,6 +75,11 @@ pub fn run(a: BestArgs) -> Result<ExitCode, Fail> {
             models: problem.hand().letters(),
             found: &found,
             requested_gap: a.gap,
+            at_vertex: found
+                .contacts
+                .as_deref()
+                .map(polygrasp::api::best::at_vertex)
+                .unwrap_or_default(),
         };
         let mut out = serde_json::to_string_pretty(&doc).map_err(fail)?;
         out.push('\n');
@@ -98,11 +103,7 @@ pub fn run(a: BestArgs) -> Result<ExitCode, Fail> {
             a.gap, found.upper_bound
         );
     }
-    Ok(if found.contacts.is_some() {
-        ExitCode::SUCCESS
-    } else {
-        ExitCode::from(1)
-    })
+    Ok(outcome(found.contacts.is_some(), found.complete))
 }
 
 fn text(
@@ -141,6 +142,16 @@ fn text(
                     p.x,
                     p.y,
                     c.model.name()
+                );
+            }
+            let near = polygrasp::api::best::at_vertex(contacts);
+            if !near.is_empty() {
+                let f: Vec<String> = near.iter().map(|f| f.to_string()).collect();
+                let _ = writeln!(
+                    out,
+                    "  warning: {} {} within 1% of its edge's length of a vertex, where no real finger stands; --edge-margin D keeps every contact D from the vertices",
+                    if near.len() == 1 { "finger" } else { "fingers" },
+                    f.join(", ")
                 );
             }
         }

@@ -88,6 +88,10 @@ pub struct CheckArgs {
     /// Also say whether the contact points are at least this far apart.
     #[arg(long, value_name = "D", allow_negative_numbers = true)]
     pub min_spacing: Option<f64>,
+    /// No contact closer than D to a vertex, along its edge (a finger cannot stand on a
+    /// corner): also say whether the contacts keep it, and keep --tolerance's cube to it.
+    #[arg(long, value_name = "D", allow_negative_numbers = true)]
+    pub edge_margin: Option<f64>,
 }
 
 /// Runs `check`: exit 0 with closure, 1 without or at the boundary.
@@ -120,6 +124,7 @@ pub fn run(a: CheckArgs) -> Result<ExitCode, Fail> {
         critical_mu: a.critical_mu,
         finger_radius: a.finger_radius,
         min_spacing: a.min_spacing,
+        edge_margin: a.edge_margin,
     };
     let (record, verdict) = check(&scene, &request).map_err(|e| in_file(&e, &file))?;
     emit_record(a.scene.json, &record)?;

@@ -72,7 +72,9 @@ enum Verb {
     /// conditioned on closure and the constraints. Exit 1 when the feasible set is empty or too
     /// thin to sample.
     Sample(sample::SampleArgs),
-    /// The grasp of largest epsilon, with a certified upper bound over every placement.
+    /// The grasp of largest epsilon, with a certified upper bound over every placement. The best
+    /// grasp often puts a finger at a corner: a contact within 1% of a vertex is flagged
+    /// (`at_vertex`), and --edge-margin D keeps every contact D from the vertices.
     Best(best::BestArgs),
     /// An object file from a real part: an image traced at sub-pixel precision, an SVG drawing,
     /// GeoJSON or WKT; the outline simplified within a stated bound.

@@ -45,6 +45,10 @@ pub struct MapArgs {
     /// Contacts at least this far apart (not with --atlas).
     #[arg(long, value_name = "D", allow_negative_numbers = true)]
     pub min_spacing: Option<f64>,
+    /// No contact closer than D to a vertex, along its edge (a finger cannot stand on a
+    /// corner): the mapped finger's set is cut to it (not with --atlas).
+    #[arg(long, value_name = "D", allow_negative_numbers = true)]
+    pub edge_margin: Option<f64>,
     /// With --atlas: the figure leaves out panels whose closure fraction is below F (0 to 1).
     #[arg(long, value_name = "F", allow_negative_numbers = true)]
     pub min_fraction: Option<f64>,
@@ -109,6 +113,7 @@ pub fn run(a: MapArgs) -> Result<ExitCode, Fail> {
         resolution: a.resolution,
         finger_radius: a.finger_radius,
         min_spacing: a.min_spacing,
+        edge_margin: a.edge_margin,
     };
     let rows = a.resolution.unwrap_or(200);
     let map = with_progress(rows as u64, "rows", |progress| {
@@ -134,6 +139,11 @@ fn run_atlas(a: MapArgs) -> Result<ExitCode, Fail> {
     if a.finger_radius.is_some() || a.min_spacing.is_some() {
         return Err(fail(
             "--atlas: fingers with a size are not drawn in an atlas; map one triple with --edges",
+        ));
+    }
+    if a.edge_margin.is_some() {
+        return Err(fail(
+            "--atlas: an edge margin is not drawn in an atlas; map one triple with --edges",
         ));
     }
     if a.edges.is_some() {

@@ -36,6 +36,10 @@ pub struct HandArgs {
     /// Contact points at least this far apart (default 0).
     #[arg(long, value_name = "D", allow_negative_numbers = true)]
     pub min_spacing: Option<f64>,
+    /// No contact closer than D to a vertex, along its edge (a finger cannot stand on a
+    /// corner): no placement is made within it (default 0).
+    #[arg(long, value_name = "D", allow_negative_numbers = true)]
+    pub edge_margin: Option<f64>,
 }
 
 /// Reads an object file (its contacts, if any, are not used), with a note on stderr when it
@@ -65,6 +69,7 @@ pub fn problem(scene: &Scene, hand: &HandArgs) -> Result<Problem, Fail> {
         edges,
         finger_radius: hand.finger_radius,
         min_spacing: hand.min_spacing,
+        edge_margin: hand.edge_margin,
     };
     polygrasp::api::hand::problem(scene, &request).map_err(|e| fail(e.message))
 }

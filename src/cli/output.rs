@@ -15,6 +15,17 @@ pub fn emit(text: &str) -> Result<(), Fail> {
     }
 }
 
+/// The exit code of an answer, one rule for every verb (README, "Exit codes"): 3 when the verb
+/// stopped at a budget or a time limit before its answer was complete (the answer so far is
+/// printed, `complete: false`); else 0 for yes and 1 for a valid no.
+pub fn outcome(yes: bool, complete: bool) -> std::process::ExitCode {
+    std::process::ExitCode::from(match (complete, yes) {
+        (false, _) => 3,
+        (true, true) => 0,
+        (true, false) => 1,
+    })
+}
+
 /// What the command line prints of a record when `--json` is not given: each verb's module
 /// implements it for its records (the library holds the records, the command line their text).
 pub trait Text {

@@ -2,7 +2,7 @@
 
 use super::fail::{fail, in_file, Fail};
 use super::output::Text;
-use super::output::{emit_record, write_figure, FigureArgs};
+use super::output::{emit_record, outcome, write_figure, FigureArgs};
 use super::scene_file::{load_scene, parse_wrench, scene_title, SceneArgs};
 use clap::Args;
 use polygrasp::api::plan::PlanRecord;
@@ -34,6 +34,17 @@ pub struct PlanArgs {
     /// Contacts at least this far apart at every instant.
     #[arg(long, value_name = "D", allow_negative_numbers = true)]
     pub min_spacing: Option<f64>,
+    /// No contact closer than D to a vertex, along its edge (a finger cannot stand on a
+    /// corner): no slide passes, and no finger stops, within it.
+    #[arg(long, value_name = "D", allow_negative_numbers = true)]
+    pub edge_margin: Option<f64>,
+    /// Stop after expanding N grasps without reaching the goal (`complete: false`, exit 3).
+    #[arg(long, value_name = "N", default_value_t = polygrasp::region::plan::MAX_EXPANSIONS)]
+    pub max_nodes: usize,
+    /// Stop after N exact sweeps (closure and slide sets computed) without reaching the goal
+    /// (`complete: false`, exit 3); the sets recalled take about 500 bytes a sweep.
+    #[arg(long, value_name = "N", default_value_t = polygrasp::region::plan::MAX_SWEEPS)]
+    pub max_sweeps: usize,
     #[command(flatten)]
     pub figure: FigureArgs,
 }
@@ -48,6 +59,19 @@ pub fn run(a: PlanArgs) -> Result<ExitCode, Fail> {
             a.max_moves
         )));
     }
+    use polygrasp::region::plan::{EXPANSIONS_CEILING, SWEEPS_CEILING};
+    if a.max_nodes == 0 || a.max_nodes > EXPANSIONS_CEILING {
+        return Err(fail(format!(
+            "--max-nodes: must be from 1 to {EXPANSIONS_CEILING}, got {}",
+            a.max_nodes
+        )));
+    }
+    if a.max_sweeps == 0 || a.max_sweeps > SWEEPS_CEILING {
+        return Err(fail(format!(
+            "--max-sweeps: must be from 1 to {SWEEPS_CEILING}, got {}",
+            a.max_sweeps
+        )));
+    }
     let scene = load_scene(&a.scene)?;
     let file = a.scene.scene.display().to_string();
     let request = polygrasp::api::plan::PlanRequest {
@@ -56,6 +80,11 @@ pub fn run(a: PlanArgs) -> Result<ExitCode, Fail> {
         max_moves: a.max_moves,
         finger_radius: a.finger_radius,
         min_spacing: a.min_spacing,
+        edge_margin: a.edge_margin,
+        budget: polygrasp::region::plan::Budget {
+            expansions: a.max_nodes,
+            sweeps: a.max_sweeps,
+        },
         figure: Some(scene_title(&scene, &a.scene)),
     };
     let (record, figure) =
@@ -64,11 +93,7 @@ pub fn run(a: PlanArgs) -> Result<ExitCode, Fail> {
         write_figure(&figure, &a.figure)?;
     }
     emit_record(a.scene.json, &record)?;
-    Ok(if record.found {
-        ExitCode::SUCCESS
-    } else {
-        ExitCode::from(1)
-    })
+    Ok(outcome(record.found, record.complete))
 }
 
 impl Text for PlanRecord {

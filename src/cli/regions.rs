@@ -2,7 +2,7 @@
 
 use super::fail::{in_file, Fail};
 use super::output::Text;
-use super::output::{emit_record, with_progress, write_figure, FigureArgs};
+use super::output::{emit_record, outcome, with_progress, write_figure, FigureArgs};
 use super::scene_file::{load_scene, scene_title, SceneArgs};
 use clap::Args;
 use polygrasp::api::regions::RegionsRecord;
@@ -44,6 +44,10 @@ pub struct RegionsArgs {
     /// Contacts at least this far apart everywhere in a region.
     #[arg(long, value_name = "D", allow_negative_numbers = true)]
     pub min_spacing: Option<f64>,
+    /// No contact closer than D to a vertex, along its edge (a finger cannot stand on a
+    /// corner): no segment reaches within it.
+    #[arg(long, value_name = "D", allow_negative_numbers = true)]
+    pub edge_margin: Option<f64>,
     #[command(flatten)]
     pub figure: FigureArgs,
 }
@@ -71,6 +75,7 @@ pub fn run(a: RegionsArgs) -> Result<ExitCode, Fail> {
         gap: a.gap,
         finger_radius: a.finger_radius,
         min_spacing: a.min_spacing,
+        edge_margin: a.edge_margin,
         figure: a.figure.output.is_some().then_some(title),
     };
     // The progress bar's length: the edge choices of the hand (a bad hand is reported below).
@@ -95,11 +100,7 @@ pub fn run(a: RegionsArgs) -> Result<ExitCode, Fail> {
     }
     emit_record(a.scene.json, &record)?;
     // Exit 1 when no region was found.
-    Ok(if record.found > 0 {
-        ExitCode::SUCCESS
-    } else {
-        ExitCode::from(1)
-    })
+    Ok(outcome(record.found > 0, record.complete))
 }
 
 impl Text for RegionsRecord {

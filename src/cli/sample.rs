@@ -217,7 +217,8 @@ pub fn run(a: SampleArgs) -> Result<ExitCode, Fail> {
                 ),
             }
         );
-        return Ok(ExitCode::from(1));
+        // Tries that ran out prove nothing: the answer so far, stopped at a budget.
+        return Ok(super::output::outcome(false, why != Shortfall::Budget));
     }
     Ok(ExitCode::SUCCESS)
 }

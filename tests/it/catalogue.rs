@@ -94,7 +94,7 @@ fn the_plan_search_limit() {
         "--max-moves",
         "12",
     ]);
-    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert_eq!(r.code, 3, "{}", r.stderr);
     assert_eq!(
         r.stdout.lines().last(),
         Some("no plan: the search stopped after 20001 grasps without reaching the goal")
@@ -147,7 +147,7 @@ fn the_plan_search_budget() {
         ),
     );
     let r = polygrasp(&["plan", &f, "--to", "100:0.5,600:0.5,250:0.5"]);
-    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert_eq!(r.code, 3, "{}", r.stderr);
     assert_eq!(
         r.stdout.lines().last(),
         Some("no plan: the search stopped at its budget (501752 exact sweeps, 70522 grasps kept, at most 500000 and 2000000) after expanding 137 grasps, without reaching the goal")

@@ -654,9 +654,10 @@ fn the_atlas_covers_every_edge_triple() {
     assert_eq!(r.code, 1, "{}", r.stderr);
     let v: Value = r.json();
     let panels = v["panels"].as_array().unwrap();
-    assert_eq!(panels.len(), 4);
+    // C(4 + 2, 3) - 4 = 16 triples, two fingers on one edge among them.
+    assert_eq!(panels.len(), 16);
     assert!(panels.iter().all(|p| p["fraction"] == 0.0));
-    // The hexagon, frictional: 20 triples, alternate edges (normals at 120 degrees) hold
+    // The hexagon, frictional: 20 triples of distinct edges and 30 with two fingers on one, alternate edges (normals at 120 degrees) hold
     // everywhere with mu 0.4 (three concurrent... at the midpoints, and the cones overlap).
     let r = polygrasp(&[
         "map",
@@ -670,7 +671,13 @@ fn the_atlas_covers_every_edge_triple() {
     ]);
     let v: Value = r.json();
     let panels = v["panels"].as_array().unwrap();
-    assert_eq!(panels.len(), 20);
+    assert_eq!(panels.len(), 50);
+    // Two fingers on one side and one on the opposite side hold (an antipodal pair doubled).
+    let doubled = panels
+        .iter()
+        .find(|p| p["edges"] == serde_json::json!([0, 0, 3]))
+        .unwrap();
+    assert!(doubled["fraction"].as_f64().unwrap() > 0.1, "{doubled}");
     let consecutive = panels
         .iter()
         .find(|p| p["edges"] == serde_json::json!([0, 1, 2]))
@@ -718,9 +725,10 @@ fn the_atlas_of_a_traced_part_is_over_its_features() {
     );
     let m = features.len();
     let panels = v["panels"].as_array().unwrap();
-    assert_eq!(panels.len(), m * (m - 1) * (m - 2) / 6);
+    // Triples a <= b <= c but not all one feature: C(m + 2, 3) - m.
+    assert_eq!(panels.len(), (m + 2) * (m + 1) * m / 6 - m);
     assert!(
-        panels[0]["features"] == serde_json::json!([0, 1, 2]) && panels[0].get("edges").is_none()
+        panels[0]["features"] == serde_json::json!([0, 0, 1]) && panels[0].get("edges").is_none()
     );
     assert_bad_input(
         &polygrasp(&[

@@ -256,7 +256,7 @@ fn an_atlas_figure_shows_the_panels_asked_for() {
             ([e[0], e[1], e[2]], p["fraction"].as_f64().unwrap())
         })
         .collect();
-    assert_eq!(all.len(), 20);
+    assert_eq!(all.len(), 50);
     // Every panel by default, in the atlas's order.
     let file = out("atlas-all.svg");
     let every = captions(&String::from_utf8(drawn(&base, &file, &[])).unwrap());
@@ -273,7 +273,7 @@ fn an_atlas_figure_shows_the_panels_asked_for() {
         top.iter().map(|c| c.0).collect::<Vec<_>>(),
         all[..3].iter().map(|c| c.0).collect::<Vec<_>>()
     );
-    assert!(svg.contains("3 of 20 edge triples shown: the 3 of largest fraction"));
+    assert!(svg.contains("3 of 50 edge triples shown: the 3 of largest fraction"));
     // At least 95%: exactly the triples the JSON gives at least 0.95.
     let file = out("atlas-min.svg");
     let svg = String::from_utf8(drawn(&base, &file, &["--min-fraction", "0.95"])).unwrap();
@@ -281,7 +281,7 @@ fn an_atlas_figure_shows_the_panels_asked_for() {
     let mut want: Vec<[usize; 3]> = all.iter().filter(|c| c.1 >= 0.95).map(|c| c.0).collect();
     kept.sort();
     want.sort();
-    assert!(!want.is_empty() && want.len() < 20, "{want:?}");
+    assert!(!want.is_empty() && want.len() < 50, "{want:?}");
     assert_eq!(kept, want);
     assert!(svg.contains("fraction at least 95.00%"));
     // The text and JSON list every triple whatever the figure shows.

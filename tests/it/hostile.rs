@@ -234,7 +234,7 @@ fn work_too_large_is_refused_with_the_estimate() {
     let tri = asset("objects/equilateral-triangle.json");
     assert_bad_input(
         &polygrasp(&["map", &tri, "--atlas", "--resolution", "100000", "--mu", "0.5"]),
-        "--atlas: 3 features at 25 degrees make 1 triple of 100000 x 100000 cells, 10000000000 cells and 10000000000 exact sweeps, more than 20000000 cells or 100000000 sweeps: raise --feature-angle, lower --resolution, or map one triple with --edges",
+        "--atlas: 3 features at 25 degrees make 7 triples of 100000 x 100000 cells, 70000000000 cells and 70000000000 exact sweeps, more than 20000000 cells or 100000000 sweeps: raise --feature-angle, lower --resolution, or map one triple with --edges",
     );
     let f = scene_file(
         "hostile-2000.json",
@@ -244,7 +244,7 @@ fn work_too_large_is_refused_with_the_estimate() {
     // too many (without --feature-angle the features would be made fewer until they fit).
     assert_bad_input(
         &polygrasp(&["map", &f, "--atlas", "--resolution", "1000", "--feature-angle", "25"]),
-        "--atlas: 14 features at 25 degrees make 364 triples of 1000 x 1000 cells, 364000000 cells and 52637000000 exact sweeps, more than 20000000 cells or 100000000 sweeps: raise --feature-angle, lower --resolution, or map one triple with --edges",
+        "--atlas: 14 features at 25 degrees make 546 triples of 1000 x 1000 cells, 546000000 cells and 78871000000 exact sweeps, more than 20000000 cells or 100000000 sweeps: raise --feature-angle, lower --resolution, or map one triple with --edges",
     );
     // Size alone is not refused: regions on the 2000-gon answer within their time limit, an
     // anytime answer (every rotation of a regular polygon ties, so the search cannot finish).
@@ -264,9 +264,11 @@ fn a_plan_on_a_thousand_gon_stops_at_its_budget() {
         &format!("{{\"vertices\": {}, \"mu\": 0.5, \"contacts\": [{{\"edge\": 0, \"s\": 0.5}}, {{\"edge\": 500, \"s\": 0.5}}, {{\"edge\": 250, \"s\": 0.5}}]}}", ring_vertices(1000)),
     );
     let r = polygrasp(&["plan", &f, "--to", "10:0.5,510:0.5,760:0.5", "--json"]);
-    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert_eq!(r.code, 3, "{}", r.stderr);
     let v: Value = r.json();
     assert_eq!(v["found"], false);
+    assert_eq!(v["complete"], false);
+    assert_eq!(v["stopped_by"], "budget");
     assert!(
         v["reason"]
             .as_str()

@@ -79,7 +79,7 @@ fn an_empty_feasible_set_exits_one_and_says_so() {
         "--max-tries",
         "50",
     ]);
-    assert_eq!(r.code, 1);
+    assert_eq!(r.code, 3);
     assert!(
         r.stderr.contains("--max-tries 50: the tries ran out"),
         "{}",
@@ -320,8 +320,10 @@ fn every_bad_synthesis_flag_is_one_line_and_exit_two() {
         &polygrasp(&["regions", &big, "--time-limit", "0"]),
         "--time-limit: must be a number of seconds from 0 to 1e9, got 0",
     );
+    // Stopped by its time limit (a regular 200-gon's grasps are all alike: little is pruned):
+    // the regions so far, exit 3.
     let run = polygrasp(&["regions", &big, "--top", "2", "--time-limit", "1"]);
-    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert_eq!(run.code, 3, "{}", run.stderr);
     assert!(run.stdout.starts_with("2 of "), "{}", run.stdout);
 }
 
@@ -647,4 +649,319 @@ fn a_closed_output_stops_sampling() {
         .unwrap();
     assert!(out.status.success(), "{:?}", out.status);
     assert_eq!(String::from_utf8(out.stdout).unwrap().lines().count(), 2);
+}
+
+/// The distance along its edge from `s` to the nearer vertex, for edge `e` of a polygon given by
+/// its vertices.
+fn to_vertex(vertices: &[[f64; 2]], e: usize, s: f64) -> f64 {
+    let (a, b) = (vertices[e], vertices[(e + 1) % vertices.len()]);
+    let len = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt();
+    s.min(1.0 - s) * len
+}
+
+fn vertices_of(file: &str) -> Vec<[f64; 2]> {
+    let v: Value = serde_json::from_str(&std::fs::read_to_string(file).unwrap()).unwrap();
+    v["vertices"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| [p[0].as_f64().unwrap(), p[1].as_f64().unwrap()])
+        .collect()
+}
+
+/// `--edge-margin D` in every verb that places fingers: no sample, best contact, region end,
+/// mapped place or plan stop closer than D to a vertex; `best` flags contacts at a vertex.
+#[test]
+fn no_contact_is_placed_within_the_edge_margin() {
+    let l = asset("objects/l-shape.json");
+    let lv = vertices_of(&l);
+    let d = 0.15;
+    let margin = d.to_string();
+    let v: Value = polygrasp(&[
+        "sample",
+        &l,
+        "-n",
+        "400",
+        "--mu",
+        "0.5",
+        "--seed",
+        "2",
+        "--edge-margin",
+        &margin,
+        "--json",
+    ])
+    .json();
+    let samples = v["samples"].as_array().unwrap();
+    assert_eq!(samples.len(), 400);
+    for c in samples
+        .iter()
+        .flat_map(|s| s["contacts"].as_array().unwrap())
+    {
+        let (e, s) = (
+            c["edge"].as_u64().unwrap() as usize,
+            c["s"].as_f64().unwrap(),
+        );
+        assert!(to_vertex(&lv, e, s) >= d, "{c}");
+    }
+    // Without the margin some sample is within it (the test has teeth).
+    let free: Value = polygrasp(&[
+        "sample", &l, "-n", "400", "--mu", "0.5", "--seed", "2", "--json",
+    ])
+    .json();
+    assert!(free["samples"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(
+            |s| s["contacts"].as_array().unwrap().iter().any(|c| to_vertex(
+                &lv,
+                c["edge"].as_u64().unwrap() as usize,
+                c["s"].as_f64().unwrap()
+            ) < d)
+        ));
+    // best: four fingers on the square sit at its corners; with a margin, none does.
+    let square = asset("objects/unit-square.json");
+    let sv = vertices_of(&square);
+    let at: Value =
+        polygrasp(&["best", &square, "--mu", "0.5", "--models", "FFFF", "--json"]).json();
+    assert_eq!(at["at_vertex"], serde_json::json!([1, 2, 3, 4]));
+    let text = polygrasp(&["best", &square, "--mu", "0.5", "--models", "FFFF"]).stdout;
+    assert!(
+        text.contains("warning: fingers 1, 2, 3, 4 within 1% of its edge's length of a vertex"),
+        "{text}"
+    );
+    let kept: Value = polygrasp(&[
+        "best",
+        &square,
+        "--mu",
+        "0.5",
+        "--models",
+        "FFFF",
+        "--edge-margin",
+        "0.05",
+        "--json",
+    ])
+    .json();
+    assert_eq!(kept["at_vertex"], serde_json::json!([]));
+    for c in kept["contacts"].as_array().unwrap() {
+        let (e, s) = (
+            c["edge"].as_u64().unwrap() as usize,
+            c["s"].as_f64().unwrap(),
+        );
+        assert!(to_vertex(&sv, e, s) >= 0.05, "{c}");
+    }
+    // regions: every segment's ends.
+    let r: Value = polygrasp(&[
+        "regions",
+        &l,
+        "--mu",
+        "0.5",
+        "--top",
+        "4",
+        "--edge-margin",
+        &margin,
+        "--json",
+    ])
+    .json();
+    let regions = r["regions"].as_array().unwrap();
+    assert!(regions.len() >= 2);
+    for seg in regions.iter().flat_map(|r| r.as_array().unwrap()) {
+        let e = seg["edge"].as_u64().unwrap() as usize;
+        for s in seg["s"].as_array().unwrap() {
+            assert!(
+                to_vertex(&lv, e, s.as_f64().unwrap()) >= d * (1.0 - 1e-9),
+                "{seg}"
+            );
+        }
+    }
+    // map: the mapped finger's intervals, and no row inside the margin has any.
+    let hex = asset("grasps/hexagon-three.json");
+    let m: Value = polygrasp(&[
+        "map",
+        &hex,
+        "--edge-margin",
+        "0.1",
+        "--resolution",
+        "20",
+        "--json",
+    ])
+    .json();
+    for row in m["rows"].as_array().unwrap() {
+        let s2 = row["s2"].as_f64().unwrap();
+        let intervals = row["intervals"].as_array().unwrap();
+        if s2.min(1.0 - s2) < 0.1 {
+            assert!(intervals.is_empty(), "{row}");
+        }
+        for iv in intervals {
+            let (lo, hi) = (iv[0].as_f64().unwrap(), iv[1].as_f64().unwrap());
+            assert!(lo >= 0.1 - 1e-12 && hi <= 0.9 + 1e-12, "{row}");
+        }
+    }
+    // plan: every stop and every slide's ends.
+    let antipodal = asset("grasps/hexagon-antipodal.json");
+    let p: Value = polygrasp(&[
+        "plan",
+        &antipodal,
+        "--to",
+        "0:0.5,4:0.5,3:0.3",
+        "--edge-margin",
+        "0.05",
+        "--json",
+    ])
+    .json();
+    assert_eq!(p["found"], true);
+    let hv = vertices_of(&antipodal);
+    for mv in p["moves"].as_array().unwrap() {
+        for end in ["from", "to"] {
+            let (e, s) = (
+                mv[end]["edge"].as_u64().unwrap() as usize,
+                mv[end]["s"].as_f64().unwrap(),
+            );
+            assert!(to_vertex(&hv, e, s) >= 0.05 * (1.0 - 1e-9), "{mv}");
+        }
+    }
+    // check: a contact inside the margin is named; the tolerance's cube stays out of it.
+    let c: Value = polygrasp(&[
+        "check",
+        &hex,
+        "--contacts-only",
+        "--contact",
+        "0:0.05",
+        "--contact",
+        "2:0.5",
+        "--contact",
+        "4:0.5",
+        "--edge-margin",
+        "0.1",
+        "--json",
+    ])
+    .json();
+    assert_eq!(c["reach"]["reachable"], false);
+    assert_eq!(c["reach"]["in_margin"], serde_json::json!([1]));
+    // Its grasp fails 0.3464 away (a finger at s 0.154); kept 0.3 from the vertices, every grasp
+    // of the allowed parts holds.
+    let t: Value = polygrasp(&["check", &hex, "--tolerance", "--json"]).json();
+    assert!(t["position_tolerance_upper"].as_f64().unwrap() < 0.35, "{t}");
+    let t: Value =
+        polygrasp(&["check", &hex, "--tolerance", "--edge-margin", "0.3", "--json"]).json();
+    assert_eq!(t["position_tolerance_upper"], Value::Null, "{t}");
+    assert_eq!(t["reach"]["edge_margin"], 0.3);
+    // Bad margins: one line, exit 2.
+    assert_bad_input(
+        &polygrasp(&[
+            "sample",
+            &l,
+            "-n",
+            "5",
+            "--mu",
+            "0.5",
+            "--edge-margin",
+            "-1",
+        ]),
+        "--edge-margin -1: must be a finite number >= 0, got -1",
+    );
+    assert_bad_input(
+        &polygrasp(&["regions", &l, "--mu", "0.5", "--edge-margin", "5"]),
+        "--edge-margin 5: leaves no place on any edge: the longest is 2.000000, less than twice the margin",
+    );
+    assert_bad_input(
+        &polygrasp(&["map", &hex, "--atlas", "--edge-margin", "0.1"]),
+        "--atlas: an edge margin is not drawn in an atlas; map one triple with --edges",
+    );
+}
+
+/// A stop at a budget is its own outcome, exit 3 with `complete: false`, in every verb that can
+/// stop early; a proof of no answer stays exit 1.
+#[test]
+fn a_stop_at_a_budget_exits_3() {
+    let antipodal = asset("grasps/hexagon-antipodal.json");
+    let goal = "0:0.5,4:0.5,3:0.3";
+    let r = polygrasp(&[
+        "plan",
+        &antipodal,
+        "--to",
+        goal,
+        "--max-nodes",
+        "1",
+        "--json",
+    ]);
+    assert_eq!(r.code, 3, "{}", r.stderr);
+    let v: Value = r.json();
+    assert_eq!(
+        (v["found"].clone(), v["complete"].clone()),
+        (Value::Bool(false), Value::Bool(false))
+    );
+    assert_eq!(v["stopped_by"], "budget");
+    let r = polygrasp(&[
+        "plan",
+        &antipodal,
+        "--to",
+        goal,
+        "--max-sweeps",
+        "2",
+        "--json",
+    ]);
+    assert_eq!(r.code, 3, "{}", r.stderr);
+    // The default budget finds it; too few moves is a proof of no plan: exit 1, complete.
+    assert_eq!(polygrasp(&["plan", &antipodal, "--to", goal]).code, 0);
+    let r = polygrasp(&[
+        "plan",
+        &antipodal,
+        "--to",
+        goal,
+        "--max-moves",
+        "1",
+        "--json",
+    ]);
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert_eq!(r.json()["complete"], true);
+    // best at its box budget, sample at its tries, regions at its time limit.
+    let gear = asset("objects/gear-32.json");
+    let r = polygrasp(&["best", &gear, "--mu", "0.3", "--max-boxes", "3", "--json"]);
+    assert_eq!(r.code, 3, "{}", r.stderr);
+    assert_eq!(r.json()["complete"], false);
+    let l = asset("objects/l-shape.json");
+    let r = polygrasp(&[
+        "sample",
+        &l,
+        "-n",
+        "1000",
+        "--mu",
+        "0.5",
+        "--max-tries",
+        "10",
+    ]);
+    assert_eq!(r.code, 3, "{}", r.stderr);
+    let big = scene_file(
+        "spread-600.json",
+        &format!(r#"{{"vertices": {}, "mu": 0.5}}"#, ring_vertices(600)),
+    );
+    let r = polygrasp(&[
+        "regions",
+        &big,
+        "--top",
+        "3",
+        "--time-limit",
+        "0.001",
+        "--json",
+    ]);
+    assert_eq!(r.code, 3, "{}", r.stderr);
+    assert_eq!(r.json()["complete"], false);
+    for (flag, value, message) in [
+        (
+            "--max-nodes",
+            "0",
+            "--max-nodes: must be from 1 to 10000000, got 0",
+        ),
+        (
+            "--max-sweeps",
+            "0",
+            "--max-sweeps: must be from 1 to 4000000, got 0",
+        ),
+    ] {
+        assert_bad_input(
+            &polygrasp(&["plan", &antipodal, "--to", goal, flag, value]),
+            message,
+        );
+    }
 }

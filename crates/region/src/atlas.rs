@@ -1,6 +1,8 @@
-//! The atlas of a polygon: for every triple of distinct *features* (runs of consecutive edges,
-//! [`crate::features`]; on the paper's polygons one per edge), the fraction of grasps with
-//! closure, fingers 1 and 2 on a grid along their features and finger 3 exact along its own.
+//! The atlas of a polygon: for every triple of *features* (runs of consecutive edges,
+//! [`crate::features`]; on the paper's polygons one per edge), two fingers on one feature among
+//! them (two fingers on one long side, the grasp a person would use on a bar; not all three,
+//! which cannot hold on one side), the fraction of grasps with closure, fingers 1 and 2 on a
+//! grid along their features and finger 3 exact along its own.
 //!
 //! Finger `f` on feature `F_f` is placed by arc-length fraction `t_f` in `[0, 1]` along it
 //! ([`Feature::place`]). A panel's cell at `(t1, t2)` holds the measure of finger 3's closure set
@@ -48,7 +50,7 @@ pub struct AtlasPanel {
     pub fraction: f64,
 }
 
-/// Closure fractions over every triple of distinct features.
+/// Closure fractions over every triple of features `a <= b <= c`, not all one.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Atlas {
     /// Cells per side of each panel.
@@ -62,7 +64,7 @@ pub struct Atlas {
     pub coarse: f64,
     /// The features, in order along the boundary.
     pub features: Vec<Feature>,
-    /// One panel per triple of features `a < b < c`, in lexicographic order.
+    /// One panel per triple of features `a <= b <= c` (not `a = c`), in lexicographic order.
     pub panels: Vec<AtlasPanel>,
 }
 
@@ -102,13 +104,20 @@ pub struct AtlasOptions<'a> {
 /// let f = ContactModel::Frictional { mu: 0.5 };
 /// let options = AtlasOptions { grid: Some(8), ..AtlasOptions::default() };
 /// let a = atlas(&square, [f, f, f], &options).unwrap();
-/// // Every corner is sharp: a feature per edge, the 4 triples of a square's edges.
+/// // Every corner is sharp: a feature per edge; the triples of a square's edges, two fingers on
+/// // one edge among them (16 = C(6, 3) - 4).
 /// assert!(a.per_edge());
 /// let triples: Vec<[usize; 3]> = a.panels.iter().map(|p| p.edges).collect();
-/// assert_eq!(triples, [[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]]);
+/// assert_eq!(triples.len(), 16);
+/// assert_eq!(&triples[..4], [[0, 0, 1], [0, 0, 2], [0, 0, 3], [0, 1, 1]]);
 /// // A quarter turn carries edges 0, 1, 2 to 1, 2, 3, finger by finger, `s` kept.
-/// assert!((a.panels[0].fraction - a.panels[3].fraction).abs() < 1e-12);
-/// assert!(a.panels.iter().all(|p| p.fraction > 0.0 && p.fraction < 1.0));
+/// let at = |t: [usize; 3]| a.panels[triples.iter().position(|&x| x == t).unwrap()].fraction;
+/// assert!((at([0, 1, 2]) - at([1, 2, 3])).abs() < 1e-12);
+/// // Two fingers on the bottom and one on the top hold, about as often as one and two (a half
+/// // turn and a relabelling of the fingers; equal but for the grid of fingers 1 and 2).
+/// assert!(at([0, 0, 2]) > 0.1 && (at([0, 0, 2]) - at([0, 2, 2])).abs() < 0.05);
+/// // Two fingers on one side and one on the next never hold (all push into one quadrant).
+/// assert_eq!(at([0, 0, 1]), 0.0);
 /// ```
 pub fn atlas(
     polygon: &Polygon,
@@ -203,8 +212,8 @@ pub fn atlas(
     };
     let mut panels = Vec::with_capacity(triples as usize);
     for a in 0..m {
-        for b in a + 1..m {
-            for k in b + 1..m {
+        for b in a..m {
+            for k in b.max(a + 1)..m {
                 let ids = [a, b, k];
                 let cells = cells_of(ids)?;
                 let fraction = cells.iter().fold(0.0, |acc, c| acc + c) / cells.len() as f64;
@@ -241,13 +250,15 @@ fn work(
     grid: Option<usize>,
 ) -> (Vec<Feature>, usize, u128, u128, u128) {
     let features = features_at(polygon, angle, coarse);
-    let triples = choose(features.len(), 3) as u128;
-    // Sweeps a cell: the edges of finger 3's feature, summed over the triples a < b < c
-    // (feature c is finger 3's in (c choose 2) of them).
+    // Triples a <= b <= c less the m with a = c: (m + 2 choose 3) - m.
+    let m = features.len();
+    let triples = (choose(m + 2, 3) - m) as u128;
+    // Sweeps a cell: the edges of finger 3's feature, summed over the triples (feature c is
+    // finger 3's in (c + 2 choose 2) - 1 of them: the pairs a <= b <= c but a = b = c).
     let per_cell: u128 = features
         .iter()
         .enumerate()
-        .map(|(c, f)| choose(c, 2) as u128 * f.edges.len() as u128)
+        .map(|(c, f)| (choose(c + 2, 2) - 1) as u128 * f.edges.len() as u128)
         .sum();
     let cost = |g: usize| {
         let cells = (g as u128) * (g as u128);

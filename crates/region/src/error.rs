@@ -17,6 +17,12 @@ pub enum RegionError {
         /// What, the estimate, and the flag that bounds it.
         message: String,
     },
+    /// An edge margin that is negative, not finite, or leaves no place on any edge.
+    #[error("{message}")]
+    Margin {
+        /// What is wrong with it.
+        message: String,
+    },
     /// A contact spacing that is negative or not finite.
     #[error("must be a finite number >= 0, got {value}")]
     Spacing {

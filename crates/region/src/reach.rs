@@ -55,7 +55,10 @@ pub const TOUCH: f64 = 1e-9;
 pub struct Reach {
     radius: f64,
     spacing: f64,
-    /// Per edge: the parameters where a disc touching the edge is clear of the object.
+    /// No contact closer than this to a vertex, along its edge.
+    margin: f64,
+    /// Per edge: the parameters where a disc touching the edge is clear of the object (and
+    /// beyond the edge margin).
     allowed: Vec<Vec<Interval>>,
     /// Per edge: its end points and its offset (the segment of disc centres).
     edges: Vec<EdgeLine>,
@@ -82,6 +85,9 @@ pub struct Reachability {
     pub overlapping: Vec<(usize, usize)>,
     /// Pairs of fingers (from 1) whose contacts are closer than the spacing.
     pub too_close: Vec<(usize, usize)>,
+    /// Fingers (from 1) closer to a vertex than the edge margin (`--edge-margin`).
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Vec::is_empty"))]
+    pub in_margin: Vec<usize>,
 }
 
 impl Reachability {
@@ -102,6 +108,14 @@ impl Reachability {
             why.push(format!(
                 "the disc of finger {} overlaps the object",
                 f.join(", ")
+            ));
+        }
+        if !self.in_margin.is_empty() {
+            let f: Vec<String> = self.in_margin.iter().map(|f| f.to_string()).collect();
+            why.push(format!(
+                "finger {} is closer than {} to a vertex",
+                f.join(", "),
+                reach.edge_margin()
             ));
         }
         if !self.overlapping.is_empty() {
@@ -170,9 +184,63 @@ impl Reach {
         Ok(Reach {
             radius,
             spacing,
+            margin: 0.0,
             allowed,
             edges,
         })
+    }
+
+    /// The same fingers kept at least `margin` (arc length) from every vertex along their edges
+    /// (`--edge-margin`): each edge's allowed set cut to `[margin / length, 1 - margin / length]`
+    /// (empty on an edge shorter than twice the margin). Refuses a negative or non-finite margin,
+    /// and one that leaves no place on any edge.
+    ///
+    /// ```
+    /// use polygrasp_geometry::Polygon;
+    /// use polygrasp_region::reach::Reach;
+    /// let bar = Polygon::from_coords(&[[0.0, 0.0], [4.0, 0.0], [4.0, 1.0], [0.0, 1.0]]).unwrap();
+    /// let reach = Reach::points(&bar).with_edge_margin(0.5).unwrap();
+    /// // Half a unit from the ends: s from 0.125 on the long sides, 0.5 only on the short ones.
+    /// assert!(reach.is_clear(0, 0.2) && !reach.is_clear(0, 0.1));
+    /// assert!(reach.allowed(1).is_empty());
+    /// assert!(Reach::points(&bar).with_edge_margin(2.0).is_err());
+    /// ```
+    pub fn with_edge_margin(mut self, margin: f64) -> Result<Reach, RegionError> {
+        if !(margin.is_finite() && margin >= 0.0) {
+            return Err(RegionError::Margin {
+                message: format!("must be a finite number >= 0, got {margin}"),
+            });
+        }
+        if margin == 0.0 {
+            return Ok(self);
+        }
+        let longest = self
+            .edges
+            .iter()
+            .map(|e| (e.b - e.a).norm())
+            .fold(0.0, f64::max);
+        if 2.0 * margin >= longest {
+            return Err(RegionError::Margin {
+                message: format!(
+                    "leaves no place on any edge: the longest is {longest:.6}, less than twice the margin"
+                ),
+            });
+        }
+        for (allowed, e) in self.allowed.iter_mut().zip(&self.edges) {
+            let t = margin / (e.b - e.a).norm();
+            *allowed = if 2.0 * t >= 1.0 {
+                Vec::new()
+            } else {
+                set::intersect(allowed, &[Interval { lo: t, hi: 1.0 - t }])
+            };
+        }
+        self.margin = margin;
+        Ok(self)
+    }
+
+    /// The edge margin: no contact closer than this to a vertex (0 for none).
+    pub fn edge_margin(&self) -> f64 {
+        self.margin
     }
 
     /// The finger radius.
@@ -301,7 +369,15 @@ impl Reach {
         let mut r = Reachability::default();
         for (i, &(e, s)) in places.iter().enumerate() {
             if !self.is_clear(e, s) {
-                r.blocked.push(i + 1);
+                let t = self
+                    .edges
+                    .get(e)
+                    .map_or(0.0, |l| self.margin / (l.b - l.a).norm());
+                if self.margin > 0.0 && (s <= t || s >= 1.0 - t) {
+                    r.in_margin.push(i + 1);
+                } else {
+                    r.blocked.push(i + 1);
+                }
             }
             for (j, &q) in places.iter().enumerate().skip(i + 1) {
                 if self.discs_overlap((e, s), q) {
@@ -312,7 +388,10 @@ impl Reach {
                 }
             }
         }
-        r.reachable = r.blocked.is_empty() && r.overlapping.is_empty() && r.too_close.is_empty();
+        r.reachable = r.blocked.is_empty()
+            && r.in_margin.is_empty()
+            && r.overlapping.is_empty()
+            && r.too_close.is_empty();
         r
     }
 }

@@ -84,6 +84,33 @@ pub const MAX_SWEEPS: usize = 500_000;
 /// The most grasps a search keeps (about 100 bytes each).
 pub const MAX_NODES: usize = 2_000_000;
 
+/// The largest `--max-sweeps` accepted: the sets recalled take about 500 bytes a sweep, so
+/// about 2 GB at this.
+pub const SWEEPS_CEILING: usize = 4_000_000;
+
+/// The largest `--max-nodes` accepted (the grasps kept stay within [`MAX_NODES`] whatever it is).
+pub const EXPANSIONS_CEILING: usize = 10_000_000;
+
+/// How much work a search may do before it stops, unfinished: grasps expanded and exact sweeps
+/// made (the defaults [`MAX_EXPANSIONS`] and [`MAX_SWEEPS`]). A stop at either is
+/// [`NoPlan::SearchLimit`] or [`NoPlan::WorkLimit`], not a proof that no plan exists.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Budget {
+    /// Grasps expanded (`--max-nodes`).
+    pub expansions: usize,
+    /// Exact sweeps made (`--max-sweeps`).
+    pub sweeps: usize,
+}
+
+impl Default for Budget {
+    fn default() -> Budget {
+        Budget {
+            expansions: MAX_EXPANSIONS,
+            sweeps: MAX_SWEEPS,
+        }
+    }
+}
+
 /// Where a finger is: an edge and an edge parameter.
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -208,9 +235,9 @@ pub enum NoPlan {
         sweeps: usize,
         /// Grasps kept.
         nodes: usize,
-        /// The sweep budget, [`MAX_SWEEPS`].
+        /// The sweep budget ([`Budget::sweeps`]).
         max_sweeps: usize,
-        /// The node budget, [`MAX_NODES`].
+        /// The most grasps kept, [`MAX_NODES`].
         max_nodes: usize,
         /// Grasps expanded.
         expanded: usize,
@@ -267,6 +294,8 @@ pub struct Problem<'a, const K: usize = 3> {
     pub demand: Option<Demand>,
     /// The largest number of moves to consider.
     pub max_moves: usize,
+    /// The work the search may do ([`Budget::default`]: today's limits).
+    pub budget: Budget,
     /// The fingers' size and spacing, when they have one: every place a finger stops at or
     /// slides through is then reachable (its disc clear of the object and of the fingers on the
     /// object, its contact spaced from theirs). `None`: point fingers.
@@ -293,6 +322,15 @@ impl<const K: usize> Plan<K> {
     /// Whether a plan was found.
     pub fn found(&self) -> bool {
         self.reason.is_none()
+    }
+
+    /// Whether the search stopped at its budget (of expansions, sweeps or grasps kept), before
+    /// it found a plan or proved there is none.
+    pub fn stopped_at_budget(&self) -> bool {
+        matches!(
+            self.reason,
+            Some(NoPlan::SearchLimit { .. } | NoPlan::WorkLimit { .. })
+        )
     }
 }
 

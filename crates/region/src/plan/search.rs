@@ -1,7 +1,7 @@
 //! The search: A* over (moves, swept length) with the admissible count of moves still needed.
 
 use super::planner::{key, state_key, Key, Planner};
-use super::{Move, NoPlan, Plan, Problem, Stop, MAX_EXPANSIONS, MAX_NODES, MAX_SWEEPS};
+use super::{Move, NoPlan, Plan, Problem, Stop, MAX_NODES};
 use crate::sweep::Sweeper;
 use crate::RegionError;
 use polygrasp_closure::Grasp;
@@ -155,7 +155,7 @@ pub fn plan<const K: usize>(problem: &Problem<K>) -> Result<Plan<K>, RegionError
             return Ok(finish(&nodes, node, expanded));
         }
         expanded += 1;
-        if expanded > MAX_EXPANSIONS {
+        if expanded > problem.budget.expansions {
             return Ok(fail(NoPlan::SearchLimit { expanded }, expanded));
         }
         let (moves, swept) = (nodes[node].moves, nodes[node].swept);
@@ -191,11 +191,11 @@ pub fn plan<const K: usize>(problem: &Problem<K>) -> Result<Plan<K>, RegionError
                 node: nodes.len() - 1,
             });
         }
-        if planner.sweeps > MAX_SWEEPS || nodes.len() > MAX_NODES {
+        if planner.sweeps > problem.budget.sweeps || nodes.len() > MAX_NODES {
             let reason = NoPlan::WorkLimit {
                 sweeps: planner.sweeps,
                 nodes: nodes.len(),
-                max_sweeps: MAX_SWEEPS,
+                max_sweeps: problem.budget.sweeps,
                 max_nodes: MAX_NODES,
                 expanded,
             };

@@ -321,7 +321,7 @@ pub struct AtlasView {
 /// let a = atlas(&square, [f, f, f], &options).unwrap();
 /// let view = AtlasView { min_fraction: 0.0, top: Some(2) };
 /// let svg = atlas_figure(&a, "square", &view).to_string();
-/// assert!(svg.contains("2 of 4 edge triples shown: the 2 of largest fraction"));
+/// assert!(svg.contains("2 of 16 edge triples shown: the 2 of largest fraction"));
 /// ```
 pub fn atlas_figure(atlas: &Atlas, title: &str, view: &AtlasView) -> Document {
     const MAX_PANELS: usize = 64;

@@ -25,6 +25,7 @@ fn solve<const K: usize>(
         goal,
         demand: None,
         max_moves,
+        budget: Default::default(),
         reach: None,
     })
     .unwrap()

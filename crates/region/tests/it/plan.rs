@@ -39,6 +39,7 @@ fn solve_with(
         goal,
         demand,
         max_moves,
+        budget: Default::default(),
         reach: None,
     })
     .unwrap()
@@ -502,6 +503,7 @@ fn a_plan_ends_exactly_at_its_goal() {
         goal,
         demand: None,
         max_moves: 4,
+        budget: Default::default(),
         reach: None,
     };
     let e = plan(&problem).unwrap_err();

@@ -24,6 +24,7 @@ fn solve(
         goal,
         demand: None,
         max_moves: DEFAULT_MAX_MOVES,
+        budget: Default::default(),
         reach,
     })
 }
