@@ -249,8 +249,8 @@ fn work_too_large_is_refused_with_the_estimate() {
     // Size alone is not refused: regions on the 2000-gon answer within their time limit, an
     // anytime answer (every rotation of a regular polygon ties, so the search cannot finish).
     let run = polygrasp(&["regions", &f, "--json", "--time-limit", "1"]);
-    // Exit 1 when the second ran out before a region was grown (a debug build is slow).
-    assert!(run.code == 0 || run.code == 1, "{}", run.stderr);
+    // Stopped by its time limit: exit 3, whether or not a region was grown in that second.
+    assert_eq!(run.code, 3, "{}", run.stderr);
     let v = run.json();
     assert_eq!(v["complete"], false);
     assert!(v["unsearched_bound"].as_f64().unwrap() >= 0.5 - 1e-9);
