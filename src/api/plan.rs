@@ -65,10 +65,19 @@ pub fn parse_goal(text: &str) -> Result<Vec<Stop>, VerbError> {
 ///     max_moves: 8,
 ///     finger_radius: None,
 ///     min_spacing: None,
+///     edge_margin: None,
+///     budget: Default::default(),
 ///     figure: None,
 /// };
 /// let (record, _) = plan(&scene, &request).unwrap();
-/// assert!(record.found);
+/// assert!(record.found && record.complete);
+/// // One exact sweep is not enough: stopped at the budget, which proves nothing.
+/// let tight = PlanRequest {
+///     budget: polygrasp::region::plan::Budget { sweeps: 1, ..Default::default() },
+///     ..request
+/// };
+/// let (record, _) = plan(&scene, &tight).unwrap();
+/// assert!(!record.found && !record.complete && record.stopped_by == Some("budget"));
 /// ```
 pub fn plan(scene: &Scene, request: &PlanRequest) -> Result<(PlanRecord, Document), VerbError> {
     if request.max_moves == 0 || request.max_moves > 64 {

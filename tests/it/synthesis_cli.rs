@@ -841,9 +841,19 @@ fn no_contact_is_placed_within_the_edge_margin() {
     // Its grasp fails 0.3464 away (a finger at s 0.154); kept 0.3 from the vertices, every grasp
     // of the allowed parts holds.
     let t: Value = polygrasp(&["check", &hex, "--tolerance", "--json"]).json();
-    assert!(t["position_tolerance_upper"].as_f64().unwrap() < 0.35, "{t}");
-    let t: Value =
-        polygrasp(&["check", &hex, "--tolerance", "--edge-margin", "0.3", "--json"]).json();
+    assert!(
+        t["position_tolerance_upper"].as_f64().unwrap() < 0.35,
+        "{t}"
+    );
+    let t: Value = polygrasp(&[
+        "check",
+        &hex,
+        "--tolerance",
+        "--edge-margin",
+        "0.3",
+        "--json",
+    ])
+    .json();
     assert_eq!(t["position_tolerance_upper"], Value::Null, "{t}");
     assert_eq!(t["reach"]["edge_margin"], 0.3);
     // Bad margins: one line, exit 2.

@@ -580,6 +580,33 @@ fn planar(unit: &[Wrench], tol: f64) -> Verdict {
 /// points (`decide_firm`): each such float sign is the exact sign. Everything else is decided
 /// exactly ([`crate::input`]). The verdict does not depend on `tol`, only the speed does.
 pub fn verdict(grasp: &crate::Grasp, tol: f64) -> Verdict {
+    fast_path(grasp, tol).unwrap_or_else(|| verdict_full(grasp))
+}
+
+/// Whether the grasp has closure, exactly on its input as written: [`verdict`] is `closure`.
+/// Cheaper where the verdict is not: a grasp without closure is not asked whether it is on the
+/// boundary (the sweeps of closure sets, the corners of certified boxes, need only yes or no).
+///
+/// ```
+/// use polygrasp_closure::hull::{has_closure, HULL_TOL};
+/// use polygrasp_closure::{Contact, Grasp};
+/// use polygrasp_geometry::Polygon;
+///
+/// let square = Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// // On the boundary (tangent 0.5 to the normals, mu 0.5): not closure.
+/// let g = Grasp::new(&square, None, &[Contact::frictional(0, 0.25, 0.5), Contact::frictional(2, 0.25, 0.5)]).unwrap();
+/// assert!(!has_closure(&g, HULL_TOL));
+/// ```
+pub fn has_closure(grasp: &crate::Grasp, tol: f64) -> bool {
+    match fast_path(grasp, tol) {
+        Some(v) => v.is_closure(),
+        None => crate::input::exact_closure(grasp),
+    }
+}
+
+/// The fast path of [`verdict`]: the verdict where the float signs (and the closed forms of
+/// parallel rays) decide it, `None` where the exact path must.
+fn fast_path(grasp: &crate::Grasp, tol: f64) -> Option<Verdict> {
     // The common case straight from the wrenches, unscaled, on the stack, in a frame that costs
     // nothing to find: every determinant the fast path decides on is far beyond the rounding,
     // so its sign is the same in any frame.
@@ -589,18 +616,18 @@ pub fn verdict(grasp: &crate::Grasp, tol: f64) -> Verdict {
         let drift = (grasp.contact_drift() / scale).max(grasp.demand_drift(&origin, scale));
         if m < 4 {
             if let Some(v) = decide_firm(&raw[..m], tol, drift) {
-                return v;
+                return Some(v);
             }
         } else if let Some(signs) = firm_signs(&raw[..m], tol, drift) {
             if signs.weak == 0 {
-                return signs.verdict();
+                return Some(signs.verdict());
             }
             if let Some(v) = resolve_parallel(grasp, &signs) {
-                return v;
+                return Some(v);
             }
         }
     }
-    verdict_full(grasp)
+    None
 }
 
 /// The weak determinants of a grasp's fast path signed in closed form where its rays are

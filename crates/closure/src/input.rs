@@ -340,6 +340,12 @@ pub fn exact_verdict(grasp: &Grasp) -> (Verdict, Option<BoundaryMove>) {
     }
 }
 
+/// Whether `grasp` has closure, exactly: [`exact_verdict`] without the search for a boundary
+/// move.
+pub fn exact_closure(grasp: &Grasp) -> bool {
+    Analysis::of(grasp).is_some_and(|a| a.signs.spans())
+}
+
 /// The move that shows `grasp` to be on the boundary of closure, when its verdict is
 /// `boundary`; `None` otherwise.
 ///

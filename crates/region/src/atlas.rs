@@ -179,7 +179,7 @@ pub fn atlas(
         let [f1, f2, f3] = ids.map(|i| &features[i]);
         (0..grid * grid)
             .into_par_iter()
-            .map_init(Sweeper::new, |sweeper, cell| {
+            .map_init(Sweeper::pieces_only, |sweeper, cell| {
                 let (row, col) = (cell / grid, cell % grid);
                 let p1 = f1.place(polygon, (col as f64 + 0.5) / grid as f64);
                 let p2 = f2.place(polygon, (row as f64 + 0.5) / grid as f64);

@@ -544,7 +544,7 @@ pub fn best_on_edges(setup: &Setup, grid: usize, tries: usize) -> Option<Region>
                 for (i, si) in s.iter().enumerate() {
                     g.move_contact(i, *si);
                 }
-                if hull::verdict(&g, HULL_TOL).is_closure() {
+                if hull::has_closure(&g, HULL_TOL) {
                     seeds.push((s, epsilon_l1(&g)));
                 }
             }

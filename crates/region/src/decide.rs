@@ -121,6 +121,6 @@ fn failing_corner<const K: usize>(
         for (i, &si) in s.iter().enumerate() {
             g.move_contact(i, si);
         }
-        (!hull::verdict(&g, HULL_TOL).is_closure()).then_some(s)
+        (!hull::has_closure(&g, HULL_TOL)).then_some(s)
     })
 }

@@ -98,9 +98,12 @@ impl Sweeper {
     }
 
     /// Fresh buffers for sweeps that need the closure set only up to single points, as a
-    /// measure (the sampler's): where two closure pieces meet at a breakpoint, they are kept as
-    /// two intervals, without deciding by the exact test whether the point itself has closure.
-    /// The intervals' union differs from [`Sweeper::new`]'s by finitely many points.
+    /// measure (the sampler's, the atlas's): where two closure pieces meet at a breakpoint, they
+    /// are kept as two intervals, without deciding by the exact test whether the point itself
+    /// has closure; and a piece the exact test decides is only asked whether it has closure, not
+    /// whether it is on the boundary (none is listed `undecided`; such a piece has no closure,
+    /// as it has none for [`Sweeper::new`]). The intervals' union differs from
+    /// [`Sweeper::new`]'s by finitely many points.
     pub fn pieces_only() -> Sweeper {
         Sweeper {
             pieces_only: true,
@@ -386,6 +389,18 @@ impl Sweeper {
         );
     }
 
+    /// The exact verdict of `g`; for a measure ([`Sweeper::pieces_only`]) closure or not, without
+    /// the search for a boundary move.
+    fn exact_verdict(&self, g: &Grasp) -> Verdict {
+        if !self.pieces_only {
+            hull::verdict(g, HULL_TOL)
+        } else if hull::has_closure(g, HULL_TOL) {
+            Verdict::Closure
+        } else {
+            Verdict::NoClosure
+        }
+    }
+
     /// The verdict with the moving finger at `s`, from the affine table where it settles it,
     /// else from the exact test.
     ///
@@ -417,7 +432,7 @@ impl Sweeper {
                 return v;
             }
             g.move_contact(finger, s);
-            return hull::verdict(g, HULL_TOL);
+            return self.exact_verdict(g);
         }
         self.fill_table(m, s, false);
         let table = &self.table;
@@ -435,7 +450,7 @@ impl Sweeper {
             Some(v @ (Verdict::Closure | Verdict::NoClosure)) => v,
             _ => {
                 g.move_contact(finger, s);
-                hull::verdict(g, HULL_TOL)
+                self.exact_verdict(g)
             }
         }
     }

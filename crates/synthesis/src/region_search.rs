@@ -237,10 +237,12 @@ impl<const K: usize> Search<'_, K> {
 /// let options = SearchOptions { top: 2, min_epsilon: 0.0, gap: 0.0, time_limit: None };
 /// let found = top_regions(&hexagon, None, [f, f, f], &Reach::points(&hexagon), &options, &|_| {});
 /// assert!(found.complete && found.regions.len() == 2);
-/// // The two best are on alternate sides, and nothing unsought could beat them.
-/// let mut edges: Vec<_> = found.regions.iter().map(|r| r.region.segments.map(|s| s.edge)).collect();
-/// edges.sort();
-/// assert_eq!(edges, [[0, 2, 4], [1, 3, 5]]);
+/// // The two best put two fingers on one side and the third on the opposite side (a better
+/// // grasp than one finger on each alternate side), and nothing unsought could beat them.
+/// for r in &found.regions {
+///     let [a, b, c] = r.region.segments.map(|s| s.edge);
+///     assert!((a == b && c == (a + 3) % 6) || (b == c && a == (b + 3) % 6), "{a} {b} {c}");
+/// }
 /// assert!(found.unsearched_bound <= found.regions[1].seed_epsilon);
 /// ```
 pub fn top_regions<const K: usize>(
