@@ -438,15 +438,18 @@ pub fn grow_where<const K: usize>(
         }
         (l, h)
     };
+    // How far face `i` (its upper or lower side) can move before its limit.
+    let room = |lo: &[f64; K], hi: &[f64; K], i: usize, upper: bool| {
+        if upper {
+            hi_lim[i] - hi[i]
+        } else {
+            lo[i] - lo_lim[i]
+        }
+    };
     for _ in 0..2 {
         for i in 0..K {
             for upper in [false, true] {
-                let room = if upper {
-                    hi_lim[i] - hi[i]
-                } else {
-                    lo[i] - lo_lim[i]
-                };
-                let t = bisect(room, GROW_STEP, |t| {
+                let t = bisect(room(&lo, &hi, i, upper), GROW_STEP, |t| {
                     let (l, h) = slab(&lo, &hi, i, upper, t);
                     ok(l, h)
                 });
@@ -466,11 +469,7 @@ pub fn grow_where<const K: usize>(
     let mut maximal_within = Some(0.0f64);
     for i in 0..K {
         for upper in [false, true] {
-            let room = if upper {
-                hi_lim[i] - hi[i]
-            } else {
-                lo[i] - lo_lim[i]
-            };
+            let room = room(&lo, &hi, i, upper);
             if room <= GROW_STEP {
                 continue;
             }
