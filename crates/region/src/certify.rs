@@ -467,7 +467,7 @@ pub fn grow_where<const K: usize>(
     // How far from maximal: each face with room is pushed out by doubling steps until the slab
     // it adds holds a grasp that fails (the rest of the box is proven).
     let mut maximal_within = Some(0.0f64);
-    for i in 0..K {
+    for (i, &length) in len.iter().enumerate() {
         for upper in [false, true] {
             let room = room(&lo, &hi, i, upper);
             if room <= GROW_STEP {
@@ -486,7 +486,7 @@ pub fn grow_where<const K: usize>(
                 t *= 2.0;
             };
             maximal_within = match (maximal_within, refuted) {
-                (Some(m), Some(t)) => Some(m.max(t * len[i])),
+                (Some(m), Some(t)) => Some(m.max(t * length)),
                 _ => None,
             };
         }
