@@ -53,7 +53,7 @@
 //! searched (a grid of positions, the best few by epsilon grown).
 
 use crate::combination::positive_combination;
-use crate::decide::{decide, Decision};
+use crate::decide::{decide_with, Corners, Decision};
 use polygrasp_closure::epsilon::epsilon_l1;
 use polygrasp_closure::hull::{self, HULL_TOL};
 use polygrasp_closure::parallel::edge_cross_sign;
@@ -391,6 +391,8 @@ pub fn grow_where<const K: usize>(
     {
         return None;
     }
+    // The corners' verdicts, shared by every decision of the growth.
+    let corners = std::cell::RefCell::new(Corners::default());
     // Some(true): every grasp of the box holds and is accepted; Some(false): one is known not
     // to; None: undecided within the decision's budget.
     let judge = |lo: [f64; K], hi: [f64; K]| -> Option<bool> {
@@ -398,7 +400,7 @@ pub fn grow_where<const K: usize>(
         if accepted == Some(false) {
             return Some(false);
         }
-        match decide(setup, lo, hi, GROW_BOXES) {
+        match decide_with(setup, lo, hi, GROW_BOXES, &mut corners.borrow_mut()) {
             Decision::Holds { .. } => accepted,
             Decision::Fails { .. } => Some(false),
             Decision::Unknown => None,
@@ -494,7 +496,7 @@ pub fn grow_where<const K: usize>(
     // The cover, for the record: the pieces' covers again (the decision is deterministic).
     let mut boxes = 0;
     for (l, h) in pieces {
-        match decide(setup, l, h, GROW_BOXES) {
+        match decide_with(setup, l, h, GROW_BOXES, &mut corners.borrow_mut()) {
             Decision::Holds { boxes: b } => boxes += b,
             _ => return None,
         }

@@ -21,6 +21,7 @@
 
 use crate::certify::{certify_pairs, Setup};
 use polygrasp_closure::hull::{self, HULL_TOL};
+use std::collections::HashMap;
 
 /// The boxes one decision evaluates at most, by default.
 pub const DEFAULT_BOXES: usize = 4096;
@@ -76,6 +77,38 @@ pub fn decide<const K: usize>(
     hi: [f64; K],
     budget: usize,
 ) -> Decision<K> {
+    decide_with(setup, lo, hi, budget, &mut Corners::default())
+}
+
+/// The verdicts of the grasps at corners already tested, by their edge parameters' bits: a box's
+/// halves share half its corners, and the boxes of one growth share their faces'.
+#[derive(Debug, Default)]
+pub struct Corners<const K: usize = 3> {
+    known: HashMap<[u64; K], bool>,
+}
+
+impl<const K: usize> Corners<K> {
+    /// Whether the grasp at `s` has closure, tested once.
+    fn closure(&mut self, setup: &Setup<K>, s: &[f64; K]) -> Option<bool> {
+        let key = s.map(f64::to_bits);
+        if let Some(&known) = self.known.get(&key) {
+            return Some(known);
+        }
+        let closure = hull::has_closure(&setup.grasp(*s)?, HULL_TOL);
+        self.known.insert(key, closure);
+        Some(closure)
+    }
+}
+
+/// [`decide`] with corner verdicts kept in `corners` across calls (for the many decisions of one
+/// growth, whose boxes share corners).
+pub fn decide_with<const K: usize>(
+    setup: &Setup<K>,
+    lo: [f64; K],
+    hi: [f64; K],
+    budget: usize,
+    corners: &mut Corners<K>,
+) -> Decision<K> {
     let lengths: [f64; K] = std::array::from_fn(|i| setup.length(i));
     let mut stack = vec![(lo, hi, u64::MAX)];
     let mut boxes = 0;
@@ -87,7 +120,7 @@ pub fn decide<const K: usize>(
         if unproven == 0 {
             continue;
         }
-        if let Some(at) = failing_corner(setup, &l, &h) {
+        if let Some(at) = failing_corner(setup, &l, &h, corners) {
             return Decision::Fails { at };
         }
         let widest = (0..K)
@@ -113,14 +146,11 @@ fn failing_corner<const K: usize>(
     setup: &Setup<K>,
     lo: &[f64; K],
     hi: &[f64; K],
+    corners: &mut Corners<K>,
 ) -> Option<[f64; K]> {
-    let mut g = setup.grasp(*lo)?;
     (0..1usize << K).find_map(|corner| {
         let s: [f64; K] =
             std::array::from_fn(|i| if (corner >> i) & 1 == 1 { hi[i] } else { lo[i] });
-        for (i, &si) in s.iter().enumerate() {
-            g.move_contact(i, si);
-        }
-        (!hull::has_closure(&g, HULL_TOL)).then_some(s)
+        (corners.closure(setup, &s) == Some(false)).then_some(s)
     })
 }
