@@ -4,8 +4,8 @@
 //! finger 3's feature on which the hull test finds closure, on a fine grid along the feature.
 
 use crate::support::{l_shape, regular, spread};
-use polygrasp_closure::hull::{verdict, HULL_TOL};
-use polygrasp_closure::{Contact, ContactModel, Grasp, Verdict};
+use polygrasp_closure::hull::{has_closure, HULL_TOL};
+use polygrasp_closure::{Contact, ContactModel, Grasp};
 use polygrasp_geometry::Polygon;
 use polygrasp_region::atlas::{atlas, AtlasOptions};
 use polygrasp_region::features::{features, Feature, DEFAULT_FEATURE_ANGLE};
@@ -148,7 +148,7 @@ fn brute_cell(
             },
         ];
         let g = Grasp::new(polygon, None, &contacts).unwrap();
-        closure += usize::from(verdict(&g, HULL_TOL) == Verdict::Closure);
+        closure += usize::from(has_closure(&g, HULL_TOL));
     }
     closure as f64 / samples as f64
 }
