@@ -8,6 +8,7 @@ use polygrasp_closure::hull::{verdict, HULL_TOL};
 use polygrasp_closure::paper::paper_verdict;
 use polygrasp_closure::{Contact, Grasp, Verdict};
 use polygrasp_geometry::Polygon;
+use polygrasp_region::sweep::Sweeper;
 use polygrasp_synthesis::{choose_regime, sample, Hand, Problem, Regime, Sample, SampleOptions};
 
 fn draw(problem: &Problem, n: usize, seed: u64) -> Vec<Sample> {
@@ -423,4 +424,164 @@ fn the_regime_is_chosen_by_the_pilot_and_reported() {
         };
         assert_eq!(run(1), run(2));
     }
+}
+
+/// Where finger `i` of a placement sits in its conditional feasible set: the arc-length share of
+/// that set (over every edge, in edge order, each edge's exact closure set of finger `i` with
+/// the others fixed, by the sweep of `polygrasp_region::sweep`; the rejection regime below draws
+/// without it, so a wrong sweep could not pass in both) that lies before it. For a placement drawn
+/// uniformly by arc length from the feasible set, the conditional law of any one finger given
+/// the others is uniform on that set, so this is exactly Uniform(0, 1), whatever the polygon.
+fn conditional_share(
+    sweeper: &mut Sweeper,
+    polygon: &Polygon,
+    contacts: &[Contact],
+    i: usize,
+) -> f64 {
+    let (mut before, mut total) = (0.0, 0.0);
+    for e in 0..polygon.num_edges() {
+        let mut moved = contacts.to_vec();
+        moved[i] = Contact {
+            edge: e,
+            s: 0.5,
+            ..contacts[i]
+        };
+        let mut g = Grasp::new(polygon, None, &moved).unwrap();
+        let set = sweeper.closure_set(&mut g, i);
+        let length = polygon.edges()[e].length;
+        for iv in &set.intervals {
+            total += length * (iv.hi - iv.lo);
+            if e < contacts[i].edge {
+                before += length * (iv.hi - iv.lo);
+            } else if e == contacts[i].edge {
+                before += length * (contacts[i].s.min(iv.hi) - iv.lo).max(0.0);
+            }
+        }
+    }
+    before / total
+}
+
+/// Where finger `i` sits within its feasible set on its own edge: the share of that edge's
+/// closure set (the others fixed) before it. Given the edge, the finger is uniform on that set,
+/// so this too is exactly Uniform(0, 1).
+fn share_on_edge(sweeper: &mut Sweeper, polygon: &Polygon, contacts: &[Contact], i: usize) -> f64 {
+    let mut g = Grasp::new(polygon, None, contacts).unwrap();
+    let s = contacts[i].s;
+    let set = sweeper.closure_set(&mut g, i);
+    let total: f64 = set.intervals.iter().map(|iv| iv.hi - iv.lo).sum();
+    let before: f64 = set
+        .intervals
+        .iter()
+        .map(|iv| (s.min(iv.hi) - iv.lo).max(0.0))
+        .sum();
+    before / total
+}
+
+/// The Kolmogorov–Smirnov distance of `u` from Uniform(0, 1).
+fn ks_uniform(mut u: Vec<f64>) -> f64 {
+    u.sort_by(f64::total_cmp);
+    let n = u.len() as f64;
+    u.iter()
+        .enumerate()
+        .map(|(k, &v)| (v - k as f64 / n).abs().max((v - (k + 1) as f64 / n).abs()))
+        .fold(0.0, f64::max)
+}
+
+/// On a polygon whose edges' lengths spread 1:20, each finger given the others is uniform by
+/// arc length over its whole feasible set (`conditional_share` is Uniform(0, 1)): the draw of
+/// the edges of fingers 1 and 2 and the place of the last, in both regimes.
+///
+/// Power, stated: with `n = 12,000` placements, the KS critical value at 1e-3 over the six tests
+/// (Bonferroni, 1.7e-4 each) is `2.17 / sqrt(n) = 0.020`; a sampler choosing edges by count rather
+/// than length moves the distance to 0.2 and more (shown below on a reference sampler that does
+/// exactly that, which this test rejects; so did the sampler with that mutation, KS 0.155). A 1%
+/// bias of the last finger's place within its edge's feasible set (the arc length along it
+/// scaled by 0.99, a mutation that passed every earlier test) scales its share on the edge
+/// (`share_on_edge`, also Uniform(0, 1)) by 0.99, moving its mean from 1/2 to 0.495; the mean of
+/// `N` shares has standard error `1 / sqrt(12 N)`, so the last finger is tested on `N = 120,000`
+/// placements: standard error 0.00083, the bias 6.0 of them, against a threshold of 4.0
+/// (two-sided 6e-5): power above 0.97 (and the mutation applied to this sampler was caught).
+#[test]
+fn each_finger_is_uniform_by_arc_length_on_a_polygon_of_unequal_edges() {
+    let polygon = spread(12);
+    let lengths: Vec<f64> = polygon.edges().iter().map(|e| e.length).collect();
+    let (short, long) = lengths
+        .iter()
+        .fold((f64::INFINITY, 0.0f64), |(a, b), &l| (a.min(l), b.max(l)));
+    assert!(long / short > 10.0, "{lengths:?}");
+    let hand = Hand::parse("FFF", Some(0.5)).unwrap();
+    let problem = Problem::new(polygon.clone(), None, hand.clone());
+    let mut sweeper = Sweeper::pieces_only();
+    let n = 12_000;
+    let critical = 2.17 / (n as f64).sqrt();
+    for regime in [Regime::Rejection, Regime::Sweep] {
+        let mut options = SampleOptions::new(n, 11);
+        options.regime = Some(regime);
+        let mut samples = Vec::with_capacity(n);
+        sample(&problem, &options, |s| samples.push(s.contacts.clone()));
+        assert_eq!(samples.len(), n);
+        for i in 0..3 {
+            let u: Vec<f64> = samples
+                .iter()
+                .map(|c| conditional_share(&mut sweeper, &polygon, c, i))
+                .collect();
+            let d = ks_uniform(u);
+            assert!(
+                d < critical,
+                "{regime:?} finger {}: KS {d} >= {critical}",
+                i + 1
+            );
+        }
+    }
+    // Teeth: a reference rejection sampler drawing each finger's edge by count (uniformly among
+    // the edges) and its s uniformly: rejected by the same test for some finger.
+    let mut seed = 5u64;
+    let mut next = || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let m = polygon.num_edges();
+    let mut by_count = Vec::with_capacity(2000);
+    while by_count.len() < 2000 {
+        let places: Vec<(usize, f64)> = (0..3)
+            .map(|_| (((next() * m as f64) as usize).min(m - 1), next()))
+            .collect();
+        if closes(&polygon, &hand, &places) {
+            by_count.push(
+                places
+                    .iter()
+                    .zip(hand.models())
+                    .map(|(&(edge, s), &model)| Contact { edge, s, model })
+                    .collect::<Vec<_>>(),
+            );
+        }
+    }
+    let worst = (0..3)
+        .map(|i| {
+            ks_uniform(
+                by_count
+                    .iter()
+                    .map(|c| conditional_share(&mut sweeper, &polygon, c, i))
+                    .collect(),
+            )
+        })
+        .fold(0.0, f64::max);
+    assert!(worst > 2.17 / 2000f64.sqrt() * 3.0, "{worst}");
+    // The last finger's place on many more placements (its share only), and the 1% bias.
+    let big = 120_000;
+    let mut options = SampleOptions::new(big, 12);
+    options.regime = Some(Regime::Sweep);
+    let mut shares = Vec::with_capacity(big);
+    sample(&problem, &options, |s| {
+        shares.push(share_on_edge(&mut sweeper, &polygon, &s.contacts, 2))
+    });
+    let z = |u: &[f64]| {
+        let mean = u.iter().sum::<f64>() / u.len() as f64;
+        (mean - 0.5) / (1.0 / (12.0 * u.len() as f64)).sqrt()
+    };
+    assert!(z(&shares).abs() < 4.0, "{}", z(&shares));
+    let biased: Vec<f64> = shares.iter().map(|u| 0.99 * u).collect();
+    assert!(z(&biased).abs() > 4.0, "{}", z(&biased));
 }
