@@ -342,3 +342,58 @@ fn figures_show_the_object_as_given() {
     assert!(a.len() >= 4, "{a:?}");
     assert_eq!(a, b);
 }
+
+/// A wrench the mirror changes (`x -> -x` maps `(fx, fy, mz)` to `(-fx, fy, -mz)`): `plan --wrench`
+/// and `check --task-wrench` on a clockwise file answer for the wrench as the file gives it. With
+/// the wrench left mirrored, the reversed file would answer for the other one, which differs
+/// here (the teeth: asserted on the original file).
+#[test]
+fn wrenches_the_mirror_changes_are_the_files_wrenches() {
+    let t = Twins::of("assets/grasps/l-shape-three.json", "l-wrench");
+    let (w, mirrored) = ("0.5,-1,0.3", "-0.5,-1,-0.3");
+    let goal = "1:0.5,4:0.5,5:0.5";
+    let (a, b) = t.json(
+        "plan",
+        &["--to", goal, "--wrench", w],
+        &["--to", &t.places(goal), "--wrench", w],
+    );
+    assert_eq!(
+        (a["found"].clone(), b["found"].clone()),
+        (json!(true), json!(true))
+    );
+    let (ma, mb) = (
+        a["moves"].as_array().unwrap(),
+        b["moves"].as_array().unwrap(),
+    );
+    assert_eq!(ma.len(), mb.len());
+    for (x, y) in ma.iter().zip(mb) {
+        assert_eq!((&x["finger"], &x["kind"]), (&y["finger"], &y["kind"]));
+        for end in ["from", "to"] {
+            let edge = x[end]["edge"].as_u64().unwrap() as usize;
+            assert_eq!(y[end]["edge"], json!(edge_map(t.n, edge)), "{end}");
+            close(1.0 - num(&x[end]["s"]), num(&y[end]["s"]), end);
+        }
+    }
+    close_all(&a["wrench"], &b["wrench"], "wrench");
+    let json_of = |args: &[&str]| -> Value {
+        let r = polygrasp(args);
+        assert!(r.code <= 1, "{args:?}: {}", r.stderr);
+        serde_json::from_str(&r.stdout).unwrap()
+    };
+    let flag = format!("--wrench={mirrored}");
+    let other = json_of(&["plan", &t.forward, "--to", goal, &flag, "--json"]);
+    assert_ne!(
+        other["moves"].as_array().unwrap().len(),
+        ma.len(),
+        "the mirrored wrench must plan differently for the test to bite"
+    );
+    let (a, b) = t.json("check", &["--task-wrench", w], &["--task-wrench", w]);
+    close(num(&a["task_scale"]), num(&b["task_scale"]), "task scale");
+    assert_eq!(a["task_limiting"], b["task_limiting"]);
+    let flag = format!("--task-wrench={mirrored}");
+    let other = json_of(&["check", &t.forward, &flag, "--json"]);
+    assert!(
+        (num(&other["task_scale"]) - num(&a["task_scale"])).abs() > 1e-3,
+        "{other} {a}"
+    );
+}
