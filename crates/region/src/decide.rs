@@ -23,6 +23,9 @@ use crate::certify::{certify_pairs, Setup};
 use polygrasp_closure::hull::{self, HULL_TOL};
 use std::collections::HashMap;
 
+/// The most corner verdicts a [`Corners`] keeps.
+pub const MAX_CORNERS: usize = 1 << 16;
+
 /// The boxes one decision evaluates at most, by default.
 pub const DEFAULT_BOXES: usize = 4096;
 
@@ -81,7 +84,8 @@ pub fn decide<const K: usize>(
 }
 
 /// The verdicts of the grasps at corners already tested, by their edge parameters' bits: a box's
-/// halves share half its corners, and the boxes of one growth share their faces'.
+/// halves share half its corners, and the boxes of one growth share their faces'. At most
+/// [`MAX_CORNERS`] are kept.
 #[derive(Debug, Default)]
 pub struct Corners<const K: usize = 3> {
     known: HashMap<[u64; K], bool>,
@@ -95,6 +99,10 @@ impl<const K: usize> Corners<K> {
             return Some(known);
         }
         let closure = hull::has_closure(&setup.grasp(*s)?, HULL_TOL);
+        if self.known.len() >= MAX_CORNERS {
+            // Bounded memory (about 4 MB): start afresh rather than grow.
+            self.known.clear();
+        }
         self.known.insert(key, closure);
         Some(closure)
     }
