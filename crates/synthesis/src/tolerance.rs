@@ -108,9 +108,8 @@ pub fn position_tolerance(
         // Nothing certified. Tight only when the grasp itself fails: a grasp with closure that
         // no cover can prove at its own place (coincident fingers, whose determinants vanish
         // there) may well hold in a cube around it.
-        let fails = hull::verdict(grasp, HULL_TOL) != Verdict::Closure
-            || min_epsilon.is_some_and(|e| epsilon_l1(grasp) < e);
         let no_closure = hull::verdict(grasp, HULL_TOL) != Verdict::Closure;
+        let fails = no_closure || min_epsilon.is_some_and(|e| epsilon_l1(grasp) < e);
         return Some(Tolerance {
             delta: 0.0,
             upper: fails.then_some(0.0),
