@@ -60,6 +60,8 @@ use polygrasp_closure::parallel::edge_cross_sign;
 use polygrasp_closure::WrenchSet;
 use polygrasp_closure::{Contact, ContactModel, Grasp};
 use polygrasp_geometry::{Point, Polygon, Vector};
+use std::cell::RefCell;
+use std::collections::HashMap;
 
 /// The margin of the certificate: each witness determinant of unit wrenches is beyond it at
 /// every corner.
@@ -377,6 +379,9 @@ pub fn grow<const K: usize>(setup: &Setup<K>, seed: [f64; K]) -> Option<Region<K
 /// epsilon everywhere, fingers that can reach every place of their segments).
 pub type Accept<'a, const K: usize = 3> = dyn Fn(&[f64; K], &[f64; K]) -> Option<bool> + Sync + 'a;
 
+/// A box by its ends' bits.
+type BoxKey<const K: usize> = ([u64; K], [u64; K]);
+
 /// [`grow`], keeping `accept` as well as closure at every step: the region is maximal (in the
 /// module's sense) among the boxes `accept` takes.
 pub fn grow_where<const K: usize>(
@@ -384,15 +389,17 @@ pub fn grow_where<const K: usize>(
     seed: [f64; K],
     accept: &Accept<K>,
 ) -> Option<Region<K>> {
-    let (lo_lim, hi_lim) = ([VERTEX_GAP; K], [1.0 - VERTEX_GAP; K]);
-    if seed
-        .iter()
-        .any(|&s| s <= VERTEX_GAP || s >= 1.0 - VERTEX_GAP)
-    {
+    let (lo_lim, hi_lim) = (VERTEX_GAP, 1.0 - VERTEX_GAP);
+    if seed.iter().any(|&s| s <= lo_lim || s >= hi_lim) {
         return None;
     }
     // The corners' verdicts, shared by every decision of the growth.
-    let corners = std::cell::RefCell::new(Corners::default());
+    let corners = RefCell::new(Corners::default());
+    // The boxes of each cover found, by the box's bits: the region's pieces are among them.
+    let covers: RefCell<HashMap<BoxKey<K>, usize>> = RefCell::new(HashMap::new());
+    let key = |lo: &[f64; K], hi: &[f64; K]| -> BoxKey<K> {
+        (lo.map(f64::to_bits), hi.map(f64::to_bits))
+    };
     // Some(true): every grasp of the box holds and is accepted; Some(false): one is known not
     // to; None: undecided within the decision's budget.
     let judge = |lo: [f64; K], hi: [f64; K]| -> Option<bool> {
@@ -401,7 +408,10 @@ pub fn grow_where<const K: usize>(
             return Some(false);
         }
         match decide_with(setup, lo, hi, GROW_BOXES, &mut corners.borrow_mut()) {
-            Decision::Holds { .. } => accepted,
+            Decision::Holds { boxes } => {
+                covers.borrow_mut().insert(key(&lo, &hi), boxes);
+                accepted
+            }
             Decision::Fails { .. } => Some(false),
             Decision::Unknown => None,
         }
@@ -413,8 +423,8 @@ pub fn grow_where<const K: usize>(
     let len: [f64; K] = std::array::from_fn(|i| setup.length(i));
     // The largest cube in arc length, clipped to the limits.
     let cube = |r: f64| {
-        let lo: [f64; K] = std::array::from_fn(|i| (seed[i] - r / len[i]).max(lo_lim[i]));
-        let hi: [f64; K] = std::array::from_fn(|i| (seed[i] + r / len[i]).min(hi_lim[i]));
+        let lo: [f64; K] = std::array::from_fn(|i| (seed[i] - r / len[i]).max(lo_lim));
+        let hi: [f64; K] = std::array::from_fn(|i| (seed[i] + r / len[i]).min(hi_lim));
         (lo, hi)
     };
     let r_max = len.iter().copied().fold(0.0, f64::max);
@@ -443,9 +453,9 @@ pub fn grow_where<const K: usize>(
     // How far face `i` (its upper or lower side) can move before its limit.
     let room = |lo: &[f64; K], hi: &[f64; K], i: usize, upper: bool| {
         if upper {
-            hi_lim[i] - hi[i]
+            hi_lim - hi[i]
         } else {
-            lo[i] - lo_lim[i]
+            lo[i] - lo_lim
         }
     };
     for _ in 0..2 {
@@ -493,14 +503,13 @@ pub fn grow_where<const K: usize>(
             };
         }
     }
-    // The cover, for the record: the pieces' covers again (the decision is deterministic).
-    let mut boxes = 0;
-    for (l, h) in pieces {
-        match decide_with(setup, l, h, GROW_BOXES, &mut corners.borrow_mut()) {
-            Decision::Holds { boxes: b } => boxes += b,
-            _ => return None,
-        }
-    }
+    // The cover, for the record: each piece was proven when the growth took it (the cube at
+    // `r = 0` is the seed's box, judged first), its cover's boxes kept then.
+    let covers = covers.into_inner();
+    let boxes = pieces
+        .iter()
+        .map(|(l, h)| covers.get(&key(l, h)).copied())
+        .sum::<Option<usize>>()?;
     let (certificate, _) = certify_pairs(setup, lo, hi, u64::MAX)?;
     let mut worst = f64::INFINITY;
     let mut g = setup.grasp(seed)?;
