@@ -125,6 +125,25 @@ pub fn epsilon_range<const K: usize>(
     (0.0, upper)
 }
 
+/// Whether every grasp of the box `lo..hi` has epsilon at least `e`, by [`epsilon_range`]'s
+/// certified cover: `Some(true)` when its lower bound reaches `e`, `Some(false)` when a grasp of
+/// the box is below it, `None` when its budget ends first.
+pub fn epsilon_at_least<const K: usize>(
+    setup: &Setup<K>,
+    lo: &[f64; K],
+    hi: &[f64; K],
+    e: f64,
+) -> Option<bool> {
+    let (lower, upper) = epsilon_range(setup, lo, hi, Some(e));
+    if lower >= e {
+        Some(true)
+    } else if upper < e {
+        Some(false)
+    } else {
+        None
+    }
+}
+
 /// A box of the cover, smallest lower bound first out of the heap.
 struct Cell<const K: usize> {
     lower: f64,
@@ -181,14 +200,7 @@ pub fn quality_region<const K: usize>(
         if min_epsilon <= 0.0 {
             return Some(true);
         }
-        let (lower, upper) = epsilon_range(setup, lo, hi, Some(min_epsilon));
-        if lower >= min_epsilon {
-            Some(true)
-        } else if upper < min_epsilon {
-            Some(false)
-        } else {
-            None
-        }
+        epsilon_at_least(setup, lo, hi, min_epsilon)
     };
     let region = grow_where(setup, seed, &accept)?;
     let lo = region.segments.map(|s| s.lo);

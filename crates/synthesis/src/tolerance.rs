@@ -14,7 +14,7 @@
 //! grasp that fails (the true tolerance is below it). Only a cube neither proven nor refuted
 //! within the decision's budget can separate them by more than the resolution.
 
-use crate::regions::epsilon_range;
+use crate::regions::epsilon_at_least;
 use polygrasp_closure::epsilon::epsilon_l1;
 use polygrasp_closure::hull::{self, Verdict, HULL_TOL};
 use polygrasp_closure::Grasp;
@@ -95,14 +95,7 @@ pub fn position_tolerance(
         let Some(e) = min_epsilon else {
             return Some(Ok(()));
         };
-        let (lower, upper) = epsilon_range(&setup, &lo, &hi, Some(e));
-        if lower >= e {
-            Some(Ok(()))
-        } else if upper < e {
-            Some(Err(None))
-        } else {
-            None
-        }
+        epsilon_at_least(&setup, &lo, &hi, e).map(|holds| if holds { Ok(()) } else { Err(None) })
     };
     if decided(0.0) != Some(Ok(())) {
         // Nothing certified. Tight only when the grasp itself fails: a grasp with closure that
