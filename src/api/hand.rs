@@ -3,7 +3,7 @@
 
 use super::VerbError;
 use crate::scene::Scene;
-use crate::synthesis::{Hand, Problem, SynthesisError};
+use crate::synthesis::{Hand, Problem};
 
 /// The hand, where it may go, and its size, as `sample` and `best` take them.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -49,23 +49,13 @@ pub fn problem(scene: &Scene, hand: &HandRequest) -> Result<Problem, VerbError> 
             .on_edges(edges)
             .map_err(|e| VerbError::flag(format!("--edges {text}: {e}")))?;
     }
-    let radius = hand.finger_radius.unwrap_or(0.0);
-    let spacing = hand.min_spacing.unwrap_or(0.0);
-    let problem = problem.with_reach(radius, spacing).map_err(|e| match e {
-        SynthesisError::Reach(e) => super::reach_error(radius, spacing, &e),
-        e => VerbError::flag(format!("--finger-radius {radius}: {e}")),
-    })?;
-    match hand.edge_margin {
-        None => Ok(problem),
-        Some(margin) => {
-            let reach = problem
-                .reach()
-                .clone()
-                .with_edge_margin(margin)
-                .map_err(|e| VerbError::flag(format!("--edge-margin {margin}: {e}")))?;
-            Ok(problem.with_given_reach(reach))
-        }
-    }
+    let reach = super::reach(
+        scene,
+        hand.finger_radius.unwrap_or(0.0),
+        hand.min_spacing.unwrap_or(0.0),
+        hand.edge_margin.unwrap_or(0.0),
+    )?;
+    Ok(problem.with_given_reach(reach))
 }
 
 /// The hand in words: `FFN (mu 0.5)`.
