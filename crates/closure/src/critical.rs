@@ -837,3 +837,177 @@ fn sweep(
         _ => Swept::Unknown,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::grasp::Contact;
+
+    /// The fast path alone, before [`consistent`]'s exact confirmation (which would hide its
+    /// mistakes).
+    fn fast(grasp: &Grasp) -> CriticalMu {
+        solve(&mut Scratch::default(), grasp)
+    }
+
+    /// Degenerate grasps whose determinants vanish at the root, with `mu*` in closed form: on a
+    /// `w x h` rectangle, fingers at `x = a` and `x = b` (`a < b`) on the bottom edge and one at
+    /// `x = c` on the top, all frictional. The forces of the two bottom fingers are parallel (one
+    /// edge), the top one's antiparallel to them; closure iff the top finger and the nearer
+    /// bottom finger are an antipodal pair, `|c - nearest| < mu h`, so
+    /// `mu* = dist(c, [a, b]) / h` (zero when `a <= c <= b`). At that `mu` the top cone's edge
+    /// runs through the bottom finger: several cubics share the root, the case where the sign
+    /// sweep's order of roots is decided on rounded values and its confirmation is what keeps
+    /// it right. Also the two-finger pair alone (`mu* = |c - a| / h`) and the same grasps with
+    /// the fingers relabelled; and a frictional finger at `a` on the bottom with a frictional one
+    /// at `c` and a frictionless one at `d` on the top: `mu* = 0` when `a` is strictly between
+    /// `c` and `d` (the two pushes down straddle the push up, so the normal forces alone balance
+    /// every force across the edges and every moment, and any friction the rest), else the
+    /// frictional pair's `|c - a| / h` (the frictionless finger's push is on the same side of
+    /// `a` as the frictional one's, so it cannot turn the object back). On the rectangle as
+    /// given, turned (rounded coordinates), and the square of unit circumradius from `cos` and
+    /// `sin`. The fast path's answer alone must be the closed form (1e-12) and the exact answer
+    /// on the input (1e-13). Without the sweep's confirmations this fails: `Zero` for
+    /// `mu* = 1/4` (the `ClosedAt` check skipped) and `0.0041` for `0.1875` where rounding put
+    /// `d = a` on one side (the `Found` check skipped), both caught here and nowhere else, as
+    /// [`critical_mu`] itself is made right by [`consistent`].
+    #[test]
+    fn the_fast_path_alone_is_exact_where_determinants_vanish_at_the_root() {
+        let mut checked = 0;
+        let side = std::f64::consts::SQRT_2;
+        for (w, h, turn) in [
+            (4.0, 1.0, 0.0),
+            (3.0, 0.5, 0.0),
+            (1.0, 2.0, 0.0),
+            (3.0, 1.0, 0.7),
+            (2.0, 0.3, 2.3),
+            (side, side, 0.0),
+        ] {
+            // The rectangle turned by `turn` about a point off the origin: its coordinates (and
+            // the determinants that vanish identically, three parallel forces) are then rounded.
+            let (sin, cos) = f64::sin_cos(turn);
+            let at = |x: f64, y: f64| [0.3 + cos * x - sin * y, -1.7 + sin * x + cos * y];
+            let rect = if w == side {
+                let corner = |i: u32| {
+                    let t = std::f64::consts::TAU * f64::from(i) / 4.0
+                        - std::f64::consts::FRAC_PI_4 * 3.0;
+                    [t.cos(), t.sin()]
+                };
+                Polygon::from_coords(&[corner(0), corner(1), corner(2), corner(3)]).unwrap()
+            } else {
+                Polygon::from_coords(&[at(0.0, 0.0), at(w, 0.0), at(w, h), at(0.0, h)]).unwrap()
+            };
+            // Edge 0 runs from (0, 0) to (w, 0), edge 2 from (w, h) to (0, h).
+            let bottom = |x: f64| Contact::frictional(0, x / w, 1.0);
+            let top = |x: f64| Contact::frictional(2, (w - x) / w, 1.0);
+            let xs: Vec<f64> = (1..16).map(|i| w * f64::from(i) / 16.0).collect();
+            let mut expect = |contacts: &[Contact], mu: Option<f64>, what: String| {
+                let g = Grasp::new(&rect, None, contacts).unwrap();
+                let found = fast(&g);
+                // The exact answer on this input (the rounded rectangle's own mu*, which the fast
+                // path finds as a root in floating point: to 1e-13), and the closed form.
+                match (found, critical_mu(&rect, &g)) {
+                    (CriticalMu::At(x), CriticalMu::At(y)) => {
+                        assert!(
+                            (x - y).abs() <= 1e-13 * y.max(1.0),
+                            "{what}: {x}, exactly {y}"
+                        );
+                    }
+                    (x, y) => assert_eq!(x, y, "{what}"),
+                }
+                match (found, mu) {
+                    (_, None) => {}
+                    (CriticalMu::Zero, Some(mu)) => {
+                        assert_eq!(mu, 0.0, "{what}: Zero, expected {mu}")
+                    }
+                    (CriticalMu::At(found), Some(mu)) => {
+                        assert!(
+                            (found - mu).abs() <= 1e-12 * mu.max(1.0),
+                            "{what}: {found}, expected {mu}"
+                        )
+                    }
+                    (CriticalMu::Never, _) => panic!("{what}: Never, expected {mu:?}"),
+                }
+                checked += 1;
+            };
+            for (i, &a) in xs.iter().enumerate() {
+                for &b in &xs[i + 1..] {
+                    for &c in &xs {
+                        let dist = if c < a {
+                            a - c
+                        } else if c > b {
+                            c - b
+                        } else {
+                            0.0
+                        };
+                        let what = format!("{w}x{h} turned {turn}: {a} {b} | {c}");
+                        expect(
+                            &[bottom(a), bottom(b), top(c)],
+                            Some(dist / h),
+                            what.clone(),
+                        );
+                        expect(&[top(c), bottom(b), bottom(a)], Some(dist / h), what);
+                    }
+                }
+                for &c in &xs {
+                    let what = format!("{w}x{h} turned {turn}: {a} | {c}");
+                    expect(&[bottom(a), top(c)], Some((a - c).abs() / h), what);
+                    // (With `d = a` on a rounded rectangle, rounding puts the frictionless finger on
+                    // either side: the input's own answer only, not the closed form's.)
+                    let rounded = turn != 0.0 || w == side;
+                    for &d in &xs {
+                        let pressed = Contact::frictionless(2, (w - d) / w);
+                        let mu = if rounded && d == a {
+                            None
+                        } else if (c - a) * (d - a) < 0.0 {
+                            Some(0.0)
+                        } else {
+                            Some((a - c).abs() / h)
+                        };
+                        let what = format!("{w}x{h} turned {turn}: {a} | {c} {d}");
+                        expect(&[top(c), pressed, bottom(a)], mu, what);
+                    }
+                }
+            }
+        }
+        assert!(checked > 10_000, "{checked}");
+    }
+
+    /// Near-degenerate grasps: the same three fingers on a trapezoid whose top edge is tilted by
+    /// `delta` (1e-6 down to 1e-15), so that the determinants that vanished above are tiny
+    /// rather than zero and the sign sweep sees their rounded signs. The fast path's answer must
+    /// be the exact test's (the bisection on exact verdicts of [`consistent`]) to 1e-13.
+    #[test]
+    fn the_fast_path_alone_is_exact_on_nearly_parallel_edges() {
+        let (w, h) = (4.0, 1.0);
+        let mut checked = 0;
+        for delta in [1e-6, 1e-9, 1e-12, 1e-15, -1e-13] {
+            let poly =
+                Polygon::from_coords(&[[0.0, 0.0], [w, 0.0], [w, h + delta], [0.0, h]]).unwrap();
+            let xs: Vec<f64> = (1..16).map(|i| w * f64::from(i) / 16.0).collect();
+            for (i, &a) in xs.iter().enumerate() {
+                for &b in &xs[i + 1..] {
+                    for &c in &xs {
+                        let contacts = [
+                            Contact::frictional(0, a / w, 1.0),
+                            Contact::frictional(0, b / w, 1.0),
+                            Contact::frictional(2, (w - c) / w, 1.0),
+                        ];
+                        let g = Grasp::new(&poly, None, &contacts).unwrap();
+                        let what = format!("delta {delta}: {a} {b} | {c}");
+                        match (fast(&g), critical_mu(&poly, &g)) {
+                            (CriticalMu::At(x), CriticalMu::At(y)) => {
+                                assert!(
+                                    (x - y).abs() <= 1e-13 * y.max(1.0),
+                                    "{what}: {x}, exactly {y}"
+                                );
+                            }
+                            (x, y) => assert_eq!(x, y, "{what}"),
+                        }
+                        checked += 1;
+                    }
+                }
+            }
+        }
+        assert!(checked > 5000, "{checked}");
+    }
+}
