@@ -39,9 +39,32 @@ pub struct BatchArgs {
 /// signal's handler takes before it ends the process: SIGINT, SIGTERM or SIGHUP end a run
 /// between two writes, never inside a line, with the conventional exit code `128 + signal`
 /// (130, 143, 129).
+///
+/// A test hook makes the property testable deterministically: with
+/// `POLYGRASP_TEST_WRITE_PAUSE_MS=N` in the environment, each release of the lock after a write
+/// prints `polygrasp: paused after a write` on standard error and sleeps N ms (at most 10 s)
+/// before the next write can start, so that a test can send its signal exactly between two
+/// writes. Whole lines then hold only if every release is between whole lines.
 struct WholeLines<W> {
     inner: W,
     lock: std::sync::Arc<std::sync::Mutex<()>>,
+    pause: Option<std::time::Duration>,
+}
+
+/// The lock held for one write; released with [`WholeLines`]' test pause after it.
+struct Held<'a> {
+    guard: Option<std::sync::MutexGuard<'a, ()>>,
+    pause: Option<std::time::Duration>,
+}
+
+impl Drop for Held<'_> {
+    fn drop(&mut self) {
+        drop(self.guard.take());
+        if let Some(pause) = self.pause {
+            eprintln!("polygrasp: paused after a write");
+            std::thread::sleep(pause);
+        }
+    }
 }
 
 impl<W: Write> WholeLines<W> {
@@ -63,23 +86,35 @@ impl<W: Write> WholeLines<W> {
                 });
             }
         }
-        WholeLines { inner, lock }
+        let pause = std::env::var("POLYGRASP_TEST_WRITE_PAUSE_MS")
+            .ok()
+            .and_then(|ms| ms.parse::<u64>().ok())
+            .map(|ms| std::time::Duration::from_millis(ms.min(10_000)));
+        WholeLines { inner, lock, pause }
+    }
+}
+
+/// Takes `lock` for one write.
+fn hold(lock: &std::sync::Mutex<()>, pause: Option<std::time::Duration>) -> Held<'_> {
+    Held {
+        guard: Some(lock.lock().unwrap_or_else(|e| e.into_inner())),
+        pause,
     }
 }
 
 impl<W: Write> Write for WholeLines<W> {
     fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
-        let _whole = self.lock.lock().unwrap_or_else(|e| e.into_inner());
+        let _whole = hold(&self.lock, self.pause);
         self.inner.write(buf)
     }
 
     fn write_all(&mut self, buf: &[u8]) -> io::Result<()> {
-        let _whole = self.lock.lock().unwrap_or_else(|e| e.into_inner());
+        let _whole = hold(&self.lock, self.pause);
         self.inner.write_all(buf)
     }
 
     fn flush(&mut self) -> io::Result<()> {
-        let _whole = self.lock.lock().unwrap_or_else(|e| e.into_inner());
+        let _whole = hold(&self.lock, self.pause);
         self.inner.flush()
     }
 }

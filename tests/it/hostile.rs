@@ -362,6 +362,77 @@ fn a_signal_ends_a_batch_between_whole_lines() {
     }
 }
 
+/// #32 item 3: the same, deterministically. With the test hook `POLYGRASP_TEST_WRITE_PAUSE_MS`
+/// the writer announces each release of its lock on standard error and pauses there; the signal
+/// is sent in the first such pause, so it lands exactly between the first write and the next.
+/// The output is whole lines only if every write is whole lines: a buffer written in two halves
+/// with the lock released between them (the bug this guards against) leaves a torn line here on
+/// every run, where the random timing of the test above hit that window in none of seven.
+#[test]
+fn a_signal_between_two_writes_finds_whole_lines() {
+    let scene = format!("{{{TRI}, \"contacts\": [{{\"edge\": 0, \"s\": 0.5}}, {{\"edge\": 1, \"s\": 0.5}}, {{\"edge\": 2, \"s\": 0.5}}]}}\n");
+    // Lines of unequal lengths (ids of 1 to 13 characters), so that no cut by byte count falls
+    // between two lines by luck.
+    let lines: String = (0..3000)
+        .map(|i| {
+            let id = format!("{{\"id\": \"{}\", ", "x".repeat(1 + i * 7 % 13));
+            scene.replacen('{', &id, 1)
+        })
+        .collect();
+    for (signal, code) in [("TERM", 143), ("INT", 130)] {
+        let mut child = Command::new(BIN)
+            .args(["batch", "--threads", "1"])
+            .env("POLYGRASP_TEST_WRITE_PAUSE_MS", "400")
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let mut stdin = child.stdin.take().unwrap();
+        let input = lines.clone();
+        let feeder = std::thread::spawn(move || {
+            let _ = stdin.write_all(input.as_bytes());
+        });
+        let stdout = child.stdout.take().unwrap();
+        let reader = std::thread::spawn(move || {
+            let mut all = Vec::new();
+            std::io::Read::read_to_end(&mut std::io::BufReader::new(stdout), &mut all).unwrap();
+            all
+        });
+        let mut stderr = std::io::BufReader::new(child.stderr.take().unwrap());
+        loop {
+            let mut line = String::new();
+            let read = stderr.read_line(&mut line).unwrap();
+            assert!(read > 0, "no pause announced");
+            if line.contains("paused after a write") {
+                break;
+            }
+        }
+        let killed = Command::new("kill")
+            .args([&format!("-{signal}"), &child.id().to_string()])
+            .status()
+            .unwrap();
+        assert!(killed.success());
+        let status = child.wait().unwrap();
+        let out = reader.join().unwrap();
+        drop(feeder);
+        assert_eq!(status.code(), Some(code), "{signal}");
+        let text = String::from_utf8(out).unwrap();
+        let tail = &text[text.len().saturating_sub(80)..];
+        assert!(
+            !text.is_empty(),
+            "{signal}: nothing written before the signal"
+        );
+        assert!(
+            text.ends_with('\n'),
+            "{signal}: a partial last line: {tail:?}"
+        );
+        for l in text.lines() {
+            serde_json::from_str::<Value>(l).unwrap();
+        }
+    }
+}
+
 /// Item 13: A script that writes one scene and waits gets its answer at once, not when input ends.
 #[test]
 fn batch_answers_a_line_while_its_input_stays_open() {
