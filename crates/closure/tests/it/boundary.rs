@@ -75,7 +75,7 @@ fn at_a_verdict_change_every_test_decides_the_input_exactly() {
 /// normals are on one line only up to rounding, on a copy whose edges 0 and 3 are exactly
 /// vertical they are exactly one line. Each is its own input: every verdict is the rational
 /// reference's, on both copies, by both tests; and the rounded copy's answers differ from the
-/// exact copy's somewhere (the input as written decides, not the shape it approximates).
+/// exact copy's in 4 of the 32 (the input as written decides, not the shape it approximates).
 #[test]
 fn the_rounded_and_the_exact_hexagon_are_each_decided_as_written() {
     let rounded = crate::support::regular(6);
@@ -90,6 +90,8 @@ fn the_rounded_and_the_exact_hexagon_are_each_decided_as_written() {
     ])
     .unwrap();
     let (mut compared, mut differ) = (0, 0);
+    // Per copy, how many of each verdict: closure, no closure, boundary.
+    let mut counts = [[0usize; 3]; 2];
     for edge in [1, 2, 4, 5] {
         for s in [0.1, 0.3, 0.7, 0.9] {
             for third in [
@@ -112,6 +114,11 @@ fn the_rounded_and_the_exact_hexagon_are_each_decided_as_written() {
                         "{contacts:?}"
                     );
                     assert_eq!(paper_verdict(&g), want, "paper: {contacts:?}");
+                    counts[answers.len()][match want {
+                        Verdict::Closure => 0,
+                        Verdict::NoClosure => 1,
+                        Verdict::Boundary => 2,
+                    }] += 1;
                     answers.push(want);
                 }
                 differ += usize::from(answers[0] != answers[1]);
@@ -119,6 +126,16 @@ fn the_rounded_and_the_exact_hexagon_are_each_decided_as_written() {
             }
         }
     }
-    eprintln!("{compared} grasps, {differ} decided differently on the two copies");
+    eprintln!("{compared} grasps, {differ} decided differently on the two copies: {counts:?}");
     assert_eq!(compared, 32);
+    // On the exact copy no grasp holds (the two normals' wrenches are exact negatives, so the
+    // third finger's one or two wrenches would have to span the remaining plane positively:
+    // impossible with two); the rounded copy's tilt lets 4 of the 16 with a frictional third
+    // finger hold, as the rational reference finds.
+    assert_eq!(
+        counts,
+        [[4, 28, 0], [0, 32, 0]],
+        "(closure, no closure, boundary) per copy"
+    );
+    assert_eq!(differ, 4, "decided differently on the two copies");
 }

@@ -403,18 +403,25 @@ impl<const K: usize> Planner<'_, K> {
         out
     }
 
-    /// The admissible count of moves still needed.
+    /// The admissible count of moves still needed: [`moves_needed`] to the goal.
     pub(super) fn moves_needed(&self, st: &[Stop; K]) -> usize {
-        (0..K)
-            .map(|f| {
-                if key(&st[f]) == key(&self.goal[f]) {
-                    0
-                } else if st[f].edge == self.goal[f].edge {
-                    1
-                } else {
-                    2
-                }
-            })
-            .sum()
+        moves_needed(st, &self.goal)
     }
+}
+
+/// The admissible count of moves from `st` to `goal`: none for a finger at its goal, one (a
+/// slide) for a finger on its goal's edge, two (a lift and a place) for a finger that must change
+/// edges; each move moves one finger, so no plan has fewer.
+pub(super) fn moves_needed<const K: usize>(st: &[Stop; K], goal: &[Stop; K]) -> usize {
+    (0..K)
+        .map(|f| {
+            if key(&st[f]) == key(&goal[f]) {
+                0
+            } else if st[f].edge == goal[f].edge {
+                1
+            } else {
+                2
+            }
+        })
+        .sum()
 }

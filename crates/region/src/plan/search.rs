@@ -53,6 +53,12 @@ pub(super) struct Node<const K: usize> {
 /// that is invalid, a frictional finger without a valid `mu`, or two fingers of the start or the
 /// goal at one place.
 pub fn plan<const K: usize>(problem: &Problem<K>) -> Result<Plan<K>, RegionError> {
+    search(problem, true)
+}
+
+/// [`plan`], A* guided by the count of moves still needed when `informed`, else a uniform-cost
+/// search (Dijkstra's, the guide taken as zero): the same optimum when the guide is admissible.
+fn search<const K: usize>(problem: &Problem<K>, informed: bool) -> Result<Plan<K>, RegionError> {
     let polygon = problem.polygon;
     let center = problem.center.unwrap_or_else(|| polygon.centroid());
     // Validates the start contacts (edge, s, mu) with the messages every verb uses.
@@ -138,7 +144,11 @@ pub fn plan<const K: usize>(problem: &Problem<K>) -> Result<Plan<K>, RegionError
     best.insert(state_key(&start), (0, 0.0));
     let mut open = BinaryHeap::new();
     open.push(Open {
-        f: planner.moves_needed(&start),
+        f: if informed {
+            planner.moves_needed(&start)
+        } else {
+            0
+        },
         moves: 0,
         swept: 0.0,
         node: 0,
@@ -166,7 +176,11 @@ pub fn plan<const K: usize>(problem: &Problem<K>) -> Result<Plan<K>, RegionError
                 continue;
             }
             let m = moves + via.len();
-            let f = m + planner.moves_needed(&next);
+            let f = m + if informed {
+                planner.moves_needed(&next)
+            } else {
+                0
+            };
             if f > problem.max_moves {
                 continue;
             }
@@ -241,5 +255,103 @@ pub(super) fn finish<const K: usize>(nodes: &[Node<K>], last: usize, expanded: u
         states,
         reason: None,
         expanded,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::plan::DEFAULT_MAX_MOVES;
+    use polygrasp_closure::Contact;
+    use polygrasp_geometry::Polygon;
+
+    fn regular(n: usize) -> Polygon {
+        let pts: Vec<[f64; 2]> = (0..n)
+            .map(|i| {
+                let t = std::f64::consts::TAU * i as f64 / n as f64;
+                [t.cos(), t.sin()]
+            })
+            .collect();
+        Polygon::from_coords(&pts).unwrap()
+    }
+
+    /// The guide is admissible where it matters: on plans of slides only, of a lift and a place,
+    /// of two fingers changing edges (four moves) and of a detour (three), and with `max_moves`
+    /// at the optimum (where an overestimate would prune the only plans), the A* plan has the
+    /// uniform-cost search's optimum (moves, then swept length), and at every state of the search
+    /// along it the guide is at most the moves that remain.
+    #[test]
+    fn the_guide_never_overestimates_and_the_plans_are_optimal() {
+        let hex = regular(6);
+        let square =
+            Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+        let stops = |p: [(usize, f64); 3]| p.map(|(edge, s)| Stop { edge, s });
+        let cases: [(&Polygon, [(usize, f64); 3], [(usize, f64); 3], f64, usize); 4] = [
+            (
+                &hex,
+                [(0, 0.5), (2, 0.5), (4, 0.5)],
+                [(0, 0.2), (2, 0.8), (4, 0.3)],
+                0.4,
+                3,
+            ),
+            (
+                &hex,
+                [(0, 0.5), (3, 0.5), (1, 0.5)],
+                [(0, 0.5), (3, 0.5), (5, 0.5)],
+                0.4,
+                2,
+            ),
+            (
+                &hex,
+                [(0, 0.5), (3, 0.5), (1, 0.5)],
+                [(0, 0.5), (4, 0.5), (3, 0.3)],
+                0.4,
+                4,
+            ),
+            (
+                &square,
+                [(0, 0.4), (1, 0.5), (2, 0.5)],
+                [(0, 0.6), (1, 0.5), (2, 0.5)],
+                0.5,
+                3,
+            ),
+        ];
+        for (polygon, start, goal, mu, moves) in cases {
+            for max_moves in [DEFAULT_MAX_MOVES, moves] {
+                let problem = Problem {
+                    polygon,
+                    center: None,
+                    start: start.map(|(e, s)| Contact::frictional(e, s, mu)),
+                    goal: stops(goal),
+                    demand: None,
+                    max_moves,
+                    budget: Default::default(),
+                    reach: None,
+                };
+                let guided = search(&problem, true).unwrap();
+                let uniform = search(&problem, false).unwrap();
+                assert_eq!(guided.moves.len(), moves, "{start:?} -> {goal:?}");
+                assert_eq!(uniform.moves.len(), moves, "{start:?} -> {goal:?}");
+                assert!(
+                    (guided.swept - uniform.swept).abs() <= 1e-12,
+                    "{} vs {}",
+                    guided.swept,
+                    uniform.swept
+                );
+                // (A lift and its place are one step of the search: the state between them, the
+                // lifted finger shown where it left, is no node of it.)
+                let lifted =
+                    |i: usize| i > 0 && guided.moves[i - 1].kind == crate::plan::MoveKind::Lift;
+                for (i, st) in guided
+                    .states
+                    .iter()
+                    .enumerate()
+                    .filter(|&(i, _)| !lifted(i))
+                {
+                    let needed = super::super::planner::moves_needed(st, &problem.goal);
+                    assert!(needed <= moves - i, "state {i}: {needed} > {}", moves - i);
+                }
+            }
+        }
     }
 }
