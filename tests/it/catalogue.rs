@@ -154,9 +154,12 @@ fn the_plan_search_budget() {
     );
 }
 
-/// Every message the README's error catalogue shows is one some test produces and checks: each
-/// piece of a message between the catalogue's `...` and `FILE` placeholders is found in the
-/// sources of the tests.
+/// Every message the book's error catalogue shows is one some test produces and compares: each
+/// piece of a message between the catalogue's `...` and `FILE` placeholders is found in a string
+/// literal inside a comparison of the tests' sources (`assert_bad_input(..)`, `assert_eq!(..)`,
+/// `assert!(..)`, `assert_ne!(..)`, read with their strings and nesting), or in a table of
+/// expected messages that a comparison in a loop reads (a `let` of literals whose name a
+/// comparison uses). A comment, or a string that no comparison reads, does not count.
 #[test]
 fn the_readme_catalogue_is_what_the_tests_check() {
     let readme = std::fs::read_to_string(root("docs/src/limits.md")).unwrap();
@@ -166,7 +169,7 @@ fn the_readme_catalogue_is_what_the_tests_check() {
         + readme[start + 1..]
             .find("\n## ")
             .unwrap_or(readme.len() - start - 1);
-    let mut tests = String::new();
+    let mut compared = String::new();
     for dir in [
         "tests/it",
         "crates/closure/tests/it",
@@ -175,11 +178,15 @@ fn the_readme_catalogue_is_what_the_tests_check() {
     ] {
         for entry in std::fs::read_dir(root(dir)).unwrap() {
             let path = entry.unwrap().path();
-            if path.extension().is_some_and(|e| e == "rs") {
-                tests.push_str(&std::fs::read_to_string(path).unwrap().replace("\\\"", "\""));
+            if path.extension().is_some_and(|e| e == "rs") && !path.ends_with("catalogue.rs") {
+                compared.push_str(&compared_literals(&std::fs::read_to_string(path).unwrap()));
             }
         }
     }
+    // This file's own tests, but not this function (its doc names the forms it reads).
+    let own = std::fs::read_to_string(root("tests/it/catalogue.rs")).unwrap();
+    let cut = own.find("/// Every message the book's error catalogue").unwrap();
+    compared.push_str(&compared_literals(&own[..cut]));
     let mut checked = 0;
     for row in readme[start..end].lines().filter(|l| l.starts_with("| ")) {
         let Some((_, cell)) = row.rsplit_once(" | ") else {
@@ -193,8 +200,8 @@ fn the_readme_catalogue_is_what_the_tests_check() {
                     continue;
                 }
                 assert!(
-                    tests.contains(piece),
-                    "no test produces {piece:?} (the book: {message:?})"
+                    compared.contains(piece),
+                    "no test compares {piece:?} (the book: {message:?})"
                 );
                 checked += 1;
             }
@@ -204,6 +211,217 @@ fn the_readme_catalogue_is_what_the_tests_check() {
         checked >= 95,
         "only {checked} pieces of the catalogue were found to check"
     );
+}
+
+/// The text of the string literals a test source compares, one per line (escaped quotes read
+/// as quotes): those inside the parentheses of a comparison; those of a `for` loop's header
+/// (`for .. in [..]`) whose body has a comparison (a table of cases); and those of a `let`
+/// whose name such a header or a comparison mentions. Comments are skipped.
+fn compared_literals(source: &str) -> String {
+    let code = without_comments(source);
+    let calls = ["assert_bad_input(", "assert_eq!(", "assert_ne!(", "assert!("];
+    let compares = |text: &str| calls.iter().any(|c| text.contains(c));
+    let mut spans: Vec<&str> = Vec::new();
+    for call in calls {
+        let mut from = 0;
+        while let Some(at) = code[from..].find(call) {
+            let open = from + at + call.len() - 1;
+            let close = matching_paren(&code, open);
+            spans.push(&code[open..close]);
+            from = open + 1;
+        }
+    }
+    // Loop headers over tables: `for PATTERN in EXPR {BODY}` with a comparison in BODY.
+    let mut from = 0;
+    while let Some(at) = code[from..].find("for ") {
+        let begin = from + at;
+        from = begin + 4;
+        let Some(inside) = code[from..].find(" in ") else {
+            break;
+        };
+        let expr = from + inside + 4;
+        // The body's brace: the first `{` at depth 0 after the expression.
+        let mut i = expr;
+        let mut depth = 0;
+        while i < code.len() {
+            if let Some(len) = literal_len(&code[i..]) {
+                i += len;
+                continue;
+            }
+            match code.as_bytes()[i] {
+                b'{' if depth == 0 => break,
+                b'(' | b'[' | b'{' => depth += 1,
+                b')' | b']' | b'}' => depth -= 1,
+                _ => {}
+            }
+            i += code[i..].chars().next().unwrap().len_utf8();
+        }
+        if i >= code.len() {
+            break;
+        }
+        let body = &code[i..matching_paren(&code, i)];
+        if compares(body) {
+            spans.push(&code[expr..i]);
+        }
+    }
+    let mut out = String::new();
+    for span in &spans {
+        for lit in literals(span) {
+            out.push_str(&lit);
+            out.push('\n');
+        }
+    }
+    // Tables: `let NAME ... = ...;` whose NAME a comparison or a compared loop's header mentions.
+    let mut from = 0;
+    while let Some(at) = code[from..].find("let ") {
+        let begin = from + at + 4;
+        let name: String = code[begin..]
+            .trim_start_matches("mut ")
+            .chars()
+            .take_while(|c| c.is_alphanumeric() || *c == '_')
+            .collect();
+        let end = statement_end(&code, begin);
+        let used = |n: &str| {
+            spans.iter().any(|s| {
+                s.match_indices(n).any(|(i, _)| {
+                    let before = s[..i].chars().next_back();
+                    let after = s[i + n.len()..].chars().next();
+                    !before.is_some_and(|c| c.is_alphanumeric() || c == '_')
+                        && !after.is_some_and(|c| c.is_alphanumeric() || c == '_')
+                })
+            })
+        };
+        if name.len() > 1 && used(&name) {
+            for lit in literals(&code[begin..end]) {
+                out.push_str(&lit);
+                out.push('\n');
+            }
+        }
+        from = begin;
+    }
+    out
+}
+
+/// `source` with its `//` comments blanked (strings kept as they are).
+fn without_comments(source: &str) -> String {
+    let mut out = String::with_capacity(source.len());
+    let b = source.as_bytes();
+    let mut i = 0;
+    while i < b.len() {
+        if let Some(len) = literal_len(&source[i..]) {
+            out.push_str(&source[i..i + len]);
+            i += len;
+        } else if source[i..].starts_with("//") {
+            while i < b.len() && b[i] != b'\n' {
+                i += 1;
+            }
+        } else {
+            let c = source[i..].chars().next().unwrap();
+            out.push(c);
+            i += c.len_utf8();
+        }
+    }
+    out
+}
+
+/// The length of the string literal (`"..."`, `r"..."`, `r#"..."#`) at the start of `text`.
+fn literal_len(text: &str) -> Option<usize> {
+    if let Some(rest) = text.strip_prefix('r') {
+        let hashes = rest.chars().take_while(|&c| c == '#').count();
+        let body = rest[hashes..].strip_prefix('"')?;
+        let fence = format!("\"{}", "#".repeat(hashes));
+        let close = body.find(&fence)?;
+        return Some(1 + hashes + 1 + close + fence.len());
+    }
+    let body = text.strip_prefix('"')?;
+    let mut escaped = false;
+    for (i, c) in body.char_indices() {
+        match c {
+            _ if escaped => escaped = false,
+            '\\' => escaped = true,
+            '"' => return Some(i + 2),
+            _ => {}
+        }
+    }
+    None
+}
+
+/// The string literals of `code`, their escaped quotes read as quotes.
+fn literals(code: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < code.len() {
+        let starts_word = i == 0 || {
+            let c = code[..i].chars().next_back().unwrap();
+            !(c.is_alphanumeric() || c == '_')
+        };
+        // (A byte string `b".."` read as its string.)
+        if starts_word && code[i..].starts_with('b') && literal_len(&code[i + 1..]).is_some() {
+            i += 1;
+        }
+        match starts_word.then(|| literal_len(&code[i..])).flatten() {
+            Some(len) => {
+                let text = &code[i..i + len];
+                let body = if text.starts_with('r') {
+                    let hashes = text[1..].chars().take_while(|&c| c == '#').count();
+                    &text[2 + hashes..text.len() - 1 - hashes]
+                } else {
+                    &text[1..text.len() - 1]
+                };
+                out.push(body.replace("\\\"", "\""));
+                i += len;
+            }
+            None => i += code[i..].chars().next().unwrap().len_utf8(),
+        }
+    }
+    out
+}
+
+/// The index of the parenthesis closing the one at `open` (strings skipped).
+fn matching_paren(code: &str, open: usize) -> usize {
+    let mut depth = 0;
+    let mut i = open;
+    while i < code.len() {
+        if let Some(len) = literal_len(&code[i..]) {
+            i += len;
+            continue;
+        }
+        match code.as_bytes()[i] {
+            b'(' | b'[' | b'{' => depth += 1,
+            b')' | b']' | b'}' => {
+                depth -= 1;
+                if depth == 0 {
+                    return i;
+                }
+            }
+            _ => {}
+        }
+        i += code[i..].chars().next().unwrap().len_utf8();
+    }
+    code.len()
+}
+
+/// The index of the `;` ending the statement begun at `begin` (strings and nesting skipped).
+fn statement_end(code: &str, begin: usize) -> usize {
+    let mut depth = 0i32;
+    let mut i = begin;
+    while i < code.len() {
+        if let Some(len) = literal_len(&code[i..]) {
+            i += len;
+            continue;
+        }
+        match code.as_bytes()[i] {
+            b'(' | b'[' | b'{' => depth += 1,
+            b')' | b']' | b'}' => depth -= 1,
+            b';' if depth <= 0 => return i,
+            _ => {}
+        }
+        if depth < 0 {
+            return i;
+        }
+        i += code[i..].chars().next().unwrap().len_utf8();
+    }
+    code.len()
 }
 
 /// The code spans of a Markdown table cell: `x` and ``x with `ticks` ``.
