@@ -198,8 +198,9 @@ mod tests {
     }
 
     /// On small integer grids, where collinear edges, vertical edges, vertices on edges and
-    /// repeated vertices are common, the sweep finds a meeting exactly when the oracle does, and
-    /// the pair it names does meet.
+    /// repeated vertices are common, the sweep finds a meeting exactly when the oracle (every
+    /// pair) does, and the pair it names does meet: 200,000 random polygons drawn, the 158,526
+    /// without a repeated consecutive vertex (refused before the sweep) compared.
     #[test]
     fn the_sweep_agrees_with_every_pair_on_degenerate_grid_polygons() {
         let mut seed = 0x9e3779b97f4a7c15u64;
@@ -237,7 +238,9 @@ mod tests {
                 simple += 1;
             }
         }
-        assert!(simple > 5_000 && not > 50_000, "{simple} {not}");
+        // Of the 200,000 trials, those without a repeated vertex are compared: 158,526, of which
+        // 36,194 simple and 122,332 not (the generator is fixed, so the counts are exact).
+        assert_eq!((simple, not), (36_194, 122_332), "(simple, not simple) compared");
     }
 
     fn pts(c: &[(f64, f64)]) -> Vec<Point> {
