@@ -185,7 +185,9 @@ fn the_readme_catalogue_is_what_the_tests_check() {
     }
     // This file's own tests, but not this function (its doc names the forms it reads).
     let own = std::fs::read_to_string(root("tests/it/catalogue.rs")).unwrap();
-    let cut = own.find("/// Every message the book's error catalogue").unwrap();
+    let cut = own
+        .find("/// Every message the book's error catalogue")
+        .unwrap();
     compared.push_str(&compared_literals(&own[..cut]));
     let mut checked = 0;
     for row in readme[start..end].lines().filter(|l| l.starts_with("| ")) {
@@ -219,7 +221,12 @@ fn the_readme_catalogue_is_what_the_tests_check() {
 /// whose name such a header or a comparison mentions. Comments are skipped.
 fn compared_literals(source: &str) -> String {
     let code = without_comments(source);
-    let calls = ["assert_bad_input(", "assert_eq!(", "assert_ne!(", "assert!("];
+    let calls = [
+        "assert_bad_input(",
+        "assert_eq!(",
+        "assert_ne!(",
+        "assert!(",
+    ];
     let compares = |text: &str| calls.iter().any(|c| text.contains(c));
     let mut spans: Vec<&str> = Vec::new();
     for call in calls {

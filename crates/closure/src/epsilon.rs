@@ -113,38 +113,43 @@ pub fn inner_radius(points: &[Wrench]) -> f64 {
 
 /// Each contact's wrench-space points as [`ExactPoint`]s, `A + sigma mu B` with
 /// `A = (n, r x n / rho)` and `B = (t, r x t / rho)` about the center (one per frictionless
-/// contact, two per frictional one), with the contact each belongs to, passed to `f` (on the
-/// stack for up to six contacts).
+/// contact, two per frictional one), passed in order to `f` with the contact each belongs to:
+/// the one construction of the wrench set that the L1 and L-inf epsilons and the task scale all
+/// read.
+fn each_exact_point(grasp: &Grasp, mut f: impl FnMut(usize, ExactPoint)) {
+    let (center, rho) = (grasp.center(), grasp.rho());
+    for (i, c) in grasp.contacts().iter().enumerate() {
+        let r = c.point - center;
+        let a = Wrench::new(c.normal.x, c.normal.y, cross(&r, &c.normal) / rho);
+        let b = Wrench::new(c.tangent.x, c.tangent.y, cross(&r, &c.tangent) / rho);
+        let rays = match c.model {
+            ContactModel::Frictional { mu } => [Some(mu), Some(-mu)],
+            ContactModel::Frictionless => [Some(0.0), None],
+        };
+        for sigma_mu in rays.into_iter().flatten() {
+            f(i, ExactPoint::ray(&a, &b, sigma_mu));
+        }
+    }
+}
+
+/// [`each_exact_point`] passed to `f` as a slice (on the stack for up to six contacts).
 pub(crate) fn with_exact_points<R>(
     grasp: &Grasp,
     f: impl FnOnce(&[(usize, ExactPoint)]) -> R,
 ) -> R {
-    let (center, rho) = (grasp.center(), grasp.rho());
     let mut inline = [(0usize, ExactPoint::origin()); 12];
     let mut heap = Vec::new();
-    let contacts = grasp.contacts();
+    let small = grasp.contacts().len() <= 6;
     let mut n = 0;
-    let mut push = |p: (usize, ExactPoint)| {
-        if contacts.len() <= 6 {
-            inline[n] = p;
+    each_exact_point(grasp, |i, p| {
+        if small {
+            inline[n] = (i, p);
         } else {
-            heap.push(p);
+            heap.push((i, p));
         }
         n += 1;
-    };
-    for (i, c) in contacts.iter().enumerate() {
-        let r = c.point - center;
-        let a = Wrench::new(c.normal.x, c.normal.y, cross(&r, &c.normal) / rho);
-        let b = Wrench::new(c.tangent.x, c.tangent.y, cross(&r, &c.tangent) / rho);
-        match c.model {
-            ContactModel::Frictional { mu } => {
-                push((i, ExactPoint::ray(&a, &b, mu)));
-                push((i, ExactPoint::ray(&a, &b, -mu)));
-            }
-            ContactModel::Frictionless => push((i, ExactPoint::ray(&a, &b, 0.0))),
-        }
-    }
-    if contacts.len() <= 6 {
+    });
+    if small {
         f(&inline[..n])
     } else {
         f(&heap)
@@ -185,30 +190,22 @@ pub fn epsilon_l1(grasp: &Grasp) -> f64 {
     // The points straight into one small array (no contact tags, no second copy: the copies of
     // these 264-byte points were a sixth of `sample`'s time, under `perf`).
     const INLINE: usize = 8;
-    let (center, rho) = (grasp.center(), grasp.rho());
-    let contacts = grasp.contacts();
-    let count: usize = contacts.iter().map(|c| c.model.num_primitives()).sum();
+    let count: usize = grasp
+        .contacts()
+        .iter()
+        .map(|c| c.model.num_primitives())
+        .sum();
     let mut inline = [ExactPoint::origin(); INLINE];
     let mut heap = Vec::new();
     let mut n = 0;
-    for c in contacts {
-        let r = c.point - center;
-        let a = Wrench::new(c.normal.x, c.normal.y, cross(&r, &c.normal) / rho);
-        let b = Wrench::new(c.tangent.x, c.tangent.y, cross(&r, &c.tangent) / rho);
-        let rays = match c.model {
-            ContactModel::Frictional { mu } => [Some(mu), Some(-mu)],
-            ContactModel::Frictionless => [Some(0.0), None],
-        };
-        for sigma_mu in rays.into_iter().flatten() {
-            let p = ExactPoint::ray(&a, &b, sigma_mu);
-            if count <= INLINE {
-                inline[n] = p;
-            } else {
-                heap.push(p);
-            }
-            n += 1;
+    each_exact_point(grasp, |_, p| {
+        if count <= INLINE {
+            inline[n] = p;
+        } else {
+            heap.push(p);
         }
-    }
+        n += 1;
+    });
     if count <= INLINE {
         crate::facets::inner_radius(&inline[..n])
     } else {

@@ -240,7 +240,11 @@ mod tests {
         }
         // Of the 200,000 trials, those without a repeated vertex are compared: 158,526, of which
         // 36,194 simple and 122,332 not (the generator is fixed, so the counts are exact).
-        assert_eq!((simple, not), (36_194, 122_332), "(simple, not simple) compared");
+        assert_eq!(
+            (simple, not),
+            (36_194, 122_332),
+            "(simple, not simple) compared"
+        );
     }
 
     fn pts(c: &[(f64, f64)]) -> Vec<Point> {
