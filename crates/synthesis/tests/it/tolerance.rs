@@ -42,6 +42,26 @@ fn every_grasp_within_the_tolerance_holds() {
                 let t = position_tolerance(&polygon, &g, min_epsilon, 0.0).unwrap();
                 assert!(t.delta > 0.0, "{contacts:?}");
                 tight += usize::from(t.tight);
+                if t.tight {
+                    // Tight: a cube at most 1% larger has a grasp that fails (no closure, or
+                    // epsilon below the one required), and the one named is in it and fails.
+                    let u = t.upper.expect("a tight tolerance has a refuted cube");
+                    assert!(u <= 1.01 * t.delta, "{contacts:?} {t:?}");
+                    if let Some(at) = t.counterexample {
+                        let moved: Vec<Contact> = (0..3)
+                            .map(|i| Contact {
+                                s: at[i],
+                                ..contacts[i]
+                            })
+                            .collect();
+                        for (m, c) in moved.iter().zip(&contacts) {
+                            let l = polygon.edges()[c.edge].length;
+                            assert!((m.s - c.s).abs() * l <= u * (1.0 + 1e-12), "{t:?}");
+                        }
+                        let h = Grasp::new(&polygon, None, &moved).unwrap();
+                        assert_ne!(crate::rational::verdict(&h), Verdict::Closure, "{t:?}");
+                    }
+                }
                 for _ in 0..200 {
                     let moved: Vec<Contact> = contacts
                         .iter()
