@@ -69,11 +69,21 @@ pub fn run(a: SampleArgs) -> Result<ExitCode, Fail> {
 
     let stdout = io::stdout();
     let mut out = io::BufWriter::with_capacity(1 << 16, stdout.lock());
-    // A closed output (`| head`) stops the run: no more tries are made.
+    // A closed output (`| head`) stops the run quietly: no more tries are made. Any other
+    // write error (a full disk) stops it too, and is the run's error.
     let broken = std::cell::Cell::new(false);
+    let failed: std::cell::RefCell<Option<io::Error>> = std::cell::RefCell::new(None);
+    let note = |e: io::Error| {
+        broken.set(true);
+        if e.kind() != io::ErrorKind::BrokenPipe {
+            failed.borrow_mut().get_or_insert(e);
+        }
+    };
     let write = |out: &mut io::BufWriter<io::StdoutLock>, text: &str| {
-        if !broken.get() && out.write_all(text.as_bytes()).is_err() {
-            broken.set(true);
+        if !broken.get() {
+            if let Err(e) = out.write_all(text.as_bytes()) {
+                note(e);
+            }
         }
     };
     let words = hand_words(&problem);
@@ -192,8 +202,15 @@ pub fn run(a: SampleArgs) -> Result<ExitCode, Fail> {
             ),
         );
     }
-    let _ = out.flush();
+    if !broken.get() {
+        if let Err(e) = out.flush() {
+            note(e);
+        }
+    }
     drop(out);
+    if let Some(e) = failed.take() {
+        return Err(fail(format!("stdout: {e}")));
+    }
     if a.figure.output.is_some() {
         let doc = polygrasp::api::sample::samples_figure(&problem, &figure, &name, a.seed);
         write_figure(&doc, &a.figure)?;

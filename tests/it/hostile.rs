@@ -502,3 +502,69 @@ fn json_with_a_figure_is_json_alone() {
         assert!(r.stderr.contains("polygrasp: wrote "));
     }
 }
+
+/// #31: `sample` ends quietly only on a closed pipe; any other write error (a full disk:
+/// `/dev/full` answers every write with ENOSPC) is exit 2 with the error on one line, as every
+/// other verb does.
+#[cfg(target_os = "linux")]
+#[test]
+fn sample_on_a_full_disk_is_an_error_and_a_closed_pipe_is_not() {
+    let hexagon = root("assets/objects/hexagon.json").display().to_string();
+    for extra in [&[][..], &["--json"][..]] {
+        let out = Command::new(BIN)
+            .args(["sample", &hexagon, "--mu", "0.5", "-n", "100"])
+            .args(extra)
+            .stdout(std::fs::File::create("/dev/full").unwrap())
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(2), "{extra:?}");
+        assert_eq!(
+            String::from_utf8(out.stderr).unwrap(),
+            "polygrasp: stdout: No space left on device (os error 28)\n"
+        );
+    }
+    // A reader that takes one line and goes: exit 0, nothing on stderr.
+    let mut child = Command::new(BIN)
+        .args(["sample", &hexagon, "--mu", "0.5", "-n", "1000000"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = String::new();
+    std::io::BufReader::new(child.stdout.take().unwrap())
+        .read_line(&mut first)
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    assert_eq!(String::from_utf8(out.stderr).unwrap(), "");
+}
+
+/// #31: `--max-tries 1` makes one try (not a chunk of them) and says the budget ran out.
+#[test]
+fn sample_max_tries_is_exact_on_the_command_line() {
+    let hexagon = root("assets/objects/hexagon.json").display().to_string();
+    let r = polygrasp(&[
+        "sample",
+        &hexagon,
+        "--mu",
+        "0.5",
+        "-n",
+        "5",
+        "--max-tries",
+        "1",
+        "--json",
+    ]);
+    assert_eq!(r.code, 3, "{}", r.stderr);
+    let v: Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(
+        (v["tried"].as_u64(), v["complete"].as_bool()),
+        (Some(1), Some(false))
+    );
+    assert_eq!(
+        r.stderr,
+        format!(
+            "polygrasp: --max-tries 1: the tries ran out with {} of 5 placements (1 tried)\n",
+            v["accepted"]
+        )
+    );
+}

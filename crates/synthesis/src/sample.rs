@@ -63,7 +63,9 @@
 //!
 //! After [`FLOOR_TRIES`] tries, a run whose acceptance (accepted over tried) is below
 //! [`FLOOR_ACCEPTANCE`] stops: the feasible set is empty (nothing accepted) or too thin to sample.
-//! A run also stops when it has made `max_tries` tries.
+//! A run also stops when it has made `max_tries` tries, exactly: a placement found by a later
+//! try than that is not reported (the placements reported are the same first ones as with a
+//! larger budget).
 
 use crate::problem::Problem;
 use polygrasp_closure::epsilon::epsilon_l1;
@@ -250,7 +252,11 @@ pub fn sample_while(
     'rounds: while summary.accepted < wanted {
         // Enough chunks for what is left (at the acceptance so far), at least one per thread.
         let left = wanted - summary.accepted;
-        let chunks = (left.div_ceil(CHUNK_SAMPLES as u64) as usize).clamp(1, per_round);
+        // (Each chunk makes at least one try: no more chunks than tries are left.)
+        let tries_left = options.max_tries - summary.tried;
+        let chunks = (left.div_ceil(CHUNK_SAMPLES as u64) as usize)
+            .clamp(1, per_round)
+            .min(usize::try_from(tries_left).unwrap_or(usize::MAX));
         let done: Vec<Chunk> = (next..next + chunks as u64)
             .into_par_iter()
             .map(|c| run_chunk(problem, part.as_ref(), options.seed, c, regime))
@@ -258,6 +264,12 @@ pub fn sample_while(
         next += chunks as u64;
         for chunk in done {
             for (s, tries) in chunk.samples {
+                // `max_tries` exactly: the tries ran out before this placement was found.
+                if summary.tried + tries > options.max_tries {
+                    summary.tried = options.max_tries;
+                    summary.shortfall = Some(Shortfall::Budget);
+                    break 'rounds;
+                }
                 summary.tried += tries;
                 summary.accepted += 1;
                 if !sink(&s) {
@@ -268,7 +280,7 @@ pub fn sample_while(
                     break 'rounds;
                 }
             }
-            summary.tried += chunk.tail_tries;
+            summary.tried = (summary.tried + chunk.tail_tries).min(options.max_tries);
             if summary.tried >= options.max_tries {
                 summary.shortfall = Some(Shortfall::Budget);
                 break 'rounds;

@@ -9,7 +9,9 @@ use polygrasp_closure::paper::paper_verdict;
 use polygrasp_closure::{Contact, Grasp, Verdict};
 use polygrasp_geometry::Polygon;
 use polygrasp_region::sweep::Sweeper;
-use polygrasp_synthesis::{choose_regime, sample, Hand, Problem, Regime, Sample, SampleOptions};
+use polygrasp_synthesis::{
+    choose_regime, sample, Hand, Problem, Regime, Sample, SampleOptions, Shortfall,
+};
 
 fn draw(problem: &Problem, n: usize, seed: u64) -> Vec<Sample> {
     let mut out = Vec::with_capacity(n);
@@ -584,4 +586,45 @@ fn each_finger_is_uniform_by_arc_length_on_a_polygon_of_unequal_edges() {
     assert!(z(&shares).abs() < 4.0, "{}", z(&shares));
     let biased: Vec<f64> = shares.iter().map(|u| 0.99 * u).collect();
     assert!(z(&biased).abs() > 4.0, "{}", z(&biased));
+}
+
+/// `max_tries` is honoured to the try (#31): with a budget of `b` tries exactly `b` are made
+/// when it runs out (never more, though tries run in chunks of up to 20,000), each further try
+/// adds at most one placement, and the placements are the first ones of the unlimited run, in
+/// both regimes.
+#[test]
+fn max_tries_is_honoured_exactly() {
+    for regime in [Regime::Rejection, Regime::Sweep] {
+        let problem = Problem::new(regular(6), None, Hand::parse("FFF", Some(0.5)).unwrap());
+        let mut unlimited = SampleOptions::new(40, 7);
+        unlimited.regime = Some(regime);
+        let mut all = Vec::new();
+        let whole = sample(&problem, &unlimited, |s| all.push(s.clone()));
+        assert_eq!(whole.accepted, 40);
+        let mut before = 0;
+        for budget in 1..=whole.tried + 1 {
+            let mut options = unlimited.clone();
+            options.max_tries = budget;
+            let mut got = Vec::new();
+            let summary = sample(&problem, &options, |s| got.push(s.clone()));
+            assert!(summary.tried <= budget, "{regime:?}: {summary:?}");
+            match summary.shortfall {
+                Some(Shortfall::Budget) => assert_eq!(summary.tried, budget),
+                None => assert_eq!((summary.accepted, summary.tried), (40, whole.tried)),
+                other => panic!("{regime:?} {budget}: {other:?}"),
+            }
+            assert_eq!(
+                got[..],
+                all[..got.len()],
+                "{regime:?} {budget}: not the first ones"
+            );
+            assert!(
+                got.len() - before <= 1,
+                "{regime:?} {budget}: {} after {before}",
+                got.len()
+            );
+            before = got.len();
+        }
+        assert_eq!(before, 40);
+    }
 }
