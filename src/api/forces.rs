@@ -24,7 +24,12 @@ use serde::Serialize;
 /// ```
 pub fn forces(scene: &Scene, wrench: [f64; 3]) -> Result<ForcesRecord, VerbError> {
     super::check_wrench(
-        &format!("--wrench {},{},{}", wrench[0], wrench[1], wrench[2]),
+        &format!(
+            "--wrench {},{},{}",
+            crate::geometry::Short(wrench[0]),
+            crate::geometry::Short(wrench[1]),
+            crate::geometry::Short(wrench[2])
+        ),
         wrench,
     )?;
     if !(2..=3).contains(&scene.contacts.len()) {

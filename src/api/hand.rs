@@ -84,10 +84,16 @@ pub fn constraints(problem: &Problem) -> String {
     let mut parts = Vec::new();
     let reach = problem.reach();
     if reach.radius() > 0.0 {
-        parts.push(format!("disc fingers of radius {}", reach.radius()));
+        parts.push(format!(
+            "disc fingers of radius {}",
+            crate::geometry::Short(reach.radius())
+        ));
     }
     if reach.spacing() > 0.0 {
-        parts.push(format!("contacts at least {} apart", reach.spacing()));
+        parts.push(format!(
+            "contacts at least {} apart",
+            crate::geometry::Short(reach.spacing())
+        ));
     }
     if problem.min_epsilon() > 0.0 {
         parts.push(format!("epsilon at least {}", problem.min_epsilon()));

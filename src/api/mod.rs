@@ -77,7 +77,12 @@ pub fn reach(scene: &Scene, radius: f64, spacing: f64, margin: f64) -> Result<Re
     Reach::new(&scene.polygon, radius, spacing)
         .map_err(|e| reach_error(radius, spacing, &e))?
         .with_edge_margin(margin)
-        .map_err(|e| VerbError::flag(format!("--edge-margin {margin}: {e}")))
+        .map_err(|e| {
+            VerbError::flag(format!(
+                "--edge-margin {}: {e}",
+                crate::geometry::Short(margin)
+            ))
+        })
 }
 
 /// [`reach`] when any of them is given, else `None` (points, anywhere).
@@ -102,8 +107,14 @@ pub fn reach_if(
 /// The one-line error of `--finger-radius` or `--min-spacing`.
 pub fn reach_error(radius: f64, spacing: f64, e: &RegionError) -> VerbError {
     match e {
-        RegionError::Spacing { .. } => VerbError::flag(format!("--min-spacing {spacing}: {e}")),
-        e => VerbError::flag(format!("--finger-radius {radius}: {e}")),
+        RegionError::Spacing { .. } => VerbError::flag(format!(
+            "--min-spacing {}: {e}",
+            crate::geometry::Short(spacing)
+        )),
+        e => VerbError::flag(format!(
+            "--finger-radius {}: {e}",
+            crate::geometry::Short(radius)
+        )),
     }
 }
 

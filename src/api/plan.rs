@@ -87,7 +87,15 @@ pub fn plan(scene: &Scene, request: &PlanRequest) -> Result<(PlanRecord, Documen
         )));
     }
     if let Some(w) = request.wrench {
-        super::check_wrench(&format!("--wrench {},{},{}", w[0], w[1], w[2]), w)?;
+        super::check_wrench(
+            &format!(
+                "--wrench {},{},{}",
+                crate::geometry::Short(w[0]),
+                crate::geometry::Short(w[1]),
+                crate::geometry::Short(w[2])
+            ),
+            w,
+        )?;
     }
     super::require_fingers(scene, "plan")?;
     let k = scene.contacts.len();

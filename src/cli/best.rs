@@ -39,7 +39,7 @@ pub fn run(a: BestArgs) -> Result<ExitCode, Fail> {
     if !(a.gap.is_finite() && a.gap > 0.0) {
         return Err(fail(format!(
             "--gap: must be a finite number > 0, got {}",
-            a.gap
+            polygrasp::geometry::Short(a.gap)
         )));
     }
     let max = polygrasp::synthesis::best::MAX_BOXES;
@@ -94,13 +94,14 @@ pub fn run(a: BestArgs) -> Result<ExitCode, Fail> {
             format!("--time-limit {}: the time", a.time_limit)
         } else {
             format!(
-                "the queue's limit ({} boxes)",
+                "the queue's limit ({} boxes, 256 MiB, or the memory for them)",
                 polygrasp::synthesis::best::MAX_QUEUE
             )
         };
         eprintln!(
             "polygrasp: note: {what} ended the search before the gap {}; the bound reached is {:.6}",
-            a.gap, found.upper_bound
+            polygrasp::geometry::Short(a.gap),
+            found.upper_bound
         );
     }
     Ok(outcome(found.contacts.is_some(), found.complete))
@@ -116,11 +117,11 @@ fn text(
     let words = hand_words(problem);
     let gap = found.upper_bound - found.epsilon;
     let proof = if found.complete {
-        format!("gap {gap:.6} <= {}", a.gap)
+        format!("gap {gap:.6} <= {}", polygrasp::geometry::Short(a.gap))
     } else {
         format!(
             "gap {gap:.6}: the box budget ended the search before {}",
-            a.gap
+            polygrasp::geometry::Short(a.gap)
         )
     };
     match &found.contacts {

@@ -161,7 +161,9 @@ impl Text for ReachRecord {
     fn text(&self) -> String {
         format!(
             "  reach          {} (finger radius {}, spacing {})\n",
-            self.words, self.finger_radius, self.min_spacing
+            self.words,
+            polygrasp::geometry::Short(self.finger_radius),
+            polygrasp::geometry::Short(self.min_spacing)
         )
     }
 }

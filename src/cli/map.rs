@@ -84,6 +84,13 @@ pub fn run(a: MapArgs) -> Result<ExitCode, Fail> {
             "--feature-angle cuts an atlas's features: give --atlas",
         ));
     }
+    let most = polygrasp::region::svg::MAX_FIGURE_ROWS;
+    if a.figure.output.is_some() && a.resolution.is_some_and(|r| r > most) {
+        return Err(fail(format!(
+            "--resolution {}: a map figure (-o) draws at most {most} rows (each far below a pixel beyond that); ask for fewer, or leave -o out for the map itself",
+            a.resolution.unwrap_or(0)
+        )));
+    }
     let scene = load_scene(&a.scene)?;
     let file = a.scene.scene.display().to_string();
     polygrasp::api::require_fingers(&scene, "map").map_err(|e| in_file(&e, &file))?;

@@ -56,9 +56,12 @@ pub fn run(a: SampleArgs) -> Result<ExitCode, Fail> {
     let scene = load_object(&a.object, "sample")?;
     let mut problem = problem(&scene, &a.hand)?;
     if let Some(e) = a.min_epsilon {
-        problem = problem
-            .with_min_epsilon(e)
-            .map_err(|err| fail(format!("--min-epsilon {e}: {err}")))?;
+        problem = problem.with_min_epsilon(e).map_err(|err| {
+            fail(format!(
+                "--min-epsilon {}: {err}",
+                polygrasp::geometry::Short(e)
+            ))
+        })?;
     }
     let name = scene
         .name

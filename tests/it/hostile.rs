@@ -568,3 +568,87 @@ fn sample_max_tries_is_exact_on_the_command_line() {
         )
     );
 }
+
+/// #31: `best` with the largest box budget and a gap it can never reach, under a 1 GB
+/// address-space limit: the queue is bounded in bytes (256 MiB, grown by halves, never doubled),
+/// so the search stops there, incomplete (exit 3, with its best grasp and a note naming the
+/// queue's limit), where it grew a 2.5 GB heap and aborted. The gap is echoed as given.
+#[cfg(unix)]
+#[test]
+fn best_with_the_largest_budget_stays_within_a_gigabyte() {
+    let gear = root("assets/objects/gear-32.json").display().to_string();
+    let out = Command::new("sh")
+        .args([
+            "-c",
+            &format!(
+                "ulimit -v 1000000 && exec {BIN} best {gear} --mu 0.5 --max-boxes 50000000 --gap 1e-300 --time-limit 60"
+            ),
+        ])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(out.status.code(), Some(3), "{stderr}");
+    assert!(
+        stderr.starts_with("polygrasp: note: the queue's limit (1973790 boxes, 256 MiB, or the memory for them) ended the search before the gap 1e-300; the bound reached is "),
+        "{stderr}"
+    );
+    assert!(String::from_utf8(out.stdout)
+        .unwrap()
+        .starts_with("best grasp"));
+}
+
+/// #31: a tiny or huge number given to a flag is echoed in messages as given (`1e-300`), not
+/// as hundreds of digits.
+#[test]
+fn tiny_and_huge_numbers_are_echoed_short() {
+    let hexagon = root("assets/objects/hexagon.json").display().to_string();
+    for (flag, message) in [
+        ("--finger-radius=-1e-300", "--finger-radius -1e-300: must be a finite number >= 0, got -1e-300"),
+        ("--finger-radius=1e300", "--finger-radius 1e300: 1e300 is larger than the object (its bounding box's diagonal is 2.645751)"),
+        ("--min-spacing=-1e-300", "--min-spacing -1e-300: must be a finite number >= 0, got -1e-300"),
+        ("--min-epsilon=-1e-300", "--min-epsilon -1e-300: must be a finite number >= 0, got -1e-300"),
+    ] {
+        assert_bad_input(&polygrasp(&["sample", &hexagon, "--mu", "0.5", "-n", "1", flag]), message);
+    }
+    assert_bad_input(
+        &polygrasp(&["best", &hexagon, "--mu", "0.5", "--gap=-1e-300"]),
+        "--gap: must be a finite number > 0, got -1e-300",
+    );
+    let r = polygrasp(&[
+        "sample",
+        &hexagon,
+        "--mu",
+        "0.5",
+        "-n",
+        "1",
+        "--finger-radius",
+        "1e-300",
+    ]);
+    assert!(
+        r.stdout.starts_with("1 placements of FFF (mu 0.5) on hexagon, uniform by arc length given closure, disc fingers of radius 1e-300\n"),
+        "{}",
+        r.stdout
+    );
+}
+
+/// #31: a map figure of more rows than it can draw is refused before the map is computed
+/// (where `--resolution 100000 -o x.pdf` did all the work, then failed in the renderer naming
+/// no flag, and aborted under 1 GB); the map itself at that resolution is still given.
+#[test]
+fn a_map_figure_too_large_to_draw_is_refused_first() {
+    let grasp = root("assets/grasps/hexagon-three.json")
+        .display()
+        .to_string();
+    let out = std::env::temp_dir().join("polygrasp-hostile-map.pdf");
+    let out = out.display().to_string();
+    for format in ["pdf", "png", "svg"] {
+        let path = out.replace(".pdf", &format!(".{format}"));
+        let r = polygrasp(&["map", &grasp, "--resolution", "100000", "-o", &path]);
+        assert_bad_input(&r, "--resolution 100000: a map figure (-o) draws at most 10000 rows (each far below a pixel beyond that); ask for fewer, or leave -o out for the map itself");
+        assert!(!std::path::Path::new(&path).exists());
+    }
+    let r = polygrasp(&["map", &grasp, "--resolution", "10000", "-o", &out]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(std::fs::metadata(&out).unwrap().len() > 1000);
+    let _ = std::fs::remove_file(&out);
+}

@@ -24,7 +24,7 @@ pub enum RegionError {
         message: String,
     },
     /// A contact spacing that is negative or not finite.
-    #[error("must be a finite number >= 0, got {value}")]
+    #[error("must be a finite number >= 0, got {}", polygrasp_geometry::Short(*.value))]
     Spacing {
         /// The value.
         value: f64,

@@ -147,7 +147,10 @@ impl Reach {
     pub fn new(polygon: &Polygon, radius: f64, spacing: f64) -> Result<Reach, RegionError> {
         if !(radius.is_finite() && radius >= 0.0) {
             return Err(RegionError::Radius {
-                message: format!("must be a finite number >= 0, got {radius}"),
+                message: format!(
+                    "must be a finite number >= 0, got {}",
+                    polygrasp_geometry::Short(radius)
+                ),
             });
         }
         if !(spacing.is_finite() && spacing >= 0.0) {
@@ -157,7 +160,8 @@ impl Reach {
         if radius > diagonal {
             return Err(RegionError::Radius {
                 message: format!(
-                    "{radius} is larger than the object (its bounding box's diagonal is {diagonal:.6})"
+                    "{} is larger than the object (its bounding box's diagonal is {diagonal:.6})",
+                    polygrasp_geometry::Short(radius)
                 ),
             });
         }
@@ -208,7 +212,10 @@ impl Reach {
     pub fn with_edge_margin(mut self, margin: f64) -> Result<Reach, RegionError> {
         if !(margin.is_finite() && margin >= 0.0) {
             return Err(RegionError::Margin {
-                message: format!("must be a finite number >= 0, got {margin}"),
+                message: format!(
+                    "must be a finite number >= 0, got {}",
+                    polygrasp_geometry::Short(margin)
+                ),
             });
         }
         if margin == 0.0 {

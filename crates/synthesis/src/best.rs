@@ -47,9 +47,10 @@ pub const DEFAULT_MAX_BOXES: u64 = 20_000_000;
 /// The time limit the command line and Python give `best` and `regions` unless told otherwise, in
 /// seconds: an anytime answer within a minute on any part (the library's default is none).
 pub const DEFAULT_TIME_LIMIT: f64 = 60.0;
-/// The most boxes the queue holds (about 140 bytes each: 560 MB); the search stops there,
-/// incomplete, whatever the budget.
-pub const MAX_QUEUE: usize = 4_000_000;
+/// The most boxes the queue holds (136 bytes each, in [`crate::queue::QUEUE_BYTES`]: 256 MiB,
+/// 1,973,790 boxes); the search stops there, incomplete, whatever the budget, and where the
+/// memory for them cannot be had.
+pub const MAX_QUEUE: usize = crate::queue::max_len::<Node>();
 /// The most boxes a search may be allowed (a box in the queue takes about 100 bytes).
 pub const MAX_BOXES: u64 = 50_000_000;
 /// Boxes split at once, in parallel.
@@ -141,7 +142,10 @@ pub struct Best {
 pub fn best(problem: &Problem, options: &BestOptions) -> Result<Best, SynthesisError> {
     if !(options.gap.is_finite() && options.gap > 0.0) {
         return Err(SynthesisError::TooLarge {
-            message: format!("the gap must be a finite number > 0, got {}", options.gap),
+            message: format!(
+                "the gap must be a finite number > 0, got {}",
+                polygrasp_geometry::Short(options.gap)
+            ),
         });
     }
     if options.max_boxes == 0 || options.max_boxes > MAX_BOXES {
@@ -226,7 +230,7 @@ pub fn best(problem: &Problem, options: &BestOptions) -> Result<Best, SynthesisE
             _ => {}
         }
         if state.boxes >= options.max_boxes
-            || state.queue.len() >= MAX_QUEUE
+            || !crate::queue::make_room(&mut state.queue, 2 * BATCH, MAX_QUEUE)
             || options
                 .time_limit
                 .is_some_and(|limit| started.elapsed() >= limit)

@@ -49,7 +49,7 @@ pub enum SynthesisError {
     #[error(transparent)]
     Reach(#[from] polygrasp_region::RegionError),
     /// A required epsilon that is negative or not finite.
-    #[error("must be a finite number >= 0, got {value}")]
+    #[error("must be a finite number >= 0, got {}", polygrasp_geometry::Short(*.value))]
     MinEpsilon {
         /// The value.
         value: f64,

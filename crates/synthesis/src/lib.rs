@@ -40,6 +40,7 @@ pub mod chain_index;
 mod error;
 pub mod hand;
 pub mod problem;
+pub mod queue;
 pub mod region_search;
 pub mod regions;
 pub mod sample;

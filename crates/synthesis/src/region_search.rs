@@ -38,9 +38,11 @@ use std::time::{Duration, Instant};
 
 /// Chain tuples taken from the queue at once (split or seeded in parallel).
 pub const BATCH: usize = 16;
-/// The most chain tuples the queue holds (about 100 bytes each); the search stops there,
-/// incomplete.
-pub const MAX_QUEUE: usize = 4_000_000;
+/// The most chain tuples of five fingers the queue holds (96 bytes each in
+/// [`crate::queue::QUEUE_BYTES`], 256 MiB: 2,796,202; fewer fingers' tuples are smaller, and as
+/// many more fit as fill the same bytes); the search stops there, incomplete, and where the
+/// memory for them cannot be had.
+pub const MAX_QUEUE: usize = crate::queue::max_len::<Node<{ crate::hand::MAX_FINGERS }>>();
 /// The default gap to which the regions listed are certified the best (`best`'s).
 pub const DEFAULT_GAP: f64 = crate::best::DEFAULT_GAP;
 
@@ -308,7 +310,7 @@ pub fn top_regions<const K: usize>(
             Some(node) if worth(node.upper, &found) => {}
             _ => break true,
         }
-        if heap.len() >= MAX_QUEUE
+        if !crate::queue::make_room(&mut heap, 2 * BATCH, crate::queue::max_len::<Node<K>>())
             || options
                 .time_limit
                 .is_some_and(|limit| started.elapsed() >= limit)

@@ -96,8 +96,15 @@ fn page(
     document.add(content)
 }
 
+/// The most rows [`map_figure`] draws: each is a strip of bands (about 13 kB of figure while it
+/// is rendered), on a plot 560 units high, so that 10,000 are already far below a pixel each at
+/// any resolution a figure is printed at. The command line refuses a map figure of more before
+/// it computes the map.
+pub const MAX_FIGURE_ROWS: usize = 10_000;
+
 /// Draws a feasibility map: `s3` across, `s2` up; each row a strip, each exact interval of it a
-/// band, shaded by L1 epsilon; axes with ticks and labels, and a colour bar.
+/// band, shaded by L1 epsilon; axes with ticks and labels, and a colour bar. Meant for at most
+/// [`MAX_FIGURE_ROWS`] rows.
 pub fn map_figure(map: &FeasibilityMap, title: &str) -> Document {
     let (left, top, size) = (70.0, 64.0, 560.0);
     let rows = map.rows.len().max(1);

@@ -13,7 +13,7 @@ mod samples;
 
 pub use canvas::{finger_colour, Canvas, Swatch, FINGER_COLOURS};
 pub use grasp::grasp_figure;
-pub use map::{atlas_figure, map_figure, AtlasView};
+pub use map::{atlas_figure, map_figure, AtlasView, MAX_FIGURE_ROWS};
 pub use plan::plan_figure;
 pub use regions::regions_figure;
 pub use samples::{samples_figure, viridis};

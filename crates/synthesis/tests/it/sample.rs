@@ -603,7 +603,7 @@ fn max_tries_is_honoured_exactly() {
         assert_eq!(whole.accepted, 40);
         let mut before = 0;
         for budget in 1..=whole.tried + 1 {
-            let mut options = unlimited.clone();
+            let mut options = unlimited;
             options.max_tries = budget;
             let mut got = Vec::new();
             let summary = sample(&problem, &options, |s| got.push(s.clone()));
