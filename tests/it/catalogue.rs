@@ -369,9 +369,9 @@ fn literals(code: &str) -> Vec<String> {
         match starts_word.then(|| literal_len(&code[i..])).flatten() {
             Some(len) => {
                 let text = &code[i..i + len];
-                let body = if text.starts_with('r') {
-                    let hashes = text[1..].chars().take_while(|&c| c == '#').count();
-                    &text[2 + hashes..text.len() - 1 - hashes]
+                let body = if let Some(raw) = text.strip_prefix('r') {
+                    let hashes = raw.chars().take_while(|&c| c == '#').count();
+                    &raw[1 + hashes..raw.len() - 1 - hashes]
                 } else {
                     &text[1..text.len() - 1]
                 };
