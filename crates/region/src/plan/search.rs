@@ -286,7 +286,9 @@ mod tests {
         let square =
             Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
         let stops = |p: [(usize, f64); 3]| p.map(|(edge, s)| Stop { edge, s });
-        let cases: [(&Polygon, [(usize, f64); 3], [(usize, f64); 3], f64, usize); 4] = [
+        type Places = [(usize, f64); 3];
+        // (The object, the start, the goal, mu, the optimal number of moves.)
+        let cases: [(&Polygon, Places, Places, f64, usize); 4] = [
             (
                 &hex,
                 [(0, 0.5), (2, 0.5), (4, 0.5)],
