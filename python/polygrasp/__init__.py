@@ -244,7 +244,8 @@ def regions(
     gap: Optional[float] = None,
 ) -> Union[Dict[str, Any], Tuple[Dict[str, Any], Optional[str]]]:
     """Independent regions of contact, best first: ``polygrasp regions --json`` (all regions
-    unless ``top``; the 10 best on a part of more than 200,000 choices of edges), for a hand of
+    unless ``top``; the 10 best on a part of more than 200,000 choices of edges, weighted by
+    a choice's work: 4 for four fingers, 9 for five), for a hand of
     ``models`` (2 to 5 letters; default the scene's contacts'), found best-first over chains of
     edges and certified the best to within ``gap`` (default 1e-3); ``time_limit`` (seconds,
     default 60 as on the command line; ``None`` for none) stops the search with the regions so

@@ -11,11 +11,13 @@ use crate::region::reach::Reach;
 use crate::region::svg::Document;
 use crate::scene::Scene;
 use crate::synthesis::region_search::{top_regions, SearchOptions};
-use crate::synthesis::regions::{best_seed, quality_region, rank, QualityRegion, MAX_TRIPLES};
+use crate::synthesis::regions::{
+    best_seed, lists_every_region, quality_region, rank, QualityRegion,
+};
 use serde::Serialize;
 
-/// The regions listed when `top` is not given and the choices of edges are more than
-/// [`MAX_TRIPLES`] (below, all of them).
+/// The regions listed when `top` is not given and the choices of edges are too many to list
+/// every region ([`lists_every_region`]: below, all of them).
 pub const LARGE_TOP: usize = 10;
 
 /// What `regions` is asked.
@@ -29,8 +31,8 @@ pub struct RegionsRequest {
     pub edges: Option<Vec<usize>>,
     /// Every grasp of a region has L1 epsilon at least this (`--min-epsilon`; default 0).
     pub min_epsilon: Option<f64>,
-    /// The best this many (`--top`; default all, or [`LARGE_TOP`] when the choices of edges
-    /// are more than [`MAX_TRIPLES`]).
+    /// The best this many (`--top`; default all, or [`LARGE_TOP`] when the choices of edges are
+    /// too many, [`lists_every_region`]).
     pub top: Option<usize>,
     /// Stop searching when this much time has passed (`--time-limit`): the regions found so far,
     /// `complete: false`.
@@ -177,7 +179,7 @@ fn regions_of<const K: usize>(
             let count = choose(n + K - 1, K);
             let top = match request.top {
                 Some(t) => t,
-                None if count <= MAX_TRIPLES => usize::MAX,
+                None if lists_every_region(count, K) => usize::MAX,
                 None => LARGE_TOP,
             };
             let options = SearchOptions {

@@ -102,13 +102,30 @@ pub fn write_figure(
     }
 }
 
-/// Runs `work` with a progress callback that drives a bar of `len` steps on stderr when stderr is
-/// a terminal (and does nothing otherwise), then clears the bar.
+/// How often a long run off a terminal says how far it is, unless `POLYGRASP_PROGRESS_EVERY`
+/// gives the seconds (from 0.1 to 1e6).
+pub const PROGRESS_EVERY: std::time::Duration = std::time::Duration::from_secs(10);
+
+/// [`PROGRESS_EVERY`], or the environment's `POLYGRASP_PROGRESS_EVERY` seconds.
+fn progress_every() -> std::time::Duration {
+    std::env::var("POLYGRASP_PROGRESS_EVERY")
+        .ok()
+        .and_then(|s| s.trim().parse::<f64>().ok())
+        .filter(|s| (0.1..=1e6).contains(s))
+        .map_or(PROGRESS_EVERY, std::time::Duration::from_secs_f64)
+}
+
+/// Runs `work` with a progress callback: on a terminal it drives a bar of `len` steps on stderr
+/// (a counter when `len` is 0), cleared at the end; off a terminal (a log, a pipe, a batch job)
+/// it writes a line `polygrasp: progress: N/LEN WHAT after S s` every [`PROGRESS_EVERY`] (or
+/// `POLYGRASP_PROGRESS_EVERY` seconds), so that a run of minutes shows it is alive, and nothing
+/// for a run shorter than that.
 pub fn with_progress<T>(
     len: u64,
     what: &str,
     work: impl FnOnce(&(dyn Fn(usize) + Sync)) -> T,
 ) -> T {
+    let started = std::time::Instant::now();
     let bar = io::stderr().is_terminal().then(|| {
         // A length of 0: unknown beforehand, a counter.
         let (bar, template) = if len == 0 {
@@ -127,9 +144,34 @@ pub fn with_progress<T>(
         );
         bar
     });
-    let out = work(&|n| {
-        if let Some(b) = &bar {
-            b.set_position(n as u64)
+    // Off a terminal: the time of the next line, in whole periods since the start.
+    let next_line = std::sync::atomic::AtomicU64::new(1);
+    let period = progress_every().as_secs_f64();
+    let out = work(&|n| match &bar {
+        Some(b) => b.set_position(n as u64),
+        None => {
+            let elapsed = started.elapsed();
+            let due = next_line.load(std::sync::atomic::Ordering::Relaxed);
+            if elapsed.as_secs_f64() >= due as f64 * period
+                && next_line
+                    .compare_exchange(
+                        due,
+                        (elapsed.as_secs_f64() / period) as u64 + 1,
+                        std::sync::atomic::Ordering::Relaxed,
+                        std::sync::atomic::Ordering::Relaxed,
+                    )
+                    .is_ok()
+            {
+                let of = if len > 0 {
+                    format!("{n}/{len}")
+                } else {
+                    n.to_string()
+                };
+                eprintln!(
+                    "polygrasp: progress: {of} {what} after {:.0} s",
+                    elapsed.as_secs_f64()
+                );
+            }
         }
     });
     if let Some(b) = bar {

@@ -27,7 +27,8 @@ pub struct RegionsArgs {
     #[arg(long, value_name = "E", allow_negative_numbers = true)]
     pub min_epsilon: Option<f64>,
     /// Show the K best regions (default 10 in text; all with --json, or 10 when the part's
-    /// choices of edges are more than 200000).
+    /// choices of edges, weighted by a choice's work (1 for three fingers, 4 for four, 9 for
+    /// five), are more than 200000).
     #[arg(long, value_name = "K")]
     pub top: Option<usize>,
     /// The regions listed are certified the best to within T: no region not listed has a
@@ -84,8 +85,10 @@ pub fn run(a: RegionsArgs) -> Result<ExitCode, Fail> {
     let choices = if request.edges.is_some() {
         1
     } else {
-        let all = polygrasp::region::map::choose(scene.polygon.num_edges(), fingers);
-        if request.top.is_none() && all <= polygrasp::synthesis::regions::MAX_TRIPLES {
+        // Choices with repetition (two fingers may share an edge): C(n + K - 1, K).
+        let all = polygrasp::region::map::choose(scene.polygon.num_edges() + fingers - 1, fingers);
+        if request.top.is_none() && polygrasp::synthesis::regions::lists_every_region(all, fingers)
+        {
             all
         } else {
             0

@@ -652,3 +652,42 @@ fn a_map_figure_too_large_to_draw_is_refused_first() {
     assert!(std::fs::metadata(&out).unwrap().len() > 1000);
     let _ = std::fs::remove_file(&out);
 }
+
+/// #31: a long search off a terminal says how far it is, a line every `POLYGRASP_PROGRESS_EVERY`
+/// seconds (10 by default), and nothing else on stderr but its closing note: five fingers on a
+/// 16-gon, C(20, 5) = 15,504 choices of edges (with repetition), stopped by its time limit.
+#[test]
+fn a_long_search_off_a_terminal_reports_progress() {
+    let ring = ring_vertices(16);
+    let f = scene_file(
+        "ring16.json",
+        &format!("{{\"vertices\": {ring}, \"mu\": 0.5}}"),
+    );
+    let out = Command::new(BIN)
+        .args([
+            "regions",
+            &f,
+            "--models",
+            "FFFFF",
+            "--json",
+            "--time-limit",
+            "2",
+        ])
+        .env("POLYGRASP_PROGRESS_EVERY", "0.5")
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(3));
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    let progress: Vec<&str> = stderr
+        .lines()
+        .filter(|l| l.starts_with("polygrasp: progress: "))
+        .collect();
+    assert!(progress.len() >= 2, "{stderr}");
+    for line in &progress {
+        let rest = line.strip_prefix("polygrasp: progress: ").unwrap();
+        let (count, tail) = rest.split_once('/').unwrap();
+        assert!(count.parse::<usize>().is_ok(), "{line}");
+        assert!(tail.starts_with("15504 edge choices after "), "{line}");
+        assert!(tail.ends_with(" s"), "{line}");
+    }
+}

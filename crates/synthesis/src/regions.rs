@@ -31,9 +31,28 @@ pub const LOWER_RESOLUTION: f64 = 1e-3;
 pub const LOWER_BUDGET: usize = 4096;
 /// The gap to which a seed is the best grasp of its edges.
 pub const SEED_GAP: f64 = 1e-2;
-/// Up to this many choices of edges, `regions` without `--top` lists every region there is;
-/// beyond, the best few (the search itself has no limit: [`crate::region_search`]).
+/// Up to this much work (choices of edges, each weighted by [`tuple_work`]), `regions` without
+/// `--top` lists every region there is; beyond, the best few (the search itself has no limit:
+/// [`crate::region_search`]).
 pub const MAX_TRIPLES: usize = 200_000;
+
+/// The work of one choice of edges for `k` fingers relative to three fingers' (its `2^k` corners
+/// and longer growth): 1.4, 5.8 and 13 ms a choice for three, four and five frictional fingers
+/// on a 16-gon (`regions --time-limit 8`, 2026-12-24, AMD EPYC, 2 cores), so 4 for four fingers
+/// and 9 for five.
+pub const fn tuple_work(k: usize) -> usize {
+    match k {
+        0..=3 => 1,
+        4 => 4,
+        _ => 9,
+    }
+}
+
+/// Whether every region of `count` choices of edges for `k` fingers is listed by default: their
+/// work ([`tuple_work`]) at most [`MAX_TRIPLES`].
+pub const fn lists_every_region(count: usize, k: usize) -> bool {
+    count.saturating_mul(tuple_work(k)) <= MAX_TRIPLES
+}
 /// The box budget of a seed's search.
 pub const SEED_BOXES: u64 = 20_000;
 
