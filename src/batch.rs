@@ -219,12 +219,16 @@ pub struct BatchStats {
     pub errors: u64,
 }
 
-/// One input line as read: its bytes in the chunk's buffer, or too long to keep.
+/// One input line as read: its bytes in the chunk's buffer, or too long to keep (its first
+/// [`KEPT_OF_LONG`] bytes kept, for the id it begins with).
 #[derive(Clone)]
 enum Line {
     Text(std::ops::Range<usize>),
-    TooLong,
+    TooLong(Vec<u8>),
 }
+
+/// The bytes kept of a line too long to read, for the id it may begin with.
+const KEPT_OF_LONG: usize = 4096;
 
 /// A chunk of input lines, their bytes in one buffer (no allocation per line).
 #[derive(Default)]
@@ -234,10 +238,11 @@ struct Chunk {
 }
 
 impl Chunk {
-    fn bytes(&self, line: &Line) -> Option<&[u8]> {
+    /// A line's bytes, or (too long) the first of them.
+    fn bytes<'a>(&'a self, line: &'a Line) -> Result<&'a [u8], &'a [u8]> {
         match line {
-            Line::Text(r) => Some(&self.data[r.clone()]),
-            Line::TooLong => None,
+            Line::Text(r) => Ok(&self.data[r.clone()]),
+            Line::TooLong(kept) => Err(kept),
         }
     }
 }
@@ -251,11 +256,11 @@ struct ErrorRecord<'a> {
     error: &'a str,
 }
 
-/// Reads one line of at most [`MAX_LINE`] bytes (without its `\n` or `\r\n`) onto the end of
-/// `data`, or `None` at the end.
+/// Reads one line of at most [`MAX_LINE`] bytes (without its `\n` or `\r\n`, which do not
+/// count) onto the end of `data`, or `None` at the end.
 fn read_line(input: &mut impl BufRead, data: &mut Vec<u8>) -> io::Result<Option<Line>> {
     let start = data.len();
-    let mut too_long = false;
+    let mut too_long: Option<Vec<u8>> = None;
     let mut any = false;
     loop {
         let available = match input.fill_buf() {
@@ -271,10 +276,14 @@ fn read_line(input: &mut impl BufRead, data: &mut Vec<u8>) -> io::Result<Option<
             Some(i) => (i + 1, true),
             None => (available.len(), false),
         };
-        if !too_long {
-            let room = MAX_LINE.saturating_sub(data.len() - start);
+        if too_long.is_none() {
+            // Room for the line, a `\r` and the `\n`; a longer one is cut below.
+            let room = (MAX_LINE + 1).saturating_sub(data.len() - start);
             if take > room + usize::from(done) {
-                too_long = true;
+                let mut kept = data[start..].to_vec();
+                kept.extend_from_slice(&available[..take.min(KEPT_OF_LONG)]);
+                kept.truncate(KEPT_OF_LONG);
+                too_long = Some(kept);
                 data.truncate(start);
             } else {
                 data.extend_from_slice(&available[..take]);
@@ -288,8 +297,8 @@ fn read_line(input: &mut impl BufRead, data: &mut Vec<u8>) -> io::Result<Option<
     if !any {
         return Ok(None);
     }
-    if too_long {
-        return Ok(Some(Line::TooLong));
+    if let Some(kept) = too_long {
+        return Ok(Some(Line::TooLong(kept)));
     }
     if data.len() > start && data.last() == Some(&b'\n') {
         data.pop();
@@ -297,12 +306,40 @@ fn read_line(input: &mut impl BufRead, data: &mut Vec<u8>) -> io::Result<Option<
             data.pop();
         }
     }
+    if data.len() - start > MAX_LINE {
+        let kept = data[start..start + KEPT_OF_LONG].to_vec();
+        data.truncate(start);
+        return Ok(Some(Line::TooLong(kept)));
+    }
     Ok(Some(Line::Text(start..data.len())))
+}
+
+/// The id a line begins with (`{"id": VALUE, ...`), read from its first bytes alone.
+fn leading_id(kept: &[u8]) -> Option<Box<serde_json::value::RawValue>> {
+    let text = match std::str::from_utf8(kept) {
+        Ok(t) => t,
+        // A cut inside a character: the whole ones before it.
+        Err(e) => std::str::from_utf8(&kept[..e.valid_up_to()]).ok()?,
+    };
+    let rest = text.trim_start().strip_prefix('{')?.trim_start();
+    let rest = rest
+        .strip_prefix("\"id\"")?
+        .trim_start()
+        .strip_prefix(':')?;
+    let mut values =
+        serde_json::Deserializer::from_str(rest).into_iter::<&serde_json::value::RawValue>();
+    let value = values.next()?.ok()?;
+    serde_json::value::RawValue::from_string(value.get().to_string()).ok()
 }
 
 /// Appends the output line (with its newline) for input line `number` to `out`; returns whether
 /// it is an error record.
-fn process(line: Option<&[u8]>, number: u64, options: &BatchOptions, out: &mut Vec<u8>) -> bool {
+fn process(
+    line: Result<&[u8], &[u8]>,
+    number: u64,
+    options: &BatchOptions,
+    out: &mut Vec<u8>,
+) -> bool {
     let mut error = |id: Option<Box<serde_json::value::RawValue>>, msg: &str| {
         let rec = ErrorRecord {
             id,
@@ -313,8 +350,14 @@ fn process(line: Option<&[u8]>, number: u64, options: &BatchOptions, out: &mut V
         out.push(b'\n');
         true
     };
-    let Some(bytes) = line else {
-        return error(None, &format!("line is longer than {MAX_LINE} bytes"));
+    let bytes = match line {
+        Ok(bytes) => bytes,
+        Err(kept) => {
+            return error(
+                leading_id(kept),
+                &format!("line is longer than {MAX_LINE} bytes"),
+            )
+        }
     };
     let Ok(text) = std::str::from_utf8(bytes) else {
         return error(None, "line is not valid UTF-8");

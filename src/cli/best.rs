@@ -57,6 +57,13 @@ pub fn run(a: BestArgs) -> Result<ExitCode, Fail> {
         .name
         .clone()
         .unwrap_or_else(|| a.object.object.display().to_string());
+    let first = polygrasp::synthesis::best::first_boxes(&problem);
+    if a.max_boxes < first {
+        return Err(fail(format!(
+            "--max-boxes {}: the search starts from {first} edge assignments, one box each: give at least {first}",
+            a.max_boxes
+        )));
+    }
     let mut options = BestOptions::new(a.gap, a.max_boxes);
     options.time_limit = Some(time_limit);
     let started = std::time::Instant::now();

@@ -691,3 +691,35 @@ fn a_long_search_off_a_terminal_reports_progress() {
         assert!(tail.ends_with(" s"), "{line}");
     }
 }
+
+/// #31: a line of exactly 16 MiB is read whether it ends in `\n` or `\r\n` (the line ending does
+/// not count), one byte more is too long; and the error record of a line too long keeps the id
+/// the line begins with, as every other error record does.
+#[test]
+fn batch_lines_at_the_limit_and_the_ids_of_those_beyond() {
+    const MAX: usize = 16 << 20;
+    let scene = format!("{TRI}, \"contacts\": [{{\"edge\": 0, \"s\": 0.5}}, {{\"edge\": 1, \"s\": 0.5}}, {{\"edge\": 2, \"s\": 0.5}}]}}");
+    let line = |n: usize, id: &str| {
+        let head = format!("{{\"id\": {id}, \"name\": \"");
+        let tail = format!("\", {scene}");
+        format!("{head}{}{tail}", "x".repeat(n - head.len() - tail.len()))
+    };
+    let exact = line(MAX, "\"a\"");
+    assert_eq!(exact.len(), MAX);
+    let input = format!(
+        "{exact}\r\n{exact}\n{}\r\n{}\n",
+        line(MAX + 1, "42"),
+        line(MAX + 5, "{\"k\": [1, 2]}")
+    );
+    let r = polygrasp_stdin(&["batch", "--fields", "id,status"], input.as_bytes());
+    assert_eq!(r.stderr, "");
+    assert_eq!(
+        r.stdout,
+        concat!(
+            "{\"id\":\"a\",\"status\":\"closure\"}\n",
+            "{\"id\":\"a\",\"status\":\"closure\"}\n",
+            "{\"id\":42,\"line\":3,\"error\":\"line is longer than 16777216 bytes\"}\n",
+            "{\"id\":{\"k\": [1, 2]},\"line\":4,\"error\":\"line is longer than 16777216 bytes\"}\n",
+        )
+    );
+}

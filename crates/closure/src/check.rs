@@ -67,8 +67,18 @@ pub struct CheckReport {
     pub configuration: Option<Configuration>,
 }
 
-/// Checks a grasp by the hull test and measures it.
+/// Checks a grasp by the hull test and measures it. Refuses L-inf epsilon for more than
+/// [`LINF_MAX_CONTACTS`](crate::epsilon::LINF_MAX_CONTACTS) contacts, whatever the verdict.
 pub fn check(grasp: &Grasp, options: &CheckOptions) -> Result<CheckReport, ClosureError> {
+    // L-inf's contact limit, on every grasp (not only those with closure, whose epsilon it
+    // would enumerate): the answer to a request must not depend on the verdict.
+    let count = grasp.contacts().len();
+    if options.metric == EpsilonMetric::LInf && count > crate::epsilon::LINF_MAX_CONTACTS {
+        return Err(ClosureError::TooManyContactsForLinf {
+            max: crate::epsilon::LINF_MAX_CONTACTS,
+            found: count,
+        });
+    }
     let verdict = hull::verdict(grasp, options.tolerance);
     // Epsilon's wrenches are about the center (the verdict's were in the local frame). Without
     // closure it is 0; with closure it is positive, the smallest positive float where the true

@@ -41,8 +41,9 @@ pub enum ForceBound {
     LInf,
 }
 
-/// The task scale of `grasp` for the task set with vertices `task` (see the module's doc).
-/// Refuses an empty task set, a non-finite wrench, and L-inf with more than
+/// The task scale of `grasp` for the task set with vertices `task` (see the module's doc); a
+/// zero wrench among others limits nothing. Refuses an empty task set, one of zero wrenches only
+/// (any grasp holds it, at any scale), a non-finite wrench, and L-inf with more than
 /// [`LINF_MAX_CONTACTS`](crate::epsilon::LINF_MAX_CONTACTS) contacts.
 ///
 /// ```
@@ -71,6 +72,12 @@ pub fn task_scale(
     if let Some(i) = task.iter().position(|w| w.iter().any(|x| !x.is_finite())) {
         return Err(ClosureError::Task {
             message: format!("task wrench {} is not finite", i + 1),
+        });
+    }
+    if task.iter().all(|w| w.iter().all(|&x| x == 0.0)) {
+        // A zero wrench is held by any grasp at any scale: no scale to report.
+        return Err(ClosureError::Task {
+            message: "every task wrench is zero, which any grasp applies at any scale: give a nonzero wrench".into(),
         });
     }
     let rho = grasp.rho();

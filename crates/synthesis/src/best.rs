@@ -156,6 +156,15 @@ pub fn best(problem: &Problem, options: &BestOptions) -> Result<Best, SynthesisE
             ),
         });
     }
+    let roots_needed = first_boxes(problem);
+    if options.max_boxes < roots_needed {
+        return Err(SynthesisError::TooLarge {
+            message: format!(
+                "the box budget {} is below the {roots_needed} edge assignments the search starts from, one box each: give at least {roots_needed}",
+                options.max_boxes
+            ),
+        });
+    }
     let started = std::time::Instant::now();
     let k = problem.hand().fingers();
     let total: u128 = (0..k).map(|i| problem.domain(i).len() as u128).product();
@@ -275,6 +284,18 @@ pub fn best(problem: &Problem, options: &BestOptions) -> Result<Best, SynthesisE
         assignments: state.leaves,
         complete,
     })
+}
+
+/// The boxes a search evaluates before any split, so the least `max_boxes` it can honour: one
+/// per edge assignment (below [`CHAIN_ABOVE`] of them), else one (the chains' root).
+pub fn first_boxes(problem: &Problem) -> u64 {
+    let k = problem.hand().fingers();
+    let total: u128 = (0..k).map(|i| problem.domain(i).len() as u128).product();
+    if total > CHAIN_ABOVE {
+        1
+    } else {
+        assignments(problem).len() as u64
+    }
 }
 
 /// The edge assignments to search, one edge per finger each (see the module's doc), as indices
