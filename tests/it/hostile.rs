@@ -723,3 +723,36 @@ fn batch_lines_at_the_limit_and_the_ids_of_those_beyond() {
         )
     );
 }
+
+/// #31: `manpages` writes every page or none: a page that cannot be written (here a directory
+/// stands where it goes) is named, and no other page is left behind; the pages say what exit 3
+/// means.
+#[test]
+fn manpages_write_every_page_or_none() {
+    let dir = std::env::temp_dir().join(format!("polygrasp-man-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("polygrasp-check.1")).unwrap();
+    let r = polygrasp(&["manpages", dir.to_str().unwrap()]);
+    let blocked = dir.join("polygrasp-check.1");
+    assert_bad_input(
+        &r,
+        &format!(
+            "{}: cannot write: Is a directory (os error 21)",
+            blocked.display()
+        ),
+    );
+    let left: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(left, [std::ffi::OsString::from("polygrasp-check.1")]);
+    std::fs::remove_dir(&blocked).unwrap();
+    let r = polygrasp(&["manpages", dir.to_str().unwrap()]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let best = std::fs::read_to_string(dir.join("polygrasp-best.1")).unwrap();
+    assert!(
+        best.contains(".TP\n3\nThe work stopped at a budget or a time limit"),
+        "{best}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
