@@ -3,6 +3,7 @@
 
 use crate::closure::part::{check_columns, Answers, ColumnError, Columns, Part, Wanted};
 use rayon::prelude::*;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Rows checked by one task: large enough that a task's overhead is nothing, small enough that
 /// two cores share a million rows evenly.
@@ -51,17 +52,72 @@ pub fn check_arrays(
     columns: &Columns,
     wanted: Wanted,
 ) -> Result<ArrayAnswers, ColumnError> {
+    check_arrays_until(part, columns, wanted, &AtomicBool::new(false)).map_err(|e| match e {
+        ArrayError::Column(e) => e,
+        other => ColumnError {
+            column: "",
+            row: 0,
+            contact: 0,
+            message: other.to_string(),
+        },
+    })
+}
+
+/// Why [`check_arrays_until`] gave no answers.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ArrayError {
+    /// A row that cannot be checked (the first one).
+    Column(ColumnError),
+    /// The answers' memory could not be had.
+    Memory {
+        /// The bytes asked for.
+        bytes: usize,
+    },
+    /// `stop` was set (an interrupt): the chunks under way finished, no others began.
+    Stopped,
+}
+
+impl std::fmt::Display for ArrayError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ArrayError::Column(e) => e.fmt(f),
+            ArrayError::Memory { bytes } => {
+                write!(f, "no memory for the answers ({bytes} bytes)")
+            }
+            ArrayError::Stopped => f.write_str("stopped"),
+        }
+    }
+}
+
+/// A vector of `rows` copies of `value`, or the error of the memory it could not have.
+fn filled<T: Clone>(rows: usize, value: T) -> Result<Vec<T>, ArrayError> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(rows).map_err(|_| ArrayError::Memory {
+        bytes: rows.saturating_mul(std::mem::size_of::<T>()),
+    })?;
+    v.resize(rows, value);
+    Ok(v)
+}
+
+/// [`check_arrays`], its answers' memory asked for without aborting when it cannot be had, and
+/// stopping between chunks of [`CHUNK_ROWS`] rows once `stop` is set (Python's Ctrl-C).
+pub fn check_arrays_until(
+    part: &Part,
+    columns: &Columns,
+    wanted: Wanted,
+    stop: &AtomicBool,
+) -> Result<ArrayAnswers, ArrayError> {
     let rows = columns.rows();
-    let mut status = vec![0i8; rows];
-    let mut epsilon = wanted.epsilon.then(|| vec![0.0; rows]);
-    let mut critical = wanted.critical_mu.then(|| vec![0.0; rows]);
+    let mut status = filled(rows, 0i8)?;
+    let mut epsilon = wanted.epsilon.then(|| filled(rows, 0.0)).transpose()?;
+    let mut critical = wanted.critical_mu.then(|| filled(rows, 0.0)).transpose()?;
     if rows <= CHUNK_ROWS {
         let answers = Answers {
             status: &mut status,
             epsilon: epsilon.as_deref_mut(),
             critical_mu: critical.as_deref_mut(),
         };
-        check_columns(part, columns, answers)?;
+        check_columns(part, columns, answers).map_err(ArrayError::Column)?;
     } else {
         // One task per chunk of rows, each writing its own slices of the answers.
         let mut eps_chunks = chunks(epsilon.as_deref_mut(), rows);
@@ -74,6 +130,9 @@ pub fn check_arrays(
         let first_error = tasks
             .into_par_iter()
             .filter_map(|(i, st, eps, crit)| {
+                if stop.load(Ordering::Relaxed) {
+                    return None;
+                }
                 let from = i * CHUNK_ROWS;
                 let to = from + st.len();
                 let part_columns = columns.slice(from, to);
@@ -91,7 +150,10 @@ pub fn check_arrays(
             })
             .min_by_key(|e| e.row);
         if let Some(e) = first_error {
-            return Err(e);
+            return Err(ArrayError::Column(e));
+        }
+        if stop.load(Ordering::Relaxed) {
+            return Err(ArrayError::Stopped);
         }
     }
     Ok(ArrayAnswers {

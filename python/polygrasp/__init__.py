@@ -49,6 +49,59 @@ file (``str`` not starting with ``{``, or ``os.PathLike``), a shapely ``Polygon`
 Contacts = Optional[Sequence[Any]]
 
 
+
+def _int(name: str, value: Any, lo: int, hi: int) -> int:
+    """A whole number from ``lo`` to ``hi`` (Python or NumPy integers, not ``bool``, not a float),
+    or :class:`InputError` naming the keyword."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
+        raise InputError(f"{name}: expected a whole number from {lo} to {hi}, got {value!r}")
+    if not lo <= int(value) <= hi:
+        raise InputError(f"{name}: must be from {lo} to {hi}, got {int(value)}")
+    return int(value)
+
+
+def _opt_int(name: str, value: Any, lo: int, hi: int) -> Optional[int]:
+    return None if value is None else _int(name, value, lo, hi)
+
+
+def _num(name: str, value: Any) -> Optional[float]:
+    """A number (``None`` passes: the default), or :class:`InputError` naming the keyword; its
+    range is checked where it is used, with the command line's words."""
+    if value is None:
+        return None
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise InputError(f"{name}: expected a number, got {value!r}")
+    return float(value)
+
+
+def _flag(name: str, value: Any) -> bool:
+    if not isinstance(value, (bool, np.bool_)):
+        raise InputError(f"{name}: expected True or False, got {value!r}")
+    return bool(value)
+
+
+def _text(name: str, value: Any) -> Optional[str]:
+    """A string, or ``None`` (the default)."""
+    if value is not None and not isinstance(value, str):
+        raise InputError(f"{name}: expected a string, got {value!r}")
+    return value
+
+
+def _str(name: str, value: Any) -> str:
+    """A string, required."""
+    if not isinstance(value, str):
+        raise InputError(f"{name}: expected a string, got {value!r}")
+    return value
+
+
+_U64 = 2**64 - 1
+_THREADS = 256
+MAX_SAMPLES = 10_000_000
+"""The most placements :func:`sample` draws (the command line's ``-n`` limit)."""
+MAX_DICT_SAMPLES = 100_000
+"""The most placements :func:`sample` returns as dicts (about 1.6 kB each in Python); beyond,
+``arrays=True``."""
+
 def _scene(scene: Any, contacts: Contacts = None) -> Any:
     """The scene as the native module reads it (a dict or JSON text): paths read, geometries and
     arrays turned into vertex lists, ``contacts`` (dicts ``{"edge", "s", "model", "mu"}`` or
@@ -71,9 +124,16 @@ def _scene(scene: Any, contacts: Contacts = None) -> Any:
             ring.pop()
         scene = {"vertices": ring}
     elif isinstance(scene, np.ndarray) or (isinstance(scene, (list, tuple)) and scene and not isinstance(scene[0], Mapping)):
-        v = np.asarray(scene, dtype=float)
+        try:
+            v = np.asarray(scene, dtype=float)
+        except (TypeError, ValueError):
+            raise InputError("scene: an array of vertices must hold numbers") from None
         if v.ndim != 2 or v.shape[1] != 2:
             raise InputError(f"scene: an array of vertices must be (N, 2), got shape {v.shape}")
+        bad = np.argwhere(~np.isfinite(v))
+        if len(bad):
+            i, j = (int(x) for x in bad[0])
+            raise InputError(f"vertices[{i}][{j}]: number is not finite ({v[i, j]}) in the array of vertices")
         scene = {"vertices": v.tolist()}
     if contacts is None:
         return scene
@@ -84,8 +144,11 @@ def _scene(scene: Any, contacts: Contacts = None) -> Any:
         if isinstance(c, Mapping):
             given.append(dict(c))
         else:
-            edge, s = c
-            given.append({"edge": int(edge), "s": float(s)})
+            try:
+                edge, s = c
+            except (TypeError, ValueError):
+                raise InputError(f"contacts: expected (edge, s) pairs or dicts, got {c!r}") from None
+            given.append({"edge": _int("contacts: edge", edge, 0, 2**63 - 1), "s": _num("contacts: s", s)})
     return dict(scene, contacts=given)
 
 
@@ -118,18 +181,18 @@ def check(
     return json.loads(
         _native.check(
             _scene(scene, contacts),
-            mu=mu,
-            method=method,
-            epsilon=epsilon,
-            explain=explain,
-            critical_mu=critical_mu,
-            tolerance=tolerance,
-            tolerance_epsilon=tolerance_epsilon,
+            mu=_num("mu", mu),
+            method=_str("method", method),
+            epsilon=_str("epsilon", epsilon),
+            explain=_flag("explain", explain),
+            critical_mu=_flag("critical_mu", critical_mu),
+            tolerance=_flag("tolerance", tolerance),
+            tolerance_epsilon=_num("tolerance_epsilon", tolerance_epsilon),
             task=task_list,
-            metrics=metrics,
-            finger_radius=finger_radius,
-            min_spacing=min_spacing,
-            edge_margin=edge_margin,
+            metrics=_flag("metrics", metrics),
+            finger_radius=_num("finger_radius", finger_radius),
+            min_spacing=_num("min_spacing", min_spacing),
+            edge_margin=_num("edge_margin", edge_margin),
         )
     )
 
@@ -144,7 +207,14 @@ def slide(
 ) -> Dict[str, Any]:
     """Where finger ``finger`` (from 1; grasps of two to five fingers) may slide along its edge
     with closure kept, the others fixed: ``polygrasp slide --json``."""
-    return json.loads(_native.slide(_scene(scene, contacts), int(finger), model=model, mu=mu))
+    return json.loads(
+        _native.slide(
+            _scene(scene, contacts),
+            _int("finger", finger, 1, 2**31),
+            model=_str("model", model),
+            mu=_num("mu", mu),
+        )
+    )
 
 
 def forces(
@@ -154,7 +224,9 @@ def forces(
     paper's Lemma and with the least squeeze: ``polygrasp forces --json``. When the models allow
     none, ``found`` is false and ``reason`` says why (no closure, with a wrench no forces can
     apply in ``unreachable``, or the boundary)."""
-    return json.loads(_native.forces(_scene(scene, contacts), _wrench("wrench", wrench), mu=mu))
+    return json.loads(
+        _native.forces(_scene(scene, contacts), _wrench("wrench", wrench), mu=_num("mu", mu))
+    )
 
 
 def import_part(
@@ -174,15 +246,20 @@ def import_part(
     import`` writes; every function taking a scene takes it as the object."""
     return json.loads(
         _native.import_part(
-            os.fspath(path), tolerance=tolerance, scale=scale, mu=mu, name=name,
-            select=select, threshold=threshold,
+            os.fspath(path),
+            tolerance=_num("tolerance", tolerance),
+            scale=_num("scale", scale),
+            mu=_num("mu", mu),
+            name=_text("name", name),
+            select=select if isinstance(select, str) else _opt_int("select", select, 0, 2**31),
+            threshold=_num("threshold", threshold),
         )
     )
 
 
 def draw(scene: Scene, *, mu: Optional[float] = None, contacts: Contacts = None) -> str:
     """The SVG figure of the scene's grasp (``polygrasp draw``)."""
-    return _native.draw(_scene(scene, contacts), mu=mu)
+    return _native.draw(_scene(scene, contacts), mu=_num("mu", mu))
 
 
 def feasibility_map(
@@ -211,18 +288,18 @@ def feasibility_map(
     ``--top``; the result lists every triple)."""
     record, figure = _native.feasibility_map(
         _scene(scene, contacts),
-        fingers=None if fingers is None else (int(fingers[0]), int(fingers[1])),
+        fingers=_fingers(fingers),
         edges=_ints("edges", edges),
-        resolution=resolution,
-        atlas=atlas,
-        finger_radius=finger_radius,
-        min_spacing=min_spacing,
-        edge_margin=edge_margin,
-        mu=mu,
-        svg=svg,
-        min_fraction=min_fraction,
-        top=top,
-        feature_angle=feature_angle,
+        resolution=_opt_int("resolution", resolution, 1, 100_000),
+        atlas=_flag("atlas", atlas),
+        finger_radius=_num("finger_radius", finger_radius),
+        min_spacing=_num("min_spacing", min_spacing),
+        edge_margin=_num("edge_margin", edge_margin),
+        mu=_num("mu", mu),
+        svg=_flag("svg", svg),
+        min_fraction=_num("min_fraction", min_fraction),
+        top=_opt_int("top", top, 1, 2**63 - 1),
+        feature_angle=_num("feature_angle", feature_angle),
     )
     return _with_figure(record, figure, svg)
 
@@ -253,17 +330,17 @@ def regions(
     ``(result, svg_text)`` (the best region's)."""
     record, figure = _native.regions(
         _scene(scene, contacts),
-        models=models,
+        models=_text("models", models),
         edges=_ints("edges", edges),
-        min_epsilon=min_epsilon,
-        top=top,
-        finger_radius=finger_radius,
-        min_spacing=min_spacing,
-        edge_margin=edge_margin,
-        mu=mu,
-        svg=svg,
-        time_limit=time_limit,
-        gap=gap,
+        min_epsilon=_num("min_epsilon", min_epsilon),
+        top=_opt_int("top", top, 1, 2**63 - 1),
+        finger_radius=_num("finger_radius", finger_radius),
+        min_spacing=_num("min_spacing", min_spacing),
+        edge_margin=_num("edge_margin", edge_margin),
+        mu=_num("mu", mu),
+        svg=_flag("svg", svg),
+        time_limit=_num("time_limit", time_limit),
+        gap=_num("gap", gap),
     )
     return _with_figure(record, figure, svg)
 
@@ -291,21 +368,25 @@ def plan(
     ``(result, svg_text)``."""
     if not isinstance(goal, str):
         try:
-            goal = ",".join(f"{int(e)}:{float(s)!r}" for e, s in goal)
+            goal = ",".join(
+                f"{_int('goal: edge', e, 0, 2**63 - 1)}:{_num('goal: s', s)!r}" for e, s in goal
+            )
+        except InputError:
+            raise
         except (TypeError, ValueError) as e:
             raise InputError(f"goal: expected [(edge, s), ...], one pair per finger ({e})") from None
     record, figure = _native.plan(
         _scene(scene, contacts),
         goal,
         wrench=None if wrench is None else _wrench("wrench", wrench),
-        max_moves=max_moves,
-        finger_radius=finger_radius,
-        min_spacing=min_spacing,
-        edge_margin=edge_margin,
-        mu=mu,
-        svg=svg,
-        max_nodes=max_nodes,
-        max_sweeps=max_sweeps,
+        max_moves=_int("max_moves", max_moves, 1, 64),
+        finger_radius=_num("finger_radius", finger_radius),
+        min_spacing=_num("min_spacing", min_spacing),
+        edge_margin=_num("edge_margin", edge_margin),
+        mu=_num("mu", mu),
+        svg=_flag("svg", svg),
+        max_nodes=_int("max_nodes", max_nodes, 1, 10_000_000),
+        max_sweeps=_int("max_sweeps", max_sweeps, 1, 4_000_000),
     )
     return _with_figure(record, figure, svg)
 
@@ -337,20 +418,26 @@ def sample(
     ``check_batch``; at a million placements, several times faster)."""
     kwargs: Dict[str, Any] = {}
     if max_tries is not None:
-        kwargs["max_tries"] = max_tries
+        kwargs["max_tries"] = _int("max_tries", max_tries, 1, _U64)
+    n = _int("n", n, 1, MAX_SAMPLES)
+    if n > MAX_DICT_SAMPLES and not arrays:
+        raise InputError(
+            f"n: {n} placements as dicts take about {n * 1600 // 10**6} MB; "
+            f"above {MAX_DICT_SAMPLES} ask for arrays=True (NumPy columns, about {n * 56 // 10**6} MB)"
+        )
     record, figure, columns = _native.sample(
         _scene(scene, contacts),
-        int(n),
-        models=models,
+        n,
+        models=_str("models", models),
         edges=_ints("edges", edges),
-        seed=seed,
-        min_epsilon=min_epsilon,
-        finger_radius=finger_radius,
-        min_spacing=min_spacing,
-        edge_margin=edge_margin,
-        mu=mu,
-        svg=svg,
-        arrays=arrays,
+        seed=_int("seed", seed, 0, _U64),
+        min_epsilon=_num("min_epsilon", min_epsilon),
+        finger_radius=_num("finger_radius", finger_radius),
+        min_spacing=_num("min_spacing", min_spacing),
+        edge_margin=_num("edge_margin", edge_margin),
+        mu=_num("mu", mu),
+        svg=_flag("svg", svg),
+        arrays=_flag("arrays", arrays),
         **kwargs,
     )
     if columns is not None:
@@ -384,19 +471,19 @@ def best(
     svg_text)``."""
     kwargs: Dict[str, Any] = {}
     if gap is not None:
-        kwargs["gap"] = gap
+        kwargs["gap"] = _num("gap", gap)
     if max_boxes is not None:
-        kwargs["max_boxes"] = max_boxes
+        kwargs["max_boxes"] = _int("max_boxes", max_boxes, 1, 2**63 - 1)
     record, figure = _native.best(
         _scene(scene, contacts),
-        models=models,
+        models=_str("models", models),
         edges=_ints("edges", edges),
-        finger_radius=finger_radius,
-        min_spacing=min_spacing,
-        edge_margin=edge_margin,
-        mu=mu,
-        svg=svg,
-        time_limit=time_limit,
+        finger_radius=_num("finger_radius", finger_radius),
+        min_spacing=_num("min_spacing", min_spacing),
+        edge_margin=_num("edge_margin", edge_margin),
+        mu=_num("mu", mu),
+        svg=_flag("svg", svg),
+        time_limit=_num("time_limit", time_limit),
         **kwargs,
     )
     return _with_figure(record, figure, svg)
@@ -414,13 +501,15 @@ def check_many(
     """Checks scenes of any polygons, in parallel: the records ``polygrasp batch`` writes, one per
     scene, in order. A scene that cannot be checked gives ``{"id": ..., "line": ..., "error": ...}``
     as a batch line does, and the others are still checked."""
+    if scenes is None or isinstance(scenes, (str, bytes, Mapping)) or not hasattr(scenes, "__iter__"):
+        raise InputError(f"scenes: expected an iterable of scenes, got {type(scenes).__name__}")
     text = _native.check_many(
         list(scenes),
-        mu=mu,
-        epsilon=epsilon,
-        critical_mu=critical_mu,
-        metrics=metrics,
-        threads=threads,
+        mu=_num("mu", mu),
+        epsilon=_str("epsilon", epsilon),
+        critical_mu=_flag("critical_mu", critical_mu),
+        metrics=_flag("metrics", metrics),
+        threads=_opt_int("threads", threads, 1, _THREADS),
     )
     return [json.loads(line) for line in text.splitlines()]
 
@@ -495,9 +584,9 @@ def check_batch(
         f_per,
         m_flat,
         m_per,
-        bool(epsilon),
-        bool(critical_mu),
-        threads,
+        _flag("epsilon", epsilon),
+        _flag("critical_mu", critical_mu),
+        _opt_int("threads", threads, 1, _THREADS),
     )
 
 
@@ -544,6 +633,14 @@ def _ints(name: str, values: Optional[Sequence[int]]) -> Optional[List[int]]:
             raise InputError(f"{name}: expected edge numbers (whole numbers >= 0), got {v!r}")
         out.append(int(v))
     return out
+
+
+def _fingers(fingers: Any) -> Optional[Tuple[int, int]]:
+    if fingers is None:
+        return None
+    if isinstance(fingers, (str, bytes)) or not hasattr(fingers, "__len__") or len(fingers) != 2:
+        raise InputError(f"fingers: expected two finger numbers (a, b) from 1, got {fingers!r}")
+    return (_int("fingers", fingers[0], 1, 2**31), _int("fingers", fingers[1], 1, 2**31))
 
 
 def _with_figure(record: str, figure: Optional[str], svg: bool):

@@ -69,6 +69,17 @@ fn write_json(value: &Bound<'_, PyAny>, out: &mut String, depth: usize) -> PyRes
             }
             out.push_str(&serde_json::to_string(&*key.to_cow()?).map_err(input_error)?);
             out.push(':');
+            // An id is echoed verbatim: one that JSON cannot hold is refused, not rounded.
+            if depth == 0 && &*key.to_cow()? == "id" {
+                if let Ok(f) = v.cast::<PyFloat>() {
+                    if !f.value().is_finite() {
+                        return Err(input_error(format!(
+                            "id: {} is not a JSON number (JSON has no NaN or infinity)",
+                            f.value()
+                        )));
+                    }
+                }
+            }
             write_json(&v, out, depth + 1)?;
         }
         out.push('}');
@@ -377,12 +388,11 @@ fn regions(
         edge_margin,
         figure: svg.then(|| title(&scene)),
     };
-    let (record, figure) = py
-        .detach(|| {
-            polygrasp::api::regions::regions(&scene, &request, &|_| {})
-                .map(|(r, f)| (r, f.map(|d| d.to_string())))
-        })
-        .map_err(verb_error)?;
+    let (record, figure) = interruptible(py, || {
+        polygrasp::api::regions::regions(&scene, &request, &|_| {})
+            .map(|(r, f)| (r, f.map(|d| d.to_string())))
+    })?
+    .map_err(verb_error)?;
     Ok((to_json(&record)?, figure))
 }
 
@@ -432,10 +442,43 @@ fn plan(
         },
         figure: Some(title(&scene)),
     };
-    let (record, figure) = py
-        .detach(|| polygrasp::api::plan::plan(&scene, &request).map(|(r, f)| (r, f.to_string())))
-        .map_err(verb_error)?;
+    let (record, figure) = interruptible(py, || {
+        polygrasp::api::plan::plan(&scene, &request).map(|(r, f)| (r, f.to_string()))
+    })?
+    .map_err(verb_error)?;
     Ok((to_json(&record)?, svg.then_some(figure)))
+}
+
+/// Runs `work` on a thread of its own while this one, the interpreter's, waits with the GIL
+/// released and looks for signals every 20 ms: on Ctrl-C (or any signal whose handler raises)
+/// the work is asked to stop ([`polygrasp::region::interrupt`]), waited for, and the handler's
+/// exception (KeyboardInterrupt) raised, promptly and with no thread left running.
+fn interruptible<T: Send>(py: Python<'_>, work: impl FnOnce() -> T + Send) -> PyResult<T> {
+    use polygrasp::region::interrupt;
+    std::thread::scope(|scope| {
+        let handle = scope.spawn(work);
+        loop {
+            py.detach(|| {
+                for _ in 0..10 {
+                    if handle.is_finished() {
+                        break;
+                    }
+                    std::thread::sleep(std::time::Duration::from_millis(2));
+                }
+            });
+            if handle.is_finished() {
+                return handle.join().map_err(|_| {
+                    pyo3::exceptions::PyRuntimeError::new_err("polygrasp: the work panicked")
+                });
+            }
+            if let Err(e) = py.check_signals() {
+                interrupt::request_stop();
+                let _ = handle.join();
+                interrupt::clear_stop();
+                return Err(e);
+            }
+        }
+    })
 }
 
 /// The hand of `sample` and `best`.
@@ -500,14 +543,43 @@ fn sample<'py>(
     }
     let mut options = SampleOptions::new(n, seed);
     options.max_tries = max_tries;
-    let (samples, summary) = py.detach(|| {
-        let mut samples = Vec::with_capacity(n.min(1 << 20));
-        let summary = sample_while(&problem, &options, |s| {
-            samples.push(s.clone());
+    // The placements kept as dicts (or, with arrays, only those the figure draws), and with
+    // arrays the columns, reserved up front: a failed allocation is a MemoryError, not an abort.
+    let k = problem.hand().fingers();
+    let mut columns: (Vec<i64>, Vec<f64>, Vec<f64>) = (Vec::new(), Vec::new(), Vec::new());
+    let kept = if arrays {
+        if svg {
+            FIGURE_SAMPLES
+        } else {
+            0
+        }
+    } else {
+        n
+    };
+    let mut samples: Vec<polygrasp::synthesis::sample::Sample> = Vec::new();
+    let reserved = samples.try_reserve(kept.min(n)).is_ok()
+        && (!arrays
+            || (columns.0.try_reserve_exact(n * k).is_ok()
+                && columns.1.try_reserve_exact(n * k).is_ok()
+                && columns.2.try_reserve_exact(n).is_ok()));
+    if !reserved {
+        return Err(pyo3::exceptions::PyMemoryError::new_err(format!(
+            "sample: no memory for {n} placements of {k} fingers"
+        )));
+    }
+    let summary = interruptible(py, || {
+        sample_while(&problem, &options, |s| {
+            if arrays {
+                columns.0.extend(s.contacts.iter().map(|c| c.edge as i64));
+                columns.1.extend(s.contacts.iter().map(|c| c.s));
+                columns.2.push(s.epsilon);
+            }
+            if samples.len() < kept {
+                samples.push(s.clone());
+            }
             true
-        });
-        (samples, summary)
-    });
+        })
+    })?;
     #[derive(serde::Serialize)]
     struct Doc<'a> {
         name: Option<&'a str>,
@@ -551,18 +623,8 @@ fn sample<'py>(
             .to_string()
     });
     let columns = if arrays {
-        let k = problem.hand().fingers();
-        let (mut edges, mut s, mut epsilon) = (
-            Vec::with_capacity(samples.len() * k),
-            Vec::with_capacity(samples.len() * k),
-            Vec::with_capacity(samples.len()),
-        );
-        for p in &samples {
-            edges.extend(p.contacts.iter().map(|c| c.edge as i64));
-            s.extend(p.contacts.iter().map(|c| c.s));
-            epsilon.push(p.epsilon);
-        }
-        let rows = samples.len();
+        let (edges, s, epsilon) = columns;
+        let rows = epsilon.len();
         let out = PyDict::new(py);
         out.set_item("edges", edges.into_pyarray(py).reshape([rows, k])?)?;
         out.set_item("s", s.into_pyarray(py).reshape([rows, k])?)?;
@@ -616,8 +678,7 @@ fn best(
     .map_err(verb_error)?;
     let mut options = BestOptions::new(gap, max_boxes);
     options.time_limit = time_limit;
-    let found = py
-        .detach(|| polygrasp::synthesis::best::best(&problem, &options))
+    let found = interruptible(py, || polygrasp::synthesis::best::best(&problem, &options))?
         .map_err(|e| input_error(format!("best: {e}")))?;
     let doc = polygrasp::api::best::BestRecord {
         name: scene.name.as_deref(),
@@ -700,12 +761,12 @@ fn check_many(
     );
     options.critical_mu = critical_mu;
     options.metrics = metrics;
-    let out = py.detach(|| {
+    let out = interruptible(py, || {
         on_threads(threads, || {
             let mut out = Vec::with_capacity(input.len());
             run(input.as_bytes(), &mut out, &options, |_| {}).map(|_| out)
         })
-    })?;
+    })??;
     let out = out.map_err(|e| input_error(format!("check_many: {e}")))?;
     String::from_utf8(out).map_err(input_error)
 }
@@ -777,12 +838,22 @@ fn check_batch<'py>(
         epsilon,
         critical_mu,
     };
-    let answers = py.detach(|| {
+    let answers = interruptible(py, || {
         on_threads(threads, || {
-            polygrasp::arrays::check_arrays(&part, &columns, wanted)
+            polygrasp::arrays::check_arrays_until(
+                &part,
+                &columns,
+                wanted,
+                polygrasp::region::interrupt::stop_flag(),
+            )
         })
+    })??;
+    let answers = answers.map_err(|e| match e {
+        polygrasp::arrays::ArrayError::Memory { .. } => {
+            pyo3::exceptions::PyMemoryError::new_err(format!("check_batch: {e}"))
+        }
+        e => input_error(e),
     })?;
-    let answers = answers.map_err(input_error)?;
     let out = PyDict::new(py);
     out.set_item("status", answers.status.into_pyarray(py))?;
     if let Some(e) = answers.epsilon {

@@ -27,6 +27,7 @@ pub mod combination;
 pub mod decide;
 mod error;
 pub mod features;
+pub mod interrupt;
 pub mod map;
 #[cfg(feature = "serde")]
 mod map_json;

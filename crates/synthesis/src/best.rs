@@ -239,6 +239,7 @@ pub fn best(problem: &Problem, options: &BestOptions) -> Result<Best, SynthesisE
             _ => {}
         }
         if state.boxes >= options.max_boxes
+            || polygrasp_region::interrupt::stop_requested()
             || !crate::queue::make_room(&mut state.queue, 2 * BATCH, MAX_QUEUE)
             || options
                 .time_limit

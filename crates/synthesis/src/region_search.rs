@@ -310,7 +310,8 @@ pub fn top_regions<const K: usize>(
             Some(node) if worth(node.upper, &found) => {}
             _ => break true,
         }
-        if !crate::queue::make_room(&mut heap, 2 * BATCH, crate::queue::max_len::<Node<K>>())
+        if polygrasp_region::interrupt::stop_requested()
+            || !crate::queue::make_room(&mut heap, 2 * BATCH, crate::queue::max_len::<Node<K>>())
             || options
                 .time_limit
                 .is_some_and(|limit| started.elapsed() >= limit)

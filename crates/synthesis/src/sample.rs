@@ -250,6 +250,10 @@ pub fn sample_while(
         .then(|| Part::new(problem.polygon(), Some(problem.center())).ok())
         .flatten();
     'rounds: while summary.accepted < wanted {
+        if polygrasp_region::interrupt::stop_requested() {
+            summary.shortfall = Some(Shortfall::Stopped);
+            break;
+        }
         // Enough chunks for what is left (at the acceptance so far), at least one per thread.
         let left = wanted - summary.accepted;
         // (Each chunk makes at least one try: no more chunks than tries are left.)

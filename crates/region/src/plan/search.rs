@@ -165,7 +165,7 @@ fn search<const K: usize>(problem: &Problem<K>, informed: bool) -> Result<Plan<K
             return Ok(finish(&nodes, node, expanded));
         }
         expanded += 1;
-        if expanded > problem.budget.expansions {
+        if expanded > problem.budget.expansions || crate::interrupt::stop_requested() {
             return Ok(fail(NoPlan::SearchLimit { expanded }, expanded));
         }
         let (moves, swept) = (nodes[node].moves, nodes[node].swept);
