@@ -23,15 +23,7 @@ use serde::Serialize;
 /// assert!(found.normal_forces.iter().all(|&a| a > 0.0));
 /// ```
 pub fn forces(scene: &Scene, wrench: [f64; 3]) -> Result<ForcesRecord, VerbError> {
-    super::check_wrench(
-        &format!(
-            "--wrench {},{},{}",
-            crate::geometry::Short(wrench[0]),
-            crate::geometry::Short(wrench[1]),
-            crate::geometry::Short(wrench[2])
-        ),
-        wrench,
-    )?;
+    super::check_wrench_flag(wrench)?;
     if !(2..=3).contains(&scene.contacts.len()) {
         return Err(VerbError::scene(format!(
             "contacts: forces covers grasps of two or three contacts, the scene has {}",

@@ -199,6 +199,12 @@ pub fn check_wrench(what: &str, w: [f64; 3]) -> Result<(), VerbError> {
     Ok(())
 }
 
+/// [`check_wrench`] of `--wrench FX,FY,MZ`, the wrench echoed as given.
+pub fn check_wrench_flag(w: [f64; 3]) -> Result<(), VerbError> {
+    let [x, y, z] = w.map(crate::geometry::Short);
+    check_wrench(&format!("--wrench {x},{y},{z}"), w)
+}
+
 /// Which closure test decided.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Method {

@@ -87,15 +87,7 @@ pub fn plan(scene: &Scene, request: &PlanRequest) -> Result<(PlanRecord, Documen
         )));
     }
     if let Some(w) = request.wrench {
-        super::check_wrench(
-            &format!(
-                "--wrench {},{},{}",
-                crate::geometry::Short(w[0]),
-                crate::geometry::Short(w[1]),
-                crate::geometry::Short(w[2])
-            ),
-            w,
-        )?;
+        super::check_wrench_flag(w)?;
     }
     super::require_fingers(scene, "plan")?;
     let k = scene.contacts.len();

@@ -248,21 +248,7 @@ fn compared_literals(source: &str) -> String {
         };
         let expr = from + inside + 4;
         // The body's brace: the first `{` at depth 0 after the expression.
-        let mut i = expr;
-        let mut depth = 0;
-        while i < code.len() {
-            if let Some(len) = literal_len(&code[i..]) {
-                i += len;
-                continue;
-            }
-            match code.as_bytes()[i] {
-                b'{' if depth == 0 => break,
-                b'(' | b'[' | b'{' => depth += 1,
-                b')' | b']' | b'}' => depth -= 1,
-                _ => {}
-            }
-            i += code[i..].chars().next().unwrap().len_utf8();
-        }
+        let i = scan(&code, expr, |depth, b| b == b'{' && depth == 1);
         if i >= code.len() {
             break;
         }
@@ -384,51 +370,43 @@ fn literals(code: &str) -> Vec<String> {
     out
 }
 
-/// The index of the parenthesis closing the one at `open` (strings skipped).
-fn matching_paren(code: &str, open: usize) -> usize {
-    let mut depth = 0;
-    let mut i = open;
+/// The index of the first byte from `from` at which `end(depth, byte)` holds, strings skipped and
+/// `depth` counting the brackets open since `from` (the byte's own counted first), or the end.
+fn scan(code: &str, from: usize, end: impl Fn(i32, u8) -> bool) -> usize {
+    let mut depth = 0i32;
+    let mut i = from;
     while i < code.len() {
         if let Some(len) = literal_len(&code[i..]) {
             i += len;
             continue;
         }
-        match code.as_bytes()[i] {
+        let b = code.as_bytes()[i];
+        match b {
             b'(' | b'[' | b'{' => depth += 1,
-            b')' | b']' | b'}' => {
-                depth -= 1;
-                if depth == 0 {
-                    return i;
-                }
-            }
+            b')' | b']' | b'}' => depth -= 1,
             _ => {}
+        }
+        if end(depth, b) {
+            return i;
         }
         i += code[i..].chars().next().unwrap().len_utf8();
     }
     code.len()
 }
 
-/// The index of the `;` ending the statement begun at `begin` (strings and nesting skipped).
+/// The index of the parenthesis closing the one at `open`.
+fn matching_paren(code: &str, open: usize) -> usize {
+    scan(code, open, |depth, b| {
+        depth == 0 && matches!(b, b')' | b']' | b'}')
+    })
+}
+
+/// The index of the `;` ending the statement begun at `begin` (or of the bracket closing the
+/// one it is in).
 fn statement_end(code: &str, begin: usize) -> usize {
-    let mut depth = 0i32;
-    let mut i = begin;
-    while i < code.len() {
-        if let Some(len) = literal_len(&code[i..]) {
-            i += len;
-            continue;
-        }
-        match code.as_bytes()[i] {
-            b'(' | b'[' | b'{' => depth += 1,
-            b')' | b']' | b'}' => depth -= 1,
-            b';' if depth <= 0 => return i,
-            _ => {}
-        }
-        if depth < 0 {
-            return i;
-        }
-        i += code[i..].chars().next().unwrap().len_utf8();
-    }
-    code.len()
+    scan(code, begin, |depth, b| {
+        depth < 0 || (b == b';' && depth <= 0)
+    })
 }
 
 /// The code spans of a Markdown table cell: `x` and ``x with `ticks` ``.
