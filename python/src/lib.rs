@@ -319,9 +319,10 @@ fn feasibility_map(
                 "edges, fingers: an atlas covers fingers 1 and 2 of every triple of edges; leave them out",
             ));
         }
-        let atlas = py
-            .detach(|| polygrasp::api::map::atlas(&scene, resolution, feature_angle, &|_| {}))
-            .map_err(verb_error)?;
+        let atlas = interruptible(py, || {
+            polygrasp::api::map::atlas(&scene, resolution, feature_angle, &|_| {})
+        })?
+        .map_err(verb_error)?;
         let figure =
             svg.then(|| polygrasp::region::svg::atlas_figure(&atlas, &name, &view).to_string());
         return Ok((to_json(&atlas)?, figure));
@@ -344,9 +345,10 @@ fn feasibility_map(
         min_spacing,
         edge_margin,
     };
-    let map = py
-        .detach(|| polygrasp::api::map::feasibility_map(&scene, &request, &|_| {}))
-        .map_err(verb_error)?;
+    let map = interruptible(py, || {
+        polygrasp::api::map::feasibility_map(&scene, &request, &|_| {})
+    })?
+    .map_err(verb_error)?;
     let figure = svg.then(|| polygrasp::region::svg::map_figure(&map, &name).to_string());
     Ok((to_json(&map)?, figure))
 }

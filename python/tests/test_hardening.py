@@ -77,13 +77,15 @@ def _threads():
     return len(os.listdir("/proc/self/task"))
 
 
-# (Each call left alone runs for minutes: best to a gap of 1e-12 without a time limit on the
-# 32-edge gear, 5 million placements at a low acceptance, regions of four fingers without a time
-# limit, the critical friction of 4 million rows.)
+# (Each call left alone runs for half a minute or more: best to a gap of 1e-12 without a time
+# limit on the 32-edge gear, 5 million placements at a low acceptance, regions of four fingers
+# without a time limit, an atlas of the gear's 32 edges at 56 x 56 cells, the critical friction
+# of 4 million rows.)
 LONG = [
     ("best", lambda: polygrasp.best(GEAR, mu=0.5, gap=1e-12, time_limit=None)),
     ("sample", lambda: polygrasp.sample(GEAR, 5_000_000, mu=0.05, arrays=True)),
     ("regions", lambda: polygrasp.regions(GEAR, mu=0.5, models="FFFF", time_limit=None)),
+    ("atlas", lambda: polygrasp.feasibility_map(GEAR, mu=0.5, atlas=True, resolution=56, feature_angle=1)),
     (
         "check_batch",
         lambda: polygrasp.check_batch(
@@ -117,7 +119,7 @@ def test_ctrl_c_stops_the_work_and_raises_keyboard_interrupt(case):
         call()
     raised = time.perf_counter()
     timer.join()
-    # Not a speed claim: uninterrupted, the call would run for minutes; honoured, it ends at the
+    # Not a speed claim: uninterrupted, the call would run 30 s or more; honoured, it ends at the
     # work's next check (tens of milliseconds here). 10 s tells the two apart on any machine.
     assert raised - sent[0] < 10.0, raised - sent[0]
     assert _threads() == before, "a thread is left running"

@@ -180,6 +180,9 @@ pub fn atlas(
         (0..grid * grid)
             .into_par_iter()
             .map_init(Sweeper::pieces_only, |sweeper, cell| {
+                if crate::interrupt::stop_requested() {
+                    return Err(RegionError::Stopped);
+                }
                 let (row, col) = (cell / grid, cell % grid);
                 let p1 = f1.place(polygon, (col as f64 + 0.5) / grid as f64);
                 let p2 = f2.place(polygon, (row as f64 + 0.5) / grid as f64);

@@ -5,6 +5,9 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
 pub enum RegionError {
+    /// A stop was requested ([`crate::interrupt`]) while the work ran.
+    #[error("stopped at a request (an interrupt) before the work was done")]
+    Stopped,
     /// A finger radius that is negative, not finite, or larger than the object.
     #[error("{message}")]
     Radius {

@@ -213,6 +213,15 @@ fn map_of(
             || (Sweeper::new(), base.clone()),
             |(sweeper, g), i| {
                 let s2 = (i as f64 + 0.5) / rows as f64;
+                if crate::interrupt::stop_requested() {
+                    // (The map is discarded below: a row of nothing stands in.)
+                    return MapRow {
+                        s2,
+                        set: ClosureSet::default(),
+                        epsilon: Vec::new(),
+                        blocked: Vec::new(),
+                    };
+                }
                 g.move_contact(a, s2);
                 let mut set = sweeper.closure_set(g, b);
                 let mut blocked = Vec::new();
@@ -269,6 +278,9 @@ fn map_of(
         .flat_map(|r| r.epsilon.iter().flatten())
         .fold(0.0f64, |acc, &e| acc.max(e));
     let c = base.contacts();
+    if crate::interrupt::stop_requested() {
+        return Err(RegionError::Stopped);
+    }
     Ok(FeasibilityMap {
         edges: c.iter().map(|c| c.edge).collect(),
         models: c.iter().map(|c| c.model).collect(),
