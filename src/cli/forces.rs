@@ -51,14 +51,26 @@ impl Text for ForcesFound {
             out,
             "contact forces applying F = ({fx}, {fy}), M = {mz} (Lemma, eq. 4)"
         );
-        let _ = writeln!(out, "  k = {:.6} (any k > {:.6} works)", self.k, self.k_min);
+        let _ = writeln!(
+            out,
+            "  k = {} (any k > {} works)",
+            polygrasp::geometry::Fixed(self.k, 6),
+            polygrasp::geometry::Fixed(self.k_min, 6)
+        );
         let row = |label: &str, p: &ForcesPair| {
             let cells: Vec<String> = p
                 .normal_forces
                 .iter()
                 .zip(&p.tangential_forces)
                 .enumerate()
-                .map(|(i, (a, d))| format!("{}: a {a:.6} d {d:.6}", i + 1))
+                .map(|(i, (a, d))| {
+                    format!(
+                        "{}: a {} d {}",
+                        i + 1,
+                        polygrasp::geometry::Fixed(*a, 6),
+                        polygrasp::geometry::Fixed(*d, 6)
+                    )
+                })
                 .collect();
             format!("  {label:<13} {}\n", cells.join("   "))
         };
@@ -73,7 +85,13 @@ impl Text for ForcesFound {
         out.push_str(&row("internal", &self.internal));
         out.push_str(&row("min squeeze", &self.min_squeeze));
         let [wx, wy, wm] = self.applied;
-        let _ = writeln!(out, "  applied wrench ({wx:.9}, {wy:.9}, {wm:.9})");
+        let _ = writeln!(
+            out,
+            "  applied wrench ({}, {}, {})",
+            polygrasp::geometry::Fixed(wx, 9),
+            polygrasp::geometry::Fixed(wy, 9),
+            polygrasp::geometry::Fixed(wm, 9)
+        );
         out
     }
 }

@@ -55,6 +55,7 @@ enum Verb {
     Forces(forces::ForcesArgs),
     /// SVG of the grasp: polygon, center, contacts, normals, friction cones, focus, the exact
     /// safe-slide intervals of each finger, and the paper's points A to E'.
+    #[command(mut_arg("json", |a| a.hide(true)))]
     Draw(draw::DrawArgs),
     /// Feasibility map over two fingers (the last two by default, or --fingers), the others
     /// fixed, each row exact (grasps of 2 to 5 fingers); with --atlas the closure fractions of
@@ -99,7 +100,19 @@ fn clap_message(e: &clap::Error) -> String {
     }
     let text = e.render().to_string();
     let first = text.lines().next().unwrap_or("invalid arguments");
-    first.strip_prefix("error: ").unwrap_or(first).to_string()
+    let first = first.strip_prefix("error: ").unwrap_or(first).to_string();
+    // clap's suggestion, on the same line: `chek` -> did you mean 'check'?
+    for kind in [ContextKind::SuggestedSubcommand, ContextKind::SuggestedArg] {
+        let suggested = match e.get(kind) {
+            Some(ContextValue::String(s)) => Some(s.clone()),
+            Some(ContextValue::Strings(s)) => s.first().cloned(),
+            _ => None,
+        };
+        if let Some(s) = suggested {
+            return format!("{first}: did you mean '{s}'?");
+        }
+    }
+    first
 }
 
 fn main() -> ExitCode {

@@ -934,7 +934,7 @@ fn forces_apply_the_wrench_or_say_which_wrench_is_impossible() {
     let frictionless = asset("grasps/triangle-midpoints-frictionless.json");
     let r = polygrasp(&["forces", &frictionless, "--wrench", "0,0,1"]);
     assert_eq!((r.code, r.stderr.as_str()), (1, ""));
-    let reason = "the grasp has no closure: no contact forces can apply the wrench (-0.000000, 0.000000, 0.577350) or any positive multiple of it";
+    let reason = "the grasp has no closure: no contact forces can apply the wrench (0.000000, 0.000000, 0.577350) or any positive multiple of it";
     assert_eq!(r.stdout, format!("no forces: {reason}\n"));
     let r = polygrasp(&["forces", &frictionless, "--wrench", "0,0,1", "--json"]);
     assert_eq!(r.code, 1);
@@ -1384,4 +1384,26 @@ fn completions_and_manual_pages_are_generated() {
         &polygrasp(&["completions", "tcsh"]),
         "invalid value 'tcsh' for '<SHELL>' (see polygrasp --help)",
     );
+}
+
+/// #33: a mistyped verb or flag gets clap's suggestion on the one line; `draw --help` does not
+/// list `--json`, which draw refuses; `forces` prints no negative zero.
+#[test]
+fn suggestions_help_and_signs_read_as_meant() {
+    assert_bad_input(
+        &polygrasp(&["chek"]),
+        "unrecognized subcommand 'chek': did you mean 'check'? (see polygrasp --help)",
+    );
+    let grasp = root("assets/grasps/hexagon-three.json").display().to_string();
+    assert_bad_input(
+        &polygrasp(&["check", &grasp, "--josn"]),
+        "unexpected argument '--josn' found: did you mean '--json'? (see polygrasp --help)",
+    );
+    let help = polygrasp(&["draw", "--help"]);
+    assert_eq!(help.code, 0);
+    assert!(!help.stdout.contains("--json"), "{}", help.stdout);
+    let r = polygrasp(&["forces", &grasp, "--wrench", "0,1,0"]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(!r.stdout.contains("-0.000"), "{}", r.stdout);
+    assert!(r.stdout.contains("3: a 1.587713 d 0.000000"), "{}", r.stdout);
 }

@@ -15,6 +15,7 @@ use crate::paper::paper_check;
 use crate::wrench::Wrench;
 use crate::{ContactModel, Grasp};
 use polygrasp_geometry::na::{DMatrix, DVector};
+use polygrasp_geometry::Fixed;
 use thiserror::Error;
 
 /// Why no contact forces were found.
@@ -22,7 +23,7 @@ use thiserror::Error;
 #[non_exhaustive]
 pub enum ForcesError {
     /// Without closure the Lemma does not apply; the wrench named cannot be applied at all.
-    #[error("the grasp has no closure: no contact forces can apply the wrench ({fx:.6}, {fy:.6}, {mz:.6}) or any positive multiple of it")]
+    #[error("the grasp has no closure: no contact forces can apply the wrench ({}, {}, {}) or any positive multiple of it", Fixed(*.fx, 6), Fixed(*.fy, 6), Fixed(*.mz, 6))]
     NoClosure {
         /// Force x of an unreachable wrench.
         fx: f64,

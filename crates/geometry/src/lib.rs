@@ -53,6 +53,28 @@ impl std::fmt::Display for Short {
     }
 }
 
+/// A number to a fixed count of decimals (`Fixed(x, 6)` as `{:.6}` writes it), without the minus
+/// sign of a value that rounds to zero: `0.000000`, never `-0.000000`.
+///
+/// ```
+/// use polygrasp_geometry::Fixed;
+/// assert_eq!(Fixed(-1e-12, 6).to_string(), "0.000000");
+/// assert_eq!(Fixed(-0.5, 3).to_string(), "-0.500");
+/// assert_eq!(Fixed(2.0, 1).to_string(), "2.0");
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Fixed(pub f64, pub usize);
+
+impl std::fmt::Display for Fixed {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let text = format!("{:.*}", self.1, self.0);
+        match text.strip_prefix('-') {
+            Some(rest) if rest.bytes().all(|b| b == b'0' || b == b'.') => f.write_str(rest),
+            _ => f.write_str(&text),
+        }
+    }
+}
+
 /// The planar cross product `a x b = a_x b_y - a_y b_x` (the paper's `⊗`, eq. 3.c).
 #[inline]
 pub fn cross(a: &Vector, b: &Vector) -> f64 {
