@@ -519,7 +519,7 @@ def check_batch(
     edges: Any,
     s: Any,
     frictional: Any = True,
-    mu: Any = 0.5,
+    mu: Any = None,
     center: Optional[Sequence[float]] = None,
     *,
     epsilon: bool = True,
@@ -531,8 +531,8 @@ def check_batch(
     ``vertices`` is ``(V, 2)`` (or a shapely ``Polygon``, anything with ``__geo_interface__``); ``edges`` (integers, the scene's edge numbering) and ``s``
     (floats in ``(0, 1)``) are ``(N, k)``; ``frictional`` (bools) and ``mu`` broadcast to
     ``(N, k)`` as NumPy broadcasts (a scalar, one per contact ``(k,)``, one per grasp ``(N, 1)``,
-    or ``(N, k)``); ``mu`` is read only where ``frictional``. ``center`` defaults to the area
-    centroid.
+    or ``(N, k)``); ``mu`` is read only where ``frictional``, and required when any contact is
+    (as the command line requires it). ``center`` defaults to the area centroid.
 
     Returns ``status`` (``int8``: 1 closure, 0 no closure, -1 boundary), with ``epsilon=True``
     the L1 epsilon (``float64``, 0 without closure), and with ``critical_mu=True`` the critical
@@ -567,6 +567,14 @@ def check_batch(
     if f.dtype.kind != "b":
         raise InputError(f"frictional: expected booleans, got dtype {f.dtype}")
     f_flat, f_per = _broadcast("frictional", f, n, k)
+    if mu is None:
+        # As the command line: a frictional contact without a coefficient is refused.
+        if f_flat.any():
+            raise InputError(
+                "mu: frictional contacts need a coefficient of friction: give mu= (a scalar, "
+                "one per contact (k,), one per grasp (N, 1), or (N, k))"
+            )
+        mu = 0.5  # read nowhere: every contact is frictionless
     m = _float_array("mu", mu)
     m_flat, m_per = _broadcast("mu", m, n, k)
     c = None

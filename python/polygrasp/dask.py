@@ -63,7 +63,7 @@ def check_partition(
     *,
     polygon_column: Optional[str] = None,
     frictional: Any = True,
-    mu: Any = 0.5,
+    mu: Any = None,
     center: Optional[Sequence[float]] = None,
     epsilon: bool = True,
     critical_mu: bool = False,

@@ -21,7 +21,8 @@ GRASP = os.path.join(GRASPS, "hexagon-three.json")
 BAD = [
     ("threads=-1", lambda: polygrasp.check_many([GRASP], threads=-1), "threads: must be from 1 to 256, got -1"),
     ("threads=1.5", lambda: polygrasp.check_many([GRASP], threads=1.5), "threads: expected a whole number"),
-    ("check_batch threads", lambda: polygrasp.check_batch([[0, 0], [1, 0], [0, 1]], [[0, 1, 2]], [[0.5] * 3], threads=0), "threads: must be from 1 to 256, got 0"),
+    ("check_batch threads", lambda: polygrasp.check_batch([[0, 0], [1, 0], [0, 1]], [[0, 1, 2]], [[0.5] * 3], mu=0.5, threads=0), "threads: must be from 1 to 256, got 0"),
+    ("check_batch without mu", lambda: polygrasp.check_batch([[0, 0], [1, 0], [0, 1]], [[0, 1, 2]], [[0.5] * 3]), "mu: frictional contacts need a coefficient of friction"),
     ("n=-1", lambda: polygrasp.sample(HEXAGON, -1, mu=0.5), "n: must be from 1 to 10000000, got -1"),
     ("n=2.9", lambda: polygrasp.sample(HEXAGON, 2.9, mu=0.5), "n: expected a whole number"),
     ("n=True", lambda: polygrasp.sample(HEXAGON, True, mu=0.5), "n: expected a whole number"),
@@ -92,6 +93,7 @@ LONG = [
             np.array(json.load(open(GEAR))["vertices"]),
             np.tile([[0, 8, 16]], (4_000_000, 1)),
             np.full((4_000_000, 3), 0.5),
+            mu=0.5,
             critical_mu=True,
         ),
     ),
@@ -103,7 +105,7 @@ LONG = [
 def test_ctrl_c_stops_the_work_and_raises_keyboard_interrupt(case):
     _, call = case
     # The thread pool exists before the count (it is made once, on first use, and kept).
-    polygrasp.check_batch([[0, 0], [1, 0], [0, 1]], [[0, 1, 2]], [[0.5] * 3])
+    polygrasp.check_batch([[0, 0], [1, 0], [0, 1]], [[0, 1, 2]], [[0.5] * 3], mu=0.5)
     polygrasp.best(HEXAGON, mu=0.5)
     before = _threads()
     sent = []
@@ -125,3 +127,11 @@ def test_ctrl_c_stops_the_work_and_raises_keyboard_interrupt(case):
     assert _threads() == before, "a thread is left running"
     # The request to stop is withdrawn: the next call runs to its end.
     assert polygrasp.best(HEXAGON, mu=0.5)["complete"]
+
+
+def test_check_batch_needs_mu_only_for_frictional_contacts():
+    square = [[0, 0], [1, 0], [1, 1], [0, 1]]
+    four = polygrasp.check_batch(square, [[0, 1, 2, 3]], [[0.25, 0.75, 0.25, 0.75]], frictional=False)
+    assert four["status"].tolist() == [1]
+    with_mu = polygrasp.check_batch(square, [[0, 2]], [[0.5, 0.5]], mu=0.5)
+    assert with_mu["status"].tolist() == [1]
