@@ -24,7 +24,16 @@ import json
 from typing import Any, Dict, Optional, Sequence
 
 import numpy as np
-import pandas as pd
+
+try:
+    import pandas as pd
+    import dask  # noqa: F401  (the extra's own: dask.dataframe is imported where it is used)
+except ModuleNotFoundError as e:  # pragma: no cover - exercised without the extra installed
+    raise ModuleNotFoundError(
+        f"polygrasp.dask needs the dask extra ({e.name} is missing): "
+        'pip install "polygrasp[dask]", or from a checkout pip install "./python[dask]"',
+        name=e.name,
+    ) from None
 
 import polygrasp
 

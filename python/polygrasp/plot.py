@@ -20,6 +20,15 @@ from typing import Any, Dict, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
+try:
+    import matplotlib  # noqa: F401  (its modules are imported where they are used)
+except ModuleNotFoundError as e:  # pragma: no cover - exercised without the extra installed
+    raise ModuleNotFoundError(
+        f"polygrasp.plot needs the plot extra ({e.name} is missing): "
+        'pip install "polygrasp[plot]", or from a checkout pip install "./python[plot]"',
+        name=e.name,
+    ) from None
+
 __all__ = ["COLOURS", "feasibility_map", "grasp", "polygon", "samples", "slide"]
 
 #: Okabe-Ito: closure, no closure, boundary, slide intervals, the object, its outline.

@@ -135,3 +135,18 @@ def test_check_batch_needs_mu_only_for_frictional_contacts():
     assert four["status"].tolist() == [1]
     with_mu = polygrasp.check_batch(square, [[0, 2]], [[0.5, 0.5]], mu=0.5)
     assert with_mu["status"].tolist() == [1]
+
+
+@pytest.mark.parametrize("module,missing,extra", [("polygrasp.dask", "pandas", "dask"), ("polygrasp.plot", "matplotlib", "plot")])
+def test_an_extra_not_installed_says_how_to_install_it(module, missing, extra):
+    import subprocess
+    import sys
+
+    code = f"import sys; sys.modules[{missing!r}] = None; import {module}"
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert p.returncode == 1
+    last = p.stderr.strip().splitlines()[-1]
+    assert last == (
+        f"ModuleNotFoundError: {module} needs the {extra} extra ({missing} is missing): "
+        f'pip install "polygrasp[{extra}]", or from a checkout pip install "./python[{extra}]"'
+    ), p.stderr
