@@ -28,7 +28,60 @@ const MAX_DEPTH: usize = 32;
 const MAX_THREADS: usize = 256;
 
 fn input_error(message: impl std::fmt::Display) -> PyErr {
-    InputError::new_err(message.to_string())
+    InputError::new_err(keywords(&message.to_string()))
+}
+
+/// A message of the command line's, in Python's words: each flag it names (`--finger-radius`)
+/// as the keyword argument that stands for it (`finger_radius`; `--to` is `goal`, `--task-wrench`
+/// and `--task` are `task`, `--contact` is `contacts`, a switch `--atlas` is `atlas=True`), and a
+/// message about one flag's value,
+/// `--flag VALUE: ...`, as `keyword=VALUE: ...`; `-o` and flags with no keyword are left.
+fn keywords(message: &str) -> String {
+    let mut out = String::with_capacity(message.len());
+    let mut rest = message;
+    while let Some(at) = rest.find("--") {
+        let before_ok = at == 0 || !rest[..at].ends_with(|c: char| c.is_alphanumeric() || c == '-');
+        let name: String = rest[at + 2..]
+            .chars()
+            .take_while(|c| c.is_ascii_lowercase() || *c == '-')
+            .collect();
+        out.push_str(&rest[..at]);
+        let keyword = match name.as_str() {
+            "to" => Some("goal".to_string()),
+            "task-wrench" | "task" => Some("task".to_string()),
+            "contact" => Some("contacts".to_string()),
+            "json" | "scenes" | "contacts-only" | "dpi" => None,
+            // Switches: the keyword set.
+            "atlas" | "explain" | "critical-mu" | "metrics" | "tolerance" if before_ok => {
+                Some(format!("{}=True", name.replace('-', "_")))
+            }
+            n if !n.is_empty() && before_ok => Some(n.trim_end_matches('-').replace('-', "_")),
+            _ => None,
+        };
+        match keyword {
+            Some(k) => out.push_str(&k),
+            None => {
+                out.push_str("--");
+                out.push_str(&name);
+            }
+        }
+        rest = &rest[at + 2 + name.len()..];
+    }
+    out.push_str(rest);
+    // A message about one keyword's value begins `keyword VALUE: ...`: as Python writes it,
+    // `keyword=VALUE: ...`.
+    if message.starts_with("--") {
+        if let Some((head, tail)) = out.split_once(": ") {
+            if let Some((keyword, value)) = head.split_once(' ') {
+                if !value.contains(' ')
+                    && keyword.chars().all(|c| c.is_ascii_lowercase() || c == '_')
+                {
+                    return format!("{keyword}={value}: {tail}");
+                }
+            }
+        }
+    }
+    out
 }
 
 fn verb_error(e: VerbError) -> PyErr {

@@ -137,9 +137,9 @@ def test_map_regions_plan_equal_the_cli(cli):
     assert "3 of 50 edge triples shown: the 3 of largest fraction" in figure
     _, figure = polygrasp.feasibility_map(load(hexagon), atlas=True, resolution=8, min_fraction=0.95, svg=True)
     assert "fraction at least 95.00%" in figure
-    with pytest.raises(polygrasp.InputError, match="--min-fraction: must be a fraction from 0 to 1, got 1.5"):
+    with pytest.raises(polygrasp.InputError, match="^min_fraction: must be a fraction from 0 to 1, got 1.5$"):
         polygrasp.feasibility_map(load(hexagon), atlas=True, min_fraction=1.5)
-    with pytest.raises(polygrasp.InputError, match="choose an atlas's panels: give --atlas"):
+    with pytest.raises(polygrasp.InputError, match="^min_fraction and top choose an atlas's panels: give atlas=True$"):
         polygrasp.feasibility_map(load(hexagon), top=3)
     _, want, _ = cli("regions", hexagon, "--json", "--min-epsilon", "0.05", "--top", "3")
     close(polygrasp.regions(load(hexagon), min_epsilon=0.05, top=3), want)
@@ -206,7 +206,7 @@ def test_edge_margin_and_budgets_equal_the_cli(cli):
     assert got["at_vertex"] == []
     _, want, _ = cli("regions", path, "--json", "--mu", "0.4", "--top", "2", "--edge-margin", "0.2")
     close(polygrasp.regions(obj, mu=0.4, top=2, edge_margin=0.2), want)
-    with pytest.raises(polygrasp.InputError, match="--edge-margin -1: must be a finite number >= 0"):
+    with pytest.raises(polygrasp.InputError, match="^edge_margin=-1: must be a finite number >= 0, got -1$"):
         polygrasp.sample(obj, 5, mu=0.4, edge_margin=-1)
     antipodal = os.path.join(GRASPS, "hexagon-antipodal.json")
     code, want, _ = cli("plan", antipodal, "--json", "--to", "0:0.5,4:0.5,3:0.3", "--max-nodes", "1")
@@ -299,24 +299,37 @@ def test_bad_scenes_raise_the_cli_message(cli, what, spoil):
 
 
 def test_bad_options_raise_the_cli_message(cli):
+    """The command line's message, in Python's words: the flag it names as the keyword that
+    stands for it (written out here, case by case), the rest the same."""
     path = os.path.join(GRASPS, "hexagon-three.json")
     scene = load(path)
     cases = [
-        (["slide", path, "--finger", "4"], lambda: polygrasp.slide(scene, 4)),
-        (["regions", path, "--min-epsilon", "-1"], lambda: polygrasp.regions(scene, min_epsilon=-1)),
-        (["map", path, "--edges", "1,9"], None),
-        (["check", path, "--finger-radius", "-1"], lambda: polygrasp.check(scene, finger_radius=-1)),
-        (["plan", path, "--to", "0:0.5,1:1.5,2:0.5"], lambda: polygrasp.plan(scene, [(0, 0.5), (1, 1.5), (2, 0.5)])),
-        (["sample", path, "-n", "5", "--models", "FQ"], lambda: polygrasp.sample(scene, 5, models="FQ")),
+        (["slide", path, "--finger", "4"], lambda: polygrasp.slide(scene, 4),
+         "--finger: must be from 1 to 3 (the scene's fingers), got 4",
+         "finger: must be from 1 to 3 (the scene's fingers), got 4"),
+        (["regions", path, "--min-epsilon", "-1"], lambda: polygrasp.regions(scene, min_epsilon=-1),
+         "--min-epsilon -1: must be a finite number >= 0",
+         "min_epsilon=-1: must be a finite number >= 0"),
+        (["map", path, "--edges", "1,9"], None, None, None),
+        (["check", path, "--finger-radius", "-1"], lambda: polygrasp.check(scene, finger_radius=-1),
+         "--finger-radius -1: must be a finite number >= 0, got -1",
+         "finger_radius=-1: must be a finite number >= 0, got -1"),
+        (["plan", path, "--to", "0:0.5,1:1.5,2:0.5"], lambda: polygrasp.plan(scene, [(0, 0.5), (1, 1.5), (2, 0.5)]),
+         "--to 0:0.5,1:1.5,2:0.5: goal of finger 2: s = 1.5 is outside (0, 1)",
+         "goal=0:0.5,1:1.5,2:0.5: goal of finger 2: s = 1.5 is outside (0, 1)"),
+        (["sample", path, "-n", "5", "--models", "FQ"], lambda: polygrasp.sample(scene, 5, models="FQ"),
+         "--models FQ: unknown letter 'Q' for finger 2: use F (frictional) or N (frictionless), one letter per finger, e.g. FFN",
+         "models=FQ: unknown letter 'Q' for finger 2: use F (frictional) or N (frictionless), one letter per finger, e.g. FFN"),
     ]
-    for args, call in cases:
+    for args, call, cli_message, python_message in cases:
         code, _, err = cli(*args, json_out=False)
         assert code == 2, args
         if call is None:
             continue
+        assert err.endswith(cli_message), (err, cli_message)
         with pytest.raises(polygrasp.InputError) as e:
             call()
-        assert err.endswith(str(e.value)), (err, str(e.value))
+        assert str(e.value) == python_message
     with pytest.raises(polygrasp.InputError, match="edges: expected edge numbers"):
         polygrasp.feasibility_map(scene, edges=[1, -9])
     with pytest.raises(polygrasp.InputError, match="out of range"):

@@ -1394,7 +1394,9 @@ fn suggestions_help_and_signs_read_as_meant() {
         &polygrasp(&["chek"]),
         "unrecognized subcommand 'chek': did you mean 'check'? (see polygrasp --help)",
     );
-    let grasp = root("assets/grasps/hexagon-three.json").display().to_string();
+    let grasp = root("assets/grasps/hexagon-three.json")
+        .display()
+        .to_string();
     assert_bad_input(
         &polygrasp(&["check", &grasp, "--josn"]),
         "unexpected argument '--josn' found: did you mean '--json'? (see polygrasp --help)",
@@ -1405,5 +1407,9 @@ fn suggestions_help_and_signs_read_as_meant() {
     let r = polygrasp(&["forces", &grasp, "--wrench", "0,1,0"]);
     assert_eq!(r.code, 0, "{}", r.stderr);
     assert!(!r.stdout.contains("-0.000"), "{}", r.stdout);
-    assert!(r.stdout.contains("3: a 1.587713 d 0.000000"), "{}", r.stdout);
+    assert!(
+        r.stdout.contains("3: a 1.587713 d 0.000000"),
+        "{}",
+        r.stdout
+    );
 }
