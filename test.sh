@@ -13,8 +13,12 @@ export PIP_CACHE_DIR="$PWD/.cache/pip" PIP_DISABLE_PIP_VERSION_CHECK=1
 requirements="maturin>=1.7,<2 numpy pytest scipy pandas pyarrow dask[dataframe] distributed matplotlib shapely"
 if [ ! -x .venv/bin/python ] || [ "$(cat .venv/.polygrasp-requirements 2>/dev/null)" != "$requirements" ]; then
     python3 -m venv .venv
+    # pip's notes on the way (`Ignoring dask: markers ...`) go to a log, shown only on failure.
     # shellcheck disable=SC2086
-    .venv/bin/pip install -q $requirements
+    if ! .venv/bin/pip install -q $requirements > .venv/install.log 2>&1; then
+        cat .venv/install.log >&2
+        exit 1
+    fi
     echo "$requirements" > .venv/.polygrasp-requirements
 fi
 cargo build --release -q --bin polygrasp

@@ -285,8 +285,16 @@ def feasibility_map(
     whose normal turns less than ``feature_angle`` degrees, default 25; one edge each on a
     polygon of sharp corners). With ``svg=True``, returns ``(result, svg_text)``; with
     ``atlas``, ``min_fraction`` and ``top`` choose the figure's panels (``--min-fraction``,
-    ``--top``; the result lists every triple)."""
-    record, figure = _native.feasibility_map(
+    ``--top``; the result lists every triple).
+
+    Beyond ``map --json``'s fields, the result carries what a figure of it needs
+    (``polygrasp.plot.feasibility_map`` and ``atlas`` draw them): a map's ``fingers`` (from 1),
+    ``s`` (every finger's place), ``own`` (the scene's grasp on the map, ``[s_a, s_b]``, or
+    ``None``) and each row's ``epsilon`` (per interval, L1 epsilon at the centres of equal cells
+    across it) and ``blocked`` (pieces out of reach); an atlas's ``cells``, a NumPy array
+    ``(panels, grid, grid)``: per panel, rows over finger 2, columns over finger 1, the
+    fraction of finger 3's edge (or feature) with closure."""
+    record, figure, drawing = _native.feasibility_map(
         _scene(scene, contacts),
         fingers=_fingers(fingers),
         edges=_ints("edges", edges),
@@ -301,7 +309,17 @@ def feasibility_map(
         top=_opt_int("top", top, 1, 2**63 - 1),
         feature_angle=_num("feature_angle", feature_angle),
     )
-    return _with_figure(record, figure, svg)
+    result = json.loads(record)
+    if atlas:
+        result["cells"] = drawing["cells"]
+    else:
+        result["fingers"] = list(drawing["fingers"])
+        result["s"] = drawing["s"]
+        result["own"] = None if drawing["own"] is None else list(drawing["own"])
+        for row, eps, blocked in zip(result["rows"], drawing["epsilon"], drawing["blocked"]):
+            row["epsilon"] = eps
+            row["blocked"] = [list(b) for b in blocked]
+    return (result, figure) if svg else result
 
 
 def regions(

@@ -332,8 +332,8 @@ fn draw(scene: &Bound<'_, PyAny>, mu: Option<f64>) -> PyResult<String> {
     finger_radius=None, min_spacing=None, edge_margin=None, mu=None, svg=false, min_fraction=None, top=None,
     feature_angle=None))]
 #[allow(clippy::too_many_arguments)]
-fn feasibility_map(
-    py: Python<'_>,
+fn feasibility_map<'py>(
+    py: Python<'py>,
     scene: &Bound<'_, PyAny>,
     fingers: Option<(usize, usize)>,
     edges: Option<Vec<usize>>,
@@ -347,7 +347,7 @@ fn feasibility_map(
     min_fraction: Option<f64>,
     top: Option<usize>,
     feature_angle: Option<f64>,
-) -> PyResult<(String, Option<String>)> {
+) -> PyResult<(String, Option<String>, Bound<'py, PyDict>)> {
     let view = polygrasp::api::map::atlas_view(atlas, min_fraction, top).map_err(verb_error)?;
     if feature_angle.is_some() && !atlas {
         return Err(input_error(
@@ -378,7 +378,16 @@ fn feasibility_map(
         .map_err(verb_error)?;
         let figure =
             svg.then(|| polygrasp::region::svg::atlas_figure(&atlas, &name, &view).to_string());
-        return Ok((to_json(&atlas)?, figure));
+        // What a figure needs beyond the JSON: every panel's cells, (panels, t2 rows, t1).
+        let drawing = PyDict::new(py);
+        let cells: Vec<f64> = atlas
+            .panels
+            .iter()
+            .flat_map(|p| p.cells.iter().copied())
+            .collect();
+        let shape = [atlas.panels.len(), atlas.grid, atlas.grid];
+        drawing.set_item("cells", cells.into_pyarray(py).reshape(shape)?)?;
+        return Ok((to_json(&atlas)?, figure, drawing));
     }
     let edges = match edges.as_deref() {
         None => None,
@@ -403,7 +412,21 @@ fn feasibility_map(
     })?
     .map_err(verb_error)?;
     let figure = svg.then(|| polygrasp::region::svg::map_figure(&map, &name).to_string());
-    Ok((to_json(&map)?, figure))
+    // What a figure needs beyond the JSON: the mapped fingers (from 1), every finger's place,
+    // the scene's own grasp on the map, and each row's epsilon samples and blocked pieces.
+    let drawing = PyDict::new(py);
+    drawing.set_item("fingers", (map.fingers.0 + 1, map.fingers.1 + 1))?;
+    drawing.set_item("s", map.s.clone())?;
+    drawing.set_item("own", map.own)?;
+    let epsilon: Vec<&Vec<Vec<f64>>> = map.rows.iter().map(|r| &r.epsilon).collect();
+    drawing.set_item("epsilon", epsilon)?;
+    let blocked: Vec<Vec<(f64, f64)>> = map
+        .rows
+        .iter()
+        .map(|r| r.blocked.iter().map(|i| (i.lo, i.hi)).collect())
+        .collect();
+    drawing.set_item("blocked", blocked)?;
+    Ok((to_json(&map)?, figure, drawing))
 }
 
 /// `regions`: the JSON of `polygrasp regions --json`, and the best region's figure when asked.
@@ -754,9 +777,14 @@ fn best(
             let words = polygrasp::api::hand::hand_words(&problem);
             let title = format!("{}: the best grasp of {words}", title(&scene));
             Some(
-                polygrasp::api::draw::grasp_figure(problem.polygon(), &g, &title)
-                    .map_err(verb_error)?
-                    .to_string(),
+                polygrasp::api::draw::grasp_figure_of_discs(
+                    problem.polygon(),
+                    &g,
+                    &title,
+                    problem.reach().radius(),
+                )
+                .map_err(verb_error)?
+                .to_string(),
             )
         }
         _ => None,

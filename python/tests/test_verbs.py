@@ -36,6 +36,19 @@ def close(a, b, path="", tol=1e-12):
         assert a == b, f"{path}: {a!r} vs {b!r}"
 
 
+def as_cli(got, want):
+    """A feasibility map's (or atlas's) result without what Python adds for its figures beyond
+    ``map --json`` (``fingers``, ``s``, ``own``, ``cells``, each row's ``epsilon`` and ``blocked``),
+    where the command line's JSON does not have them; checks that they are there."""
+    extras = {"cells"} if "panels" in got else {"fingers", "s", "own"}
+    assert extras <= got.keys()
+    out = {k: v for k, v in got.items() if k in want or k not in extras}
+    if "rows" in got:
+        assert all({"epsilon", "blocked"} <= row.keys() for row in got["rows"])
+        out["rows"] = [{k: v for k, v in row.items() if k in w} for row, w in zip(got["rows"], want["rows"])]
+    return out
+
+
 @pytest.mark.parametrize("path", grasp_files(), ids=os.path.basename)
 def test_check_equals_the_cli_on_the_shipped_grasps(cli, path):
     scene = load(path)
@@ -101,7 +114,7 @@ def test_four_finger_slide_and_map_equal_the_cli(cli):
     close(polygrasp.slide(scene, 4), want)
     _, want, _ = cli("map", square, "--json", "--fingers", "1,3", "--resolution", "12")
     got = polygrasp.feasibility_map(scene, fingers=(1, 3), resolution=12)
-    close(got, want)
+    close(as_cli(got, want), want)
     assert got["fingers"] == [1, 3]
     with pytest.raises(polygrasp.InputError, match="finger 5 does not exist"):
         polygrasp.feasibility_map(scene, fingers=(1, 5))
@@ -126,15 +139,15 @@ def test_a_four_finger_plan_equals_the_cli(cli):
 def test_map_regions_plan_equal_the_cli(cli):
     wedge = os.path.join(GRASPS, "wedge-20-fnn.json")
     _, want, _ = cli("map", wedge, "--json", "--resolution", "40")
-    close(polygrasp.feasibility_map(load(wedge), resolution=40), want)
+    close(as_cli(polygrasp.feasibility_map(load(wedge), resolution=40), want), want)
     hexagon = os.path.join(GRASPS, "hexagon-three.json")
     _, want, _ = cli("map", hexagon, "--json", "--atlas", "--resolution", "8")
-    close(polygrasp.feasibility_map(load(hexagon), atlas=True, resolution=8), want)
+    close(as_cli(polygrasp.feasibility_map(load(hexagon), atlas=True, resolution=8), want), want)
     # The atlas figure's panels, as the CLI's --top and --min-fraction choose them; the result
     # still lists every triple.
     got, figure = polygrasp.feasibility_map(load(hexagon), atlas=True, resolution=8, top=3, svg=True)
-    close(got, want)
-    assert "3 of 50 edge triples shown: the 3 of largest fraction" in figure
+    close(as_cli(got, want), want)
+    assert "3 of 50 edge triples shown: those with closure, the 3 of largest fraction" in figure
     _, figure = polygrasp.feasibility_map(load(hexagon), atlas=True, resolution=8, min_fraction=0.95, svg=True)
     assert "fraction at least 95.00%" in figure
     with pytest.raises(polygrasp.InputError, match="^min_fraction: must be a fraction from 0 to 1, got 1.5$"):
@@ -166,7 +179,7 @@ def test_large_part_regions_and_feature_atlas_equal_the_cli(cli):
     assert got["complete"] and got["gap"] == 0.01 and got["searched"] >= 2
     _, want, _ = cli("map", spanner, "--json", "--atlas", "--mu", "0.5", "--resolution", "4", "--feature-angle", "30")
     got = polygrasp.feasibility_map(load(spanner), atlas=True, mu=0.5, resolution=4, feature_angle=30)
-    close(got, want)
+    close(as_cli(got, want), want)
     assert got["feature_angle"] == 30 and all("features" in p for p in got["panels"])
     with pytest.raises(polygrasp.InputError, match="time_limit: must be a number of seconds"):
         polygrasp.regions(load(spanner), mu=0.5, time_limit=-1)

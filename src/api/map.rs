@@ -126,10 +126,9 @@ pub fn atlas_view(
             "--min-fraction and --top choose an atlas's panels: give --atlas",
         ));
     }
-    let min_fraction = min_fraction.unwrap_or(0.0);
-    if !(0.0..=1.0).contains(&min_fraction) {
+    if let Some(f) = min_fraction.filter(|f| !(0.0..=1.0).contains(f)) {
         return Err(VerbError::flag(format!(
-            "--min-fraction: must be a fraction from 0 to 1, got {min_fraction}"
+            "--min-fraction: must be a fraction from 0 to 1, got {f}"
         )));
     }
     if top == Some(0) {

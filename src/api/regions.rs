@@ -225,11 +225,16 @@ fn regions_of<const K: usize>(
         record.searched = seeded;
         record.unsearched_bound = unsearched;
     }
+    // The figure draws the best region; when more are listed, its title says which it is.
     let figure = match (&request.figure, found.first()) {
         (Some(title), Some((best, _))) => Some(crate::region::svg::regions_figure(
             &scene.polygon,
             &best.region,
-            title,
+            &if found.len() > 1 {
+                format!("{title}: region 1 (the best) of the {} listed", found.len())
+            } else {
+                title.clone()
+            },
         )),
         _ => None,
     };

@@ -72,8 +72,13 @@ pub fn run(a: BestArgs) -> Result<ExitCode, Fail> {
         let g = polygrasp::closure::Grasp::new(problem.polygon(), Some(problem.center()), contacts)
             .map_err(fail)?;
         let title = format!("{name}: the best grasp of {}", hand_words(&problem));
-        let doc =
-            polygrasp::api::draw::grasp_figure(problem.polygon(), &g, &title).map_err(fail)?;
+        let doc = polygrasp::api::draw::grasp_figure_of_discs(
+            problem.polygon(),
+            &g,
+            &title,
+            problem.reach().radius(),
+        )
+        .map_err(fail)?;
         write_figure(&doc, &a.figure)?;
     }
     if a.json {

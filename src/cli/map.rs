@@ -49,7 +49,8 @@ pub struct MapArgs {
     /// corner): the mapped finger's set is cut to it (not with --atlas).
     #[arg(long, value_name = "D", allow_negative_numbers = true)]
     pub edge_margin: Option<f64>,
-    /// With --atlas: the figure leaves out panels whose closure fraction is below F (0 to 1).
+    /// With --atlas: the figure shows the panels whose closure fraction is at least F (0 to 1;
+    /// 0 shows every one); by default those with some closure.
     #[arg(long, value_name = "F", allow_negative_numbers = true)]
     pub min_fraction: Option<f64>,
     /// With --atlas: the figure shows only the K panels of largest fraction, best first.

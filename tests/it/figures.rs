@@ -257,9 +257,17 @@ fn an_atlas_figure_shows_the_panels_asked_for() {
         })
         .collect();
     assert_eq!(all.len(), 50);
-    // Every panel by default, in the atlas's order.
+    // By default the panels with closure, in the atlas's order; the caption says so.
+    let file = out("atlas-closure.svg");
+    let svg = String::from_utf8(drawn(&base, &file, &[])).unwrap();
+    let some: Vec<[usize; 3]> = all.iter().filter(|c| c.1 > 0.0).map(|c| c.0).collect();
+    assert_eq!(captions(&svg).iter().map(|c| c.0).collect::<Vec<_>>(), some);
+    assert_eq!(some.len(), 20);
+    assert!(svg.contains("20 of 50 edge triples shown: those with closure"));
+    // Every panel with --min-fraction 0, in the atlas's order.
     let file = out("atlas-all.svg");
-    let every = captions(&String::from_utf8(drawn(&base, &file, &[])).unwrap());
+    let every =
+        captions(&String::from_utf8(drawn(&base, &file, &["--min-fraction", "0"])).unwrap());
     assert_eq!(
         every.iter().map(|c| c.0).collect::<Vec<_>>(),
         all.iter().map(|c| c.0).collect::<Vec<_>>()
@@ -273,7 +281,9 @@ fn an_atlas_figure_shows_the_panels_asked_for() {
         top.iter().map(|c| c.0).collect::<Vec<_>>(),
         all[..3].iter().map(|c| c.0).collect::<Vec<_>>()
     );
-    assert!(svg.contains("3 of 50 edge triples shown: the 3 of largest fraction"));
+    assert!(
+        svg.contains("3 of 50 edge triples shown: those with closure, the 3 of largest fraction")
+    );
     // At least 95%: exactly the triples the JSON gives at least 0.95.
     let file = out("atlas-min.svg");
     let svg = String::from_utf8(drawn(&base, &file, &["--min-fraction", "0.95"])).unwrap();
@@ -429,6 +439,93 @@ fn a_focus_off_the_figure_is_named_with_its_place() {
                 let limit = if key.contains('x') { width } else { height };
                 assert!((0.0..=limit).contains(&value), "{tag}");
             }
+        }
+    }
+}
+
+#[test]
+fn a_regions_figure_says_which_region_it_draws() {
+    let hexagon = asset("objects/hexagon.json");
+    let base = ["regions", &hexagon, "--mu", "0.4", "--models", "FFF"];
+    let one = String::from_utf8(drawn(&base, &out("regions-one.svg"), &["--top", "1"])).unwrap();
+    let five = String::from_utf8(drawn(&base, &out("regions-five.svg"), &["--top", "5"])).unwrap();
+    assert!(!one.contains("listed"));
+    assert!(
+        five.contains("region 1 (the best) of the 5 listed"),
+        "{five}"
+    );
+}
+
+/// The band and arrow of a slide on a bar 20 long and 1 thick stay on the sliding finger's side:
+/// no point of them past the bar's middle, toward the other long edge (in the figure's pixels,
+/// y down: finger 1 slides on the bottom edge).
+#[test]
+fn a_slide_on_a_thin_bar_is_drawn_on_its_own_side() {
+    let dir = std::env::temp_dir().join(format!("polygrasp-thin-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let scene = dir.join("bar.json");
+    std::fs::write(
+        &scene,
+        r#"{"vertices": [[0, 0], [20, 0], [20, 1], [0, 1]], "mu": 0.5,
+            "contacts": [{"edge": 0, "s": 0.3}, {"edge": 0, "s": 0.7}, {"edge": 2, "s": 0.5}]}"#,
+    )
+    .unwrap();
+    let scene = scene.to_str().unwrap();
+    let svg = String::from_utf8(drawn(
+        &["plan", scene, "--to", "0:0.2,0:0.7,2:0.5"],
+        &out("thin-plan.svg"),
+        &[],
+    ))
+    .unwrap();
+    // The object's outline: its path's y values are the bar's two long edges, in pixels.
+    let ys = |element: &str, names: &[&str]| -> Vec<f64> {
+        names
+            .iter()
+            .filter_map(|n| {
+                let from = element.find(&format!(" {n}=\""))? + n.len() + 3;
+                element[from..].split('"').next()?.parse().ok()
+            })
+            .collect()
+    };
+    // The slide's band: finger 1's colour, 4 pixels or more wide; its arrow: the same colour, thin.
+    let lines: Vec<&str> = svg
+        .split("<line")
+        .skip(1)
+        .map(|l| l.split('>').next().unwrap())
+        .filter(|l| l.contains("stroke=\"#d55e00\""))
+        .collect();
+    assert!(lines.len() >= 2, "{svg}");
+    let polygon = svg
+        .split("<path")
+        .nth(1)
+        .unwrap()
+        .split('>')
+        .next()
+        .unwrap();
+    let d = polygon
+        .split(" d=\"")
+        .nth(1)
+        .unwrap()
+        .split('"')
+        .next()
+        .unwrap();
+    let numbers: Vec<f64> = d
+        .split(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-'))
+        .filter_map(|t| t.parse().ok())
+        .collect();
+    let y: Vec<f64> = numbers.iter().skip(1).step_by(2).copied().collect();
+    let (top, bottom) = (
+        y.iter().copied().fold(f64::INFINITY, f64::min),
+        y.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+    );
+    let thick = bottom - top;
+    assert!(thick > 3.0, "{d}");
+    for l in lines {
+        for v in ys(l, &["y1", "y2"]) {
+            assert!(
+                v > top + 0.5 * thick,
+                "{l}: at {v}, past the middle of the bar from {top} to {bottom}"
+            );
         }
     }
 }

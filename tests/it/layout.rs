@@ -103,7 +103,9 @@ fn drawn(svg: &str) -> Drawn {
             if let (Some(x), Some(y), Some(r)) =
                 (attr(line, "cx"), attr(line, "cy"), attr(line, "r"))
             {
-                if r >= 4.0 {
+                // A dashed ring is a disc finger's outline, not a dot: its number may sit
+                // inside it, beside the contact.
+                if r >= 4.0 && !line.contains("stroke-dasharray") {
                     dots.push(moved(Rect::of_dot(x, y, r)));
                 }
             }

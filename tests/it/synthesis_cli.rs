@@ -107,6 +107,20 @@ fn sample_draws_a_figure_with_json_alone_on_stdout() {
     serde_json::from_str::<Value>(&r.stdout).expect("stdout is the JSON document alone");
     let text = std::fs::read_to_string(&svg).unwrap();
     assert!(text.contains("out of a finger's reach") && text.contains("<circle"));
+    // Without a finger radius nothing is out of reach, and the legend does not say it is.
+    let r = polygrasp(&[
+        "sample",
+        &asset("objects/l-shape.json"),
+        "-n",
+        "20",
+        "--mu",
+        "0.3",
+        "-o",
+        svg.to_str().unwrap(),
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(!text.contains("out of a finger's reach") && text.contains("<circle"));
 }
 
 #[test]
@@ -974,4 +988,32 @@ fn a_stop_at_a_budget_exits_3() {
             message,
         );
     }
+}
+
+#[test]
+fn a_best_figure_draws_the_fingers_discs_when_they_have_a_radius() {
+    let svg = std::env::temp_dir().join(format!("polygrasp-best-{}.svg", std::process::id()));
+    let figure = |radius: &[&str]| {
+        let l_shape = asset("objects/l-shape.json");
+        let args = [
+            &["best", &l_shape, "--mu", "0.3"][..],
+            radius,
+            &["-o", svg.to_str().unwrap()],
+        ];
+        let r = polygrasp(&args.concat());
+        assert_eq!(r.code, 0, "{}", r.stderr);
+        std::fs::read_to_string(&svg).unwrap()
+    };
+    let dashed = |text: &str| {
+        text.split("<circle")
+            .skip(1)
+            .filter(|c| c.split('>').next().unwrap().contains("stroke-dasharray"))
+            .count()
+    };
+    let points = figure(&[]);
+    let discs = figure(&["--finger-radius", "0.2"]);
+    // One dashed disc per finger, named in the legend; none for point fingers.
+    assert_eq!((dashed(&points), dashed(&discs)), (0, 3));
+    assert!(discs.contains("each finger a disc of radius 0.2, touching its contact from outside"));
+    assert!(!points.contains("each finger a disc"));
 }

@@ -204,7 +204,10 @@ impl Canvas {
                 width,
             });
         }
-        let mut l = segment(pa, pb, stroke, width).set("stroke-linecap", "round");
+        // Bands end where their segment does (a round cap would run past an edge's end); thin
+        // lines and arrows keep round ends.
+        let cap = if width >= 4.0 { "butt" } else { "round" };
+        let mut l = segment(pa, pb, stroke, width).set("stroke-linecap", cap);
         if !dash.is_empty() {
             l = l.set("stroke-dasharray", dash);
         }
@@ -287,6 +290,23 @@ impl Canvas {
                 .set("stroke-opacity", 0.6)
                 .set("stroke-width", 1),
         );
+    }
+
+    /// A circle of radius `r` in the drawing's units around `centre`, unfilled, stroked in
+    /// `stroke` with `dash` (`""` for a solid line).
+    pub fn circle(&mut self, centre: &Point, r: f64, stroke: &str, dash: &str) {
+        let q = self.px(centre);
+        let mut c = Circle::new()
+            .set("cx", q.0)
+            .set("cy", q.1)
+            .set("r", r * self.scale())
+            .set("fill", "none")
+            .set("stroke", stroke)
+            .set("stroke-width", 1.2);
+        if !dash.is_empty() {
+            c = c.set("stroke-dasharray", dash);
+        }
+        self.add(c);
     }
 
     /// A dot of `r` pixels.

@@ -18,10 +18,35 @@ pub fn grasp_figure(
     slides: &[SlideIntervals],
     title: &str,
 ) -> Document {
+    grasp_figure_of_discs(polygon, grasp, report, slides, title, 0.0)
+}
+
+/// [`grasp_figure`] for fingers that are discs of `radius` (0: points): each finger's disc is
+/// drawn touching its contact from outside, dashed in the finger's colour, and named in the
+/// legend.
+pub fn grasp_figure_of_discs(
+    polygon: &Polygon,
+    grasp: &Grasp,
+    report: &CheckReport,
+    slides: &[SlideIntervals],
+    title: &str,
+    radius: f64,
+) -> Document {
     let v = polygon.vertices();
     let (mut lo, mut hi) = v
         .iter()
         .fold((v[0], v[0]), |(lo, hi), p| (lo.inf(p), hi.sup(p)));
+    let radius = if radius.is_finite() {
+        radius.max(0.0)
+    } else {
+        0.0
+    };
+    // The discs outside the object stay in the frame.
+    for k in grasp.contacts() {
+        let centre = k.point - k.normal * radius;
+        lo = lo.inf(&(centre - Vector::new(radius, radius)));
+        hi = hi.sup(&(centre + Vector::new(radius, radius)));
+    }
     let diag = (hi - lo).norm();
     // The object's own extent, before a focus widens the frame.
     let size = hi - lo;
@@ -57,13 +82,15 @@ pub fn grasp_figure(
         // Fingers sharing an edge get their bars at their own depths, side by side, neither
         // drawn over the other.
         let depth = slides[..k].iter().filter(|o| o.edge == sl.edge).count() as f64;
+        // Within a thin object's thickness, each finger's at its own depth.
+        let (inset, width) = super::plan::inside(depth, 6.0, size.x.min(size.y), px);
         for iv in &sl.intervals {
-            let inset = e.normal * ((5.0 + 7.0 * depth) * px);
+            let inset = e.normal * inset;
             c.line(
                 &(e.point_at(iv.lo) + inset),
                 &(e.point_at(iv.hi) + inset),
                 finger_colour(sl.finger),
-                6.0,
+                width,
                 "",
             );
         }
@@ -125,6 +152,9 @@ pub fn grasp_figure(
     }
     for (i, k) in contacts.iter().enumerate() {
         let colour = finger_colour(i);
+        if radius > 0.0 {
+            c.circle(&(k.point - k.normal * radius), radius, colour, "4 3");
+        }
         if let Some(mu) = k.model.mu() {
             let a = mu.atan();
             let d1 = k.normal * a.cos() + k.tangent * a.sin();
@@ -188,6 +218,16 @@ pub fn grasp_figure(
             &format!("{label}, in each finger's colour"),
         );
         row = 1;
+    }
+    if radius > 0.0 {
+        c.legend(
+            3 + row,
+            0,
+            finger_colour(0),
+            Swatch::Dashed,
+            &format!("each finger a disc of radius {radius}, touching its contact from outside"),
+        );
+        row += 1;
     }
     if focus.is_some() {
         // Which of the two was drawn: the focus of the normal forces, or the modified one of

@@ -300,12 +300,14 @@ pub fn map_figure(map: &FeasibilityMap, title: &str) -> Document {
 }
 
 /// Which panels an atlas figure shows: those whose closure fraction is at least
-/// `min_fraction`, and of them only the `top` of largest fraction (then best first) when given.
-/// The default shows every panel, in the atlas's (lexicographic) order.
+/// `min_fraction` (when `None`, those with some closure), and of them only the `top` of largest
+/// fraction (then best first) when given. The default shows every panel with closure, in the
+/// atlas's (lexicographic) order.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct AtlasView {
-    /// The least closure fraction of a panel shown, in `[0, 1]`.
-    pub min_fraction: f64,
+    /// The least closure fraction of a panel shown, in `[0, 1]` (`Some(0.0)`: every panel);
+    /// `None`: the panels with some closure.
+    pub min_fraction: Option<f64>,
     /// At most this many panels, the best.
     pub top: Option<usize>,
 }
@@ -326,7 +328,7 @@ pub struct AtlasView {
 /// let f = ContactModel::Frictional { mu: 0.5 };
 /// let options = AtlasOptions { grid: Some(8), ..AtlasOptions::default() };
 /// let a = atlas(&square, [f, f, f], &options).unwrap();
-/// let view = AtlasView { min_fraction: 0.0, top: Some(2) };
+/// let view = AtlasView { min_fraction: Some(0.0), top: Some(2) };
 /// let svg = atlas_figure(&a, "square", &view).to_string();
 /// assert!(svg.contains("2 of 16 edge triples shown: the 2 of largest fraction"));
 /// ```
@@ -335,7 +337,10 @@ pub fn atlas_figure(atlas: &Atlas, title: &str, view: &AtlasView) -> Document {
     let mut shown: Vec<&crate::map::AtlasPanel> = atlas
         .panels
         .iter()
-        .filter(|p| p.fraction >= view.min_fraction)
+        .filter(|p| match view.min_fraction {
+            Some(f) => p.fraction >= f,
+            None => p.fraction > 0.0,
+        })
         .collect();
     let per_edge = atlas.per_edge();
     // A figure shows at most MAX_PANELS panels, the best.
@@ -348,8 +353,10 @@ pub fn atlas_figure(atlas: &Atlas, title: &str, view: &AtlasView) -> Document {
     let cols = (count as f64).sqrt().ceil() as usize;
     let rows = count.div_ceil(cols);
     let (panel, gap, left) = (96.0, 34.0, 40.0);
-    let show = atlas.grid.min(16);
-    let block = atlas.grid.div_ceil(show);
+    // A panel draws at most 16 x 16 blocks, each the mean of `block x block` cells (the last
+    // row and column of blocks narrower where the grid is not a multiple).
+    let block = atlas.grid.div_ceil(16);
+    let show = atlas.grid.div_ceil(block);
     let mut g = Group::new();
     // The subtitle, one clause a line, so that none runs off the page.
     let mu: Vec<String> = atlas
@@ -375,8 +382,8 @@ pub fn atlas_figure(atlas: &Atlas, title: &str, view: &AtlasView) -> Document {
                 model_letters(&atlas.models)
             ),
             format!(
-                "in each panel s1 across, s2 up ({0} x {0} grid), shade: the fraction of finger 3's edge with closure (s3 exact)",
-                atlas.grid
+                "in each panel s1 across, s2 up ({}), shade: the fraction of finger 3's edge with closure (s3 exact)",
+                grid_words(atlas.grid, show)
             ),
         ]
     } else {
@@ -395,8 +402,8 @@ pub fn atlas_figure(atlas: &Atlas, title: &str, view: &AtlasView) -> Document {
                 model_letters(&atlas.models)
             ),
             format!(
-                "in each panel t1 across, t2 up: arc-length fractions along the features ({0} x {0} grid); shade: the fraction of feature 3 with closure (exact)",
-                atlas.grid
+                "in each panel t1 across, t2 up: arc-length fractions along the features ({}); shade: the fraction of finger 3's feature with closure (exact)",
+                grid_words(atlas.grid, show)
             ),
             format!(
                 "{} features, runs of edges whose normal turns less than {} degrees (edges): {}",
@@ -410,11 +417,10 @@ pub fn atlas_figure(atlas: &Atlas, title: &str, view: &AtlasView) -> Document {
     let axes = if per_edge { ("s1", "s2") } else { ("t1", "t2") };
     if shown.len() < total {
         let mut why = Vec::new();
-        if view.min_fraction > 0.0 {
-            why.push(format!(
-                "fraction at least {:.2}%",
-                100.0 * view.min_fraction
-            ));
+        match view.min_fraction {
+            None => why.push("those with closure".to_string()),
+            Some(f) if f > 0.0 => why.push(format!("fraction at least {:.2}%", 100.0 * f)),
+            Some(_) => {}
         }
         if let Some(top) = view.top {
             why.push(format!("the {top} of largest fraction"));
@@ -436,7 +442,9 @@ pub fn atlas_figure(atlas: &Atlas, title: &str, view: &AtlasView) -> Document {
             left + c as f64 * (panel + gap),
             top + r as f64 * (panel + gap),
         );
-        let cell = panel / show as f64;
+        let unit = panel / atlas.grid as f64;
+        // Where block `b`'s cells end (in cells), the last one at the grid's edge.
+        let end = |b: usize| ((b + 1) * block).min(atlas.grid) as f64;
         for br in 0..show {
             // Runs of cells of one shade in a row become one rectangle.
             let mut run: Option<(usize, String)> = None;
@@ -457,10 +465,10 @@ pub fn atlas_figure(atlas: &Atlas, title: &str, view: &AtlasView) -> Document {
                     if let Some((start, fill)) = run.take() {
                         g = g.add(
                             Rectangle::new()
-                                .set("x", x0 + start as f64 * cell)
-                                .set("y", y0 + panel - (br + 1) as f64 * cell)
-                                .set("width", (bc - start) as f64 * cell + 0.3)
-                                .set("height", cell + 0.3)
+                                .set("x", x0 + (start * block) as f64 * unit)
+                                .set("y", y0 + panel - end(br) * unit)
+                                .set("width", (end(bc - 1) - (start * block) as f64) * unit + 0.3)
+                                .set("height", (end(br) - (br * block) as f64) * unit + 0.3)
                                 .set("fill", fill)
                                 .set("shape-rendering", "crispEdges"),
                         );
@@ -515,17 +523,94 @@ pub fn atlas_figure(atlas: &Atlas, title: &str, view: &AtlasView) -> Document {
             bx,
             by + bh + 32.0,
             if per_edge {
-                "edge 3 with"
+                "finger 3's edge"
             } else {
-                "feature 3 with"
+                "finger 3's feature"
             },
             11.0,
             "start",
         ))
-        .add(text(bx, by + bh + 46.0, "closure;", 11.0, "start"))
+        .add(text(bx, by + bh + 46.0, "with closure;", 11.0, "start"))
         .add(text(bx, by + bh + 60.0, "white: none", 11.0, "start"));
     let width = (left + grid_width + 110.0).max(720.0);
     let height = (top + rows as f64 * (panel + gap) + 20.0).max(top + bh + 80.0);
     let lines: Vec<&str> = lines.iter().map(String::as_str).collect();
     page(width, height, title, &lines, 11.0, g)
+}
+
+/// The grid a panel shows, in words: `64 x 64 grid`, or, drawn coarser, `64 x 64 grid, drawn as
+/// 16 x 16 blocks, each the mean of its 4 x 4 cells`.
+fn grid_words(grid: usize, show: usize) -> String {
+    let k = grid.div_ceil(show);
+    if show >= grid {
+        format!("{grid} x {grid} grid")
+    } else if grid.is_multiple_of(show) {
+        format!("{grid} x {grid} grid, drawn as {show} x {show} blocks, each the mean of its {k} x {k} cells")
+    } else {
+        format!("{grid} x {grid} grid, drawn as {show} x {show} blocks, each the mean of up to {k} x {k} cells")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{atlas_figure, grid_words, AtlasView};
+    use crate::map::{atlas, AtlasOptions};
+    use polygrasp_closure::ContactModel;
+    use polygrasp_geometry::Polygon;
+
+    /// The numbers after `name="` in every element of `svg` holding `marker`.
+    fn attribute(svg: &str, marker: &str, name: &str) -> Vec<f64> {
+        svg.split('<')
+            .filter(|e| e.contains(marker))
+            .map(|e| {
+                let from = e.find(&format!(" {name}=\"")).unwrap() + name.len() + 3;
+                e[from..].split('"').next().unwrap().parse().unwrap()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_grid_not_a_multiple_of_the_blocks_still_fills_its_panel() {
+        let square =
+            Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+        let f = ContactModel::Frictional { mu: 0.5 };
+        let options = AtlasOptions {
+            grid: Some(40),
+            ..AtlasOptions::default()
+        };
+        let mut a = atlas(&square, [f, f, f], &options).unwrap();
+        for p in &mut a.panels {
+            p.cells.iter_mut().for_each(|c| *c = 1.0);
+        }
+        let view = AtlasView {
+            min_fraction: Some(0.0),
+            top: Some(1),
+        };
+        let svg = atlas_figure(&a, "square", &view).to_string();
+        // 40 cells in blocks of 3: 14 rows of blocks, each one run of one shade, the top row
+        // one cell high; together they cover the 96-unit panel exactly (each drawn 0.3 wider
+        // and higher against seams).
+        let widths = attribute(&svg, "crispEdges", "width");
+        let heights = attribute(&svg, "crispEdges", "height");
+        assert_eq!(widths.len(), 14);
+        assert!(widths.iter().all(|w| (w - 96.3).abs() < 1e-9));
+        let covered: f64 = heights.iter().map(|h| h - 0.3).sum();
+        assert!((covered - 96.0).abs() < 1e-9, "{covered}");
+        let last = heights.last().unwrap();
+        assert!((last - 0.3 - 96.0 / 40.0).abs() < 1e-9, "{heights:?}");
+    }
+
+    #[test]
+    fn the_caption_says_how_a_coarser_drawing_averages_the_grid() {
+        assert_eq!(grid_words(12, 16), "12 x 12 grid");
+        assert_eq!(
+            grid_words(64, 16),
+            "64 x 64 grid, drawn as 16 x 16 blocks, each the mean of its 4 x 4 cells"
+        );
+        // 40 cells in blocks of 3: 14 blocks, the last of one cell.
+        assert_eq!(
+            grid_words(40, 14),
+            "40 x 40 grid, drawn as 14 x 14 blocks, each the mean of up to 3 x 3 cells"
+        );
+    }
 }

@@ -12,7 +12,7 @@ mod regions;
 mod samples;
 
 pub use canvas::{finger_colour, Canvas, Swatch, FINGER_COLOURS};
-pub use grasp::grasp_figure;
+pub use grasp::{grasp_figure, grasp_figure_of_discs};
 pub use map::{atlas_figure, map_figure, AtlasView, MAX_FIGURE_ROWS};
 pub use plan::plan_figure;
 pub use regions::regions_figure;

@@ -41,7 +41,8 @@ pub fn plan_figure<const K: usize>(
         .in_given_frame_panels(polygon, cell.x);
     let px = 1.0 / c.scale();
     // Cones as long as the figure allows, and never across a thin object.
-    let cone_length = (22.0 * px).min(0.4 * size.x.min(size.y));
+    let thickness = size.x.min(size.y);
+    let cone_length = (22.0 * px).min(0.4 * thickness);
     let point = |s: &Stop| polygon.edges()[s.edge].point_at(s.s);
     for panel in 0..panels {
         let shift = Vector::new(
@@ -123,17 +124,15 @@ pub fn plan_figure<const K: usize>(
                 let colour = finger_colour(m.finger);
                 match m.kind {
                     MoveKind::Slide => {
-                        let inset = e.normal * (7.0 * px);
-                        c.line(&(from + inset), &(to + inset), colour, 6.0, "");
+                        // The band just inside the edge, within a thin object's thickness; the
+                        // arrow just outside, where nothing else of the object is drawn.
+                        let (depth, width) = inside(0.0, 6.0, thickness, px);
+                        let inset = e.normal * depth;
+                        c.line(&(from + inset), &(to + inset), colour, width, "");
                         // The head at most half the slide, so a short slide's arrow stays whole.
                         let head = (0.5 * (to - from).norm() / px).min(8.0);
-                        c.arrow(
-                            &(from + inset * 2.2),
-                            &(to + inset * 2.2),
-                            colour,
-                            1.4,
-                            head,
-                        );
+                        let outset = e.normal * (-7.0 * px);
+                        c.arrow(&(from + outset), &(to + outset), colour, 1.4, head);
                         finger(&mut c, polygon, m.finger, &from, &m.from, true, px);
                         finger(&mut c, polygon, m.finger, &to, &m.to, false, px);
                     }
@@ -195,6 +194,17 @@ pub fn plan_figure<const K: usize>(
     };
     c.scale_bar(Some(1));
     c.finish(title, &subtitle)
+}
+
+/// The depth inside its edge (in the object's units) and the width (in pixels) of the band at
+/// `level` (0 the first; fingers sharing an edge take the next levels): `5 + 7 level` and `width_px`
+/// pixels where the object has room, and on an object `thickness` thick (`px` a pixel) at most
+/// `0.15 + 0.2 level` of it deep and `0.12` of it wide, so that bands neither overlap nor reach
+/// across a thin object.
+pub(super) fn inside(level: f64, width_px: f64, thickness: f64, px: f64) -> (f64, f64) {
+    let width = width_px.min(0.12 * thickness / px).max(1.0);
+    let depth = ((5.0 + 7.0 * level) * px).min((0.15 + 0.2 * level) * thickness);
+    (depth, width)
 }
 
 /// Finger `f`'s friction cone at its place `s` when it is frictional (half-angle `atan(mu)`),

@@ -36,14 +36,21 @@ pub fn regions_figure<const K: usize>(
         .collect();
     c.edge_labels(polygon, &taken);
     let lengths = region.lengths(polygon);
+    let size = hi - lo;
     for (i, seg) in region.segments.iter().enumerate() {
         let e = &polygon.edges()[seg.edge];
-        let inset = e.normal * ((5.0 + 4.0 * i as f64) * px);
+        // Fingers sharing an edge get their bands at their own depths, within a thin object.
+        let depth = region.segments[..i]
+            .iter()
+            .filter(|o| o.edge == seg.edge)
+            .count() as f64;
+        let (inset, width) = super::plan::inside(depth, 7.0, size.x.min(size.y), px);
+        let inset = e.normal * inset;
         c.band(
             &(e.point_at(seg.lo) + inset),
             &(e.point_at(seg.hi) + inset),
             finger_colour(i),
-            7.0,
+            width,
         );
         c.dot(&e.point_at(region.seed[i]), 4.5, finger_colour(i), "#fff");
         let out = e.point_at(region.seed[i]) - e.normal * (16.0 * px);

@@ -75,10 +75,14 @@ pub fn samples_figure(
             c.dot(p, 2.2, &colour, "none");
         }
     }
-    c.legend(0, 0, "#cc79a7", Swatch::Line, "out of a finger's reach");
+    // The legend entry only where something is out of reach.
+    let reach_row = usize::from(!blocked.is_empty());
+    if !blocked.is_empty() {
+        c.legend(0, 0, "#cc79a7", Swatch::Line, "out of a finger's reach");
+    }
     c.colour_bar(
         0,
-        1,
+        reach_row,
         viridis,
         ("0", &format!("{top:.4}")),
         "epsilon of the placement",
