@@ -80,7 +80,9 @@ pub fn text_width(text: &str, size: f64) -> f64 {
 }
 
 /// `text` broken at spaces into lines at most `width` pixels wide when set in `face` at `size`
-/// pixels (a word longer than that stands alone on its line).
+/// pixels (a word longer than that stands alone on its line), as few lines as fit and of
+/// balanced lengths: the narrowest width that needs no more lines than `width` does, so that no
+/// word is left alone on a last line ("... cube after / them").
 ///
 /// ```
 /// use polygrasp_region::svg::layout::{wrap, Face};
@@ -91,6 +93,25 @@ pub fn text_width(text: &str, size: f64) -> f64 {
 /// assert_eq!(wrap("short", Face::Bold, 12.0, 150.0), ["short"]);
 /// ```
 pub fn wrap(text: &str, face: Face, size: f64, width: f64) -> Vec<String> {
+    let greedy = fill(text, face, size, width);
+    if greedy.len() < 2 {
+        return greedy;
+    }
+    // Bisect on the width: the count of lines only grows as the width shrinks.
+    let (mut lo, mut hi) = (0.0, width);
+    for _ in 0..40 {
+        let mid = 0.5 * (lo + hi);
+        if fill(text, face, size, mid).len() <= greedy.len() {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    fill(text, face, size, hi)
+}
+
+/// Greedy filling: each line takes words while they fit in `width`.
+fn fill(text: &str, face: Face, size: f64, width: f64) -> Vec<String> {
     let mut lines: Vec<String> = Vec::new();
     for word in text.split(' ') {
         match lines.last_mut() {
@@ -392,5 +413,32 @@ impl Heading {
             .iter()
             .map(|l| Rect::of_text_in(l.face, 16.0, l.y - self.shift, &l.text, l.size, "start"))
             .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{fill, wrap, Face};
+
+    #[test]
+    fn a_wrapped_line_leaves_no_word_alone() {
+        let text = "fingers 1, 2, 3 on the edges named under each panel (models FFF, mu 0.4); \
+                    closure fraction of the (s1, s2, s3) cube after them";
+        let all_but_last = text.trim_end_matches(" them");
+        let width = Face::Regular.width(all_but_last, 11.0) + 1.0;
+        // Greedy filling leaves the last word alone on its line.
+        assert_eq!(
+            fill(text, Face::Regular, 11.0, width).last().unwrap(),
+            "them"
+        );
+        // Balanced: as few lines, each of many words, neither much over half the text.
+        let lines = wrap(text, Face::Regular, 11.0, width);
+        assert_eq!(lines.len(), 2);
+        assert_eq!(lines.join(" "), text);
+        let total = Face::Regular.width(text, 11.0);
+        for line in &lines {
+            assert!(line.split(' ').count() >= 8, "{lines:?}");
+            assert!(Face::Regular.width(line, 11.0) < 0.6 * total, "{lines:?}");
+        }
     }
 }
