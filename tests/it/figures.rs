@@ -529,3 +529,51 @@ fn a_slide_on_a_thin_bar_is_drawn_on_its_own_side() {
         }
     }
 }
+
+/// Two fingers 0.04 apart at the bottom vertex of a kite (fingers 1 and 4, on edges 0 and 3 at
+/// s 0.02 and 0.98) get shorter cones in a plan's panels than the fingers with room (2 and 3),
+/// so that theirs do not reach across each other.
+#[test]
+fn crowded_fingers_get_shorter_cones_in_a_plan() {
+    let dir = std::env::temp_dir().join(format!("polygrasp-kite-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let scene = dir.join("kite.json");
+    std::fs::write(
+        &scene,
+        r#"{"vertices": [[0, 0], [-1, 2], [0, 5], [1, 2]], "mu": 0.4,
+            "contacts": [{"edge": 0, "s": 0.02}, {"edge": 1, "s": 0.5}, {"edge": 2, "s": 0.5},
+                         {"edge": 3, "s": 0.98}]}"#,
+    )
+    .unwrap();
+    let svg = String::from_utf8(drawn(
+        &[
+            "plan",
+            scene.to_str().unwrap(),
+            "--to",
+            "0:0.5,1:0.3,2:0.7,3:0.5",
+        ],
+        &out("kite-plan.svg"),
+        &[],
+    ))
+    .unwrap();
+    // The start panel's cone of each finger: the first wedge in its colour, apex first.
+    let cone = |colour: &str| -> f64 {
+        let path = svg
+            .split("<path d=\"")
+            .skip(1)
+            .find(|p| p.contains(&format!("fill=\"{colour}\" fill-opacity")))
+            .unwrap();
+        let d = path.split('"').next().unwrap();
+        let xy: Vec<f64> = d
+            .split(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-'))
+            .filter_map(|t| t.parse().ok())
+            .collect();
+        (xy[2] - xy[0]).hypot(xy[3] - xy[1])
+    };
+    let [one, two, three, four] = ["#d55e00", "#0072b2", "#009e73", "#e69f00"].map(cone);
+    assert!((two - three).abs() < 1e-3, "{two} {three}");
+    assert!(
+        one < 0.7 * two && four < 0.7 * two,
+        "{one} {four} against {two}"
+    );
+}

@@ -72,6 +72,25 @@ pub fn plan_figure<const K: usize>(
                 MoveKind::Slide | MoveKind::Place => i == m.to.edge,
             })
         });
+        // The fingers holding in this panel (the moving one where it goes), and how close each
+        // is to another: fingers crowded at a vertex get smaller dots and shorter cones, so
+        // that neither hides the other.
+        let holding: Vec<(usize, Stop)> = (0..K)
+            .filter_map(|f| match step {
+                Some(m) if m.finger == f => (m.kind != MoveKind::Lift).then_some((f, m.to)),
+                _ => Some((f, before[f])),
+            })
+            .collect();
+        let room = |f: usize| -> f64 {
+            let here = holding.iter().find(|h| h.0 == f).map(|h| point(&h.1));
+            holding
+                .iter()
+                .filter(|h| h.0 != f)
+                .filter_map(|h| here.map(|p| (point(&h.1) - p).norm()))
+                .fold(f64::INFINITY, f64::min)
+        };
+        let dot = |f: usize| (0.45 * room(f) / px).clamp(3.0, 4.5);
+        let cone_of = |f: usize| cone_length.min((0.8 * room(f)).max(12.0 * px));
         for (f, s) in before.iter().enumerate() {
             if step.is_some_and(|m| m.finger == f) {
                 continue;
@@ -83,9 +102,9 @@ pub fn plan_figure<const K: usize>(
                 problem.start[f].model,
                 s,
                 shift,
-                cone_length,
+                cone_of(f),
             );
-            finger(&mut c, polygon, f, &at(point(s)), s, false, px);
+            finger(&mut c, polygon, f, &at(point(s)), s, dot(f), px);
         }
         if let Some(m) = step.filter(|m| m.kind != MoveKind::Lift) {
             cone(
@@ -95,7 +114,7 @@ pub fn plan_figure<const K: usize>(
                 problem.start[m.finger].model,
                 &m.to,
                 shift,
-                cone_length,
+                cone_of(m.finger),
             );
         }
         // The grasp after the move (without the lifted finger) and its epsilon.
@@ -133,18 +152,18 @@ pub fn plan_figure<const K: usize>(
                         let head = (0.5 * (to - from).norm() / px).min(8.0);
                         let outset = e.normal * (-7.0 * px);
                         c.arrow(&(from + outset), &(to + outset), colour, 1.4, head);
-                        finger(&mut c, polygon, m.finger, &from, &m.from, true, px);
-                        finger(&mut c, polygon, m.finger, &to, &m.to, false, px);
+                        finger(&mut c, polygon, m.finger, &from, &m.from, 0.0, px);
+                        finger(&mut c, polygon, m.finger, &to, &m.to, dot(m.finger), px);
                     }
                     MoveKind::Lift => {
                         let out = polygon.edges()[m.from.edge].normal * (-28.0 * px);
                         c.arrow(&from, &(from + out), colour, 1.6, 8.0);
-                        finger(&mut c, polygon, m.finger, &from, &m.from, true, px);
+                        finger(&mut c, polygon, m.finger, &from, &m.from, 0.0, px);
                     }
                     MoveKind::Place => {
                         c.line(&from, &to, colour, 1.4, "4 3");
-                        finger(&mut c, polygon, m.finger, &from, &m.from, true, px);
-                        finger(&mut c, polygon, m.finger, &to, &m.to, false, px);
+                        finger(&mut c, polygon, m.finger, &from, &m.from, 0.0, px);
+                        finger(&mut c, polygon, m.finger, &to, &m.to, dot(m.finger), px);
                     }
                 }
                 (
@@ -233,15 +252,16 @@ fn cone(
     }
 }
 
-/// A finger: a dot at its contact (hollow where it was or is lifted) and its number outside.
-fn finger(c: &mut Canvas, polygon: &Polygon, f: usize, p: &Point, s: &Stop, hollow: bool, px: f64) {
+/// A finger: a dot of `r` pixels at its contact and its number outside; `r` 0: a hollow dot,
+/// where the finger was or is lifted.
+fn finger(c: &mut Canvas, polygon: &Polygon, f: usize, p: &Point, s: &Stop, r: f64, px: f64) {
     let colour = finger_colour(f);
-    if hollow {
+    if r == 0.0 {
         // Where the finger was: no number, the filled dot carries it.
         c.dot(p, 4.0, "#fff", colour);
         return;
     }
-    c.dot(p, 4.5, colour, "#fff");
+    c.dot(p, r, colour, "#fff");
     let out = p - polygon.edges()[s.edge].normal * (14.0 * px);
     c.text(
         &out,
