@@ -10,7 +10,7 @@ cargo test --workspace
 
 # The Python side. Downloads are cached in the checkout (.cache/, ignored by git).
 export PIP_CACHE_DIR="$PWD/.cache/pip" PIP_DISABLE_PIP_VERSION_CHECK=1
-requirements="maturin>=1.7,<2 numpy pytest scipy pandas pyarrow dask[dataframe] distributed matplotlib shapely"
+requirements="maturin>=1.7,<2 numpy pytest scipy pandas pyarrow dask[dataframe] distributed matplotlib shapely playwright"
 if [ ! -x .venv/bin/python ] || [ "$(cat .venv/.polygrasp-requirements 2>/dev/null)" != "$requirements" ]; then
     python3 -m venv .venv
     # pip's notes on the way (`Ignoring dask: markers ...`) go to a log, shown only on failure.

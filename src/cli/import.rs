@@ -3,7 +3,7 @@
 use super::fail::{fail, Fail};
 use super::output::emit;
 use clap::Args;
-use polygrasp::import::{import_file, ImportOptions, Select};
+use polygrasp::import::{import_bytes, import_file, ImportOptions, Select};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -53,7 +53,16 @@ pub fn run(a: ImportArgs) -> Result<ExitCode, Fail> {
         select,
         threshold: a.threshold,
     };
-    let imported = import_file(&a.file, &options).map_err(|e| {
+    // Served: the part is the request's body, its format the name's extension.
+    let read = match super::served::read_bytes(&a.file) {
+        Some(bytes) => bytes.map_err(fail).and_then(|bytes| {
+            let format = polygrasp::import::Format::of(&a.file).map_err(|e| fail(e.message))?;
+            let name = options.name.clone();
+            Ok(import_bytes(&bytes, format, name, &options))
+        })?,
+        None => import_file(&a.file, &options),
+    };
+    let imported = read.map_err(|e| {
         if e.of_file {
             fail(format!("{file}: {}", e.message))
         } else {
@@ -74,7 +83,9 @@ pub fn run(a: ImportArgs) -> Result<ExitCode, Fail> {
         }
         None => {
             emit(&json)?;
-            eprintln!("polygrasp: {file}: {}", imported.summary);
+            if !super::served::serving() {
+                eprintln!("polygrasp: {file}: {}", imported.summary);
+            }
         }
     }
     Ok(ExitCode::SUCCESS)

@@ -28,6 +28,8 @@ mod plan;
 mod regions;
 mod sample;
 mod scene_file;
+mod serve;
+mod served;
 mod slide;
 
 use fail::Fail;
@@ -84,6 +86,9 @@ enum Verb {
     Completions(completions::CompletionsArgs),
     /// The manual pages (polygrasp.1 and one per verb) written into a directory.
     Manpages(manpages::ManpagesArgs),
+    /// An explorer in the browser: drag fingers on a part and see closure, epsilon and the slide
+    /// intervals change, over an HTTP API (`POST /api/VERB`) any language can call.
+    Serve(serve::ServeArgs),
 }
 
 /// clap's message on one line: its first line, and for missing arguments the arguments (clap
@@ -136,7 +141,18 @@ fn main() -> ExitCode {
         eprintln!("polygrasp: {msg}");
         return ExitCode::from(2);
     }
-    let result = match cli.verb {
+    match run(cli.verb) {
+        Ok(code) => code,
+        Err(Fail(msg)) => {
+            eprintln!("polygrasp: {msg}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+/// Runs a verb.
+fn run(verb: Verb) -> Result<ExitCode, Fail> {
+    match verb {
         Verb::Check(a) => check::run(a),
         Verb::Slide(a) => slide::run(a),
         Verb::Forces(a) => forces::run(a),
@@ -150,14 +166,25 @@ fn main() -> ExitCode {
         Verb::Import(a) => import::run(a),
         Verb::Completions(a) => completions::run(a),
         Verb::Manpages(a) => manpages::run(a),
-    };
-    match result {
-        Ok(code) => code,
-        Err(Fail(msg)) => {
-            eprintln!("polygrasp: {msg}");
-            ExitCode::from(2)
-        }
+        Verb::Serve(a) => serve::run(a),
     }
+}
+
+/// The verbs the server runs (the others read or write files, or stream).
+pub(crate) const SERVED_VERBS: [&str; 10] = [
+    "check", "slide", "forces", "map", "regions", "plan", "sample", "best", "draw", "import",
+];
+
+/// Runs the command line `args` (after `polygrasp`) for the server, as [`served::run`] does:
+/// the exit code, or the one-line message of an error.
+pub(crate) fn invoke(args: &[String]) -> Result<ExitCode, String> {
+    let cli =
+        Cli::try_parse_from(std::iter::once("polygrasp").chain(args.iter().map(String::as_str)))
+            .map_err(|e| clap_message(&e))?;
+    if let Some(Err(Fail(msg))) = figure_args(&cli.verb).map(FigureArgs::check) {
+        return Err(msg);
+    }
+    run(cli.verb).map_err(|Fail(msg)| msg)
 }
 
 /// The figure flags of the verbs that draw.
@@ -175,6 +202,7 @@ fn figure_args(verb: &Verb) -> Option<&FigureArgs> {
         | Verb::Batch(_)
         | Verb::Import(_)
         | Verb::Completions(_)
-        | Verb::Manpages(_) => None,
+        | Verb::Manpages(_)
+        | Verb::Serve(_) => None,
     }
 }

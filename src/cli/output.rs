@@ -8,10 +8,34 @@ use std::path::PathBuf;
 
 /// Prints to stdout; a closed pipe is not an error worth a message.
 pub fn emit(text: &str) -> Result<(), Fail> {
+    if super::served::print(text) {
+        return Ok(());
+    }
     let mut out = io::stdout().lock();
     match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
         Err(e) if e.kind() != io::ErrorKind::BrokenPipe => Err(fail(format!("stdout: {e}"))),
         _ => Ok(()),
+    }
+}
+
+/// Standard output for a verb that writes as it goes (`sample`): buffered, or, while served,
+/// kept as the response.
+pub fn stdout_writer() -> Box<dyn Write> {
+    /// What a served verb writes.
+    struct Served;
+    impl Write for Served {
+        fn write(&mut self, bytes: &[u8]) -> io::Result<usize> {
+            super::served::print(&String::from_utf8_lossy(bytes));
+            Ok(bytes.len())
+        }
+        fn flush(&mut self) -> io::Result<()> {
+            Ok(())
+        }
+    }
+    if super::served::serving() {
+        Box::new(Served)
+    } else {
+        Box::new(io::BufWriter::with_capacity(1 << 16, io::stdout().lock()))
     }
 }
 
@@ -87,6 +111,10 @@ pub fn write_figure(
 ) -> Result<(), Fail> {
     use polygrasp::figure::{render, Format, DEFAULT_DPI};
     match &figure.output {
+        Some(path) if super::served::serving() => Err(fail(format!(
+            "-o {}: the server writes no file: POST /api/draw gives the figure",
+            path.display()
+        ))),
         Some(path) => {
             let format =
                 Format::of_path(path).map_err(|e| fail(format!("-o {}: {e}", path.display())))?;
@@ -125,6 +153,10 @@ pub fn with_progress<T>(
     what: &str,
     work: impl FnOnce(&(dyn Fn(usize) + Sync)) -> T,
 ) -> T {
+    // A served verb answers its request: no bar, no progress lines on the server's stderr.
+    if super::served::serving() {
+        return work(&|_| {});
+    }
     let started = std::time::Instant::now();
     let bar = io::stderr().is_terminal().then(|| {
         // A length of 0: unknown beforehand, a counter.

@@ -70,8 +70,7 @@ pub fn run(a: SampleArgs) -> Result<ExitCode, Fail> {
     let mut options = SampleOptions::new(a.count, a.seed);
     options.max_tries = a.max_tries;
 
-    let stdout = io::stdout();
-    let mut out = io::BufWriter::with_capacity(1 << 16, stdout.lock());
+    let mut out = super::output::stdout_writer();
     // A closed output (`| head`) stops the run quietly: no more tries are made. Any other
     // write error (a full disk) stops it too, and is the run's error.
     let broken = std::cell::Cell::new(false);
@@ -82,7 +81,7 @@ pub fn run(a: SampleArgs) -> Result<ExitCode, Fail> {
             failed.borrow_mut().get_or_insert(e);
         }
     };
-    let write = |out: &mut io::BufWriter<io::StdoutLock>, text: &str| {
+    let write = |out: &mut Box<dyn Write>, text: &str| {
         if !broken.get() {
             if let Err(e) = out.write_all(text.as_bytes()) {
                 note(e);

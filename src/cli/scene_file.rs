@@ -32,6 +32,9 @@ pub struct SceneArgs {
 /// limit of a batch line too), read no further than that.
 pub fn read_scene_file(path: &Path) -> Result<String, Fail> {
     use std::io::Read;
+    if let Some(served) = super::served::read(path) {
+        return served.map_err(fail);
+    }
     let name = path.display();
     let file = std::fs::File::open(path).map_err(|e| fail(format!("{name}: cannot read: {e}")))?;
     let mut bytes = Vec::new();

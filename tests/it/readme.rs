@@ -130,9 +130,10 @@ fn the_commands_of_the_sh_block_run() {
         .collect::<Vec<_>>()
         .join("\n")
         .replace("\\\n", " ");
+    // `polygrasp serve` runs until it is stopped: python/tests/test_serve.py runs the server.
     let commands: Vec<&str> = joined
         .lines()
-        .filter(|l| l.starts_with("polygrasp "))
+        .filter(|l| l.starts_with("polygrasp ") && !l.starts_with("polygrasp serve"))
         .collect();
     assert!(commands.len() >= 15, "{commands:?}");
     for command in commands {
