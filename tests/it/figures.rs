@@ -29,6 +29,15 @@ fn svg_size(svg: &str) -> (f64, f64) {
     (attr("width"), attr("height"))
 }
 
+/// A scene file the test writes: `text` as `name` in a scratch directory; its path.
+fn scene_file(name: &str, text: &str) -> String {
+    let dir = std::env::temp_dir().join(format!("polygrasp-scenes-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path.to_str().unwrap().to_string()
+}
+
 /// Runs a drawing command with `-o FILE` (and any more flags), returning the file's bytes.
 fn drawn(args: &[&str], file: &str, more: &[&str]) -> Vec<u8> {
     let mut all: Vec<&str> = args.to_vec();
@@ -461,16 +470,12 @@ fn a_regions_figure_says_which_region_it_draws() {
 /// y down: finger 1 slides on the bottom edge).
 #[test]
 fn a_slide_on_a_thin_bar_is_drawn_on_its_own_side() {
-    let dir = std::env::temp_dir().join(format!("polygrasp-thin-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let scene = dir.join("bar.json");
-    std::fs::write(
-        &scene,
+    let scene = scene_file(
+        "bar.json",
         r#"{"vertices": [[0, 0], [20, 0], [20, 1], [0, 1]], "mu": 0.5,
             "contacts": [{"edge": 0, "s": 0.3}, {"edge": 0, "s": 0.7}, {"edge": 2, "s": 0.5}]}"#,
-    )
-    .unwrap();
-    let scene = scene.to_str().unwrap();
+    );
+    let scene = scene.as_str();
     let svg = String::from_utf8(drawn(
         &["plan", scene, "--to", "0:0.2,0:0.7,2:0.5"],
         &out("thin-plan.svg"),
@@ -535,23 +540,14 @@ fn a_slide_on_a_thin_bar_is_drawn_on_its_own_side() {
 /// so that theirs do not reach across each other.
 #[test]
 fn crowded_fingers_get_shorter_cones_in_a_plan() {
-    let dir = std::env::temp_dir().join(format!("polygrasp-kite-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let scene = dir.join("kite.json");
-    std::fs::write(
-        &scene,
+    let scene = scene_file(
+        "kite.json",
         r#"{"vertices": [[0, 0], [-1, 2], [0, 5], [1, 2]], "mu": 0.4,
             "contacts": [{"edge": 0, "s": 0.02}, {"edge": 1, "s": 0.5}, {"edge": 2, "s": 0.5},
                          {"edge": 3, "s": 0.98}]}"#,
-    )
-    .unwrap();
+    );
     let svg = String::from_utf8(drawn(
-        &[
-            "plan",
-            scene.to_str().unwrap(),
-            "--to",
-            "0:0.5,1:0.3,2:0.7,3:0.5",
-        ],
+        &["plan", &scene, "--to", "0:0.5,1:0.3,2:0.7,3:0.5"],
         &out("kite-plan.svg"),
         &[],
     ))

@@ -5,8 +5,9 @@
 //! the command line's one line and status 400.
 //!
 //! Safety: it listens on 127.0.0.1 unless `--host` says otherwise (and then warns); requests
-//! whose `Host` or `Origin` is not the server's own are refused (DNS rebinding); bodies over 16
-//! MiB are refused (413) before they are read in full; a served verb reads and writes no file;
+//! whose `Host` or `Origin` names the server other than by `localhost`, an IP address or the
+//! `--host` given are refused (DNS rebinding: `names_this_server`); bodies over 16 MiB are
+//! refused (413) before they are read; a served verb reads and writes no file;
 //! work is bounded as on the command line, with a time limit and caps of its own
 //! ([`SERVER_TIME_LIMIT`], [`MAX_SAMPLES`], [`MAX_ROWS`]), and at most [`WORKERS`] verbs run at
 //! once (the others wait their turn). SIGINT and SIGTERM end it cleanly: the verbs under way are
@@ -72,8 +73,9 @@ const REFUSED_FLAGS: [&str; 9] = [
 struct App {
     /// The scene the page opens with.
     scene: String,
-    /// `Host` values that name this server.
-    hosts: Vec<String>,
+    /// The port it listens on, and the `--host` it was given.
+    port: u16,
+    host: String,
     /// One permit per verb running.
     workers: tokio::sync::Semaphore,
 }
@@ -105,12 +107,7 @@ pub fn run(a: ServeArgs) -> Result<ExitCode, Fail> {
             .await
             .map_err(|e| fail(format!("--host {} --port {}: cannot listen: {e}", a.host, a.port)))?;
         let port = listener.local_addr().map_err(fail)?.port();
-        let mut hosts: Vec<String> = ["127.0.0.1", "localhost", "[::1]"]
-            .iter()
-            .map(|h| format!("{h}:{port}"))
-            .collect();
         if !loopback {
-            hosts.push(address.replace(&format!(":{}", a.port), &format!(":{port}")));
             eprintln!(
                 "polygrasp: warning: --host {}: the explorer and its API are open to every machine that can reach this one",
                 a.host
@@ -119,7 +116,7 @@ pub fn run(a: ServeArgs) -> Result<ExitCode, Fail> {
         let url = if loopback {
             format!("http://127.0.0.1:{port}/")
         } else {
-            format!("http://{}/", hosts.last().expect("the host's own"))
+            format!("http://{}/", address.replace(&format!(":{}", a.port), &format!(":{port}")))
         };
         // The URL on stdout, a line by itself (scripts and tests read it), at once.
         super::output::emit(&format!("polygrasp: serving {url} (Ctrl-C to stop)\n"))?;
@@ -128,11 +125,11 @@ pub fn run(a: ServeArgs) -> Result<ExitCode, Fail> {
         }
         let app = Arc::new(App {
             scene,
-            hosts,
+            port,
+            host: a.host.clone(),
             workers: tokio::sync::Semaphore::new(WORKERS),
         });
-        // Answers leave at once: without TCP_NODELAY a response's second segment waits for the
-        // client's delayed ACK (measured: 28 ms a round trip in Chromium, 3 ms with curl).
+        // Answers leave at once (TCP_NODELAY): a response is not held back for the client's ACK.
         use axum::serve::ListenerExt;
         let listener = listener.tap_io(|tcp| {
             let _ = tcp.set_nodelay(true);
@@ -209,7 +206,7 @@ async fn own_host(State(app): State<Arc<App>>, request: Request, next: Next) -> 
         .get(header::HOST)
         .and_then(|h| h.to_str().ok())
         .unwrap_or("");
-    if !app.hosts.iter().any(|h| h == host) {
+    if !names_this_server(host, app.port, &app.host) {
         return error(
             StatusCode::FORBIDDEN,
             &format!(
@@ -219,7 +216,9 @@ async fn own_host(State(app): State<Arc<App>>, request: Request, next: Next) -> 
     }
     if let Some(origin) = headers.get(header::ORIGIN) {
         let origin = origin.to_str().unwrap_or("");
-        let own = app.hosts.iter().any(|h| origin == format!("http://{h}"));
+        let own = origin
+            .strip_prefix("http://")
+            .is_some_and(|o| names_this_server(o, app.port, &app.host));
         if !own {
             return error(
                 StatusCode::FORBIDDEN,
@@ -255,6 +254,22 @@ async fn own_host(State(app): State<Arc<App>>, request: Request, next: Next) -> 
             ),
         ),
     }
+}
+
+/// Whether `authority` (`NAME:PORT` of a `Host` header or an origin) names this server: its port,
+/// and as the name `localhost`, an IP address (no DNS name can be rebound to it) or the `--host`
+/// given. A DNS name of an attacker's that resolves to this machine is none of them.
+fn names_this_server(authority: &str, port: u16, host: &str) -> bool {
+    let Some((name, their_port)) = authority.rsplit_once(':') else {
+        return false;
+    };
+    if their_port.parse::<u16>() != Ok(port) {
+        return false;
+    }
+    let bare = name.trim_start_matches('[').trim_end_matches(']');
+    name.eq_ignore_ascii_case("localhost")
+        || bare.parse::<std::net::IpAddr>().is_ok()
+        || (!host.is_empty() && name.eq_ignore_ascii_case(host))
 }
 
 async fn asset(Path(name): Path<String>) -> Response {
@@ -575,6 +590,30 @@ mod tests {
             arguments("regions", &[]).unwrap(),
             ["regions", "request", "--json", "--time-limit", "20"]
         );
+    }
+
+    #[test]
+    fn only_names_that_cannot_be_rebound_are_this_servers() {
+        for (authority, ours) in [
+            ("127.0.0.1:8000", true),
+            ("localhost:8000", true),
+            ("LOCALHOST:8000", true),
+            ("[::1]:8000", true),
+            ("192.168.1.5:8000", true),
+            ("127.0.0.1:8001", false),
+            ("attacker.example:8000", false),
+            ("localhost.attacker.example:8000", false),
+            ("127.0.0.1", false),
+            ("", false),
+        ] {
+            assert_eq!(
+                names_this_server(authority, 8000, "127.0.0.1"),
+                ours,
+                "{authority}"
+            );
+        }
+        // A name given as --host is the server's own.
+        assert!(names_this_server("grasp.lab:8000", 8000, "grasp.lab"));
     }
 
     #[test]

@@ -607,3 +607,14 @@ pub enum Swatch {
     /// A ring, as a place marked but not taken.
     Ring,
 }
+
+/// The depth inside its edge (in the object's units) and the width (in pixels) of the band at
+/// `level` (0 the first; fingers sharing an edge take the next levels): `5 + 7 level` and `width_px`
+/// pixels where the object has room, and on an object `thickness` thick (`px` a pixel) at most
+/// `0.15 + 0.2 level` of it deep and `0.12` of it wide, so that bands neither overlap nor reach
+/// across a thin object.
+pub fn band_inside(level: f64, width_px: f64, thickness: f64, px: f64) -> (f64, f64) {
+    let width = width_px.min(0.12 * thickness / px).max(1.0);
+    let depth = ((5.0 + 7.0 * level) * px).min((0.15 + 0.2 * level) * thickness);
+    (depth, width)
+}

@@ -83,7 +83,7 @@ pub fn grasp_figure_of_discs(
         // drawn over the other.
         let depth = slides[..k].iter().filter(|o| o.edge == sl.edge).count() as f64;
         // Within a thin object's thickness, each finger's at its own depth.
-        let (inset, width) = super::plan::inside(depth, 6.0, size.x.min(size.y), px);
+        let (inset, width) = super::canvas::band_inside(depth, 6.0, size.x.min(size.y), px);
         for iv in &sl.intervals {
             let inset = e.normal * inset;
             c.line(

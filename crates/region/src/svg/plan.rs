@@ -1,6 +1,6 @@
 //! The storyboard of a regrasp plan: one panel for the start, then one per move.
 
-use super::canvas::{finger_colour, Canvas, Swatch};
+use super::canvas::{band_inside, finger_colour, Canvas, Swatch};
 use crate::plan::{MoveKind, Plan, Problem, Stop};
 use polygrasp_closure::epsilon::epsilon_l1;
 use polygrasp_closure::{Contact, ContactModel, Demand, Grasp};
@@ -145,7 +145,7 @@ pub fn plan_figure<const K: usize>(
                     MoveKind::Slide => {
                         // The band just inside the edge, within a thin object's thickness; the
                         // arrow just outside, where nothing else of the object is drawn.
-                        let (depth, width) = inside(0.0, 6.0, thickness, px);
+                        let (depth, width) = band_inside(0.0, 6.0, thickness, px);
                         let inset = e.normal * depth;
                         c.line(&(from + inset), &(to + inset), colour, width, "");
                         // The head at most half the slide, so a short slide's arrow stays whole.
@@ -213,17 +213,6 @@ pub fn plan_figure<const K: usize>(
     };
     c.scale_bar(Some(1));
     c.finish(title, &subtitle)
-}
-
-/// The depth inside its edge (in the object's units) and the width (in pixels) of the band at
-/// `level` (0 the first; fingers sharing an edge take the next levels): `5 + 7 level` and `width_px`
-/// pixels where the object has room, and on an object `thickness` thick (`px` a pixel) at most
-/// `0.15 + 0.2 level` of it deep and `0.12` of it wide, so that bands neither overlap nor reach
-/// across a thin object.
-pub(super) fn inside(level: f64, width_px: f64, thickness: f64, px: f64) -> (f64, f64) {
-    let width = width_px.min(0.12 * thickness / px).max(1.0);
-    let depth = ((5.0 + 7.0 * level) * px).min((0.15 + 0.2 * level) * thickness);
-    (depth, width)
 }
 
 /// Finger `f`'s friction cone at its place `s` when it is frictional (half-angle `atan(mu)`),

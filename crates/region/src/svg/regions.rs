@@ -44,7 +44,7 @@ pub fn regions_figure<const K: usize>(
             .iter()
             .filter(|o| o.edge == seg.edge)
             .count() as f64;
-        let (inset, width) = super::plan::inside(depth, 7.0, size.x.min(size.y), px);
+        let (inset, width) = super::canvas::band_inside(depth, 7.0, size.x.min(size.y), px);
         let inset = e.normal * inset;
         c.band(
             &(e.point_at(seg.lo) + inset),

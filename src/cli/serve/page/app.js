@@ -54,7 +54,9 @@ async function api(verb, query, body) {
 function scene() {
   const s = { name: state.part.name || "part", vertices: state.part.vertices, mu: state.mu };
   if (state.part.center) s.center = state.part.center;
-  s.contacts = state.contacts.map((c) => ({ edge: c.edge, s: c.s, model: c.model }));
+  // A contact's own friction, where the scene gave one, else the slider's.
+  s.contacts = state.contacts.map((c) =>
+    c.mu == null ? { edge: c.edge, s: c.s, model: c.model } : { edge: c.edge, s: c.s, model: c.model, mu: c.mu });
   return s;
 }
 
@@ -176,7 +178,7 @@ function draw() {
   state.contacts.forEach((c, i) => {
     const q = at(c.edge, c.s), n = normal(c.edge), t = [n[1], -n[0]];
     if (c.model === "frictional") {
-      const a = Math.atan(state.mu), l = 1.25 * length;
+      const a = Math.atan(c.mu == null ? state.mu : c.mu), l = 1.25 * length;
       const d1 = [n[0] * Math.cos(a) + t[0] * Math.sin(a), n[1] * Math.cos(a) + t[1] * Math.sin(a)];
       const d2 = [n[0] * Math.cos(a) - t[0] * Math.sin(a), n[1] * Math.cos(a) - t[1] * Math.sin(a)];
       el("polygon", { points: `${q[0]},${q[1]} ${q[0] + l * d1[0]},${q[1] + l * d1[1]} ${q[0] + l * d2[0]},${q[1] + l * d2[1]}`,
@@ -296,7 +298,8 @@ function fingersPanel() {
     b.style.borderColor = COLOURS[i];
     b.style.color = COLOURS[i];
     b.dataset.testid = `model-${i + 1}`;
-    b.textContent = `${i + 1}: ${c.model}, e${c.edge} s ${c.s.toFixed(4)}`;
+    const own = c.mu != null && c.model === "frictional" ? ` (mu ${c.mu})` : "";
+    b.textContent = `${i + 1}: ${c.model}${own}, e${c.edge} s ${c.s.toFixed(4)}`;
     b.title = "click: frictional / frictionless";
     b.onclick = () => { c.model = c.model === "frictional" ? "frictionless" : "frictional"; schedule(); };
     box.appendChild(b);
@@ -337,6 +340,7 @@ function load(scene, asset) {
   const n = vertices().length;
   state.contacts = (scene.contacts || []).map((c) => ({
     edge: c.edge, s: c.s, model: c.model === "frictionless" ? "frictionless" : "frictional",
+    mu: typeof c.mu === "number" ? c.mu : null,
   }));
   if (state.contacts.length < 2) {
     state.contacts = [0, 1, 2].map((k) => ({ edge: Math.floor((k * n) / 3) % n, s: 0.5, model: "frictional" }));
@@ -442,7 +446,6 @@ async function showMap() {
 }
 
 async function find(verb) {
-  const k = state.contacts.length;
   const models = state.contacts.map((c) => (c.model === "frictional" ? "F" : "N")).join("");
   try {
     if (verb === "best") {
@@ -462,7 +465,6 @@ async function find(verb) {
     $("found").textContent = e.message;
   }
   schedule();
-  return k;
 }
 
 async function plan() {
