@@ -186,6 +186,15 @@ def test_a_host_other_than_loopback_is_warned_of():
     try:
         line = p.stdout.readline()
         assert line.startswith("polygrasp: serving http://0.0.0.0:")
+        port = int(line.split()[2].rsplit(":", 1)[1].strip("/"))
+        scene = json.dumps(load(os.path.join(GRASPS, "hexagon-three.json"))).encode()
+        # Open to the network: reached by an address, yes; by a DNS name of someone else's, no.
+        for host, status in ((f"127.0.0.1:{port}", b"200"), (f"10.1.2.3:{port}", b"200"),
+                             (f"attacker.example:{port}", b"403")):
+            with socket.create_connection(("127.0.0.1", port), timeout=10) as c:
+                c.sendall(f"POST /api/check HTTP/1.1\r\nHost: {host}\r\nContent-Length: {len(scene)}\r\n"
+                          "Connection: close\r\n\r\n".encode() + scene)
+                assert c.recv(12) == b"HTTP/1.1 " + status, host
     finally:
         p.send_signal(signal.SIGINT)
         p.wait(timeout=20)
