@@ -85,11 +85,12 @@ def _shade_map():
 
 
 def _scene(scene: Scene) -> Dict[str, Any]:
-    """The scene as a dict: a dict as it is, JSON text, or a path to a scene file."""
-    if isinstance(scene, os.PathLike) or (isinstance(scene, str) and not scene.lstrip().startswith("{")):
-        with open(os.fspath(scene), encoding="utf-8") as f:
-            return json.load(f)
-    return json.loads(scene) if isinstance(scene, str) else dict(scene)
+    """The scene as a dict, from anything the verbs take (a dict, JSON text, a path, a
+    geometry, an array of vertices), read as they read it."""
+    import polygrasp
+
+    read = polygrasp._scene(scene)
+    return json.loads(read) if isinstance(read, str) else dict(read)
 
 
 class _Shape:

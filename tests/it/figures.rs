@@ -29,6 +29,13 @@ fn svg_size(svg: &str) -> (f64, f64) {
     (attr("width"), attr("height"))
 }
 
+/// The numbers of an SVG path's `d` (`M x y L x y ... z`), in order: x, y, x, y, ...
+fn path_numbers(d: &str) -> Vec<f64> {
+    d.split(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-'))
+        .filter_map(|t| t.parse().ok())
+        .collect()
+}
+
 /// A scene file the test writes: `text` as `name` in a scratch directory; its path.
 fn scene_file(name: &str, text: &str) -> String {
     let dir = std::env::temp_dir().join(format!("polygrasp-scenes-{}", std::process::id()));
@@ -514,10 +521,7 @@ fn a_slide_on_a_thin_bar_is_drawn_on_its_own_side() {
         .split('"')
         .next()
         .unwrap();
-    let numbers: Vec<f64> = d
-        .split(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-'))
-        .filter_map(|t| t.parse().ok())
-        .collect();
+    let numbers = path_numbers(d);
     let y: Vec<f64> = numbers.iter().skip(1).step_by(2).copied().collect();
     let (top, bottom) = (
         y.iter().copied().fold(f64::INFINITY, f64::min),
@@ -560,10 +564,7 @@ fn crowded_fingers_get_shorter_cones_in_a_plan() {
             .find(|p| p.contains(&format!("fill=\"{colour}\" fill-opacity")))
             .unwrap();
         let d = path.split('"').next().unwrap();
-        let xy: Vec<f64> = d
-            .split(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-'))
-            .filter_map(|t| t.parse().ok())
-            .collect();
+        let xy = path_numbers(d);
         (xy[2] - xy[0]).hypot(xy[3] - xy[1])
     };
     let [one, two, three, four] = ["#d55e00", "#0072b2", "#009e73", "#e69f00"].map(cone);

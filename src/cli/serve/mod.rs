@@ -329,13 +329,12 @@ async fn verb(
         }
         Err((status, message)) => return error(status, &message),
     };
-    let body = body.to_vec();
-    let Ok(_permit) = app.workers.acquire().await else {
-        return error(StatusCode::SERVICE_UNAVAILABLE, "the server is stopping");
+    let ran = match run_verbs(&app, body.to_vec(), vec![args]).await {
+        Ok(mut ran) => ran.pop().expect("one verb run"),
+        Err(response) => return response,
     };
-    let ran = tokio::task::spawn_blocking(move || served::run(body, || crate::invoke(&args))).await;
     match ran {
-        Ok((Ok(_), out)) if format.is_some() => {
+        (Ok(_), out) if format.is_some() => {
             let (format, kind) = format.expect("a format");
             match polygrasp::figure::render(&out, format, polygrasp::figure::DEFAULT_DPI) {
                 Ok(bytes) => {
@@ -344,7 +343,7 @@ async fn verb(
                 Err(e) => error(StatusCode::INTERNAL_SERVER_ERROR, &format!("format: {e}")),
             }
         }
-        Ok((Ok(code), out)) => {
+        (Ok(code), out) => {
             let exit = [0u8, 1, 3]
                 .into_iter()
                 .find(|&c| code == ExitCode::from(c))
@@ -361,12 +360,36 @@ async fn verb(
                 .insert("x-polygrasp-exit", HeaderValue::from(u16::from(exit)));
             response
         }
-        Ok((Err(message), _)) => error(StatusCode::BAD_REQUEST, &message),
-        Err(e) => error(
-            StatusCode::INTERNAL_SERVER_ERROR,
-            &format!("{verb}: the verb failed ({e}); please report it with the request"),
-        ),
+        (Err(message), _) => error(StatusCode::BAD_REQUEST, &message),
     }
+}
+
+/// Runs the command lines `runs` on the request's `body`, one after another on a blocking
+/// thread once one of the [`WORKERS`] permits is free: each one's exit code (or its error's
+/// line) and what it printed; or the response when the server is stopping or a verb panicked.
+async fn run_verbs(
+    app: &App,
+    body: Vec<u8>,
+    runs: Vec<Vec<String>>,
+) -> Result<Vec<(Result<ExitCode, String>, String)>, Response> {
+    let Ok(_permit) = app.workers.acquire().await else {
+        return Err(error(
+            StatusCode::SERVICE_UNAVAILABLE,
+            "the server is stopping",
+        ));
+    };
+    tokio::task::spawn_blocking(move || {
+        runs.iter()
+            .map(|args| served::run(body.clone(), || crate::invoke(args)))
+            .collect()
+    })
+    .await
+    .map_err(|e| {
+        error(
+            StatusCode::INTERNAL_SERVER_ERROR,
+            &format!("the verb failed ({e}); please report it with the request"),
+        )
+    })
 }
 
 /// `POST /api/view?wrench=FX,FY,MZ` with a scene of 2 to 5 contacts: what the page shows of a
@@ -384,29 +407,21 @@ async fn view(
         Err(e) => return error(StatusCode::BAD_REQUEST, &format!("{}: {e}", served::BODY)),
     };
     let contacts = scene["contacts"].as_array().cloned().unwrap_or_default();
-    let mut runs: Vec<Vec<String>> = Vec::new();
-    let mut check = vec!["check", served::BODY, "--json", "--critical-mu"];
+    // The command lines, as `arguments` makes them from a query.
+    let pairs = |list: &[(&str, &str)]| -> Vec<(String, String)> {
+        list.iter()
+            .map(|(k, v)| (k.to_string(), v.to_string()))
+            .collect()
+    };
+    let mut check = vec![("critical-mu", "")];
     if contacts.len() == 3 {
-        check.push("--explain");
+        check.push(("explain", ""));
     }
-    runs.push(check.iter().map(|s| s.to_string()).collect());
+    let mut asked = vec![("check", pairs(&check))];
     for (i, c) in contacts.iter().enumerate() {
-        let model = c["model"].as_str().unwrap_or("frictional").to_string();
+        let model = c["model"].as_str().unwrap_or("frictional");
         let finger = (i + 1).to_string();
-        runs.push(
-            [
-                "slide",
-                served::BODY,
-                "--json",
-                "--finger",
-                &finger,
-                "--model",
-                &model,
-            ]
-            .iter()
-            .map(|s| s.to_string())
-            .collect(),
-        );
+        asked.push(("slide", pairs(&[("finger", &finger), ("model", model)])));
     }
     let wrench = flags
         .iter()
@@ -414,35 +429,27 @@ async fn view(
         .find(|(k, _)| k == "wrench")
         .map(|(_, v)| v.clone());
     if let Some(w) = &wrench {
-        runs.push(
-            ["forces", served::BODY, "--json", "--wrench", w]
-                .iter()
-                .map(|s| s.to_string())
-                .collect(),
-        );
+        asked.push(("forces", pairs(&[("wrench", w)])));
     }
-    let Ok(_permit) = app.workers.acquire().await else {
-        return error(StatusCode::SERVICE_UNAVAILABLE, "the server is stopping");
+    let mut runs = Vec::new();
+    for (verb, flags) in &asked {
+        match arguments(verb, flags) {
+            Ok(args) => runs.push(args),
+            Err((status, message)) => return error(status, &message),
+        }
+    }
+    let answers = match run_verbs(&app, body.into_bytes(), runs).await {
+        Ok(ran) => ran,
+        Err(response) => return response,
     };
-    let answers = tokio::task::spawn_blocking(move || {
-        runs.into_iter()
-            .map(|args| {
-                let (code, out) = served::run(body.clone().into_bytes(), || crate::invoke(&args));
-                match code {
-                    Ok(_) => serde_json::from_str::<serde_json::Value>(&out)
-                        .unwrap_or_else(|e| serde_json::json!({ "error": e.to_string() })),
-                    Err(message) => serde_json::json!({ "error": message }),
-                }
-            })
-            .collect::<Vec<_>>()
-    })
-    .await;
-    let Ok(mut answers) = answers else {
-        return error(
-            StatusCode::INTERNAL_SERVER_ERROR,
-            "view: the verbs failed; please report it with the request",
-        );
-    };
+    let mut answers: Vec<serde_json::Value> = answers
+        .into_iter()
+        .map(|(code, out)| match code {
+            Ok(_) => serde_json::from_str(&out)
+                .unwrap_or_else(|e| serde_json::json!({ "error": e.to_string() })),
+            Err(message) => serde_json::json!({ "error": message }),
+        })
+        .collect();
     let forces = wrench.is_some().then(|| answers.pop()).flatten();
     let check = answers.remove(0);
     json(
