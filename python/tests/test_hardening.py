@@ -78,14 +78,26 @@ def _threads():
     return len(os.listdir("/proc/self/task"))
 
 
-# (Each call left alone runs for half a minute or more: best to a gap of 1e-12 without a time
-# limit on the 32-edge gear, 5 million placements at a low acceptance, regions of four fingers
-# without a time limit, an atlas of the gear's 32 edges at 56 x 56 cells, the critical friction
-# of 4 million rows.)
+# A wavy 240-gon: five fingers on it make searches that run for minutes.
+WAVY = {
+    "vertices": [
+        [
+            math.cos(2 * math.pi * k / 240) * (1 + 0.05 * math.sin(7 * k)),
+            math.sin(2 * math.pi * k / 240) * (1 + 0.05 * math.sin(7 * k)),
+        ]
+        for k in range(240)
+    ]
+}
+
+# (Each call left alone runs for ten seconds or more here, measured on 2026-12-24: best and
+# regions of five fingers on the wavy 240-gon without a time limit (over 60 s and 100 s), 5 million
+# placements at a low acceptance (15 s), an atlas of the gear's 32 edges at 56 x 56 cells (12 s),
+# the critical friction of 4 million rows (11 s). Four fingers on the gear end within 2 s, which a
+# faster machine brings under the half second before the interrupt.)
 LONG = [
-    ("best", lambda: polygrasp.best(GEAR, mu=0.5, gap=1e-12, time_limit=None)),
+    ("best", lambda: polygrasp.best(WAVY, mu=0.5, models="FFFFF", gap=1e-12, time_limit=None)),
     ("sample", lambda: polygrasp.sample(GEAR, 5_000_000, mu=0.05, arrays=True)),
-    ("regions", lambda: polygrasp.regions(GEAR, mu=0.5, models="FFFF", time_limit=None)),
+    ("regions", lambda: polygrasp.regions(WAVY, mu=0.5, models="FFFFF", time_limit=None)),
     ("atlas", lambda: polygrasp.feasibility_map(GEAR, mu=0.5, atlas=True, resolution=56, feature_angle=1)),
     (
         "check_batch",
@@ -109,20 +121,27 @@ def test_ctrl_c_stops_the_work_and_raises_keyboard_interrupt(case):
     polygrasp.best(HEXAGON, mu=0.5)
     before = _threads()
     sent = []
+    finished = threading.Event()
 
     def interrupt():
-        time.sleep(0.5)
-        sent.append(time.perf_counter())
-        os.kill(os.getpid(), signal.SIGINT)
+        # No signal once the call has returned: a stray SIGINT would stop pytest itself.
+        if not finished.wait(0.5):
+            sent.append(time.perf_counter())
+            os.kill(os.getpid(), signal.SIGINT)
 
     timer = threading.Thread(target=interrupt)
     timer.start()
-    with pytest.raises(KeyboardInterrupt):
-        call()
+    started = time.perf_counter()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            call()
+    finally:
+        finished.set()
+        timer.join()
     raised = time.perf_counter()
-    timer.join()
-    # Not a speed claim: uninterrupted, the call would run 30 s or more; honoured, it ends at the
-    # work's next check (tens of milliseconds here). 10 s tells the two apart on any machine.
+    assert sent, f"the work ended in {raised - started:.2f} s, before the interrupt: make it longer"
+    # Not a speed claim: uninterrupted, the call would run ten seconds or more; honoured, it ends
+    # at the work's next check (tens of milliseconds here). 10 s tells the two apart on any machine.
     assert raised - sent[0] < 10.0, raised - sent[0]
     assert _threads() == before, "a thread is left running"
     # The request to stop is withdrawn: the next call runs to its end.
