@@ -20,14 +20,21 @@
 //!    sign (the hull test's condition): the first root after which every pair has both is
 //!    `mu*`, confirmed by the cubics' signs either side being the pass's with every unit
 //!    determinant beyond [`FAST_MARGIN`]. Anything that is not so (a value near zero, an
-//!    identically zero cubic) goes to a binary search over the intervals, each decided by the
-//!    hull test's decision on the cubics' values, or the exact test on the grasp near zero.
+//!    identically zero cubic) goes to a binary search over the intervals;
+//! 4. the root polished on the exact determinant's cubic in double-double (the float cubic's
+//!    root can be tens of units in the last place off where its terms cancel), then confirmed:
+//!    no closure at it and closure at the next float, by exact verdicts. Every verdict of the
+//!    search and of the confirmation is exact on the input and costs a few cubic evaluations:
+//!    the cubics' signs where their unit determinants are beyond [`FAST_MARGIN`], the exact
+//!    cubics' signs in double-double with a rigorous bound for the others (formed once per
+//!    grasp), the hull test on the grasp only where neither tells.
 //!
 //! `Zero` when the grasp has closure between `MU_MIN` and the first root, hence at `MU_MIN`
 //! already (two antipodal frictional fingers); `Never` when it has none between the last root and
 //! `MU_MAX`, hence nowhere below `MU_MAX` (three frictionless fingers; normals that cannot be
 //! balanced).
 
+use crate::exact::{ContactInput, CubicDd};
 use crate::grasp::Grasp;
 use crate::hull::{self, Verdict, HULL_TOL};
 use crate::model::{MU_MAX, MU_MIN};
@@ -68,7 +75,7 @@ fn closes_at(grasp: &Grasp, mu: f64) -> bool {
     }
     let mut moved = grasp.clone();
     moved.set_friction(mu);
-    hull::verdict(&moved, HULL_TOL) == Verdict::Closure
+    hull::has_closure(&moved, HULL_TOL)
 }
 
 /// The cubic `c0 + c1 mu + c2 mu^2 + c3 mu^3`.
@@ -340,11 +347,148 @@ pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
     }
     // The grasp carries its edges; `polygon` is the one it was placed on.
     let _ = polygon;
-    let found = SCRATCH.with(|cell| match cell.try_borrow_mut() {
-        Ok(mut scratch) => solve(&mut scratch, grasp),
-        Err(_) => solve(&mut Scratch::default(), grasp),
+    let run = |scratch: &mut Scratch| {
+        let mut found = solve(scratch, grasp);
+        let Scratch {
+            a,
+            b,
+            cubics,
+            inv,
+            exact,
+            root_of,
+            ..
+        } = scratch;
+        if let (CriticalMu::At(c), Some(id)) = (found, *root_of) {
+            found = CriticalMu::At(polish_exactly(exact, a.len(), id, c));
+        }
+        consistent(found, &mut |mu| closes(grasp, mu, a, b, cubics, inv, exact))
+    };
+    SCRATCH.with(|cell| match cell.try_borrow_mut() {
+        Ok(mut scratch) => run(&mut scratch),
+        Err(_) => run(&mut Scratch::default()),
+    })
+}
+
+/// The root `c` of cubic `id` (of the sorted triples of `m` wrenches) polished on the exact
+/// wrenches: the float cubic's coefficients are rounded from the unit wrenches, which can move
+/// its root by tens of units in the last place where its terms cancel; the double-double cubic
+/// of the input moves it by less than one, so that the exact verdicts that confirm it are two,
+/// not a search.
+fn polish_exactly(exact: &mut ExactCubics, m: usize, id: usize, c: f64) -> f64 {
+    let mut triple = None;
+    each_triple(m, |at, j, k, l| {
+        if at == id {
+            triple = Some((j, k, l));
+        }
     });
-    consistent(found, &mut |mu| closes_at(grasp, mu))
+    match triple.and_then(|t| exact.cubic(id, t)) {
+        Some(cubic) => cubic.polish(c),
+        None => c,
+    }
+}
+
+/// Whether `grasp` has closure with every frictional contact's coefficient set to `mu`,
+/// exactly on its input, from the cubics [`solve`] left: the same answer as [`closes_at`]
+/// at a fraction of its cost. Each determinant of unit wrenches whose cubic puts it beyond
+/// [`FAST_MARGIN`] widened by four times the contact points' drift (the hull test's band,
+/// [`hull::decide_firm`]) has the cubic's sign: the float normals, the cubic's coefficients and
+/// its evaluation are each within a few `1e-16` of the exact values relative to the wrenches'
+/// norms, and the float points within their drift of the exact ones, relative to the frame's
+/// scale (which can be far from `1e-16` when the contacts are close together on a large
+/// part); the others, the one that vanishes at `mu*` among them, are signed by the exact
+/// determinant's cubic in double-double with its rigorous bound ([`ExactCubics`]). With every
+/// sign known and none zero, the verdict is a function of the signs (every pair of wrenches
+/// with determinants of both signs). Anything else (a sign the double-double cannot tell, a
+/// demand, more than [`FIRM_MAX`](crate::signs::FIRM_MAX) wrenches) is [`closes_at`]'s.
+/// (`a`, `b` are the wrenches' parts and `cubics` their cubics, as [`solve`] forms them; `inv`
+/// is a buffer.)
+fn closes(
+    grasp: &Grasp,
+    mu: f64,
+    a: &[Wrench],
+    b: &[Wrench],
+    cubics: &[Cubic],
+    inv: &mut Vec<f64>,
+    exact: &mut ExactCubics,
+) -> bool {
+    use crate::signs::{C2, C3, FIRM_MAX};
+    let m = a.len();
+    if crate::model::check_mu(mu).is_err()
+        || !(4..=FIRM_MAX).contains(&m)
+        || cubics.len() != C3[m]
+        || !exact.ready
+        || grasp.demand().is_some()
+    {
+        return closes_at(grasp, mu);
+    }
+    inv.resize(m, 0.0);
+    inverse_norms(a, b, mu, inv);
+    let inv = &inv[..];
+    let (mut negative, mut unknown) = (0u64, false);
+    each_triple(m, |at, j, k, l| {
+        let d = cubics[at].at(mu) * inv[j] * inv[k] * inv[l];
+        let sign = if d.abs() > exact.margin {
+            Some(if d > 0.0 { 1 } else { -1 })
+        } else {
+            exact.cubic(at, (j, k, l)).and_then(|c| c.sign_at(mu))
+        };
+        match sign {
+            Some(sign) => negative |= u64::from(sign < 0) << (C3[l] + C2[k] + j),
+            None => unknown = true,
+        }
+    });
+    if unknown {
+        return closes_at(grasp, mu);
+    }
+    match hull::decide_exact_signs(m, negative, 0) {
+        Some(v) => v == Verdict::Closure,
+        None => closes_at(grasp, mu),
+    }
+}
+
+/// The exact determinants of one grasp's wrenches as cubics in `mu` ([`CubicDd`]), each formed
+/// when a verdict first needs it and kept for the grasp's other verdicts (a determinant near
+/// zero at one `mu` is near zero at the others the search asks about).
+#[derive(Default)]
+struct ExactCubics {
+    /// The contacts as the exact arithmetic reads them, and how many.
+    inputs: [ContactInput; 5],
+    count: usize,
+    /// Per sorted triple: not asked yet (`None`), or its cubic (`None` inside when it cannot be
+    /// formed).
+    cubics: Vec<Option<Option<CubicDd>>>,
+    /// Whether the grasp's contacts fit (at most five).
+    ready: bool,
+    /// The band beyond which a unit determinant from its float cubic has its sign:
+    /// [`FAST_MARGIN`] and four times the contact points' drift over the frame's scale.
+    margin: f64,
+}
+
+impl ExactCubics {
+    /// Ready for `grasp`'s `triples` sorted triples, none formed, its wrenches' moments taken
+    /// over `scale`.
+    fn reset(&mut self, grasp: &Grasp, triples: usize, scale: f64) {
+        let contacts = grasp.contacts();
+        self.margin = FAST_MARGIN + 4.0 * grasp.contact_drift() / scale;
+        self.ready = contacts.len() <= self.inputs.len() && self.margin.is_finite();
+        self.count = contacts.len().min(self.inputs.len());
+        for (input, c) in self.inputs.iter_mut().zip(contacts) {
+            *input = ContactInput::of(c);
+        }
+        self.cubics.clear();
+        self.cubics.resize(triples, None);
+    }
+
+    /// The exact cubic of triple number `at`, `(j, k, l)`.
+    fn cubic(&mut self, at: usize, (j, k, l): (usize, usize, usize)) -> Option<&CubicDd> {
+        if !self.ready || at >= self.cubics.len() {
+            return None;
+        }
+        let inputs = &self.inputs[..self.count];
+        self.cubics[at]
+            .get_or_insert_with(|| CubicDd::of(inputs, j, k, l))
+            .as_ref()
+    }
 }
 
 /// The next float above a positive finite `x`.
@@ -357,37 +501,16 @@ fn next_above(x: f64) -> f64 {
 /// `MU_MAX`, else `At(c)` with no closure at `c` and closure at the next float above it, so that
 /// closure holds iff `mu > c`. The roots of the cubics are computed in floating point; this
 /// confirms them with two exact verdicts, and where a root is off by some units in the last place
-/// (or a cluster of roots was decided on rounded values) finds the float by bisection over the
-/// floats' bit patterns (ordered as the positive floats are), at most 64 exact verdicts.
+/// (or a cluster of roots was decided on rounded values) finds the float by [`gallop`] from it
+/// and [`bisect`] after; where that leaves the range, by bisection over all of it (at most 64
+/// exact verdicts).
 fn consistent(found: CriticalMu, closes: &mut impl FnMut(f64) -> bool) -> CriticalMu {
     match found {
         CriticalMu::Zero if closes(MU_MIN) => return CriticalMu::Zero,
         CriticalMu::Never if !closes(MU_MAX) => return CriticalMu::Never,
         CriticalMu::At(c) if (MU_MIN..MU_MAX).contains(&c) => {
-            // A root off by a few units in the last place: walk to the float.
-            let mut c = c;
-            if closes(c) {
-                for _ in 0..8 {
-                    let below = f64::from_bits(c.to_bits() - 1);
-                    if below < MU_MIN {
-                        break;
-                    }
-                    if !closes(below) {
-                        return CriticalMu::At(below);
-                    }
-                    c = below;
-                }
-            } else {
-                for _ in 0..8 {
-                    let above = next_above(c);
-                    if above > MU_MAX {
-                        break;
-                    }
-                    if closes(above) {
-                        return CriticalMu::At(c);
-                    }
-                    c = above;
-                }
+            if let Some((lo, hi)) = gallop(c, closes) {
+                return bisect(lo, hi, closes);
             }
         }
         _ => {}
@@ -398,17 +521,38 @@ fn consistent(found: CriticalMu, closes: &mut impl FnMut(f64) -> bool) -> Critic
     if closes(MU_MIN) {
         return CriticalMu::Zero;
     }
-    // No closure at lo, closure at hi.
-    let (mut lo, mut hi) = (MU_MIN, MU_MAX);
-    if let CriticalMu::At(c) = found {
-        if c > lo && c < hi {
-            if closes(c) {
-                hi = c;
-            } else {
-                lo = c;
-            }
+    bisect(MU_MIN, MU_MAX, closes)
+}
+
+/// Floats `lo < hi` with no closure at `lo` and closure at `hi`, found from `c` outward (down
+/// where `c` has closure, up where it has none) in steps that double from one unit in the last
+/// place: two verdicts for a root that is the float, about `2 log2 d` with the bisection after
+/// for one `d` units away. `None` when the steps leave `[MU_MIN, MU_MAX]`.
+fn gallop(c: f64, closes: &mut impl FnMut(f64) -> bool) -> Option<(f64, f64)> {
+    let closed = closes(c);
+    let (mut edge, mut step) = (c, 1u64);
+    loop {
+        let bits = if closed {
+            edge.to_bits().checked_sub(step)?
+        } else {
+            edge.to_bits().checked_add(step)?
+        };
+        let probe = f64::from_bits(bits);
+        if !(MU_MIN..=MU_MAX).contains(&probe) {
+            return None;
         }
+        if closes(probe) != closed {
+            return Some(if closed { (probe, edge) } else { (edge, probe) });
+        }
+        edge = probe;
+        step = step.saturating_mul(2);
     }
+}
+
+/// `At(c)` for the float `c` in `[lo, hi)` with no closure at `c` and closure at the next float,
+/// given none at `lo` and closure at `hi`: bisection over the floats' bit patterns (ordered as
+/// the positive floats are).
+fn bisect(mut lo: f64, mut hi: f64, closes: &mut impl FnMut(f64) -> bool) -> CriticalMu {
     while next_above(lo) < hi {
         let mid = f64::from_bits(lo.to_bits() + (hi.to_bits() - lo.to_bits()) / 2);
         if closes(mid) {
@@ -428,17 +572,19 @@ struct Scratch {
     b: Vec<Wrench>,
     /// The cubic of every sorted triple `j < k < l`, in that order.
     cubics: Vec<Cubic>,
-    /// Every ordered determinant at one `mu`, `table[(j m + k) m + l]` (zero for a repeated
-    /// index), and the wrenches' inverse norms there.
-    table: Vec<f64>,
+    /// The wrenches' inverse norms at one `mu`.
     inv: Vec<f64>,
     /// Every root's bracket, sorted by its low end, and their clusters.
     brackets: Vec<Bracket>,
     clusters: Vec<Cluster>,
     /// The sign sweep's state.
     sweep: SweepState,
-    /// One cluster's roots, polished.
-    roots: Vec<f64>,
+    /// One cluster's roots, polished, with their cubics.
+    roots: Vec<(f64, usize)>,
+    /// The cubic whose root [`solve`] found `mu*` at, when it found one.
+    root_of: Option<usize>,
+    /// The exact determinants as cubics in `mu`, as the verdicts need them.
+    exact: ExactCubics,
 }
 
 thread_local! {
@@ -481,14 +627,15 @@ fn solve(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
         a,
         b,
         cubics,
-        table,
         inv,
         brackets,
         clusters,
         sweep: state,
         roots,
+        exact,
+        root_of,
     } = scratch;
-    let exact = |mu: f64| closes_at(grasp, mu);
+    *root_of = None;
     // The wrenches' parts: w(mu) = a + mu b, in the grasp's local frame.
     let (origin, scale) = grasp.local_frame();
     a.clear();
@@ -531,6 +678,7 @@ fn solve(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
         ]));
     });
     let cubics = &cubics[..];
+    exact.reset(grasp, cubics.len(), scale);
     inv.clear();
     inv.resize(m, 0.0);
     // Every root's bracket, then clusters of overlapping brackets: between two clusters (in a
@@ -592,6 +740,7 @@ fn solve(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
                 (found.before * found.mu).sqrt(),
                 (found.mu * found.after).sqrt(),
             );
+            *root_of = Some(found.cubic);
             if firm(before, Some(found.cubic), &state.sign) && firm(after, None, &state.sign) {
                 return CriticalMu::At(found.mu);
             }
@@ -601,43 +750,8 @@ fn solve(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
         Swept::NeverClosed(end) if firm(end, None, &state.sign) => return CriticalMu::Never,
         _ => None,
     };
-    // The verdict at mu from the cubics' signs (unit wrenches), as the sweeps decide from their
-    // affine determinants; the exact test on the grasp when a value is near zero.
-    // (The table is filled only when needed: most grasps never need it.)
-    let mut table_ready = false;
-    let mut closes = |mu: f64| {
-        if !table_ready {
-            table.clear();
-            table.resize(m * m * m, 0.0);
-            table_ready = true;
-        }
-        inverse_norms(a, b, mu, inv);
-        let mut smallest = f64::INFINITY;
-        let idx = |p: usize, q: usize, r: usize| (p * m + q) * m + r;
-        each_triple(m, |at, j, k, l| {
-            let d = cubics[at].at(mu) * inv[j] * inv[k] * inv[l];
-            smallest = smallest.min(d.abs());
-            for (p, q, r, v) in [
-                (j, k, l, d),
-                (k, l, j, d),
-                (l, j, k, d),
-                (k, j, l, -d),
-                (j, l, k, -d),
-                (l, k, j, -d),
-            ] {
-                table[idx(p, q, r)] = v;
-            }
-        });
-        if smallest > FAST_MARGIN {
-            let t = &*table;
-            if let Some(v) = hull::decide_with(m, |j, k, l| t[idx(j, k, l)], HULL_TOL) {
-                if v != Verdict::Boundary {
-                    return v == Verdict::Closure;
-                }
-            }
-        }
-        exact(mu)
-    };
+    // The exact verdict at mu, from the cubics' signs where they are firm.
+    let mut closes = |mu: f64| closes(grasp, mu, a, b, cubics, inv, exact);
     if let Some((before, mu, after)) = unconfirmed {
         if !closes(before) && closes(after) {
             return CriticalMu::At(mu);
@@ -670,21 +784,22 @@ fn solve(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
     roots.extend(
         brackets[cluster.from..cluster.to]
             .iter()
-            .map(|b| cubics[b.id].polish(b)),
+            .map(|b| (cubics[b.id].polish(b), b.id)),
     );
-    roots.sort_by(f64::total_cmp);
-    roots.dedup();
+    roots.sort_by(|x, y| x.0.total_cmp(&y.0));
+    roots.dedup_by(|x, y| x.0 == y.0);
     // (The last root needs no test: after it comes the gap with closure.)
     let (mut a, mut z) = (0usize, roots.len() - 1);
     while a < z {
         let mid = (a + z) / 2;
-        if closes((roots[mid] * roots[mid + 1]).sqrt()) {
+        if closes((roots[mid].0 * roots[mid + 1].0).sqrt()) {
             z = mid;
         } else {
             a = mid + 1;
         }
     }
-    CriticalMu::At(roots[a])
+    *root_of = Some(roots[a].1);
+    CriticalMu::At(roots[a].0)
 }
 
 /// The sign sweep's buffers: each cubic's sign, its three pairs of wrenches (`j m + k`) with the
@@ -847,6 +962,143 @@ mod tests {
     /// mistakes).
     fn fast(grasp: &Grasp) -> CriticalMu {
         solve(&mut Scratch::default(), grasp)
+    }
+
+    /// The exact verdict from the cubics ([`closes`]) is [`closes_at`]'s (the hull test on the
+    /// grasp) at every `mu` the search asks about and around: each cubic's roots, one and two
+    /// floats either side of them, `mu*` and its neighbours, and a spread of values, on the
+    /// shipped hexagon (whose opposite sides are antiparallel within rounding only), the unit
+    /// square (exactly parallel sides), and the hexagon turned by rounded coordinates; random
+    /// grasps of three and four contacts, with two and three on one edge and pairs on opposite
+    /// edges among them, frictionless contacts mixed in. It fails when a determinant near zero
+    /// is signed from the float cubic instead of the exact one (the `FAST_MARGIN` test
+    /// dropped) or when the exact cubic's wrenches are taken in the
+    /// wrong order.
+    #[test]
+    fn the_verdict_from_the_cubics_is_the_hull_tests() {
+        let hexagon = [
+            [1.0, 0.0],
+            [0.5000000000000001, 0.8660254037844386],
+            [-0.4999999999999998, 0.8660254037844387],
+            [-1.0, 1.2e-16],
+            [-0.5000000000000004, -0.8660254037844384],
+            [0.49999999999999933, -0.866025403784439],
+        ];
+        let turned: Vec<[f64; 2]> = hexagon
+            .iter()
+            .map(|&[x, y]| {
+                let (c, s) = (0.3f64.cos(), 0.3f64.sin());
+                [3.0 * (c * x - s * y) + 1.0, 3.0 * (s * x + c * y) - 2.0]
+            })
+            .collect();
+        let square = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+        let polygons = [
+            Polygon::from_coords(&hexagon).unwrap(),
+            Polygon::from_coords(&turned).unwrap(),
+            Polygon::from_coords(&square).unwrap(),
+        ];
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut compared, mut near) = (0usize, 0usize);
+        for poly in &polygons {
+            let n = poly.num_edges();
+            for trial in 0..1500 {
+                let k = 3 + trial % 2;
+                let first = (next() * n as f64) as usize % n;
+                let contacts: Vec<Contact> = (0..k)
+                    .map(|i| {
+                        // Edges crowd: the first edge, its opposite, or any.
+                        let edge = match (next() * 3.0) as usize {
+                            0 => first,
+                            1 => (first + n / 2) % n,
+                            _ => (next() * n as f64) as usize % n,
+                        };
+                        let s = next();
+                        if i == k - 1 && trial % 5 == 0 {
+                            Contact::frictionless(edge, s)
+                        } else {
+                            Contact::frictional(edge, s, 0.5)
+                        }
+                    })
+                    .collect();
+                let g = Grasp::new(poly, None, &contacts).unwrap();
+                let mut scratch = Scratch::default();
+                let found = solve(&mut scratch, &g);
+                let Scratch {
+                    a,
+                    b,
+                    cubics,
+                    inv,
+                    exact,
+                    brackets,
+                    ..
+                } = &mut scratch;
+                let mut probes: Vec<f64> = [1e-6, 1e-3, 0.05, 0.3, 1.0, 2.5, 40.0, 1e6].to_vec();
+                let roots = brackets.iter().map(|b| cubics[b.id].polish(b));
+                probes.extend(roots.chain(found.value().filter(|&v| v > 0.0)));
+                for x in probes.clone() {
+                    for d in [-2i64, -1, 1, 2] {
+                        probes.push(f64::from_bits((x.to_bits() as i64 + d) as u64));
+                    }
+                }
+                for mu in probes {
+                    if !(MU_MIN..=MU_MAX).contains(&mu) {
+                        continue;
+                    }
+                    let fast = closes(&g, mu, a, b, cubics, inv, exact);
+                    assert_eq!(fast, closes_at(&g, mu), "{contacts:?} at mu {mu:e}");
+                    compared += 1;
+                }
+                near += exact.cubics.iter().filter(|c| c.is_some()).count();
+            }
+        }
+        // Contacts a hair apart near a corner (the degenerate corpus's), on the triangle as
+        // given and moved far from the origin: the frame's scale is tiny, so the float points'
+        // rounding is large relative to it (without the drift in the band, the verdict at
+        // 0.57735033 here is wrong).
+        for shift in [0.0, 1000.0] {
+            let tri = [[0.0, 0.0], [1.0, 0.0], [0.5, 0.8660254037844386]]
+                .map(|[x, y]| [x + shift, y - shift]);
+            let tri = Polygon::from_coords(&tri).unwrap();
+            for near in [1e-3, 1e-6, 1e-9, 1e-12] {
+                for (ea, eb, sa, sb) in [(0, 1, 1.0 - near, near), (1, 2, 1.0 - near, 2.0 * near)] {
+                    let contacts = [
+                        Contact::frictional(ea, sa, 0.5),
+                        Contact::frictional(eb, sb, 0.5),
+                    ];
+                    let g = Grasp::new(&tri, None, &contacts).unwrap();
+                    let mut scratch = Scratch::default();
+                    let found = solve(&mut scratch, &g);
+                    let Scratch {
+                        a,
+                        b,
+                        cubics,
+                        inv,
+                        exact,
+                        ..
+                    } = &mut scratch;
+                    let around = found.value().unwrap_or(0.5773);
+                    for i in -200i32..200 {
+                        let mu = around * (1.0 + 1e-9 * f64::from(i) * f64::from(i.abs()));
+                        let fast = closes(&g, mu, a, b, cubics, inv, exact);
+                        assert_eq!(
+                            fast,
+                            closes_at(&g, mu),
+                            "{contacts:?} shift {shift} at mu {mu:e}"
+                        );
+                        compared += 1;
+                    }
+                }
+            }
+        }
+        assert!(compared > 100_000, "{compared}");
+        // Many verdicts rest on a sign the float cubic cannot give.
+        assert!(near > 3000, "{near}");
     }
 
     /// Degenerate grasps whose determinants vanish at the root, with `mu*` in closed form: on a

@@ -533,6 +533,137 @@ fn det_dd(p: &[Dd; 3], q: &[Dd; 3], r: &[Dd; 3]) -> Dd {
         .add(&r[2].mul(&cross(p, q)))
 }
 
+/// The parts `a + mu b` of the exact wrenches of contact `c` with its `mu` left free, in
+/// double-double (`n + mu u`, `n - mu u` for a frictional contact, `n` for a frictionless one,
+/// moments about the origin as in [`contact_wrenches_dd`]).
+fn contact_parts_dd(c: &ContactInput, out: &mut [[[Dd; 3]; 2]; 2]) -> usize {
+    let (ax, ay) = (Dd::of(c.start.x), Dd::of(c.start.y));
+    let (ux, uy) = (Dd::of(c.end.x).sub(&ax), Dd::of(c.end.y).sub(&ay));
+    let s = Dd::of(c.s);
+    let (px, py) = (ax.add(&s.mul(&ux)), ay.add(&s.mul(&uy)));
+    let (nx, ny) = (uy.neg(), ux);
+    let moment = |fx: &Dd, fy: &Dd| px.mul(fy).sub(&py.mul(fx));
+    let a = [nx, ny, moment(&nx, &ny)];
+    if c.mu.is_some() {
+        let b = [ux, uy, moment(&ux, &uy)];
+        out[0] = [a, b];
+        out[1] = [a, [b[0].neg(), b[1].neg(), b[2].neg()]];
+        2
+    } else {
+        out[0] = [a, [Dd::of(0.0); 3]];
+        1
+    }
+}
+
+/// The determinant of three exact wrenches of a grasp as the cubic in a shared `mu` that it is
+/// (each wrench affine in `mu`, the determinant multi-affine in them), its coefficients in
+/// double-double: what the critical friction polishes its root on, so that the float it
+/// reports is the exact root's to the last bits, not the float cubic's.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct CubicDd([Dd; 4]);
+
+impl CubicDd {
+    /// The cubic of `det(w_a, w_b, w_c)` of the wrenches of `contacts` in order (each
+    /// frictional one's `n + mu u`, then `n - mu u`); `None` for an index beyond them.
+    pub(crate) fn of(contacts: &[ContactInput], a: usize, b: usize, c: usize) -> Option<CubicDd> {
+        let mut parts = [[[Dd::of(0.0); 3]; 2]; 3];
+        let mut found = 0;
+        let mut at = 0;
+        let mut buf = [[[Dd::of(0.0); 3]; 2]; 2];
+        for contact in contacts {
+            let n = contact.primitives();
+            if [a, b, c].iter().any(|&j| (at..at + n).contains(&j)) {
+                contact_parts_dd(contact, &mut buf);
+                for (slot, &j) in [a, b, c].iter().enumerate() {
+                    if (at..at + n).contains(&j) {
+                        parts[slot] = buf[j - at];
+                        found += 1;
+                    }
+                }
+            }
+            at += n;
+        }
+        if found < 3 {
+            return None;
+        }
+        // By multilinearity, with the pair's cross products formed once: det(p, q, r) is
+        // (p x q) . r, and (a_0 + mu b_0) x (a_1 + mu b_1) = x0 + mu x1 + mu^2 x2.
+        let cross = |p: &[Dd; 3], q: &[Dd; 3]| {
+            [
+                p[1].mul(&q[2]).sub(&p[2].mul(&q[1])),
+                p[2].mul(&q[0]).sub(&p[0].mul(&q[2])),
+                p[0].mul(&q[1]).sub(&p[1].mul(&q[0])),
+            ]
+        };
+        let dot =
+            |p: &[Dd; 3], q: &[Dd; 3]| p[0].mul(&q[0]).add(&p[1].mul(&q[1])).add(&p[2].mul(&q[2]));
+        let ([a0, b0], [a1, b1], [a2, b2]) = (&parts[0], &parts[1], &parts[2]);
+        let x0 = cross(a0, a1);
+        let (y, z) = (cross(a0, b1), cross(b0, a1));
+        let x1 = [y[0].add(&z[0]), y[1].add(&z[1]), y[2].add(&z[2])];
+        let x2 = cross(b0, b1);
+        let out = [
+            dot(&x0, a2),
+            dot(&x1, a2).add(&dot(&x0, b2)),
+            dot(&x2, a2).add(&dot(&x1, b2)),
+            dot(&x2, b2),
+        ];
+        Some(CubicDd(out))
+    }
+
+    /// Its value at `mu` in double-double, with the bound on its distance from the exact value.
+    fn value(&self, mu: f64) -> Dd {
+        let x = Dd::of(mu);
+        let c = &self.0;
+        c[3].mul(&x)
+            .add(&c[2])
+            .mul(&x)
+            .add(&c[1])
+            .mul(&x)
+            .add(&c[0])
+    }
+
+    /// Its value at `mu`, to about `2^-100` of its terms (the double-double's leading part).
+    fn at(&self, mu: f64) -> f64 {
+        self.value(mu).hi
+    }
+
+    /// The exact sign of the determinant at `mu` (a float), when the bound decides it.
+    pub(crate) fn sign_at(&self, mu: f64) -> Option<i8> {
+        self.value(mu).sign()
+    }
+
+    /// Its derivative at `mu`, in floats.
+    fn slope(&self, mu: f64) -> f64 {
+        let c = &self.0;
+        (3.0 * c[3].hi * mu + 2.0 * c[2].hi) * mu + c[1].hi
+    }
+
+    /// The root near `guess` (a float root of a cubic within rounding of this one) to the last
+    /// bits, by Newton's steps on the double-double values; `guess` itself when the steps do
+    /// not settle within `1e-8` of it.
+    pub(crate) fn polish(&self, guess: f64) -> f64 {
+        let mut x = guess;
+        for _ in 0..6 {
+            let (f, d) = (self.at(x), self.slope(x));
+            if f == 0.0 || d == 0.0 || !(f / d).is_finite() {
+                break;
+            }
+            let next = x - f / d;
+            let done = (next - x).abs() <= f64::EPSILON * x.abs();
+            x = next;
+            if done {
+                break;
+            }
+        }
+        if x.is_finite() && (x - guess).abs() <= 1e-8 * guess.abs() {
+            x
+        } else {
+            guess
+        }
+    }
+}
+
 /// The wrenches of up to eight contacts in double-double, each contact's formed when a
 /// determinant first needs it and kept, for the exact signs of several determinants
 /// ([`det_sign_dd_of`] forms the three it needs each time).
