@@ -34,7 +34,7 @@
 //! `MU_MAX`, hence nowhere below `MU_MAX` (three frictionless fingers; normals that cannot be
 //! balanced).
 
-use crate::exact::{ContactInput, CubicDd};
+use crate::exact::{ContactInput, CubicDd, WrenchParts};
 use crate::grasp::Grasp;
 use crate::hull::{self, Verdict, HULL_TOL};
 use crate::model::{MU_MAX, MU_MIN};
@@ -348,19 +348,15 @@ pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
     // The grasp carries its edges; `polygon` is the one it was placed on.
     let _ = polygon;
     let run = |scratch: &mut Scratch| {
-        let mut found = solve(scratch, grasp);
+        let found = search(scratch, grasp);
         let Scratch {
             a,
             b,
             cubics,
             inv,
             exact,
-            root_of,
             ..
         } = scratch;
-        if let (CriticalMu::At(c), Some(id)) = (found, *root_of) {
-            found = CriticalMu::At(polish_exactly(exact, a.len(), id, c));
-        }
         consistent(found, &mut |mu| closes(grasp, mu, a, b, cubics, inv, exact))
     };
     SCRATCH.with(|cell| match cell.try_borrow_mut() {
@@ -375,13 +371,7 @@ pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
 /// of the input moves it by less than one, so that the exact verdicts that confirm it are two,
 /// not a search.
 fn polish_exactly(exact: &mut ExactCubics, m: usize, id: usize, c: f64) -> f64 {
-    let mut triple = None;
-    each_triple(m, |at, j, k, l| {
-        if at == id {
-            triple = Some((j, k, l));
-        }
-    });
-    match triple.and_then(|t| exact.cubic(id, t)) {
+    match triple_at(m, id).and_then(|t| exact.cubic(id, t)) {
         Some(cubic) => cubic.polish(c),
         None => c,
     }
@@ -427,7 +417,7 @@ fn closes(
     let (mut negative, mut unknown) = (0u64, false);
     each_triple(m, |at, j, k, l| {
         let d = cubics[at].at(mu) * inv[j] * inv[k] * inv[l];
-        let sign = if d.abs() > exact.margin {
+        let sign = if d.abs() > exact.margin && exact.exact_only >> at & 1 == 0 {
             Some(if d > 0.0 { 1 } else { -1 })
         } else {
             exact.cubic(at, (j, k, l)).and_then(|c| c.sign_at(mu))
@@ -454,6 +444,8 @@ struct ExactCubics {
     /// The contacts as the exact arithmetic reads them, and how many.
     inputs: [ContactInput; 5],
     count: usize,
+    /// Their wrenches' exact parts, formed when a cubic is first asked for.
+    parts: Option<WrenchParts>,
     /// Per sorted triple: not asked yet (`None`), or its cubic (`None` inside when it cannot be
     /// formed).
     cubics: Vec<Option<Option<CubicDd>>>,
@@ -462,6 +454,9 @@ struct ExactCubics {
     /// The band beyond which a unit determinant from its float cubic has its sign:
     /// [`FAST_MARGIN`] and four times the contact points' drift over the frame's scale.
     margin: f64,
+    /// The triples (bit per number) whose float cubic is the exact one's in place of one that
+    /// was noise ([`form`]): their signs always from the exact cubic.
+    exact_only: u64,
 }
 
 impl ExactCubics {
@@ -475,8 +470,10 @@ impl ExactCubics {
         for (input, c) in self.inputs.iter_mut().zip(contacts) {
             *input = ContactInput::of(c);
         }
+        self.parts = None;
         self.cubics.clear();
         self.cubics.resize(triples, None);
+        self.exact_only = 0;
     }
 
     /// The exact cubic of triple number `at`, `(j, k, l)`.
@@ -484,9 +481,15 @@ impl ExactCubics {
         if !self.ready || at >= self.cubics.len() {
             return None;
         }
-        let inputs = &self.inputs[..self.count];
+        let (inputs, parts) = (&self.inputs[..self.count], &mut self.parts);
         self.cubics[at]
-            .get_or_insert_with(|| CubicDd::of(inputs, j, k, l))
+            .get_or_insert_with(|| {
+                let parts = match parts {
+                    Some(parts) => parts,
+                    None => parts.insert(WrenchParts::of(inputs)?),
+                };
+                parts.cubic(j, k, l)
+            })
             .as_ref()
     }
 }
@@ -621,19 +624,16 @@ fn inverse_norms(a: &[Wrench], b: &[Wrench], mu: f64, inv: &mut [f64]) {
     }
 }
 
-/// [`critical_mu`] of a grasp with a frictional contact, in `scratch`'s buffers.
-fn solve(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
+/// The wrenches' parts `a + mu b` of a grasp with a frictional contact and the cubic of every
+/// sorted triple, into `scratch`.
+fn form(scratch: &mut Scratch, grasp: &Grasp) {
     let Scratch {
         a,
         b,
         cubics,
-        inv,
-        brackets,
-        clusters,
-        sweep: state,
-        roots,
         exact,
         root_of,
+        ..
     } = scratch;
     *root_of = None;
     // The wrenches' parts: w(mu) = a + mu b, in the grasp's local frame.
@@ -677,8 +677,169 @@ fn solve(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
             x[2].dot(bl),
         ]));
     });
-    let cubics = &cubics[..];
     exact.reset(grasp, cubics.len(), scale);
+    // A cubic whose coefficients are all within rounding of zero (three rays whose forces are
+    // parallel up to the input's rounding: two fingers on one side and one on the opposite side
+    // of a polygon whose sides are antiparallel only within rounding) has float signs and roots
+    // that are noise: the exact one takes its place (its coefficients' leading parts, the exact
+    // cubic times a positive factor, so the same signs and roots), and its signs are always
+    // taken from the exact cubic.
+    let noise = 100.0 * exact.margin;
+    for (at, cubic) in cubics.iter_mut().enumerate() {
+        if cubic.0.iter().all(|c| c.abs() <= noise) {
+            let triple = triple_at(a.len(), at);
+            if let Some(e) = triple.and_then(|t| exact.cubic(at, t)) {
+                *cubic = Cubic(e.leading());
+                exact.exact_only |= 1 << at;
+            }
+        }
+    }
+}
+
+/// The sorted triple `(j, k, l)` of `m` wrenches numbered `at` (in [`each_triple`]'s order).
+fn triple_at(m: usize, at: usize) -> Option<(usize, usize, usize)> {
+    let mut triple = None;
+    each_triple(m, |i, j, k, l| {
+        if i == at {
+            triple = Some((j, k, l));
+        }
+    });
+    triple
+}
+
+/// The search for `mu*`: the cubics formed ([`form`]), then [`by_signs`] where it applies, else
+/// [`solve`], the root found polished on the exact cubic ([`polish_exactly`]). Not yet
+/// confirmed ([`consistent`] does).
+fn search(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
+    form(scratch, grasp);
+    let found = by_signs(scratch).unwrap_or_else(|| solve(scratch, grasp));
+    match (found, scratch.root_of) {
+        (CriticalMu::At(c), Some(id)) => {
+            CriticalMu::At(polish_exactly(&mut scratch.exact, scratch.a.len(), id, c))
+        }
+        _ => found,
+    }
+}
+
+/// `mu*` by bisection on the verdict from the cubics' float signs, in log scale over
+/// `[MU_MIN, MU_MAX]`, until one cubic alone changes sign between the ends of the bracket (no
+/// closure at its low end, closure at its high end), then that cubic's root in the bracket:
+/// each verdict twenty cubic evaluations and a table's bit for three frictional contacts, a
+/// dozen of them where roots are a percent apart, no root of any other cubic computed. `Zero`
+/// and `Never` from the verdicts at the ends. `None` for fewer than four or more than
+/// [`FIRM_MAX`](crate::signs::FIRM_MAX) wrenches, or a cubic identically zero (the search over
+/// every root, [`solve`], decides those). What it finds is a float verdict's; [`consistent`]
+/// makes it the exact one's.
+fn by_signs(scratch: &mut Scratch) -> Option<CriticalMu> {
+    use crate::signs::{C2, C3, FIRM_MAX};
+    let Scratch {
+        a, cubics, root_of, ..
+    } = scratch;
+    let m = a.len();
+    if !(4..=FIRM_MAX).contains(&m) || cubics.iter().any(|c| c.0 == [0.0; 4]) {
+        return None;
+    }
+    let mut bit = [0u8; 64];
+    each_triple(m, |at, j, k, l| bit[at] = (C3[l] + C2[k] + j) as u8);
+    let cubics = &cubics[..];
+    let signs = |mu: f64| {
+        let mut negative = 0u64;
+        for (c, &b) in cubics.iter().zip(&bit) {
+            negative |= (c.at(mu).to_bits() >> 63) << b;
+        }
+        (hull::spans_from_signs(m, negative), negative)
+    };
+    let (closed, mut low) = signs(MU_MIN);
+    if closed {
+        return Some(CriticalMu::Zero);
+    }
+    let (closed, mut high) = signs(MU_MAX);
+    if !closed {
+        return Some(CriticalMu::Never);
+    }
+    // Halving the bracket in log scale while several cubics change sign in it, down to a
+    // tenth of a percent (a dozen halvings from the whole range).
+    let (mut lo, mut hi) = (MU_MIN, MU_MAX);
+    while (low ^ high).count_ones() > 1 && hi > lo * 1.001 {
+        let mid = (lo * hi).sqrt();
+        if !(mid > lo && mid < hi) {
+            break;
+        }
+        let (closed, at) = signs(mid);
+        if closed {
+            (hi, high) = (mid, at);
+        } else {
+            (lo, low) = (mid, at);
+        }
+    }
+    // The roots in the bracket of the cubics that change sign there, in order; the verdict is
+    // constant between two of them, so the first interval with closure starts at `mu*` (the
+    // one after the last root has closure, the one before the first none).
+    let flipped = low ^ high;
+    let mut found = [(0.0, 0usize); 64];
+    let mut count = 0;
+    for (id, cubic) in cubics.iter().enumerate() {
+        if flipped >> bit[id] & 1 == 1 {
+            // (Rising when negative at the low end: the signs the masks saw, a zero at an end
+            // counting as positive.)
+            let bracket = Bracket {
+                lo,
+                hi,
+                rising: low >> bit[id] & 1 == 1,
+                id,
+            };
+            found[count] = (cubic.polish(&bracket).clamp(lo, hi), id);
+            count += 1;
+        }
+    }
+    let roots = &mut found[..count];
+    if roots.is_empty() {
+        return None;
+    }
+    roots.sort_unstable_by(|x, y| x.0.total_cmp(&y.0));
+    // Roots that coincide (several determinants vanishing at one `mu`, as where two fingers'
+    // cones meet a third's edge at once) to a few units in the last place count once: the
+    // verdict between them is noise.
+    let mut kept = 1;
+    for i in 1..roots.len() {
+        if roots[i].0 > roots[kept - 1].0 * (1.0 + 8.0 * f64::EPSILON) {
+            roots[kept] = roots[i];
+            kept += 1;
+        }
+    }
+    let roots = &roots[..kept];
+    let (mut first, mut last) = (0, roots.len() - 1);
+    while first < last {
+        let mid = (first + last) / 2;
+        if signs((roots[mid].0 * roots[mid + 1].0).sqrt()).0 {
+            last = mid;
+        } else {
+            first = mid + 1;
+        }
+    }
+    let (root, id) = roots[first];
+    *root_of = Some(id);
+    Some(CriticalMu::At(root))
+}
+
+/// `mu*` from every cubic's roots in order (the module's steps 2 and 3), on the formed cubics.
+fn solve(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
+    let Scratch {
+        a,
+        b,
+        cubics,
+        inv,
+        brackets,
+        clusters,
+        sweep: state,
+        roots,
+        exact,
+        root_of,
+    } = scratch;
+    *root_of = None;
+    let (a, b) = (&a[..], &b[..]);
+    let m = a.len();
+    let cubics = &cubics[..];
     inv.clear();
     inv.resize(m, 0.0);
     // Every root's bracket, then clusters of overlapping brackets: between two clusters (in a
@@ -961,7 +1122,7 @@ mod tests {
     /// The fast path alone, before [`consistent`]'s exact confirmation (which would hide its
     /// mistakes).
     fn fast(grasp: &Grasp) -> CriticalMu {
-        solve(&mut Scratch::default(), grasp)
+        search(&mut Scratch::default(), grasp)
     }
 
     /// The exact verdict from the cubics ([`closes`]) is [`closes_at`]'s (the hull test on the
@@ -1028,7 +1189,7 @@ mod tests {
                     .collect();
                 let g = Grasp::new(poly, None, &contacts).unwrap();
                 let mut scratch = Scratch::default();
-                let found = solve(&mut scratch, &g);
+                let found = search(&mut scratch, &g);
                 let Scratch {
                     a,
                     b,
@@ -1073,7 +1234,7 @@ mod tests {
                     ];
                     let g = Grasp::new(&tri, None, &contacts).unwrap();
                     let mut scratch = Scratch::default();
-                    let found = solve(&mut scratch, &g);
+                    let found = search(&mut scratch, &g);
                     let Scratch {
                         a,
                         b,

@@ -562,30 +562,41 @@ fn contact_parts_dd(c: &ContactInput, out: &mut [[[Dd; 3]; 2]; 2]) -> usize {
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct CubicDd([Dd; 4]);
 
-impl CubicDd {
-    /// The cubic of `det(w_a, w_b, w_c)` of the wrenches of `contacts` in order (each
-    /// frictional one's `n + mu u`, then `n - mu u`); `None` for an index beyond them.
-    pub(crate) fn of(contacts: &[ContactInput], a: usize, b: usize, c: usize) -> Option<CubicDd> {
-        let mut parts = [[[Dd::of(0.0); 3]; 2]; 3];
-        let mut found = 0;
-        let mut at = 0;
+/// The parts `a + mu b` of the exact wrenches of up to five contacts (ten wrenches), in
+/// double-double, formed once for the cubics of their determinants ([`WrenchParts::cubic`]).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct WrenchParts {
+    parts: [[[Dd; 3]; 2]; 10],
+    m: usize,
+}
+
+impl WrenchParts {
+    /// The parts of the wrenches of `contacts` in order (each frictional one's `n + mu u`, then
+    /// `n - mu u`); `None` beyond ten wrenches.
+    pub(crate) fn of(contacts: &[ContactInput]) -> Option<WrenchParts> {
+        let mut out = WrenchParts {
+            parts: [[[Dd::of(0.0); 3]; 2]; 10],
+            m: 0,
+        };
         let mut buf = [[[Dd::of(0.0); 3]; 2]; 2];
         for contact in contacts {
             let n = contact.primitives();
-            if [a, b, c].iter().any(|&j| (at..at + n).contains(&j)) {
-                contact_parts_dd(contact, &mut buf);
-                for (slot, &j) in [a, b, c].iter().enumerate() {
-                    if (at..at + n).contains(&j) {
-                        parts[slot] = buf[j - at];
-                        found += 1;
-                    }
-                }
+            if out.m + n > out.parts.len() {
+                return None;
             }
-            at += n;
+            contact_parts_dd(contact, &mut buf);
+            out.parts[out.m..out.m + n].copy_from_slice(&buf[..n]);
+            out.m += n;
         }
-        if found < 3 {
+        Some(out)
+    }
+
+    /// The cubic of `det(w_a, w_b, w_c)`; `None` for an index beyond the wrenches.
+    pub(crate) fn cubic(&self, a: usize, b: usize, c: usize) -> Option<CubicDd> {
+        if a.max(b).max(c) >= self.m {
             return None;
         }
+        let parts = [self.parts[a], self.parts[b], self.parts[c]];
         // By multilinearity, with the pair's cross products formed once: det(p, q, r) is
         // (p x q) . r, and (a_0 + mu b_0) x (a_1 + mu b_1) = x0 + mu x1 + mu^2 x2.
         let cross = |p: &[Dd; 3], q: &[Dd; 3]| {
@@ -610,7 +621,9 @@ impl CubicDd {
         ];
         Some(CubicDd(out))
     }
+}
 
+impl CubicDd {
     /// Its value at `mu` in double-double, with the bound on its distance from the exact value.
     fn value(&self, mu: f64) -> Dd {
         let x = Dd::of(mu);
@@ -631,6 +644,14 @@ impl CubicDd {
     /// The exact sign of the determinant at `mu` (a float), when the bound decides it.
     pub(crate) fn sign_at(&self, mu: f64) -> Option<i8> {
         self.value(mu).sign()
+    }
+
+    /// Its coefficients' leading parts, from the constant term up: the exact cubic to a
+    /// float's precision of each coefficient, with zero for a coefficient whose sign the
+    /// double-double cannot tell (exactly zero, as for three exactly parallel forces, or within
+    /// its bound of zero).
+    pub(crate) fn leading(&self) -> [f64; 4] {
+        self.0.map(|c| if c.sign().is_some() { c.hi } else { 0.0 })
     }
 
     /// Its derivative at `mu`, in floats.
