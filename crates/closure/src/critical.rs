@@ -34,7 +34,7 @@
 //! `MU_MAX`, hence nowhere below `MU_MAX` (three frictionless fingers; normals that cannot be
 //! balanced).
 
-use crate::exact::{ContactInput, CubicDd, WrenchParts};
+use crate::exact::{ContactInput, CubicDd, PairDd, WrenchParts};
 use crate::grasp::Grasp;
 use crate::hull::{self, Verdict, HULL_TOL};
 use crate::model::{MU_MAX, MU_MIN};
@@ -350,14 +350,9 @@ pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
     let run = |scratch: &mut Scratch| {
         let found = search(scratch, grasp);
         let Scratch {
-            a,
-            b,
-            cubics,
-            inv,
-            exact,
-            ..
+            a, cubics, exact, ..
         } = scratch;
-        consistent(found, &mut |mu| closes(grasp, mu, a, b, cubics, inv, exact))
+        consistent(found, &mut |mu| closes(grasp, mu, a.len(), cubics, exact))
     };
     SCRATCH.with(|cell| match cell.try_borrow_mut() {
         Ok(mut scratch) => run(&mut scratch),
@@ -390,19 +385,9 @@ fn polish_exactly(exact: &mut ExactCubics, m: usize, id: usize, c: f64) -> f64 {
 /// sign known and none zero, the verdict is a function of the signs (every pair of wrenches
 /// with determinants of both signs). Anything else (a sign the double-double cannot tell, a
 /// demand, more than [`FIRM_MAX`](crate::signs::FIRM_MAX) wrenches) is [`closes_at`]'s.
-/// (`a`, `b` are the wrenches' parts and `cubics` their cubics, as [`solve`] forms them; `inv`
-/// is a buffer.)
-fn closes(
-    grasp: &Grasp,
-    mu: f64,
-    a: &[Wrench],
-    b: &[Wrench],
-    cubics: &[Cubic],
-    inv: &mut Vec<f64>,
-    exact: &mut ExactCubics,
-) -> bool {
-    use crate::signs::{C2, C3, FIRM_MAX};
-    let m = a.len();
+/// (`m` wrenches, `cubics` their cubics as [`form`] forms them.)
+fn closes(grasp: &Grasp, mu: f64, m: usize, cubics: &[Cubic], exact: &mut ExactCubics) -> bool {
+    use crate::signs::{C3, FIRM_MAX};
     if crate::model::check_mu(mu).is_err()
         || !(4..=FIRM_MAX).contains(&m)
         || cubics.len() != C3[m]
@@ -411,29 +396,67 @@ fn closes(
     {
         return closes_at(grasp, mu);
     }
-    inv.resize(m, 0.0);
-    inverse_norms(a, b, mu, inv);
-    let inv = &inv[..];
-    let (mut negative, mut unknown) = (0u64, false);
-    each_triple(m, |at, j, k, l| {
-        let d = cubics[at].at(mu) * inv[j] * inv[k] * inv[l];
-        let sign = if d.abs() > exact.margin && exact.exact_only >> at & 1 == 0 {
-            Some(if d > 0.0 { 1 } else { -1 })
-        } else {
-            exact.cubic(at, (j, k, l)).and_then(|c| c.sign_at(mu))
-        };
-        match sign {
-            Some(sign) => negative |= u64::from(sign < 0) << (C3[l] + C2[k] + j),
-            None => unknown = true,
+    // A unit determinant beyond the margin, by a bound on the norms: in the local frame a
+    // wrench's force part is n + mu t (or n), its moment part (r x f) / scale with
+    // |r| <= scale, so |w| <= sqrt(2 (1 + mu^2)) (one percent added for rounding).
+    let squared = 2.02 * (1.0 + mu * mu);
+    let bound = exact.margin * squared * squared.sqrt();
+    let (mut negative, mut weak) = (0u64, 0u64);
+    for (at, (cubic, &bit)) in cubics.iter().zip(&exact.bits).enumerate() {
+        let d = cubic.at(mu);
+        negative |= u64::from(d < 0.0) << bit;
+        // (A NaN is not firm.)
+        let firm = d.abs() > bound && exact.exact_only >> at & 1 == 0;
+        weak |= u64::from(!firm) << bit;
+    }
+    let all = (1u64 << C3[m]) - 1;
+    if weak == 0 {
+        // Every sign known and none zero: closure iff every pair has both (the table's bit).
+        return hull::spans_from_signs(m, negative);
+    }
+    // The firm signs alone may tell: a pair with both signs among them is no facet, a pair
+    // whose determinants are all firm and of one sign is one.
+    if let Some(closed) = judge(m, negative, all & !weak) {
+        return closed;
+    }
+    for at in 0..cubics.len() {
+        let bit = exact.bits[at];
+        if weak >> bit & 1 == 1 {
+            let (j, k, l) = crate::signs::TRIPLES[usize::from(bit)];
+            let (j, k, l) = (usize::from(j), usize::from(k), usize::from(l));
+            match exact.cubic(at, (j, k, l)).and_then(|c| c.sign_at(mu)) {
+                Some(sign) => negative = negative & !(1 << bit) | u64::from(sign < 0) << bit,
+                None => return closes_at(grasp, mu),
+            }
         }
-    });
-    if unknown {
-        return closes_at(grasp, mu);
     }
-    match hull::decide_exact_signs(m, negative, 0) {
-        Some(v) => v == Verdict::Closure,
-        None => closes_at(grasp, mu),
+    hull::spans_from_signs(m, negative)
+}
+
+/// The verdict from the signs known (`known`'s bits, `negative`'s where negative, none zero) of
+/// the determinants of `m` wrenches, where they decide it: closure when every pair of wrenches
+/// has determinants of both signs among them, none when some pair's are all known and of one
+/// sign (a facet); `None` otherwise.
+fn judge(m: usize, negative: u64, known: u64) -> Option<bool> {
+    let (pos, neg) = (!negative & known, negative & known);
+    let all = (1u64 << crate::signs::C3[m]) - 1;
+    let mut open = false;
+    for j in 0..m {
+        for k in j + 1..m {
+            let (same, flip) = crate::signs::PAIR_MASKS[j * crate::signs::FIRM_MAX + k];
+            let held = (same | flip) & all;
+            let p = ((pos & same) | (neg & flip)) & held;
+            let n = ((neg & same) | (pos & flip)) & held;
+            if p != 0 && n != 0 {
+                continue;
+            }
+            if held & !known == 0 {
+                return Some(false);
+            }
+            open = true;
+        }
     }
+    (!open).then_some(true)
 }
 
 /// The exact determinants of one grasp's wrenches as cubics in `mu` ([`CubicDd`]), each formed
@@ -446,6 +469,15 @@ struct ExactCubics {
     count: usize,
     /// Their wrenches' exact parts, formed when a cubic is first asked for.
     parts: Option<WrenchParts>,
+    /// Per pair of wrenches `j < k` (at `j m + k`), its part of the cubics, formed when first
+    /// needed: the determinants that vanish together at `mu*` share pairs (the two cone edges
+    /// of one contact; two opposite cone edges on one line).
+    pairs: Vec<Option<PairDd>>,
+    /// The number of wrenches.
+    m: usize,
+    /// Per sorted triple (in [`each_triple`]'s order), its sign bit in the hull test's order
+    /// (`C(l, 3) + C(k, 2) + j`), for up to [`FIRM_MAX`](crate::signs::FIRM_MAX) wrenches.
+    bits: Vec<u8>,
     /// Per sorted triple: not asked yet (`None`), or its cubic (`None` inside when it cannot be
     /// formed).
     cubics: Vec<Option<Option<CubicDd>>>,
@@ -460,9 +492,9 @@ struct ExactCubics {
 }
 
 impl ExactCubics {
-    /// Ready for `grasp`'s `triples` sorted triples, none formed, its wrenches' moments taken
-    /// over `scale`.
-    fn reset(&mut self, grasp: &Grasp, triples: usize, scale: f64) {
+    /// Ready for `grasp`'s `m` wrenches and their `triples` sorted triples, none formed, its
+    /// wrenches' moments taken over `scale`.
+    fn reset(&mut self, grasp: &Grasp, m: usize, triples: usize, scale: f64) {
         let contacts = grasp.contacts();
         self.margin = FAST_MARGIN + 4.0 * grasp.contact_drift() / scale;
         self.ready = contacts.len() <= self.inputs.len() && self.margin.is_finite();
@@ -471,6 +503,16 @@ impl ExactCubics {
             *input = ContactInput::of(c);
         }
         self.parts = None;
+        self.m = m;
+        self.bits.clear();
+        if m <= crate::signs::FIRM_MAX {
+            let bits = &mut self.bits;
+            each_triple(m, |_, j, k, l| {
+                bits.push((crate::signs::C3[l] + crate::signs::C2[k] + j) as u8);
+            });
+        }
+        self.pairs.clear();
+        self.pairs.resize(self.m * self.m, None);
         self.cubics.clear();
         self.cubics.resize(triples, None);
         self.exact_only = 0;
@@ -481,14 +523,23 @@ impl ExactCubics {
         if !self.ready || at >= self.cubics.len() {
             return None;
         }
-        let (inputs, parts) = (&self.inputs[..self.count], &mut self.parts);
+        let (inputs, parts, pairs, m) = (
+            &self.inputs[..self.count],
+            &mut self.parts,
+            &mut self.pairs,
+            self.m,
+        );
         self.cubics[at]
             .get_or_insert_with(|| {
                 let parts = match parts {
                     Some(parts) => parts,
                     None => parts.insert(WrenchParts::of(inputs)?),
                 };
-                parts.cubic(j, k, l)
+                let pair = match pairs.get_mut(j * m + k)? {
+                    Some(pair) => pair,
+                    slot => slot.insert(parts.pair(j, k)?),
+                };
+                parts.cubic(pair, l)
             })
             .as_ref()
     }
@@ -575,8 +626,6 @@ struct Scratch {
     b: Vec<Wrench>,
     /// The cubic of every sorted triple `j < k < l`, in that order.
     cubics: Vec<Cubic>,
-    /// The wrenches' inverse norms at one `mu`.
-    inv: Vec<f64>,
     /// Every root's bracket, sorted by its low end, and their clusters.
     brackets: Vec<Bracket>,
     clusters: Vec<Cluster>,
@@ -614,13 +663,6 @@ fn each_triple(m: usize, mut f: impl FnMut(usize, usize, usize, usize)) {
                 at += 1;
             }
         }
-    }
-}
-
-/// The inverse norms of the wrenches `a_j + mu b_j`, into `inv`.
-fn inverse_norms(a: &[Wrench], b: &[Wrench], mu: f64, inv: &mut [f64]) {
-    for ((inv, a), b) in inv.iter_mut().zip(a).zip(b) {
-        *inv = 1.0 / (a + b * mu).norm();
     }
 }
 
@@ -677,7 +719,7 @@ fn form(scratch: &mut Scratch, grasp: &Grasp) {
             x[2].dot(bl),
         ]));
     });
-    exact.reset(grasp, cubics.len(), scale);
+    exact.reset(grasp, a.len(), cubics.len(), scale);
     // A cubic whose coefficients are all within rounding of zero (three rays whose forces are
     // parallel up to the input's rounding: two fingers on one side and one on the opposite side
     // of a polygon whose sides are antiparallel only within rounding) has float signs and roots
@@ -723,28 +765,32 @@ fn search(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
 
 /// `mu*` by bisection on the verdict from the cubics' float signs, in log scale over
 /// `[MU_MIN, MU_MAX]`, until one cubic alone changes sign between the ends of the bracket (no
-/// closure at its low end, closure at its high end), then that cubic's root in the bracket:
-/// each verdict twenty cubic evaluations and a table's bit for three frictional contacts, a
-/// dozen of them where roots are a percent apart, no root of any other cubic computed. `Zero`
+/// closure at its low end, closure at its high end) or the bracket is narrow, then the roots in
+/// it of the cubics that change sign there, in order, and a binary search over them: each
+/// verdict twenty cubic evaluations and a table's bit for three frictional contacts, about ten
+/// of them, no root of any other cubic computed. `Zero`
 /// and `Never` from the verdicts at the ends. `None` for fewer than four or more than
 /// [`FIRM_MAX`](crate::signs::FIRM_MAX) wrenches, or a cubic identically zero (the search over
 /// every root, [`solve`], decides those). What it finds is a float verdict's; [`consistent`]
 /// makes it the exact one's.
 fn by_signs(scratch: &mut Scratch) -> Option<CriticalMu> {
-    use crate::signs::{C2, C3, FIRM_MAX};
+    use crate::signs::FIRM_MAX;
     let Scratch {
-        a, cubics, root_of, ..
+        a,
+        cubics,
+        root_of,
+        exact,
+        ..
     } = scratch;
     let m = a.len();
     if !(4..=FIRM_MAX).contains(&m) || cubics.iter().any(|c| c.0 == [0.0; 4]) {
         return None;
     }
-    let mut bit = [0u8; 64];
-    each_triple(m, |at, j, k, l| bit[at] = (C3[l] + C2[k] + j) as u8);
+    let bit = &exact.bits;
     let cubics = &cubics[..];
     let signs = |mu: f64| {
         let mut negative = 0u64;
-        for (c, &b) in cubics.iter().zip(&bit) {
+        for (c, &b) in cubics.iter().zip(bit) {
             negative |= (c.at(mu).to_bits() >> 63) << b;
         }
         (hull::spans_from_signs(m, negative), negative)
@@ -757,10 +803,11 @@ fn by_signs(scratch: &mut Scratch) -> Option<CriticalMu> {
     if !closed {
         return Some(CriticalMu::Never);
     }
-    // Halving the bracket in log scale while several cubics change sign in it, down to a
-    // tenth of a percent (a dozen halvings from the whole range).
+    // Halving the bracket in log scale while several cubics change sign in it, down to ten
+    // percent (eight halvings from the whole range; narrower costs more halvings than it
+    // saves roots, measured).
     let (mut lo, mut hi) = (MU_MIN, MU_MAX);
-    while (low ^ high).count_ones() > 1 && hi > lo * 1.001 {
+    while (low ^ high).count_ones() > 1 && hi > lo * 1.1 {
         let mid = (lo * hi).sqrt();
         if !(mid > lo && mid < hi) {
             break;
@@ -826,22 +873,18 @@ fn by_signs(scratch: &mut Scratch) -> Option<CriticalMu> {
 fn solve(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
     let Scratch {
         a,
-        b,
         cubics,
-        inv,
         brackets,
         clusters,
         sweep: state,
         roots,
         exact,
         root_of,
+        ..
     } = scratch;
     *root_of = None;
-    let (a, b) = (&a[..], &b[..]);
     let m = a.len();
     let cubics = &cubics[..];
-    inv.clear();
-    inv.resize(m, 0.0);
     // Every root's bracket, then clusters of overlapping brackets: between two clusters (in a
     // gap) no cubic changes sign, so the verdict is constant there and known from one test.
     brackets.clear();
@@ -912,7 +955,7 @@ fn solve(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
         _ => None,
     };
     // The exact verdict at mu, from the cubics' signs where they are firm.
-    let mut closes = |mu: f64| closes(grasp, mu, a, b, cubics, inv, exact);
+    let mut closes = |mu: f64| closes(grasp, mu, a.len(), cubics, exact);
     if let Some((before, mu, after)) = unconfirmed {
         if !closes(before) && closes(after) {
             return CriticalMu::At(mu);
@@ -1191,14 +1234,12 @@ mod tests {
                 let mut scratch = Scratch::default();
                 let found = search(&mut scratch, &g);
                 let Scratch {
-                    a,
-                    b,
-                    cubics,
-                    inv,
-                    exact,
-                    brackets,
-                    ..
+                    a, cubics, exact, ..
                 } = &mut scratch;
+                let mut brackets = Vec::new();
+                for (id, c) in cubics.iter().enumerate() {
+                    c.brackets(MU_MIN, MU_MAX, id, &mut brackets);
+                }
                 let mut probes: Vec<f64> = [1e-6, 1e-3, 0.05, 0.3, 1.0, 2.5, 40.0, 1e6].to_vec();
                 let roots = brackets.iter().map(|b| cubics[b.id].polish(b));
                 probes.extend(roots.chain(found.value().filter(|&v| v > 0.0)));
@@ -1211,7 +1252,7 @@ mod tests {
                     if !(MU_MIN..=MU_MAX).contains(&mu) {
                         continue;
                     }
-                    let fast = closes(&g, mu, a, b, cubics, inv, exact);
+                    let fast = closes(&g, mu, a.len(), cubics, exact);
                     assert_eq!(fast, closes_at(&g, mu), "{contacts:?} at mu {mu:e}");
                     compared += 1;
                 }
@@ -1236,17 +1277,12 @@ mod tests {
                     let mut scratch = Scratch::default();
                     let found = search(&mut scratch, &g);
                     let Scratch {
-                        a,
-                        b,
-                        cubics,
-                        inv,
-                        exact,
-                        ..
+                        a, cubics, exact, ..
                     } = &mut scratch;
                     let around = found.value().unwrap_or(0.5773);
                     for i in -200i32..200 {
                         let mu = around * (1.0 + 1e-9 * f64::from(i) * f64::from(i.abs()));
-                        let fast = closes(&g, mu, a, b, cubics, inv, exact);
+                        let fast = closes(&g, mu, a.len(), cubics, exact);
                         assert_eq!(
                             fast,
                             closes_at(&g, mu),

@@ -362,6 +362,23 @@ const DD_U: f64 = 1.0 / (1u64 << 50) as f64 / (1u64 << 50) as f64;
 /// of `2^-53` per operation).
 const UP: f64 = 1.0 + 1e-15;
 
+/// The rounding error `a b - p` of the product `p = fl(a b)`, exactly (Dekker's product, with
+/// Veltkamp's split of each factor into halves of 26 bits): no fused multiply-add, which
+/// without it in the instruction set the build targets is a call into the math library on
+/// every product. Exact where nothing overflows or underflows; an overflow makes it infinite
+/// or NaN, which [`Dd::sign`] refuses.
+#[inline]
+fn two_product_error(a: f64, b: f64, p: f64) -> f64 {
+    const SPLIT: f64 = 134_217_729.0; // 2^27 + 1
+    let split = |x: f64| {
+        let t = SPLIT * x;
+        let high = t - (t - x);
+        (high, x - high)
+    };
+    let ((ah, al), (bh, bl)) = (split(a), split(b));
+    ((ah * bh - p) + ah * bl + al * bh) + al * bl
+}
+
 fn two_sum(a: f64, b: f64) -> (f64, f64) {
     let s = a + b;
     let bb = s - a;
@@ -405,7 +422,7 @@ impl Dd {
 
     fn mul(&self, o: &Dd) -> Dd {
         let p = self.hi * o.hi;
-        let e = self.hi.mul_add(o.hi, -p);
+        let e = two_product_error(self.hi, o.hi, p);
         let (hi, lo) = two_sum(p, e + self.hi * o.lo + self.lo * o.hi);
         let (x, y) = (self.abs(), o.abs());
         Dd {
@@ -591,14 +608,13 @@ impl WrenchParts {
         Some(out)
     }
 
-    /// The cubic of `det(w_a, w_b, w_c)`; `None` for an index beyond the wrenches.
-    pub(crate) fn cubic(&self, a: usize, b: usize, c: usize) -> Option<CubicDd> {
-        if a.max(b).max(c) >= self.m {
+    /// The pair's part of the cubics of `det(w_a, w_b, w_c)` for every `c`: the cross product
+    /// `(a_a + mu b_a) x (a_b + mu b_b) = x0 + mu x1 + mu^2 x2`; `None` for an index beyond the
+    /// wrenches.
+    pub(crate) fn pair(&self, a: usize, b: usize) -> Option<PairDd> {
+        if a.max(b) >= self.m {
             return None;
         }
-        let parts = [self.parts[a], self.parts[b], self.parts[c]];
-        // By multilinearity, with the pair's cross products formed once: det(p, q, r) is
-        // (p x q) . r, and (a_0 + mu b_0) x (a_1 + mu b_1) = x0 + mu x1 + mu^2 x2.
         let cross = |p: &[Dd; 3], q: &[Dd; 3]| {
             [
                 p[1].mul(&q[2]).sub(&p[2].mul(&q[1])),
@@ -606,22 +622,39 @@ impl WrenchParts {
                 p[0].mul(&q[1]).sub(&p[1].mul(&q[0])),
             ]
         };
+        let ([a0, b0], [a1, b1]) = (&self.parts[a], &self.parts[b]);
+        let (y, z) = (cross(a0, b1), cross(b0, a1));
+        Some(PairDd([
+            cross(a0, a1),
+            [y[0].add(&z[0]), y[1].add(&z[1]), y[2].add(&z[2])],
+            cross(b0, b1),
+        ]))
+    }
+
+    /// The cubic of `det(w_a, w_b, w_c)` from the pair's part `pair` of `(a, b)`: `det(p, q, r)`
+    /// is `(p x q) . r`, multilinear. `None` for an index beyond the wrenches.
+    pub(crate) fn cubic(&self, pair: &PairDd, c: usize) -> Option<CubicDd> {
+        if c >= self.m {
+            return None;
+        }
         let dot =
             |p: &[Dd; 3], q: &[Dd; 3]| p[0].mul(&q[0]).add(&p[1].mul(&q[1])).add(&p[2].mul(&q[2]));
-        let ([a0, b0], [a1, b1], [a2, b2]) = (&parts[0], &parts[1], &parts[2]);
-        let x0 = cross(a0, a1);
-        let (y, z) = (cross(a0, b1), cross(b0, a1));
-        let x1 = [y[0].add(&z[0]), y[1].add(&z[1]), y[2].add(&z[2])];
-        let x2 = cross(b0, b1);
-        let out = [
-            dot(&x0, a2),
-            dot(&x1, a2).add(&dot(&x0, b2)),
-            dot(&x2, a2).add(&dot(&x1, b2)),
-            dot(&x2, b2),
-        ];
-        Some(CubicDd(out))
+        let [x0, x1, x2] = &pair.0;
+        let [a2, b2] = &self.parts[c];
+        Some(CubicDd([
+            dot(x0, a2),
+            dot(x1, a2).add(&dot(x0, b2)),
+            dot(x2, a2).add(&dot(x1, b2)),
+            dot(x2, b2),
+        ]))
     }
 }
+
+/// The cross product of two exact wrenches as the quadratic in `mu` that it is, coefficients
+/// from the constant term up, in double-double ([`WrenchParts::pair`]): shared by the cubics of
+/// every determinant holding the pair.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct PairDd([[Dd; 3]; 3]);
 
 impl CubicDd {
     /// Its value at `mu` in double-double, with the bound on its distance from the exact value.
