@@ -1180,14 +1180,7 @@ mod tests {
     /// wrong order.
     #[test]
     fn the_verdict_from_the_cubics_is_the_hull_tests() {
-        let hexagon = [
-            [1.0, 0.0],
-            [0.5000000000000001, 0.8660254037844386],
-            [-0.4999999999999998, 0.8660254037844387],
-            [-1.0, 1.2e-16],
-            [-0.5000000000000004, -0.8660254037844384],
-            [0.49999999999999933, -0.866025403784439],
-        ];
+        let hexagon = crate::testing::HEXAGON;
         let turned: Vec<[f64; 2]> = hexagon
             .iter()
             .map(|&[x, y]| {
@@ -1201,13 +1194,7 @@ mod tests {
             Polygon::from_coords(&turned).unwrap(),
             Polygon::from_coords(&square).unwrap(),
         ];
-        let mut state = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = crate::testing::uniform(0x9e37_79b9_7f4a_7c15);
         let (mut compared, mut near) = (0usize, 0usize);
         for poly in &polygons {
             let n = poly.num_edges();

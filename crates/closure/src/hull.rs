@@ -689,13 +689,8 @@ mod tests {
     /// exact test agrees; and they decide most random sets, both ways.
     #[test]
     fn the_signs_decide_only_what_the_exact_test_says() {
-        let mut x = 0x2545f4914f6cdd1du64;
-        let mut u = move || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            (x >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        };
+        let mut uniform = crate::testing::uniform(0x2545f4914f6cdd1d);
+        let mut u = move || uniform() * 2.0 - 1.0;
         let mut decided = [0usize; 2];
         for case in 0..20_000 {
             let m = 4 + case % 5;
@@ -731,13 +726,8 @@ mod tests {
     /// coplanar sets, tilts of `1e-13` to `1e-7` off a plane), in three bands.
     #[test]
     fn the_masks_decide_as_the_pairs_do() {
-        let mut x = 0x9e3779b97f4a7c15u64;
-        let mut u = move || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            (x >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        };
+        let mut uniform = crate::testing::uniform(0x9e3779b97f4a7c15);
+        let mut u = move || uniform() * 2.0 - 1.0;
         let (mut verdicts, mut checked) = ([0usize; 3], 0);
         for case in 0..30_000 {
             let m = 4 + case % 5;

@@ -479,13 +479,7 @@ mod tests {
             .collect();
         let polygon = Polygon::from_coords(&hexagon).unwrap();
         let part = Part::new(&polygon, None).unwrap();
-        let mut x = 0x853c49e6748fea9bu64;
-        let mut u = move || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            (x >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut u = crate::testing::uniform(0x853c49e6748fea9b);
         for (k, mixed) in [(2, false), (3, false), (4, false), (3, true), (4, true)] {
             let rows = BLOCK;
             let edges: Vec<i64> = (0..rows * k).map(|_| (u() * 6.0) as i64).collect();

@@ -49,6 +49,8 @@ pub mod part;
 mod pow2;
 mod signs;
 pub mod task;
+#[cfg(test)]
+mod testing;
 pub mod wrench;
 
 pub use check::{check, CheckOptions, CheckReport, EpsilonMetric};
