@@ -726,8 +726,11 @@ fn form(scratch: &mut Scratch, grasp: &Grasp) {
     // that are noise: the exact one takes its place (its coefficients' leading parts, the exact
     // cubic times a positive factor, so the same signs and roots), and its signs are always
     // taken from the exact cubic.
+    // (Up to the sign tables' eight wrenches: beyond them the search over every root and the
+    // hull test decide, on the float cubics.)
     let noise = 100.0 * exact.margin;
-    for (at, cubic) in cubics.iter_mut().enumerate() {
+    let tabled = a.len() <= crate::signs::FIRM_MAX;
+    for (at, cubic) in cubics.iter_mut().enumerate().filter(|_| tabled) {
         if cubic.0.iter().all(|c| c.abs() <= noise) {
             let triple = triple_at(a.len(), at);
             if let Some(e) = triple.and_then(|t| exact.cubic(at, t)) {
@@ -1283,6 +1286,42 @@ mod tests {
         assert!(compared > 100_000, "{compared}");
         // Many verdicts rest on a sign the float cubic cannot give.
         assert!(near > 3000, "{near}");
+    }
+
+    /// Five frictional contacts (ten wrenches, 120 triples: beyond the sign tables, so the search
+    /// over every root and the hull test decide) on the shipped hexagon, two or three on one
+    /// side and others on the opposite one (cubics that are noise among them): `mu*` is the
+    /// exact verdict's flip, no closure at it and closure at the next float, as four-contact
+    /// grasps on the same sides are (the sign bisection's).
+    #[test]
+    fn five_contacts_on_parallel_sides_flip_at_mu_star() {
+        let hexagon = Polygon::from_coords(&crate::testing::HEXAGON).unwrap();
+        let mut next = crate::testing::uniform(0x2545_f491_4f6c_dd1d);
+        let mut positive = 0;
+        for trial in 0..60 {
+            let k = 4 + trial % 2;
+            let side = trial % 6;
+            let contacts: Vec<Contact> = (0..k)
+                .map(|i| {
+                    let edge = if i % 2 == 0 { side } else { (side + 3) % 6 };
+                    Contact::frictional(if i == k - 1 { (side + 1) % 6 } else { edge }, next(), 0.5)
+                })
+                .collect();
+            let g = Grasp::new(&hexagon, None, &contacts).unwrap();
+            match critical_mu(&hexagon, &g) {
+                CriticalMu::At(mu) => {
+                    let above = f64::from_bits(mu.to_bits() + 1);
+                    assert!(
+                        !closes_at(&g, mu) && closes_at(&g, above),
+                        "{contacts:?}: {mu}"
+                    );
+                    positive += 1;
+                }
+                CriticalMu::Zero => assert!(closes_at(&g, MU_MIN), "{contacts:?}"),
+                CriticalMu::Never => assert!(!closes_at(&g, MU_MAX), "{contacts:?}"),
+            }
+        }
+        assert!(positive > 20, "{positive}");
     }
 
     /// Degenerate grasps whose determinants vanish at the root, with `mu*` in closed form: on a
