@@ -363,7 +363,7 @@ const DD_U: f64 = 1.0 / (1u64 << 50) as f64 / (1u64 << 50) as f64;
 const UP: f64 = 1.0 + 1e-15;
 
 /// The rounding error `a b - p` of the product `p = fl(a b)`, exactly (Dekker's product, with
-/// Veltkamp's split of each factor into halves of 26 bits): no fused multiply-add, which
+/// Veltkamp's split of each factor into parts of 26 and 27 bits): no fused multiply-add, which
 /// without it in the instruction set the build targets is a call into the math library on
 /// every product. Exact where nothing overflows or underflows; an overflow makes it infinite
 /// or NaN, which [`Dd::sign`] refuses.
