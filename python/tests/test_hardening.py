@@ -132,14 +132,17 @@ def test_ctrl_c_stops_the_work_and_raises_keyboard_interrupt(case):
     timer = threading.Thread(target=interrupt)
     timer.start()
     started = time.perf_counter()
+    interrupted = False
     try:
-        with pytest.raises(KeyboardInterrupt):
-            call()
+        call()
+    except KeyboardInterrupt:
+        interrupted = True
     finally:
         finished.set()
         timer.join()
     raised = time.perf_counter()
     assert sent, f"the work ended in {raised - started:.2f} s, before the interrupt: make it longer"
+    assert interrupted, "interrupted, the work ran to its end"
     # Not a speed claim: uninterrupted, the call would run ten seconds or more; honoured, it ends
     # at the work's next check (tens of milliseconds here). 10 s tells the two apart on any machine.
     assert raised - sent[0] < 10.0, raised - sent[0]
