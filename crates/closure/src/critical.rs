@@ -10,7 +10,14 @@
 //!
 //! 1. the cubic of every triple, from the wrenches' parts at `mu = 0` and per unit `mu`
 //!    (`det(a_j + mu b_j, a_k + mu b_k, a_l + mu b_l)`, expanded by multilinearity, the pair's
-//!    cross products formed once);
+//!    cross products formed once); a cubic that is noise (three rays parallel within the
+//!    input's rounding) replaced by the exact one;
+//!
+//! then, up to eight wrenches (the sign tables'), a bisection in log scale on the verdict from
+//! the cubics' float signs until few cubics change sign in the bracket, and only those cubics'
+//! roots, in order, searched the same way (`by_signs`); beyond eight wrenches, or with a cubic
+//! identically zero, every root:
+//!
 //! 2. its roots in `(MU_MIN, MU_MAX)`, isolated between the roots of its derivative (each piece
 //!    monotone, so a sign change at its ends is exactly one root), each bracketed tightly from
 //!    the closed form's guess (checked by the signs either side; halving in log scale where a
@@ -771,8 +778,8 @@ fn search(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
 /// closure at its low end, closure at its high end) or the bracket is narrow, then the roots in
 /// it of the cubics that change sign there, in order, and a binary search over them: each
 /// verdict twenty cubic evaluations and a table's bit for three frictional contacts, about ten
-/// of them, no root of any other cubic computed. `Zero`
-/// and `Never` from the verdicts at the ends. `None` for fewer than four or more than
+/// of them, no root of any other cubic computed. `Zero` and `Never` from the verdicts at the
+/// ends. `None` for fewer than four or more than
 /// [`FIRM_MAX`](crate::signs::FIRM_MAX) wrenches, or a cubic identically zero (the search over
 /// every root, [`solve`], decides those). What it finds is a float verdict's; [`consistent`]
 /// makes it the exact one's.
