@@ -416,15 +416,14 @@ fn closes(grasp: &Grasp, mu: f64, m: usize, cubics: &[Cubic], exact: &mut ExactC
         let firm = d.abs() > bound && exact.exact_only >> at & 1 == 0;
         weak |= u64::from(!firm) << bit;
     }
-    let all = (1u64 << C3[m]) - 1;
     if weak == 0 {
         // Every sign known and none zero: closure iff every pair has both (the table's bit).
         return hull::spans_from_signs(m, negative);
     }
     // The firm signs alone may tell: a pair with both signs among them is no facet, a pair
     // whose determinants are all firm and of one sign is one.
-    if let Some(closed) = judge(m, negative, all & !weak) {
-        return closed;
+    if let Some(verdict) = hull::decide_signs(m, negative, weak) {
+        return verdict == Verdict::Closure;
     }
     for at in 0..cubics.len() {
         let bit = exact.bits[at];
@@ -438,32 +437,6 @@ fn closes(grasp: &Grasp, mu: f64, m: usize, cubics: &[Cubic], exact: &mut ExactC
         }
     }
     hull::spans_from_signs(m, negative)
-}
-
-/// The verdict from the signs known (`known`'s bits, `negative`'s where negative, none zero) of
-/// the determinants of `m` wrenches, where they decide it: closure when every pair of wrenches
-/// has determinants of both signs among them, none when some pair's are all known and of one
-/// sign (a facet); `None` otherwise.
-fn judge(m: usize, negative: u64, known: u64) -> Option<bool> {
-    let (pos, neg) = (!negative & known, negative & known);
-    let all = (1u64 << crate::signs::C3[m]) - 1;
-    let mut open = false;
-    for j in 0..m {
-        for k in j + 1..m {
-            let (same, flip) = crate::signs::PAIR_MASKS[j * crate::signs::FIRM_MAX + k];
-            let held = (same | flip) & all;
-            let p = ((pos & same) | (neg & flip)) & held;
-            let n = ((neg & same) | (pos & flip)) & held;
-            if p != 0 && n != 0 {
-                continue;
-            }
-            if held & !known == 0 {
-                return Some(false);
-            }
-            open = true;
-        }
-    }
-    (!open).then_some(true)
 }
 
 /// The exact determinants of one grasp's wrenches as cubics in `mu` ([`CubicDd`]), each formed
