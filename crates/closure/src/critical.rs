@@ -34,14 +34,16 @@
 //!    search and of the confirmation is exact on the input and costs a few cubic evaluations:
 //!    the cubics' signs where their unit determinants are beyond [`FAST_MARGIN`], the exact
 //!    cubics' signs in double-double with a rigorous bound for the others (formed once per
-//!    grasp), the hull test on the grasp only where neither tells.
+//!    grasp; where two wrenches' lines of action nearly coincide, the pair's exact cross product
+//!    at `mu` dotted with each third wrench instead), the hull test on the grasp only where
+//!    neither tells.
 //!
 //! `Zero` when the grasp has closure between `MU_MIN` and the first root, hence at `MU_MIN`
 //! already (two antipodal frictional fingers); `Never` when it has none between the last root and
 //! `MU_MAX`, hence nowhere below `MU_MAX` (three frictionless fingers; normals that cannot be
 //! balanced).
 
-use crate::exact::{ContactInput, CubicDd, PairDd, WrenchParts};
+use crate::exact::{ContactInput, CrossDd, CubicDd, PairDd, WrenchParts};
 use crate::grasp::Grasp;
 use crate::hull::{self, Verdict, HULL_TOL};
 use crate::model::{MU_MAX, MU_MIN};
@@ -357,9 +359,13 @@ pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
     let run = |scratch: &mut Scratch| {
         let found = search(scratch, grasp);
         let Scratch {
-            a, cubics, exact, ..
+            a,
+            b,
+            cubics,
+            exact,
+            ..
         } = scratch;
-        consistent(found, &mut |mu| closes(grasp, mu, a.len(), cubics, exact))
+        consistent(found, &mut |mu| closes(grasp, mu, (a, b), cubics, exact))
     };
     SCRATCH.with(|cell| match cell.try_borrow_mut() {
         Ok(mut scratch) => run(&mut scratch),
@@ -388,12 +394,22 @@ fn polish_exactly(exact: &mut ExactCubics, m: usize, id: usize, c: f64) -> f64 {
 /// norms, and the float points within their drift of the exact ones, relative to the frame's
 /// scale (which can be far from `1e-16` when the contacts are close together on a large
 /// part); the others, the one that vanishes at `mu*` among them, are signed by the exact
-/// determinant's cubic in double-double with its rigorous bound ([`ExactCubics`]). With every
+/// determinant's cubic in double-double with its rigorous bound ([`ExactCubics`]), or, where
+/// two of its wrenches' lines of action nearly coincide ([`aligned_pair`]: two fingers on
+/// opposite parallel sides at the friction that aligns them, which zeroes every determinant
+/// holding both), by that pair's exact cross product at `mu`, one for all of them. With every
 /// sign known and none zero, the verdict is a function of the signs (every pair of wrenches
 /// with determinants of both signs). Anything else (a sign the double-double cannot tell, a
 /// demand, more than [`FIRM_MAX`](crate::signs::FIRM_MAX) wrenches) is [`closes_at`]'s.
 /// (`m` wrenches, `cubics` their cubics as [`form`] forms them.)
-fn closes(grasp: &Grasp, mu: f64, m: usize, cubics: &[Cubic], exact: &mut ExactCubics) -> bool {
+fn closes(
+    grasp: &Grasp,
+    mu: f64,
+    (a, b): (&[Wrench], &[Wrench]),
+    cubics: &[Cubic],
+    exact: &mut ExactCubics,
+) -> bool {
+    let m = a.len();
     use crate::signs::{C3, FIRM_MAX};
     if crate::model::check_mu(mu).is_err()
         || !(4..=FIRM_MAX).contains(&m)
@@ -409,11 +425,11 @@ fn closes(grasp: &Grasp, mu: f64, m: usize, cubics: &[Cubic], exact: &mut ExactC
     let squared = 2.02 * (1.0 + mu * mu);
     let bound = exact.margin * squared * squared.sqrt();
     let (mut negative, mut weak) = (0u64, 0u64);
-    for (at, (cubic, &bit)) in cubics.iter().zip(&exact.bits).enumerate() {
+    for (bit, cubic) in cubics.iter().enumerate() {
         let d = cubic.at(mu);
         negative |= u64::from(d < 0.0) << bit;
         // (A NaN is not firm.)
-        let firm = d.abs() > bound && exact.exact_only >> at & 1 == 0;
+        let firm = d.abs() > bound && exact.exact_only >> bit & 1 == 0;
         weak |= u64::from(!firm) << bit;
     }
     if weak == 0 {
@@ -425,15 +441,16 @@ fn closes(grasp: &Grasp, mu: f64, m: usize, cubics: &[Cubic], exact: &mut ExactC
     if let Some(verdict) = hull::decide_signs(m, negative, weak) {
         return verdict == Verdict::Closure;
     }
-    for at in 0..cubics.len() {
-        let bit = exact.bits[at];
-        if weak >> bit & 1 == 1 {
-            let (j, k, l) = crate::signs::TRIPLES[usize::from(bit)];
-            let (j, k, l) = (usize::from(j), usize::from(k), usize::from(l));
-            match exact.cubic(at, (j, k, l)).and_then(|c| c.sign_at(mu)) {
-                Some(sign) => negative = negative & !(1 << bit) | u64::from(sign < 0) << bit,
-                None => return closes_at(grasp, mu),
-            }
+    let mut rest = weak;
+    while rest != 0 {
+        let at = rest.trailing_zeros() as usize;
+        rest &= rest - 1;
+        let (j, k, l) = crate::signs::TRIPLES[at];
+        let (j, k, l) = (usize::from(j), usize::from(k), usize::from(l));
+        let aligned = aligned_pair(a, b, mu, (j, k, l));
+        match exact.sign_at(at, (j, k, l), mu, aligned) {
+            Some(sign) => negative = negative & !(1 << at) | u64::from(sign < 0) << at,
+            None => return closes_at(grasp, mu),
         }
     }
     hull::spans_from_signs(m, negative)
@@ -447,20 +464,22 @@ struct ExactCubics {
     /// The contacts as the exact arithmetic reads them, and how many.
     inputs: [ContactInput; 5],
     count: usize,
-    /// Their wrenches' exact parts, formed when a cubic is first asked for.
-    parts: Option<WrenchParts>,
-    /// Per pair of wrenches `j < k` (at `j m + k`), its part of the cubics, formed when first
-    /// needed: the determinants that vanish together at `mu*` share pairs (the two cone edges
-    /// of one contact; two opposite cone edges on one line).
-    pairs: Vec<Option<PairDd>>,
+    /// Their wrenches' exact parts, formed when a cubic is first asked for (`parts_formed`).
+    parts: WrenchParts,
+    parts_formed: bool,
+    /// Per pair of wrenches `j < k` (at `j m + k`, bit `j m + k` of `pairs_formed` once
+    /// formed), its part of the cubics, formed when first needed: the determinants that vanish
+    /// together at `mu*` share pairs (the two cone edges of one contact; two opposite cone
+    /// edges on one line).
+    pairs: Vec<PairDd>,
+    pairs_formed: u128,
     /// The number of wrenches.
     m: usize,
-    /// Per sorted triple (in [`each_triple`]'s order), its sign bit in the hull test's order
-    /// (`C(l, 3) + C(k, 2) + j`), for up to [`FIRM_MAX`](crate::signs::FIRM_MAX) wrenches.
-    bits: Vec<u8>,
-    /// Per sorted triple: not asked yet (`None`), or its cubic (`None` inside when it cannot be
-    /// formed).
-    cubics: Vec<Option<Option<CubicDd>>>,
+    /// Per sorted triple, its cubic once asked for (bit `at` of `cubics_asked`; of
+    /// `cubics_failed` when it cannot be formed).
+    cubics: Vec<CubicDd>,
+    cubics_asked: u128,
+    cubics_failed: u128,
     /// Whether the grasp's contacts fit (at most five).
     ready: bool,
     /// The band beyond which a unit determinant from its float cubic has its sign:
@@ -469,6 +488,9 @@ struct ExactCubics {
     /// The triples (bit per number) whose float cubic is the exact one's in place of one that
     /// was noise ([`form`]): their signs always from the exact cubic.
     exact_only: u64,
+    /// The last cross product of a pair at one `mu` ([`ExactCubics::sign_at`]), with the pair's
+    /// number (`j m + k`) and the `mu`'s bits.
+    crossed: Option<((usize, u64), CrossDd)>,
 }
 
 impl ExactCubics {
@@ -482,20 +504,21 @@ impl ExactCubics {
         for (input, c) in self.inputs.iter_mut().zip(contacts) {
             *input = ContactInput::of(c);
         }
-        self.parts = None;
+        self.parts_formed = false;
         self.m = m;
-        self.bits.clear();
-        if m <= crate::signs::FIRM_MAX {
-            let bits = &mut self.bits;
-            each_triple(m, |_, j, k, l| {
-                bits.push((crate::signs::C3[l] + crate::signs::C2[k] + j) as u8);
-            });
+        // (Ten wrenches at most: 100 pairs and 120 triples fit the masks.)
+        self.ready &= m * m <= 128 && triples <= 128;
+        if self.pairs.len() < m * m {
+            self.pairs.resize(m * m, PairDd::default());
         }
-        self.pairs.clear();
-        self.pairs.resize(self.m * self.m, None);
-        self.cubics.clear();
-        self.cubics.resize(triples, None);
+        if self.cubics.len() < triples {
+            self.cubics.resize(triples, CubicDd::default());
+        }
+        self.pairs_formed = 0;
+        self.cubics_asked = 0;
+        self.cubics_failed = 0;
         self.exact_only = 0;
+        self.crossed = None;
     }
 
     /// The exact cubic of triple number `at`, `(j, k, l)`.
@@ -503,26 +526,89 @@ impl ExactCubics {
         if !self.ready || at >= self.cubics.len() {
             return None;
         }
-        let (inputs, parts, pairs, m) = (
-            &self.inputs[..self.count],
-            &mut self.parts,
-            &mut self.pairs,
-            self.m,
-        );
-        self.cubics[at]
-            .get_or_insert_with(|| {
-                let parts = match parts {
-                    Some(parts) => parts,
-                    None => parts.insert(WrenchParts::of(inputs)?),
-                };
-                let pair = match pairs.get_mut(j * m + k)? {
-                    Some(pair) => pair,
-                    slot => slot.insert(parts.pair(j, k)?),
-                };
-                parts.cubic(pair, l)
-            })
-            .as_ref()
+        let bit = 1u128 << at;
+        if self.cubics_asked & bit == 0 {
+            self.cubics_asked |= bit;
+            self.pair(j, k)?;
+            let (parts, pair) = (&self.parts, &self.pairs[j * self.m + k]);
+            match parts.cubic(pair, l) {
+                Some(cubic) => self.cubics[at] = cubic,
+                None => self.cubics_failed |= bit,
+            }
+        }
+        (self.cubics_failed & bit == 0).then(|| &self.cubics[at])
     }
+
+    /// The exact parts of the pair `(j, k)`'s cross product, formed when first asked for (and
+    /// the wrenches' parts with them).
+    fn pair(&mut self, j: usize, k: usize) -> Option<&PairDd> {
+        if !self.ready || j.max(k) >= self.m {
+            return None;
+        }
+        if !self.parts_formed {
+            if !self.parts.set(&self.inputs[..self.count]) {
+                self.ready = false;
+                return None;
+            }
+            self.parts_formed = true;
+        }
+        let at = j * self.m + k;
+        if self.pairs_formed >> at & 1 == 0 {
+            self.pairs[at] = self.parts.pair(j, k)?;
+            self.pairs_formed |= 1 << at;
+        }
+        Some(&self.pairs[at])
+    }
+
+    /// The exact sign of the determinant of triple number `at`, `(j, k, l)`, at `mu`, when the
+    /// double-double decides it. Where the pair `(p, q)` of the triple (with `r` the third, `flip`
+    /// when `det(p, q, r)` is the triple's negated) has wrenches whose lines of action nearly
+    /// coincide at `mu`, from the pair's exact cross product at `mu` (one for every third
+    /// wrench: [`WrenchParts::sign_with`]); else, or where that does not decide, from the
+    /// triple's exact cubic.
+    fn sign_at(
+        &mut self,
+        at: usize,
+        triple: (usize, usize, usize),
+        mu: f64,
+        aligned: Option<((usize, usize), usize, bool)>,
+    ) -> Option<i8> {
+        if let Some(((p, q), r, flip)) = aligned {
+            let key = (p * self.m + q, mu.to_bits());
+            if self.crossed.map(|(k, _)| k) != Some(key) {
+                let cross = self.pair(p, q)?.at(mu);
+                self.crossed = Some((key, cross));
+            }
+            let crossed = self.crossed.as_ref()?;
+            if let Some(sign) = self.parts.sign_with(&crossed.1, r, mu) {
+                return Some(if flip { -sign } else { sign });
+            }
+        }
+        self.cubic(at, triple)?.sign_at(mu)
+    }
+}
+
+/// The pair of triple `(j, k, l)` whose wrenches' lines of action nearly coincide at `mu`
+/// (their cross product below a millionth of their norms' product, in floats from `a + mu b`),
+/// the most nearly if several: the pair, the third wrench, and whether `det(p, q, r)` is the
+/// triple's negated. `None` when no pair is so.
+fn aligned_pair(
+    a: &[Wrench],
+    b: &[Wrench],
+    mu: f64,
+    (j, k, l): (usize, usize, usize),
+) -> Option<((usize, usize), usize, bool)> {
+    let w = |i: usize| a[i] + b[i] * mu;
+    let (wj, wk, wl) = (w(j), w(k), w(l));
+    let relative =
+        |p: &Wrench, q: &Wrench| p.cross(q).norm_squared() / (p.norm_squared() * q.norm_squared());
+    let choices = [
+        (relative(&wj, &wk), ((j, k), l, false)),
+        (relative(&wj, &wl), ((j, l), k, true)),
+        (relative(&wk, &wl), ((k, l), j, false)),
+    ];
+    let (smallest, choice) = choices.into_iter().min_by(|x, y| x.0.total_cmp(&y.0))?;
+    (smallest < 1e-12).then_some(choice)
 }
 
 /// The next float above a positive finite `x`.
@@ -633,12 +719,14 @@ struct Cluster {
     to: usize,
 }
 
-/// Calls `f(at, j, k, l)` for every sorted triple `j < k < l` of `0..m`, `at` counting them.
+/// Calls `f(at, j, k, l)` for every sorted triple `j < k < l` of `0..m`, `at` counting them in
+/// the order of the hull test's sign bits (by `l`, then `k`, then `j`: triple `C(l, 3) +
+/// C(k, 2) + j`, the same for every `m`, so that a cubic's number is its sign's bit).
 fn each_triple(m: usize, mut f: impl FnMut(usize, usize, usize, usize)) {
     let mut at = 0;
-    for j in 0..m {
-        for k in j + 1..m {
-            for l in k + 1..m {
+    for l in 2..m {
+        for k in 1..l {
+            for j in 0..k {
                 f(at, j, k, l);
                 at += 1;
             }
@@ -676,27 +764,27 @@ fn form(scratch: &mut Scratch, grasp: &Grasp) {
     }
     let (a, b) = (&a[..], &b[..]);
     let m = a.len();
-    // det(a_j + mu b_j, a_k + mu b_k, a_l + mu b_l) = (x0 + mu x1 + mu^2 x2) . (a_l + mu b_l)
-    // with the pair's cross products x0 = a_j x a_k, x1 = a_j x b_k + b_j x a_k, x2 = b_j x b_k
-    // (multilinearity), formed once per pair.
+    // det(a_j + mu b_j, a_k + mu b_k, a_l + mu b_l) = (a_j + mu b_j) . (x0 + mu x1 + mu^2 x2)
+    // with the pair's cross products x0 = a_k x a_l, x1 = a_k x b_l + b_k x a_l, x2 = b_k x b_l
+    // (multilinearity), formed once per pair (the triples come by `l`, then `k`).
     cubics.clear();
     let mut pair = (usize::MAX, usize::MAX);
     let mut x = [Wrench::zeros(); 3];
     each_triple(m, |_, j, k, l| {
-        if pair != (j, k) {
-            pair = (j, k);
+        if pair != (k, l) {
+            pair = (k, l);
             x = [
-                a[j].cross(&a[k]),
-                a[j].cross(&b[k]) + b[j].cross(&a[k]),
-                b[j].cross(&b[k]),
+                a[k].cross(&a[l]),
+                a[k].cross(&b[l]) + b[k].cross(&a[l]),
+                b[k].cross(&b[l]),
             ];
         }
-        let (al, bl) = (&a[l], &b[l]);
+        let (aj, bj) = (&a[j], &b[j]);
         cubics.push(Cubic([
-            x[0].dot(al),
-            x[1].dot(al) + x[0].dot(bl),
-            x[2].dot(al) + x[1].dot(bl),
-            x[2].dot(bl),
+            aj.dot(&x[0]),
+            aj.dot(&x[1]) + bj.dot(&x[0]),
+            aj.dot(&x[2]) + bj.dot(&x[1]),
+            bj.dot(&x[2]),
         ]));
     });
     exact.reset(grasp, a.len(), cubics.len(), scale);
@@ -723,6 +811,11 @@ fn form(scratch: &mut Scratch, grasp: &Grasp) {
 
 /// The sorted triple `(j, k, l)` of `m` wrenches numbered `at` (in [`each_triple`]'s order).
 fn triple_at(m: usize, at: usize) -> Option<(usize, usize, usize)> {
+    use crate::signs::{C3, TRIPLES};
+    if at < C3[m.min(crate::signs::FIRM_MAX)] {
+        let (j, k, l) = TRIPLES[at];
+        return Some((usize::from(j), usize::from(k), usize::from(l)));
+    }
     let mut triple = None;
     each_triple(m, |i, j, k, l| {
         if i == at {
@@ -762,18 +855,17 @@ fn by_signs(scratch: &mut Scratch) -> Option<CriticalMu> {
         a,
         cubics,
         root_of,
-        exact,
+        exact: _,
         ..
     } = scratch;
     let m = a.len();
     if !(4..=FIRM_MAX).contains(&m) || cubics.iter().any(|c| c.0 == [0.0; 4]) {
         return None;
     }
-    let bit = &exact.bits;
     let cubics = &cubics[..];
     let signs = |mu: f64| {
         let mut negative = 0u64;
-        for (c, &b) in cubics.iter().zip(bit) {
+        for (b, c) in cubics.iter().enumerate() {
             negative |= (c.at(mu).to_bits() >> 63) << b;
         }
         (hull::spans_from_signs(m, negative), negative)
@@ -809,13 +901,13 @@ fn by_signs(scratch: &mut Scratch) -> Option<CriticalMu> {
     let mut found = [(0.0, 0usize); 64];
     let mut count = 0;
     for (id, cubic) in cubics.iter().enumerate() {
-        if flipped >> bit[id] & 1 == 1 {
+        if flipped >> id & 1 == 1 {
             // (Rising when negative at the low end: the signs the masks saw, a zero at an end
             // counting as positive.)
             let bracket = Bracket {
                 lo,
                 hi,
-                rising: low >> bit[id] & 1 == 1,
+                rising: low >> id & 1 == 1,
                 id,
             };
             found[count] = (cubic.polish(&bracket).clamp(lo, hi), id);
@@ -856,6 +948,7 @@ fn by_signs(scratch: &mut Scratch) -> Option<CriticalMu> {
 fn solve(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
     let Scratch {
         a,
+        b,
         cubics,
         brackets,
         clusters,
@@ -938,7 +1031,7 @@ fn solve(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
         _ => None,
     };
     // The exact verdict at mu, from the cubics' signs where they are firm.
-    let mut closes = |mu: f64| closes(grasp, mu, a.len(), cubics, exact);
+    let mut closes = |mu: f64| closes(grasp, mu, (a, b), cubics, exact);
     if let Some((before, mu, after)) = unconfirmed {
         if !closes(before) && closes(after) {
             return CriticalMu::At(mu);
@@ -1204,7 +1297,11 @@ mod tests {
                 let mut scratch = Scratch::default();
                 let found = search(&mut scratch, &g);
                 let Scratch {
-                    a, cubics, exact, ..
+                    a,
+                    b,
+                    cubics,
+                    exact,
+                    ..
                 } = &mut scratch;
                 let mut brackets = Vec::new();
                 for (id, c) in cubics.iter().enumerate() {
@@ -1222,11 +1319,13 @@ mod tests {
                     if !(MU_MIN..=MU_MAX).contains(&mu) {
                         continue;
                     }
-                    let fast = closes(&g, mu, a.len(), cubics, exact);
+                    let fast = closes(&g, mu, (a, b), cubics, exact);
                     assert_eq!(fast, closes_at(&g, mu), "{contacts:?} at mu {mu:e}");
                     compared += 1;
                 }
-                near += exact.cubics.iter().filter(|c| c.is_some()).count();
+                // The exact cubics and pairs the verdicts formed.
+                near +=
+                    (exact.cubics_asked.count_ones() + exact.pairs_formed.count_ones()) as usize;
             }
         }
         // Contacts a hair apart near a corner (the degenerate corpus's), on the triangle as
@@ -1247,12 +1346,16 @@ mod tests {
                     let mut scratch = Scratch::default();
                     let found = search(&mut scratch, &g);
                     let Scratch {
-                        a, cubics, exact, ..
+                        a,
+                        b,
+                        cubics,
+                        exact,
+                        ..
                     } = &mut scratch;
                     let around = found.value().unwrap_or(0.5773);
                     for i in -200i32..200 {
                         let mu = around * (1.0 + 1e-9 * f64::from(i) * f64::from(i.abs()));
-                        let fast = closes(&g, mu, a.len(), cubics, exact);
+                        let fast = closes(&g, mu, (a, b), cubics, exact);
                         assert_eq!(
                             fast,
                             closes_at(&g, mu),

@@ -348,7 +348,7 @@ impl<'a> Exact<'a> {
 /// value it stands for: the filter between the float determinant and the big integers. Each
 /// operation's rounding is bounded by [`DD_U`] times its operands' magnitudes (the double-double
 /// sum and product, with the last cross term dropped, are within a few `2^-106` of them).
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, Default)]
 struct Dd {
     hi: f64,
     lo: f64,
@@ -576,12 +576,12 @@ fn contact_parts_dd(c: &ContactInput, out: &mut [[[Dd; 3]; 2]; 2]) -> usize {
 /// (each wrench affine in `mu`, the determinant multi-affine in them), its coefficients in
 /// double-double: what the critical friction polishes its root on, so that the float it
 /// reports is the exact root's to the last bits, not the float cubic's.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct CubicDd([Dd; 4]);
 
 /// The parts `a + mu b` of the exact wrenches of up to five contacts (ten wrenches), in
 /// double-double, formed once for the cubics of their determinants ([`WrenchParts::cubic`]).
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct WrenchParts {
     parts: [[[Dd; 3]; 2]; 10],
     m: usize,
@@ -589,23 +589,21 @@ pub(crate) struct WrenchParts {
 
 impl WrenchParts {
     /// The parts of the wrenches of `contacts` in order (each frictional one's `n + mu u`, then
-    /// `n - mu u`); `None` beyond ten wrenches.
-    pub(crate) fn of(contacts: &[ContactInput]) -> Option<WrenchParts> {
-        let mut out = WrenchParts {
-            parts: [[[Dd::of(0.0); 3]; 2]; 10],
-            m: 0,
-        };
+    /// `n - mu u`), in place of these; `false` (and none) beyond ten wrenches.
+    pub(crate) fn set(&mut self, contacts: &[ContactInput]) -> bool {
+        self.m = 0;
         let mut buf = [[[Dd::of(0.0); 3]; 2]; 2];
         for contact in contacts {
             let n = contact.primitives();
-            if out.m + n > out.parts.len() {
-                return None;
+            if self.m + n > self.parts.len() {
+                self.m = 0;
+                return false;
             }
             contact_parts_dd(contact, &mut buf);
-            out.parts[out.m..out.m + n].copy_from_slice(&buf[..n]);
-            out.m += n;
+            self.parts[self.m..self.m + n].copy_from_slice(&buf[..n]);
+            self.m += n;
         }
-        Some(out)
+        true
     }
 
     /// The pair's part of the cubics of `det(w_a, w_b, w_c)` for every `c`: the cross product
@@ -653,8 +651,64 @@ impl WrenchParts {
 /// The cross product of two exact wrenches as the quadratic in `mu` that it is, coefficients
 /// from the constant term up, in double-double ([`WrenchParts::pair`]): shared by the cubics of
 /// every determinant holding the pair.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct PairDd([[Dd; 3]; 3]);
+
+impl PairDd {
+    /// The cross product of the two exact wrenches at `mu`, in double-double with its bound.
+    pub(crate) fn at(&self, mu: f64) -> CrossDd {
+        let x = Dd::of(mu);
+        let [x0, x1, x2] = &self.0;
+        CrossDd(std::array::from_fn(|i| {
+            x2[i].mul(&x).add(&x1[i]).mul(&x).add(&x0[i])
+        }))
+    }
+}
+
+/// The cross product of two exact wrenches at one `mu` ([`PairDd::at`]): shared by the
+/// determinants holding the pair at that `mu`.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct CrossDd([Dd; 3]);
+
+impl WrenchParts {
+    /// The exact sign of `det(w_a, w_b, w_c)` at `mu` from the pair's cross product `cross` at
+    /// `mu` ([`PairDd::at`] of `(a, b)`) and wrench `c` at `mu` in floats, with a rigorous bound
+    /// on both's distance from the exact values; `None` where the bound does not decide. Where
+    /// the determinant is small because the pair's lines of action (nearly) coincide, as for
+    /// two fingers on opposite parallel sides at the friction that aligns them, the smallness is
+    /// in the cross product, computed in double-double, and the dot with the third wrench is
+    /// well conditioned: floats suffice for it, one cross product serves every third wrench.
+    pub(crate) fn sign_with(&self, cross: &CrossDd, c: usize, mu: f64) -> Option<i8> {
+        if c >= self.m || mu.is_nan() || mu < 0.0 {
+            return None;
+        }
+        // Float rounding: the product and the sum of `a + mu b`, each within 2^-53 of its
+        // value (`U2`, two units), and the dot's three products and two sums (`DOT`, eight
+        // units where five would do).
+        const U2: f64 = f64::EPSILON;
+        const DOT: f64 = 4.0 * f64::EPSILON;
+        let [a, b] = &self.parts[c];
+        let (mut dot, mut bound, mut size) = (0.0, 0.0, 0.0);
+        for i in 0..3 {
+            let w = a[i].hi + mu * b[i].hi;
+            let ew = ((a[i].lo.abs() + a[i].err)
+                + mu * (b[i].lo.abs() + b[i].err)
+                + U2 * (a[i].hi.abs() + mu * b[i].hi.abs()))
+                * UP;
+            let q = &cross.0[i];
+            let eq = (q.lo.abs() + q.err) * UP;
+            dot += q.hi * w;
+            bound += eq * (w.abs() + ew) + q.hi.abs() * ew;
+            size += (q.hi * w).abs();
+        }
+        let bound = (bound + DOT * size) * UP * UP;
+        (dot.is_finite() && bound.is_finite() && dot.abs() > bound).then_some(if dot > 0.0 {
+            1
+        } else {
+            -1
+        })
+    }
+}
 
 impl CubicDd {
     /// Its value at `mu` in double-double, with the bound on its distance from the exact value.
@@ -835,6 +889,76 @@ mod tests {
 
     /// Where the double-double filter signs a determinant, its sign is the big integers'; and
     /// it signs most of them, also those the float filter cannot (exact zeros excepted).
+    #[test]
+    fn a_pairs_cross_product_signs_only_what_the_big_integers_say() {
+        // Two fingers on opposite sides (antiparallel within rounding on the shipped hexagon,
+        // exactly on the square) and a third: at the friction that puts the two on one line
+        // (the pair's critical friction) and a few floats either side, every determinant
+        // signed from a pair's exact cross product ([`WrenchParts::sign_with`]) has the big
+        // integers' sign, and those of the aligned pair are signed so.
+        use crate::critical::{critical_mu, CriticalMu};
+        use crate::{testing, Contact};
+        use polygrasp_geometry::Polygon;
+        let square =
+            Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+        let hexagon = Polygon::from_coords(&testing::HEXAGON).unwrap();
+        let (mut signed, mut aligned, mut total) = (0, 0, 0);
+        for (poly, opposite, third) in [
+            (&square, (0, 2), 1),
+            (&hexagon, (0, 3), 1),
+            (&hexagon, (4, 1), 2),
+        ] {
+            for i in 0..24 {
+                let (sa, sb, sc) = (
+                    0.05 + 0.9 * ((i * 7) % 24) as f64 / 24.0,
+                    0.1 + 0.8 * (i % 5) as f64 / 5.0,
+                    0.3 + 0.02 * i as f64,
+                );
+                let pair = [
+                    Contact::frictional(opposite.0, sa, 0.5),
+                    Contact::frictional(opposite.1, sb, 0.5),
+                ];
+                let two = Grasp::new(poly, None, &pair).unwrap();
+                let CriticalMu::At(align) = critical_mu(poly, &two) else {
+                    continue;
+                };
+                let contacts = [pair[0], pair[1], Contact::frictional(third, sc, 0.5)];
+                let g = Grasp::new(poly, None, &contacts).unwrap();
+                let inputs: Vec<ContactInput> = g.contacts().iter().map(ContactInput::of).collect();
+                let mut parts = WrenchParts::default();
+                assert!(parts.set(&inputs));
+                for d in -3i64..=3 {
+                    let mu = f64::from_bits((align.to_bits() as i64 + d) as u64);
+                    let mut moved = g.clone();
+                    moved.set_friction(mu);
+                    let exact = Exact::of(&moved, &[], 0);
+                    for p in 0..6 {
+                        for q in p + 1..6 {
+                            let cross = parts.pair(p, q).unwrap().at(mu);
+                            for r in (0..6).filter(|&r| r != p && r != q) {
+                                total += 1;
+                                if let Some(sign) = parts.sign_with(&cross, r, mu) {
+                                    assert_eq!(
+                                        Some(sign),
+                                        exact.det_sign(p, q, r),
+                                        "{contacts:?} at {mu:e}: ({p}, {q}) {r}"
+                                    );
+                                    signed += 1;
+                                    // (The first finger's rays are 0, 1; the second's 2, 3.)
+                                    aligned += usize::from(p < 2 && (2..4).contains(&q));
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        assert!(
+            signed * 2 > total && aligned > 1000,
+            "{signed} ({aligned} aligned) of {total}"
+        );
+    }
+
     #[test]
     fn the_double_double_filter_signs_only_what_the_big_integers_say() {
         use crate::Contact;
