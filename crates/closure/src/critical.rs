@@ -8,10 +8,12 @@
 //! degree at most 3 (multi-affine in three wrenches), and the verdict, a function of their signs,
 //! can change only at their roots. So `mu*` is found exactly as a root:
 //!
-//! 1. the cubic of every triple, from the wrenches' parts at `mu = 0` and per unit `mu`
-//!    (`det(a_j + mu b_j, a_k + mu b_k, a_l + mu b_l)`, expanded by multilinearity, the pair's
-//!    cross products formed once); a cubic that is noise (three rays parallel within the
-//!    input's rounding) replaced by the exact one;
+//! 1. the cubic of every triple, from the contacts' normal and tangent wrenches `N`, `T` (each
+//!    ray is `N + mu s T`, `s = ±1`, or `N`): by multilinearity a sum of the eight triple
+//!    products of `N`s and `T`s of its three contacts, formed once per three contacts and
+//!    shared by their eight triples of rays; two rays of one contact give `-2 mu (N x T) . w`,
+//!    exactly zero at `mu = 0` and in `mu^3`; a cubic that is noise (three rays parallel within
+//!    the input's rounding) replaced by the exact one;
 //!
 //! then, up to eight wrenches (the sign tables'), a bisection in log scale on the verdict from
 //! the cubics' float signs until few cubics change sign in the bracket, and only those cubics'
@@ -690,6 +692,10 @@ struct Scratch {
     /// The wrenches' parts at `mu = 0` and per unit `mu`: `w_j(mu) = a_j + mu b_j`.
     a: Vec<Wrench>,
     b: Vec<Wrench>,
+    /// Per wrench, its contact and the sign of its tangent part (`b_j = s T_c`, `s` 1, -1 or
+    /// 0); per contact, its normal `N`, tangent `T` (as wrenches) and `N x T`.
+    rays: Vec<(usize, f64)>,
+    contacts: Vec<[Wrench; 3]>,
     /// The cubic of every sorted triple `j < k < l`, in that order.
     cubics: Vec<Cubic>,
     /// Every root's bracket, sorted by its low end, and their clusters.
@@ -740,52 +746,81 @@ fn form(scratch: &mut Scratch, grasp: &Grasp) {
     let Scratch {
         a,
         b,
+        rays,
+        contacts,
         cubics,
         exact,
         root_of,
         ..
     } = scratch;
     *root_of = None;
-    // The wrenches' parts: w(mu) = a + mu b, in the grasp's local frame.
+    // The wrenches' parts: w(mu) = a + mu b, in the grasp's local frame; a frictional
+    // contact's two are N + mu T and N - mu T (its normal and tangent as wrenches), a
+    // frictionless one's N.
     let (origin, scale) = grasp.local_frame();
     a.clear();
     b.clear();
-    for c in grasp.contacts() {
+    rays.clear();
+    contacts.clear();
+    for (at, c) in grasp.contacts().iter().enumerate() {
         let r = c.point - origin;
         let n = Wrench::new(c.normal.x, c.normal.y, cross(&r, &c.normal) / scale);
         let t = Wrench::new(c.tangent.x, c.tangent.y, cross(&r, &c.tangent) / scale);
+        contacts.push([n, t, n.cross(&t)]);
         if c.model.is_frictional() {
             a.extend([n, n]);
             b.extend([t, -t]);
+            rays.extend([(at, 1.0), (at, -1.0)]);
         } else {
             a.push(n);
             b.push(Wrench::zeros());
+            rays.push((at, 0.0));
         }
     }
-    let (a, b) = (&a[..], &b[..]);
+    let (a, contacts) = (&a[..], &contacts[..]);
     let m = a.len();
-    // det(a_j + mu b_j, a_k + mu b_k, a_l + mu b_l) = (a_j + mu b_j) . (x0 + mu x1 + mu^2 x2)
-    // with the pair's cross products x0 = a_k x a_l, x1 = a_k x b_l + b_k x a_l, x2 = b_k x b_l
-    // (multilinearity), formed once per pair (the triples come by `l`, then `k`).
+    // Each wrench is N_c + mu s T_c (contact c, s = 1 or -1, 0 for a frictionless one), so by
+    // multilinearity the determinant of three from different contacts is the sum over the
+    // eight choices of N or T for each of D(x, y, z) = x_j . (y_k x z_l) times the signs and
+    // powers of mu of the T's chosen: the eight D formed once per three contacts (the cross
+    // products once per two), shared by the eight triples of their rays. Two rays of one
+    // contact: det(N + mu T, N - mu T, w) = -2 mu (N x T) . w, exactly zero at mu = 0 and in
+    // mu^3 (likewise with the pair last).
     cubics.clear();
-    let mut pair = (usize::MAX, usize::MAX);
-    let mut x = [Wrench::zeros(); 3];
+    let (mut pair, mut three) = ((usize::MAX, usize::MAX), (usize::MAX, 0, 0));
+    let mut y = [[Wrench::zeros(); 2]; 2];
+    let mut d = [[[0.0; 2]; 2]; 2];
     each_triple(m, |_, j, k, l| {
-        if pair != (k, l) {
-            pair = (k, l);
-            x = [
-                a[k].cross(&a[l]),
-                a[k].cross(&b[l]) + b[k].cross(&a[l]),
-                b[k].cross(&b[l]),
-            ];
-        }
-        let (aj, bj) = (&a[j], &b[j]);
-        cubics.push(Cubic([
-            aj.dot(&x[0]),
-            aj.dot(&x[1]) + bj.dot(&x[0]),
-            aj.dot(&x[2]) + bj.dot(&x[1]),
-            bj.dot(&x[2]),
-        ]));
+        let ((cj, sj), (ck, sk), (cl, sl)) = (rays[j], rays[k], rays[l]);
+        let cubic = if cj == ck {
+            let (nt, w) = (&contacts[cj][2], &contacts[cl]);
+            [0.0, -2.0 * nt.dot(&w[0]), -2.0 * sl * nt.dot(&w[1]), 0.0]
+        } else if ck == cl {
+            let (w, nt) = (&contacts[cj], &contacts[ck][2]);
+            [0.0, -2.0 * w[0].dot(nt), -2.0 * sj * w[1].dot(nt), 0.0]
+        } else {
+            if pair != (ck, cl) {
+                pair = (ck, cl);
+                let (p, q) = (&contacts[ck], &contacts[cl]);
+                y = [
+                    [p[0].cross(&q[0]), p[0].cross(&q[1])],
+                    [p[1].cross(&q[0]), p[1].cross(&q[1])],
+                ];
+                three = (usize::MAX, 0, 0);
+            }
+            if three != (cj, ck, cl) {
+                three = (cj, ck, cl);
+                let x = &contacts[cj];
+                d = [0, 1].map(|i| [0, 1].map(|u| [0, 1].map(|v| x[i].dot(&y[u][v]))));
+            }
+            [
+                d[0][0][0],
+                sl * d[0][0][1] + sk * d[0][1][0] + sj * d[1][0][0],
+                sk * sl * d[0][1][1] + sj * sl * d[1][0][1] + sj * sk * d[1][1][0],
+                sj * sk * sl * d[1][1][1],
+            ]
+        };
+        cubics.push(Cubic(cubic));
     });
     exact.reset(grasp, a.len(), cubics.len(), scale);
     // A cubic whose coefficients are all within rounding of zero (three rays whose forces are
