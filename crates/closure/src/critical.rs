@@ -361,13 +361,14 @@ pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
     let run = |scratch: &mut Scratch| {
         let found = search(scratch, grasp);
         let Scratch {
-            a,
-            b,
+            rays,
             cubics,
             exact,
             ..
         } = scratch;
-        consistent(found, &mut |mu| closes(grasp, mu, (a, b), cubics, exact))
+        consistent(found, &mut |mu| {
+            closes(grasp, mu, rays.len(), cubics, exact)
+        })
     };
     SCRATCH.with(|cell| match cell.try_borrow_mut() {
         Ok(mut scratch) => run(&mut scratch),
@@ -397,21 +398,15 @@ fn polish_exactly(exact: &mut ExactCubics, m: usize, id: usize, c: f64) -> f64 {
 /// scale (which can be far from `1e-16` when the contacts are close together on a large
 /// part); the others, the one that vanishes at `mu*` among them, are signed by the exact
 /// determinant's cubic in double-double with its rigorous bound ([`ExactCubics`]), or, where
-/// two of its wrenches' lines of action nearly coincide ([`aligned_pair`]: two fingers on
+/// two of its wrenches' lines of action nearly coincide (two fingers on
 /// opposite parallel sides at the friction that aligns them, which zeroes every determinant
-/// holding both), by that pair's exact cross product at `mu`, one for all of them. With every
+/// holding both: a pair whose determinants are all weak), by that pair's exact cross product
+/// at `mu`, one for all of them. With every
 /// sign known and none zero, the verdict is a function of the signs (every pair of wrenches
 /// with determinants of both signs). Anything else (a sign the double-double cannot tell, a
 /// demand, more than [`FIRM_MAX`](crate::signs::FIRM_MAX) wrenches) is [`closes_at`]'s.
 /// (`m` wrenches, `cubics` their cubics as [`form`] forms them.)
-fn closes(
-    grasp: &Grasp,
-    mu: f64,
-    (a, b): (&[Wrench], &[Wrench]),
-    cubics: &[Cubic],
-    exact: &mut ExactCubics,
-) -> bool {
-    let m = a.len();
+fn closes(grasp: &Grasp, mu: f64, m: usize, cubics: &[Cubic], exact: &mut ExactCubics) -> bool {
     use crate::signs::{C3, FIRM_MAX};
     if crate::model::check_mu(mu).is_err()
         || !(4..=FIRM_MAX).contains(&m)
@@ -443,13 +438,28 @@ fn closes(
     if let Some(verdict) = hull::decide_signs(m, negative, weak) {
         return verdict == Verdict::Closure;
     }
+    // A pair all of whose determinants are weak has wrenches whose lines of action (nearly)
+    // coincide at `mu`: the smallness is its cross product's, shared by them all.
+    let all = (1u64 << C3[m]) - 1;
+    let whole = |p: usize, q: usize| {
+        let (same, flip) = crate::signs::PAIR_MASKS[p * FIRM_MAX + q];
+        (same | flip) & all & !weak == 0
+    };
     let mut rest = weak;
     while rest != 0 {
         let at = rest.trailing_zeros() as usize;
         rest &= rest - 1;
         let (j, k, l) = crate::signs::TRIPLES[at];
         let (j, k, l) = (usize::from(j), usize::from(k), usize::from(l));
-        let aligned = aligned_pair(a, b, mu, (j, k, l));
+        let aligned = if whole(j, k) {
+            Some(((j, k), l, false))
+        } else if whole(j, l) {
+            Some(((j, l), k, true))
+        } else if whole(k, l) {
+            Some(((k, l), j, false))
+        } else {
+            None
+        };
         match exact.sign_at(at, (j, k, l), mu, aligned) {
             Some(sign) => negative = negative & !(1 << at) | u64::from(sign < 0) << at,
             None => return closes_at(grasp, mu),
@@ -590,29 +600,6 @@ impl ExactCubics {
     }
 }
 
-/// The pair of triple `(j, k, l)` whose wrenches' lines of action nearly coincide at `mu`
-/// (their cross product below a millionth of their norms' product, in floats from `a + mu b`),
-/// the most nearly if several: the pair, the third wrench, and whether `det(p, q, r)` is the
-/// triple's negated. `None` when no pair is so.
-fn aligned_pair(
-    a: &[Wrench],
-    b: &[Wrench],
-    mu: f64,
-    (j, k, l): (usize, usize, usize),
-) -> Option<((usize, usize), usize, bool)> {
-    let w = |i: usize| a[i] + b[i] * mu;
-    let (wj, wk, wl) = (w(j), w(k), w(l));
-    let relative =
-        |p: &Wrench, q: &Wrench| p.cross(q).norm_squared() / (p.norm_squared() * q.norm_squared());
-    let choices = [
-        (relative(&wj, &wk), ((j, k), l, false)),
-        (relative(&wj, &wl), ((j, l), k, true)),
-        (relative(&wk, &wl), ((k, l), j, false)),
-    ];
-    let (smallest, choice) = choices.into_iter().min_by(|x, y| x.0.total_cmp(&y.0))?;
-    (smallest < 1e-12).then_some(choice)
-}
-
 /// The next float above a positive finite `x`.
 fn next_above(x: f64) -> f64 {
     f64::from_bits(x.to_bits() + 1)
@@ -689,9 +676,6 @@ fn bisect(mut lo: f64, mut hi: f64, closes: &mut impl FnMut(f64) -> bool) -> Cri
 /// One call's buffers, kept per thread so that a batch allocates them once.
 #[derive(Default)]
 struct Scratch {
-    /// The wrenches' parts at `mu = 0` and per unit `mu`: `w_j(mu) = a_j + mu b_j`.
-    a: Vec<Wrench>,
-    b: Vec<Wrench>,
     /// Per wrench, its contact and the sign of its tangent part (`b_j = s T_c`, `s` 1, -1 or
     /// 0); per contact, its normal `N`, tangent `T` (as wrenches) and `N x T`.
     rays: Vec<(usize, f64)>,
@@ -744,8 +728,6 @@ fn each_triple(m: usize, mut f: impl FnMut(usize, usize, usize, usize)) {
 /// sorted triple, into `scratch`.
 fn form(scratch: &mut Scratch, grasp: &Grasp) {
     let Scratch {
-        a,
-        b,
         rays,
         contacts,
         cubics,
@@ -754,12 +736,10 @@ fn form(scratch: &mut Scratch, grasp: &Grasp) {
         ..
     } = scratch;
     *root_of = None;
-    // The wrenches' parts: w(mu) = a + mu b, in the grasp's local frame; a frictional
+    // The wrenches, in the grasp's local frame: a frictional
     // contact's two are N + mu T and N - mu T (its normal and tangent as wrenches), a
     // frictionless one's N.
     let (origin, scale) = grasp.local_frame();
-    a.clear();
-    b.clear();
     rays.clear();
     contacts.clear();
     for (at, c) in grasp.contacts().iter().enumerate() {
@@ -768,17 +748,13 @@ fn form(scratch: &mut Scratch, grasp: &Grasp) {
         let t = Wrench::new(c.tangent.x, c.tangent.y, cross(&r, &c.tangent) / scale);
         contacts.push([n, t, n.cross(&t)]);
         if c.model.is_frictional() {
-            a.extend([n, n]);
-            b.extend([t, -t]);
             rays.extend([(at, 1.0), (at, -1.0)]);
         } else {
-            a.push(n);
-            b.push(Wrench::zeros());
             rays.push((at, 0.0));
         }
     }
-    let (a, contacts) = (&a[..], &contacts[..]);
-    let m = a.len();
+    let (rays, contacts) = (&rays[..], &contacts[..]);
+    let m = rays.len();
     // Each wrench is N_c + mu s T_c (contact c, s = 1 or -1, 0 for a frictionless one), so by
     // multilinearity the determinant of three from different contacts is the sum over the
     // eight choices of N or T for each of D(x, y, z) = x_j . (y_k x z_l) times the signs and
@@ -822,7 +798,7 @@ fn form(scratch: &mut Scratch, grasp: &Grasp) {
         };
         cubics.push(Cubic(cubic));
     });
-    exact.reset(grasp, a.len(), cubics.len(), scale);
+    exact.reset(grasp, rays.len(), cubics.len(), scale);
     // A cubic whose coefficients are all within rounding of zero (three rays whose forces are
     // parallel up to the input's rounding: two fingers on one side and one on the opposite side
     // of a polygon whose sides are antiparallel only within rounding) has float signs and roots
@@ -832,10 +808,10 @@ fn form(scratch: &mut Scratch, grasp: &Grasp) {
     // (Up to the sign tables' eight wrenches: beyond them the search over every root and the
     // hull test decide, on the float cubics.)
     let noise = 100.0 * exact.margin;
-    let tabled = a.len() <= crate::signs::FIRM_MAX;
+    let tabled = rays.len() <= crate::signs::FIRM_MAX;
     for (at, cubic) in cubics.iter_mut().enumerate().filter(|_| tabled) {
         if cubic.0.iter().all(|c| c.abs() <= noise) {
-            let triple = triple_at(a.len(), at);
+            let triple = triple_at(rays.len(), at);
             if let Some(e) = triple.and_then(|t| exact.cubic(at, t)) {
                 *cubic = Cubic(e.leading());
                 exact.exact_only |= 1 << at;
@@ -867,9 +843,12 @@ fn search(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
     form(scratch, grasp);
     let found = by_signs(scratch).unwrap_or_else(|| solve(scratch, grasp));
     match (found, scratch.root_of) {
-        (CriticalMu::At(c), Some(id)) => {
-            CriticalMu::At(polish_exactly(&mut scratch.exact, scratch.a.len(), id, c))
-        }
+        (CriticalMu::At(c), Some(id)) => CriticalMu::At(polish_exactly(
+            &mut scratch.exact,
+            scratch.rays.len(),
+            id,
+            c,
+        )),
         _ => found,
     }
 }
@@ -887,13 +866,13 @@ fn search(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
 fn by_signs(scratch: &mut Scratch) -> Option<CriticalMu> {
     use crate::signs::FIRM_MAX;
     let Scratch {
-        a,
+        rays,
         cubics,
         root_of,
         exact: _,
         ..
     } = scratch;
-    let m = a.len();
+    let m = rays.len();
     if !(4..=FIRM_MAX).contains(&m) || cubics.iter().any(|c| c.0 == [0.0; 4]) {
         return None;
     }
@@ -982,8 +961,7 @@ fn by_signs(scratch: &mut Scratch) -> Option<CriticalMu> {
 /// `mu*` from every cubic's roots in order (the module's steps 2 and 3), on the formed cubics.
 fn solve(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
     let Scratch {
-        a,
-        b,
+        rays,
         cubics,
         brackets,
         clusters,
@@ -994,7 +972,7 @@ fn solve(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
         ..
     } = scratch;
     *root_of = None;
-    let m = a.len();
+    let m = rays.len();
     let cubics = &cubics[..];
     // Every root's bracket, then clusters of overlapping brackets: between two clusters (in a
     // gap) no cubic changes sign, so the verdict is constant there and known from one test.
@@ -1066,7 +1044,7 @@ fn solve(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
         _ => None,
     };
     // The exact verdict at mu, from the cubics' signs where they are firm.
-    let mut closes = |mu: f64| closes(grasp, mu, (a, b), cubics, exact);
+    let mut closes = |mu: f64| closes(grasp, mu, rays.len(), cubics, exact);
     if let Some((before, mu, after)) = unconfirmed {
         if !closes(before) && closes(after) {
             return CriticalMu::At(mu);
@@ -1332,8 +1310,7 @@ mod tests {
                 let mut scratch = Scratch::default();
                 let found = search(&mut scratch, &g);
                 let Scratch {
-                    a,
-                    b,
+                    rays,
                     cubics,
                     exact,
                     ..
@@ -1354,7 +1331,7 @@ mod tests {
                     if !(MU_MIN..=MU_MAX).contains(&mu) {
                         continue;
                     }
-                    let fast = closes(&g, mu, (a, b), cubics, exact);
+                    let fast = closes(&g, mu, rays.len(), cubics, exact);
                     assert_eq!(fast, closes_at(&g, mu), "{contacts:?} at mu {mu:e}");
                     compared += 1;
                 }
@@ -1381,8 +1358,7 @@ mod tests {
                     let mut scratch = Scratch::default();
                     let found = search(&mut scratch, &g);
                     let Scratch {
-                        a,
-                        b,
+                        rays,
                         cubics,
                         exact,
                         ..
@@ -1390,7 +1366,7 @@ mod tests {
                     let around = found.value().unwrap_or(0.5773);
                     for i in -200i32..200 {
                         let mu = around * (1.0 + 1e-9 * f64::from(i) * f64::from(i.abs()));
-                        let fast = closes(&g, mu, (a, b), cubics, exact);
+                        let fast = closes(&g, mu, rays.len(), cubics, exact);
                         assert_eq!(
                             fast,
                             closes_at(&g, mu),
