@@ -379,6 +379,93 @@ fn two_product_error(a: f64, b: f64, p: f64) -> f64 {
     ((ah * bh - p) + ah * bl + al * bh) + al * bl
 }
 
+/// The rounding error `a b - p` of `p = fl(a b)`, exactly: one fused multiply-add where the
+/// code is compiled for a processor that has it (`FMA`, [`fused`]), [`two_product_error`]
+/// otherwise. The two are the same number (both exact), so that what is computed does not
+/// depend on the processor.
+#[inline(always)]
+fn product_error<const FMA: bool>(a: f64, b: f64, p: f64) -> f64 {
+    if FMA {
+        a.mul_add(b, -p)
+    } else {
+        two_product_error(a, b, p)
+    }
+}
+
+/// Work on double-doubles that can run with either rounding-error product
+/// ([`product_error`]`::<FMA>`): the same numbers either way.
+trait Fused {
+    type Output;
+    fn run<const FMA: bool>(self) -> Self::Output;
+}
+
+/// [`Fused::run`] with the fused multiply-add as `pulp`'s operation: inlined, with everything
+/// it calls (`#[inline(always)]`, no closures), into the function compiled for the instruction
+/// set.
+struct WithFma<T>(T);
+
+impl<T: Fused> pulp::WithSimd for WithFma<T> {
+    type Output = T::Output;
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) -> T::Output {
+        self.0.run::<true>()
+    }
+}
+
+/// `work` compiled for the processor's fused multiply-add where it has one (x86-64 with AVX2
+/// and FMA, chosen at run time through `pulp`; every aarch64), with Dekker's product otherwise:
+/// the same numbers, the first in fewer instructions.
+#[inline(always)]
+fn fused<T: Fused>(work: T) -> T::Output {
+    #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+    if let Some(simd) = pulp::x86::V3::try_new() {
+        return pulp::Simd::vectorize(simd, WithFma(work));
+    }
+    if cfg!(target_arch = "aarch64") {
+        work.run::<true>()
+    } else {
+        work.run::<false>()
+    }
+}
+
+/// One operation of [`WrenchParts`] or of a cubic, as [`Fused`] work.
+enum Work<'a> {
+    Set(&'a mut WrenchParts, &'a [ContactInput]),
+    Pair(&'a WrenchParts, usize, usize),
+    Cubic(&'a WrenchParts, &'a PairDd, usize),
+    Cross(&'a PairDd, f64),
+    Sign(&'a CubicDd, f64),
+    Polish(&'a CubicDd, f64),
+}
+
+/// What a [`Work`] gives.
+enum Done {
+    Set(bool),
+    Pair(Option<PairDd>),
+    Cubic(Option<CubicDd>),
+    Cross(CrossDd),
+    Sign(Option<i8>),
+    Polish(f64),
+}
+
+impl Fused for Work<'_> {
+    type Output = Done;
+
+    #[inline(always)]
+    fn run<const FMA: bool>(self) -> Done {
+        match self {
+            Work::Set(parts, contacts) => Done::Set(parts.set_with::<FMA>(contacts)),
+            Work::Pair(parts, a, b) => Done::Pair(parts.pair_with::<FMA>(a, b)),
+            Work::Cubic(parts, pair, c) => Done::Cubic(parts.cubic_with::<FMA>(pair, c)),
+            Work::Cross(pair, mu) => Done::Cross(pair.at_with::<FMA>(mu)),
+            Work::Sign(cubic, mu) => Done::Sign(cubic.value::<FMA>(mu).sign()),
+            Work::Polish(cubic, guess) => Done::Polish(cubic.polish_with::<FMA>(guess)),
+        }
+    }
+}
+
+#[inline(always)]
 fn two_sum(a: f64, b: f64) -> (f64, f64) {
     let s = a + b;
     let bb = s - a;
@@ -386,6 +473,7 @@ fn two_sum(a: f64, b: f64) -> (f64, f64) {
 }
 
 impl Dd {
+    #[inline(always)]
     fn of(x: f64) -> Dd {
         Dd {
             hi: x,
@@ -394,10 +482,12 @@ impl Dd {
         }
     }
 
+    #[inline(always)]
     fn abs(&self) -> f64 {
         self.hi.abs() + self.lo.abs()
     }
 
+    #[inline(always)]
     fn add(&self, o: &Dd) -> Dd {
         let (s, e) = two_sum(self.hi, o.hi);
         let (hi, lo) = two_sum(s, e + self.lo + o.lo);
@@ -408,6 +498,7 @@ impl Dd {
         }
     }
 
+    #[inline(always)]
     fn neg(&self) -> Dd {
         Dd {
             hi: -self.hi,
@@ -416,13 +507,21 @@ impl Dd {
         }
     }
 
+    #[inline(always)]
     fn sub(&self, o: &Dd) -> Dd {
         self.add(&o.neg())
     }
 
+    #[inline(always)]
     fn mul(&self, o: &Dd) -> Dd {
+        self.mul_with::<false>(o)
+    }
+
+    /// The product, its error term by [`product_error`].
+    #[inline(always)]
+    fn mul_with<const FMA: bool>(&self, o: &Dd) -> Dd {
         let p = self.hi * o.hi;
-        let e = two_product_error(self.hi, o.hi, p);
+        let e = product_error::<FMA>(self.hi, o.hi, p);
         let (hi, lo) = two_sum(p, e + self.hi * o.lo + self.lo * o.hi);
         let (x, y) = (self.abs(), o.abs());
         Dd {
@@ -553,16 +652,25 @@ fn det_dd(p: &[Dd; 3], q: &[Dd; 3], r: &[Dd; 3]) -> Dd {
 /// The parts `a + mu b` of the exact wrenches of contact `c` with its `mu` left free, in
 /// double-double (`n + mu u`, `n - mu u` for a frictional contact, `n` for a frictionless one,
 /// moments about the origin as in [`contact_wrenches_dd`]).
-fn contact_parts_dd(c: &ContactInput, out: &mut [[[Dd; 3]; 2]; 2]) -> usize {
+/// The moment `p x f` in double-double.
+#[inline(always)]
+fn moment_dd<const FMA: bool>(px: &Dd, py: &Dd, fx: &Dd, fy: &Dd) -> Dd {
+    px.mul_with::<FMA>(fy).sub(&py.mul_with::<FMA>(fx))
+}
+
+#[inline(always)]
+fn contact_parts_dd<const FMA: bool>(c: &ContactInput, out: &mut [[[Dd; 3]; 2]; 2]) -> usize {
     let (ax, ay) = (Dd::of(c.start.x), Dd::of(c.start.y));
     let (ux, uy) = (Dd::of(c.end.x).sub(&ax), Dd::of(c.end.y).sub(&ay));
     let s = Dd::of(c.s);
-    let (px, py) = (ax.add(&s.mul(&ux)), ay.add(&s.mul(&uy)));
+    let (px, py) = (
+        ax.add(&s.mul_with::<FMA>(&ux)),
+        ay.add(&s.mul_with::<FMA>(&uy)),
+    );
     let (nx, ny) = (uy.neg(), ux);
-    let moment = |fx: &Dd, fy: &Dd| px.mul(fy).sub(&py.mul(fx));
-    let a = [nx, ny, moment(&nx, &ny)];
+    let a = [nx, ny, moment_dd::<FMA>(&px, &py, &nx, &ny)];
     if c.mu.is_some() {
-        let b = [ux, uy, moment(&ux, &uy)];
+        let b = [ux, uy, moment_dd::<FMA>(&px, &py, &ux, &uy)];
         out[0] = [a, b];
         out[1] = [a, [b[0].neg(), b[1].neg(), b[2].neg()]];
         2
@@ -587,10 +695,39 @@ pub(crate) struct WrenchParts {
     m: usize,
 }
 
+/// `p x q` in double-double.
+#[inline(always)]
+fn cross_dd<const FMA: bool>(p: &[Dd; 3], q: &[Dd; 3]) -> [Dd; 3] {
+    [
+        p[1].mul_with::<FMA>(&q[2])
+            .sub(&p[2].mul_with::<FMA>(&q[1])),
+        p[2].mul_with::<FMA>(&q[0])
+            .sub(&p[0].mul_with::<FMA>(&q[2])),
+        p[0].mul_with::<FMA>(&q[1])
+            .sub(&p[1].mul_with::<FMA>(&q[0])),
+    ]
+}
+
+/// `p . q` in double-double.
+#[inline(always)]
+fn dot_dd<const FMA: bool>(p: &[Dd; 3], q: &[Dd; 3]) -> Dd {
+    p[0].mul_with::<FMA>(&q[0])
+        .add(&p[1].mul_with::<FMA>(&q[1]))
+        .add(&p[2].mul_with::<FMA>(&q[2]))
+}
+
 impl WrenchParts {
     /// The parts of the wrenches of `contacts` in order (each frictional one's `n + mu u`, then
     /// `n - mu u`), in place of these; `false` (and none) beyond ten wrenches.
     pub(crate) fn set(&mut self, contacts: &[ContactInput]) -> bool {
+        match fused(Work::Set(self, contacts)) {
+            Done::Set(done) => done,
+            _ => unreachable!("a set gives whether it was"),
+        }
+    }
+
+    #[inline(always)]
+    fn set_with<const FMA: bool>(&mut self, contacts: &[ContactInput]) -> bool {
         self.m = 0;
         let mut buf = [[[Dd::of(0.0); 3]; 2]; 2];
         for contact in contacts {
@@ -599,7 +736,7 @@ impl WrenchParts {
                 self.m = 0;
                 return false;
             }
-            contact_parts_dd(contact, &mut buf);
+            contact_parts_dd::<FMA>(contact, &mut buf);
             self.parts[self.m..self.m + n].copy_from_slice(&buf[..n]);
             self.m += n;
         }
@@ -610,16 +747,18 @@ impl WrenchParts {
     /// `(a_a + mu b_a) x (a_b + mu b_b) = x0 + mu x1 + mu^2 x2`; `None` for an index beyond the
     /// wrenches.
     pub(crate) fn pair(&self, a: usize, b: usize) -> Option<PairDd> {
+        match fused(Work::Pair(self, a, b)) {
+            Done::Pair(pair) => pair,
+            _ => unreachable!("a pair gives a pair"),
+        }
+    }
+
+    #[inline(always)]
+    fn pair_with<const FMA: bool>(&self, a: usize, b: usize) -> Option<PairDd> {
         if a.max(b) >= self.m {
             return None;
         }
-        let cross = |p: &[Dd; 3], q: &[Dd; 3]| {
-            [
-                p[1].mul(&q[2]).sub(&p[2].mul(&q[1])),
-                p[2].mul(&q[0]).sub(&p[0].mul(&q[2])),
-                p[0].mul(&q[1]).sub(&p[1].mul(&q[0])),
-            ]
-        };
+        let cross = cross_dd::<FMA>;
         let ([a0, b0], [a1, b1]) = (&self.parts[a], &self.parts[b]);
         let (y, z) = (cross(a0, b1), cross(b0, a1));
         Some(PairDd([
@@ -632,11 +771,18 @@ impl WrenchParts {
     /// The cubic of `det(w_a, w_b, w_c)` from the pair's part `pair` of `(a, b)`: `det(p, q, r)`
     /// is `(p x q) . r`, multilinear. `None` for an index beyond the wrenches.
     pub(crate) fn cubic(&self, pair: &PairDd, c: usize) -> Option<CubicDd> {
+        match fused(Work::Cubic(self, pair, c)) {
+            Done::Cubic(cubic) => cubic,
+            _ => unreachable!("a cubic gives a cubic"),
+        }
+    }
+
+    #[inline(always)]
+    fn cubic_with<const FMA: bool>(&self, pair: &PairDd, c: usize) -> Option<CubicDd> {
         if c >= self.m {
             return None;
         }
-        let dot =
-            |p: &[Dd; 3], q: &[Dd; 3]| p[0].mul(&q[0]).add(&p[1].mul(&q[1])).add(&p[2].mul(&q[2]));
+        let dot = dot_dd::<FMA>;
         let [x0, x1, x2] = &pair.0;
         let [a2, b2] = &self.parts[c];
         Some(CubicDd([
@@ -657,11 +803,25 @@ pub(crate) struct PairDd([[Dd; 3]; 3]);
 impl PairDd {
     /// The cross product of the two exact wrenches at `mu`, in double-double with its bound.
     pub(crate) fn at(&self, mu: f64) -> CrossDd {
+        match fused(Work::Cross(self, mu)) {
+            Done::Cross(cross) => cross,
+            _ => unreachable!("a cross product gives one"),
+        }
+    }
+
+    #[inline(always)]
+    fn at_with<const FMA: bool>(&self, mu: f64) -> CrossDd {
         let x = Dd::of(mu);
         let [x0, x1, x2] = &self.0;
-        CrossDd(std::array::from_fn(|i| {
-            x2[i].mul(&x).add(&x1[i]).mul(&x).add(&x0[i])
-        }))
+        let mut out = [Dd::default(); 3];
+        for (i, slot) in out.iter_mut().enumerate() {
+            *slot = x2[i]
+                .mul_with::<FMA>(&x)
+                .add(&x1[i])
+                .mul_with::<FMA>(&x)
+                .add(&x0[i]);
+        }
+        CrossDd(out)
     }
 }
 
@@ -712,25 +872,24 @@ impl WrenchParts {
 
 impl CubicDd {
     /// Its value at `mu` in double-double, with the bound on its distance from the exact value.
-    fn value(&self, mu: f64) -> Dd {
+    #[inline(always)]
+    fn value<const FMA: bool>(&self, mu: f64) -> Dd {
         let x = Dd::of(mu);
         let c = &self.0;
-        c[3].mul(&x)
+        c[3].mul_with::<FMA>(&x)
             .add(&c[2])
-            .mul(&x)
+            .mul_with::<FMA>(&x)
             .add(&c[1])
-            .mul(&x)
+            .mul_with::<FMA>(&x)
             .add(&c[0])
-    }
-
-    /// Its value at `mu`, to about `2^-100` of its terms (the double-double's leading part).
-    fn at(&self, mu: f64) -> f64 {
-        self.value(mu).hi
     }
 
     /// The exact sign of the determinant at `mu` (a float), when the bound decides it.
     pub(crate) fn sign_at(&self, mu: f64) -> Option<i8> {
-        self.value(mu).sign()
+        match fused(Work::Sign(self, mu)) {
+            Done::Sign(sign) => sign,
+            _ => unreachable!("a sign gives a sign"),
+        }
     }
 
     /// Its coefficients' leading parts, from the constant term up: the exact cubic to a
@@ -751,9 +910,18 @@ impl CubicDd {
     /// bits, by Newton's steps on the double-double values; `guess` itself when the steps do
     /// not settle within `1e-8` of it.
     pub(crate) fn polish(&self, guess: f64) -> f64 {
+        match fused(Work::Polish(self, guess)) {
+            Done::Polish(root) => root,
+            _ => unreachable!("a polish gives a root"),
+        }
+    }
+
+    #[inline(always)]
+    fn polish_with<const FMA: bool>(&self, guess: f64) -> f64 {
         let mut x = guess;
         for _ in 0..6 {
-            let (f, d) = (self.at(x), self.slope(x));
+            // (The value to about `2^-100` of its terms: the double-double's leading part.)
+            let (f, d) = (self.value::<FMA>(x).hi, self.slope(x));
             if f == 0.0 || d == 0.0 || !(f / d).is_finite() {
                 break;
             }
@@ -889,6 +1057,77 @@ mod tests {
 
     /// Where the double-double filter signs a determinant, its sign is the big integers'; and
     /// it signs most of them, also those the float filter cannot (exact zeros excepted).
+    #[test]
+    fn the_fused_products_compute_the_same_numbers_as_dekkers() {
+        // Every operation of the exact cubics, with the fused multiply-add (as `fused` runs it
+        // where the processor has one) and with Dekker's product (where it has none), bit for
+        // bit: the error term of a product is exact either way.
+        use crate::{testing, Contact};
+        use polygrasp_geometry::Polygon;
+        let hexagon = Polygon::from_coords(&testing::HEXAGON).unwrap();
+        let bits = |d: &Dd| [d.hi.to_bits(), d.lo.to_bits(), d.err.to_bits()];
+        let mut rng = testing::uniform(7);
+        let mut compared = 0;
+        for _ in 0..200 {
+            let contacts: Vec<Contact> = (0..3)
+                .map(|i| {
+                    let (edge, s) = ((rng() * 6.0) as usize % 6, 0.01 + 0.98 * rng());
+                    if i == 2 && rng() < 0.3 {
+                        Contact::frictionless(edge, s)
+                    } else {
+                        Contact::frictional(edge, s, 0.5)
+                    }
+                })
+                .collect();
+            let g = Grasp::new(&hexagon, None, &contacts).unwrap();
+            let inputs: Vec<ContactInput> = g.contacts().iter().map(ContactInput::of).collect();
+            let (mut plain, mut fma) = (WrenchParts::default(), WrenchParts::default());
+            assert!(plain.set_with::<false>(&inputs) && fma.set_with::<true>(&inputs));
+            let m = plain.m;
+            for w in 0..m {
+                for (p, f) in plain.parts[w]
+                    .iter()
+                    .flatten()
+                    .zip(fma.parts[w].iter().flatten())
+                {
+                    assert_eq!(bits(p), bits(f));
+                }
+            }
+            let mu = 0.05 + 2.0 * rng();
+            for a in 0..m {
+                for b in a + 1..m {
+                    let (p, f) = (
+                        plain.pair_with::<false>(a, b).unwrap(),
+                        plain.pair_with::<true>(a, b).unwrap(),
+                    );
+                    for (x, y) in p.0.iter().flatten().zip(f.0.iter().flatten()) {
+                        assert_eq!(bits(x), bits(y));
+                    }
+                    let (cp, cf) = (p.at_with::<false>(mu), p.at_with::<true>(mu));
+                    for (x, y) in cp.0.iter().zip(&cf.0) {
+                        assert_eq!(bits(x), bits(y));
+                    }
+                    for c in (0..m).filter(|&c| c != a && c != b) {
+                        let (x, y) = (
+                            plain.cubic_with::<false>(&p, c).unwrap(),
+                            plain.cubic_with::<true>(&p, c).unwrap(),
+                        );
+                        for (u, v) in x.0.iter().zip(&y.0) {
+                            assert_eq!(bits(u), bits(v));
+                        }
+                        assert_eq!(bits(&x.value::<false>(mu)), bits(&x.value::<true>(mu)));
+                        assert_eq!(
+                            x.polish_with::<false>(mu).to_bits(),
+                            x.polish_with::<true>(mu).to_bits()
+                        );
+                        compared += 1;
+                    }
+                }
+            }
+        }
+        assert!(compared > 10_000, "{compared}");
+    }
+
     #[test]
     fn a_pairs_cross_product_signs_only_what_the_big_integers_say() {
         // Two fingers on opposite sides (antiparallel within rounding on the shipped hexagon,
