@@ -25,7 +25,7 @@ pub fn stdout_writer() -> Box<dyn Write> {
     struct Served;
     impl Write for Served {
         fn write(&mut self, bytes: &[u8]) -> io::Result<usize> {
-            super::served::print(&String::from_utf8_lossy(bytes));
+            super::served::print_bytes(bytes);
             Ok(bytes.len())
         }
         fn flush(&mut self) -> io::Result<()> {

@@ -12,7 +12,9 @@ pub const BODY: &str = "request";
 
 struct Request {
     body: Vec<u8>,
-    out: String,
+    /// What the verb printed, as bytes (a writer may split a character across two writes),
+    /// read as UTF-8 once the verb is done.
+    out: Vec<u8>,
 }
 
 thread_local! {
@@ -25,7 +27,7 @@ pub fn run<T>(body: Vec<u8>, work: impl FnOnce() -> T) -> (T, String) {
     REQUEST.with(|r| {
         *r.borrow_mut() = Some(Request {
             body,
-            out: String::new(),
+            out: Vec::new(),
         })
     });
     // Taken back even if the verb panics: the thread serves the next request clean.
@@ -39,7 +41,10 @@ pub fn run<T>(body: Vec<u8>, work: impl FnOnce() -> T) -> (T, String) {
     let value = work();
     let out = REQUEST.with(|r| r.borrow_mut().as_mut().map(|q| std::mem::take(&mut q.out)));
     drop(clear);
-    (value, out.unwrap_or_default())
+    let out = out.unwrap_or_default();
+    let text = String::from_utf8(out)
+        .unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned());
+    (value, text)
 }
 
 /// Whether a verb is being served on this thread.
@@ -87,11 +92,36 @@ pub fn read_bytes(path: &Path) -> Option<Result<Vec<u8>, String>> {
 
 /// While serving, keeps `text` as the verb's output and returns true; false when not serving.
 pub fn print(text: &str) -> bool {
+    print_bytes(text.as_bytes())
+}
+
+/// [`print`] of bytes as a writer gives them: a character may end in the next ones.
+pub fn print_bytes(bytes: &[u8]) -> bool {
     REQUEST.with(|r| match r.borrow_mut().as_mut() {
         Some(q) => {
-            q.out.push_str(text);
+            q.out.extend_from_slice(bytes);
             true
         }
         None => false,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use std::io::Write;
+
+    #[test]
+    fn a_character_split_across_two_writes_is_kept_whole() {
+        let text = "sample \u{e9}\u{2192} \u{1f9ea}\n";
+        let bytes = text.as_bytes();
+        for cut in 0..=bytes.len() {
+            let ((), out) = super::run(Vec::new(), || {
+                let mut w = crate::output::stdout_writer();
+                w.write_all(&bytes[..cut]).unwrap();
+                w.write_all(&bytes[cut..]).unwrap();
+                w.flush().unwrap();
+            });
+            assert_eq!(out, text, "cut at byte {cut}");
+        }
+    }
 }
