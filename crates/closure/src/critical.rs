@@ -398,12 +398,11 @@ fn polish_exactly(exact: &mut ExactCubics, m: usize, id: usize, c: f64) -> f64 {
 /// scale (which can be far from `1e-16` when the contacts are close together on a large
 /// part); the others, the one that vanishes at `mu*` among them, are signed by the exact
 /// determinant's cubic in double-double with its rigorous bound ([`ExactCubics`]), or, where
-/// two of its wrenches' lines of action nearly coincide (two fingers on
-/// opposite parallel sides at the friction that aligns them, which zeroes every determinant
-/// holding both: a pair whose determinants are all weak), by that pair's exact cross product
-/// at `mu`, one for all of them. With every
-/// sign known and none zero, the verdict is a function of the signs (every pair of wrenches
-/// with determinants of both signs). Anything else (a sign the double-double cannot tell, a
+/// two of its wrenches' lines of action nearly coincide (two fingers on opposite parallel
+/// sides at the friction that aligns them, which zeroes every determinant holding both: a pair
+/// whose determinants are all weak), by that pair's exact cross product at `mu`, one for all
+/// of them. With every sign known and none zero, the verdict is a function of the signs (every
+/// pair of wrenches with determinants of both signs). Anything else (a sign the double-double cannot tell, a
 /// demand, more than [`FIRM_MAX`](crate::signs::FIRM_MAX) wrenches) is [`closes_at`]'s.
 /// (`m` wrenches, `cubics` their cubics as [`form`] forms them.)
 fn closes(grasp: &Grasp, mu: f64, m: usize, cubics: &[Cubic], exact: &mut ExactCubics) -> bool {
@@ -540,12 +539,15 @@ impl ExactCubics {
         }
         let bit = 1u128 << at;
         if self.cubics_asked & bit == 0 {
+            // (Failed until formed: a slot of an earlier grasp is never read.)
             self.cubics_asked |= bit;
-            self.pair(j, k)?;
-            let (parts, pair) = (&self.parts, &self.pairs[j * self.m + k]);
-            match parts.cubic(pair, l) {
-                Some(cubic) => self.cubics[at] = cubic,
-                None => self.cubics_failed |= bit,
+            self.cubics_failed |= bit;
+            if self.pair(j, k).is_some() {
+                let (parts, pair) = (&self.parts, &self.pairs[j * self.m + k]);
+                if let Some(cubic) = parts.cubic(pair, l) {
+                    self.cubics[at] = cubic;
+                    self.cubics_failed &= !bit;
+                }
             }
         }
         (self.cubics_failed & bit == 0).then(|| &self.cubics[at])
@@ -736,9 +738,8 @@ fn form(scratch: &mut Scratch, grasp: &Grasp) {
         ..
     } = scratch;
     *root_of = None;
-    // The wrenches, in the grasp's local frame: a frictional
-    // contact's two are N + mu T and N - mu T (its normal and tangent as wrenches), a
-    // frictionless one's N.
+    // The wrenches, in the grasp's local frame: a frictional contact's two are N + mu T and
+    // N - mu T (its normal and tangent as wrenches), a frictionless one's N.
     let (origin, scale) = grasp.local_frame();
     rays.clear();
     contacts.clear();

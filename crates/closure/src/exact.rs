@@ -649,15 +649,15 @@ fn det_dd(p: &[Dd; 3], q: &[Dd; 3], r: &[Dd; 3]) -> Dd {
         .add(&r[2].mul(&cross(p, q)))
 }
 
-/// The parts `a + mu b` of the exact wrenches of contact `c` with its `mu` left free, in
-/// double-double (`n + mu u`, `n - mu u` for a frictional contact, `n` for a frictionless one,
-/// moments about the origin as in [`contact_wrenches_dd`]).
 /// The moment `p x f` in double-double.
 #[inline(always)]
 fn moment_dd<const FMA: bool>(px: &Dd, py: &Dd, fx: &Dd, fy: &Dd) -> Dd {
     px.mul_with::<FMA>(fy).sub(&py.mul_with::<FMA>(fx))
 }
 
+/// The parts `a + mu b` of the exact wrenches of contact `c` with its `mu` left free, in
+/// double-double (`n + mu u`, `n - mu u` for a frictional contact, `n` for a frictionless one,
+/// moments about the origin as in [`contact_wrenches_dd`]).
 #[inline(always)]
 fn contact_parts_dd<const FMA: bool>(c: &ContactInput, out: &mut [[[Dd; 3]; 2]; 2]) -> usize {
     let (ax, ay) = (Dd::of(c.start.x), Dd::of(c.start.y));
@@ -861,7 +861,9 @@ impl WrenchParts {
             bound += eq * (w.abs() + ew) + q.hi.abs() * ew;
             size += (q.hi * w).abs();
         }
-        let bound = (bound + DOT * size) * UP * UP;
+        // (The bound's own float arithmetic, some twenty roundings of nonnegative terms, each
+        // within 2^-53: covered many times over.)
+        let bound = (bound + DOT * size) * (1.0 + 1e-12);
         (dot.is_finite() && bound.is_finite() && dot.abs() > bound).then_some(if dot > 0.0 {
             1
         } else {
