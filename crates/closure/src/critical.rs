@@ -935,13 +935,19 @@ fn by_signs(scratch: &mut Scratch) -> Option<CriticalMu> {
     }
     roots.sort_unstable_by(|x, y| x.0.total_cmp(&y.0));
     // Roots that coincide (several determinants vanishing at one `mu`, as where two fingers'
-    // cones meet a third's edge at once) to a few units in the last place count once: the
-    // verdict between them is noise.
-    let mut kept = 1;
+    // cones meet a third's edge at once, or every determinant holding two rays on one line) to
+    // a few units in the last place count once: the verdict between them is noise. Each such
+    // group is the last of its roots: closure comes once all of them have changed sign, so the
+    // exact flip is most often there (the confirmation gallops from it; from the first, it
+    // walked a few units more on two fingers on opposite sides: 9% of their instructions).
+    let (mut kept, mut start) = (1, roots[0].0);
     for i in 1..roots.len() {
-        if roots[i].0 > roots[kept - 1].0 * (1.0 + 8.0 * f64::EPSILON) {
+        if roots[i].0 > start * (1.0 + 8.0 * f64::EPSILON) {
+            start = roots[i].0;
             roots[kept] = roots[i];
             kept += 1;
+        } else {
+            roots[kept - 1] = roots[i];
         }
     }
     let roots = &roots[..kept];
