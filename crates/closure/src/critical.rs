@@ -870,7 +870,6 @@ fn by_signs(scratch: &mut Scratch) -> Option<CriticalMu> {
         rays,
         cubics,
         root_of,
-        exact: _,
         ..
     } = scratch;
     let m = rays.len();
@@ -937,7 +936,7 @@ fn by_signs(scratch: &mut Scratch) -> Option<CriticalMu> {
     // Roots that coincide (several determinants vanishing at one `mu`, as where two fingers'
     // cones meet a third's edge at once, or every determinant holding two rays on one line) to
     // a few units in the last place count once: the verdict between them is noise. Each such
-    // group is the last of its roots: closure comes once all of them have changed sign, so the
+    // group stands for its last root: closure comes once all of them have changed sign, so the
     // exact flip is most often there (the confirmation gallops from it; from the first, it
     // walked a few units more on two fingers on opposite sides: 9% of their instructions).
     let (mut kept, mut start) = (1, roots[0].0);
