@@ -589,7 +589,7 @@ impl ExactCubics {
     ) -> Option<i8> {
         if let Some(((p, q), r, flip)) = aligned {
             let key = (p * self.m + q, mu.to_bits());
-            if self.crossed.map(|(k, _)| k) != Some(key) {
+            if self.crossed.as_ref().map(|(k, _)| *k) != Some(key) {
                 let cross = self.pair(p, q)?.at(mu);
                 self.crossed = Some((key, cross));
             }

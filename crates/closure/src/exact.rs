@@ -429,39 +429,75 @@ fn fused<T: Fused>(work: T) -> T::Output {
     }
 }
 
-/// One operation of [`WrenchParts`] or of a cubic, as [`Fused`] work.
-enum Work<'a> {
-    Set(&'a mut WrenchParts, &'a [ContactInput]),
-    Pair(&'a WrenchParts, usize, usize),
-    Cubic(&'a WrenchParts, &'a PairDd, usize),
-    Cross(&'a PairDd, f64),
-    Sign(&'a CubicDd, f64),
-    Polish(&'a CubicDd, f64),
-}
+/// [`WrenchParts::set`] as [`Fused`] work.
+struct Set<'a>(&'a mut WrenchParts, &'a [ContactInput]);
 
-/// What a [`Work`] gives.
-enum Done {
-    Set(bool),
-    Pair(Option<PairDd>),
-    Cubic(Option<CubicDd>),
-    Cross(CrossDd),
-    Sign(Option<i8>),
-    Polish(f64),
-}
-
-impl Fused for Work<'_> {
-    type Output = Done;
+impl Fused for Set<'_> {
+    type Output = bool;
 
     #[inline(always)]
-    fn run<const FMA: bool>(self) -> Done {
-        match self {
-            Work::Set(parts, contacts) => Done::Set(parts.set_with::<FMA>(contacts)),
-            Work::Pair(parts, a, b) => Done::Pair(parts.pair_with::<FMA>(a, b)),
-            Work::Cubic(parts, pair, c) => Done::Cubic(parts.cubic_with::<FMA>(pair, c)),
-            Work::Cross(pair, mu) => Done::Cross(pair.at_with::<FMA>(mu)),
-            Work::Sign(cubic, mu) => Done::Sign(cubic.value::<FMA>(mu).sign()),
-            Work::Polish(cubic, guess) => Done::Polish(cubic.polish_with::<FMA>(guess)),
-        }
+    fn run<const FMA: bool>(self) -> bool {
+        self.0.set_with::<FMA>(self.1)
+    }
+}
+
+/// [`WrenchParts::pair`] as [`Fused`] work.
+struct PairOf<'a>(&'a WrenchParts, usize, usize);
+
+impl Fused for PairOf<'_> {
+    type Output = Option<PairDd>;
+
+    #[inline(always)]
+    fn run<const FMA: bool>(self) -> Option<PairDd> {
+        self.0.pair_with::<FMA>(self.1, self.2)
+    }
+}
+
+/// [`WrenchParts::cubic`] as [`Fused`] work.
+struct CubicOf<'a>(&'a WrenchParts, &'a PairDd, usize);
+
+impl Fused for CubicOf<'_> {
+    type Output = Option<CubicDd>;
+
+    #[inline(always)]
+    fn run<const FMA: bool>(self) -> Option<CubicDd> {
+        self.0.cubic_with::<FMA>(self.1, self.2)
+    }
+}
+
+/// [`PairDd::at`] as [`Fused`] work.
+struct CrossAt<'a>(&'a PairDd, f64);
+
+impl Fused for CrossAt<'_> {
+    type Output = CrossDd;
+
+    #[inline(always)]
+    fn run<const FMA: bool>(self) -> CrossDd {
+        self.0.at_with::<FMA>(self.1)
+    }
+}
+
+/// [`CubicDd::sign_at`] as [`Fused`] work.
+struct SignAt<'a>(&'a CubicDd, f64);
+
+impl Fused for SignAt<'_> {
+    type Output = Option<i8>;
+
+    #[inline(always)]
+    fn run<const FMA: bool>(self) -> Option<i8> {
+        self.0.value::<FMA>(self.1).sign()
+    }
+}
+
+/// [`CubicDd::polish`] as [`Fused`] work.
+struct Polish<'a>(&'a CubicDd, f64);
+
+impl Fused for Polish<'_> {
+    type Output = f64;
+
+    #[inline(always)]
+    fn run<const FMA: bool>(self) -> f64 {
+        self.0.polish_with::<FMA>(self.1)
     }
 }
 
@@ -720,10 +756,7 @@ impl WrenchParts {
     /// The parts of the wrenches of `contacts` in order (each frictional one's `n + mu u`, then
     /// `n - mu u`), in place of these; `false` (and none) beyond ten wrenches.
     pub(crate) fn set(&mut self, contacts: &[ContactInput]) -> bool {
-        match fused(Work::Set(self, contacts)) {
-            Done::Set(done) => done,
-            _ => unreachable!("a set gives whether it was"),
-        }
+        fused(Set(self, contacts))
     }
 
     #[inline(always)]
@@ -747,10 +780,7 @@ impl WrenchParts {
     /// `(a_a + mu b_a) x (a_b + mu b_b) = x0 + mu x1 + mu^2 x2`; `None` for an index beyond the
     /// wrenches.
     pub(crate) fn pair(&self, a: usize, b: usize) -> Option<PairDd> {
-        match fused(Work::Pair(self, a, b)) {
-            Done::Pair(pair) => pair,
-            _ => unreachable!("a pair gives a pair"),
-        }
+        fused(PairOf(self, a, b))
     }
 
     #[inline(always)]
@@ -771,10 +801,7 @@ impl WrenchParts {
     /// The cubic of `det(w_a, w_b, w_c)` from the pair's part `pair` of `(a, b)`: `det(p, q, r)`
     /// is `(p x q) . r`, multilinear. `None` for an index beyond the wrenches.
     pub(crate) fn cubic(&self, pair: &PairDd, c: usize) -> Option<CubicDd> {
-        match fused(Work::Cubic(self, pair, c)) {
-            Done::Cubic(cubic) => cubic,
-            _ => unreachable!("a cubic gives a cubic"),
-        }
+        fused(CubicOf(self, pair, c))
     }
 
     #[inline(always)]
@@ -803,10 +830,7 @@ pub(crate) struct PairDd([[Dd; 3]; 3]);
 impl PairDd {
     /// The cross product of the two exact wrenches at `mu`, in double-double with its bound.
     pub(crate) fn at(&self, mu: f64) -> CrossDd {
-        match fused(Work::Cross(self, mu)) {
-            Done::Cross(cross) => cross,
-            _ => unreachable!("a cross product gives one"),
-        }
+        fused(CrossAt(self, mu))
     }
 
     #[inline(always)]
@@ -888,10 +912,7 @@ impl CubicDd {
 
     /// The exact sign of the determinant at `mu` (a float), when the bound decides it.
     pub(crate) fn sign_at(&self, mu: f64) -> Option<i8> {
-        match fused(Work::Sign(self, mu)) {
-            Done::Sign(sign) => sign,
-            _ => unreachable!("a sign gives a sign"),
-        }
+        fused(SignAt(self, mu))
     }
 
     /// Its coefficients' leading parts, from the constant term up: the exact cubic to a
@@ -912,10 +933,7 @@ impl CubicDd {
     /// bits, by Newton's steps on the double-double values; `guess` itself when the steps do
     /// not settle within `1e-8` of it.
     pub(crate) fn polish(&self, guess: f64) -> f64 {
-        match fused(Work::Polish(self, guess)) {
-            Done::Polish(root) => root,
-            _ => unreachable!("a polish gives a root"),
-        }
+        fused(Polish(self, guess))
     }
 
     #[inline(always)]
