@@ -45,6 +45,7 @@
 //! `MU_MAX`, hence nowhere below `MU_MAX` (three frictionless fingers; normals that cannot be
 //! balanced).
 
+use crate::cubic_lanes::CubicLanes;
 use crate::exact::{ContactInput, CrossDd, CubicDd, PairDd, WrenchParts};
 use crate::grasp::Grasp;
 use crate::hull::{self, Verdict, HULL_TOL};
@@ -361,14 +362,9 @@ pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
     let run = |scratch: &mut Scratch| {
         let found = search(scratch, grasp);
         let Scratch {
-            rays,
-            cubics,
-            exact,
-            ..
+            rays, lanes, exact, ..
         } = scratch;
-        consistent(found, &mut |mu| {
-            closes(grasp, mu, rays.len(), cubics, exact)
-        })
+        consistent(found, &mut |mu| closes(grasp, mu, rays.len(), lanes, exact))
     };
     SCRATCH.with(|cell| match cell.try_borrow_mut() {
         Ok(mut scratch) => run(&mut scratch),
@@ -405,11 +401,11 @@ fn polish_exactly(exact: &mut ExactCubics, m: usize, id: usize, c: f64) -> f64 {
 /// pair of wrenches with determinants of both signs). Anything else (a sign the double-double cannot tell, a
 /// demand, more than [`FIRM_MAX`](crate::signs::FIRM_MAX) wrenches) is [`closes_at`]'s.
 /// (`m` wrenches, `cubics` their cubics as [`form`] forms them.)
-fn closes(grasp: &Grasp, mu: f64, m: usize, cubics: &[Cubic], exact: &mut ExactCubics) -> bool {
+fn closes(grasp: &Grasp, mu: f64, m: usize, lanes: &CubicLanes, exact: &mut ExactCubics) -> bool {
     use crate::signs::{C3, FIRM_MAX};
     if crate::model::check_mu(mu).is_err()
         || !(4..=FIRM_MAX).contains(&m)
-        || cubics.len() != C3[m]
+        || lanes.len() != C3[m]
         || !exact.ready
         || grasp.demand().is_some()
     {
@@ -420,22 +416,21 @@ fn closes(grasp: &Grasp, mu: f64, m: usize, cubics: &[Cubic], exact: &mut ExactC
     // |r| <= scale, so |w| <= sqrt(2 (1 + mu^2)) (one percent added for rounding).
     let squared = 2.02 * (1.0 + mu * mu);
     let bound = exact.margin * squared * squared.sqrt();
-    let (mut negative, mut weak) = (0u64, 0u64);
-    for (bit, cubic) in cubics.iter().enumerate() {
-        let d = cubic.at(mu);
-        negative |= u64::from(d < 0.0) << bit;
-        // (A NaN is not firm.)
-        let firm = d.abs() > bound && exact.exact_only >> bit & 1 == 0;
-        weak |= u64::from(!firm) << bit;
-    }
+    // (A NaN is not firm.)
+    let (negative, weak) = lanes.signs(mu, Some(bound));
+    let (mut negative, weak) = (negative, weak | exact.exact_only);
     if weak == 0 {
         // Every sign known and none zero: closure iff every pair has both (the table's bit).
         return hull::spans_from_signs(m, negative);
     }
     // The firm signs alone may tell: a pair with both signs among them is no facet, a pair
-    // whose determinants are all firm and of one sign is one.
-    if let Some(verdict) = hull::decide_signs(m, negative, weak) {
-        return verdict == Verdict::Closure;
+    // whose determinants are all firm and of one sign is one. (Not asked where every weak
+    // determinant's exact cubic is at hand: signing them costs less, measured.)
+    let at_hand = u128::from(weak) & !exact.formed() == 0;
+    if !at_hand {
+        if let Some(verdict) = hull::decide_signs(m, negative, weak) {
+            return verdict == Verdict::Closure;
+        }
     }
     // A pair all of whose determinants are weak has wrenches whose lines of action (nearly)
     // coincide at `mu`: the smallness is its cross product's, shared by them all.
@@ -551,6 +546,11 @@ impl ExactCubics {
             }
         }
         (self.cubics_failed & bit == 0).then(|| &self.cubics[at])
+    }
+
+    /// The triples (bit per number) whose exact cubic is formed.
+    fn formed(&self) -> u128 {
+        self.cubics_asked & !self.cubics_failed
     }
 
     /// The exact parts of the pair `(j, k)`'s cross product, formed when first asked for (and
@@ -682,8 +682,10 @@ struct Scratch {
     /// 0); per contact, its normal `N`, tangent `T` (as wrenches) and `N x T`.
     rays: Vec<(usize, f64)>,
     contacts: Vec<[Wrench; 3]>,
-    /// The cubic of every sorted triple `j < k < l`, in that order.
+    /// The cubic of every sorted triple `j < k < l`, in that order, and up to the sign tables'
+    /// eight wrenches the same by coefficient for their signs in lanes (none beyond).
     cubics: Vec<Cubic>,
+    lanes: CubicLanes,
     /// Every root's bracket, sorted by its low end, and their clusters.
     brackets: Vec<Bracket>,
     clusters: Vec<Cluster>,
@@ -733,6 +735,7 @@ fn form(scratch: &mut Scratch, grasp: &Grasp) {
         rays,
         contacts,
         cubics,
+        lanes,
         exact,
         root_of,
         ..
@@ -788,7 +791,13 @@ fn form(scratch: &mut Scratch, grasp: &Grasp) {
             if three != (cj, ck, cl) {
                 three = (cj, ck, cl);
                 let x = &contacts[cj];
-                d = [0, 1].map(|i| [0, 1].map(|u| [0, 1].map(|v| x[i].dot(&y[u][v]))));
+                for (i, plane) in d.iter_mut().enumerate() {
+                    for (u, row) in plane.iter_mut().enumerate() {
+                        for (v, value) in row.iter_mut().enumerate() {
+                            *value = x[i].dot(&y[u][v]);
+                        }
+                    }
+                }
             }
             [
                 d[0][0][0],
@@ -819,6 +828,7 @@ fn form(scratch: &mut Scratch, grasp: &Grasp) {
             }
         }
     }
+    lanes.set(if tabled { &cubics[..] } else { &[] }, |c| c.0);
 }
 
 /// The sorted triple `(j, k, l)` of `m` wrenches numbered `at` (in [`each_triple`]'s order).
@@ -869,19 +879,21 @@ fn by_signs(scratch: &mut Scratch) -> Option<CriticalMu> {
     let Scratch {
         rays,
         cubics,
+        lanes,
+        roots,
         root_of,
         ..
     } = scratch;
     let m = rays.len();
-    if !(4..=FIRM_MAX).contains(&m) || cubics.iter().any(|c| c.0 == [0.0; 4]) {
+    if !(4..=FIRM_MAX).contains(&m)
+        || lanes.len() != cubics.len()
+        || cubics.iter().any(|c| c.0 == [0.0; 4])
+    {
         return None;
     }
     let cubics = &cubics[..];
     let signs = |mu: f64| {
-        let mut negative = 0u64;
-        for (b, c) in cubics.iter().enumerate() {
-            negative |= (c.at(mu).to_bits() >> 63) << b;
-        }
+        let (negative, _) = lanes.signs(mu, None);
         (hull::spans_from_signs(m, negative), negative)
     };
     let (closed, mut low) = signs(MU_MIN);
@@ -911,27 +923,25 @@ fn by_signs(scratch: &mut Scratch) -> Option<CriticalMu> {
     // The roots in the bracket of the cubics that change sign there, in order; the verdict is
     // constant between two of them, so the first interval with closure starts at `mu*` (the
     // one after the last root has closure, the one before the first none).
-    let flipped = low ^ high;
-    let mut found = [(0.0, 0usize); 64];
-    let mut count = 0;
-    for (id, cubic) in cubics.iter().enumerate() {
-        if flipped >> id & 1 == 1 {
-            // (Rising when negative at the low end: the signs the masks saw, a zero at an end
-            // counting as positive.)
-            let bracket = Bracket {
-                lo,
-                hi,
-                rising: low >> id & 1 == 1,
-                id,
-            };
-            found[count] = (cubic.polish(&bracket).clamp(lo, hi), id);
-            count += 1;
-        }
+    let mut flipped = low ^ high;
+    roots.clear();
+    while flipped != 0 {
+        let id = flipped.trailing_zeros() as usize;
+        flipped &= flipped - 1;
+        // (Rising when negative at the low end: the signs the masks saw, a zero at an end
+        // counting as positive.)
+        let bracket = Bracket {
+            lo,
+            hi,
+            rising: low >> id & 1 == 1,
+            id,
+        };
+        roots.push((cubics[id].polish(&bracket).clamp(lo, hi), id));
     }
-    let roots = &mut found[..count];
     if roots.is_empty() {
         return None;
     }
+    let roots = &mut roots[..];
     roots.sort_unstable_by(|x, y| x.0.total_cmp(&y.0));
     // Roots that coincide (several determinants vanishing at one `mu`, as where two fingers'
     // cones meet a third's edge at once, or every determinant holding two rays on one line) to
@@ -973,6 +983,7 @@ fn solve(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
         clusters,
         sweep: state,
         roots,
+        lanes,
         exact,
         root_of,
         ..
@@ -1050,7 +1061,7 @@ fn solve(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
         _ => None,
     };
     // The exact verdict at mu, from the cubics' signs where they are firm.
-    let mut closes = |mu: f64| closes(grasp, mu, rays.len(), cubics, exact);
+    let mut closes = |mu: f64| closes(grasp, mu, rays.len(), lanes, exact);
     if let Some((before, mu, after)) = unconfirmed {
         if !closes(before) && closes(after) {
             return CriticalMu::At(mu);
@@ -1318,6 +1329,7 @@ mod tests {
                 let Scratch {
                     rays,
                     cubics,
+                    lanes,
                     exact,
                     ..
                 } = &mut scratch;
@@ -1337,7 +1349,7 @@ mod tests {
                     if !(MU_MIN..=MU_MAX).contains(&mu) {
                         continue;
                     }
-                    let fast = closes(&g, mu, rays.len(), cubics, exact);
+                    let fast = closes(&g, mu, rays.len(), lanes, exact);
                     assert_eq!(fast, closes_at(&g, mu), "{contacts:?} at mu {mu:e}");
                     compared += 1;
                 }
@@ -1364,15 +1376,12 @@ mod tests {
                     let mut scratch = Scratch::default();
                     let found = search(&mut scratch, &g);
                     let Scratch {
-                        rays,
-                        cubics,
-                        exact,
-                        ..
+                        rays, lanes, exact, ..
                     } = &mut scratch;
                     let around = found.value().unwrap_or(0.5773);
                     for i in -200i32..200 {
                         let mu = around * (1.0 + 1e-9 * f64::from(i) * f64::from(i.abs()));
-                        let fast = closes(&g, mu, rays.len(), cubics, exact);
+                        let fast = closes(&g, mu, rays.len(), lanes, exact);
                         assert_eq!(
                             fast,
                             closes_at(&g, mu),

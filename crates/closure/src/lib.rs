@@ -32,6 +32,7 @@
 pub mod check;
 pub mod configuration;
 pub mod critical;
+mod cubic_lanes;
 pub mod epsilon;
 mod error;
 mod exact;
