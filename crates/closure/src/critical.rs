@@ -470,7 +470,8 @@ struct ExactCubics {
     /// The contacts as the exact arithmetic reads them, and how many.
     inputs: [ContactInput; 5],
     count: usize,
-    /// Their wrenches' exact parts, formed when a cubic is first asked for (`parts_formed`).
+    /// Their wrenches' exact parts, formed when a cubic or a pair is first asked for
+    /// (`parts_formed`).
     parts: WrenchParts,
     parts_formed: bool,
     /// Per pair of wrenches `j < k` (at `j m + k`, bit `j m + k` of `pairs_formed` once
@@ -537,15 +538,27 @@ impl ExactCubics {
             // (Failed until formed: a slot of an earlier grasp is never read.)
             self.cubics_asked |= bit;
             self.cubics_failed |= bit;
-            if self.pair(j, k).is_some() {
-                let (parts, pair) = (&self.parts, &self.pairs[j * self.m + k]);
-                if let Some(cubic) = parts.cubic(pair, l) {
-                    self.cubics[at] = cubic;
-                    self.cubics_failed &= !bit;
-                }
+            if let Some(cubic) = self.formed_parts().and_then(|p| p.cubic([j, k, l])) {
+                self.cubics[at] = cubic;
+                self.cubics_failed &= !bit;
             }
         }
         (self.cubics_failed & bit == 0).then(|| &self.cubics[at])
+    }
+
+    /// The wrenches' exact parts, formed when first asked for.
+    fn formed_parts(&mut self) -> Option<&WrenchParts> {
+        if !self.ready {
+            return None;
+        }
+        if !self.parts_formed {
+            if !self.parts.set(&self.inputs[..self.count]) {
+                self.ready = false;
+                return None;
+            }
+            self.parts_formed = true;
+        }
+        Some(&self.parts)
     }
 
     /// The triples (bit per number) whose exact cubic is formed.
@@ -556,16 +569,10 @@ impl ExactCubics {
     /// The exact parts of the pair `(j, k)`'s cross product, formed when first asked for (and
     /// the wrenches' parts with them).
     fn pair(&mut self, j: usize, k: usize) -> Option<&PairDd> {
-        if !self.ready || j.max(k) >= self.m {
+        if j.max(k) >= self.m {
             return None;
         }
-        if !self.parts_formed {
-            if !self.parts.set(&self.inputs[..self.count]) {
-                self.ready = false;
-                return None;
-            }
-            self.parts_formed = true;
-        }
+        self.formed_parts()?;
         let at = j * self.m + k;
         if self.pairs_formed >> at & 1 == 0 {
             self.pairs[at] = self.parts.pair(j, k)?;

@@ -454,14 +454,14 @@ impl Fused for PairOf<'_> {
 }
 
 /// [`WrenchParts::cubic`] as [`Fused`] work.
-struct CubicOf<'a>(&'a WrenchParts, &'a PairDd, usize);
+struct CubicOf<'a>(&'a WrenchParts, [usize; 3]);
 
 impl Fused for CubicOf<'_> {
     type Output = Option<CubicDd>;
 
     #[inline(always)]
     fn run<const FMA: bool>(self) -> Option<CubicDd> {
-        self.0.cubic_with::<FMA>(self.1, self.2)
+        self.0.cubic_with::<FMA>(self.1)
     }
 }
 
@@ -685,51 +685,12 @@ fn det_dd(p: &[Dd; 3], q: &[Dd; 3], r: &[Dd; 3]) -> Dd {
         .add(&r[2].mul(&cross(p, q)))
 }
 
-/// The moment `p x f` in double-double.
-#[inline(always)]
-fn moment_dd<const FMA: bool>(px: &Dd, py: &Dd, fx: &Dd, fy: &Dd) -> Dd {
-    px.mul_with::<FMA>(fy).sub(&py.mul_with::<FMA>(fx))
-}
-
-/// The parts `a + mu b` of the exact wrenches of contact `c` with its `mu` left free, in
-/// double-double (`n + mu u`, `n - mu u` for a frictional contact, `n` for a frictionless one,
-/// moments about the origin as in [`contact_wrenches_dd`]).
-#[inline(always)]
-fn contact_parts_dd<const FMA: bool>(c: &ContactInput, out: &mut [[[Dd; 3]; 2]; 2]) -> usize {
-    let (ax, ay) = (Dd::of(c.start.x), Dd::of(c.start.y));
-    let (ux, uy) = (Dd::of(c.end.x).sub(&ax), Dd::of(c.end.y).sub(&ay));
-    let s = Dd::of(c.s);
-    let (px, py) = (
-        ax.add(&s.mul_with::<FMA>(&ux)),
-        ay.add(&s.mul_with::<FMA>(&uy)),
-    );
-    let (nx, ny) = (uy.neg(), ux);
-    let a = [nx, ny, moment_dd::<FMA>(&px, &py, &nx, &ny)];
-    if c.mu.is_some() {
-        let b = [ux, uy, moment_dd::<FMA>(&px, &py, &ux, &uy)];
-        out[0] = [a, b];
-        out[1] = [a, [b[0].neg(), b[1].neg(), b[2].neg()]];
-        2
-    } else {
-        out[0] = [a, [Dd::of(0.0); 3]];
-        1
-    }
-}
-
 /// The determinant of three exact wrenches of a grasp as the cubic in a shared `mu` that it is
 /// (each wrench affine in `mu`, the determinant multi-affine in them), its coefficients in
 /// double-double: what the critical friction polishes its root on, so that the float it
 /// reports is the exact root's to the last bits, not the float cubic's.
 #[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct CubicDd([Dd; 4]);
-
-/// The parts `a + mu b` of the exact wrenches of up to five contacts (ten wrenches), in
-/// double-double, formed once for the cubics of their determinants ([`WrenchParts::cubic`]).
-#[derive(Debug, Clone, Copy, Default)]
-pub(crate) struct WrenchParts {
-    parts: [[[Dd; 3]; 2]; 10],
-    m: usize,
-}
 
 /// `p x q` in double-double.
 #[inline(always)]
@@ -744,17 +705,49 @@ fn cross_dd<const FMA: bool>(p: &[Dd; 3], q: &[Dd; 3]) -> [Dd; 3] {
     ]
 }
 
-/// `p . q` in double-double.
-#[inline(always)]
-fn dot_dd<const FMA: bool>(p: &[Dd; 3], q: &[Dd; 3]) -> Dd {
-    p[0].mul_with::<FMA>(&q[0])
-        .add(&p[1].mul_with::<FMA>(&q[1]))
-        .add(&p[2].mul_with::<FMA>(&q[2]))
+/// One contact's exact wrenches as the determinants read them: a frictional contact's two are
+/// `N + mu T` and `N - mu T`, a frictionless one's `N`, with (the edge vector `u = b - a`
+/// unnormalised, `n = J u = (-u_y, u_x)`, the point `p = a + s u`) `N = (n, p . u)` and
+/// `T = (u, a x u)` (their moments `p x n = p . u = a . u + s |u|^2` and `p x u = a x u`,
+/// `u x u` being zero): `u`, `|u|^2` and the two moments, in double-double.
+#[derive(Debug, Clone, Copy, Default)]
+struct ContactDd {
+    u: [Dd; 2],
+    squared: Dd,
+    normal: Dd,
+    tangent: Dd,
+}
+
+/// The exact wrenches of up to five contacts (ten wrenches) in double-double, from the
+/// contacts' parts ([`ContactDd`]) and, per pair of contacts, `u_a x u_b` and `u_a . u_b`: the
+/// forces are `n = J u` and `u`, whose planar cross products are those two (up to sign), so a
+/// determinant's cubic in `mu` takes a dozen products ([`WrenchParts::cubic`]).
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct WrenchParts {
+    contacts: [ContactDd; 5],
+    /// `[u_a x u_b, u_a . u_b]` at `a 5 + b` for `a < b`.
+    planar: [[Dd; 2]; 25],
+    /// Per wrench, its contact and the sign of its tangent part (1, -1, or 0 frictionless).
+    rays: [(u8, i8); 10],
+    m: usize,
+}
+
+impl Dd {
+    /// Times a small integer `k` (-2 to 2): exact.
+    #[inline(always)]
+    fn times(&self, k: i8) -> Dd {
+        let f = f64::from(k);
+        Dd {
+            hi: self.hi * f,
+            lo: self.lo * f,
+            err: self.err * f.abs(),
+        }
+    }
 }
 
 impl WrenchParts {
-    /// The parts of the wrenches of `contacts` in order (each frictional one's `n + mu u`, then
-    /// `n - mu u`), in place of these; `false` (and none) beyond ten wrenches.
+    /// The parts of `contacts` (at most five) and their wrenches in order, in place of these;
+    /// `false` (and none) beyond five.
     pub(crate) fn set(&mut self, contacts: &[ContactInput]) -> bool {
         fused(Set(self, contacts))
     }
@@ -762,18 +755,58 @@ impl WrenchParts {
     #[inline(always)]
     fn set_with<const FMA: bool>(&mut self, contacts: &[ContactInput]) -> bool {
         self.m = 0;
-        let mut buf = [[[Dd::of(0.0); 3]; 2]; 2];
-        for contact in contacts {
-            let n = contact.primitives();
-            if self.m + n > self.parts.len() {
-                self.m = 0;
-                return false;
+        if contacts.len() > self.contacts.len() {
+            return false;
+        }
+        for (at, (c, slot)) in contacts.iter().zip(&mut self.contacts).enumerate() {
+            let (ax, ay) = (Dd::of(c.start.x), Dd::of(c.start.y));
+            let (ux, uy) = (Dd::of(c.end.x).sub(&ax), Dd::of(c.end.y).sub(&ay));
+            let squared = ux.mul_with::<FMA>(&ux).add(&uy.mul_with::<FMA>(&uy));
+            let along = ax.mul_with::<FMA>(&ux).add(&ay.mul_with::<FMA>(&uy));
+            *slot = ContactDd {
+                u: [ux, uy],
+                squared,
+                normal: along.add(&Dd::of(c.s).mul_with::<FMA>(&squared)),
+                tangent: ax.mul_with::<FMA>(&uy).sub(&ay.mul_with::<FMA>(&ux)),
+            };
+            let signs: &[i8] = if c.mu.is_some() { &[1, -1] } else { &[0] };
+            for &sign in signs {
+                self.rays[self.m] = (at as u8, sign);
+                self.m += 1;
             }
-            contact_parts_dd::<FMA>(contact, &mut buf);
-            self.parts[self.m..self.m + n].copy_from_slice(&buf[..n]);
-            self.m += n;
+        }
+        for b in 1..contacts.len() {
+            for a in 0..b {
+                let (p, q) = (&self.contacts[a].u, &self.contacts[b].u);
+                self.planar[a * 5 + b] = [
+                    p[0].mul_with::<FMA>(&q[1])
+                        .sub(&p[1].mul_with::<FMA>(&q[0])),
+                    p[0].mul_with::<FMA>(&q[0])
+                        .add(&p[1].mul_with::<FMA>(&q[1])),
+                ];
+            }
         }
         true
+    }
+
+    /// `u_a x u_b` and `u_a . u_b` of two contacts.
+    #[inline(always)]
+    fn planar(&self, a: usize, b: usize) -> (Dd, Dd) {
+        match a.cmp(&b) {
+            Ordering::Less => (self.planar[a * 5 + b][0], self.planar[a * 5 + b][1]),
+            Ordering::Greater => (self.planar[b * 5 + a][0].neg(), self.planar[b * 5 + a][1]),
+            Ordering::Equal => (Dd::of(0.0), self.contacts[a].squared),
+        }
+    }
+
+    /// Wrench `w`'s parts `a + mu b`: `a = N`, `b` its tangent sign times `T`.
+    #[inline(always)]
+    fn wrench(&self, w: usize) -> [[Dd; 3]; 2] {
+        let (c, sign) = self.rays[w];
+        let c = &self.contacts[usize::from(c)];
+        let [ux, uy] = c.u;
+        let b = [ux, uy, c.tangent].map(|x| x.times(sign));
+        [[uy.neg(), ux, c.normal], b]
     }
 
     /// The pair's part of the cubics of `det(w_a, w_b, w_c)` for every `c`: the cross product
@@ -789,35 +822,90 @@ impl WrenchParts {
             return None;
         }
         let cross = cross_dd::<FMA>;
-        let ([a0, b0], [a1, b1]) = (&self.parts[a], &self.parts[b]);
-        let (y, z) = (cross(a0, b1), cross(b0, a1));
+        let ([a0, b0], [a1, b1]) = (self.wrench(a), self.wrench(b));
+        let (y, z) = (cross(&a0, &b1), cross(&b0, &a1));
         Some(PairDd([
-            cross(a0, a1),
+            cross(&a0, &a1),
             [y[0].add(&z[0]), y[1].add(&z[1]), y[2].add(&z[2])],
-            cross(b0, b1),
+            cross(&b0, &b1),
         ]))
     }
 
-    /// The cubic of `det(w_a, w_b, w_c)` from the pair's part `pair` of `(a, b)`: `det(p, q, r)`
-    /// is `(p x q) . r`, multilinear. `None` for an index beyond the wrenches.
-    pub(crate) fn cubic(&self, pair: &PairDd, c: usize) -> Option<CubicDd> {
-        fused(CubicOf(self, pair, c))
+    /// The cubic of `det(w_j, w_k, w_l)` in `mu`; `None` for an index beyond the wrenches or a
+    /// repeated one.
+    pub(crate) fn cubic(&self, triple: [usize; 3]) -> Option<CubicDd> {
+        fused(CubicOf(self, triple))
     }
 
     #[inline(always)]
-    fn cubic_with<const FMA: bool>(&self, pair: &PairDd, c: usize) -> Option<CubicDd> {
-        if c >= self.m {
+    fn cubic_with<const FMA: bool>(&self, [j, k, l]: [usize; 3]) -> Option<CubicDd> {
+        if j.max(k).max(l) >= self.m || j == k || k == l || j == l {
             return None;
         }
-        let dot = dot_dd::<FMA>;
-        let [x0, x1, x2] = &pair.0;
-        let [a2, b2] = &self.parts[c];
-        Some(CubicDd([
-            dot(x0, a2),
-            dot(x1, a2).add(&dot(x0, b2)),
-            dot(x2, a2).add(&dot(x1, b2)),
-            dot(x2, b2),
-        ]))
+        let ray = |w: usize| {
+            let (c, sign) = self.rays[w];
+            (usize::from(c), sign)
+        };
+        let (rays, c) = ([ray(j), ray(k), ray(l)], &self.contacts);
+        let zero = Dd::of(0.0);
+        // Two rays of one contact `a` and a ray `(d, sign)`: (cyclically) the pair first,
+        // det(N + mu T, N - mu T, w) = -2 mu det(N, T, w), and with `w = N_d + mu sign T_d`
+        // det(N, T, N_d) = m_N Y - m_T X - m_N,d |u|^2, det(N, T, T_d) = m_N X + m_T Y -
+        // m_T,d |u|^2 (X = u x u_d, Y = u . u_d).
+        let pair = if rays[0].0 == rays[1].0 {
+            Some((rays[0], rays[2], 1))
+        } else if rays[1].0 == rays[2].0 {
+            Some((rays[1], rays[0], 1))
+        } else if rays[0].0 == rays[2].0 {
+            // (Not sorted: det(w_j, w_k, w_l) = -det(w_j, w_l, w_k).)
+            Some((rays[0], rays[1], -1))
+        } else {
+            None
+        };
+        if let Some(((a, first), (d, sign), order)) = pair {
+            let (x, y) = self.planar(a, d);
+            let (ca, cd) = (&c[a], &c[d]);
+            let normal = ca
+                .normal
+                .mul_with::<FMA>(&y)
+                .sub(&ca.tangent.mul_with::<FMA>(&x))
+                .sub(&cd.normal.mul_with::<FMA>(&ca.squared));
+            let tangent = ca
+                .normal
+                .mul_with::<FMA>(&x)
+                .add(&ca.tangent.mul_with::<FMA>(&y))
+                .sub(&cd.tangent.mul_with::<FMA>(&ca.squared));
+            // (The pair's first ray is N + mu T when its sign is 1.)
+            let k = -2 * first * order;
+            return Some(CubicDd([
+                zero,
+                normal.times(k),
+                tangent.times(k * sign),
+                zero,
+            ]));
+        }
+        // Three contacts: det = sum over the cyclic (i, a, b) of m_i(mu) C_ab(mu), with
+        // m_i(mu) = m_N,i + mu s_i m_T,i and the planar cross product of the two forces
+        // C_ab(mu) = X_ab (1 + s_a s_b mu^2) + mu (s_a - s_b) Y_ab.
+        let mut out = [zero; 4];
+        for i in 0..3 {
+            let ((ci, si), (ca, sa), (cb, sb)) = (rays[i], rays[(i + 1) % 3], rays[(i + 2) % 3]);
+            let (x, y) = self.planar(ca, cb);
+            let (normal, tangent) = (&c[ci].normal, &c[ci].tangent);
+            let nx = normal.mul_with::<FMA>(&x);
+            let tx = tangent.mul_with::<FMA>(&x);
+            out[0] = out[0].add(&nx);
+            out[1] = out[1].add(&tx.times(si));
+            out[2] = out[2].add(&nx.times(sa * sb));
+            out[3] = out[3].add(&tx.times(si * sa * sb));
+            if sa != sb {
+                let ny = normal.mul_with::<FMA>(&y);
+                let ty = tangent.mul_with::<FMA>(&y);
+                out[1] = out[1].add(&ny.times(sa - sb));
+                out[2] = out[2].add(&ty.times(si * (sa - sb)));
+            }
+        }
+        Some(CubicDd(out))
     }
 }
 
@@ -871,7 +959,7 @@ impl WrenchParts {
         // units where five would do).
         const U2: f64 = f64::EPSILON;
         const DOT: f64 = 4.0 * f64::EPSILON;
-        let [a, b] = &self.parts[c];
+        let [a, b] = &self.wrench(c);
         let (mut dot, mut bound, mut size) = (0.0, 0.0, 0.0);
         for i in 0..3 {
             let w = a[i].hi + mu * b[i].hi;
@@ -1105,13 +1193,22 @@ mod tests {
             assert!(plain.set_with::<false>(&inputs) && fma.set_with::<true>(&inputs));
             let m = plain.m;
             for w in 0..m {
-                for (p, f) in plain.parts[w]
+                for (p, f) in plain
+                    .wrench(w)
                     .iter()
                     .flatten()
-                    .zip(fma.parts[w].iter().flatten())
+                    .zip(fma.wrench(w).iter().flatten())
                 {
                     assert_eq!(bits(p), bits(f));
                 }
+            }
+            for (p, f) in plain
+                .planar
+                .iter()
+                .flatten()
+                .zip(fma.planar.iter().flatten())
+            {
+                assert_eq!(bits(p), bits(f));
             }
             let mu = 0.05 + 2.0 * rng();
             for a in 0..m {
@@ -1129,8 +1226,8 @@ mod tests {
                     }
                     for c in (0..m).filter(|&c| c != a && c != b) {
                         let (x, y) = (
-                            plain.cubic_with::<false>(&p, c).unwrap(),
-                            plain.cubic_with::<true>(&p, c).unwrap(),
+                            plain.cubic_with::<false>([a, b, c]).unwrap(),
+                            plain.cubic_with::<true>([a, b, c]).unwrap(),
                         );
                         for (u, v) in x.0.iter().zip(&y.0) {
                             assert_eq!(bits(u), bits(v));
@@ -1215,6 +1312,139 @@ mod tests {
         assert!(
             signed * 2 > total && aligned > 1000,
             "{signed} ({aligned} aligned) of {total}"
+        );
+    }
+
+    /// The cubic of a determinant of exact wrenches in `mu`, in big integers: each wrench
+    /// `a + mu b` (`a = (n, p x n)`, `b = sign (u, p x u)`, `p = a + s u`, as the input says),
+    /// the coefficients the sums of the determinants with `b` in 0 to 3 of the columns.
+    fn exact_cubic(inputs: &[ContactInput], triple: [usize; 3]) -> [Dyadic; 4] {
+        let mut parts = Vec::new();
+        for c in inputs {
+            let d = |x: f64| Dyadic::of(x).unwrap();
+            let (ax, ay) = (d(c.start.x), d(c.start.y));
+            let (ux, uy) = (d(c.end.x).sub(&ax), d(c.end.y).sub(&ay));
+            let (px, py) = (ax.add(&d(c.s).mul(&ux)), ay.add(&d(c.s).mul(&uy)));
+            let (nx, ny) = (uy.neg(), ux.clone());
+            let a = [nx.clone(), ny.clone(), px.mul(&ny).sub(&py.mul(&nx))];
+            let b = [ux.clone(), uy.clone(), px.mul(&uy).sub(&py.mul(&ux))];
+            if c.mu.is_some() {
+                parts.push((a.clone(), b.clone()));
+                parts.push((a, b.map(|x| x.neg())));
+            } else {
+                parts.push((a, [Dyadic::zero(), Dyadic::zero(), Dyadic::zero()]));
+            }
+        }
+        let det = |p: &[Dyadic; 3], q: &[Dyadic; 3], r: &[Dyadic; 3]| {
+            let cross = |p: &[Dyadic; 3], q: &[Dyadic; 3]| p[0].mul(&q[1]).sub(&p[1].mul(&q[0]));
+            p[2].mul(&cross(q, r))
+                .sub(&q[2].mul(&cross(p, r)))
+                .add(&r[2].mul(&cross(p, q)))
+        };
+        let mut out = [
+            Dyadic::zero(),
+            Dyadic::zero(),
+            Dyadic::zero(),
+            Dyadic::zero(),
+        ];
+        for mask in 0..8usize {
+            let pick = |i: usize| {
+                let (a, b) = &parts[triple[i]];
+                if mask >> i & 1 == 1 {
+                    b
+                } else {
+                    a
+                }
+            };
+            let term = det(pick(0), pick(1), pick(2));
+            let degree = mask.count_ones() as usize;
+            out[degree] = out[degree].add(&term);
+        }
+        out
+    }
+
+    #[test]
+    fn the_contacts_cubics_hold_the_big_integers_within_their_bounds() {
+        // Every triple of the wrenches of random grasps (frictional and frictionless, fingers on
+        // one side, on opposite sides, on a part far from the origin): each double-double
+        // coefficient of [`WrenchParts::cubic`] is within its bound of the big integers' (the
+        // exact cubic), and its signs at random `mu` are theirs where it gives one.
+        use crate::{testing, Contact};
+        use polygrasp_geometry::Polygon;
+        let square =
+            Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+        let hexagon = Polygon::from_coords(&testing::HEXAGON).unwrap();
+        let far: Vec<[f64; 2]> = testing::HEXAGON
+            .iter()
+            .map(|p| [3e5 + 7.0 * p[0], -1e6 + 7.0 * p[1]])
+            .collect();
+        let far = Polygon::from_coords(&far).unwrap();
+        let mut rng = testing::uniform(11);
+        let (mut checked, mut signed) = (0, 0);
+        for (trial, poly) in [&square, &hexagon, &far]
+            .iter()
+            .cycle()
+            .take(300)
+            .enumerate()
+        {
+            let n = poly.num_edges();
+            let k = 2 + trial % 3;
+            let contacts: Vec<Contact> = (0..k)
+                .map(|i| {
+                    let edge = if i > 0 && rng() < 0.3 {
+                        0
+                    } else {
+                        (rng() * n as f64) as usize % n
+                    };
+                    let s = if rng() < 0.2 { 0.5 } else { rng() };
+                    if rng() < 0.25 {
+                        Contact::frictionless(edge, s)
+                    } else {
+                        Contact::frictional(edge, s, 0.5)
+                    }
+                })
+                .collect();
+            let g = Grasp::new(poly, None, &contacts).unwrap();
+            let inputs: Vec<ContactInput> = g.contacts().iter().map(ContactInput::of).collect();
+            let mut rays = WrenchParts::default();
+            assert!(rays.set(&inputs));
+            let m = rays.m;
+            for j in 0..m {
+                for k in 0..m {
+                    for l in 0..m {
+                        let Some(cubic) = rays.cubic([j, k, l]) else {
+                            assert!(j == k || k == l || j == l);
+                            continue;
+                        };
+                        let exact = exact_cubic(&inputs, [j, k, l]);
+                        for (c, e) in cubic.0.iter().zip(&exact) {
+                            let off = e
+                                .sub(&Dyadic::of(c.hi).unwrap())
+                                .sub(&Dyadic::of(c.lo).unwrap());
+                            assert!(
+                                off.to_f64().abs() <= c.err * (1.0 + 1e-9),
+                                "{contacts:?} ({j}, {k}, {l}): {c:?} against {}",
+                                e.to_f64()
+                            );
+                        }
+                        let mu = 0.01 + 3.0 * rng();
+                        if let Some(sign) = cubic.sign_at(mu) {
+                            let x = Dyadic::of(mu).unwrap();
+                            let mut value = Dyadic::zero();
+                            for c in exact.iter().rev() {
+                                value = value.mul(&x).add(c);
+                            }
+                            assert_eq!(sign, value.signum(), "{contacts:?} ({j}, {k}, {l})");
+                            signed += 1;
+                        }
+                        checked += 1;
+                    }
+                }
+            }
+        }
+        assert!(
+            checked > 5000 && signed * 2 > checked,
+            "{signed} of {checked}"
         );
     }
 
