@@ -518,6 +518,14 @@ impl Dd {
         }
     }
 
+    /// `a - b` exactly (Knuth's two-sum): no error to carry. (An overflow gives a value that
+    /// is not finite, which no sign test reads as firm.)
+    #[inline(always)]
+    fn diff(a: f64, b: f64) -> Dd {
+        let (hi, lo) = two_sum(a, -b);
+        Dd { hi, lo, err: 0.0 }
+    }
+
     #[inline(always)]
     fn abs(&self) -> f64 {
         self.hi.abs() + self.lo.abs()
@@ -692,19 +700,6 @@ fn det_dd(p: &[Dd; 3], q: &[Dd; 3], r: &[Dd; 3]) -> Dd {
 #[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct CubicDd([Dd; 4]);
 
-/// `p x q` in double-double.
-#[inline(always)]
-fn cross_dd<const FMA: bool>(p: &[Dd; 3], q: &[Dd; 3]) -> [Dd; 3] {
-    [
-        p[1].mul_with::<FMA>(&q[2])
-            .sub(&p[2].mul_with::<FMA>(&q[1])),
-        p[2].mul_with::<FMA>(&q[0])
-            .sub(&p[0].mul_with::<FMA>(&q[2])),
-        p[0].mul_with::<FMA>(&q[1])
-            .sub(&p[1].mul_with::<FMA>(&q[0])),
-    ]
-}
-
 /// One contact's exact wrenches as the determinants read them: a frictional contact's two are
 /// `N + mu T` and `N - mu T`, a frictionless one's `N`, with (the edge vector `u = b - a`
 /// unnormalised, `n = J u = (-u_y, u_x)`, the point `p = a + s u`) `N = (n, p . u)` and
@@ -760,7 +755,7 @@ impl WrenchParts {
         }
         for (at, (c, slot)) in contacts.iter().zip(&mut self.contacts).enumerate() {
             let (ax, ay) = (Dd::of(c.start.x), Dd::of(c.start.y));
-            let (ux, uy) = (Dd::of(c.end.x).sub(&ax), Dd::of(c.end.y).sub(&ay));
+            let (ux, uy) = (Dd::diff(c.end.x, c.start.x), Dd::diff(c.end.y, c.start.y));
             let squared = ux.mul_with::<FMA>(&ux).add(&uy.mul_with::<FMA>(&uy));
             let along = ax.mul_with::<FMA>(&ux).add(&ay.mul_with::<FMA>(&uy));
             *slot = ContactDd {
@@ -821,13 +816,36 @@ impl WrenchParts {
         if a.max(b) >= self.m {
             return None;
         }
-        let cross = cross_dd::<FMA>;
-        let ([a0, b0], [a1, b1]) = (self.wrench(a), self.wrench(b));
-        let (y, z) = (cross(&a0, &b1), cross(&b0, &a1));
+        // With `w = N + mu s T` (`N = (-u_y, u_x, m_N)`, `T = (u_x, u_y, m_T)`) the cross
+        // product of rays `(c, s)` and `(d, t)` is `N_c x N_d + mu (t N_c x T_d + s T_c x N_d)
+        // + mu^2 s t T_c x T_d`, whose third components are `X`, `(s - t) Y` and `s t X`
+        // (`X = u_c x u_d`, `Y = u_c . u_d`, formed once per pair of contacts) and whose
+        // first two take eight products of `u` and the moments.
+        let ((c, s), (d, t)) = (self.rays[a], self.rays[b]);
+        let (c, d) = (usize::from(c), usize::from(d));
+        let (x, y) = self.planar(c, d);
+        let (p, q) = (&self.contacts[c], &self.contacts[d]);
+        let mul = |u: &Dd, v: &Dd| u.mul_with::<FMA>(v);
+        let [pux, puy] = &p.u;
+        let [qux, quy] = &q.u;
+        let (ux_nq, nu_xq) = (mul(pux, &q.normal), mul(&p.normal, qux));
+        let (uy_nq, nu_yq) = (mul(puy, &q.normal), mul(&p.normal, quy));
+        let (uy_tq, tu_yq) = (mul(puy, &q.tangent), mul(&p.tangent, quy));
+        let (ux_tq, tu_xq) = (mul(pux, &q.tangent), mul(&p.tangent, qux));
+        // N_c x T_d = (u_x m_T' - m_N u_y', m_N u_x' + u_y m_T', -Y), T_c x N_d = (u_y m_N' -
+        // m_T u_x', -(m_T u_y' + u_x m_N'), Y).
+        let nt = [ux_tq.sub(&nu_yq), nu_xq.add(&uy_tq)];
+        let tn = [uy_nq.sub(&tu_xq), tu_yq.add(&ux_nq).neg()];
+        let middle = |i: usize| nt[i].times(t).add(&tn[i].times(s));
+        let st = s * t;
         Some(PairDd([
-            cross(&a0, &a1),
-            [y[0].add(&z[0]), y[1].add(&z[1]), y[2].add(&z[2])],
-            cross(&b0, &b1),
+            [ux_nq.sub(&nu_xq), uy_nq.sub(&nu_yq), x],
+            [middle(0), middle(1), y.times(s - t)],
+            [
+                uy_tq.sub(&tu_yq).times(st),
+                tu_xq.sub(&ux_tq).times(st),
+                x.times(st),
+            ],
         ]))
     }
 
