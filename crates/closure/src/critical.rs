@@ -765,7 +765,6 @@ fn form(scratch: &mut Scratch, grasp: &Grasp) {
         }
     }
     let (rays, contacts) = (&rays[..], &contacts[..]);
-    let m = rays.len();
     // Each wrench is N_c + mu s T_c (contact c, s = 1 or -1, 0 for a frictionless one), so by
     // multilinearity the determinant of three from different contacts is the sum over the
     // eight choices of N or T for each of D(x, y, z) = x_j . (y_k x z_l) times the signs and
@@ -774,10 +773,40 @@ fn form(scratch: &mut Scratch, grasp: &Grasp) {
     // contact: det(N + mu T, N - mu T, w) = -2 mu (N x T) . w, exactly zero at mu = 0 and in
     // mu^3 (likewise with the pair last).
     cubics.clear();
+    if let ([a, b, c], true) = (contacts, rays.len() == 6) {
+        three_frictional([a, b, c], cubics);
+    } else {
+        any_rays(rays, contacts, cubics);
+    }
+    exact.reset(grasp, rays.len(), cubics.len(), scale);
+    // A cubic whose coefficients are all within rounding of zero (three rays whose forces are
+    // parallel up to the input's rounding: two fingers on one side and one on the opposite side
+    // of a polygon whose sides are antiparallel only within rounding) has float signs and roots
+    // that are noise: the exact one takes its place (its coefficients' leading parts, the exact
+    // cubic times a positive factor, so the same signs and roots), and its signs are always
+    // taken from the exact cubic.
+    // (Up to the sign tables' eight wrenches: beyond them the search over every root and the
+    // hull test decide, on the float cubics.)
+    let noise = 100.0 * exact.margin;
+    let tabled = rays.len() <= crate::signs::FIRM_MAX;
+    for (at, cubic) in cubics.iter_mut().enumerate().filter(|_| tabled) {
+        if cubic.0.iter().all(|c| c.abs() <= noise) {
+            let triple = triple_at(rays.len(), at);
+            if let Some(e) = triple.and_then(|t| exact.cubic(at, t)) {
+                *cubic = Cubic(e.leading());
+                exact.exact_only |= 1 << at;
+            }
+        }
+    }
+    lanes.set(if tabled { &cubics[..] } else { &[] }, |c| c.0);
+}
+
+/// The cubic of every sorted triple of `rays` (see [`form`]), in [`each_triple`]'s order.
+fn any_rays(rays: &[(usize, f64)], contacts: &[[Wrench; 3]], cubics: &mut Vec<Cubic>) {
     let (mut pair, mut three) = ((usize::MAX, usize::MAX), (usize::MAX, 0, 0));
     let mut y = [[Wrench::zeros(); 2]; 2];
     let mut d = [[[0.0; 2]; 2]; 2];
-    each_triple(m, |_, j, k, l| {
+    each_triple(rays.len(), |_, j, k, l| {
         let ((cj, sj), (ck, sk), (cl, sl)) = (rays[j], rays[k], rays[l]);
         let cubic = if cj == ck {
             let (nt, w) = (&contacts[cj][2], &contacts[cl]);
@@ -815,27 +844,56 @@ fn form(scratch: &mut Scratch, grasp: &Grasp) {
         };
         cubics.push(Cubic(cubic));
     });
-    exact.reset(grasp, rays.len(), cubics.len(), scale);
-    // A cubic whose coefficients are all within rounding of zero (three rays whose forces are
-    // parallel up to the input's rounding: two fingers on one side and one on the opposite side
-    // of a polygon whose sides are antiparallel only within rounding) has float signs and roots
-    // that are noise: the exact one takes its place (its coefficients' leading parts, the exact
-    // cubic times a positive factor, so the same signs and roots), and its signs are always
-    // taken from the exact cubic.
-    // (Up to the sign tables' eight wrenches: beyond them the search over every root and the
-    // hull test decide, on the float cubics.)
-    let noise = 100.0 * exact.margin;
-    let tabled = rays.len() <= crate::signs::FIRM_MAX;
-    for (at, cubic) in cubics.iter_mut().enumerate().filter(|_| tabled) {
-        if cubic.0.iter().all(|c| c.abs() <= noise) {
-            let triple = triple_at(rays.len(), at);
-            if let Some(e) = triple.and_then(|t| exact.cubic(at, t)) {
-                *cubic = Cubic(e.leading());
-                exact.exact_only |= 1 << at;
-            }
-        }
-    }
-    lanes.set(if tabled { &cubics[..] } else { &[] }, |c| c.0);
+}
+
+/// The twenty cubics of three frictional contacts' six rays (`2c` is `N_c + mu T_c`, `2c + 1`
+/// is `N_c - mu T_c`), as [`any_rays`] forms them, to the bit (the same products, summed in the
+/// same order; the signs `+-1` exact), written out in [`each_triple`]'s order: the twelve with
+/// two rays of one contact `c` and one `(e, s)` of another are `-2 mu (N_c x T_c) . (N_e + mu s
+/// T_e)`, the eight with one ray of each sum the eight `D` of the three contacts.
+fn three_frictional(contacts: [&[Wrench; 3]; 3], cubics: &mut Vec<Cubic>) {
+    let [x, p, q] = contacts;
+    let y = [
+        [p[0].cross(&q[0]), p[0].cross(&q[1])],
+        [p[1].cross(&q[0]), p[1].cross(&q[1])],
+    ];
+    let d = |i: usize, u: usize, v: usize| x[i].dot(&y[u][v]);
+    let (d000, d001, d010, d100) = (d(0, 0, 0), d(0, 0, 1), d(0, 1, 0), d(1, 0, 0));
+    let (d011, d101, d110, d111) = (d(0, 1, 1), d(1, 0, 1), d(1, 1, 0), d(1, 1, 1));
+    let one = |sj: f64, sk: f64, sl: f64| {
+        Cubic([
+            d000,
+            sl * d001 + sk * d010 + sj * d100,
+            sk * sl * d011 + sj * sl * d101 + sj * sk * d110,
+            sj * sk * sl * d111,
+        ])
+    };
+    let two = |c: usize, e: usize, s: f64| {
+        let (nt, w) = (&contacts[c][2], contacts[e]);
+        Cubic([0.0, -2.0 * nt.dot(&w[0]), -2.0 * s * nt.dot(&w[1]), 0.0])
+    };
+    cubics.extend([
+        two(0, 1, 1.0),
+        two(0, 1, -1.0),
+        two(1, 0, 1.0),
+        two(1, 0, -1.0),
+        two(0, 2, 1.0),
+        one(1.0, 1.0, 1.0),
+        one(-1.0, 1.0, 1.0),
+        one(1.0, -1.0, 1.0),
+        one(-1.0, -1.0, 1.0),
+        two(1, 2, 1.0),
+        two(0, 2, -1.0),
+        one(1.0, 1.0, -1.0),
+        one(-1.0, 1.0, -1.0),
+        one(1.0, -1.0, -1.0),
+        one(-1.0, -1.0, -1.0),
+        two(1, 2, -1.0),
+        two(2, 0, 1.0),
+        two(2, 0, -1.0),
+        two(2, 1, 1.0),
+        two(2, 1, -1.0),
+    ]);
 }
 
 /// The sorted triple `(j, k, l)` of `m` wrenches numbered `at` (in [`each_triple`]'s order).
@@ -1279,6 +1337,39 @@ mod tests {
     /// mistakes).
     fn fast(grasp: &Grasp) -> CriticalMu {
         search(&mut Scratch::default(), grasp)
+    }
+
+    /// Three frictional contacts' twenty cubics by [`three_frictional`] are [`any_rays`]'s to
+    /// the bit, on random wrenches of every magnitude (the rays as [`form`] numbers them).
+    #[test]
+    fn three_frictional_contacts_cubics_are_any_rays_to_the_bit() {
+        let mut next = crate::testing::uniform(0x5eed_f00d);
+        let rays = [
+            (0, 1.0),
+            (0, -1.0),
+            (1, 1.0),
+            (1, -1.0),
+            (2, 1.0),
+            (2, -1.0),
+        ];
+        for _ in 0..2000 {
+            let scale = 10f64.powf(8.0 * next() - 4.0);
+            let mut wrench = || Wrench::new(next() - 0.5, next() - 0.5, scale * (next() - 0.5));
+            let contacts: Vec<[Wrench; 3]> = (0..3)
+                .map(|_| {
+                    let (n, t) = (wrench(), wrench());
+                    [n, t, n.cross(&t)]
+                })
+                .collect();
+            let (mut general, mut three) = (Vec::new(), Vec::new());
+            any_rays(&rays, &contacts, &mut general);
+            three_frictional([&contacts[0], &contacts[1], &contacts[2]], &mut three);
+            let bits = |c: &[Cubic]| -> Vec<[u64; 4]> {
+                c.iter().map(|c| c.0.map(f64::to_bits)).collect()
+            };
+            assert_eq!(general.len(), 20);
+            assert_eq!(bits(&general), bits(&three), "{contacts:?}");
+        }
     }
 
     /// The exact verdict from the cubics ([`closes`]) is [`closes_at`]'s (the hull test on the
