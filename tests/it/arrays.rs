@@ -5,7 +5,10 @@
 
 use polygrasp::arrays::{check_arrays, CHUNK_ROWS};
 use polygrasp::closure::critical::critical_mu;
-use polygrasp::closure::part::{status_code, Cells, Columns, Part, Wanted};
+use polygrasp::closure::lanes::Isa;
+use polygrasp::closure::part::{
+    check_columns_on, status_code, Answers, Cells, Columns, Part, Wanted,
+};
 use polygrasp::closure::{check, CheckOptions, Contact, ContactModel, Grasp};
 use polygrasp::geometry::Polygon;
 use rand_chacha::rand_core::{Rng, SeedableRng};
@@ -90,6 +93,30 @@ fn arrays_equal_the_grasp_path_bit_for_bit() {
         )
         .unwrap();
         assert_eq!(verdicts.status, all.status, "k {k}");
+        // Critical friction without epsilon: the verdicts from the lanes (on every instruction
+        // set, the scalar fallback and row by row), the grasps built for critical friction
+        // alone; the same answers as with epsilon, which takes every row one by one.
+        if k <= 3 {
+            let mu_star = all.critical_mu.as_ref().unwrap();
+            for isa in [
+                Isa::Best,
+                Isa::Scalar,
+                Isa::Avx2,
+                Isa::Avx512,
+                Isa::RowByRow,
+            ] {
+                let (mut status, mut critical) = (vec![9i8; rows], vec![-1.0; rows]);
+                let answers = Answers {
+                    status: &mut status,
+                    epsilon: None,
+                    critical_mu: Some(&mut critical),
+                };
+                check_columns_on(&part, &columns, answers, isa).unwrap();
+                assert_eq!(status, all.status, "k {k} {isa:?}");
+                let bits = |v: &[f64]| -> Vec<u64> { v.iter().map(|x| x.to_bits()).collect() };
+                assert_eq!(bits(&critical), bits(mu_star), "k {k} {isa:?}");
+            }
+        }
         let eps = all.epsilon.unwrap();
         let mut seen = [0usize; 3];
         // Every row of the first 600 and of the last chunk, and every 7th row between.

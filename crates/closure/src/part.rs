@@ -357,9 +357,15 @@ pub fn check_columns_on(
     let mut contacts = [Contact::frictionless(0, 0.5); MAX_COLUMNS];
     let (mut frictional, mut frictional_filled) = ([false; MAX_COLUMNS], false);
     let (mut mu, mut mu_filled) = ([0.0; MAX_COLUMNS], false);
-    let lanes = verdicts_only && (2..=4).contains(&k) && isa != Isa::RowByRow;
+    // The lanes decide the verdicts (and the rows build their grasps only for critical friction
+    // where they do) unless epsilon is asked: `check`'s report gives it with its verdict.
+    let lanes = answers.epsilon.is_none() && (2..=4).contains(&k) && isa != Isa::RowByRow;
     {
-        let mut one_row = |answers: &mut Answers, row: usize| -> Result<(), ColumnError> {
+        // Row `row`'s answers; with `decided`, its verdict is already in (from the lanes).
+        let mut one_row = |answers: &mut Answers,
+                           row: usize,
+                           decided: bool|
+         -> Result<(), ColumnError> {
             let at = row * k;
             let cells = Row {
                 edges: &columns.edges[at..at + k],
@@ -369,7 +375,7 @@ pub fn check_columns_on(
                     .row(row, k, &mut frictional, &mut frictional_filled),
                 mu: columns.mu.row(row, k, &mut mu, &mut mu_filled),
             };
-            if verdicts_only {
+            if verdicts_only && !decided {
                 if let Some(v) = firm_verdict(part, &cells, options.tolerance) {
                     answers.status[row] = status_code(v);
                     return Ok(());
@@ -418,15 +424,18 @@ pub fn check_columns_on(
                 other => wrong(row, other.to_string()),
             })?;
             let verdict = match answers.epsilon.as_deref_mut() {
+                _ if decided => None,
                 Some(eps) => {
                     // `check` itself: the verdict and the epsilon the CLI reports, bit for bit.
                     let report = check(&grasp, &options).map_err(|e| wrong(row, e.to_string()))?;
                     eps[row] = report.epsilon;
-                    report.verdict
+                    Some(report.verdict)
                 }
-                None => hull::verdict(&grasp, options.tolerance),
+                None => Some(hull::verdict(&grasp, options.tolerance)),
             };
-            answers.status[row] = status_code(verdict);
+            if let Some(verdict) = verdict {
+                answers.status[row] = status_code(verdict);
+            }
             if let Some(out) = answers.critical_mu.as_deref_mut() {
                 out[row] = critical_mu(part.polygon, &grasp)
                     .value()
@@ -451,10 +460,12 @@ pub fn check_columns_on(
                 for (c, &mask) in decided[..batches].iter().enumerate() {
                     for l in 0..LANES {
                         let at = row + c * LANES + l;
-                        if mask >> l & 1 == 1 {
+                        let decided = mask >> l & 1 == 1;
+                        if decided {
                             answers.status[at] = status[c * LANES + l];
-                        } else {
-                            one_row(&mut answers, at)?;
+                        }
+                        if !decided || answers.critical_mu.is_some() {
+                            one_row(&mut answers, at, decided)?;
                         }
                     }
                 }
@@ -462,7 +473,7 @@ pub fn check_columns_on(
             }
         }
         while row < rows {
-            one_row(&mut answers, row)?;
+            one_row(&mut answers, row, false)?;
             row += 1;
         }
         Ok(())
