@@ -400,7 +400,7 @@ fn polish_exactly(exact: &mut ExactCubics, m: usize, id: usize, c: f64) -> f64 {
 /// of them. With every sign known and none zero, the verdict is a function of the signs (every
 /// pair of wrenches with determinants of both signs). Anything else (a sign the double-double cannot tell, a
 /// demand, more than [`FIRM_MAX`](crate::signs::FIRM_MAX) wrenches) is [`closes_at`]'s.
-/// (`m` wrenches, `cubics` their cubics as [`form`] forms them.)
+/// (`m` wrenches, `lanes` their cubics as [`form`] keeps them.)
 fn closes(grasp: &Grasp, mu: f64, m: usize, lanes: &CubicLanes, exact: &mut ExactCubics) -> bool {
     use crate::signs::{C3, FIRM_MAX};
     if crate::model::check_mu(mu).is_err()
