@@ -43,7 +43,8 @@
 //! `Zero` when the grasp has closure between `MU_MIN` and the first root, hence at `MU_MIN`
 //! already (two antipodal frictional fingers); `Never` when it has none between the last root and
 //! `MU_MAX`, hence nowhere below `MU_MAX` (three frictionless fingers; normals that cannot be
-//! balanced).
+//! balanced). Every finger on one edge is `Never` at once, without the search: each contact
+//! force has a positive component along that edge's inward normal, whatever `mu`.
 
 use crate::cubic_lanes::CubicLanes;
 use crate::exact::{ContactInput, CrossDd, CubicDd, PairDd, WrenchParts};
@@ -359,6 +360,14 @@ pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
     }
     // The grasp carries its edges; `polygon` is the one it was placed on.
     let _ = polygon;
+    // Every finger on one edge: each contact force, `n + lambda t` with `|lambda| <= mu`, has
+    // the component `1` along that edge's inward normal `n` whatever `mu`, so no sum of them
+    // balances a force along `-n`: no closure at any friction (exactly; the search would find
+    // the same after two hull tests on determinants that are all exactly zero or of one sign).
+    let contacts = grasp.contacts();
+    if grasp.demand().is_none() && contacts.windows(2).all(|p| p[0].edge == p[1].edge) {
+        return CriticalMu::Never;
+    }
     let run = |scratch: &mut Scratch| {
         let found = search(scratch, grasp);
         let Scratch {
@@ -1337,6 +1346,40 @@ mod tests {
     /// mistakes).
     fn fast(grasp: &Grasp) -> CriticalMu {
         search(&mut Scratch::default(), grasp)
+    }
+
+    /// Every finger on one edge: `Never` at once, what the search and its exact confirmation
+    /// find without the shortcut (the hull test at `MU_MAX` says no closure), for two to five
+    /// fingers, frictionless ones mixed in, on the square and the shipped hexagon.
+    #[test]
+    fn fingers_on_one_edge_never_close() {
+        let square =
+            Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+        let hexagon = Polygon::from_coords(&crate::testing::HEXAGON).unwrap();
+        let mut next = crate::testing::uniform(0x0ed6e);
+        for trial in 0..300 {
+            let poly = if trial % 2 == 0 { &square } else { &hexagon };
+            let edge = (next() * poly.num_edges() as f64) as usize;
+            let contacts: Vec<Contact> = (0..2 + trial % 4)
+                .map(|i| {
+                    let s = 0.01 + 0.98 * next();
+                    if i > 0 && next() < 0.3 {
+                        Contact::frictionless(edge, s)
+                    } else {
+                        Contact::frictional(edge, s, 0.5)
+                    }
+                })
+                .collect();
+            let g = Grasp::new(poly, None, &contacts).unwrap();
+            assert_eq!(critical_mu(poly, &g), CriticalMu::Never, "{contacts:?}");
+            assert!(!closes_at(&g, MU_MAX), "{contacts:?}");
+            let found = fast(&g);
+            assert_eq!(
+                consistent(found, &mut |mu| closes_at(&g, mu)),
+                CriticalMu::Never,
+                "{contacts:?}"
+            );
+        }
     }
 
     /// Three frictional contacts' twenty cubics by [`three_frictional`] are [`any_rays`]'s to
