@@ -711,6 +711,11 @@ struct Scratch {
     roots: Vec<(f64, usize)>,
     /// The cubic whose root [`solve`] found `mu*` at, when it found one.
     root_of: Option<usize>,
+    /// The other roots of `root_of`'s group of coinciding roots ([`by_signs`]), with their
+    /// cubics, and the float signs just below the group: where the exact polish of each says
+    /// which root the verdict flips at ([`search`]).
+    group: Vec<(f64, usize)>,
+    below: u64,
     /// The exact determinants as cubics in `mu`, as the verdicts need them.
     exact: ExactCubics,
 }
@@ -926,16 +931,41 @@ fn triple_at(m: usize, at: usize) -> Option<(usize, usize, usize)> {
 /// confirmed ([`consistent`] does).
 fn search(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
     form(scratch, grasp);
+    scratch.group.clear();
     let found = by_signs(scratch).unwrap_or_else(|| solve(scratch, grasp));
-    match (found, scratch.root_of) {
-        (CriticalMu::At(c), Some(id)) => CriticalMu::At(polish_exactly(
-            &mut scratch.exact,
-            scratch.rays.len(),
-            id,
-            c,
-        )),
-        _ => found,
+    let (CriticalMu::At(c), Some(id)) = (found, scratch.root_of) else {
+        return found;
+    };
+    let Scratch {
+        rays,
+        exact,
+        group,
+        below,
+        ..
+    } = scratch;
+    let m = rays.len();
+    let polished = polish_exactly(exact, m, id, c);
+    if group.is_empty() {
+        return CriticalMu::At(polished);
     }
+    // A group of roots within a few units in the last place (the determinants holding two rays
+    // that come onto one line, on sides antiparallel within rounding): each polished on its
+    // exact cubic, in order, each flipping its cubic's sign from the signs below the group;
+    // the first after which the signs span is where the verdict flips (a start for the
+    // confirmation, which decides).
+    group.push((polished, id));
+    for (root, other) in group.iter_mut().take_while(|r| r.1 != id) {
+        *root = polish_exactly(exact, m, *other, *root);
+    }
+    group.sort_unstable_by(|x, y| x.0.total_cmp(&y.0));
+    let mut negative = *below;
+    for &(root, other) in group.iter() {
+        negative ^= 1 << other;
+        if hull::spans_from_signs(m, negative) {
+            return CriticalMu::At(root);
+        }
+    }
+    CriticalMu::At(polished)
 }
 
 /// `mu*` by bisection on the verdict from the cubics' float signs, in log scale over
@@ -956,6 +986,8 @@ fn by_signs(scratch: &mut Scratch) -> Option<CriticalMu> {
         lanes,
         roots,
         root_of,
+        group,
+        below,
         ..
     } = scratch;
     let m = rays.len();
@@ -1020,31 +1052,43 @@ fn by_signs(scratch: &mut Scratch) -> Option<CriticalMu> {
     // Roots that coincide (several determinants vanishing at one `mu`, as where two fingers'
     // cones meet a third's edge at once, or every determinant holding two rays on one line) to
     // a few units in the last place count once: the verdict between them is noise. Each such
-    // group stands for its last root: closure comes once all of them have changed sign, so the
-    // exact flip is most often there (the confirmation gallops from it; from the first, it
-    // walked a few units more on two fingers on opposite sides: 9% of their instructions).
-    let (mut kept, mut start) = (1, roots[0].0);
-    for i in 1..roots.len() {
-        if roots[i].0 > start * (1.0 + 8.0 * f64::EPSILON) {
-            start = roots[i].0;
-            roots[kept] = roots[i];
-            kept += 1;
+    // group stands for its last root in the binary search; the chosen group's other roots are
+    // kept, with the float signs just below it, for [`search`] to find which of them the exact
+    // verdict flips at (on sides antiparallel within rounding it was the last only about half
+    // the time, and the confirmation galloped from there).
+    let mut groups = [(0u8, 0u8); 64];
+    let (mut count, mut start) = (0, f64::NAN);
+    for (i, r) in roots.iter().enumerate() {
+        if count > 0 && r.0 <= start * (1.0 + 8.0 * f64::EPSILON) {
+            groups[count - 1].1 = i as u8;
         } else {
-            roots[kept - 1] = roots[i];
+            start = r.0;
+            groups[count] = (i as u8, i as u8);
+            count += 1;
         }
     }
-    let roots = &roots[..kept];
-    let (mut first, mut last) = (0, roots.len() - 1);
+    let last_of = |g: usize| roots[usize::from(groups[g].1)];
+    let (mut first, mut last) = (0, count - 1);
     while first < last {
         let mid = (first + last) / 2;
-        if signs((roots[mid].0 * roots[mid + 1].0).sqrt()).0 {
+        if signs((last_of(mid).0 * last_of(mid + 1).0).sqrt()).0 {
             last = mid;
         } else {
             first = mid + 1;
         }
     }
-    let (root, id) = roots[first];
+    let (root, id) = last_of(first);
     *root_of = Some(id);
+    let (from, to) = (usize::from(groups[first].0), usize::from(groups[first].1));
+    if from < to {
+        group.extend_from_slice(&roots[from..to]);
+        let at = if first == 0 {
+            lo
+        } else {
+            (last_of(first - 1).0 * roots[from].0).sqrt()
+        };
+        *below = signs(at).1;
+    }
     Some(CriticalMu::At(root))
 }
 
@@ -1695,6 +1739,37 @@ mod tests {
             }
         }
         assert!(checked > 10_000, "{checked}");
+    }
+
+    /// Two fingers on opposite sides of the shipped hexagon (antiparallel within rounding) and a
+    /// third anywhere: the determinants holding the two rays that come onto one line vanish a
+    /// few units in the last place apart, and the search's answer, from its group of roots
+    /// polished exactly and swept in order, is within a unit in the last place of the confirmed
+    /// float on nearly all of them (the confirmation is then two exact verdicts; the group's
+    /// last root, as the search took it before, was on about half).
+    #[test]
+    fn the_search_finds_the_flip_among_coinciding_roots() {
+        let hexagon = Polygon::from_coords(&crate::testing::HEXAGON).unwrap();
+        let mut next = crate::testing::uniform(0xa11e);
+        let (mut exact, mut total) = (0, 0);
+        for _ in 0..3000 {
+            let side = (next() * 6.0) as usize % 6;
+            let third = (next() * 6.0) as usize % 6;
+            let contacts = [
+                Contact::frictional(side, 0.01 + 0.98 * next(), 0.5),
+                Contact::frictional((side + 3) % 6, 0.01 + 0.98 * next(), 0.5),
+                Contact::frictional(third, 0.01 + 0.98 * next(), 0.5),
+            ];
+            let g = Grasp::new(&hexagon, None, &contacts).unwrap();
+            if let (CriticalMu::At(x), CriticalMu::At(y)) = (fast(&g), critical_mu(&hexagon, &g)) {
+                total += 1;
+                exact += usize::from(x.to_bits().abs_diff(y.to_bits()) <= 1);
+            }
+        }
+        assert!(
+            total > 1000 && exact * 10 >= total * 9,
+            "{exact} of {total}"
+        );
     }
 
     /// Near-degenerate grasps: the same three fingers on a trapezoid whose top edge is tilted by
