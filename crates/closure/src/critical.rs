@@ -953,10 +953,10 @@ fn search(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
     // exact cubic, in order, each flipping its cubic's sign from the signs below the group;
     // the first after which the signs span is where the verdict flips (a start for the
     // confirmation, which decides).
-    group.push((polished, id));
-    for (root, other) in group.iter_mut().take_while(|r| r.1 != id) {
+    for (root, other) in group.iter_mut() {
         *root = polish_exactly(exact, m, *other, *root);
     }
+    group.push((polished, id));
     group.sort_unstable_by(|x, y| x.0.total_cmp(&y.0));
     let mut negative = *below;
     for &(root, other) in group.iter() {

@@ -542,6 +542,17 @@ impl Dd {
         }
     }
 
+    /// Times a small integer `k` (-2 to 2): exact.
+    #[inline(always)]
+    fn times(&self, k: i8) -> Dd {
+        let f = f64::from(k);
+        Dd {
+            hi: self.hi * f,
+            lo: self.lo * f,
+            err: self.err * f.abs(),
+        }
+    }
+
     #[inline(always)]
     fn neg(&self) -> Dd {
         Dd {
@@ -725,19 +736,6 @@ pub(crate) struct WrenchParts {
     /// Per wrench, its contact and the sign of its tangent part (1, -1, or 0 frictionless).
     rays: [(u8, i8); 10],
     m: usize,
-}
-
-impl Dd {
-    /// Times a small integer `k` (-2 to 2): exact.
-    #[inline(always)]
-    fn times(&self, k: i8) -> Dd {
-        let f = f64::from(k);
-        Dd {
-            hi: self.hi * f,
-            lo: self.lo * f,
-            err: self.err * f.abs(),
-        }
-    }
 }
 
 impl WrenchParts {
