@@ -344,22 +344,46 @@ impl<'a> Exact<'a> {
     }
 }
 
-/// A double-double number `hi + lo` with a rigorous bound `err` on its distance from the exact
-/// value it stands for: the filter between the float determinant and the big integers. Each
-/// operation's rounding is bounded by [`DD_U`] times its operands' magnitudes (the double-double
-/// sum and product, with the last cross term dropped, are within a few `2^-106` of them).
+/// A double-double number `hi + lo` with a magnitude `mag` that bounds its distance from the
+/// exact value it stands for: the filter between the float determinant and the big integers.
+///
+/// The bound is semi-static. Each operation's rounding is within [`DD_U`] times its operands'
+/// magnitudes (`|a| + |b|` for a sum, `|a| |b|` for a product: the double-double sum and
+/// product, with the last cross term dropped, are within a few `2^-106` of them). Let `M(x)`
+/// be the value of the same expression with every input replaced by its absolute value (`mag`:
+/// a sum's is the sum of its operands', a product's the product) and `d(x)` its depth (0 for an
+/// input, `max(d(a), d(b)) + 1` for a sum, `d(a) + d(b) + 1` for a product). By induction on
+/// the expression, `|x~| <= (1 + u)^d M(x)` and `|x~ - x| <= ((1 + u)^d - 1) M(x)` (a sum:
+/// `E_a + E_b + u (|a~| + |b~|)`; a product: `E_a |b~| + |a| E_b + u |a~| |b~|`, each within the
+/// next power). Every value read here has depth at most 19 (the deepest: a three-contact
+/// cubic's coefficient, 13, evaluated by Horner's rule, 19; the determinant of
+/// [`det_sign_dd_of`], 19), so its error is within `20 u M(x)`; [`Dd::err`] takes `128 u M(x)`,
+/// which also covers the float rounding of `M` itself (each of its operations within `2^-53`,
+/// fewer than `10^4` in any one). Unit tests track the depth (`cfg(test)`) and check the bound
+/// holds wherever it is read. One add or multiply per operation, where a running bound took
+/// ten.
 #[derive(Debug, Clone, Copy, Default)]
 struct Dd {
     hi: f64,
     lo: f64,
-    err: f64,
+    mag: f64,
+    /// The expression's depth, checked where the bound is read (tests only).
+    #[cfg(test)]
+    depth: u32,
 }
 
 /// The relative rounding bound of one double-double operation, with a wide margin.
 const DD_U: f64 = 1.0 / (1u64 << 50) as f64 / (1u64 << 50) as f64;
 
-/// The factor that covers the float rounding of the error bounds' own arithmetic (a few units
-/// of `2^-53` per operation).
+/// The error bound of a value per unit of its magnitude ([`Dd`]): for a depth up to 64.
+const DD_BOUND: f64 = 128.0 * DD_U;
+
+/// The greatest depth [`DD_BOUND`] covers.
+#[cfg(test)]
+const DD_DEPTH: u32 = 64;
+
+/// The factor that covers the float rounding of a bound's own arithmetic (a few units of
+/// `2^-53` per operation).
 const UP: f64 = 1.0 + 1e-15;
 
 /// The rounding error `a b - p` of the product `p = fl(a b)`, exactly (Dekker's product, with
@@ -509,57 +533,72 @@ fn two_sum(a: f64, b: f64) -> (f64, f64) {
 }
 
 impl Dd {
+    /// The value `hi + lo` of magnitude `mag` and depth `depth` (the latter in tests only).
     #[inline(always)]
-    fn of(x: f64) -> Dd {
+    fn new(hi: f64, lo: f64, mag: f64, depth: u32) -> Dd {
+        let _ = depth;
         Dd {
-            hi: x,
-            lo: 0.0,
-            err: 0.0,
+            hi,
+            lo,
+            mag,
+            #[cfg(test)]
+            depth,
         }
     }
 
-    /// `a - b` exactly (Knuth's two-sum): no error to carry. (An overflow gives a value that
-    /// is not finite, which no sign test reads as firm.)
+    #[cfg(test)]
+    fn depth(&self) -> u32 {
+        self.depth
+    }
+
+    #[cfg(not(test))]
     #[inline(always)]
-    fn diff(a: f64, b: f64) -> Dd {
-        let (hi, lo) = two_sum(a, -b);
-        Dd { hi, lo, err: 0.0 }
+    fn depth(&self) -> u32 {
+        0
     }
 
     #[inline(always)]
-    fn abs(&self) -> f64 {
-        self.hi.abs() + self.lo.abs()
+    fn of(x: f64) -> Dd {
+        Dd::new(x, 0.0, x.abs(), 0)
+    }
+
+    /// `a - b` exactly (Knuth's two-sum): an input, its error zero. (An overflow gives a value
+    /// that is not finite, which no sign test reads as firm.)
+    #[inline(always)]
+    fn diff(a: f64, b: f64) -> Dd {
+        let (hi, lo) = two_sum(a, -b);
+        Dd::new(hi, lo, hi.abs() + lo.abs(), 0)
+    }
+
+    /// The bound on its distance from the exact value ([`Dd`]).
+    #[inline(always)]
+    fn err(&self) -> f64 {
+        #[cfg(test)]
+        assert!(
+            self.depth <= DD_DEPTH,
+            "depth {} beyond the bound's",
+            self.depth
+        );
+        DD_BOUND * self.mag
     }
 
     #[inline(always)]
     fn add(&self, o: &Dd) -> Dd {
         let (s, e) = two_sum(self.hi, o.hi);
         let (hi, lo) = two_sum(s, e + self.lo + o.lo);
-        Dd {
-            hi,
-            lo,
-            err: (self.err + o.err + DD_U * (self.abs() + o.abs())) * UP,
-        }
+        Dd::new(hi, lo, self.mag + o.mag, self.depth().max(o.depth()) + 1)
     }
 
-    /// Times a small integer `k` (-2 to 2): exact.
+    /// Times a small integer `k` (-2 to 2): exact (the error scales with the magnitude).
     #[inline(always)]
     fn times(&self, k: i8) -> Dd {
         let f = f64::from(k);
-        Dd {
-            hi: self.hi * f,
-            lo: self.lo * f,
-            err: self.err * f.abs(),
-        }
+        Dd::new(self.hi * f, self.lo * f, self.mag * f.abs(), self.depth())
     }
 
     #[inline(always)]
     fn neg(&self) -> Dd {
-        Dd {
-            hi: -self.hi,
-            lo: -self.lo,
-            err: self.err,
-        }
+        Dd::new(-self.hi, -self.lo, self.mag, self.depth())
     }
 
     #[inline(always)]
@@ -578,18 +617,13 @@ impl Dd {
         let p = self.hi * o.hi;
         let e = product_error::<FMA>(self.hi, o.hi, p);
         let (hi, lo) = two_sum(p, e + self.hi * o.lo + self.lo * o.hi);
-        let (x, y) = (self.abs(), o.abs());
-        Dd {
-            hi,
-            lo,
-            err: (self.err * (y + o.err) + o.err * x + DD_U * x * y) * UP,
-        }
+        Dd::new(hi, lo, self.mag * o.mag, self.depth() + o.depth() + 1)
     }
 
     /// The exact sign when the bound decides it.
     fn sign(&self) -> Option<i8> {
         // |hi| beyond |lo| and the error: the exact value has hi's sign.
-        let bound = (self.lo.abs() + self.err) * UP;
+        let bound = (self.lo.abs() + self.err()) * UP;
         (self.hi.is_finite() && bound.is_finite() && self.hi.abs() > bound)
             .then_some(if self.hi > 0.0 { 1 } else { -1 })
     }
@@ -979,12 +1013,12 @@ impl WrenchParts {
         let (mut dot, mut bound, mut size) = (0.0, 0.0, 0.0);
         for i in 0..3 {
             let w = a[i].hi + mu * b[i].hi;
-            let ew = ((a[i].lo.abs() + a[i].err)
-                + mu * (b[i].lo.abs() + b[i].err)
+            let ew = ((a[i].lo.abs() + a[i].err())
+                + mu * (b[i].lo.abs() + b[i].err())
                 + U2 * (a[i].hi.abs() + mu * b[i].hi.abs()))
                 * UP;
             let q = &cross.0[i];
-            let eq = (q.lo.abs() + q.err) * UP;
+            let eq = (q.lo.abs() + q.err()) * UP;
             dot += q.hi * w;
             bound += eq * (w.abs() + ew) + q.hi.abs() * ew;
             size += (q.hi * w).abs();
@@ -1189,7 +1223,7 @@ mod tests {
         use crate::{testing, Contact};
         use polygrasp_geometry::Polygon;
         let hexagon = Polygon::from_coords(&testing::HEXAGON).unwrap();
-        let bits = |d: &Dd| [d.hi.to_bits(), d.lo.to_bits(), d.err.to_bits()];
+        let bits = |d: &Dd| [d.hi.to_bits(), d.lo.to_bits(), d.mag.to_bits()];
         let mut rng = testing::uniform(7);
         let mut compared = 0;
         for _ in 0..200 {
@@ -1438,7 +1472,7 @@ mod tests {
                                 .sub(&Dyadic::of(c.hi).unwrap())
                                 .sub(&Dyadic::of(c.lo).unwrap());
                             assert!(
-                                off.to_f64().abs() <= c.err * (1.0 + 1e-9),
+                                off.to_f64().abs() <= c.err() * (1.0 + 1e-9),
                                 "{contacts:?} ({j}, {k}, {l}): {c:?} against {}",
                                 e.to_f64()
                             );
