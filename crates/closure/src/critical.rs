@@ -15,8 +15,9 @@
 //!    exactly zero at `mu = 0` and in `mu^3`; a cubic that is noise (three rays parallel within
 //!    the input's rounding) replaced by the exact one;
 //!
-//! then, up to eight wrenches (the sign tables'), a bisection in log scale on the verdict from
-//! the cubics' float signs until few cubics change sign in the bracket, and only those cubics'
+//! then, up to eight wrenches (the sign tables'), a binary search on the verdict from the
+//! cubics' float signs over the closed-form roots of the same-contact triples, a bisection in
+//! log scale after it until few cubics change sign in the bracket, and only those cubics'
 //! roots, in order, searched the same way (`by_signs`); beyond eight wrenches, or with a cubic
 //! identically zero, every root:
 //!
@@ -968,16 +969,17 @@ fn search(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
     CriticalMu::At(polished)
 }
 
-/// `mu*` by bisection on the verdict from the cubics' float signs, in log scale over
-/// `[MU_MIN, MU_MAX]`, until one cubic alone changes sign between the ends of the bracket (no
-/// closure at its low end, closure at its high end) or the bracket is narrow, then the roots in
-/// it of the cubics that change sign there, in order, and a binary search over them: each
-/// verdict twenty cubic evaluations and a table's bit for three frictional contacts, about ten
-/// of them, no root of any other cubic computed. `Zero` and `Never` from the verdicts at the
-/// ends. `None` for fewer than four or more than
-/// [`FIRM_MAX`](crate::signs::FIRM_MAX) wrenches, or a cubic identically zero (the search over
-/// every root, [`solve`], decides those). What it finds is a float verdict's; [`consistent`]
-/// makes it the exact one's.
+/// `mu*` from the verdicts of the cubics' float signs over `[MU_MIN, MU_MAX]`: first a binary
+/// search over the closed-form roots of the determinants holding two rays of one contact (most
+/// grasps' `mu*` is one of them), then bisection in log scale until one cubic alone changes
+/// sign between the ends of the bracket (no closure at its low end, closure at its high end)
+/// or the bracket is narrow, then the roots in it of the cubics that change sign there, in
+/// order, and a binary search over them: each verdict twenty cubic evaluations and a table's
+/// bit for three frictional contacts, six or seven of them, no root of any other cubic
+/// computed. `Zero` and `Never` from the verdicts at the ends. `None` for fewer than four or
+/// more than [`FIRM_MAX`](crate::signs::FIRM_MAX) wrenches, or a cubic identically zero (the
+/// search over every root, [`solve`], decides those). What it finds is a float verdict's;
+/// [`consistent`] makes it the exact one's.
 fn by_signs(scratch: &mut Scratch) -> Option<CriticalMu> {
     use crate::signs::FIRM_MAX;
     let Scratch {
@@ -1010,10 +1012,44 @@ fn by_signs(scratch: &mut Scratch) -> Option<CriticalMu> {
     if !closed {
         return Some(CriticalMu::Never);
     }
+    let (mut lo, mut hi) = (MU_MIN, MU_MAX);
+    // The determinants holding two rays of one contact, `-2 mu (c1 + c2 mu)`, vanish at `-c1 /
+    // c2` (the third ray's line through the contact: where most grasps' `mu*` lies): sorted,
+    // they split the range, and the verdicts between consecutive ones, in a binary search,
+    // leave a bracket holding one of them (three or four verdicts where halving took eight).
+    // (At most 24: four frictional contacts, each pair of rays with six others.)
+    let mut splits = [0.0; 24];
+    let mut count = 0;
+    for c in cubics {
+        let [c0, c1, c2, c3] = c.0;
+        if c0 == 0.0 && c3 == 0.0 && c2 != 0.0 {
+            let r = -c1 / c2;
+            if r > MU_MIN && r < MU_MAX && count < splits.len() {
+                splits[count] = r;
+                count += 1;
+            }
+        }
+    }
+    let splits = &mut splits[..count];
+    splits.sort_unstable_by(f64::total_cmp);
+    // Probe `i` between splits `i` and `i + 1`; the bracket's ends are probes (or the range's).
+    let (mut first, mut last) = (0, count.saturating_sub(1));
+    while first < last {
+        let mid = (first + last) / 2;
+        let at = (splits[mid] * splits[mid + 1]).sqrt();
+        if !(at > splits[mid] && at < splits[mid + 1] && at > lo && at < hi) {
+            break;
+        }
+        let (closed, signs_at) = signs(at);
+        if closed {
+            (hi, high, last) = (at, signs_at, mid);
+        } else {
+            (lo, low, first) = (at, signs_at, mid + 1);
+        }
+    }
     // Halving the bracket in log scale while several cubics change sign in it, down to ten
     // percent (eight halvings from the whole range; narrower costs more halvings than it
     // saves roots, measured).
-    let (mut lo, mut hi) = (MU_MIN, MU_MAX);
     while (low ^ high).count_ones() > 1 && hi > lo * 1.1 {
         let mid = (lo * hi).sqrt();
         if !(mid > lo && mid < hi) {
@@ -1042,7 +1078,14 @@ fn by_signs(scratch: &mut Scratch) -> Option<CriticalMu> {
             rising: low >> id & 1 == 1,
             id,
         };
-        roots.push((cubics[id].polish(&bracket).clamp(lo, hi), id));
+        // (A pair of one contact's rays and a third: its root in closed form.)
+        let [c0, c1, c2, c3] = cubics[id].0;
+        let root = if c0 == 0.0 && c3 == 0.0 && c2 != 0.0 {
+            -c1 / c2
+        } else {
+            cubics[id].polish(&bracket)
+        };
+        roots.push((root.clamp(lo, hi), id));
     }
     if roots.is_empty() {
         return None;
