@@ -477,13 +477,8 @@ fn closes(grasp: &Grasp, mu: f64, m: usize, lanes: &CubicLanes, exact: &mut Exac
 /// zero at one `mu` is near zero at the others the search asks about).
 #[derive(Default)]
 struct ExactCubics {
-    /// The contacts as the exact arithmetic reads them, and how many.
-    inputs: [ContactInput; 5],
-    count: usize,
-    /// Their wrenches' exact parts, formed when a cubic or a pair is first asked for
-    /// (`parts_formed`).
+    /// The wrenches' exact parts (each contact's formed when a cubic or a pair first needs it).
     parts: WrenchParts,
-    parts_formed: bool,
     /// Per pair of wrenches `j < k` (at `j m + k`, bit `j m + k` of `pairs_formed` once
     /// formed), its part of the cubics, formed when first needed: the determinants that vanish
     /// together at `mu*` share pairs (the two cone edges of one contact; two opposite cone
@@ -516,12 +511,8 @@ impl ExactCubics {
     fn reset(&mut self, grasp: &Grasp, m: usize, triples: usize, scale: f64) {
         let contacts = grasp.contacts();
         self.margin = FAST_MARGIN + 4.0 * grasp.contact_drift() / scale;
-        self.ready = contacts.len() <= self.inputs.len() && self.margin.is_finite();
-        self.count = contacts.len().min(self.inputs.len());
-        for (input, c) in self.inputs.iter_mut().zip(contacts) {
-            *input = ContactInput::of(c);
-        }
-        self.parts_formed = false;
+        self.ready =
+            self.margin.is_finite() && self.parts.set(contacts.iter().map(ContactInput::of));
         self.m = m;
         // (Ten wrenches at most: 100 pairs and 120 triples fit the masks.)
         self.ready &= m * m <= 128 && triples <= 128;
@@ -556,19 +547,9 @@ impl ExactCubics {
         (self.cubics_failed & bit == 0).then(|| &self.cubics[at])
     }
 
-    /// The wrenches' exact parts, formed when first asked for.
-    fn formed_parts(&mut self) -> Option<&WrenchParts> {
-        if !self.ready {
-            return None;
-        }
-        if !self.parts_formed {
-            if !self.parts.set(&self.inputs[..self.count]) {
-                self.ready = false;
-                return None;
-            }
-            self.parts_formed = true;
-        }
-        Some(&self.parts)
+    /// The wrenches' exact parts, when the grasp's contacts fit.
+    fn formed_parts(&mut self) -> Option<&mut WrenchParts> {
+        self.ready.then_some(&mut self.parts)
     }
 
     /// The triples (bit per number) whose exact cubic is formed.
@@ -610,6 +591,7 @@ impl ExactCubics {
                 let cross = self.pair(p, q)?.at(mu);
                 self.crossed = Some((key, cross));
             }
+            self.parts.form_wrench(r);
             let crossed = self.crossed.as_ref()?;
             if let Some(sign) = self.parts.sign_with(&crossed.1, r, mu) {
                 return Some(if flip { -sign } else { sign });

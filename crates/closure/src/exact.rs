@@ -453,20 +453,20 @@ fn fused<T: Fused>(work: T) -> T::Output {
     }
 }
 
-/// [`WrenchParts::set`] as [`Fused`] work.
-struct Set<'a>(&'a mut WrenchParts, &'a [ContactInput]);
+/// [`WrenchParts::contact_with`] as [`Fused`] work.
+struct ContactOf<'a>(&'a mut WrenchParts, usize);
 
-impl Fused for Set<'_> {
-    type Output = bool;
+impl Fused for ContactOf<'_> {
+    type Output = ();
 
     #[inline(always)]
-    fn run<const FMA: bool>(self) -> bool {
-        self.0.set_with::<FMA>(self.1)
+    fn run<const FMA: bool>(self) {
+        self.0.contact_with::<FMA>(self.1);
     }
 }
 
 /// [`WrenchParts::pair`] as [`Fused`] work.
-struct PairOf<'a>(&'a WrenchParts, usize, usize);
+struct PairOf<'a>(&'a mut WrenchParts, usize, usize);
 
 impl Fused for PairOf<'_> {
     type Output = Option<PairDd>;
@@ -478,7 +478,7 @@ impl Fused for PairOf<'_> {
 }
 
 /// [`WrenchParts::cubic`] as [`Fused`] work.
-struct CubicOf<'a>(&'a WrenchParts, [usize; 3]);
+struct CubicOf<'a>(&'a mut WrenchParts, [usize; 3]);
 
 impl Fused for CubicOf<'_> {
     type Output = Option<CubicDd>;
@@ -761,72 +761,124 @@ struct ContactDd {
 /// The exact wrenches of up to five contacts (ten wrenches) in double-double, from the
 /// contacts' parts ([`ContactDd`]) and, per pair of contacts, `u_a x u_b` and `u_a . u_b`: the
 /// forces are `n = J u` and `u`, whose planar cross products are those two (up to sign), so a
-/// determinant's cubic in `mu` takes a dozen products ([`WrenchParts::cubic`]).
+/// determinant's cubic in `mu` takes a dozen products ([`WrenchParts::cubic`]). Each contact's
+/// parts and each pair's products are formed when a cubic, a pair or a sign first needs them
+/// (most grasps' critical friction needs one determinant's cubic, of two contacts' rays).
 #[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct WrenchParts {
+    inputs: [ContactInput; 5],
     contacts: [ContactDd; 5],
-    /// `[u_a x u_b, u_a . u_b]` at `a 5 + b` for `a < b`.
+    /// Bit `a`: contact `a`'s parts formed.
+    formed: u8,
+    /// `[u_a x u_b, u_a . u_b]` at `a 5 + b` for `a < b`, bit `a 5 + b` of `planar_formed`
+    /// once formed.
     planar: [[Dd; 2]; 25],
+    planar_formed: u32,
     /// Per wrench, its contact and the sign of its tangent part (1, -1, or 0 frictionless).
     rays: [(u8, i8); 10],
     m: usize,
 }
 
 impl WrenchParts {
-    /// The parts of `contacts` (at most five) and their wrenches in order, in place of these;
-    /// `false` (and none) beyond five.
-    pub(crate) fn set(&mut self, contacts: &[ContactInput]) -> bool {
-        fused(Set(self, contacts))
-    }
-
-    #[inline(always)]
-    fn set_with<const FMA: bool>(&mut self, contacts: &[ContactInput]) -> bool {
+    /// The wrenches of `contacts` (at most five) in order, in place of these, none of their
+    /// parts formed yet; `false` (and none) beyond five.
+    pub(crate) fn set<I>(&mut self, contacts: I) -> bool
+    where
+        I: IntoIterator<Item = ContactInput>,
+        I::IntoIter: ExactSizeIterator,
+    {
+        let contacts = contacts.into_iter();
         self.m = 0;
+        self.formed = 0;
+        self.planar_formed = 0;
         if contacts.len() > self.contacts.len() {
             return false;
         }
-        for (at, (c, slot)) in contacts.iter().zip(&mut self.contacts).enumerate() {
-            let (ax, ay) = (Dd::of(c.start.x), Dd::of(c.start.y));
-            let (ux, uy) = (Dd::diff(c.end.x, c.start.x), Dd::diff(c.end.y, c.start.y));
-            let squared = ux.mul_with::<FMA>(&ux).add(&uy.mul_with::<FMA>(&uy));
-            let along = ax.mul_with::<FMA>(&ux).add(&ay.mul_with::<FMA>(&uy));
-            *slot = ContactDd {
-                u: [ux, uy],
-                squared,
-                normal: along.add(&Dd::of(c.s).mul_with::<FMA>(&squared)),
-                tangent: ax.mul_with::<FMA>(&uy).sub(&ay.mul_with::<FMA>(&ux)),
-            };
+        for (at, (c, slot)) in contacts.zip(&mut self.inputs).enumerate() {
+            *slot = c;
             let signs: &[i8] = if c.mu.is_some() { &[1, -1] } else { &[0] };
             for &sign in signs {
                 self.rays[self.m] = (at as u8, sign);
                 self.m += 1;
             }
         }
-        for b in 1..contacts.len() {
-            for a in 0..b {
-                let (p, q) = (&self.contacts[a].u, &self.contacts[b].u);
-                self.planar[a * 5 + b] = [
-                    p[0].mul_with::<FMA>(&q[1])
-                        .sub(&p[1].mul_with::<FMA>(&q[0])),
-                    p[0].mul_with::<FMA>(&q[0])
-                        .add(&p[1].mul_with::<FMA>(&q[1])),
-                ];
-            }
-        }
         true
     }
 
-    /// `u_a x u_b` and `u_a . u_b` of two contacts.
-    #[inline(always)]
-    fn planar(&self, a: usize, b: usize) -> (Dd, Dd) {
-        match a.cmp(&b) {
-            Ordering::Less => (self.planar[a * 5 + b][0], self.planar[a * 5 + b][1]),
-            Ordering::Greater => (self.planar[b * 5 + a][0].neg(), self.planar[b * 5 + a][1]),
-            Ordering::Equal => (Dd::of(0.0), self.contacts[a].squared),
+    /// Wrench `w`'s contact's parts formed, for [`WrenchParts::sign_with`].
+    pub(crate) fn form_wrench(&mut self, w: usize) {
+        if let Some(&(c, _)) = self.rays[..self.m].get(w) {
+            if self.formed >> c & 1 == 0 {
+                fused(ContactOf(self, usize::from(c)));
+            }
         }
     }
 
-    /// Wrench `w`'s parts `a + mu b`: `a = N`, `b` its tangent sign times `T`.
+    /// Every contact's parts and every pair's products formed (tests compare them).
+    #[cfg(test)]
+    fn form_all<const FMA: bool>(&mut self) {
+        let count = self.rays[..self.m]
+            .last()
+            .map_or(0, |&(c, _)| usize::from(c) + 1);
+        for b in 0..count {
+            self.contact_with::<FMA>(b);
+            for a in 0..b {
+                self.planar_with::<FMA>(a, b);
+            }
+        }
+    }
+
+    /// Contact `a`'s parts, formed when first asked for.
+    #[inline(always)]
+    fn contact_with<const FMA: bool>(&mut self, a: usize) -> &ContactDd {
+        if self.formed >> a & 1 == 0 {
+            let c = &self.inputs[a];
+            let (ax, ay) = (Dd::of(c.start.x), Dd::of(c.start.y));
+            let (ux, uy) = (Dd::diff(c.end.x, c.start.x), Dd::diff(c.end.y, c.start.y));
+            let squared = ux.mul_with::<FMA>(&ux).add(&uy.mul_with::<FMA>(&uy));
+            let along = ax.mul_with::<FMA>(&ux).add(&ay.mul_with::<FMA>(&uy));
+            self.contacts[a] = ContactDd {
+                u: [ux, uy],
+                squared,
+                normal: along.add(&Dd::of(c.s).mul_with::<FMA>(&squared)),
+                tangent: ax.mul_with::<FMA>(&uy).sub(&ay.mul_with::<FMA>(&ux)),
+            };
+            self.formed |= 1 << a;
+        }
+        &self.contacts[a]
+    }
+
+    /// `u_a x u_b` and `u_a . u_b` of two contacts, formed (with the contacts' parts) when first
+    /// asked for.
+    #[inline(always)]
+    fn planar_with<const FMA: bool>(&mut self, a: usize, b: usize) -> (Dd, Dd) {
+        let (first, second) = (a.min(b), a.max(b));
+        let squared = self.contact_with::<FMA>(first).squared;
+        self.contact_with::<FMA>(second);
+        if a == b {
+            return (Dd::of(0.0), squared);
+        }
+        let at = first * 5 + second;
+        if self.planar_formed >> at & 1 == 0 {
+            let (p, q) = (&self.contacts[first].u, &self.contacts[second].u);
+            self.planar[at] = [
+                p[0].mul_with::<FMA>(&q[1])
+                    .sub(&p[1].mul_with::<FMA>(&q[0])),
+                p[0].mul_with::<FMA>(&q[0])
+                    .add(&p[1].mul_with::<FMA>(&q[1])),
+            ];
+            self.planar_formed |= 1 << at;
+        }
+        let [x, y] = self.planar[at];
+        if a < b {
+            (x, y)
+        } else {
+            (x.neg(), y)
+        }
+    }
+
+    /// Wrench `w`'s parts `a + mu b`: `a = N`, `b` its tangent sign times `T` (its contact's
+    /// parts formed).
     #[inline(always)]
     fn wrench(&self, w: usize) -> [[Dd; 3]; 2] {
         let (c, sign) = self.rays[w];
@@ -839,12 +891,12 @@ impl WrenchParts {
     /// The pair's part of the cubics of `det(w_a, w_b, w_c)` for every `c`: the cross product
     /// `(a_a + mu b_a) x (a_b + mu b_b) = x0 + mu x1 + mu^2 x2`; `None` for an index beyond the
     /// wrenches.
-    pub(crate) fn pair(&self, a: usize, b: usize) -> Option<PairDd> {
+    pub(crate) fn pair(&mut self, a: usize, b: usize) -> Option<PairDd> {
         fused(PairOf(self, a, b))
     }
 
     #[inline(always)]
-    fn pair_with<const FMA: bool>(&self, a: usize, b: usize) -> Option<PairDd> {
+    fn pair_with<const FMA: bool>(&mut self, a: usize, b: usize) -> Option<PairDd> {
         if a.max(b) >= self.m {
             return None;
         }
@@ -855,7 +907,7 @@ impl WrenchParts {
         // first two take eight products of `u` and the moments.
         let ((c, s), (d, t)) = (self.rays[a], self.rays[b]);
         let (c, d) = (usize::from(c), usize::from(d));
-        let (x, y) = self.planar(c, d);
+        let (x, y) = self.planar_with::<FMA>(c, d);
         let (p, q) = (&self.contacts[c], &self.contacts[d]);
         let mul = |u: &Dd, v: &Dd| u.mul_with::<FMA>(v);
         let [pux, puy] = &p.u;
@@ -883,12 +935,12 @@ impl WrenchParts {
 
     /// The cubic of `det(w_j, w_k, w_l)` in `mu`; `None` for an index beyond the wrenches or a
     /// repeated one.
-    pub(crate) fn cubic(&self, triple: [usize; 3]) -> Option<CubicDd> {
+    pub(crate) fn cubic(&mut self, triple: [usize; 3]) -> Option<CubicDd> {
         fused(CubicOf(self, triple))
     }
 
     #[inline(always)]
-    fn cubic_with<const FMA: bool>(&self, [j, k, l]: [usize; 3]) -> Option<CubicDd> {
+    fn cubic_with<const FMA: bool>(&mut self, [j, k, l]: [usize; 3]) -> Option<CubicDd> {
         if j.max(k).max(l) >= self.m || j == k || k == l || j == l {
             return None;
         }
@@ -896,7 +948,7 @@ impl WrenchParts {
             let (c, sign) = self.rays[w];
             (usize::from(c), sign)
         };
-        let (rays, c) = ([ray(j), ray(k), ray(l)], &self.contacts);
+        let rays = [ray(j), ray(k), ray(l)];
         let zero = Dd::of(0.0);
         // Two rays of one contact `a` and a ray `(d, sign)`: (cyclically) the pair first,
         // det(N + mu T, N - mu T, w) = -2 mu det(N, T, w), and with `w = N_d + mu sign T_d`
@@ -913,8 +965,8 @@ impl WrenchParts {
             None
         };
         if let Some(((a, first), (d, sign), order)) = pair {
-            let (x, y) = self.planar(a, d);
-            let (ca, cd) = (&c[a], &c[d]);
+            let (x, y) = self.planar_with::<FMA>(a, d);
+            let (ca, cd) = (&self.contacts[a], &self.contacts[d]);
             let normal = ca
                 .normal
                 .mul_with::<FMA>(&y)
@@ -940,8 +992,9 @@ impl WrenchParts {
         let mut out = [zero; 4];
         for i in 0..3 {
             let ((ci, si), (ca, sa), (cb, sb)) = (rays[i], rays[(i + 1) % 3], rays[(i + 2) % 3]);
-            let (x, y) = self.planar(ca, cb);
-            let (normal, tangent) = (&c[ci].normal, &c[ci].tangent);
+            let (x, y) = self.planar_with::<FMA>(ca, cb);
+            let ci = self.contact_with::<FMA>(ci);
+            let (normal, tangent) = (&ci.normal, &ci.tangent);
             let nx = normal.mul_with::<FMA>(&x);
             let tx = tangent.mul_with::<FMA>(&x);
             out[0] = out[0].add(&nx);
@@ -1000,10 +1053,12 @@ impl WrenchParts {
     /// two fingers on opposite parallel sides at the friction that aligns them, the smallness is
     /// in the cross product, computed in double-double, and the dot with the third wrench is
     /// well conditioned: floats suffice for it, one cross product serves every third wrench.
+    /// (Wrench `c`'s parts formed first: [`WrenchParts::form_wrench`].)
     pub(crate) fn sign_with(&self, cross: &CrossDd, c: usize, mu: f64) -> Option<i8> {
         if c >= self.m || mu.is_nan() || mu < 0.0 {
             return None;
         }
+
         // Float rounding: the product and the sum of `a + mu b`, each within 2^-53 of its
         // value (`U2`, two units), and the dot's three products and two sums (`DOT`, eight
         // units where five would do).
@@ -1240,7 +1295,9 @@ mod tests {
             let g = Grasp::new(&hexagon, None, &contacts).unwrap();
             let inputs: Vec<ContactInput> = g.contacts().iter().map(ContactInput::of).collect();
             let (mut plain, mut fma) = (WrenchParts::default(), WrenchParts::default());
-            assert!(plain.set_with::<false>(&inputs) && fma.set_with::<true>(&inputs));
+            assert!(plain.set(inputs.iter().copied()) && fma.set(inputs.iter().copied()));
+            plain.form_all::<false>();
+            fma.form_all::<true>();
             let m = plain.m;
             for w in 0..m {
                 for (p, f) in plain
@@ -1332,7 +1389,7 @@ mod tests {
                 let g = Grasp::new(poly, None, &contacts).unwrap();
                 let inputs: Vec<ContactInput> = g.contacts().iter().map(ContactInput::of).collect();
                 let mut parts = WrenchParts::default();
-                assert!(parts.set(&inputs));
+                assert!(parts.set(inputs.iter().copied()));
                 for d in -3i64..=3 {
                     let mu = f64::from_bits((align.to_bits() as i64 + d) as u64);
                     let mut moved = g.clone();
@@ -1457,7 +1514,7 @@ mod tests {
             let g = Grasp::new(poly, None, &contacts).unwrap();
             let inputs: Vec<ContactInput> = g.contacts().iter().map(ContactInput::of).collect();
             let mut rays = WrenchParts::default();
-            assert!(rays.set(&inputs));
+            assert!(rays.set(inputs.iter().copied()));
             let m = rays.m;
             for j in 0..m {
                 for k in 0..m {
