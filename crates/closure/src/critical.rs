@@ -685,6 +685,9 @@ struct Scratch {
     /// eight wrenches the same by coefficient for their signs in lanes (none beyond).
     cubics: Vec<Cubic>,
     lanes: CubicLanes,
+    /// The roots of the same-contact triples' cubics (`-2 mu (c1 + c2 mu)`) in closed form, as
+    /// [`form`] forms them: where [`by_signs`] splits the range first.
+    splits: Vec<f64>,
     /// Every root's bracket, sorted by its low end, and their clusters.
     brackets: Vec<Bracket>,
     clusters: Vec<Cluster>,
@@ -740,6 +743,7 @@ fn form(scratch: &mut Scratch, grasp: &Grasp) {
         contacts,
         cubics,
         lanes,
+        splits,
         exact,
         root_of,
         ..
@@ -770,10 +774,11 @@ fn form(scratch: &mut Scratch, grasp: &Grasp) {
     // contact: det(N + mu T, N - mu T, w) = -2 mu (N x T) . w, exactly zero at mu = 0 and in
     // mu^3 (likewise with the pair last).
     cubics.clear();
+    splits.clear();
     if let ([a, b, c], true) = (contacts, rays.len() == 6) {
-        three_frictional([a, b, c], cubics);
+        three_frictional([a, b, c], cubics, splits);
     } else {
-        any_rays(rays, contacts, cubics);
+        any_rays(rays, contacts, cubics, splits);
     }
     exact.reset(grasp, rays.len(), cubics.len(), scale);
     // A cubic whose coefficients are all within rounding of zero (three rays whose forces are
@@ -799,7 +804,12 @@ fn form(scratch: &mut Scratch, grasp: &Grasp) {
 }
 
 /// The cubic of every sorted triple of `rays` (see [`form`]), in [`each_triple`]'s order.
-fn any_rays(rays: &[(usize, f64)], contacts: &[[Wrench; 3]], cubics: &mut Vec<Cubic>) {
+fn any_rays(
+    rays: &[(usize, f64)],
+    contacts: &[[Wrench; 3]],
+    cubics: &mut Vec<Cubic>,
+    splits: &mut Vec<f64>,
+) {
     let (mut pair, mut three) = ((usize::MAX, usize::MAX), (usize::MAX, 0, 0));
     let mut y = [[Wrench::zeros(); 2]; 2];
     let mut d = [[[0.0; 2]; 2]; 2];
@@ -807,10 +817,14 @@ fn any_rays(rays: &[(usize, f64)], contacts: &[[Wrench; 3]], cubics: &mut Vec<Cu
         let ((cj, sj), (ck, sk), (cl, sl)) = (rays[j], rays[k], rays[l]);
         let cubic = if cj == ck {
             let (nt, w) = (&contacts[cj][2], &contacts[cl]);
-            [0.0, -2.0 * nt.dot(&w[0]), -2.0 * sl * nt.dot(&w[1]), 0.0]
+            let c = [0.0, -2.0 * nt.dot(&w[0]), -2.0 * sl * nt.dot(&w[1]), 0.0];
+            splits.push(-c[1] / c[2]);
+            c
         } else if ck == cl {
             let (w, nt) = (&contacts[cj], &contacts[ck][2]);
-            [0.0, -2.0 * w[0].dot(nt), -2.0 * sj * w[1].dot(nt), 0.0]
+            let c = [0.0, -2.0 * w[0].dot(nt), -2.0 * sj * w[1].dot(nt), 0.0];
+            splits.push(-c[1] / c[2]);
+            c
         } else {
             if pair != (ck, cl) {
                 pair = (ck, cl);
@@ -848,7 +862,7 @@ fn any_rays(rays: &[(usize, f64)], contacts: &[[Wrench; 3]], cubics: &mut Vec<Cu
 /// same order; the signs `+-1` exact), written out in [`each_triple`]'s order: the twelve with
 /// two rays of one contact `c` and one `(e, s)` of another are `-2 mu (N_c x T_c) . (N_e + mu s
 /// T_e)`, the eight with one ray of each sum the eight `D` of the three contacts.
-fn three_frictional(contacts: [&[Wrench; 3]; 3], cubics: &mut Vec<Cubic>) {
+fn three_frictional(contacts: [&[Wrench; 3]; 3], cubics: &mut Vec<Cubic>, splits: &mut Vec<f64>) {
     let [x, p, q] = contacts;
     let y = [
         [p[0].cross(&q[0]), p[0].cross(&q[1])],
@@ -869,6 +883,12 @@ fn three_frictional(contacts: [&[Wrench; 3]; 3], cubics: &mut Vec<Cubic>) {
         let (nt, w) = (&contacts[c][2], contacts[e]);
         Cubic([0.0, -2.0 * nt.dot(&w[0]), -2.0 * s * nt.dot(&w[1]), 0.0])
     };
+    // The two rays `(e, +-1)` with the pair of contact `c`: roots `-+ (N_c x T_c) . N_e / (N_c
+    // x T_c) . T_e`, of which one is positive: its magnitude, once per pair of contacts.
+    for (c, e) in [(0, 1), (1, 0), (0, 2), (1, 2), (2, 0), (2, 1)] {
+        let (nt, w) = (&contacts[c][2], contacts[e]);
+        splits.push((nt.dot(&w[0]) / nt.dot(&w[1])).abs());
+    }
     cubics.extend([
         two(0, 1, 1.0),
         two(0, 1, -1.0),
@@ -968,6 +988,7 @@ fn by_signs(scratch: &mut Scratch) -> Option<CriticalMu> {
         rays,
         cubics,
         lanes,
+        splits,
         roots,
         root_of,
         group,
@@ -996,24 +1017,25 @@ fn by_signs(scratch: &mut Scratch) -> Option<CriticalMu> {
     }
     let (mut lo, mut hi) = (MU_MIN, MU_MAX);
     // The determinants holding two rays of one contact, `-2 mu (c1 + c2 mu)`, vanish at `-c1 /
-    // c2` (the third ray's line through the contact: where most grasps' `mu*` lies): sorted,
-    // they split the range, and the verdicts between consecutive ones, in a binary search,
-    // leave a bracket holding one of them (three or four verdicts where halving took eight).
-    // (At most 24: four frictional contacts, each pair of rays with six others.)
-    let mut splits = [0.0; 24];
+    // c2` (the third ray's line through the contact: where most grasps' `mu*` lies): those in
+    // the range, sorted (by insertion: a handful), split it, and the verdicts between
+    // consecutive ones, in a binary search, leave a bracket holding one of them (two or three
+    // verdicts where halving took eight). (At most 24: four frictional contacts, each pair of
+    // rays with six others.)
+    let mut kept = [0.0; 24];
     let mut count = 0;
-    for c in cubics {
-        let [c0, c1, c2, c3] = c.0;
-        if c0 == 0.0 && c3 == 0.0 && c2 != 0.0 {
-            let r = -c1 / c2;
-            if r > MU_MIN && r < MU_MAX && count < splits.len() {
-                splits[count] = r;
-                count += 1;
+    for &r in splits.iter() {
+        if r > MU_MIN && r < MU_MAX && count < kept.len() {
+            let mut at = count;
+            while at > 0 && kept[at - 1] > r {
+                kept[at] = kept[at - 1];
+                at -= 1;
             }
+            kept[at] = r;
+            count += 1;
         }
     }
-    let splits = &mut splits[..count];
-    splits.sort_unstable_by(f64::total_cmp);
+    let splits = &kept[..count];
     // Probe `i` between splits `i` and `i + 1`; the bracket's ends are probes (or the range's).
     let (mut first, mut last) = (0, count.saturating_sub(1));
     while first < last {
@@ -1474,13 +1496,32 @@ mod tests {
                 })
                 .collect();
             let (mut general, mut three) = (Vec::new(), Vec::new());
-            any_rays(&rays, &contacts, &mut general);
-            three_frictional([&contacts[0], &contacts[1], &contacts[2]], &mut three);
+            let (mut general_splits, mut three_splits) = (Vec::new(), Vec::new());
+            any_rays(&rays, &contacts, &mut general, &mut general_splits);
+            three_frictional(
+                [&contacts[0], &contacts[1], &contacts[2]],
+                &mut three,
+                &mut three_splits,
+            );
             let bits = |c: &[Cubic]| -> Vec<[u64; 4]> {
                 c.iter().map(|c| c.0.map(f64::to_bits)).collect()
             };
             assert_eq!(general.len(), 20);
             assert_eq!(bits(&general), bits(&three), "{contacts:?}");
+            // The same-contact roots: every one of the twelve, and the positive one of each
+            // pair of signs, to the bit.
+            let positive = |splits: &[f64]| -> Vec<u64> {
+                let mut kept: Vec<u64> = splits
+                    .iter()
+                    .filter(|r| **r > 0.0)
+                    .map(|r| r.to_bits())
+                    .collect();
+                kept.sort_unstable();
+                kept
+            };
+            assert_eq!((general_splits.len(), three_splits.len()), (12, 6));
+            assert_eq!(positive(&general_splits), positive(&three_splits));
+            assert_eq!(three_splits.iter().filter(|r| **r > 0.0).count(), 6);
         }
     }
 
