@@ -374,7 +374,11 @@ pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
         let Scratch {
             rays, lanes, exact, ..
         } = scratch;
-        consistent(found, &mut |mu| closes(grasp, mu, rays.len(), lanes, exact))
+        // (The float signs of the last verdict kept for the next, at a float beside it.)
+        let mut last = None;
+        consistent(found, &mut |mu| {
+            closes_near(grasp, mu, rays.len(), lanes, exact, &mut last)
+        })
     };
     SCRATCH.with(|cell| match cell.try_borrow_mut() {
         Ok(mut scratch) => run(&mut scratch),
@@ -412,6 +416,29 @@ fn polish_exactly(exact: &mut ExactCubics, m: usize, id: usize, c: f64) -> f64 {
 /// demand, more than [`FIRM_MAX`](crate::signs::FIRM_MAX) wrenches) is [`closes_at`]'s.
 /// (`m` wrenches, `lanes` their cubics as [`form`] keeps them.)
 fn closes(grasp: &Grasp, mu: f64, m: usize, lanes: &CubicLanes, exact: &mut ExactCubics) -> bool {
+    closes_near(grasp, mu, m, lanes, exact, &mut None)
+}
+
+/// The cubics' float signs at one `mu` as [`closes_near`] read them: the `mu`'s bits, the sign
+/// bits and the weak ones.
+type FirmSigns = (u64, u64, u64);
+
+/// [`closes`], the cubics' float signs taken from `last` where it holds them for a float next
+/// to `mu` (the confirmation of a root `c` asks at `c` and at a float beside it), and left
+/// there for the next question. A determinant of unit wrenches beyond the band at `mu` is
+/// beyond it, with the same sign, at the floats either side: its derivative in `mu` is within
+/// `3 |w|^2 |T|` (each wrench affine in `mu`, its tangent part of norm at most `sqrt(2.02)`),
+/// so over one unit in the last place it moves by less than `1e-15 (1 + mu^2) mu`, a millionth
+/// of the band (`FAST_MARGIN (2.02 (1 + mu^2))^(3/2)` at least), which is widened by `1e-5` of
+/// itself for it. Only the weak determinants are signed again.
+fn closes_near(
+    grasp: &Grasp,
+    mu: f64,
+    m: usize,
+    lanes: &CubicLanes,
+    exact: &mut ExactCubics,
+    last: &mut Option<FirmSigns>,
+) -> bool {
     use crate::signs::{C3, FIRM_MAX};
     if crate::model::check_mu(mu).is_err()
         || !(4..=FIRM_MAX).contains(&m)
@@ -421,14 +448,22 @@ fn closes(grasp: &Grasp, mu: f64, m: usize, lanes: &CubicLanes, exact: &mut Exac
     {
         return closes_at(grasp, mu);
     }
-    // A unit determinant beyond the margin, by a bound on the norms: in the local frame a
-    // wrench's force part is n + mu t (or n), its moment part (r x f) / scale with
-    // |r| <= scale, so |w| <= sqrt(2 (1 + mu^2)) (one percent added for rounding).
-    let squared = 2.02 * (1.0 + mu * mu);
-    let bound = exact.margin * squared * squared.sqrt();
-    // (A NaN is not firm.)
-    let (negative, weak) = lanes.signs(mu, Some(bound));
-    let (mut negative, weak) = (negative, weak | exact.exact_only);
+    let bits = mu.to_bits();
+    let (negative, weak) = match *last {
+        Some((at, negative, weak)) if at.abs_diff(bits) == 1 => (negative, weak),
+        _ => {
+            // A unit determinant beyond the margin, by a bound on the norms: in the local
+            // frame a wrench's force part is n + mu t (or n), its moment part (r x f) / scale
+            // with |r| <= scale, so |w| <= sqrt(2 (1 + mu^2)) (one percent added for
+            // rounding).
+            let squared = 2.02 * (1.0 + mu * mu);
+            let bound = exact.margin * squared * squared.sqrt() * (1.0 + 1e-5);
+            // (A NaN is not firm.)
+            let (negative, weak) = lanes.signs(mu, Some(bound));
+            (negative, weak | exact.exact_only)
+        }
+    };
+    *last = Some((bits, negative, weak));
     if weak == 0 {
         // Every sign known and none zero: closure iff every pair has both (the table's bit).
         return hull::spans_from_signs(m, negative);
@@ -442,6 +477,19 @@ fn closes(grasp: &Grasp, mu: f64, m: usize, lanes: &CubicLanes, exact: &mut Exac
             return verdict == Verdict::Closure;
         }
     }
+    weak_signed(m, negative, weak, mu, exact).unwrap_or_else(|| closes_at(grasp, mu))
+}
+
+/// The verdict at `mu` from the firm signs `negative` and the `weak` determinants signed
+/// exactly ([`ExactCubics::sign_at`]); `None` where one cannot be.
+fn weak_signed(
+    m: usize,
+    negative: u64,
+    weak: u64,
+    mu: f64,
+    exact: &mut ExactCubics,
+) -> Option<bool> {
+    use crate::signs::{C3, FIRM_MAX};
     // A pair all of whose determinants are weak has wrenches whose lines of action (nearly)
     // coincide at `mu`: the smallness is its cross product's, shared by them all.
     let all = (1u64 << C3[m]) - 1;
@@ -449,6 +497,7 @@ fn closes(grasp: &Grasp, mu: f64, m: usize, lanes: &CubicLanes, exact: &mut Exac
         let (same, flip) = crate::signs::PAIR_MASKS[p * FIRM_MAX + q];
         (same | flip) & all & !weak == 0
     };
+    let mut negative = negative;
     let mut rest = weak;
     while rest != 0 {
         let at = rest.trailing_zeros() as usize;
@@ -464,12 +513,10 @@ fn closes(grasp: &Grasp, mu: f64, m: usize, lanes: &CubicLanes, exact: &mut Exac
         } else {
             None
         };
-        match exact.sign_at(at, (j, k, l), mu, aligned) {
-            Some(sign) => negative = negative & !(1 << at) | u64::from(sign < 0) << at,
-            None => return closes_at(grasp, mu),
-        }
+        let sign = exact.sign_at(at, (j, k, l), mu, aligned)?;
+        negative = negative & !(1 << at) | u64::from(sign < 0) << at;
     }
-    hull::spans_from_signs(m, negative)
+    Some(hull::spans_from_signs(m, negative))
 }
 
 /// The exact determinants of one grasp's wrenches as cubics in `mu` ([`CubicDd`]), each formed
@@ -1602,6 +1649,13 @@ mod tests {
                     }
                     let fast = closes(&g, mu, rays.len(), lanes, exact);
                     assert_eq!(fast, closes_at(&g, mu), "{contacts:?} at mu {mu:e}");
+                    // The floats either side with the signs at `mu` kept ([`closes_near`]).
+                    for beside in [next_above(mu), f64::from_bits(mu.to_bits() - 1)] {
+                        let mut last = None;
+                        closes_near(&g, mu, rays.len(), lanes, exact, &mut last);
+                        let kept = closes_near(&g, beside, rays.len(), lanes, exact, &mut last);
+                        assert_eq!(kept, closes_at(&g, beside), "{contacts:?} beside {mu:e}");
+                    }
                     compared += 1;
                 }
                 // The exact cubics and pairs the verdicts formed.
