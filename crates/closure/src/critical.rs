@@ -308,12 +308,16 @@ impl Cubic {
             }
             let d = self.slope(x);
             let step = if d != 0.0 { x - f / d } else { f64::NAN };
+            // Converged: the step is at the last bits (onto an end of the bracket included:
+            // halving from there would only narrow the bracket onto it), or the bracket is.
+            if (step - x).abs() <= 2.0 * f64::EPSILON * x && step >= x0 && step <= x1 {
+                return step;
+            }
             let next = if step > x0 && step < x1 {
                 step
             } else {
                 (x0 * x1).sqrt()
             };
-            // Converged: the step is at the last bits, or the bracket is.
             let done = (next - x).abs() <= 2.0 * f64::EPSILON * x || x1 - x0 <= f64::EPSILON * x1;
             x = next;
             if done {
