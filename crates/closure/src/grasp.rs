@@ -229,6 +229,69 @@ impl Grasp {
         })
     }
 
+    /// [`Grasp::in_frame`] into `self`, in place: the arrays path builds one grasp a row, and
+    /// up to four contacts are placed straight into the grasp's own storage (no copy of the
+    /// grasp, no allocation). On an error `self` holds no contacts.
+    ///
+    /// ```
+    /// use polygrasp_closure::{Contact, Grasp};
+    /// use polygrasp_geometry::Polygon;
+    /// let square = Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+    /// let center = square.centroid();
+    /// let rho = square.max_radius(&center);
+    /// let mut grasp = Grasp::in_frame(&square, center, rho, &[]).unwrap();
+    /// for contacts in [
+    ///     vec![Contact::frictional(0, 0.3, 0.5), Contact::frictional(2, 0.6, 0.5)],
+    ///     vec![Contact::frictionless(1, 0.5); 6],
+    ///     vec![Contact::frictional(3, 0.2, 1.0)],
+    /// ] {
+    ///     grasp.refill_in_frame(&square, center, rho, &contacts).unwrap();
+    ///     let fresh = Grasp::in_frame(&square, center, rho, &contacts).unwrap();
+    ///     assert_eq!(grasp.contacts(), fresh.contacts());
+    /// }
+    /// // A contact that cannot be placed leaves none behind, however many there were.
+    /// let bad = [Contact::frictional(0, 0.5, 0.5), Contact::frictional(9, 0.5, 0.5)];
+    /// assert!(grasp.refill_in_frame(&square, center, rho, &bad).is_err());
+    /// assert!(grasp.contacts().is_empty());
+    /// grasp.refill_in_frame(&square, center, rho, &[Contact::frictionless(1, 0.5); 6]).unwrap();
+    /// assert!(grasp.refill_in_frame(&square, center, rho, &[bad[1]; 5]).is_err());
+    /// assert!(grasp.contacts().is_empty());
+    /// ```
+    pub fn refill_in_frame(
+        &mut self,
+        polygon: &Polygon,
+        center: Point,
+        rho: f64,
+        contacts: &[Contact],
+    ) -> Result<(), ClosureError> {
+        match &mut self.contacts {
+            Placed::Inline { len, items } if contacts.len() <= INLINE_CONTACTS => {
+                *len = 0;
+                for (index, (slot, c)) in items.iter_mut().zip(contacts).enumerate() {
+                    *slot = place(polygon, &center, index, c)?;
+                }
+                *len = contacts.len();
+                self.center = center;
+                self.rho = rho;
+                self.demand = None;
+                Ok(())
+            }
+            _ => match Grasp::in_frame(polygon, center, rho, contacts) {
+                Ok(grasp) => {
+                    *self = grasp;
+                    Ok(())
+                }
+                Err(e) => {
+                    self.contacts = Placed::Inline {
+                        len: 0,
+                        items: [PlacedContact::UNSET; INLINE_CONTACTS],
+                    };
+                    Err(e)
+                }
+            },
+        }
+    }
+
     /// The same grasp asked to apply `demand` at every verdict (see [`Demand`]); `None`, or a
     /// zero wrench, asks for closure. Only the hull verdict and the sweeps honour a demand:
     /// epsilon, the paper's test and the forces are defined for closure and ignore it.

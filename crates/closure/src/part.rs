@@ -106,6 +106,11 @@ impl<'a> Part<'a> {
     pub fn grasp(&self, contacts: &[Contact]) -> Result<Grasp, ClosureError> {
         Grasp::in_frame(self.polygon, self.center, self.rho, contacts)
     }
+
+    /// [`Part::grasp`] into `grasp`, in place ([`Grasp::refill_in_frame`]).
+    pub fn grasp_into(&self, contacts: &[Contact], grasp: &mut Grasp) -> Result<(), ClosureError> {
+        grasp.refill_in_frame(self.polygon, self.center, self.rho, contacts)
+    }
 }
 
 /// The most contacts a row of [`Columns`] may have: the number a scene may have.
@@ -361,6 +366,8 @@ pub fn check_columns_on(
     // where they do) unless epsilon is asked: `check`'s report gives it with its verdict.
     let lanes = answers.epsilon.is_none() && (2..=4).contains(&k) && isa != Isa::RowByRow;
     {
+        // One grasp, placed row after row in place.
+        let mut grasp = part.grasp(&[]).map_err(|e| wrong(0, e.to_string()))?;
         // Row `row`'s answers; with `decided`, its verdict is already in (from the lanes).
         let mut one_row = |answers: &mut Answers,
                            row: usize,
@@ -408,21 +415,22 @@ pub fn check_columns_on(
                     model,
                 };
             }
-            let grasp = part.grasp(&contacts[..k]).map_err(|e| match e {
-                ClosureError::Contact { index, source } => ColumnError {
-                    column: "s",
-                    row,
-                    contact: index,
-                    message: source.to_string(),
-                },
-                ClosureError::InvalidMu { index, mu } => ColumnError {
-                    column: "mu",
-                    row,
-                    contact: index,
-                    message: crate::model::check_mu(mu).err().unwrap_or_default(),
-                },
-                other => wrong(row, other.to_string()),
-            })?;
+            part.grasp_into(&contacts[..k], &mut grasp)
+                .map_err(|e| match e {
+                    ClosureError::Contact { index, source } => ColumnError {
+                        column: "s",
+                        row,
+                        contact: index,
+                        message: source.to_string(),
+                    },
+                    ClosureError::InvalidMu { index, mu } => ColumnError {
+                        column: "mu",
+                        row,
+                        contact: index,
+                        message: crate::model::check_mu(mu).err().unwrap_or_default(),
+                    },
+                    other => wrong(row, other.to_string()),
+                })?;
             let verdict = match answers.epsilon.as_deref_mut() {
                 _ if decided => None,
                 Some(eps) => {
