@@ -44,17 +44,24 @@ impl CubicLanes {
             self.len = 0;
             return false;
         }
-        for (q, quad) in cubics.chunks(4).enumerate() {
-            let mut lanes = [[0.0; 4]; 4];
+        let mut quads = cubics.chunks_exact(4);
+        for (q, quad) in quads.by_ref().enumerate() {
+            let [a, b, c, d] = [0, 1, 2, 3].map(|l| coefficients(&quad[l]));
+            for (i, coefficient) in self.c.iter_mut().enumerate() {
+                coefficient[q] = [a[i], b[i], c[i], d[i]];
+            }
+        }
+        let rest = quads.remainder();
+        if !rest.is_empty() {
             // (The rest of the last vector zero: sign bit clear, never beyond a band.)
-            for (l, cubic) in quad.iter().enumerate() {
-                let c = coefficients(cubic);
-                for i in 0..4 {
-                    lanes[i][l] = c[i];
+            let mut lanes = [[0.0; 4]; 4];
+            for (l, cubic) in rest.iter().enumerate() {
+                for (lane, value) in lanes.iter_mut().zip(coefficients(cubic)) {
+                    lane[l] = value;
                 }
             }
-            for (i, lane) in lanes.into_iter().enumerate() {
-                self.c[i][q] = lane;
+            for (coefficient, lane) in self.c.iter_mut().zip(lanes) {
+                coefficient[cubics.len() / 4] = lane;
             }
         }
         self.len = cubics.len();
@@ -152,11 +159,13 @@ mod tests {
     use crate::testing::uniform;
 
     /// The lanes give the scalar loop's bits, on random cubics with zeros, signed zeros, NaNs and
-    /// values at the band, for every count from 0 to 64.
+    /// values at the band, for every count from 0 to 64, each set over the last (the lanes beyond
+    /// a count left by a longer set before it).
     #[test]
     fn the_lanes_sign_what_the_scalar_loop_signs() {
         let mut next = uniform(17);
-        for len in 0..=MAX {
+        let mut lanes = CubicLanes::default();
+        for len in (0..=MAX).rev().chain(0..=MAX) {
             for round in 0..20 {
                 let cubics: Vec<[f64; 4]> = (0..len)
                     .map(|_| {
@@ -168,7 +177,6 @@ mod tests {
                         })
                     })
                     .collect();
-                let mut lanes = CubicLanes::default();
                 assert!(lanes.set(&cubics, |c| *c));
                 assert_eq!(lanes.len(), len);
                 let mu = [0.0, 1e-6, 0.3, 1.0, 7.5, 1e6][round % 6];
