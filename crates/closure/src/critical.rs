@@ -292,10 +292,18 @@ impl Cubic {
     /// a step leaves the bracket.
     fn polish(&self, bracket: &Bracket) -> f64 {
         let (mut x0, mut x1, rising) = (bracket.lo, bracket.hi, bracket.rising);
-        let mut x = 0.5 * (x0 + x1);
         if x0 == x1 {
             return x0;
         }
+        // From the secant's zero through the ends (the middle where it is not inside): the
+        // root is often near an end, where Newton from the middle took a dozen steps.
+        let (f0, f1) = (self.at(x0), self.at(x1));
+        let secant = x0 - f0 * (x1 - x0) / (f1 - f0);
+        let mut x = if secant > x0 && secant < x1 {
+            secant
+        } else {
+            0.5 * (x0 + x1)
+        };
         for _ in 0..200 {
             let f = self.at(x);
             if f == 0.0 {
