@@ -1095,6 +1095,11 @@ impl CubicDd {
     fn value<const FMA: bool>(&self, mu: f64) -> Dd {
         let x = Dd::of(mu);
         let c = &self.0;
+        if c[0].mag == 0.0 && c[3].mag == 0.0 {
+            // Two rays of one contact and a third, `mu (c1 + c2 mu)` (a magnitude of zero is an
+            // exact zero): half the products.
+            return c[2].mul_with::<FMA>(&x).add(&c[1]).mul_with::<FMA>(&x);
+        }
         c[3].mul_with::<FMA>(&x)
             .add(&c[2])
             .mul_with::<FMA>(&x)
