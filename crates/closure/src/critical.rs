@@ -48,7 +48,7 @@
 //! force has a positive component along that edge's inward normal, whatever `mu`.
 
 use crate::cubic_lanes::CubicLanes;
-use crate::exact::{ContactInput, CrossDd, CubicDd, PairDd, WrenchParts};
+use crate::exact::{ContactInput, CubicDd, PairDd, WrenchParts};
 use crate::grasp::Grasp;
 use crate::hull::{self, Verdict, HULL_TOL};
 use crate::model::{MU_MAX, MU_MIN};
@@ -559,9 +559,10 @@ struct ExactCubics {
     /// The triples (bit per number) whose float cubic is the exact one's in place of one that
     /// was noise ([`form`]): their signs always from the exact cubic.
     exact_only: u64,
-    /// The last cross product of a pair at one `mu` ([`ExactCubics::sign_at`]), with the pair's
-    /// number (`j m + k`) and the `mu`'s bits.
-    crossed: Option<((usize, u64), CrossDd)>,
+    /// The signs from the last cross product of a pair at one `mu` ([`ExactCubics::sign_at`],
+    /// [`WrenchParts::signs_with`]'s masks), with the pair's number (`j m + k`) and the `mu`'s
+    /// bits.
+    crossed: Option<((usize, u64), (u32, u32))>,
 }
 
 impl ExactCubics {
@@ -635,7 +636,7 @@ impl ExactCubics {
     /// double-double decides it. Where the pair `(p, q)` of the triple (with `r` the third, `flip`
     /// when `det(p, q, r)` is the triple's negated) has wrenches whose lines of action nearly
     /// coincide at `mu`, from the pair's exact cross product at `mu` (one for every third
-    /// wrench: [`WrenchParts::sign_with`]); else, or where that does not decide, from the
+    /// wrench: [`WrenchParts::signs_with`]); else, or where that does not decide, from the
     /// triple's exact cubic.
     fn sign_at(
         &mut self,
@@ -646,13 +647,17 @@ impl ExactCubics {
     ) -> Option<i8> {
         if let Some(((p, q), r, flip)) = aligned {
             let key = (p * self.m + q, mu.to_bits());
-            if self.crossed.as_ref().map(|(k, _)| *k) != Some(key) {
-                let cross = self.pair(p, q)?.at(mu);
-                self.crossed = Some((key, cross));
-            }
-            self.parts.form_wrench(r);
-            let crossed = self.crossed.as_ref()?;
-            if let Some(sign) = self.parts.sign_with(&crossed.1, r, mu) {
+            let (negative, decided) = match self.crossed {
+                Some((k, masks)) if k == key => masks,
+                _ => {
+                    let cross = self.pair(p, q)?.at(mu);
+                    let masks = self.parts.signs_with(&cross, mu);
+                    self.crossed = Some((key, masks));
+                    masks
+                }
+            };
+            if decided >> r & 1 == 1 {
+                let sign = if negative >> r & 1 == 1 { -1 } else { 1 };
                 return Some(if flip { -sign } else { sign });
             }
         }

@@ -453,18 +453,6 @@ fn fused<T: Fused>(work: T) -> T::Output {
     }
 }
 
-/// [`WrenchParts::contact_with`] as [`Fused`] work.
-struct ContactOf<'a>(&'a mut WrenchParts, usize);
-
-impl Fused for ContactOf<'_> {
-    type Output = ();
-
-    #[inline(always)]
-    fn run<const FMA: bool>(self) {
-        self.0.contact_with::<FMA>(self.1);
-    }
-}
-
 /// [`WrenchParts::pair`] as [`Fused`] work.
 struct PairOf<'a>(&'a mut WrenchParts, usize, usize);
 
@@ -777,6 +765,10 @@ pub(crate) struct WrenchParts {
     /// Per wrench, its contact and the sign of its tangent part (1, -1, or 0 frictionless).
     rays: [(u8, i8); 10],
     m: usize,
+    /// The wrenches' parts as floats in lanes, once every contact's are formed
+    /// (`floats_ready`).
+    floats: FloatParts,
+    floats_ready: bool,
 }
 
 impl WrenchParts {
@@ -791,6 +783,7 @@ impl WrenchParts {
         self.m = 0;
         self.formed = 0;
         self.planar_formed = 0;
+        self.floats_ready = false;
         if contacts.len() > self.contacts.len() {
             return false;
         }
@@ -803,15 +796,6 @@ impl WrenchParts {
             }
         }
         true
-    }
-
-    /// Wrench `w`'s contact's parts formed, for [`WrenchParts::sign_with`].
-    pub(crate) fn form_wrench(&mut self, w: usize) {
-        if let Some(&(c, _)) = self.rays[..self.m].get(w) {
-            if self.formed >> c & 1 == 0 {
-                fused(ContactOf(self, usize::from(c)));
-            }
-        }
     }
 
     /// Every contact's parts and every pair's products formed (tests compare them).
@@ -1045,47 +1029,108 @@ impl PairDd {
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct CrossDd([Dd; 3]);
 
-impl WrenchParts {
-    /// The exact sign of `det(w_a, w_b, w_c)` at `mu` from the pair's cross product `cross` at
-    /// `mu` ([`PairDd::at`] of `(a, b)`) and wrench `c` at `mu` in floats, with a rigorous bound
-    /// on both's distance from the exact values; `None` where the bound does not decide. Where
-    /// the determinant is small because the pair's lines of action (nearly) coincide, as for
-    /// two fingers on opposite parallel sides at the friction that aligns them, the smallness is
-    /// in the cross product, computed in double-double, and the dot with the third wrench is
-    /// well conditioned: floats suffice for it, one cross product serves every third wrench.
-    /// (Wrench `c`'s parts formed first: [`WrenchParts::form_wrench`].)
-    pub(crate) fn sign_with(&self, cross: &CrossDd, c: usize, mu: f64) -> Option<i8> {
-        if c >= self.m || mu.is_nan() || mu < 0.0 {
-            return None;
-        }
+/// Every wrench's parts `a + mu b` as floats with the bounds on their distance from the exact
+/// values, by component and wrench (a structure of arrays, the wrenches in lanes), for
+/// [`WrenchParts::signs_with`]: `a`'s leading parts, `|lo| + err` of each, the same of `b`.
+#[derive(Debug, Clone, Copy, Default)]
+struct FloatParts {
+    a: [[f64; 10]; 3],
+    ea: [[f64; 10]; 3],
+    b: [[f64; 10]; 3],
+    eb: [[f64; 10]; 3],
+}
 
+/// [`WrenchParts::signs_with`]'s arithmetic as [`Fused`] work (compiled for the processor's
+/// vectors: the ten wrenches in lanes).
+struct SignsWith<'a>(&'a FloatParts, &'a CrossDd, f64, usize);
+
+impl Fused for SignsWith<'_> {
+    type Output = (u32, u32);
+
+    #[inline(always)]
+    fn run<const FMA: bool>(self) -> (u32, u32) {
+        let SignsWith(parts, cross, mu, m) = self;
         // Float rounding: the product and the sum of `a + mu b`, each within 2^-53 of its
         // value (`U2`, two units), and the dot's three products and two sums (`DOT`, eight
         // units where five would do).
         const U2: f64 = f64::EPSILON;
         const DOT: f64 = 4.0 * f64::EPSILON;
-        let [a, b] = &self.wrench(c);
-        let (mut dot, mut bound, mut size) = (0.0, 0.0, 0.0);
-        for i in 0..3 {
-            let w = a[i].hi + mu * b[i].hi;
-            let ew = ((a[i].lo.abs() + a[i].err())
-                + mu * (b[i].lo.abs() + b[i].err())
-                + U2 * (a[i].hi.abs() + mu * b[i].hi.abs()))
-                * UP;
-            let q = &cross.0[i];
+        let (mut dot, mut bound, mut size) = ([0.0; 10], [0.0; 10], [0.0; 10]);
+        for (i, q) in cross.0.iter().enumerate() {
             let eq = (q.lo.abs() + q.err()) * UP;
-            dot += q.hi * w;
-            bound += eq * (w.abs() + ew) + q.hi.abs() * ew;
-            size += (q.hi * w).abs();
+            let (a, ea, b, eb) = (&parts.a[i], &parts.ea[i], &parts.b[i], &parts.eb[i]);
+            for w in 0..10 {
+                let value = a[w] + mu * b[w];
+                let ew = (ea[w] + mu * eb[w] + U2 * (a[w].abs() + mu * b[w].abs())) * UP;
+                dot[w] += q.hi * value;
+                bound[w] += eq * (value.abs() + ew) + q.hi.abs() * ew;
+                size[w] += (q.hi * value).abs();
+            }
         }
-        // (The bound's own float arithmetic, some twenty roundings of nonnegative terms, each
-        // within 2^-53: covered many times over.)
-        let bound = (bound + DOT * size) * (1.0 + 1e-12);
-        (dot.is_finite() && bound.is_finite() && dot.abs() > bound).then_some(if dot > 0.0 {
-            1
-        } else {
-            -1
-        })
+        let (mut negative, mut decided) = (0u32, 0u32);
+        for w in 0..m.min(10) {
+            // (The bound's own float arithmetic, some twenty roundings of nonnegative terms,
+            // each within 2^-53: covered many times over.)
+            let bound = (bound[w] + DOT * size[w]) * (1.0 + 1e-12);
+            let firm = dot[w].is_finite() && bound.is_finite() && dot[w].abs() > bound;
+            decided |= u32::from(firm) << w;
+            negative |= u32::from(dot[w] < 0.0) << w;
+        }
+        (negative & decided, decided)
+    }
+}
+
+impl WrenchParts {
+    /// The exact signs of `det(w_a, w_b, w_r)` at `mu` for every wrench `r`, from the pair's
+    /// cross product `cross` at `mu` ([`PairDd::at`] of `(a, b)`) and each wrench at `mu` in
+    /// floats, with a rigorous bound on both's distance from the exact values: bit `r` of the
+    /// first mask set where the determinant is negative, of the second where the bound decides
+    /// (never for `a` and `b` themselves, whose determinants are zero). Where the determinant
+    /// is small because the pair's lines of action (nearly) coincide, as for two fingers on
+    /// opposite parallel sides at the friction that aligns them, the smallness is in the cross
+    /// product, computed in double-double, and the dot with the third wrench is well
+    /// conditioned: floats suffice for it, one cross product serves every third wrench, all of
+    /// them at once in lanes. (Every contact's parts formed on the first call.)
+    pub(crate) fn signs_with(&mut self, cross: &CrossDd, mu: f64) -> (u32, u32) {
+        if mu.is_nan() || mu < 0.0 {
+            return (0, 0);
+        }
+        if !self.floats_ready {
+            fused(FormFloats(self));
+        }
+        fused(SignsWith(&self.floats, cross, mu, self.m))
+    }
+
+    /// Every contact's parts formed and the wrenches' float parts laid out for
+    /// [`WrenchParts::signs_with`].
+    #[inline(always)]
+    fn form_floats<const FMA: bool>(&mut self) {
+        for w in 0..self.m {
+            self.contact_with::<FMA>(usize::from(self.rays[w].0));
+        }
+        self.floats = FloatParts::default();
+        for w in 0..self.m {
+            let [a, b] = self.wrench(w);
+            for i in 0..3 {
+                self.floats.a[i][w] = a[i].hi;
+                self.floats.ea[i][w] = a[i].lo.abs() + a[i].err();
+                self.floats.b[i][w] = b[i].hi;
+                self.floats.eb[i][w] = b[i].lo.abs() + b[i].err();
+            }
+        }
+        self.floats_ready = true;
+    }
+}
+
+/// [`WrenchParts::form_floats`] as [`Fused`] work.
+struct FormFloats<'a>(&'a mut WrenchParts);
+
+impl Fused for FormFloats<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn run<const FMA: bool>(self) {
+        self.0.form_floats::<FMA>();
     }
 }
 
@@ -1362,7 +1407,7 @@ mod tests {
         // Two fingers on opposite sides (antiparallel within rounding on the shipped hexagon,
         // exactly on the square) and a third: at the friction that puts the two on one line
         // (the pair's critical friction) and a few floats either side, every determinant
-        // signed from a pair's exact cross product ([`WrenchParts::sign_with`]) has the big
+        // signed from a pair's exact cross product ([`WrenchParts::signs_with`]) has the big
         // integers' sign, and those of the aligned pair are signed so.
         use crate::critical::{critical_mu, CriticalMu};
         use crate::{testing, Contact};
@@ -1403,9 +1448,12 @@ mod tests {
                     for p in 0..6 {
                         for q in p + 1..6 {
                             let cross = parts.pair(p, q).unwrap().at(mu);
+                            let (negative, decided) = parts.signs_with(&cross, mu);
+                            assert_eq!(decided & (1 << p | 1 << q), 0);
                             for r in (0..6).filter(|&r| r != p && r != q) {
                                 total += 1;
-                                if let Some(sign) = parts.sign_with(&cross, r, mu) {
+                                if decided >> r & 1 == 1 {
+                                    let sign = if negative >> r & 1 == 1 { -1 } else { 1 };
                                     assert_eq!(
                                         Some(sign),
                                         exact.det_sign(p, q, r),
