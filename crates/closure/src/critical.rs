@@ -1042,7 +1042,8 @@ fn search(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
 /// or the bracket is narrow, then the roots in it of the cubics that change sign there, in
 /// order, and a binary search over them: each verdict twenty cubic evaluations and a table's
 /// bit for three frictional contacts, six or seven of them, no root of any other cubic
-/// computed. `Zero` and `Never` from the verdicts at the ends. `None` for fewer than four or
+/// computed. `Zero` and `Never` from the verdicts at the ends (the high one's asked only where
+/// the bracket reaches it). `None` for fewer than four or
 /// more than [`FIRM_MAX`](crate::signs::FIRM_MAX) wrenches, or a cubic identically zero (the
 /// search over every root, [`solve`], decides those). What it finds is a float verdict's;
 /// [`consistent`] makes it the exact one's.
@@ -1071,13 +1072,11 @@ fn by_signs(scratch: &mut Scratch) -> Option<CriticalMu> {
         let (negative, _) = lanes.signs(mu, None);
         (hull::spans_from_signs(m, negative), negative)
     };
-    let (closed, mut low) = signs(MU_MIN);
+    // (Closure at the low end first: where determinants vanish identically, as for three
+    // parallel forces, the float verdicts between can be noise, and `Zero` is the answer.)
+    let (closed, low) = signs(MU_MIN);
     if closed {
         return Some(CriticalMu::Zero);
-    }
-    let (closed, mut high) = signs(MU_MAX);
-    if !closed {
-        return Some(CriticalMu::Never);
     }
     let (mut lo, mut hi) = (MU_MIN, MU_MAX);
     // The determinants holding two rays of one contact, `-2 mu (c1 + c2 mu)`, vanish at `-c1 /
@@ -1100,8 +1099,11 @@ fn by_signs(scratch: &mut Scratch) -> Option<CriticalMu> {
         }
     }
     let splits = &kept[..count];
-    // Probe `i` between splits `i` and `i + 1`; the bracket's ends are probes (or the range's).
+    // Probe `i` between splits `i` and `i + 1`; the bracket's ends are probes, or the range's,
+    // the high one's verdict asked only then (`Never` without closure there: the search's,
+    // which the confirmation makes the exact verdict's).
     let (mut first, mut last) = (0, count.saturating_sub(1));
+    let (mut low, mut high) = (low, None);
     while first < last {
         let mid = (first + last) / 2;
         let at = (splits[mid] * splits[mid + 1]).sqrt();
@@ -1110,11 +1112,18 @@ fn by_signs(scratch: &mut Scratch) -> Option<CriticalMu> {
         }
         let (closed, signs_at) = signs(at);
         if closed {
-            (hi, high, last) = (at, signs_at, mid);
+            (hi, high, last) = (at, Some(signs_at), mid);
         } else {
             (lo, low, first) = (at, signs_at, mid + 1);
         }
     }
+    let mut high = match high {
+        Some(high) => high,
+        None => match signs(MU_MAX) {
+            (false, _) => return Some(CriticalMu::Never),
+            (true, high) => high,
+        },
+    };
     // Halving the bracket in log scale while several cubics change sign in it, down to ten
     // percent (eight halvings from the whole range; narrower costs more halvings than it
     // saves roots, measured).
