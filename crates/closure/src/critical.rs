@@ -436,8 +436,8 @@ fn closes(grasp: &Grasp, mu: f64, m: usize, lanes: &CubicLanes, exact: &mut Exac
 type FirmSigns = (u64, u64, u64);
 
 /// [`closes`], the cubics' float signs taken from `last` where it holds them for a float next
-/// to `mu` (the confirmation of a root `c` asks at `c` and at a float beside it), and left
-/// there for the next question. A determinant of unit wrenches beyond the band at `mu` is
+/// to `mu` (the confirmation of a root `c` asks at `c` and at a float beside it), and, computed
+/// afresh, left there for the next question. A determinant of unit wrenches beyond the band at `mu` is
 /// beyond it, with the same sign, at the floats either side: its derivative in `mu` is within
 /// `3 |w|^2 |T|` (each wrench affine in `mu`, its tangent part of norm at most `sqrt(2.02)`),
 /// so over one unit in the last place it moves by less than `1e-15 (1 + mu^2) mu`, a millionth
@@ -461,6 +461,8 @@ fn closes_near(
         return closes_at(grasp, mu);
     }
     let bits = mu.to_bits();
+    // (Only signs computed at their own `mu` are kept: a float beside one beside it is two
+    // units away.)
     let (negative, weak) = match *last {
         Some((at, negative, weak)) if at.abs_diff(bits) == 1 => (negative, weak),
         _ => {
@@ -472,10 +474,11 @@ fn closes_near(
             let bound = exact.margin * squared * squared.sqrt() * (1.0 + 1e-5);
             // (A NaN is not firm.)
             let (negative, weak) = lanes.signs(mu, Some(bound));
-            (negative, weak | exact.exact_only)
+            let weak = weak | exact.exact_only;
+            *last = Some((bits, negative, weak));
+            (negative, weak)
         }
     };
-    *last = Some((bits, negative, weak));
     if weak == 0 {
         // Every sign known and none zero: closure iff every pair has both (the table's bit).
         return hull::spans_from_signs(m, negative);
@@ -1681,6 +1684,15 @@ mod tests {
                         closes_near(&g, mu, rays.len(), lanes, exact, &mut last);
                         let kept = closes_near(&g, beside, rays.len(), lanes, exact, &mut last);
                         assert_eq!(kept, closes_at(&g, beside), "{contacts:?} beside {mu:e}");
+                    }
+                    // And a walk up the floats with one memory (each reuse one unit from signs
+                    // computed at their own float).
+                    let mut last = None;
+                    let mut x = mu;
+                    for _ in 0..4 {
+                        let kept = closes_near(&g, x, rays.len(), lanes, exact, &mut last);
+                        assert_eq!(kept, closes_at(&g, x), "{contacts:?} walking at {x:e}");
+                        x = next_above(x);
                     }
                     compared += 1;
                 }
