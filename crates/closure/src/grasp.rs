@@ -128,6 +128,14 @@ enum Placed {
     Heap(Vec<PlacedContact>),
 }
 
+impl Placed {
+    /// No contacts, inline.
+    const EMPTY: Placed = Placed::Inline {
+        len: 0,
+        items: [PlacedContact::UNSET; INLINE_CONTACTS],
+    };
+}
+
 impl std::ops::Deref for Placed {
     type Target = [PlacedContact];
     #[inline]
@@ -203,30 +211,14 @@ impl Grasp {
         rho: f64,
         contacts: &[Contact],
     ) -> Result<Grasp, ClosureError> {
-        let placed = if contacts.len() > INLINE_CONTACTS {
-            Placed::Heap(
-                contacts
-                    .iter()
-                    .enumerate()
-                    .map(|(index, c)| place(polygon, &center, index, c))
-                    .collect::<Result<Vec<_>, _>>()?,
-            )
-        } else {
-            let mut items = [PlacedContact::UNSET; INLINE_CONTACTS];
-            for (index, (slot, c)) in items.iter_mut().zip(contacts).enumerate() {
-                *slot = place(polygon, &center, index, c)?;
-            }
-            Placed::Inline {
-                len: contacts.len(),
-                items,
-            }
-        };
-        Ok(Grasp {
+        let mut grasp = Grasp {
             center,
             rho,
-            contacts: placed,
+            contacts: Placed::EMPTY,
             demand: None,
-        })
+        };
+        grasp.refill_in_frame(polygon, center, rho, contacts)?;
+        Ok(grasp)
     }
 
     /// [`Grasp::in_frame`] into `self`, in place: the arrays path builds one grasp a row, and
@@ -264,32 +256,30 @@ impl Grasp {
         rho: f64,
         contacts: &[Contact],
     ) -> Result<(), ClosureError> {
-        match &mut self.contacts {
-            Placed::Inline { len, items } if contacts.len() <= INLINE_CONTACTS => {
-                *len = 0;
-                for (index, (slot, c)) in items.iter_mut().zip(contacts).enumerate() {
-                    *slot = place(polygon, &center, index, c)?;
-                }
-                *len = contacts.len();
-                self.center = center;
-                self.rho = rho;
-                self.demand = None;
-                Ok(())
-            }
-            _ => match Grasp::in_frame(polygon, center, rho, contacts) {
-                Ok(grasp) => {
-                    *self = grasp;
-                    Ok(())
-                }
-                Err(e) => {
-                    self.contacts = Placed::Inline {
-                        len: 0,
-                        items: [PlacedContact::UNSET; INLINE_CONTACTS],
-                    };
-                    Err(e)
-                }
-            },
+        self.center = center;
+        self.rho = rho;
+        self.demand = None;
+        if contacts.len() > INLINE_CONTACTS {
+            self.contacts = Placed::EMPTY;
+            let placed = contacts
+                .iter()
+                .enumerate()
+                .map(|(index, c)| place(polygon, &center, index, c))
+                .collect::<Result<Vec<_>, _>>()?;
+            self.contacts = Placed::Heap(placed);
+            return Ok(());
         }
+        if !matches!(self.contacts, Placed::Inline { .. }) {
+            self.contacts = Placed::EMPTY;
+        }
+        if let Placed::Inline { len, items } = &mut self.contacts {
+            *len = 0;
+            for (index, (slot, c)) in items.iter_mut().zip(contacts).enumerate() {
+                *slot = place(polygon, &center, index, c)?;
+            }
+            *len = contacts.len();
+        }
+        Ok(())
     }
 
     /// The same grasp asked to apply `demand` at every verdict (see [`Demand`]); `None`, or a
