@@ -107,15 +107,20 @@ impl Cubic {
         (3.0 * c[3] * x + 2.0 * c[2]) * x + c[1]
     }
 
+    /// The root of `mu (c1 + c2 mu)`, the cubic of a triple holding both cone edges of one
+    /// contact (`det(n + mu t, n - mu t, w) = -2 mu det(n, t, w)`, exactly zero at `mu = 0` and
+    /// in `mu^3`: two equal columns), in closed form; `None` for a cubic of another form.
+    fn linear_root(&self) -> Option<f64> {
+        let [c0, c1, c2, c3] = self.0;
+        (c0 == 0.0 && c3 == 0.0 && c2 != 0.0).then(|| -c1 / c2)
+    }
+
     /// Brackets of its roots in `(lo, hi)` where it changes sign, each narrowed by halving in
     /// log scale to less than a factor of two (Newton from far off crawls), tagged with `id`.
     fn brackets(&self, lo: f64, hi: f64, id: usize, out: &mut Vec<Bracket>) {
         let c = &self.0;
-        if c[0] == 0.0 && c[3] == 0.0 && c[2] != 0.0 {
-            // The triples holding both cone edges of one contact: det(n + mu t, n - mu t, w) =
-            // -2 mu det(n, t, w), exactly zero at mu = 0 and in mu^3 (two equal columns), so
-            // mu (c1 + c2 mu): one root, in closed form.
-            let r = -c[1] / c[2];
+        if let Some(r) = self.linear_root() {
+            // One root, in closed form.
             if r > lo && r < hi {
                 out.push(Bracket {
                     lo: r,
@@ -602,7 +607,7 @@ impl ExactCubics {
             // (Failed until formed: a slot of an earlier grasp is never read.)
             self.cubics_asked |= bit;
             self.cubics_failed |= bit;
-            if let Some(cubic) = self.formed_parts().and_then(|p| p.cubic([j, k, l])) {
+            if let Some(cubic) = self.ready_parts().and_then(|p| p.cubic([j, k, l])) {
                 self.cubics[at] = cubic;
                 self.cubics_failed &= !bit;
             }
@@ -611,7 +616,7 @@ impl ExactCubics {
     }
 
     /// The wrenches' exact parts, when the grasp's contacts fit.
-    fn formed_parts(&mut self) -> Option<&mut WrenchParts> {
+    fn ready_parts(&mut self) -> Option<&mut WrenchParts> {
         self.ready.then_some(&mut self.parts)
     }
 
@@ -626,7 +631,7 @@ impl ExactCubics {
         if j.max(k) >= self.m {
             return None;
         }
-        self.formed_parts()?;
+        self.ready_parts()?;
         let at = j * self.m + k;
         if self.pairs_formed >> at & 1 == 0 {
             self.pairs[at] = self.parts.pair(j, k)?;
@@ -946,16 +951,20 @@ fn three_frictional(contacts: [&[Wrench; 3]; 3], cubics: &mut Vec<Cubic>, splits
             sj * sk * sl * d111,
         ])
     };
-    let two = |c: usize, e: usize, s: f64| {
-        let (nt, w) = (&contacts[c][2], contacts[e]);
-        Cubic([0.0, -2.0 * nt.dot(&w[0]), -2.0 * s * nt.dot(&w[1]), 0.0])
-    };
-    // The two rays `(e, +-1)` with the pair of contact `c`: roots `-+ (N_c x T_c) . N_e / (N_c
-    // x T_c) . T_e`, of which one is positive: its magnitude, once per pair of contacts.
+    // Per ordered pair of contacts `(c, e)`, `(N_c x T_c) . N_e` and `(N_c x T_c) . T_e`.
+    let mut dots = [[(0.0, 0.0); 3]; 3];
     for (c, e) in [(0, 1), (1, 0), (0, 2), (1, 2), (2, 0), (2, 1)] {
         let (nt, w) = (&contacts[c][2], contacts[e]);
-        splits.push((nt.dot(&w[0]) / nt.dot(&w[1])).abs());
+        dots[c][e] = (nt.dot(&w[0]), nt.dot(&w[1]));
+        // The two rays `(e, +-1)` with the pair of contact `c`: roots `-+ n / t`, of which one
+        // is positive: its magnitude, once per pair of contacts.
+        let (n, t) = dots[c][e];
+        splits.push((n / t).abs());
     }
+    let two = |c: usize, e: usize, s: f64| {
+        let (n, t) = dots[c][e];
+        Cubic([0.0, -2.0 * n, -2.0 * s * t, 0.0])
+    };
     cubics.extend([
         two(0, 1, 1.0),
         two(0, 1, -1.0),
@@ -1159,12 +1168,9 @@ fn by_signs(scratch: &mut Scratch) -> Option<CriticalMu> {
             id,
         };
         // (A pair of one contact's rays and a third: its root in closed form.)
-        let [c0, c1, c2, c3] = cubics[id].0;
-        let root = if c0 == 0.0 && c3 == 0.0 && c2 != 0.0 {
-            -c1 / c2
-        } else {
-            cubics[id].polish(&bracket)
-        };
+        let root = cubics[id]
+            .linear_root()
+            .unwrap_or_else(|| cubics[id].polish(&bracket));
         roots.push((root.clamp(lo, hi), id));
     }
     if roots.is_empty() {
