@@ -368,13 +368,30 @@ struct Bracket {
 /// }
 /// ```
 pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
+    critical_mu_and_verdict(polygon, grasp).0
+}
+
+/// [`critical_mu`] and, where it tells at little cost, the grasp's own verdict (the one
+/// [`hull::verdict`] gives) when every frictional contact has one `mu`: closure where `mu` is
+/// above `mu*` (the confirmation's exact verdicts and monotony: closure at every float above
+/// `c` for `At(c)`, at every `mu` for `Zero`); at or below it none, and `no-closure` rather
+/// than `boundary` where every determinant at `mu` is firm (its cubic beyond the band, as in
+/// [`closes`]: a move of the contacts or a rise of `mu` small enough keeps every sign, so the
+/// verdict, a function of them, stays); `None` where neither tells (a determinant within the
+/// band at `mu`, contacts of several `mu`, a demand).
+pub(crate) fn critical_mu_and_verdict(
+    polygon: &Polygon,
+    grasp: &Grasp,
+) -> (CriticalMu, Option<Verdict>) {
     if !grasp.contacts().iter().any(|c| c.model.is_frictional()) {
         // No friction to find: the verdict does not depend on mu.
-        return if hull::verdict(grasp, HULL_TOL) == Verdict::Closure {
+        let verdict = hull::verdict(grasp, HULL_TOL);
+        let found = if verdict == Verdict::Closure {
             CriticalMu::Zero
         } else {
             CriticalMu::Never
         };
+        return (found, Some(verdict));
     }
     // The grasp carries its edges; `polygon` is the one it was placed on.
     let _ = polygon;
@@ -383,19 +400,31 @@ pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
     // balances a force along `-n`: no closure at any friction (exactly; the search would find
     // the same after two hull tests on determinants that are all exactly zero or of one sign).
     let contacts = grasp.contacts();
+    // (The grasp's own `mu`, where its frictional contacts share one.)
+    let mut own = contacts.iter().filter_map(|c| c.model.mu());
+    let own = own.next().filter(|&mu| own.all(|other| other == mu));
     if grasp.demand().is_none() && contacts.windows(2).all(|p| p[0].edge == p[1].edge) {
-        return CriticalMu::Never;
+        // (No move along the edge, no rise of `mu` gives closure either: `no-closure`.)
+        return (CriticalMu::Never, own.map(|_| Verdict::NoClosure));
     }
     let run = |scratch: &mut Scratch| {
         let found = search(scratch, grasp);
         let Scratch {
             rays, lanes, exact, ..
         } = scratch;
+        let m = rays.len();
         // (The float signs of the last verdict kept for the next, at a float beside it.)
         let mut last = None;
-        consistent(found, &mut |mu| {
-            closes_near(grasp, mu, rays.len(), lanes, exact, &mut last)
-        })
+        let found = consistent(found, &mut |mu| {
+            closes_near(grasp, mu, m, lanes, exact, &mut last)
+        });
+        let verdict = own.and_then(|mu| match found {
+            _ if crate::model::check_mu(mu).is_err() => None,
+            CriticalMu::Zero => Some(Verdict::Closure),
+            CriticalMu::At(c) if mu > c => Some(Verdict::Closure),
+            _ => firm_at(grasp, mu, m, lanes, exact).then_some(Verdict::NoClosure),
+        });
+        (found, verdict)
     };
     SCRATCH.with(|cell| match cell.try_borrow_mut() {
         Ok(mut scratch) => run(&mut scratch),
@@ -436,6 +465,29 @@ fn closes(grasp: &Grasp, mu: f64, m: usize, lanes: &CubicLanes, exact: &mut Exac
     closes_near(grasp, mu, m, lanes, exact, &mut None)
 }
 
+/// Whether every determinant at `mu` is beyond the band [`closes_near`] signs by the cubics
+/// alone (`false` where it cannot tell).
+fn firm_at(grasp: &Grasp, mu: f64, m: usize, lanes: &CubicLanes, exact: &ExactCubics) -> bool {
+    use crate::signs::{C3, FIRM_MAX};
+    if !(4..=FIRM_MAX).contains(&m) || lanes.len() != C3[m] || !exact.ready {
+        return false;
+    }
+    grasp.demand().is_none() && {
+        let (_, weak) = lanes.signs(mu, Some(band(exact.margin, mu)));
+        weak | exact.exact_only == 0
+    }
+}
+
+/// The band beyond which a determinant of unit wrenches at `mu` has its cubic's sign, from
+/// the frame's `margin` ([`ExactCubics::margin`]), by a bound on the norms: in the local frame
+/// a wrench's force part is `n + mu t` (or `n`), its moment part `(r x f) / scale` with `|r| <=
+/// scale`, so `|w| <= sqrt(2 (1 + mu^2))` (one percent added for rounding); widened by `1e-5`
+/// of itself for the floats beside `mu` ([`closes_near`]).
+fn band(margin: f64, mu: f64) -> f64 {
+    let squared = 2.02 * (1.0 + mu * mu);
+    margin * squared * squared.sqrt() * (1.0 + 1e-5)
+}
+
 /// The cubics' float signs at one `mu` as [`closes_near`] read them: the `mu`'s bits, the sign
 /// bits and the weak ones.
 type FirmSigns = (u64, u64, u64);
@@ -471,14 +523,8 @@ fn closes_near(
     let (negative, weak) = match *last {
         Some((at, negative, weak)) if at.abs_diff(bits) == 1 => (negative, weak),
         _ => {
-            // A unit determinant beyond the margin, by a bound on the norms: in the local
-            // frame a wrench's force part is n + mu t (or n), its moment part (r x f) / scale
-            // with |r| <= scale, so |w| <= sqrt(2 (1 + mu^2)) (one percent added for
-            // rounding).
-            let squared = 2.02 * (1.0 + mu * mu);
-            let bound = exact.margin * squared * squared.sqrt() * (1.0 + 1e-5);
             // (A NaN is not firm.)
-            let (negative, weak) = lanes.signs(mu, Some(bound));
+            let (negative, weak) = lanes.signs(mu, Some(band(exact.margin, mu)));
             let weak = weak | exact.exact_only;
             *last = Some((bits, negative, weak));
             (negative, weak)
@@ -1553,6 +1599,99 @@ mod tests {
                 "{contacts:?}"
             );
         }
+    }
+
+    /// The verdict [`critical_mu_and_verdict`] gives beside `mu*` is the hull test's on its
+    /// full (exact) path wherever it gives one: on the square (dyadic points, so that many
+    /// `mu*` are floats and the grasp at `mu = mu*` is on the boundary), the shipped hexagon
+    /// and a triangle, two to five contacts, some frictionless, some on one edge, each at a
+    /// random `mu`, at `mu*` itself and at the floats either side of it. It fails where closure
+    /// is claimed at `mu*` itself (`mu >= c`), or `no-closure` without the firm signs (the
+    /// boundary grasps), and where contacts of several `mu` get a verdict.
+    #[test]
+    fn the_verdict_beside_critical_friction_is_the_hull_tests() {
+        let polygons = [
+            Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap(),
+            Polygon::from_coords(&crate::testing::HEXAGON).unwrap(),
+            Polygon::from_coords(&[[0.0, 0.0], [3.0, 0.0], [1.0, 2.0]]).unwrap(),
+        ];
+        let mut next = crate::testing::uniform(0x7e_d1c7);
+        let (mut told, mut asked, mut boundary, mut closure) = (0, 0, 0, 0);
+        // (Of the random `mu`, up to three contacts: beside `mu*` the determinant that vanishes
+        // there is weak, and more wrenches than the sign tables' or three forces parallel
+        // leave the verdict to the hull test.)
+        let (mut told_random, mut random) = (0, 0);
+        for trial in 0..1500 {
+            let poly = &polygons[trial % 3];
+            let n = poly.num_edges();
+            let one_edge = trial % 7 == 0;
+            let edge0 = (next() * n as f64) as usize;
+            let count = 2 + trial % 4;
+            let contacts: Vec<Contact> = (0..count)
+                .map(|i| {
+                    let edge = if one_edge {
+                        edge0
+                    } else {
+                        (next() * n as f64) as usize
+                    };
+                    let s = if trial % 3 == 0 {
+                        (next() * 5.0).floor() / 4.0
+                    } else {
+                        0.01 + 0.98 * next()
+                    };
+                    if i > 0 && next() < 0.15 {
+                        Contact::frictionless(edge, s)
+                    } else {
+                        Contact::frictional(edge, s, 0.5)
+                    }
+                })
+                .collect();
+            let Ok(g) = Grasp::new(poly, None, &contacts) else {
+                continue;
+            };
+            let found = critical_mu(poly, &g);
+            let mut at = vec![0.05 + 2.0 * next()];
+            if let CriticalMu::At(c) = found {
+                at.extend([c, next_above(c), f64::from_bits(c.to_bits() - 1)]);
+            }
+            for (i, mu) in at.into_iter().enumerate() {
+                let mut moved = g.clone();
+                moved.set_friction(mu);
+                let exact = hull::verdict_without_fast_path(&moved, HULL_TOL);
+                let (again, verdict) = critical_mu_and_verdict(poly, &moved);
+                assert_eq!(again, found, "{contacts:?}");
+                asked += 1;
+                boundary += usize::from(exact == Verdict::Boundary);
+                closure += usize::from(exact == Verdict::Closure);
+                if let Some(verdict) = verdict {
+                    assert_eq!(verdict, exact, "{contacts:?} at mu {mu}");
+                    told += 1;
+                    told_random += usize::from(i == 0 && count <= 3);
+                }
+                random += usize::from(i == 0 && count <= 3);
+                // Two values of `mu` among the frictional contacts: no verdict.
+                let frictional: Vec<usize> = (0..count)
+                    .filter(|&i| contacts[i].model.is_frictional())
+                    .collect();
+                if let [first, .., last] = frictional[..] {
+                    let mut mixed = contacts.clone();
+                    mixed[first].model = crate::ContactModel::Frictional { mu };
+                    mixed[last].model = crate::ContactModel::Frictional { mu: mu * 1.5 };
+                    let mixed = Grasp::new(poly, None, &mixed).unwrap();
+                    assert_eq!(critical_mu_and_verdict(poly, &mixed).1, None);
+                }
+            }
+        }
+        // Boundary grasps and closure were both among them, and almost every verdict at a random
+        // `mu` told (where two fingers are at one point, not).
+        assert!(
+            boundary >= 50 && closure >= 500,
+            "{boundary} {closure} {told} of {asked}"
+        );
+        assert!(
+            told_random * 100 >= random * 95,
+            "{told_random} of {random}"
+        );
     }
 
     /// Three frictional contacts' twenty cubics by [`three_frictional`] are [`any_rays`]'s to

@@ -3,7 +3,7 @@
 //! with no allocation per grasp: the array path of the Python package and of `check_batch`.
 
 use crate::check::{check, CheckOptions};
-use crate::critical::critical_mu;
+use crate::critical::critical_mu_and_verdict;
 use crate::exact::ContactInput;
 use crate::grasp::{cone_wrenches, fast_frame_of};
 use crate::grasp::{Contact, Grasp};
@@ -362,9 +362,12 @@ pub fn check_columns_on(
     let mut contacts = [Contact::frictionless(0, 0.5); MAX_COLUMNS];
     let (mut frictional, mut frictional_filled) = ([false; MAX_COLUMNS], false);
     let (mut mu, mut mu_filled) = ([0.0; MAX_COLUMNS], false);
-    // The lanes decide the verdicts (and the rows build their grasps only for critical friction
-    // where they do) unless epsilon is asked: `check`'s report gives it with its verdict.
-    let lanes = answers.epsilon.is_none() && (2..=4).contains(&k) && isa != Isa::RowByRow;
+    // The lanes decide the verdicts unless epsilon is asked (`check`'s report gives it with its
+    // verdict) or critical friction is of one `mu` a row (its search gives the verdict at the
+    // row's `mu` too, almost always: `critical_mu_and_verdict`).
+    let own_mu = answers.critical_mu.is_some() && !columns.mu.per_contact;
+    let lanes =
+        answers.epsilon.is_none() && !own_mu && (2..=4).contains(&k) && isa != Isa::RowByRow;
     {
         // One grasp, placed row after row in place.
         let mut grasp = part.grasp(&[]).map_err(|e| wrong(0, e.to_string()))?;
@@ -431,7 +434,7 @@ pub fn check_columns_on(
                     },
                     other => wrong(row, other.to_string()),
                 })?;
-            let verdict = match answers.epsilon.as_deref_mut() {
+            let mut verdict = match answers.epsilon.as_deref_mut() {
                 _ if decided => None,
                 Some(eps) => {
                     // `check` itself: the verdict and the epsilon the CLI reports, bit for bit.
@@ -439,15 +442,18 @@ pub fn check_columns_on(
                     eps[row] = report.epsilon;
                     Some(report.verdict)
                 }
+                None if own_mu => None,
                 None => Some(hull::verdict(&grasp, options.tolerance)),
             };
+            if let Some(out) = answers.critical_mu.as_deref_mut() {
+                let (found, own) = critical_mu_and_verdict(part.polygon, &grasp);
+                out[row] = found.value().unwrap_or(f64::INFINITY);
+                if own_mu && !decided && answers.epsilon.is_none() {
+                    verdict = Some(own.unwrap_or_else(|| hull::verdict(&grasp, options.tolerance)));
+                }
+            }
             if let Some(verdict) = verdict {
                 answers.status[row] = status_code(verdict);
-            }
-            if let Some(out) = answers.critical_mu.as_deref_mut() {
-                out[row] = critical_mu(part.polygon, &grasp)
-                    .value()
-                    .unwrap_or(f64::INFINITY);
             }
             Ok(())
         };
