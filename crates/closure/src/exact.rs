@@ -520,6 +520,14 @@ fn two_sum(a: f64, b: f64) -> (f64, f64) {
     (s, (a - (s - bb)) + (b - bb))
 }
 
+/// `a + b` and its rounding error, exactly, where `|a| >= |b|` or `a` is zero (Dekker's fast
+/// two-sum: three operations where [`two_sum`] takes six; the same two numbers).
+#[inline(always)]
+fn fast_two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    (s, b - (s - a))
+}
+
 impl Dd {
     /// The value `hi + lo` of magnitude `mag` and depth `depth` (the latter in tests only).
     #[inline(always)]
@@ -599,12 +607,15 @@ impl Dd {
         self.mul_with::<false>(o)
     }
 
-    /// The product, its error term by [`product_error`].
+    /// The product, its error term by [`product_error`]. (Every `Dd` is normalised, `|lo| <=
+    /// ulp(hi) / 2`, as a two-sum leaves it and a scaling by a power of two keeps it, so the
+    /// terms added to `p` are within `3 2^-53 |p|` of each other's sum and the renormalisation
+    /// is a [`fast_two_sum`]; both factors' `lo` are zero where their `hi` is.)
     #[inline(always)]
     fn mul_with<const FMA: bool>(&self, o: &Dd) -> Dd {
         let p = self.hi * o.hi;
         let e = product_error::<FMA>(self.hi, o.hi, p);
-        let (hi, lo) = two_sum(p, e + self.hi * o.lo + self.lo * o.hi);
+        let (hi, lo) = fast_two_sum(p, e + self.hi * o.lo + self.lo * o.hi);
         Dd::new(hi, lo, self.mag * o.mag, self.depth() + o.depth() + 1)
     }
 
