@@ -391,7 +391,7 @@ pub(crate) fn decide_exact_signs(m: usize, negative: u64, zero: u64) -> Option<V
 }
 
 /// [`spans_by_pairs`], tabulated for four to six wrenches (one bit per sign pattern).
-#[inline]
+#[inline(always)]
 pub(crate) fn spans_from_signs(m: usize, negative: u64) -> bool {
     match m {
         4 => lookup(&SPANS_4, negative),
