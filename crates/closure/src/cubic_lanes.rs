@@ -80,12 +80,20 @@ impl CubicLanes {
     pub(crate) fn signs(&self, mu: f64, band: Option<f64>) -> (u64, u64) {
         #[cfg(target_arch = "x86_64")]
         if let Some(simd) = self.avx2 {
-            return simd.vectorize(InLanes {
+            // (Three frictional contacts' twenty cubics, the common case, in a loop of a fixed
+            // five vectors, unrolled; the band's compares only where one is asked.)
+            let lanes = InLanes {
                 simd,
                 lanes: self,
                 mu,
-                band,
-            });
+                band: band.unwrap_or(0.0),
+            };
+            return match (self.len, band.is_some()) {
+                (20, false) => simd.vectorize(Quads::<5, false>(lanes)),
+                (20, true) => simd.vectorize(Quads::<5, true>(lanes)),
+                (_, false) => simd.vectorize(Quads::<0, false>(lanes)),
+                (_, true) => simd.vectorize(Quads::<0, true>(lanes)),
+            };
         }
         self.signs_one_by_one(mu, band)
     }
@@ -107,48 +115,62 @@ impl CubicLanes {
     }
 }
 
-/// [`CubicLanes::signs`] as the work of one AVX2 function.
+/// [`CubicLanes::signs`]' operands for its AVX2 function ([`Quads`]).
 #[cfg(target_arch = "x86_64")]
 struct InLanes<'a> {
     simd: pulp::x86::V3,
     lanes: &'a CubicLanes,
     mu: f64,
-    band: Option<f64>,
+    band: f64,
 }
 
+/// [`CubicLanes::signs`] as the work of one AVX2 function: `QUADS` vectors (0: as many as the
+/// cubics fill), the band's bits where `BAND`.
 #[cfg(target_arch = "x86_64")]
-impl pulp::NullaryFnOnce for InLanes<'_> {
+struct Quads<'a, const QUADS: usize, const BAND: bool>(InLanes<'a>);
+
+#[cfg(target_arch = "x86_64")]
+impl<const QUADS: usize, const BAND: bool> pulp::NullaryFnOnce for Quads<'_, QUADS, BAND> {
     type Output = (u64, u64);
 
     #[inline(always)]
     fn call(self) -> (u64, u64) {
         use core::arch::x86_64::{__m256d, _CMP_GT_OQ};
-        let avx = self.simd.avx;
-        let [c0, c1, c2, c3] = &self.lanes.c;
-        let x = avx._mm256_set1_pd(self.mu);
-        let band = avx._mm256_set1_pd(self.band.unwrap_or(0.0));
+        let InLanes {
+            simd,
+            lanes,
+            mu,
+            band,
+        } = self.0;
+        let avx = simd.avx;
+        let [c0, c1, c2, c3] = &lanes.c;
+        let x = avx._mm256_set1_pd(mu);
+        let band = avx._mm256_set1_pd(band);
         let magnitude: __m256d = pulp::cast([f64::from_bits(!(1u64 << 63)); 4]);
         let (mut negative, mut beyond) = (0u64, 0u64);
-        for (q, &c3) in c3.iter().enumerate().take(self.lanes.len.div_ceil(4)) {
+        let quads = if QUADS > 0 {
+            QUADS
+        } else {
+            lanes.len.div_ceil(4)
+        };
+        for q in 0..quads.min(MAX / 4) {
             let cast = |c: [f64; 4]| -> __m256d { pulp::cast(c) };
-            let (c0, c1, c2, c3) = (cast(c0[q]), cast(c1[q]), cast(c2[q]), cast(c3));
+            let (c0, c1, c2, c3) = (cast(c0[q]), cast(c1[q]), cast(c2[q]), cast(c3[q]));
             let v = avx._mm256_add_pd(avx._mm256_mul_pd(c3, x), c2);
             let v = avx._mm256_add_pd(avx._mm256_mul_pd(v, x), c1);
             let v = avx._mm256_add_pd(avx._mm256_mul_pd(v, x), c0);
             negative |= (avx._mm256_movemask_pd(v) as u64) << (4 * q);
-            let firm = avx._mm256_cmp_pd::<_CMP_GT_OQ>(avx._mm256_and_pd(v, magnitude), band);
-            beyond |= (avx._mm256_movemask_pd(firm) as u64) << (4 * q);
+            if BAND {
+                let firm = avx._mm256_cmp_pd::<_CMP_GT_OQ>(avx._mm256_and_pd(v, magnitude), band);
+                beyond |= (avx._mm256_movemask_pd(firm) as u64) << (4 * q);
+            }
         }
-        let all = if self.lanes.len == 64 {
+        let all = if lanes.len == 64 {
             u64::MAX
         } else {
-            (1u64 << self.lanes.len) - 1
+            (1u64 << lanes.len) - 1
         };
-        let weak = if self.band.is_some() {
-            !beyond & all
-        } else {
-            0
-        };
+        let weak = if BAND { !beyond & all } else { 0 };
         (negative & all, weak)
     }
 }
