@@ -855,6 +855,7 @@ fn each_triple(m: usize, mut f: impl FnMut(usize, usize, usize, usize)) {
 
 /// The wrenches' parts `a + mu b` of a grasp with a frictional contact and the cubic of every
 /// sorted triple, into `scratch`.
+#[inline(always)]
 fn form(scratch: &mut Scratch, grasp: &Grasp) {
     let Scratch {
         rays,
@@ -980,6 +981,7 @@ fn any_rays(
 /// same order; the signs `+-1` exact), written out in [`each_triple`]'s order: the twelve with
 /// two rays of one contact `c` and one `(e, s)` of another are `-2 mu (N_c x T_c) . (N_e + mu s
 /// T_e)`, the eight with one ray of each sum the eight `D` of the three contacts.
+#[inline(always)]
 fn three_frictional(contacts: [&[Wrench; 3]; 3], cubics: &mut Vec<Cubic>, splits: &mut Vec<f64>) {
     let [x, p, q] = contacts;
     let y = [
@@ -1055,9 +1057,8 @@ fn triple_at(m: usize, at: usize) -> Option<(usize, usize, usize)> {
 /// [`solve`], the root found polished on the exact cubic ([`polish_exactly`]). Not yet
 /// confirmed ([`consistent`] does).
 fn search(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
-    form(scratch, grasp);
     scratch.group.clear();
-    let found = by_signs(scratch).unwrap_or_else(|| solve(scratch, grasp));
+    let found = in_lanes(scratch, grasp).unwrap_or_else(|| solve(scratch, grasp));
     let (CriticalMu::At(c), Some(id)) = (found, scratch.root_of) else {
         return found;
     };
@@ -1093,6 +1094,32 @@ fn search(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
     CriticalMu::At(polished)
 }
 
+/// [`form`] and [`by_signs`], compiled for the processor's AVX2 where it has it (the lanes'
+/// evaluations inlined, not a call each).
+fn in_lanes(scratch: &mut Scratch, grasp: &Grasp) -> Option<CriticalMu> {
+    #[cfg(target_arch = "x86_64")]
+    if let Some(simd) = scratch.lanes.avx2() {
+        return simd.vectorize(BySigns(scratch, grasp));
+    }
+    form(scratch, grasp);
+    by_signs(scratch)
+}
+
+/// [`form`] and [`by_signs`] as one AVX2 function's work.
+#[cfg(target_arch = "x86_64")]
+struct BySigns<'a>(&'a mut Scratch, &'a Grasp);
+
+#[cfg(target_arch = "x86_64")]
+impl pulp::NullaryFnOnce for BySigns<'_> {
+    type Output = Option<CriticalMu>;
+
+    #[inline(always)]
+    fn call(self) -> Option<CriticalMu> {
+        form(self.0, self.1);
+        by_signs(self.0)
+    }
+}
+
 /// `mu*` from the verdicts of the cubics' float signs over `[MU_MIN, MU_MAX]`: first a binary
 /// search over the closed-form roots of the determinants holding two rays of one contact (most
 /// grasps' `mu*` is one of them), then bisection in log scale until one cubic alone changes
@@ -1105,6 +1132,7 @@ fn search(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
 /// more than [`FIRM_MAX`](crate::signs::FIRM_MAX) wrenches, or a cubic identically zero (the
 /// search over every root, [`solve`], decides those). What it finds is a float verdict's;
 /// [`consistent`] makes it the exact one's.
+#[inline(always)]
 fn by_signs(scratch: &mut Scratch) -> Option<CriticalMu> {
     use crate::signs::FIRM_MAX;
     let Scratch {

@@ -68,6 +68,13 @@ impl CubicLanes {
         true
     }
 
+    /// The processor's AVX2, when it has it (for work that runs the lanes in its own AVX2
+    /// function).
+    #[cfg(target_arch = "x86_64")]
+    pub(crate) fn avx2(&self) -> Option<pulp::x86::V3> {
+        self.avx2
+    }
+
     /// The number of cubics kept.
     pub(crate) fn len(&self) -> usize {
         self.len
@@ -76,7 +83,7 @@ impl CubicLanes {
     /// The cubics' sign bits at `mu` (bit `j` set where cubic `j`'s value has its sign bit set,
     /// `-0.0` included) and, with `band`, the bits of those whose value is not beyond `band` in
     /// magnitude (a NaN included); 0 without.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn signs(&self, mu: f64, band: Option<f64>) -> (u64, u64) {
         #[cfg(target_arch = "x86_64")]
         if let Some(simd) = self.avx2 {
