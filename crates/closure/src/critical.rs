@@ -479,7 +479,7 @@ fn firm_at(grasp: &Grasp, mu: f64, m: usize, lanes: &CubicLanes, exact: &ExactCu
 }
 
 /// The band beyond which a determinant of unit wrenches at `mu` has its cubic's sign, from
-/// the frame's `margin` ([`ExactCubics::margin`]), by a bound on the norms: in the local frame
+/// the frame's `margin` ([`ExactCubics::margin`]), by a bound on the norms: in the search's frame
 /// a wrench's force part is `n + mu t` (or `n`), its moment part `(r x f) / scale` with `|r| <=
 /// scale`, so `|w| <= sqrt(2 (1 + mu^2))` (one percent added for rounding); widened by `1e-5`
 /// of itself for the floats beside `mu` ([`closes_near`]).
@@ -868,15 +868,19 @@ fn form(scratch: &mut Scratch, grasp: &Grasp) {
         ..
     } = scratch;
     *root_of = None;
-    // The wrenches, in the grasp's local frame: a frictional contact's two are N + mu T and
-    // N - mu T (its normal and tangent as wrenches), a frictionless one's N.
-    let (origin, scale) = grasp.local_frame();
+    // The wrenches, in the grasp's fast frame (moments about the contacts' box's middle over a
+    // power of two beyond every contact's distance from it: no square root, and the scale's
+    // reciprocal exact): a frictional contact's two are N + mu T and N - mu T (its normal and
+    // tangent as wrenches), a frictionless one's N. (Any frame gives the same answer: every
+    // verdict the search ends on is exact.)
+    let (origin, scale) = grasp.fast_frame();
+    let per_scale = 1.0 / scale;
     rays.clear();
     contacts.clear();
     for (at, c) in grasp.contacts().iter().enumerate() {
         let r = c.point - origin;
-        let n = Wrench::new(c.normal.x, c.normal.y, cross(&r, &c.normal) / scale);
-        let t = Wrench::new(c.tangent.x, c.tangent.y, cross(&r, &c.tangent) / scale);
+        let n = Wrench::new(c.normal.x, c.normal.y, cross(&r, &c.normal) * per_scale);
+        let t = Wrench::new(c.tangent.x, c.tangent.y, cross(&r, &c.tangent) * per_scale);
         contacts.push([n, t, n.cross(&t)]);
         if c.model.is_frictional() {
             rays.extend([(at, 1.0), (at, -1.0)]);
@@ -1352,7 +1356,7 @@ fn solve(scratch: &mut Scratch, grasp: &Grasp) -> CriticalMu {
     // Anything the signs alone cannot tell (an identically zero cubic, a sign exactly zero)
     // goes to the search below.
     // Whether every cubic at mu has the sign the sweep gave it (`flipped`'s reversed) with a
-    // unit determinant beyond FAST_MARGIN, by a bound on the norms: in the local frame a
+    // unit determinant beyond FAST_MARGIN, by a bound on the norms: in the search's frame a
     // wrench's force part is n + mu t (or n), its moment part (r x f) / scale with |r| <= scale,
     // so |w| <= sqrt(2 (1 + mu^2)) (one percent added for rounding). Where it holds, the hull
     // test's fast path decides from these signs alone, hence as the sweep did.
