@@ -136,6 +136,74 @@ fn arrays_equal_the_grasp_path_bit_for_bit() {
     }
 }
 
+/// Critical friction of one `mu` a row takes each row's verdict from its search (closure above
+/// `mu*`, `no-closure` at or below it where every determinant is firm, the hull test else): the
+/// verdicts are the lanes' (critical friction not asked) on random rows of two to four contacts,
+/// and again with each row's `mu` set to its own `mu*` and to the float above it, where the
+/// verdict must flip (none at `mu*`, closure just above: checked, and that many rows do).
+#[test]
+fn critical_friction_of_one_mu_a_row_gives_the_lanes_verdicts() {
+    let polygon = l_shape();
+    let part = Part::new(&polygon, None).unwrap();
+    for k in 2..=4 {
+        let rows = 3000;
+        let r = random(rows, k, 6, 40 + k as u64);
+        let mut mu: Vec<f64> = (0..rows).map(|i| r.mu[i * k]).collect();
+        let run = |mu: &[f64], critical: bool| {
+            let columns = Columns {
+                contacts: k,
+                edges: &r.edges,
+                s: &r.s,
+                frictional: Cells::each(&r.frictional),
+                mu: Cells {
+                    data: mu,
+                    per_row: true,
+                    per_contact: false,
+                },
+            };
+            let (mut status, mut found) = (vec![9i8; rows], vec![-1.0; rows]);
+            let answers = Answers {
+                status: &mut status,
+                epsilon: None,
+                critical_mu: critical.then_some(&mut found[..]),
+            };
+            check_columns_on(&part, &columns, answers, Isa::Best).unwrap();
+            (status, found)
+        };
+        let (lanes, _) = run(&mu, false);
+        let (status, found) = run(&mu, true);
+        assert_eq!(status, lanes, "k {k}");
+        // Each row at its own `mu*` (no closure) and at the float above it (closure).
+        let at: Vec<Option<f64>> = found
+            .iter()
+            .map(|&c| (c > 1e-6 && c < 1e6).then_some(c))
+            .collect();
+        for (i, c) in at.iter().enumerate() {
+            if let Some(c) = c {
+                mu[i] = if i % 2 == 0 {
+                    *c
+                } else {
+                    f64::from_bits(c.to_bits() + 1)
+                };
+            }
+        }
+        let (lanes, _) = run(&mu, false);
+        let (status, again) = run(&mu, true);
+        assert_eq!(status, lanes, "k {k} at mu*");
+        let bits = |v: &[f64]| -> Vec<u64> { v.iter().map(|x| x.to_bits()).collect() };
+        assert_eq!(bits(&again), bits(&found), "k {k}");
+        let mut flipped = 0;
+        for (i, c) in at.iter().enumerate() {
+            if c.is_some() {
+                let want_closure = i % 2 == 1;
+                assert_eq!(status[i] == 1, want_closure, "k {k} row {i}");
+                flipped += 1;
+            }
+        }
+        assert!(flipped > 500, "k {k}: {flipped} rows with a mu* in range");
+    }
+}
+
 /// Broadcast models and coefficients read as their expansion does; one thread or two, the same.
 #[test]
 fn broadcasting_and_threads_change_nothing() {
