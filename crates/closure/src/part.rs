@@ -239,7 +239,8 @@ impl<'a> Columns<'a> {
 pub struct Wanted {
     /// The L1 epsilon of every grasp (0 without closure), as `check` reports it.
     pub epsilon: bool,
-    /// The critical coefficient of friction of every grasp ([`critical_mu`](crate::critical::critical_mu)).
+    /// The critical coefficient of friction of every grasp
+    /// ([`critical_mu`](crate::critical::critical_mu)).
     pub critical_mu: bool,
 }
 
