@@ -368,7 +368,7 @@ struct Bracket {
 /// }
 /// ```
 pub fn critical_mu(polygon: &Polygon, grasp: &Grasp) -> CriticalMu {
-    critical_mu_and_verdict(polygon, grasp).0
+    with_verdict(polygon, grasp, false).0
 }
 
 /// [`critical_mu`] and, where it tells at little cost, the grasp's own verdict (the one
@@ -383,6 +383,12 @@ pub(crate) fn critical_mu_and_verdict(
     polygon: &Polygon,
     grasp: &Grasp,
 ) -> (CriticalMu, Option<Verdict>) {
+    with_verdict(polygon, grasp, true)
+}
+
+/// [`critical_mu`], and where `wanted` the verdict of [`critical_mu_and_verdict`] (`None`
+/// without).
+fn with_verdict(polygon: &Polygon, grasp: &Grasp, wanted: bool) -> (CriticalMu, Option<Verdict>) {
     if !grasp.contacts().iter().any(|c| c.model.is_frictional()) {
         // No friction to find: the verdict does not depend on mu.
         let verdict = hull::verdict(grasp, HULL_TOL);
@@ -402,7 +408,9 @@ pub(crate) fn critical_mu_and_verdict(
     let contacts = grasp.contacts();
     // (The grasp's own `mu`, where its frictional contacts share one.)
     let mut own = contacts.iter().filter_map(|c| c.model.mu());
-    let own = own.next().filter(|&mu| own.all(|other| other == mu));
+    let own = own
+        .next()
+        .filter(|&mu| wanted && own.all(|other| other == mu));
     if grasp.demand().is_none() && contacts.windows(2).all(|p| p[0].edge == p[1].edge) {
         // (No move along the edge, no rise of `mu` gives closure either: `no-closure`.)
         return (CriticalMu::Never, own.map(|_| Verdict::NoClosure));
