@@ -812,15 +812,19 @@ impl WrenchParts {
     /// Every contact's parts and every pair's products formed (tests compare them).
     #[cfg(test)]
     fn form_all<const FMA: bool>(&mut self) {
-        let count = self.rays[..self.m]
-            .last()
-            .map_or(0, |&(c, _)| usize::from(c) + 1);
-        for b in 0..count {
+        for b in 0..self.contact_count() {
             self.contact_with::<FMA>(b);
             for a in 0..b {
                 self.planar_with::<FMA>(a, b);
             }
         }
+    }
+
+    /// The number of contacts (the last wrench's contact and those before it).
+    fn contact_count(&self) -> usize {
+        self.rays[..self.m]
+            .last()
+            .map_or(0, |&(c, _)| usize::from(c) + 1)
     }
 
     /// Contact `a`'s parts, formed when first asked for.
@@ -1116,8 +1120,8 @@ impl WrenchParts {
     /// [`WrenchParts::signs_with`].
     #[inline(always)]
     fn form_floats<const FMA: bool>(&mut self) {
-        for w in 0..self.m {
-            self.contact_with::<FMA>(usize::from(self.rays[w].0));
+        for c in 0..self.contact_count() {
+            self.contact_with::<FMA>(c);
         }
         self.floats = FloatParts::default();
         for w in 0..self.m {

@@ -436,22 +436,24 @@ pub fn check_columns_on(
                     other => wrong(row, other.to_string()),
                 })?;
             let mut verdict = match answers.epsilon.as_deref_mut() {
-                _ if decided => None,
-                Some(eps) => {
+                Some(eps) if !decided => {
                     // `check` itself: the verdict and the epsilon the CLI reports, bit for bit.
                     let report = check(&grasp, &options).map_err(|e| wrong(row, e.to_string()))?;
                     eps[row] = report.epsilon;
                     Some(report.verdict)
                 }
-                None if own_mu => None,
-                None => Some(hull::verdict(&grasp, options.tolerance)),
+                _ => None,
             };
+            // (Critical friction's search gives the verdict beside it where it can: the hull
+            // test's, at less cost.)
+            let mut own = None;
             if let Some(out) = answers.critical_mu.as_deref_mut() {
-                let (found, own) = critical_mu_and_verdict(part.polygon, &grasp);
+                let found;
+                (found, own) = critical_mu_and_verdict(part.polygon, &grasp);
                 out[row] = found.value().unwrap_or(f64::INFINITY);
-                if own_mu && !decided && answers.epsilon.is_none() {
-                    verdict = Some(own.unwrap_or_else(|| hull::verdict(&grasp, options.tolerance)));
-                }
+            }
+            if verdict.is_none() && !decided {
+                verdict = Some(own.unwrap_or_else(|| hull::verdict(&grasp, options.tolerance)));
             }
             if let Some(verdict) = verdict {
                 answers.status[row] = status_code(verdict);
