@@ -411,10 +411,19 @@ fn with_verdict(polygon: &Polygon, grasp: &Grasp, wanted: bool) -> (CriticalMu, 
     let own = own
         .next()
         .filter(|&mu| wanted && own.all(|other| other == mu));
-    if grasp.demand().is_none() && contacts.windows(2).all(|p| p[0].edge == p[1].edge) {
+    if grasp.demand().is_none() && grasp.on_one_edge() {
         // (No move along the edge, no rise of `mu` gives closure either: `no-closure`.)
         return (CriticalMu::Never, own.map(|_| Verdict::NoClosure));
     }
+    // Two frictional fingers at one point (the same edge and `s`; one `mu` is set on both):
+    // the same wrenches twice, so the same closure at every `mu` with one of them left out.
+    // Every determinant holding both is exactly zero, which neither the floats nor the
+    // double-double can sign: with them, each of the search's verdicts took the hull test's
+    // exact path. The verdict beside `mu*` stays the grasp's own: closure is the same, and
+    // `no-closure` with every determinant firm is a facet of distinct wrenches with only the
+    // repeats of its own on its plane, which no small move breaks (`input`'s `strict_facet`).
+    let repeats = grasp.without_repeats(true);
+    let grasp = repeats.as_ref().unwrap_or(grasp);
     let run = |scratch: &mut Scratch| {
         let found = search(scratch, grasp);
         let Scratch {
@@ -1732,6 +1741,77 @@ mod tests {
             told_random * 100 >= random * 95,
             "{told_random} of {random}"
         );
+    }
+
+    /// Fingers at one point (the same edge and `s`; frictional ones of several `mu` among
+    /// them, which critical friction makes one): `mu*` is the float after which the definition
+    /// ([`crate::input::by_definition`], every determinant in big integers) says closure of the
+    /// grasp as given, repeats and all, and not at it; `Zero` and `Never` likewise at the ends;
+    /// the verdict beside it, where one is given, is the definition's at a random `mu`, at `mu*`
+    /// and the float above. On the square (many `mu*` exact floats), the shipped hexagon and a
+    /// triangle, two to four contacts at `s` of a grid.
+    #[test]
+    fn fingers_at_one_point_get_the_critical_friction_of_the_definition() {
+        let polygons = [
+            Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap(),
+            Polygon::from_coords(&crate::testing::HEXAGON).unwrap(),
+            Polygon::from_coords(&[[0.0, 0.0], [3.0, 0.0], [1.0, 2.0]]).unwrap(),
+        ];
+        let by_definition = |g: &Grasp, mu: f64| {
+            let mut moved = g.clone();
+            moved.set_friction(mu);
+            crate::input::by_definition(&moved)
+        };
+        let mut next = crate::testing::uniform(0xc0_1ac7);
+        let (mut found_at, mut told) = (0, 0);
+        for trial in 0..300 {
+            let poly = &polygons[trial % 3];
+            let n = poly.num_edges();
+            let mut contacts: Vec<Contact> = Vec::new();
+            for i in 0..2 + trial % 3 {
+                let mut c = Contact {
+                    edge: (next() * n as f64) as usize,
+                    s: (1.0 + (next() * 3.0).floor()) / 4.0,
+                    model: crate::ContactModel::Frictional { mu: 0.5 },
+                };
+                if i == 1 {
+                    // A repeat of the first finger.
+                    (c.edge, c.s) = (contacts[0].edge, contacts[0].s);
+                }
+                if next() < 0.2 {
+                    c.model = if next() < 0.5 {
+                        crate::ContactModel::Frictionless
+                    } else {
+                        crate::ContactModel::Frictional { mu: 2.0 }
+                    };
+                }
+                contacts.push(c);
+            }
+            let g = Grasp::new(poly, None, &contacts).unwrap();
+            let found = critical_mu(poly, &g);
+            let closes = |mu| by_definition(&g, mu) == Verdict::Closure;
+            let mut at = vec![0.05 + 2.0 * next()];
+            match found {
+                CriticalMu::Zero => assert!(closes(MU_MIN), "{contacts:?}"),
+                CriticalMu::Never => assert!(!closes(MU_MAX), "{contacts:?}"),
+                CriticalMu::At(c) => {
+                    assert!(!closes(c) && closes(next_above(c)), "{contacts:?} {c}");
+                    found_at += 1;
+                    at.extend([c, next_above(c)]);
+                }
+            }
+            for mu in at {
+                let mut moved = g.clone();
+                moved.set_friction(mu);
+                let (again, verdict) = critical_mu_and_verdict(poly, &moved);
+                assert_eq!(again, found, "{contacts:?}");
+                if let Some(verdict) = verdict {
+                    assert_eq!(verdict, by_definition(&g, mu), "{contacts:?} at {mu}");
+                    told += 1;
+                }
+            }
+        }
+        assert!(found_at >= 100 && told >= 300, "{found_at} {told}");
     }
 
     /// Three frictional contacts' twenty cubics by [`three_frictional`] are [`any_rays`]'s to

@@ -60,7 +60,34 @@ pub struct PlacedContact {
     pub edge_end: Point,
 }
 
+/// The index of contact `i`'s first primitive wrench.
+fn first_wrench(contacts: &[PlacedContact], i: usize) -> usize {
+    contacts[..i].iter().map(|c| c.model.num_primitives()).sum()
+}
+
 impl PlacedContact {
+    /// Whether `other` is at this contact's point by its input: the same edge and the same `s`,
+    /// bit for bit (so the same exact point, whatever the floats of the point itself).
+    pub(crate) fn at_point_of(&self, other: &PlacedContact) -> bool {
+        self.edge == other.edge
+            && self.s.to_bits() == other.s.to_bits()
+            && self.edge_start == other.edge_start
+            && self.edge_end == other.edge_end
+    }
+
+    /// Whether `other` is this contact again: at its point with the same model (the same `mu`,
+    /// bit for bit), so with the same exact primitive wrenches.
+    pub(crate) fn coincides(&self, other: &PlacedContact) -> bool {
+        self.at_point_of(other)
+            && match (self.model, other.model) {
+                (ContactModel::Frictional { mu: a }, ContactModel::Frictional { mu: b }) => {
+                    a.to_bits() == b.to_bits()
+                }
+                (ContactModel::Frictionless, ContactModel::Frictionless) => true,
+                _ => false,
+            }
+    }
+
     /// A filler for unused inline slots, never read.
     const UNSET: PlacedContact = PlacedContact {
         edge: 0,
@@ -343,6 +370,73 @@ impl Grasp {
         c.s = s;
         c.point = c.edge_start + (c.edge_end - c.edge_start) * s;
         c.r = c.point - self.center;
+    }
+
+    /// Whether every contact is on one edge (and there is one at least).
+    pub(crate) fn on_one_edge(&self) -> bool {
+        let contacts = self.contacts();
+        !contacts.is_empty() && contacts.windows(2).all(|p| p[0].edge == p[1].edge)
+    }
+
+    /// For each primitive wrench (in the order of
+    /// [`primitive_wrenches_about`](Grasp::primitive_wrenches_about), the demand's last), the
+    /// first wrench that is the same exact wrench: the same ray of a contact on the same edge at
+    /// the same `s`, bit for bit, with the same model (two fingers at one point). A determinant
+    /// holding two of one class has two equal columns: it is exactly zero, whatever its float
+    /// value, and stays zero under any move that moves both fingers alike.
+    pub(crate) fn repeated_wrenches(&self) -> Vec<usize> {
+        let contacts = self.contacts();
+        let mut first = Vec::with_capacity(2 * contacts.len() + 1);
+        for (i, c) in contacts.iter().enumerate() {
+            let twin = contacts[..i].iter().position(|d| d.coincides(c));
+            for k in 0..c.model.num_primitives() {
+                let own = first.len();
+                first.push(match twin {
+                    Some(d) => first_wrench(contacts, d) + k,
+                    None => own,
+                });
+            }
+        }
+        if self.demand.is_some() {
+            first.push(first.len());
+        }
+        first
+    }
+
+    /// The same grasp with every contact that coincides with an earlier one (the same edge, the
+    /// same `s` bit for bit, and the same model, or both frictional when `any_mu`) left out;
+    /// `None` when none does. Its wrenches are the same set without the repeats, so it has
+    /// closure exactly when this grasp has (at every `mu` when `any_mu`: critical friction sets
+    /// one `mu` on every frictional contact).
+    pub(crate) fn without_repeats(&self, any_mu: bool) -> Option<Grasp> {
+        let contacts = self.contacts();
+        let same = |a: &PlacedContact, b: &PlacedContact| {
+            a.coincides(b)
+                || (any_mu
+                    && a.at_point_of(b)
+                    && a.model.is_frictional()
+                    && b.model.is_frictional())
+        };
+        let repeated = |i: usize| contacts[..i].iter().any(|d| same(d, &contacts[i]));
+        if !(0..contacts.len()).any(repeated) {
+            return None;
+        }
+        let mut g = self.clone();
+        let kept: Vec<PlacedContact> = (0..contacts.len())
+            .filter(|&i| !repeated(i))
+            .map(|i| contacts[i])
+            .collect();
+        g.contacts = if kept.len() <= INLINE_CONTACTS {
+            let mut items = [PlacedContact::UNSET; INLINE_CONTACTS];
+            items[..kept.len()].copy_from_slice(&kept);
+            Placed::Inline {
+                len: kept.len(),
+                items,
+            }
+        } else {
+            Placed::Heap(kept)
+        };
+        Some(g)
     }
 
     /// The center about which moments are taken.

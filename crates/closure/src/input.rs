@@ -142,13 +142,27 @@ impl Signs {
         (pos, neg)
     }
 
-    /// Whether some pair's determinants are all nonzero and of one sign: a facet that every
-    /// small move keeps (the wrenches stay on one open side of its plane but for the pair).
-    fn strict_facet(&self) -> bool {
+    /// Whether some pair of distinct wrenches has its determinants with every other wrench
+    /// nonzero and of one sign, but for repeats of the pair's own (`first`, from
+    /// [`Grasp::repeated_wrenches`]: equal columns, exactly zero): a facet that every small move
+    /// keeps, so no small move gives closure.
+    ///
+    /// Let `c = w_j x w_k`. The others are `c . w >= d > 0`; the repeats of `w_j` and `w_k` are
+    /// on the plane and, moved by `O(e)`, within `O(e)` of `w_j` or `w_k`. Closure after the
+    /// move would give `-c` as a positive combination: its dot with `c` bounds the weight on the
+    /// others by `O(e)` times the weight `L` on the near ones; a functional `g` on the plane with
+    /// `g(w_j) = g(w_k) = 1` (the two are independent) then reads `(1 - O(e)) L` on the near ones
+    /// and `O(e) L` on the others in the combination's projection on the plane, which is 0: so
+    /// `L = 0`, and `-|c|^2 = c . (sum)` is at least 0, a contradiction.
+    fn strict_facet(&self, first: &[usize]) -> bool {
         (0..self.m).any(|j| {
             (j + 1..self.m).any(|k| {
+                let own = |l: usize| first[l] == first[j] || first[l] == first[k];
+                if first[j] == first[k] {
+                    return false;
+                }
                 let mut signs = (0..self.m)
-                    .filter(|&l| l != j && l != k)
+                    .filter(|&l| l != j && l != k && !own(l))
                     .map(|l| self.get(j, k, l));
                 let Some(first) = signs.next() else {
                     return false;
@@ -245,9 +259,12 @@ fn moves(k: usize, frictional: bool) -> Vec<BoundaryMove> {
 }
 
 /// The exact analysis of a grasp: every determinant's exact sign (floats beyond the band,
-/// double-double within it, big integers where that cannot tell).
+/// double-double within it, big integers where that cannot tell; zero without a look where two
+/// of its wrenches are one, as of two fingers at one point).
 struct Analysis {
     signs: Signs,
+    /// Per wrench, the first that is the same exact wrench ([`Grasp::repeated_wrenches`]).
+    first: Vec<usize>,
 }
 
 impl Analysis {
@@ -257,6 +274,7 @@ impl Analysis {
         let unit = unit.as_slice();
         let m = unit.len();
         let band = sign_band(grasp, &origin, scale);
+        let first = grasp.repeated_wrenches();
         // The exact wrenches only if a determinant needs them (most full-path verdicts sign every
         // one in floats or double-double).
         let exact = std::cell::OnceCell::new();
@@ -264,6 +282,10 @@ impl Analysis {
         for c in 2..m {
             for b in 1..c {
                 for a in 0..b {
+                    if first[a] == first[b] || first[b] == first[c] || first[a] == first[c] {
+                        // Two equal columns (left at 0).
+                        continue;
+                    }
                     let d = unit[a].cross(&unit[b]).dot(&unit[c]);
                     sign[Signs::index(a, b, c)] = if d.is_finite() && d.abs() > band {
                         if d > 0.0 {
@@ -283,6 +305,7 @@ impl Analysis {
         }
         Some(Analysis {
             signs: Signs { m, sign },
+            first,
         })
     }
 
@@ -291,17 +314,31 @@ impl Analysis {
         let zeros: Vec<usize> = (0..self.signs.sign.len())
             .filter(|&t| self.signs.sign[t] == 0)
             .collect();
-        if zeros.is_empty() || self.signs.strict_facet() {
+        if zeros.is_empty() || self.signs.strict_facet(&self.first) {
             return None;
         }
         let triples = triples_of(self.signs.m);
         let frictional = grasp.contacts().iter().any(|c| c.model.is_frictional());
+        // Each wrench's contact (the demand's moves with none).
+        let mut owner = Vec::with_capacity(self.signs.m);
+        for (i, c) in grasp.contacts().iter().enumerate() {
+            owner.extend(std::iter::repeat_n(Some(i), c.model.num_primitives()));
+        }
+        owner.resize(self.signs.m, None);
         for mv in moves(grasp.contacts().len(), frictional) {
             let moved = Exact::of(grasp, &mv.ds, i8::from(mv.mu_rises));
+            let ds = |w: usize| owner[w].map_or(0, |i| mv.ds[i]);
+            // Two equal wrenches stay equal when their fingers move alike (every `mu` rises
+            // alike): the determinant stays exactly zero.
+            let still = |a: usize, b: usize| self.first[a] == self.first[b] && ds(a) == ds(b);
             let mut signs = self.signs.clone();
             for &t in &zeros {
                 let (a, b, c) = triples[t];
-                signs.sign[t] = moved.det_sign(a, b, c)?;
+                signs.sign[t] = if still(a, b) || still(b, c) || still(a, c) {
+                    0
+                } else {
+                    moved.det_sign(a, b, c)?
+                };
             }
             if signs.spans() {
                 return Some(mv);
@@ -328,6 +365,11 @@ fn triples_of(m: usize) -> Vec<(usize, usize, usize)> {
 /// the move that shows it, or `NoClosure`. A grasp with a non-finite number (a demand of
 /// infinite size) has no closure.
 pub fn exact_verdict(grasp: &Grasp) -> (Verdict, Option<BoundaryMove>) {
+    if grasp.demand().is_none() && grasp.on_one_edge() {
+        // Every contact force has the component 1 along the edge's inward normal `n`, whatever
+        // the move along the edge or the rise of `mu`: none balances a force along `-n`.
+        return (Verdict::NoClosure, None);
+    }
     let Some(analysis) = Analysis::of(grasp) else {
         return (Verdict::NoClosure, None);
     };
@@ -366,9 +408,43 @@ pub fn boundary_move(grasp: &Grasp) -> Option<BoundaryMove> {
     exact_verdict(grasp).1
 }
 
+/// The verdict by the definition alone (the module's doc), for a test to check against:
+/// every determinant in big integers (no float, no double-double, no zero without a look),
+/// no closure `boundary` where some move of [`moves`] spans, every determinant signed
+/// again under it (no facet that rules the moves out, no shortcut for one edge).
+#[cfg(test)]
+pub(crate) fn by_definition(grasp: &Grasp) -> Verdict {
+    let m = grasp
+        .contacts()
+        .iter()
+        .map(|c| c.model.num_primitives())
+        .sum::<usize>()
+        + usize::from(grasp.demand().is_some());
+    let triples = triples_of(m);
+    let signs = |exact: &Exact| Signs {
+        m,
+        sign: triples
+            .iter()
+            .map(|&(a, b, c)| exact.det_sign(a, b, c).unwrap())
+            .collect(),
+    };
+    if signs(&Exact::of(grasp, &[], 0)).spans() {
+        return Verdict::Closure;
+    }
+    let frictional = grasp.contacts().iter().any(|c| c.model.is_frictional());
+    for mv in moves(grasp.contacts().len(), frictional) {
+        if signs(&Exact::of(grasp, &mv.ds, i8::from(mv.mu_rises))).spans() {
+            return Verdict::Boundary;
+        }
+    }
+    Verdict::NoClosure
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::Contact;
+    use polygrasp_geometry::Polygon;
 
     #[test]
     fn signs_read_every_order_with_the_permutation_sign() {
@@ -410,6 +486,88 @@ mod tests {
             });
             assert_eq!(signs.spans_by_masks(), pairs, "{signs:?}");
         }
+    }
+
+    /// Fingers at one point (the same edge and `s`, often the same model), and every finger on
+    /// one edge: [`exact_verdict`], which signs the determinants of equal columns zero without
+    /// a look, rules out every move where a facet has only repeats of its own wrenches on its
+    /// plane, and says `no-closure` at once for one edge, gives the verdict of the definition
+    /// on every grasp, on the unit square (dyadic points on exact sides: many grasps on the
+    /// boundary), the shipped hexagon and a triangle, two to four contacts at `s` of a grid.
+    /// Closure, boundary (some by moving one finger of a repeated pair off the other) and
+    /// no-closure all occur, and the facet of repeats rules out the moves on many grasps.
+    #[test]
+    fn fingers_at_one_point_get_the_verdict_of_the_definition() {
+        let polygons = [
+            Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap(),
+            Polygon::from_coords(&crate::testing::HEXAGON).unwrap(),
+            Polygon::from_coords(&[[0.0, 0.0], [3.0, 0.0], [1.0, 2.0]]).unwrap(),
+        ];
+        let mut next = crate::testing::uniform(0x1d_e2ca);
+        let mut seen = std::collections::HashMap::new();
+        let (mut ruled_out, mut apart) = (0, 0);
+        for trial in 0..900 {
+            let poly = &polygons[trial % 3];
+            let n = poly.num_edges();
+            let count = 2 + trial % 3;
+            let mut contacts: Vec<Contact> = Vec::new();
+            for i in 0..count {
+                let model = |x: f64| {
+                    if x < 0.25 {
+                        crate::ContactModel::Frictionless
+                    } else {
+                        crate::ContactModel::Frictional {
+                            mu: if x < 0.6 { 0.5 } else { 1.0 },
+                        }
+                    }
+                };
+                let fresh = Contact {
+                    edge: (next() * n as f64) as usize,
+                    s: (1.0 + (next() * 3.0).floor()) / 4.0,
+                    model: model(next()),
+                };
+                let c = match i {
+                    // A repeat of the first finger, sometimes with another model.
+                    1 => Contact {
+                        model: if next() < 0.2 {
+                            model(next())
+                        } else {
+                            contacts[0].model
+                        },
+                        ..contacts[0]
+                    },
+                    // Every finger on the first one's edge, now and then.
+                    _ if i > 0 && trial % 11 == 0 => Contact {
+                        edge: contacts[0].edge,
+                        ..fresh
+                    },
+                    _ => fresh,
+                };
+                contacts.push(c);
+            }
+            let g = Grasp::new(poly, None, &contacts).unwrap();
+            let (verdict, mv) = exact_verdict(&g);
+            assert_eq!(verdict, by_definition(&g), "{contacts:?}");
+            *seen.entry(verdict).or_insert(0) += 1;
+            let analysis = Analysis::of(&g).unwrap();
+            let alone: Vec<usize> = (0..analysis.first.len()).collect();
+            ruled_out += usize::from(
+                verdict == Verdict::NoClosure
+                    && analysis.signs.strict_facet(&analysis.first)
+                    && !analysis.signs.strict_facet(&alone),
+            );
+            // The move parts the first two fingers.
+            apart += usize::from(mv.is_some_and(|mv| mv.ds[0] != mv.ds[1]));
+        }
+        let count = |v| seen.get(&v).copied().unwrap_or(0);
+        assert!(
+            count(Verdict::Closure) >= 100
+                && count(Verdict::Boundary) >= 30
+                && count(Verdict::NoClosure) >= 100
+                && ruled_out >= 50
+                && apart >= 2,
+            "{seen:?} {ruled_out} {apart}"
+        );
     }
 
     #[test]
