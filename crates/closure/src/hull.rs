@@ -359,9 +359,17 @@ fn firm_signs_of<const M: usize>(w: &[Wrench], tol: f64) -> Option<FirmSigns> {
 /// every pair with a nonzero determinant has both strict signs (a pair whose determinants are
 /// all zero is then a pair of parallel wrenches, the rank being 3); no closure when some pair's
 /// determinants are all nonzero and of one sign (a facet every small move keeps, so not the
-/// boundary). `None` otherwise: all zero (rank 2 at most), or a facet resting on a zero, which
-/// may be the boundary ([`crate::input`] decides).
-pub(crate) fn decide_exact_signs(m: usize, negative: u64, zero: u64) -> Option<Verdict> {
+/// boundary), zeros allowed only where the third wrench is a repeat of one of the pair's (bits
+/// of `twins`, among `zero`: determinants with two equal columns, as of two fingers at one
+/// point; the facet still rules every small move out, see `input`'s `strict_facet`). `None`
+/// otherwise: all zero (rank 2 at most), or a facet resting on another zero, which may be the
+/// boundary ([`crate::input`] decides).
+pub(crate) fn decide_exact_signs(
+    m: usize,
+    negative: u64,
+    zero: u64,
+    twins: u64,
+) -> Option<Verdict> {
     if !(4..=FIRM_MAX).contains(&m) {
         return None;
     }
@@ -381,7 +389,7 @@ pub(crate) fn decide_exact_signs(m: usize, negative: u64, zero: u64) -> Option<V
             if (p != 0) == (n != 0) {
                 continue;
             }
-            if (p | n) == held {
+            if (p | n) == held & !twins {
                 return Some(Verdict::NoClosure);
             }
             closure = false;
@@ -684,6 +692,76 @@ fn verdict_full(grasp: &crate::Grasp) -> Verdict {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Fingers at one point (the same edge and `s`, models mixed): where the grasp's fast path
+    /// or the row's (the arrays path) decides, with the determinants of two equal columns
+    /// zero in place of an exact look and a facet with only repeats of its own on its plane
+    /// taken as `no-closure`, it is the definition's verdict
+    /// ([`crate::input::by_definition`], every determinant in big integers, every move tried);
+    /// and they decide most such grasps, both ways. Fails where every zero is let off the
+    /// facet, or a frictionless finger is taken for a frictional one at its point.
+    #[test]
+    fn the_fast_paths_decide_fingers_at_one_point_as_the_definition() {
+        use crate::{Contact, ContactModel, Grasp};
+        use polygrasp_geometry::Polygon;
+        let polygons = [
+            Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap(),
+            Polygon::from_coords(&crate::testing::HEXAGON).unwrap(),
+            Polygon::from_coords(&[[0.0, 0.0], [3.0, 0.0], [1.0, 2.0]]).unwrap(),
+        ];
+        let parts: Vec<_> = polygons
+            .iter()
+            .map(|p| crate::part::Part::new(p, None).unwrap())
+            .collect();
+        let mut next = crate::testing::uniform(0xfa57_2ca7);
+        let (mut decided, mut asked, mut closure, mut none) = (0, 0, 0, 0);
+        for trial in 0..900 {
+            let (poly, part) = (&polygons[trial % 3], &parts[trial % 3]);
+            let n = poly.num_edges();
+            let count = 2 + trial % 3;
+            let mut contacts: Vec<Contact> = Vec::new();
+            for i in 0..count {
+                let model = if i == 1 && next() < 0.8 {
+                    // (Mostly the same model: a frictionless finger at a frictional one's
+                    // point leaves three forces through it, zero with no equal columns,
+                    // to the exact path.)
+                    contacts[0].model
+                } else if next() < 0.3 {
+                    ContactModel::Frictionless
+                } else {
+                    ContactModel::Frictional { mu: 0.5 }
+                };
+                let (edge, s) = if i == 1 {
+                    (contacts[0].edge, contacts[0].s)
+                } else {
+                    (
+                        (next() * n as f64) as usize,
+                        (1.0 + (next() * 3.0).floor()) / 4.0,
+                    )
+                };
+                contacts.push(Contact { edge, s, model });
+            }
+            let g = Grasp::new(poly, None, &contacts).unwrap();
+            let want = crate::input::by_definition(&g);
+            let edges: Vec<i64> = contacts.iter().map(|c| c.edge as i64).collect();
+            let s: Vec<f64> = contacts.iter().map(|c| c.s).collect();
+            let frictional: Vec<bool> = contacts.iter().map(|c| c.model.is_frictional()).collect();
+            let row = crate::part::fast_verdict(part, &edges, &s, &frictional, &[0.5; 4][..count]);
+            for got in [fast_path(&g, HULL_TOL), row] {
+                asked += 1;
+                if let Some(got) = got {
+                    assert_eq!(got, want, "{contacts:?}");
+                    decided += 1;
+                    closure += usize::from(got == Verdict::Closure);
+                    none += usize::from(got == Verdict::NoClosure);
+                }
+            }
+        }
+        assert!(
+            decided * 10 >= asked * 8 && closure >= 60 && none >= 1000,
+            "{decided} of {asked}: {closure} {none}"
+        );
+    }
 
     /// Where the signs alone decide ([`decide_signs`], values within `1e-9` untrusted), the
     /// exact test agrees; and they decide most random sets, both ways.

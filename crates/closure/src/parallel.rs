@@ -230,6 +230,27 @@ impl Ray {
     fn parallel_to(&self, other: &Ray) -> bool {
         self.mu == other.mu && self.plus == other.plus
     }
+
+    /// Whether `other` is the same exact wrench: the same ray of a contact at the same edge and
+    /// `s`, bit for bit (two fingers at one point).
+    fn same_as(&self, other: &Ray) -> bool {
+        self.parallel_to(other) && self.edge == other.edge && self.s.to_bits() == other.s.to_bits()
+    }
+}
+
+/// The triples (bit per number, as the sign tables number them) with two of the same exact
+/// wrench among `rays`: their determinants have two equal columns.
+fn twins(rays: &[Ray]) -> u64 {
+    let mut out = 0;
+    for (j, x) in rays.iter().enumerate() {
+        for (k, y) in rays.iter().enumerate().skip(j + 1) {
+            if x.same_as(y) {
+                let (same, flip) = crate::signs::PAIR_MASKS[j * FIRM_MAX + k];
+                out |= same | flip;
+            }
+        }
+    }
+    out & ((1u64 << crate::signs::C3[rays.len()]) - 1)
 }
 
 /// The exact sign of `det(W_x, W_y, W_z)` where the module's closed forms give it, from the
@@ -276,8 +297,10 @@ fn resolve(
     if !(4..=FIRM_MAX).contains(&m) {
         return None;
     }
-    let (mut negative, mut zero) = (negative & !weak, 0u64);
-    let mut left = weak;
+    // (Two equal columns: zero, whatever the floats said.)
+    let twins = twins(rays);
+    let (mut negative, mut zero) = (negative & !weak & !twins, twins);
+    let mut left = weak & !twins;
     while left != 0 {
         let t = left.trailing_zeros() as usize;
         left &= left - 1;
@@ -290,13 +313,16 @@ fn resolve(
             _ => {}
         }
     }
-    decide_exact_signs(m, negative, zero)
+    decide_exact_signs(m, negative, zero, twins)
 }
 
 /// [`resolve`] for contacts as the exact arithmetic reads them (each frictional one's rays
 /// `n + mu t` then `n - mu t`, a frictionless one's `n`): their rays, and the double-double
 /// signs of their wrenches, formed when a determinant first needs them. `None` unless they make
-/// the `m` wrenches the signs are of.
+/// the `m` wrenches the signs are of. Every finger on one edge is `no-closure` at once, and the
+/// determinants with two of the same wrench (two fingers at one point) are zero without a
+/// look. The grasp has no demand (the callers' rows have none, [`crate::hull`] asks only
+/// without one).
 pub(crate) fn resolve_contacts(
     contacts: &[ContactInput],
     m: usize,
@@ -304,6 +330,11 @@ pub(crate) fn resolve_contacts(
     weak: u64,
     cross: impl Fn(usize, usize) -> Option<i8>,
 ) -> Option<Verdict> {
+    if contacts.len() > 1 && contacts.windows(2).all(|p| p[0].edge == p[1].edge) {
+        // Every finger on one edge (no demand here): each contact force has the component 1
+        // along the edge's inward normal, whatever the move along it or the rise of `mu`.
+        return Some(Verdict::NoClosure);
+    }
     let mut rays = [Ray::default(); FIRM_MAX];
     let mut n = 0;
     for c in contacts {
