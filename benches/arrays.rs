@@ -195,6 +195,30 @@ fn bench(c: &mut Criterion) {
             check_columns_on(&hexagon_part, black_box(&hex_few), answers, Isa::Best).unwrap();
         })
     });
+    // A feasibility map's grid: each finger at s = 1/4, 1/2 or 3/4 of a random edge, so that
+    // one row in six puts two fingers at one point (their determinants exactly zero).
+    let grid_s: Vec<f64> = (0..3 * few)
+        .map(|_| (1 + rng.next_u64() % 3) as f64 / 4.0)
+        .collect();
+    let hex_grid = Columns {
+        s: &grid_s,
+        ..hex_few
+    };
+    for (name, critical_mu) in [
+        ("hexagon_grid_verdict_100k_one_thread", false),
+        ("hexagon_grid_critical_mu_100k_one_thread", true),
+    ] {
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                let answers = Answers {
+                    status: &mut status[..few],
+                    epsilon: None,
+                    critical_mu: critical_mu.then_some(&mut critical[..]),
+                };
+                check_columns_on(&hexagon_part, black_box(&hex_grid), answers, Isa::Best).unwrap();
+            })
+        });
+    }
     group.throughput(Throughput::Elements(ROWS as u64));
     let with_epsilon = Wanted {
         epsilon: true,

@@ -408,14 +408,39 @@ impl Grasp {
     /// `None` when none does. Its wrenches are the same set without the repeats, so it has
     /// closure exactly when this grasp has (at every `mu` when `any_mu`: critical friction sets
     /// one `mu` on every frictional contact).
+    #[inline]
     pub(crate) fn without_repeats(&self, any_mu: bool) -> Option<Grasp> {
+        let contacts = self.contacts();
+        // (A cheap look first: on almost every grasp no two contacts share an edge and `s`.)
+        let key = |c: &PlacedContact| (c.edge as u64) ^ c.s.to_bits().rotate_left(17);
+        let shared = match contacts {
+            [a, b] => key(a) == key(b),
+            [a, b, c] => {
+                let (a, b, c) = (key(a), key(b), key(c));
+                a == b || a == c || b == c
+            }
+            _ => contacts
+                .iter()
+                .enumerate()
+                .any(|(i, c)| contacts[..i].iter().any(|d| key(c) == key(d))),
+        };
+        // (Equal keys are only a hint: the slow path compares the contacts themselves.)
+        if !shared {
+            return None;
+        }
+        self.without_repeats_slow(any_mu)
+    }
+
+    /// [`without_repeats`](Grasp::without_repeats) where two contacts share an edge and `s`.
+    #[inline(never)]
+    fn without_repeats_slow(&self, any_mu: bool) -> Option<Grasp> {
         let contacts = self.contacts();
         let same = |a: &PlacedContact, b: &PlacedContact| {
             a.coincides(b)
                 || (any_mu
-                    && a.at_point_of(b)
                     && a.model.is_frictional()
-                    && b.model.is_frictional())
+                    && b.model.is_frictional()
+                    && a.at_point_of(b))
         };
         let repeated = |i: usize| contacts[..i].iter().any(|d| same(d, &contacts[i]));
         if !(0..contacts.len()).any(repeated) {
