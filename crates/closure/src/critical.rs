@@ -38,8 +38,11 @@
 //!    the cubics' signs where their unit determinants are beyond [`FAST_MARGIN`], the exact
 //!    cubics' signs in double-double with a rigorous bound for the others (formed once per
 //!    grasp; where two wrenches' lines of action nearly coincide, the pair's exact cross product
-//!    at `mu` dotted with each third wrench instead), the hull test on the grasp only where
-//!    neither tells.
+//!    at `mu` dotted with each third wrench instead), the determinants exactly zero on exact
+//!    inputs by their closed forms (three rays parallel at every `mu` on parallel sides, a
+//!    pair whose lines of action coincide exactly, three forces exactly parallel at `mu`: the
+//!    verdict then the signs' with zeros among them), the hull test on the grasp only where
+//!    none tells.
 //!
 //! `Zero` when the grasp has closure between `MU_MIN` and the first root, hence at `MU_MIN`
 //! already (two antipodal frictional fingers); `Never` when it has none between the last root and
@@ -56,7 +59,7 @@ use crate::wrench::Wrench;
 
 /// Below this, a determinant of unit wrenches from its cubic is left to the exact test.
 pub const FAST_MARGIN: f64 = 1e-9;
-use polygrasp_geometry::{cross, Polygon};
+use polygrasp_geometry::{cross, Point, Polygon};
 
 /// The critical coefficient of friction of a grasp.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -580,13 +583,19 @@ fn weak_signed(
         let (same, flip) = crate::signs::PAIR_MASKS[p * FIRM_MAX + q];
         (same | flip) & all & !weak == 0
     };
-    let mut negative = negative;
+    let (mut negative, mut zero) = (negative, 0u64);
     let mut rest = weak;
     while rest != 0 {
         let at = rest.trailing_zeros() as usize;
         rest &= rest - 1;
         let (j, k, l) = crate::signs::TRIPLES[at];
         let (j, k, l) = (usize::from(j), usize::from(k), usize::from(l));
+        if let Some(sign) = exact.parallel_sign((j, k, l)) {
+            // Three rays parallel at every `mu` (on exactly parallel edges): often exactly zero.
+            zero |= u64::from(sign == 0) << at;
+            negative = negative & !(1 << at) | u64::from(sign < 0) << at;
+            continue;
+        }
         let aligned = if whole(j, k) {
             Some(((j, k), l, false))
         } else if whole(j, l) {
@@ -596,8 +605,19 @@ fn weak_signed(
         } else {
             None
         };
-        let sign = exact.sign_at(at, (j, k, l), mu, aligned)?;
+        let sign = match exact.sign_at(at, (j, k, l), mu, aligned) {
+            Some(sign) => sign,
+            // Three forces exactly parallel at this `mu` (cone edges of sides at right angles
+            // at `mu = 1`): zero, which no bound shows.
+            None if exact.forces_parallel((j, k, l), mu)? => 0,
+            None => return None,
+        };
+        zero |= u64::from(sign == 0) << at;
         negative = negative & !(1 << at) | u64::from(sign < 0) << at;
+    }
+    if zero != 0 {
+        // Exact signs with zeros among them: closure iff every pair with a nonzero one has both.
+        return hull::decide_exact_signs(m, negative, zero, 0, true).map(|v| v.is_closure());
     }
     Some(hull::spans_from_signs(m, negative))
 }
@@ -634,6 +654,16 @@ struct ExactCubics {
     /// [`WrenchParts::signs_with`]'s masks), with the pair's number (`j m + k`) and the `mu`'s
     /// bits.
     crossed: Option<((usize, u64), (u32, u32))>,
+    /// The last answer of [`ExactCubics::rays_parallel`], with the pair's number and the `mu`'s
+    /// bits.
+    parallel: Option<((usize, u64), bool)>,
+    /// Per wrench, its ray as [`crate::parallel`]'s closed forms read it (every frictional
+    /// `mu` the same, as the search sets it), for three rays parallel at every `mu` (the same
+    /// side of contacts on parallel edges: a determinant identically zero on exact inputs).
+    rays: [crate::parallel::Ray; crate::signs::FIRM_MAX],
+    /// Per contact, its edge and the edge's ends (for the exact signs of the edges' cross
+    /// products).
+    edges: Vec<(usize, Point, Point)>,
 }
 
 impl ExactCubics {
@@ -653,11 +683,28 @@ impl ExactCubics {
         if self.cubics.len() < triples {
             self.cubics.resize(triples, CubicDd::default());
         }
+        self.edges.clear();
+        let mut ray = 0;
+        for c in contacts {
+            self.edges.push((c.edge, c.edge_start, c.edge_end));
+            for side in 0..c.model.num_primitives() {
+                if let Some(slot) = self.rays.get_mut(ray) {
+                    *slot = crate::parallel::Ray {
+                        edge: c.edge,
+                        s: c.s,
+                        mu: u64::from(c.model.is_frictional()),
+                        plus: side == 0,
+                    };
+                }
+                ray += 1;
+            }
+        }
         self.pairs_formed = 0;
         self.cubics_asked = 0;
         self.cubics_failed = 0;
         self.exact_only = 0;
         self.crossed = None;
+        self.parallel = None;
     }
 
     /// The exact cubic of triple number `at`, `(j, k, l)`.
@@ -703,6 +750,22 @@ impl ExactCubics {
         Some(&self.pairs[at])
     }
 
+    /// The exact sign of the determinant of rays `(j, k, l)` where the three are parallel at
+    /// every `mu` ([`crate::parallel::triple_sign`]'s closed forms: zero, or the order of two
+    /// on one edge times the edges' exact cross product); `None` for any other three.
+    fn parallel_sign(&self, (j, k, l): (usize, usize, usize)) -> Option<i8> {
+        let rays = self.rays.get(..self.m)?;
+        let cross = |e: usize, f: usize| {
+            if e == f {
+                return Some(0);
+            }
+            let ends = |edge: usize| self.edges.iter().find(|c| c.0 == edge);
+            let (p, q) = (ends(e)?, ends(f)?);
+            crate::parallel::cross_sign(&p.1, &p.2, &q.1, &q.2)
+        };
+        crate::parallel::triple_sign(&rays[j], &rays[k], &rays[l], &cross)
+    }
+
     /// The exact sign of the determinant of triple number `at`, `(j, k, l)`, at `mu`, when the
     /// double-double decides it. Where the pair `(p, q)` of the triple (with `r` the third, `flip`
     /// when `det(p, q, r)` is the triple's negated) has wrenches whose lines of action nearly
@@ -731,8 +794,51 @@ impl ExactCubics {
                 let sign = if negative >> r & 1 == 1 { -1 } else { 1 };
                 return Some(if flip { -sign } else { sign });
             }
+            // Not decided: the lines of action may coincide exactly (on exact inputs, at a
+            // friction that is a float), and then every determinant with the pair is zero.
+            let key = (p * self.m + q, mu.to_bits());
+            let parallel = match self.parallel {
+                Some((k, parallel)) if k == key => parallel,
+                _ => {
+                    let parallel = self.rays_parallel(p, q, mu) == Some(true);
+                    self.parallel = Some((key, parallel));
+                    parallel
+                }
+            };
+            if parallel {
+                return Some(0);
+            }
         }
         self.cubic(at, triple)?.sign_at(mu)
+    }
+
+    /// Whether rays `p` and `q` at `mu` are exactly parallel wrenches
+    /// ([`crate::exact::rays_parallel_exactly`]).
+    fn rays_parallel(&self, p: usize, q: usize, mu: f64) -> Option<bool> {
+        let ((a, side_a), (b, side_b)) = (self.input(p, mu)?, self.input(q, mu)?);
+        crate::exact::rays_parallel_exactly((&a, side_a), (&b, side_b), mu)
+    }
+
+    /// Whether the forces of rays `(j, k, l)` at `mu` are exactly parallel
+    /// ([`crate::exact::forces_parallel_exactly`]).
+    fn forces_parallel(&self, (j, k, l): (usize, usize, usize), mu: f64) -> Option<bool> {
+        let (a, b, c) = (self.input(j, mu)?, self.input(k, mu)?, self.input(l, mu)?);
+        crate::exact::forces_parallel_exactly([(&a.0, a.1), (&b.0, b.1), (&c.0, c.1)], mu)
+    }
+
+    /// Ray `w`'s contact as the exact arithmetic reads it (every frictional `mu` set to `mu`),
+    /// and its side.
+    fn input(&self, w: usize, mu: f64) -> Option<(ContactInput, usize)> {
+        let ray = self.rays.get(w)?;
+        let &(edge, start, end) = self.edges.iter().find(|e| e.0 == ray.edge)?;
+        let contact = ContactInput {
+            edge,
+            start,
+            end,
+            s: ray.s,
+            mu: (ray.mu != 0).then_some(mu),
+        };
+        Some((contact, usize::from(!ray.plus)))
     }
 }
 
@@ -1812,6 +1918,68 @@ mod tests {
             }
         }
         assert!(found_at >= 100 && told >= 300, "{found_at} {told}");
+    }
+
+    /// Exact sides (a square, a 2 x 1 rectangle, a right triangle): opposite sides exactly
+    /// antiparallel, so that at `mu*` the lines of action of two fingers facing each other
+    /// coincide exactly where their slope is a float, three rays on two opposite sides are
+    /// parallel at every `mu`, and cone edges of sides at right angles are parallel at `mu =
+    /// 1`: determinants exactly zero, which the search now signs without the hull test. `mu*`
+    /// is still the float after which the exact verdict (`verdict_without_fast_path`) says
+    /// closure and at which it does not, and the verdict beside it the exact one, on random
+    /// grasps of two to four frictional fingers. Fails where those zeros are taken for a sign
+    /// (28 grasps in 300 of the square, measured), or a pair is taken for coinciding when it
+    /// does not.
+    #[test]
+    fn critical_friction_on_exact_sides_is_the_exact_tests() {
+        let polygons = [
+            Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap(),
+            Polygon::from_coords(&[[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]]).unwrap(),
+            Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]).unwrap(),
+        ];
+        let mut next = crate::testing::uniform(0x5a_c0de);
+        let (mut found_at, mut told) = (0, 0);
+        for trial in 0..600 {
+            let poly = &polygons[trial % 3];
+            let n = poly.num_edges();
+            let contacts: Vec<Contact> = (0..2 + trial % 3)
+                .map(|_| {
+                    let edge = (next() * n as f64) as usize;
+                    Contact::frictional(edge, 0.01 + 0.98 * next(), 0.5)
+                })
+                .collect();
+            let g = Grasp::new(poly, None, &contacts).unwrap();
+            let closes = |mu: f64| {
+                let mut moved = g.clone();
+                moved.set_friction(mu);
+                hull::verdict_without_fast_path(&moved, HULL_TOL)
+            };
+            let found = critical_mu(poly, &g);
+            let mut at = vec![0.05 + 2.0 * next()];
+            match found {
+                CriticalMu::Zero => assert!(closes(MU_MIN).is_closure(), "{contacts:?}"),
+                CriticalMu::Never => assert!(!closes(MU_MAX).is_closure(), "{contacts:?}"),
+                CriticalMu::At(c) => {
+                    assert!(
+                        !closes(c).is_closure() && closes(next_above(c)).is_closure(),
+                        "{contacts:?} {c}"
+                    );
+                    found_at += 1;
+                    at.extend([c, next_above(c)]);
+                }
+            }
+            for mu in at {
+                let mut moved = g.clone();
+                moved.set_friction(mu);
+                let (again, verdict) = critical_mu_and_verdict(poly, &moved);
+                assert_eq!(again, found, "{contacts:?}");
+                if let Some(verdict) = verdict {
+                    assert_eq!(verdict, closes(mu), "{contacts:?} at {mu}");
+                    told += 1;
+                }
+            }
+        }
+        assert!(found_at >= 250 && told >= 500, "{found_at} {told}");
     }
 
     /// Three frictional contacts' twenty cubics by [`three_frictional`] are [`any_rays`]'s to

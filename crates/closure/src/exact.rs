@@ -659,6 +659,61 @@ impl ContactInput {
     }
 }
 
+/// The exact wrench of one ray of contact `c` at `mu` (`side` 0 for `n + mu u`, 1 for
+/// `n - mu u`; a frictionless contact's `n` whatever `side` and `mu`), its moment about the
+/// origin; `None` for a number that is not finite.
+fn ray_exactly(c: &ContactInput, side: usize, mu: f64) -> Option<[Dyadic; 3]> {
+    let [fx, fy, ax, ay, ux, uy] = force_exactly(c, side, mu)?;
+    let s = Dyadic::of(c.s)?;
+    let (px, py) = (ax.add(&s.mul(&ux)), ay.add(&s.mul(&uy)));
+    let m = px.mul(&fy).sub(&py.mul(&fx));
+    Some([fx, fy, m])
+}
+
+/// The force of [`ray_exactly`]'s ray, exactly, with the edge's start and vector after it.
+fn force_exactly(c: &ContactInput, side: usize, mu: f64) -> Option<[Dyadic; 6]> {
+    let (ax, ay) = (Dyadic::of(c.start.x)?, Dyadic::of(c.start.y)?);
+    let (ux, uy) = (Dyadic::of(c.end.x)?.sub(&ax), Dyadic::of(c.end.y)?.sub(&ay));
+    let (mut fx, mut fy) = (uy.neg(), ux.clone());
+    if c.mu.is_some() {
+        let mu = Dyadic::of(mu)?;
+        let (tx, ty) = (mu.mul(&ux), mu.mul(&uy));
+        (fx, fy) = if side == 0 {
+            (fx.add(&tx), fy.add(&ty))
+        } else {
+            (fx.sub(&tx), fy.sub(&ty))
+        };
+    }
+    Some([fx, fy, ax, ay, ux, uy])
+}
+
+/// Whether the forces of three rays (each a contact and its side, as [`ray_exactly`]'s), every
+/// frictional `mu` set to `mu`, are exactly parallel (each force a nonzero multiple of the
+/// first): then their wrenches' force parts have rank 1, and the determinant of the three is
+/// exactly zero (as of two fingers on one side of a square and one on the next at `mu = 1`,
+/// where the cone edges of perpendicular sides meet); `None` for a number that is not finite.
+pub(crate) fn forces_parallel_exactly(rays: [(&ContactInput, usize); 3], mu: f64) -> Option<bool> {
+    let [a, b, c] = rays.map(|(contact, side)| force_exactly(contact, side, mu));
+    let (a, b, c) = (a?, b?, c?);
+    let cross = |p: &[Dyadic; 6], q: &[Dyadic; 6]| p[0].mul(&q[1]).sub(&p[1].mul(&q[0]));
+    Some(cross(&a, &b).is_zero() && cross(&a, &c).is_zero())
+}
+
+/// Whether ray `a.1` of contact `a.0` and ray `b.1` of contact `b.0` (as [`ray_exactly`]), every
+/// frictional `mu` set to `mu`, are exactly parallel wrenches (their cross product zero: lines of
+/// action that coincide, as of fingers on opposite sides of a square at the friction whose
+/// tangent is their line's slope), in big integers; `None` for a number that is not finite. Then
+/// every determinant holding both is exactly zero, which no float bound can show.
+pub(crate) fn rays_parallel_exactly(
+    a: (&ContactInput, usize),
+    b: (&ContactInput, usize),
+    mu: f64,
+) -> Option<bool> {
+    let (p, q) = (ray_exactly(a.0, a.1, mu)?, ray_exactly(b.0, b.1, mu)?);
+    let zero = |i: usize, j: usize| p[i].mul(&q[j]).sub(&p[j].mul(&q[i])).is_zero();
+    Some(zero(0, 1) && zero(0, 2) && zero(1, 2))
+}
+
 /// The wrenches of contact `c` (as [`contact_wrenches`] without a move) in double-double.
 fn contact_wrenches_dd(c: &ContactInput, out: &mut [[Dd; 3]; 2]) -> usize {
     let (ax, ay) = (Dd::of(c.start.x), Dd::of(c.start.y));
@@ -1290,6 +1345,98 @@ fn demand_wrench(d: &Demand, grasp: &Grasp) -> Option<[Poly; 3]> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// [`rays_parallel_exactly`] and [`forces_parallel_exactly`] against rational arithmetic
+    /// (`num_rational`, an independent route), on rays of edges between points of a dyadic grid
+    /// at `s` and `mu` of a dyadic grid (so that many pairs are exactly parallel: lines of
+    /// action that coincide, cone edges of sides at right angles at `mu = 1`) and again with
+    /// `s` or `mu` moved by one unit in the last place (parallel within 1e-16, not exactly).
+    #[test]
+    fn exact_parallels_are_the_rationals() {
+        use num_rational::BigRational;
+        use num_traits::Zero;
+        let q = |x: f64| BigRational::from_float(x).unwrap();
+        // The ray's force and moment about the origin, in rationals.
+        let ray = |c: &ContactInput, side: usize, mu: f64| {
+            let (ux, uy) = (q(c.end.x) - q(c.start.x), q(c.end.y) - q(c.start.y));
+            let (px, py) = (q(c.start.x) + q(c.s) * &ux, q(c.start.y) + q(c.s) * &uy);
+            let sign = if side == 0 { q(mu) } else { -q(mu) };
+            let (fx, fy) = match c.mu {
+                Some(_) => (-&uy + &sign * &ux, ux.clone() + &sign * &uy),
+                None => (-uy, ux),
+            };
+            let m = &px * &fy - &py * &fx;
+            [fx, fy, m]
+        };
+        let mut next = crate::testing::uniform(0x9a_4a11e1);
+        let mut pick = |k: f64| (next() * k).floor();
+        let (mut seen, mut forces_seen) = ([0usize; 2], [0usize; 2]);
+        for trial in 0..4000 {
+            let mut contact = || {
+                let point = |x: f64, y: f64| polygrasp_geometry::Point::new(x, y);
+                let (start, end) = loop {
+                    let (a, b) = (
+                        point(pick(3.0) / 2.0, pick(3.0) / 2.0),
+                        point(pick(3.0) / 2.0, pick(3.0) / 2.0),
+                    );
+                    if a != b {
+                        break (a, b);
+                    }
+                };
+                ContactInput {
+                    edge: 0,
+                    start,
+                    end,
+                    s: (1.0 + pick(7.0)) / 8.0,
+                    mu: (pick(5.0) > 0.0).then_some(1.0),
+                }
+            };
+            let (mut a, mut b, c) = (contact(), contact(), contact());
+            let mut mu = (1.0 + pick(8.0)) / 4.0;
+            let sides = [trial % 2, trial / 2 % 2, trial / 4 % 2];
+            if trial % 2 == 0 && a.mu.is_some() {
+                // `b` on the line of action of `a`'s ray, facing it: its edge `a`'s reversed and
+                // moved along the ray, at the mirrored `s`, the same side.
+                let (ux, uy) = (a.end.x - a.start.x, a.end.y - a.start.y);
+                let sign = if sides[0] == 0 { mu } else { -mu };
+                let k = (1.0 + pick(2.0)) / 2.0;
+                let (dx, dy) = (k * (-uy + sign * ux), k * (ux + sign * uy));
+                let shift = |p: polygrasp_geometry::Point| {
+                    polygrasp_geometry::Point::new(p.x + dx, p.y + dy)
+                };
+                b = ContactInput {
+                    start: shift(a.end),
+                    end: shift(a.start),
+                    s: 1.0 - a.s,
+                    mu: a.mu,
+                    ..b
+                };
+            }
+            if trial % 3 == 1 {
+                a.s = f64::from_bits(a.s.to_bits() + 1);
+            } else if trial % 3 == 2 {
+                mu = f64::from_bits(mu.to_bits() + 1);
+            }
+            let (p, r) = (ray(&a, sides[0], mu), ray(&b, sides[1], mu));
+            let cross = |i: usize, j: usize, p: &[BigRational; 3], r: &[BigRational; 3]| {
+                (&p[i] * &r[j] - &p[j] * &r[i]).is_zero()
+            };
+            let want = cross(0, 1, &p, &r) && cross(0, 2, &p, &r) && cross(1, 2, &p, &r);
+            let got = rays_parallel_exactly((&a, sides[0]), (&b, sides[1]), mu).unwrap();
+            assert_eq!(got, want, "{a:?} {b:?} {sides:?} {mu}");
+            seen[usize::from(want)] += 1;
+            let t = ray(&c, sides[2], mu);
+            let want = cross(0, 1, &p, &r) && cross(0, 1, &p, &t);
+            let got = forces_parallel_exactly([(&a, sides[0]), (&b, sides[1]), (&c, sides[2])], mu)
+                .unwrap();
+            assert_eq!(got, want, "{a:?} {b:?} {c:?} {sides:?} {mu}");
+            forces_seen[usize::from(want)] += 1;
+        }
+        assert!(
+            seen[1] >= 100 && seen[0] >= 1000 && forces_seen[1] >= 20,
+            "{seen:?} {forces_seen:?}"
+        );
+    }
 
     #[test]
     fn floats_are_read_exactly() {

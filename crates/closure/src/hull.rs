@@ -363,12 +363,14 @@ fn firm_signs_of<const M: usize>(w: &[Wrench], tol: f64) -> Option<FirmSigns> {
 /// of `twins`, among `zero`: determinants with two equal columns, as of two fingers at one
 /// point; the facet still rules every small move out, see `input`'s `strict_facet`). `None`
 /// otherwise: all zero (rank 2 at most), or a facet resting on another zero, which may be the
-/// boundary ([`crate::input`] decides).
+/// boundary ([`crate::input`] decides). With `closure_only`, those are `no-closure` too (the
+/// signs tell closure exactly, not the boundary).
 pub(crate) fn decide_exact_signs(
     m: usize,
     negative: u64,
     zero: u64,
     twins: u64,
+    closure_only: bool,
 ) -> Option<Verdict> {
     if !(4..=FIRM_MAX).contains(&m) {
         return None;
@@ -376,7 +378,7 @@ pub(crate) fn decide_exact_signs(
     let all = (1u64 << C3[m]) - 1;
     let nonzero = !zero & all;
     if nonzero == 0 {
-        return None;
+        return closure_only.then_some(Verdict::NoClosure);
     }
     let (pos, neg) = (!negative & nonzero, negative & nonzero);
     let mut closure = true;
@@ -389,7 +391,7 @@ pub(crate) fn decide_exact_signs(
             if (p != 0) == (n != 0) {
                 continue;
             }
-            if (p | n) == held & !twins {
+            if (p | n) == held & !twins || closure_only {
                 return Some(Verdict::NoClosure);
             }
             closure = false;
@@ -588,7 +590,7 @@ fn planar(unit: &[Wrench], tol: f64) -> Verdict {
 /// points (`decide_firm`): each such float sign is the exact sign. Everything else is decided
 /// exactly ([`crate::input`]). The verdict does not depend on `tol`, only the speed does.
 pub fn verdict(grasp: &crate::Grasp, tol: f64) -> Verdict {
-    fast_path(grasp, tol).unwrap_or_else(|| verdict_full(grasp))
+    fast_path(grasp, tol, false).unwrap_or_else(|| verdict_full(grasp))
 }
 
 /// Whether the grasp has closure, exactly on its input as written: [`verdict`] is `closure`.
@@ -606,15 +608,18 @@ pub fn verdict(grasp: &crate::Grasp, tol: f64) -> Verdict {
 /// assert!(!has_closure(&g, HULL_TOL));
 /// ```
 pub fn has_closure(grasp: &crate::Grasp, tol: f64) -> bool {
-    match fast_path(grasp, tol) {
+    match fast_path(grasp, tol, true) {
         Some(v) => v.is_closure(),
         None => crate::input::exact_closure(grasp),
     }
 }
 
 /// The fast path of [`verdict`]: the verdict where the float signs (and the closed forms of
-/// parallel rays) decide it, `None` where the exact path must.
-fn fast_path(grasp: &crate::Grasp, tol: f64) -> Option<Verdict> {
+/// parallel rays) decide it, `None` where the exact path must. With `closure_only` (for
+/// [`has_closure`]) a grasp without closure may be `no-closure` where it is on the boundary: a
+/// pair of one sign whose determinants include a zero says no closure, though not whether a
+/// small move gives it.
+fn fast_path(grasp: &crate::Grasp, tol: f64, closure_only: bool) -> Option<Verdict> {
     // The common case straight from the wrenches, unscaled, on the stack, in a frame that costs
     // nothing to find: every determinant the fast path decides on is far beyond the rounding,
     // so its sign is the same in any frame.
@@ -630,7 +635,7 @@ fn fast_path(grasp: &crate::Grasp, tol: f64) -> Option<Verdict> {
             if signs.weak == 0 {
                 return Some(signs.verdict());
             }
-            if let Some(v) = resolve_parallel(grasp, &signs) {
+            if let Some(v) = resolve_parallel(grasp, &signs, closure_only) {
                 return Some(v);
             }
         }
@@ -641,8 +646,12 @@ fn fast_path(grasp: &crate::Grasp, tol: f64) -> Option<Verdict> {
 /// The weak determinants of a grasp's fast path signed in closed form where its rays are
 /// parallel ([`crate::parallel`]), the edges' cross products signed exactly from the contacts'
 /// vertices. `None` with a demand (its wrench is no ray) or where the closed forms do not
-/// decide.
-fn resolve_parallel(grasp: &crate::Grasp, signs: &FirmSigns) -> Option<Verdict> {
+/// decide (`closure_only` as [`fast_path`]'s).
+fn resolve_parallel(
+    grasp: &crate::Grasp,
+    signs: &FirmSigns,
+    closure_only: bool,
+) -> Option<Verdict> {
     if grasp.demand().is_some() {
         return None;
     }
@@ -661,7 +670,14 @@ fn resolve_parallel(grasp: &crate::Grasp, signs: &FirmSigns) -> Option<Verdict> 
         *slot = crate::exact::ContactInput::of(c);
     }
     let inputs = inputs.get(..contacts.len())?;
-    crate::parallel::resolve_contacts(inputs, signs.m, signs.negative, signs.weak, cross)
+    crate::parallel::resolve_contacts(
+        inputs,
+        signs.m,
+        signs.negative,
+        signs.weak,
+        cross,
+        closure_only,
+    )
 }
 
 /// [`verdict`] without its fast path: every determinant signed exactly on the input
@@ -747,7 +763,7 @@ mod tests {
             let s: Vec<f64> = contacts.iter().map(|c| c.s).collect();
             let frictional: Vec<bool> = contacts.iter().map(|c| c.model.is_frictional()).collect();
             let row = crate::part::fast_verdict(part, &edges, &s, &frictional, &[0.5; 4][..count]);
-            for got in [fast_path(&g, HULL_TOL), row] {
+            for got in [fast_path(&g, HULL_TOL, false), row] {
                 asked += 1;
                 if let Some(got) = got {
                     assert_eq!(got, want, "{contacts:?}");

@@ -369,9 +369,14 @@ fn firm_lanes<const K: usize, const M: usize, const D: usize>(
                 s: s[j][l],
                 mu: Some(mu[j][l]),
             });
-            resolve_contacts(&inputs, M, negative[l], weak[l], |e, f| {
-                part.parallel_sign(e, f)
-            })
+            resolve_contacts(
+                &inputs,
+                M,
+                negative[l],
+                weak[l],
+                |e, f| part.parallel_sign(e, f),
+                false,
+            )
         };
         if let Some(v) = verdict {
             status[l] = crate::part::status_code(v);

@@ -217,7 +217,9 @@ impl ParallelEdges {
 /// `mu` (0 for a frictionless contact) and side.
 #[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct Ray {
+    /// The contact's edge.
     pub edge: usize,
+    /// The contact's `s`.
     pub s: f64,
     /// The bits of `mu` (of `0.0` for a frictionless contact): rays compare as the input wrote
     /// them.
@@ -255,7 +257,7 @@ fn twins(rays: &[Ray]) -> u64 {
 
 /// The exact sign of `det(W_x, W_y, W_z)` where the module's closed forms give it, from the
 /// rays and `cross(e, f)`, the exact sign of `u_e x u_f`.
-fn triple_sign(
+pub(crate) fn triple_sign(
     x: &Ray,
     y: &Ray,
     z: &Ray,
@@ -285,13 +287,15 @@ fn triple_sign(
 /// exactly: in closed form where the rays are parallel, else by `exact(a, b, c)` (the
 /// double-double evaluation on the input with its error bound). `None` unless
 /// every weak one is signed, and the signs then decide firmly ([`decide_exact_signs`]:
-/// closure, or a facet none of whose determinants is zero); the exact path decides the rest.
+/// closure, or a facet none of whose determinants is zero; with `closure_only`, any answer but
+/// closure `no-closure`, boundary or not); the exact path decides the rest.
 fn resolve(
     rays: &[Ray],
     negative: u64,
     weak: u64,
     cross: impl Fn(usize, usize) -> Option<i8>,
     mut exact: impl FnMut(usize, usize, usize) -> Option<i8>,
+    closure_only: bool,
 ) -> Option<Verdict> {
     let m = rays.len();
     if !(4..=FIRM_MAX).contains(&m) {
@@ -313,7 +317,7 @@ fn resolve(
             _ => {}
         }
     }
-    decide_exact_signs(m, negative, zero, twins)
+    decide_exact_signs(m, negative, zero, twins, closure_only)
 }
 
 /// [`resolve`] for contacts as the exact arithmetic reads them (each frictional one's rays
@@ -329,6 +333,7 @@ pub(crate) fn resolve_contacts(
     negative: u64,
     weak: u64,
     cross: impl Fn(usize, usize) -> Option<i8>,
+    closure_only: bool,
 ) -> Option<Verdict> {
     if contacts.len() > 1 && contacts.windows(2).all(|p| p[0].edge == p[1].edge) {
         // Every finger on one edge (no demand here): each contact force has the component 1
@@ -352,9 +357,14 @@ pub(crate) fn resolve_contacts(
         return None;
     }
     let mut dd = DdWrenches::of(contacts);
-    resolve(&rays[..n], negative, weak, cross, |a, b, c| {
-        dd.det_sign(a, b, c)
-    })
+    resolve(
+        &rays[..n],
+        negative,
+        weak,
+        cross,
+        |a, b, c| dd.det_sign(a, b, c),
+        closure_only,
+    )
 }
 
 #[cfg(test)]

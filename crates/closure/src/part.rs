@@ -619,7 +619,12 @@ fn firm_verdict_of<const K: usize>(part: &Part, row: &Row, tol: f64) -> Option<V
             mu: row.frictional[j].then_some(row.mu[j]),
         };
     }
-    crate::parallel::resolve_contacts(&inputs[..k], m, signs.negative, signs.weak, |e, f| {
-        part.parallel_sign(e, f)
-    })
+    crate::parallel::resolve_contacts(
+        &inputs[..k],
+        m,
+        signs.negative,
+        signs.weak,
+        |e, f| part.parallel_sign(e, f),
+        false,
+    )
 }
