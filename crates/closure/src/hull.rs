@@ -714,10 +714,13 @@ mod tests {
     /// zero in place of an exact look and a facet with only repeats of its own on its plane
     /// taken as `no-closure`, it is the definition's verdict
     /// ([`crate::input::by_definition`], every determinant in big integers, every move tried);
-    /// and they decide most such grasps, both ways. Fails where every zero is let off the
-    /// facet, or a frictionless finger is taken for a frictional one at its point.
+    /// and they decide most such grasps, both ways; asked for closure alone ([`has_closure`]),
+    /// its answer, there and on fingers on two opposite sides of the square (frictionless ones
+    /// of rank 2, whose every determinant is zero in closed form: no closure, which only the
+    /// question of closure alone is told on the fast path). Fails where a frictionless finger is taken for a frictional one at its point,
+    /// or a pair of one sign resting on a zero is taken for closure.
     #[test]
-    fn the_fast_paths_decide_fingers_at_one_point_as_the_definition() {
+    fn the_fast_paths_decide_repeats_and_parallel_sides_as_the_definition() {
         use crate::{Contact, ContactModel, Grasp};
         use polygrasp_geometry::Polygon;
         let polygons = [
@@ -731,6 +734,7 @@ mod tests {
             .collect();
         let mut next = crate::testing::uniform(0xfa57_2ca7);
         let (mut decided, mut asked, mut closure, mut none) = (0, 0, 0, 0);
+        let mut closure_only = 0;
         for trial in 0..900 {
             let (poly, part) = (&polygons[trial % 3], &parts[trial % 3]);
             let n = poly.num_edges();
@@ -763,6 +767,12 @@ mod tests {
             let s: Vec<f64> = contacts.iter().map(|c| c.s).collect();
             let frictional: Vec<bool> = contacts.iter().map(|c| c.model.is_frictional()).collect();
             let row = crate::part::fast_verdict(part, &edges, &s, &frictional, &[0.5; 4][..count]);
+            // Closure alone (what `has_closure` asks): a facet resting on a zero is no closure.
+            assert_eq!(has_closure(&g, HULL_TOL), want.is_closure(), "{contacts:?}");
+            if let Some(got) = fast_path(&g, HULL_TOL, true) {
+                assert_eq!(got.is_closure(), want.is_closure(), "{contacts:?}");
+                closure_only += 1;
+            }
             for got in [fast_path(&g, HULL_TOL, false), row] {
                 asked += 1;
                 if let Some(got) = got {
@@ -773,9 +783,38 @@ mod tests {
                 }
             }
         }
+        // Three or four fingers on two opposite sides of the square: rays parallel at every
+        // `mu`, zeros in closed form, many facets resting on them (no closure, perhaps the
+        // boundary), which closure alone need not tell apart.
+        let mut only_closure_told = 0;
+        for trial in 0..300 {
+            let contacts: Vec<Contact> = (0..3 + trial % 2)
+                .map(|i| {
+                    let (edge, s) = (2 * (i % 2), 0.05 + 0.9 * next());
+                    if trial % 3 == 0 {
+                        // Frictionless: every force along one line, rank 2 at most.
+                        Contact::frictionless(edge, s)
+                    } else {
+                        Contact::frictional(edge, s, 0.02 + 0.2 * next())
+                    }
+                })
+                .collect();
+            let g = Grasp::new(&polygons[0], None, &contacts).unwrap();
+            let want = crate::input::by_definition(&g).is_closure();
+            assert_eq!(has_closure(&g, HULL_TOL), want, "{contacts:?}");
+            if let Some(got) = fast_path(&g, HULL_TOL, true) {
+                assert_eq!(got.is_closure(), want, "{contacts:?}");
+                only_closure_told += usize::from(fast_path(&g, HULL_TOL, false).is_none());
+            }
+        }
         assert!(
-            decided * 10 >= asked * 8 && closure >= 60 && none >= 1000,
-            "{decided} of {asked}: {closure} {none}"
+            decided * 10 >= asked * 8
+                && closure >= 60
+                && none >= 1000
+                && closure_only >= 700
+                && only_closure_told >= 30,
+            "{decided} of {asked}: {closure} {none}, closure alone {closure_only} \
+             {only_closure_told}"
         );
     }
 
