@@ -219,6 +219,26 @@ fn bench(c: &mut Criterion) {
             })
         });
     }
+    // The unit square: sides exactly parallel or at right angles, so that at `mu*` the lines
+    // of two facing fingers often coincide exactly, and three rays on opposite sides are
+    // parallel at every `mu` (determinants exactly zero).
+    let square = Polygon::from_coords(&[[0., 0.], [1., 0.], [1., 1.], [0., 1.]]).unwrap();
+    let square_part = Part::new(&square, None).unwrap();
+    let square_edges: Vec<i64> = (0..3 * few).map(|_| (rng.next_u64() % 4) as i64).collect();
+    let square_columns = Columns {
+        edges: &square_edges,
+        ..hex_few
+    };
+    group.bench_function("square_critical_mu_100k_one_thread", |b| {
+        b.iter(|| {
+            let answers = Answers {
+                status: &mut status[..few],
+                epsilon: None,
+                critical_mu: Some(&mut critical),
+            };
+            check_columns_on(&square_part, black_box(&square_columns), answers, Isa::Best).unwrap();
+        })
+    });
     group.throughput(Throughput::Elements(ROWS as u64));
     let with_epsilon = Wanted {
         epsilon: true,

@@ -1849,6 +1849,42 @@ mod tests {
         );
     }
 
+    /// Checks [`critical_mu`] of `g` against `exact(g, mu)`, its exact verdict at `mu` by an
+    /// independent route: `mu*` is the float at which it says no closure and after which it says
+    /// closure (`Zero` closure at `MU_MIN`, `Never` none at `MU_MAX`), and the verdict beside
+    /// it, where [`critical_mu_and_verdict`] gives one, is `exact`'s at `random`, at `mu*` and
+    /// at the float above. Whether `mu*` was a float, and how many verdicts were given.
+    fn confirmed_by(
+        poly: &Polygon,
+        g: &Grasp,
+        random: f64,
+        exact: impl Fn(&Grasp, f64) -> Verdict,
+    ) -> (bool, usize) {
+        let found = critical_mu(poly, g);
+        let closes = |mu: f64| exact(g, mu).is_closure();
+        let mut at = vec![random];
+        match found {
+            CriticalMu::Zero => assert!(closes(MU_MIN), "{g:?}"),
+            CriticalMu::Never => assert!(!closes(MU_MAX), "{g:?}"),
+            CriticalMu::At(c) => {
+                assert!(!closes(c) && closes(next_above(c)), "{g:?} {c}");
+                at.extend([c, next_above(c)]);
+            }
+        }
+        let mut told = 0;
+        for &mu in &at {
+            let mut moved = g.clone();
+            moved.set_friction(mu);
+            let (again, verdict) = critical_mu_and_verdict(poly, &moved);
+            assert_eq!(again, found, "{g:?}");
+            if let Some(verdict) = verdict {
+                assert_eq!(verdict, exact(g, mu), "{g:?} at {mu}");
+                told += 1;
+            }
+        }
+        (at.len() > 1, told)
+    }
+
     /// Fingers at one point (the same edge and `s`; frictional ones of several `mu` among
     /// them, which critical friction makes one): `mu*` is the float after which the definition
     /// ([`crate::input::by_definition`], every determinant in big integers) says closure of the
@@ -1863,11 +1899,6 @@ mod tests {
             Polygon::from_coords(&crate::testing::HEXAGON).unwrap(),
             Polygon::from_coords(&[[0.0, 0.0], [3.0, 0.0], [1.0, 2.0]]).unwrap(),
         ];
-        let by_definition = |g: &Grasp, mu: f64| {
-            let mut moved = g.clone();
-            moved.set_friction(mu);
-            crate::input::by_definition(&moved)
-        };
         let mut next = crate::testing::uniform(0xc0_1ac7);
         let (mut found_at, mut told) = (0, 0);
         for trial in 0..300 {
@@ -1894,28 +1925,13 @@ mod tests {
                 contacts.push(c);
             }
             let g = Grasp::new(poly, None, &contacts).unwrap();
-            let found = critical_mu(poly, &g);
-            let closes = |mu| by_definition(&g, mu) == Verdict::Closure;
-            let mut at = vec![0.05 + 2.0 * next()];
-            match found {
-                CriticalMu::Zero => assert!(closes(MU_MIN), "{contacts:?}"),
-                CriticalMu::Never => assert!(!closes(MU_MAX), "{contacts:?}"),
-                CriticalMu::At(c) => {
-                    assert!(!closes(c) && closes(next_above(c)), "{contacts:?} {c}");
-                    found_at += 1;
-                    at.extend([c, next_above(c)]);
-                }
-            }
-            for mu in at {
+            let (at, verdicts) = confirmed_by(poly, &g, 0.05 + 2.0 * next(), |g, mu| {
                 let mut moved = g.clone();
                 moved.set_friction(mu);
-                let (again, verdict) = critical_mu_and_verdict(poly, &moved);
-                assert_eq!(again, found, "{contacts:?}");
-                if let Some(verdict) = verdict {
-                    assert_eq!(verdict, by_definition(&g, mu), "{contacts:?} at {mu}");
-                    told += 1;
-                }
-            }
+                crate::input::by_definition(&moved)
+            });
+            found_at += usize::from(at);
+            told += verdicts;
         }
         assert!(found_at >= 100 && told >= 300, "{found_at} {told}");
     }
@@ -1949,35 +1965,13 @@ mod tests {
                 })
                 .collect();
             let g = Grasp::new(poly, None, &contacts).unwrap();
-            let closes = |mu: f64| {
+            let (at, verdicts) = confirmed_by(poly, &g, 0.05 + 2.0 * next(), |g, mu| {
                 let mut moved = g.clone();
                 moved.set_friction(mu);
                 hull::verdict_without_fast_path(&moved, HULL_TOL)
-            };
-            let found = critical_mu(poly, &g);
-            let mut at = vec![0.05 + 2.0 * next()];
-            match found {
-                CriticalMu::Zero => assert!(closes(MU_MIN).is_closure(), "{contacts:?}"),
-                CriticalMu::Never => assert!(!closes(MU_MAX).is_closure(), "{contacts:?}"),
-                CriticalMu::At(c) => {
-                    assert!(
-                        !closes(c).is_closure() && closes(next_above(c)).is_closure(),
-                        "{contacts:?} {c}"
-                    );
-                    found_at += 1;
-                    at.extend([c, next_above(c)]);
-                }
-            }
-            for mu in at {
-                let mut moved = g.clone();
-                moved.set_friction(mu);
-                let (again, verdict) = critical_mu_and_verdict(poly, &moved);
-                assert_eq!(again, found, "{contacts:?}");
-                if let Some(verdict) = verdict {
-                    assert_eq!(verdict, closes(mu), "{contacts:?} at {mu}");
-                    told += 1;
-                }
-            }
+            });
+            found_at += usize::from(at);
+            told += verdicts;
         }
         assert!(found_at >= 250 && told >= 500, "{found_at} {told}");
     }
