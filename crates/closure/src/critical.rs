@@ -59,7 +59,7 @@ use crate::wrench::Wrench;
 
 /// Below this, a determinant of unit wrenches from its cubic is left to the exact test.
 pub const FAST_MARGIN: f64 = 1e-9;
-use polygrasp_geometry::{cross, Point, Polygon};
+use polygrasp_geometry::{cross, Polygon};
 
 /// The critical coefficient of friction of a grasp.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -563,12 +563,13 @@ fn closes_near(
             return verdict == Verdict::Closure;
         }
     }
-    weak_signed(m, negative, weak, mu, exact).unwrap_or_else(|| closes_at(grasp, mu))
+    weak_signed(grasp, m, negative, weak, mu, exact).unwrap_or_else(|| closes_at(grasp, mu))
 }
 
 /// The verdict at `mu` from the firm signs `negative` and the `weak` determinants signed
 /// exactly ([`ExactCubics::sign_at`]); `None` where one cannot be.
 fn weak_signed(
+    grasp: &Grasp,
     m: usize,
     negative: u64,
     weak: u64,
@@ -590,12 +591,6 @@ fn weak_signed(
         rest &= rest - 1;
         let (j, k, l) = crate::signs::TRIPLES[at];
         let (j, k, l) = (usize::from(j), usize::from(k), usize::from(l));
-        if let Some(sign) = exact.parallel_sign((j, k, l)) {
-            // Three rays parallel at every `mu` (on exactly parallel edges): often exactly zero.
-            zero |= u64::from(sign == 0) << at;
-            negative = negative & !(1 << at) | u64::from(sign < 0) << at;
-            continue;
-        }
         let aligned = if whole(j, k) {
             Some(((j, k), l, false))
         } else if whole(j, l) {
@@ -607,10 +602,8 @@ fn weak_signed(
         };
         let sign = match exact.sign_at(at, (j, k, l), mu, aligned) {
             Some(sign) => sign,
-            // Three forces exactly parallel at this `mu` (cone edges of sides at right angles
-            // at `mu = 1`): zero, which no bound shows.
-            None if exact.forces_parallel((j, k, l), mu)? => 0,
-            None => return None,
+            // Within the double-double's bound: on exact inputs, often exactly zero.
+            None => exact.zero_at(&Zeros(grasp), (j, k, l), mu, aligned)?,
         };
         zero |= u64::from(sign == 0) << at;
         negative = negative & !(1 << at) | u64::from(sign < 0) << at;
@@ -654,16 +647,9 @@ struct ExactCubics {
     /// [`WrenchParts::signs_with`]'s masks), with the pair's number (`j m + k`) and the `mu`'s
     /// bits.
     crossed: Option<((usize, u64), (u32, u32))>,
-    /// The last answer of [`ExactCubics::rays_parallel`], with the pair's number and the `mu`'s
-    /// bits.
+    /// The last answer of [`Zeros::rays_parallel`] ([`ExactCubics::zero_at`]), with the pair's
+    /// number and the `mu`'s bits.
     parallel: Option<((usize, u64), bool)>,
-    /// Per wrench, its ray as [`crate::parallel`]'s closed forms read it (every frictional
-    /// `mu` the same, as the search sets it), for three rays parallel at every `mu` (the same
-    /// side of contacts on parallel edges: a determinant identically zero on exact inputs).
-    rays: [crate::parallel::Ray; crate::signs::FIRM_MAX],
-    /// Per contact, its edge and the edge's ends (for the exact signs of the edges' cross
-    /// products).
-    edges: Vec<(usize, Point, Point)>,
 }
 
 impl ExactCubics {
@@ -682,22 +668,6 @@ impl ExactCubics {
         }
         if self.cubics.len() < triples {
             self.cubics.resize(triples, CubicDd::default());
-        }
-        self.edges.clear();
-        let mut ray = 0;
-        for c in contacts {
-            self.edges.push((c.edge, c.edge_start, c.edge_end));
-            for side in 0..c.model.num_primitives() {
-                if let Some(slot) = self.rays.get_mut(ray) {
-                    *slot = crate::parallel::Ray {
-                        edge: c.edge,
-                        s: c.s,
-                        mu: u64::from(c.model.is_frictional()),
-                        plus: side == 0,
-                    };
-                }
-                ray += 1;
-            }
         }
         self.pairs_formed = 0;
         self.cubics_asked = 0;
@@ -750,22 +720,6 @@ impl ExactCubics {
         Some(&self.pairs[at])
     }
 
-    /// The exact sign of the determinant of rays `(j, k, l)` where the three are parallel at
-    /// every `mu` ([`crate::parallel::triple_sign`]'s closed forms: zero, or the order of two
-    /// on one edge times the edges' exact cross product); `None` for any other three.
-    fn parallel_sign(&self, (j, k, l): (usize, usize, usize)) -> Option<i8> {
-        let rays = self.rays.get(..self.m)?;
-        let cross = |e: usize, f: usize| {
-            if e == f {
-                return Some(0);
-            }
-            let ends = |edge: usize| self.edges.iter().find(|c| c.0 == edge);
-            let (p, q) = (ends(e)?, ends(f)?);
-            crate::parallel::cross_sign(&p.1, &p.2, &q.1, &q.2)
-        };
-        crate::parallel::triple_sign(&rays[j], &rays[k], &rays[l], &cross)
-    }
-
     /// The exact sign of the determinant of triple number `at`, `(j, k, l)`, at `mu`, when the
     /// double-double decides it. Where the pair `(p, q)` of the triple (with `r` the third, `flip`
     /// when `det(p, q, r)` is the triple's negated) has wrenches whose lines of action nearly
@@ -794,13 +748,33 @@ impl ExactCubics {
                 let sign = if negative >> r & 1 == 1 { -1 } else { 1 };
                 return Some(if flip { -sign } else { sign });
             }
-            // Not decided: the lines of action may coincide exactly (on exact inputs, at a
-            // friction that is a float), and then every determinant with the pair is zero.
+        }
+        self.cubic(at, triple)?.sign_at(mu)
+    }
+
+    /// The exact sign of the determinant of rays `(j, k, l)` at `mu` that [`Self::sign_at`]
+    /// could not tell, where a closed form of `zeros` gives it: three rays parallel at every
+    /// `mu` ([`Zeros::parallel_sign`]), an aligned pair (as `sign_at`'s) whose lines of action
+    /// coincide exactly at `mu` (zero; asked once per pair and `mu`), three forces exactly
+    /// parallel at `mu` (zero). `None` where none does.
+    #[cold]
+    #[inline(never)]
+    fn zero_at(
+        &mut self,
+        zeros: &Zeros,
+        (j, k, l): (usize, usize, usize),
+        mu: f64,
+        aligned: Option<((usize, usize), usize, bool)>,
+    ) -> Option<i8> {
+        if let Some(sign) = zeros.parallel_sign((j, k, l)) {
+            return Some(sign);
+        }
+        if let Some(((p, q), _, _)) = aligned {
             let key = (p * self.m + q, mu.to_bits());
             let parallel = match self.parallel {
                 Some((k, parallel)) if k == key => parallel,
                 _ => {
-                    let parallel = self.rays_parallel(p, q, mu) == Some(true);
+                    let parallel = zeros.rays_parallel(p, q, mu) == Some(true);
                     self.parallel = Some((key, parallel));
                     parallel
                 }
@@ -809,7 +783,55 @@ impl ExactCubics {
                 return Some(0);
             }
         }
-        self.cubic(at, triple)?.sign_at(mu)
+        zeros.forces_parallel((j, k, l), mu)?.then_some(0)
+    }
+}
+
+/// The closed forms of determinants that are exactly zero on exact inputs (sides exactly
+/// parallel or at right angles, points and `mu` of few bits), read from the grasp's contacts
+/// only where the double-double cannot sign one; every frictional `mu` is the one asked
+/// (critical friction sets one on all). Wrench `w` is numbered as [`form`] numbers them.
+struct Zeros<'a>(&'a Grasp);
+
+impl Zeros<'_> {
+    /// Wrench `w`'s contact and side (0 for `n + mu t`, 1 for `n - mu t`; 0 for a frictionless
+    /// `n`).
+    fn ray(&self, w: usize) -> Option<(&crate::grasp::PlacedContact, usize)> {
+        let mut first = 0;
+        for c in self.0.contacts() {
+            let k = c.model.num_primitives();
+            if w < first + k {
+                return Some((c, w - first));
+            }
+            first += k;
+        }
+        None
+    }
+
+    /// The exact sign of the determinant of rays `(j, k, l)` where the three are parallel at
+    /// every `mu` ([`crate::parallel::triple_sign`]'s closed forms: zero, or the order of two
+    /// on one edge times the edges' exact cross product); `None` for any other three.
+    fn parallel_sign(&self, (j, k, l): (usize, usize, usize)) -> Option<i8> {
+        let parallel = |w: usize| {
+            let (c, side) = self.ray(w)?;
+            Some(crate::parallel::Ray {
+                edge: c.edge,
+                s: c.s,
+                mu: u64::from(c.model.is_frictional()),
+                plus: side == 0,
+            })
+        };
+        let (x, y, z) = (parallel(j)?, parallel(k)?, parallel(l)?);
+        let contacts = self.0.contacts();
+        let cross = |e: usize, f: usize| {
+            if e == f {
+                return Some(0);
+            }
+            let on = |edge: usize| contacts.iter().find(|c| c.edge == edge);
+            let (p, q) = (on(e)?, on(f)?);
+            crate::parallel::cross_sign(&p.edge_start, &p.edge_end, &q.edge_start, &q.edge_end)
+        };
+        crate::parallel::triple_sign(&x, &y, &z, &cross)
     }
 
     /// Whether rays `p` and `q` at `mu` are exactly parallel wrenches
@@ -826,19 +848,13 @@ impl ExactCubics {
         crate::exact::forces_parallel_exactly([(&a.0, a.1), (&b.0, b.1), (&c.0, c.1)], mu)
     }
 
-    /// Ray `w`'s contact as the exact arithmetic reads it (every frictional `mu` set to `mu`),
-    /// and its side.
+    /// Ray `w`'s contact as the exact arithmetic reads it (its `mu`, if frictional, set to
+    /// `mu`), and its side.
     fn input(&self, w: usize, mu: f64) -> Option<(ContactInput, usize)> {
-        let ray = self.rays.get(w)?;
-        let &(edge, start, end) = self.edges.iter().find(|e| e.0 == ray.edge)?;
-        let contact = ContactInput {
-            edge,
-            start,
-            end,
-            s: ray.s,
-            mu: (ray.mu != 0).then_some(mu),
-        };
-        Some((contact, usize::from(!ray.plus)))
+        let (c, side) = self.ray(w)?;
+        let mut input = ContactInput::of(c);
+        input.mu = input.mu.map(|_| mu);
+        Some((input, side))
     }
 }
 
