@@ -822,15 +822,7 @@ impl Zeros<'_> {
             })
         };
         let (x, y, z) = (parallel(j)?, parallel(k)?, parallel(l)?);
-        let contacts = self.0.contacts();
-        let cross = |e: usize, f: usize| {
-            if e == f {
-                return Some(0);
-            }
-            let on = |edge: usize| contacts.iter().find(|c| c.edge == edge);
-            let (p, q) = (on(e)?, on(f)?);
-            crate::parallel::cross_sign(&p.edge_start, &p.edge_end, &q.edge_start, &q.edge_end)
-        };
+        let cross = |e, f| crate::parallel::contacts_cross_sign(self.0.contacts(), e, f);
         crate::parallel::triple_sign(&x, &y, &z, &cross)
     }
 

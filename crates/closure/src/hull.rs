@@ -656,15 +656,7 @@ fn resolve_parallel(
         return None;
     }
     let contacts = grasp.contacts();
-    let cross = |e: usize, f: usize| {
-        if e == f {
-            return Some(0);
-        }
-        // The contacts on edges `e` and `f` carry their vertices.
-        let on = |edge: usize| contacts.iter().find(|c| c.edge == edge);
-        let (p, q) = (on(e)?, on(f)?);
-        crate::parallel::cross_sign(&p.edge_start, &p.edge_end, &q.edge_start, &q.edge_end)
-    };
+    let cross = |e, f| crate::parallel::contacts_cross_sign(contacts, e, f);
     let mut inputs = [crate::exact::ContactInput::default(); FIRM_MAX];
     for (slot, c) in inputs.iter_mut().zip(contacts) {
         *slot = crate::exact::ContactInput::of(c);

@@ -91,6 +91,22 @@ pub(crate) fn cross_sign(a: &Point, b: &Point, c: &Point, d: &Point) -> Option<i
     Some(u.0.mul(&v.1).sub(&u.1.mul(&v.0)).signum())
 }
 
+/// The exact sign of `u_e x u_f` for edges `e` and `f` that contacts of `contacts` are on (the
+/// contacts carry their edges' vertices): 0 for one edge; `None` where no contact is on one of
+/// them, or a coordinate is not finite.
+pub(crate) fn contacts_cross_sign(
+    contacts: &[crate::grasp::PlacedContact],
+    e: usize,
+    f: usize,
+) -> Option<i8> {
+    if e == f {
+        return Some(0);
+    }
+    let on = |edge: usize| contacts.iter().find(|c| c.edge == edge);
+    let (p, q) = (on(e)?, on(f)?);
+    cross_sign(&p.edge_start, &p.edge_end, &q.edge_start, &q.edge_end)
+}
+
 /// The exact sign of `u_i x u_j` for edges `i` and `j` of `polygon` (the edge vectors as the
 /// vertices are written): 0 exactly when the edges are parallel. `None` for an edge out of range
 /// or a coordinate that is not finite.
