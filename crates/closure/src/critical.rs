@@ -797,15 +797,8 @@ impl Zeros<'_> {
     /// Wrench `w`'s contact and side (0 for `n + mu t`, 1 for `n - mu t`; 0 for a frictionless
     /// `n`).
     fn ray(&self, w: usize) -> Option<(&crate::grasp::PlacedContact, usize)> {
-        let mut first = 0;
-        for c in self.0.contacts() {
-            let k = c.model.num_primitives();
-            if w < first + k {
-                return Some((c, w - first));
-            }
-            first += k;
-        }
-        None
+        let (i, side) = self.0.wrench_owners().nth(w)?;
+        Some((&self.0.contacts()[i], side))
     }
 
     /// The exact sign of the determinant of rays `(j, k, l)` where the three are parallel at
@@ -1773,11 +1766,7 @@ mod tests {
     /// boundary grasps), and where contacts of several `mu` get a verdict.
     #[test]
     fn the_verdict_beside_critical_friction_is_the_hull_tests() {
-        let polygons = [
-            Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap(),
-            Polygon::from_coords(&crate::testing::HEXAGON).unwrap(),
-            Polygon::from_coords(&[[0.0, 0.0], [3.0, 0.0], [1.0, 2.0]]).unwrap(),
-        ];
+        let polygons = crate::testing::square_hexagon_triangle();
         let mut next = crate::testing::uniform(0x7e_d1c7);
         let (mut told, mut asked, mut boundary, mut closure) = (0, 0, 0, 0);
         // (Of the random `mu`, up to three contacts: beside `mu*` the determinant that vanishes
@@ -1902,11 +1891,7 @@ mod tests {
     /// triangle, two to four contacts at `s` of a grid.
     #[test]
     fn fingers_at_one_point_get_the_critical_friction_of_the_definition() {
-        let polygons = [
-            Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap(),
-            Polygon::from_coords(&crate::testing::HEXAGON).unwrap(),
-            Polygon::from_coords(&[[0.0, 0.0], [3.0, 0.0], [1.0, 2.0]]).unwrap(),
-        ];
+        let polygons = crate::testing::square_hexagon_triangle();
         let mut next = crate::testing::uniform(0xc0_1ac7);
         let (mut found_at, mut told) = (0, 0);
         for trial in 0..300 {

@@ -288,12 +288,7 @@ impl<'a> Exact<'a> {
     /// 0 beyond the list) along its edge, every frictional `mu` by `dmu` (0 or 1).
     pub(crate) fn of(grasp: &'a Grasp, ds: &'a [i8], dmu: i8) -> Exact<'a> {
         let contacts = grasp.contacts();
-        let mut owner = Vec::with_capacity(2 * contacts.len() + 1);
-        for (i, c) in contacts.iter().enumerate() {
-            for k in 0..c.model.num_primitives() {
-                owner.push((i, k));
-            }
-        }
+        let mut owner: Vec<(usize, usize)> = grasp.wrench_owners().collect();
         if grasp.demand().is_some() {
             owner.push((contacts.len(), 0));
         }

@@ -60,11 +60,6 @@ pub struct PlacedContact {
     pub edge_end: Point,
 }
 
-/// The index of contact `i`'s first primitive wrench.
-fn first_wrench(contacts: &[PlacedContact], i: usize) -> usize {
-    contacts[..i].iter().map(|c| c.model.num_primitives()).sum()
-}
-
 impl PlacedContact {
     /// Whether `other` is at this contact's point by its input: the same edge and the same `s`,
     /// bit for bit (so the same exact point, whatever the floats of the point itself).
@@ -386,21 +381,30 @@ impl Grasp {
     /// value, and stays zero under any move that moves both fingers alike.
     pub(crate) fn repeated_wrenches(&self) -> Vec<usize> {
         let contacts = self.contacts();
-        let mut first = Vec::with_capacity(2 * contacts.len() + 1);
-        for (i, c) in contacts.iter().enumerate() {
-            let twin = contacts[..i].iter().position(|d| d.coincides(c));
-            for k in 0..c.model.num_primitives() {
-                let own = first.len();
-                first.push(match twin {
-                    Some(d) => first_wrench(contacts, d) + k,
-                    None => own,
-                });
-            }
-        }
+        let owners: Vec<(usize, usize)> = self.wrench_owners().collect();
+        let mut first: Vec<usize> = (0..owners.len())
+            .map(|w| {
+                let (i, k) = owners[w];
+                (0..w)
+                    .find(|&v| owners[v].1 == k && contacts[owners[v].0].coincides(&contacts[i]))
+                    .unwrap_or(w)
+            })
+            .collect();
         if self.demand.is_some() {
             first.push(first.len());
         }
         first
+    }
+
+    /// Each contact wrench's contact and its place among that contact's wrenches (0 for
+    /// `n + mu t` or a frictionless `n`, 1 for `n - mu t`), in the order of
+    /// [`primitive_wrenches_about`](Grasp::primitive_wrenches_about) (the demand's, last, is
+    /// not among them).
+    pub(crate) fn wrench_owners(&self) -> impl Iterator<Item = (usize, usize)> + '_ {
+        self.contacts()
+            .iter()
+            .enumerate()
+            .flat_map(|(i, c)| (0..c.model.num_primitives()).map(move |k| (i, k)))
     }
 
     /// The same grasp with every contact that coincides with an earlier one (the same edge, the

@@ -714,12 +714,7 @@ mod tests {
     #[test]
     fn the_fast_paths_decide_repeats_and_parallel_sides_as_the_definition() {
         use crate::{Contact, ContactModel, Grasp};
-        use polygrasp_geometry::Polygon;
-        let polygons = [
-            Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap(),
-            Polygon::from_coords(&crate::testing::HEXAGON).unwrap(),
-            Polygon::from_coords(&[[0.0, 0.0], [3.0, 0.0], [1.0, 2.0]]).unwrap(),
-        ];
+        let polygons = crate::testing::square_hexagon_triangle();
         let parts: Vec<_> = polygons
             .iter()
             .map(|p| crate::part::Part::new(p, None).unwrap())

@@ -157,17 +157,17 @@ impl Signs {
     fn strict_facet(&self, first: &[usize]) -> bool {
         (0..self.m).any(|j| {
             (j + 1..self.m).any(|k| {
-                let own = |l: usize| first[l] == first[j] || first[l] == first[k];
                 if first[j] == first[k] {
                     return false;
                 }
+                let own = |l: usize| first[l] == first[j] || first[l] == first[k];
                 let mut signs = (0..self.m)
                     .filter(|&l| l != j && l != k && !own(l))
                     .map(|l| self.get(j, k, l));
-                let Some(first) = signs.next() else {
+                let Some(sign) = signs.next() else {
                     return false;
                 };
-                first != 0 && signs.all(|s| s == first)
+                sign != 0 && signs.all(|s| s == sign)
             })
         })
     }
@@ -320,10 +320,7 @@ impl Analysis {
         let triples = triples_of(self.signs.m);
         let frictional = grasp.contacts().iter().any(|c| c.model.is_frictional());
         // Each wrench's contact (the demand's moves with none).
-        let mut owner = Vec::with_capacity(self.signs.m);
-        for (i, c) in grasp.contacts().iter().enumerate() {
-            owner.extend(std::iter::repeat_n(Some(i), c.model.num_primitives()));
-        }
+        let mut owner: Vec<Option<usize>> = grasp.wrench_owners().map(|(i, _)| Some(i)).collect();
         owner.resize(self.signs.m, None);
         for mv in moves(grasp.contacts().len(), frictional) {
             let moved = Exact::of(grasp, &mv.ds, i8::from(mv.mu_rises));
@@ -444,7 +441,6 @@ pub(crate) fn by_definition(grasp: &Grasp) -> Verdict {
 mod tests {
     use super::*;
     use crate::Contact;
-    use polygrasp_geometry::Polygon;
 
     #[test]
     fn signs_read_every_order_with_the_permutation_sign() {
@@ -498,11 +494,7 @@ mod tests {
     /// no-closure all occur, and the facet of repeats rules out the moves on many grasps.
     #[test]
     fn fingers_at_one_point_get_the_verdict_of_the_definition() {
-        let polygons = [
-            Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap(),
-            Polygon::from_coords(&crate::testing::HEXAGON).unwrap(),
-            Polygon::from_coords(&[[0.0, 0.0], [3.0, 0.0], [1.0, 2.0]]).unwrap(),
-        ];
+        let polygons = crate::testing::square_hexagon_triangle();
         let mut next = crate::testing::uniform(0x1d_e2ca);
         let mut seen = std::collections::HashMap::new();
         let (mut ruled_out, mut apart) = (0, 0);

@@ -21,3 +21,15 @@ pub(crate) fn uniform(seed: u64) -> impl FnMut() -> f64 {
         (x >> 11) as f64 / (1u64 << 53) as f64
     }
 }
+
+/// The unit square (sides exactly parallel and at right angles, dyadic points), the shipped
+/// hexagon (opposite sides antiparallel within rounding only) and a triangle: the polygons the
+/// exact-zero tests range over.
+pub(crate) fn square_hexagon_triangle() -> [polygrasp_geometry::Polygon; 3] {
+    use polygrasp_geometry::Polygon;
+    [
+        Polygon::from_coords(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap(),
+        Polygon::from_coords(&HEXAGON).unwrap(),
+        Polygon::from_coords(&[[0.0, 0.0], [3.0, 0.0], [1.0, 2.0]]).unwrap(),
+    ]
+}
