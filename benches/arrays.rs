@@ -239,6 +239,35 @@ fn bench(c: &mut Criterion) {
             check_columns_on(&square_part, black_box(&square_columns), answers, Isa::Best).unwrap();
         })
     });
+    // The grid with models mixed (each finger frictional with probability 0.6): one row in
+    // fifteen or so puts a frictionless finger at a frictional one's point, three forces
+    // through one point (a determinant exactly zero with no two columns equal).
+    let grid_frictional: Vec<bool> = (0..3 * few).map(|_| unit(&mut rng) < 0.6).collect();
+    let hex_grid_mixed = Columns {
+        frictional: Cells::each(&grid_frictional),
+        ..hex_grid
+    };
+    for (name, critical_mu) in [
+        ("hexagon_grid_mixed_verdict_100k_one_thread", false),
+        ("hexagon_grid_mixed_critical_mu_100k_one_thread", true),
+    ] {
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                let answers = Answers {
+                    status: &mut status[..few],
+                    epsilon: None,
+                    critical_mu: critical_mu.then_some(&mut critical[..]),
+                };
+                check_columns_on(
+                    &hexagon_part,
+                    black_box(&hex_grid_mixed),
+                    answers,
+                    Isa::Best,
+                )
+                .unwrap();
+            })
+        });
+    }
     group.throughput(Throughput::Elements(ROWS as u64));
     let with_epsilon = Wanted {
         epsilon: true,

@@ -753,7 +753,8 @@ impl ExactCubics {
     }
 
     /// The exact sign of the determinant of rays `(j, k, l)` at `mu` that [`Self::sign_at`]
-    /// could not tell, where a closed form of `zeros` gives it: three rays parallel at every
+    /// could not tell, where a closed form of `zeros` gives it: three rays at one point (zero at
+    /// every `mu`, [`Zeros::at_one_point`]), three rays parallel at every
     /// `mu` ([`Zeros::parallel_sign`]), an aligned pair (as `sign_at`'s) whose lines of action
     /// coincide exactly at `mu` (zero; asked once per pair and `mu`), three forces exactly
     /// parallel at `mu` (zero). `None` where none does.
@@ -766,6 +767,9 @@ impl ExactCubics {
         mu: f64,
         aligned: Option<((usize, usize), usize, bool)>,
     ) -> Option<i8> {
+        if zeros.at_one_point((j, k, l))? {
+            return Some(0);
+        }
         if let Some(sign) = zeros.parallel_sign((j, k, l)) {
             return Some(sign);
         }
@@ -799,6 +803,14 @@ impl Zeros<'_> {
     fn ray(&self, w: usize) -> Option<(&crate::grasp::PlacedContact, usize)> {
         let (i, side) = self.0.wrench_owners().nth(w)?;
         Some((&self.0.contacts()[i], side))
+    }
+
+    /// Whether rays `(j, k, l)` are of contacts at one point (one edge, one `s`, bit for bit:
+    /// a frictionless finger at a frictional one's point): three forces through it, so three
+    /// wrenches in the plane of the wrenches through it, a zero at every `mu`.
+    fn at_one_point(&self, (j, k, l): (usize, usize, usize)) -> Option<bool> {
+        let (a, b, c) = (self.ray(j)?.0, self.ray(k)?.0, self.ray(l)?.0);
+        Some(a.at_point_of(b) && a.at_point_of(c))
     }
 
     /// The exact sign of the determinant of rays `(j, k, l)` where the three are parallel at

@@ -359,17 +359,32 @@ fn firm_signs_of<const M: usize>(w: &[Wrench], tol: f64) -> Option<FirmSigns> {
 /// every pair with a nonzero determinant has both strict signs (a pair whose determinants are
 /// all zero is then a pair of parallel wrenches, the rank being 3); no closure when some pair's
 /// determinants are all nonzero and of one sign (a facet every small move keeps, so not the
-/// boundary), zeros allowed only where the third wrench is a repeat of one of the pair's (bits
-/// of `twins`, among `zero`: determinants with two equal columns, as of two fingers at one
-/// point; the facet still rules every small move out, see `input`'s `strict_facet`). `None`
-/// otherwise: all zero (rank 2 at most), or a facet resting on another zero, which may be the
-/// boundary ([`crate::input`] decides). With `closure_only`, those are `no-closure` too (the
-/// signs tell closure exactly, not the boundary).
+/// boundary), zeros allowed only where `exempt` (among `zero`) says a facet may rest on them
+/// and still rule out every small move. `None` otherwise: all zero (rank 2 at most), or a facet
+/// resting on another zero, which may be the boundary ([`crate::input`] decides). With
+/// `closure_only`, those are `no-closure` too (the signs tell closure exactly, not the
+/// boundary).
+///
+/// Two kinds of zero are exempt (`crate::parallel`'s `structural_zeros`):
+///
+/// - determinants with two equal columns (two fingers at one point): for a pair with the
+///   third wrench a repeat of one of its own, the facet still rules every small move out (see
+///   `input`'s `strict_facet`);
+/// - determinants of three wrenches at one point `p` (fingers on one edge at one `s`, models
+///   mixed), for a pair of them: its plane is the plane of the wrenches through `p`, and if every
+///   wrench not at `p` is strictly on one side of it, no small move gives closure. Take moments
+///   about `p`, the others' positive. The fingers at `p` share the edge's normal `n` and tangent
+///   `t`; a finger moved along the edge by `d` gives each of its forces `n +- mu' t` (any `mu'`,
+///   risen or not; `n` if frictionless) the moment `d (u x n)`, the same for all its forces. With
+///   `lambda |n|^2` the largest `|d (u x n)|` of the moves, the functional `(lambda n, 1)` (force,
+///   moment) is at least 0 on every moved wrench at `p` (`n . t = 0`) and positive on the others
+///   for small moves: no positive span. A frictionless finger at a frictional one's point is the
+///   case that needs this (its `n` is the mean of the rays, a zero with no two columns equal).
 pub(crate) fn decide_exact_signs(
     m: usize,
     negative: u64,
     zero: u64,
-    twins: u64,
+    exempt: u64,
     closure_only: bool,
 ) -> Option<Verdict> {
     if !(4..=FIRM_MAX).contains(&m) {
@@ -391,7 +406,7 @@ pub(crate) fn decide_exact_signs(
             if (p != 0) == (n != 0) {
                 continue;
             }
-            if (p | n) == held & !twins || closure_only {
+            if (p | n) == held & !exempt || closure_only {
                 return Some(Verdict::NoClosure);
             }
             closure = false;
@@ -729,9 +744,9 @@ mod tests {
             let mut contacts: Vec<Contact> = Vec::new();
             for i in 0..count {
                 let model = if i == 1 && next() < 0.8 {
-                    // (Mostly the same model: a frictionless finger at a frictional one's
-                    // point leaves three forces through it, zero with no equal columns,
-                    // to the exact path.)
+                    // (Mostly the same model, a repeat; else, often, a frictionless finger
+                    // at a frictional one's point, three forces through it, whose own test
+                    // is `fingers_of_mixed_models_at_one_point_are_decided_as_the_definition`.)
                     contacts[0].model
                 } else if next() < 0.3 {
                     ContactModel::Frictionless
@@ -802,6 +817,93 @@ mod tests {
                 && only_closure_told >= 30,
             "{decided} of {asked}: {closure} {none}, closure alone {closure_only} \
              {only_closure_told}"
+        );
+    }
+
+    /// A frictionless finger at a frictional one's point (the same edge and `s`), now and then
+    /// a third finger there (frictionless, or frictional with another `mu`): three forces through
+    /// one point, zero with no two columns equal. Both fast paths (the grasp's and the row's)
+    /// decide every such grasp whose other fingers are placed at random, the zeros exempt from
+    /// resting a facet on (`decide_exact_signs`), with the verdict of the definition
+    /// ([`crate::input::by_definition`], every move tried), both ways. Other fingers on a grid
+    /// with `mu` 1/2 or 1 meet other zeros (lines of action through grid points), and the
+    /// definition finds the boundary on some: the fast paths leave those to the exact path.
+    /// Fails when the zeros of three rays at one point are taken for any sign, or when every
+    /// zero is exempt.
+    #[test]
+    fn fingers_of_mixed_models_at_one_point_are_decided_as_the_definition() {
+        use crate::{Contact, Grasp};
+        let polygons = crate::testing::square_hexagon_triangle();
+        let parts: Vec<_> = polygons
+            .iter()
+            .map(|p| crate::part::Part::new(p, None).unwrap())
+            .collect();
+        let mut next = crate::testing::uniform(0xc01_0ca7e);
+        let (mut asked, mut decided, mut closure, mut none, mut boundary) = (0, 0, 0, 0, 0);
+        for trial in 0..1500 {
+            let (poly, part) = (&polygons[trial % 3], &parts[trial % 3]);
+            let n = poly.num_edges();
+            // Every other trial, the other fingers on a grid with a simple `mu`.
+            let on_grid = trial % 2 == 1;
+            let mu = if on_grid {
+                [0.5, 1.0][(next() * 2.0) as usize]
+            } else {
+                0.1 + 0.9 * next()
+            };
+            let (edge, s) = (
+                (next() * n as f64) as usize,
+                (1.0 + (next() * 3.0).floor()) / 4.0,
+            );
+            let mut contacts = vec![
+                Contact::frictional(edge, s, mu),
+                Contact::frictionless(edge, s),
+            ];
+            match trial % 6 {
+                0 => contacts.push(Contact::frictionless(edge, s)),
+                3 => contacts.push(Contact::frictional(edge, s, mu / 2.0)),
+                _ => {}
+            }
+            for _ in 0..1 + trial % 2 {
+                let e = (next() * n as f64) as usize;
+                let t = if on_grid {
+                    (1.0 + (next() * 3.0).floor()) / 4.0
+                } else {
+                    0.05 + 0.9 * next()
+                };
+                contacts.push(if next() < 0.5 {
+                    Contact::frictionless(e, t)
+                } else {
+                    Contact::frictional(e, t, mu)
+                });
+            }
+            let g = Grasp::new(poly, None, &contacts).unwrap();
+            let want = crate::input::by_definition(&g);
+            boundary += usize::from(want == Verdict::Boundary);
+            let edges: Vec<i64> = contacts.iter().map(|c| c.edge as i64).collect();
+            let s: Vec<f64> = contacts.iter().map(|c| c.s).collect();
+            let frictional: Vec<bool> = contacts.iter().map(|c| c.model.is_frictional()).collect();
+            let mus: Vec<f64> = contacts
+                .iter()
+                .map(|c| c.model.mu().unwrap_or(mu))
+                .collect();
+            let row = crate::part::fast_verdict(part, &edges, &s, &frictional, &mus);
+            for got in [fast_path(&g, HULL_TOL, false), row] {
+                if let Some(got) = got {
+                    assert_eq!(got, want, "{contacts:?}");
+                }
+                if !on_grid {
+                    asked += 1;
+                    if let Some(got) = got {
+                        decided += 1;
+                        closure += usize::from(got == Verdict::Closure);
+                        none += usize::from(got == Verdict::NoClosure);
+                    }
+                }
+            }
+        }
+        assert!(
+            decided * 100 >= asked * 99 && closure >= 100 && none >= 500 && boundary >= 20,
+            "{decided} of {asked}: {closure} closure, {none} none; {boundary} on the boundary"
         );
     }
 

@@ -9,10 +9,10 @@
 //! (the `pulp` crate: the best the processor has unless a test forces one). Each lane does the
 //! scalar fast path's arithmetic in the same order, so its float values are the scalar path's
 //! to the bit and every row it decides, the row path decides the same way. A determinant in the
-//! band is signed as the row path signs it (parallel rays in closed form, else double-double)
-//! when every contact of the row is frictional; a lane it cannot decide (such a determinant
-//! with a frictionless contact, or one that only the exact path signs, an invalid contact, a
-//! frame out of the normal range) is left to the caller, which checks that row alone.
+//! band is signed as the row path signs it (fingers at one point and parallel rays in closed
+//! form, else double-double), on the wrenches kept where a contact is frictionless; a lane it
+//! cannot decide (a determinant that only the exact path signs, an invalid contact, a frame out
+//! of the normal range) is left to the caller, which checks that row alone.
 //!
 //! Rows of two to four contacts (four, six or eight wrenches: a frictionless contact is a
 //! frictional one with `mu = 0` whose second ray, the same wrench, is dropped, with the
@@ -25,23 +25,30 @@ use crate::parallel::resolve_contacts;
 use crate::part::{Cells, Columns, Part};
 use crate::signs::{lookup, spans_by_pairs, C3, HOLDING};
 
-/// The verdict of the `count` wrenches kept of `m` (`dropped` is the union of [`HOLDING`] of
-/// the wrenches dropped) from the signs of their determinants, all firm: the kept triples' sign bits
-/// compressed to the kept wrenches' own numbering (removing wrenches keeps the triples' order,
-/// so the compression is a bit extraction), then the table of that many wrenches.
-fn spans_kept(m: usize, count: usize, negative: u64, dropped: u64) -> Verdict {
+/// The bits of `bits` (one per triple of `m` wrenches) of the triples with no wrench dropped
+/// (`dropped` the union of [`HOLDING`] of the wrenches dropped), renumbered as triples of the
+/// wrenches kept: removing wrenches keeps the triples' order, so this is a bit extraction.
+fn kept_bits(m: usize, bits: u64, dropped: u64) -> u64 {
     let all = (1u64 << C3[m]) - 1;
-    let kept = all & !dropped;
-    if count < 4 {
-        return Verdict::NoClosure;
-    }
-    let (mut pattern, mut at, mut left) = (0u64, 0, kept);
+    let (mut out, mut at, mut left) = (0u64, 0, all & !dropped);
     while left != 0 {
         let bit = left & left.wrapping_neg();
-        pattern |= u64::from(negative & bit != 0) << at;
+        out |= u64::from(bits & bit != 0) << at;
         at += 1;
         left ^= bit;
     }
+    out
+}
+
+/// The verdict of the `count` wrenches kept of `m` (`dropped` is the union of [`HOLDING`] of
+/// the wrenches dropped) from the signs of their determinants, all firm: the kept triples' sign
+/// bits in the kept wrenches' own numbering ([`kept_bits`]), then the table of that many
+/// wrenches.
+fn spans_kept(m: usize, count: usize, negative: u64, dropped: u64) -> Verdict {
+    if count < 4 {
+        return Verdict::NoClosure;
+    }
+    let pattern = kept_bits(m, negative, dropped);
     let spans = match count {
         4 => lookup(&crate::hull::SPANS_4, pattern),
         5 => lookup(&crate::hull::SPANS_5, pattern),
@@ -344,11 +351,7 @@ fn firm_lanes<const K: usize, const M: usize, const D: usize>(
         if !ok[l] {
             continue;
         }
-        let verdict = if dropped[l] != 0 {
-            // Frictionless contacts: the signs of the determinants of the wrenches kept.
-            (weak[l] & !dropped[l] == 0)
-                .then(|| spans_kept(M, M - frictionless[l], negative[l], dropped[l]))
-        } else if weak[l] == 0 {
+        let verdict = if dropped[l] == 0 && weak[l] == 0 {
             let spans = match M {
                 4 => lookup(&crate::hull::SPANS_4, negative[l]),
                 6 => lookup(&crate::hull::SPANS_6, negative[l]),
@@ -359,21 +362,33 @@ fn firm_lanes<const K: usize, const M: usize, const D: usize>(
             } else {
                 Verdict::NoClosure
             })
+        } else if weak[l] & !dropped[l] == 0 {
+            // Frictionless contacts: the signs of the determinants of the wrenches kept.
+            Some(spans_kept(M, M - frictionless[l], negative[l], dropped[l]))
         } else {
-            // Parallel rays: the weak determinants in closed form, as the row path does.
+            // Parallel rays, fingers at one point: the weak determinants in closed form, as the
+            // row path signs them, on the wrenches kept.
             let edges = part.polygon().edges();
             let inputs: [ContactInput; K] = std::array::from_fn(|j| ContactInput {
                 edge: index[j][l],
                 start: edges[index[j][l]].a,
                 end: edges[index[j][l]].b,
                 s: s[j][l],
-                mu: Some(mu[j][l]),
+                mu: frictional[j][l].then_some(mu[j][l]),
             });
+            let (negative, weak) = if dropped[l] != 0 {
+                (
+                    kept_bits(M, negative[l], dropped[l]),
+                    kept_bits(M, weak[l], dropped[l]),
+                )
+            } else {
+                (negative[l], weak[l])
+            };
             resolve_contacts(
                 &inputs,
-                M,
-                negative[l],
-                weak[l],
+                M - frictionless[l],
+                negative,
+                weak,
                 |e, f| part.parallel_sign(e, f),
                 false,
             )
@@ -473,7 +488,9 @@ mod tests {
 
     /// The lanes decide nearly every row of a regular hexagon, all frictional or mixed, on every
     /// instruction set (the rest are left to the row path), each as the row path's fast path
-    /// decides it, closures and others many times.
+    /// decides it, closures and others many times; also rows on a grid of `s` (fingers at one
+    /// point one row in six or so, models mixed), whose weak determinants are signed on the
+    /// wrenches kept.
     #[test]
     fn the_lanes_decide_what_the_row_fast_path_decides() {
         let hexagon: Vec<[f64; 2]> = (0..6)
@@ -485,10 +502,27 @@ mod tests {
         let polygon = Polygon::from_coords(&hexagon).unwrap();
         let part = Part::new(&polygon, None).unwrap();
         let mut u = crate::testing::uniform(0x853c49e6748fea9b);
-        for (k, mixed) in [(2, false), (3, false), (4, false), (3, true), (4, true)] {
+        let families = [
+            (2, false, false),
+            (3, false, false),
+            (4, false, false),
+            (3, true, false),
+            (4, true, false),
+            (3, true, true),
+            (4, true, true),
+        ];
+        for (k, mixed, grid) in families {
             let rows = BLOCK;
             let edges: Vec<i64> = (0..rows * k).map(|_| (u() * 6.0) as i64).collect();
-            let s: Vec<f64> = (0..rows * k).map(|_| 0.01 + 0.98 * u()).collect();
+            let s: Vec<f64> = (0..rows * k)
+                .map(|_| {
+                    if grid {
+                        (1.0 + (u() * 3.0).floor()) / 4.0
+                    } else {
+                        0.01 + 0.98 * u()
+                    }
+                })
+                .collect();
             let mu: Vec<f64> = (0..rows).map(|_| 0.1 + 0.9 * u()).collect();
             // Mixed: each contact frictional with probability 0.7.
             let frictional: Vec<bool> = (0..rows * k).map(|_| !mixed || u() < 0.7).collect();
@@ -508,7 +542,7 @@ mod tests {
                 let mut decided = [0u32; BLOCK / LANES];
                 firm_block(isa, k, &part, &columns, 0, &mut status, &mut decided);
                 let count: u32 = decided.iter().map(|m| m.count_ones()).sum();
-                let least = if mixed { 85 } else { 95 };
+                let least = if mixed && !grid { 85 } else { 95 };
                 assert!(
                     count as usize > rows * least / 100,
                     "{isa:?} k {k}: {count}"

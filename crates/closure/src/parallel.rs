@@ -22,10 +22,15 @@
 //! the band is signed by the double-double evaluation on the input (a grasp within rounding of
 //! a verdict change, as at its critical friction); what that cannot sign (a true zero) is left
 //! to the exact path.
+//!
+//! Fingers at one point (one edge, one `s`) give zeros of their own, known from the contacts
+//! alone (`structural_zeros`): two of the same ray are equal columns, and any three rays at
+//! the point are three forces through it (a frictionless finger at a frictional one's point:
+//! one row in fifteen of a grid of `s` with models mixed).
 
 use crate::exact::{ContactInput, DdWrenches, Dyadic};
 use crate::hull::{decide_exact_signs, Verdict};
-use crate::signs::{FIRM_MAX, TRIPLES};
+use crate::signs::{C3, FIRM_MAX, HOLDING, TRIPLES};
 use polygrasp_geometry::{Point, Polygon};
 
 /// The unit roundoff.
@@ -256,19 +261,73 @@ impl Ray {
     }
 }
 
-/// The triples (bit per number, as the sign tables number them) with two of the same exact
-/// wrench among `rays`: their determinants have two equal columns.
-fn twins(rays: &[Ray]) -> u64 {
-    let mut out = 0;
+/// The triples (bit per number, as the sign tables number them) whose determinants are zero by
+/// the rays' structure alone, found from the groups of rays at one point (contacts on the same
+/// edge at the same `s`, bit for bit, models and `mu` as they come):
+///
+/// - those with two of the same exact wrench (two equal columns: the same ray of two fingers
+///   at one point, [`Ray::same_as`]), the third anywhere;
+/// - those of three rays at one point: three forces through it, so three wrenches
+///   `(F, (p - o) x F)` in one plane, the plane of the wrenches through `p`, with or without
+///   two equal columns (a frictionless finger at a frictional one's point has none).
+///
+/// A facet may rest on either and still rule out every small move ([`decide_exact_signs`]'s
+/// `exempt`; the proofs are there).
+fn structural_zeros(rays: &[Ray]) -> u64 {
+    let m = rays.len();
+    let all = (1u64 << C3[m]) - 1;
+    let at = |x: &Ray, y: &Ray| x.edge == y.edge && x.s.to_bits() == y.s.to_bits();
+    // Each contact has one `n + mu t` ray (a frictionless one's `n`): without two contacts at
+    // one point there is nothing to find.
+    let shared = rays
+        .iter()
+        .enumerate()
+        .any(|(j, x)| x.plus && rays[j + 1..].iter().any(|y| y.plus && at(x, y)));
+    if !shared {
+        return 0;
+    }
+    let (mut out, mut grouped) = (0u64, 0u32);
     for (j, x) in rays.iter().enumerate() {
+        if grouped >> j & 1 == 1 {
+            continue;
+        }
+        let mut group = 1u32 << j;
         for (k, y) in rays.iter().enumerate().skip(j + 1) {
-            if x.same_as(y) {
-                let (same, flip) = crate::signs::PAIR_MASKS[j * FIRM_MAX + k];
-                out |= same | flip;
+            group |= u32::from(at(x, y)) << k;
+        }
+        grouped |= group;
+        // (Bit tricks, not `count_ones`: no popcount instruction in the baseline.)
+        let beyond_one = group & (group - 1);
+        if beyond_one == 0 {
+            continue;
+        }
+        // Equal wrenches among the group: the triples holding both, the third anywhere.
+        let mut left = group;
+        while left != 0 {
+            let a = left.trailing_zeros() as usize;
+            left &= left - 1;
+            let mut rest = left;
+            while rest != 0 {
+                let b = rest.trailing_zeros() as usize;
+                rest &= rest - 1;
+                if rays[a].same_as(&rays[b]) {
+                    let (same, flip) = crate::signs::PAIR_MASKS[a * FIRM_MAX + b];
+                    out |= same | flip;
+                }
             }
         }
+        // Three or more at the point: the triples holding none but them.
+        if beyond_one & (beyond_one - 1) != 0 {
+            let mut outside = 0;
+            for (w, holding) in HOLDING.iter().enumerate().take(m) {
+                if group >> w & 1 == 0 {
+                    outside |= holding;
+                }
+            }
+            out |= !outside;
+        }
     }
-    out & ((1u64 << crate::signs::C3[rays.len()]) - 1)
+    out & all
 }
 
 /// The exact sign of `det(W_x, W_y, W_z)` where the module's closed forms give it, from the
@@ -317,10 +376,10 @@ fn resolve(
     if !(4..=FIRM_MAX).contains(&m) {
         return None;
     }
-    // (Two equal columns: zero, whatever the floats said.)
-    let twins = twins(rays);
-    let (mut negative, mut zero) = (negative & !weak & !twins, twins);
-    let mut left = weak & !twins;
+    // (Two equal columns, or three rays at one point: zero, whatever the floats said.)
+    let structural = structural_zeros(rays);
+    let (mut negative, mut zero) = (negative & !weak & !structural, structural);
+    let mut left = weak & !structural;
     while left != 0 {
         let t = left.trailing_zeros() as usize;
         left &= left - 1;
@@ -333,7 +392,7 @@ fn resolve(
             _ => {}
         }
     }
-    decide_exact_signs(m, negative, zero, twins, closure_only)
+    decide_exact_signs(m, negative, zero, structural, closure_only)
 }
 
 /// [`resolve`] for contacts as the exact arithmetic reads them (each frictional one's rays
