@@ -268,6 +268,33 @@ fn bench(c: &mut Criterion) {
             })
         });
     }
+    // The unit square on that grid, models mixed: rows exactly on the boundary of closure
+    // (two frictionless fingers facing each other on one line, a finger's line of action
+    // through another's point), which only the exact path's search of small moves tells from
+    // no closure. 20,000 rows.
+    let square_few = 20_000;
+    let square_grid_mixed = Columns {
+        edges: &square_edges,
+        ..hex_grid_mixed
+    }
+    .slice(0, square_few);
+    group.throughput(Throughput::Elements(square_few as u64));
+    group.bench_function("square_grid_mixed_verdict_20k_one_thread", |b| {
+        b.iter(|| {
+            let answers = Answers {
+                status: &mut status[..square_few],
+                epsilon: None,
+                critical_mu: None,
+            };
+            check_columns_on(
+                &square_part,
+                black_box(&square_grid_mixed),
+                answers,
+                Isa::Best,
+            )
+            .unwrap();
+        })
+    });
     group.throughput(Throughput::Elements(ROWS as u64));
     let with_epsilon = Wanted {
         epsilon: true,

@@ -754,8 +754,7 @@ impl ExactCubics {
 
     /// The exact sign of the determinant of rays `(j, k, l)` at `mu` that [`Self::sign_at`]
     /// could not tell, where a closed form of `zeros` gives it: three rays at one point (zero at
-    /// every `mu`, [`Zeros::at_one_point`]), three rays parallel at every
-    /// `mu` ([`Zeros::parallel_sign`]), an aligned pair (as `sign_at`'s) whose lines of action
+    /// every `mu`) or parallel at every `mu` ([`Zeros::structural_sign`]), an aligned pair (as `sign_at`'s) whose lines of action
     /// coincide exactly at `mu` (zero; asked once per pair and `mu`), three forces exactly
     /// parallel at `mu` (zero). `None` where none does.
     #[cold]
@@ -767,10 +766,7 @@ impl ExactCubics {
         mu: f64,
         aligned: Option<((usize, usize), usize, bool)>,
     ) -> Option<i8> {
-        if zeros.at_one_point((j, k, l))? {
-            return Some(0);
-        }
-        if let Some(sign) = zeros.parallel_sign((j, k, l)) {
+        if let Some(sign) = zeros.structural_sign((j, k, l)) {
             return Some(sign);
         }
         if let Some(((p, q), _, _)) = aligned {
@@ -805,30 +801,25 @@ impl Zeros<'_> {
         Some((&self.0.contacts()[i], side))
     }
 
-    /// Whether rays `(j, k, l)` are of contacts at one point (one edge, one `s`, bit for bit:
-    /// a frictionless finger at a frictional one's point): three forces through it, so three
-    /// wrenches in the plane of the wrenches through it, a zero at every `mu`.
-    fn at_one_point(&self, (j, k, l): (usize, usize, usize)) -> Option<bool> {
-        let (a, b, c) = (self.ray(j)?.0, self.ray(k)?.0, self.ray(l)?.0);
-        Some(a.at_point_of(b) && a.at_point_of(c))
-    }
-
-    /// The exact sign of the determinant of rays `(j, k, l)` where the three are parallel at
-    /// every `mu` ([`crate::parallel::triple_sign`]'s closed forms: zero, or the order of two
-    /// on one edge times the edges' exact cross product); `None` for any other three.
-    fn parallel_sign(&self, (j, k, l): (usize, usize, usize)) -> Option<i8> {
-        let parallel = |w: usize| {
-            let (c, side) = self.ray(w)?;
-            Some(crate::parallel::Ray {
-                edge: c.edge,
-                s: c.s,
-                mu: u64::from(c.model.is_frictional()),
-                plus: side == 0,
-            })
+    /// The exact sign of the determinant of rays `(j, k, l)` where it is known from the contacts
+    /// alone, at every `mu`: zero for three rays of contacts at one point (one edge, one `s`,
+    /// bit for bit: a frictionless finger at a frictional one's point; three forces through it,
+    /// so three wrenches in the plane of the wrenches through it); for three rays parallel at
+    /// every `mu`, [`crate::parallel::triple_sign`]'s closed forms (zero, or the order of two on
+    /// one edge times the edges' exact cross product); `None` for any other three.
+    fn structural_sign(&self, (j, k, l): (usize, usize, usize)) -> Option<i8> {
+        let (a, b, c) = (self.ray(j)?, self.ray(k)?, self.ray(l)?);
+        if a.0.at_point_of(b.0) && a.0.at_point_of(c.0) {
+            return Some(0);
+        }
+        let parallel = |(c, side): (&crate::grasp::PlacedContact, usize)| crate::parallel::Ray {
+            edge: c.edge,
+            s: c.s,
+            mu: u64::from(c.model.is_frictional()),
+            plus: side == 0,
         };
-        let (x, y, z) = (parallel(j)?, parallel(k)?, parallel(l)?);
         let cross = |e, f| crate::parallel::contacts_cross_sign(self.0.contacts(), e, f);
-        crate::parallel::triple_sign(&x, &y, &z, &cross)
+        crate::parallel::triple_sign(&parallel(a), &parallel(b), &parallel(c), &cross)
     }
 
     /// Whether rays `p` and `q` at `mu` are exactly parallel wrenches

@@ -18,12 +18,16 @@
 //! a direction `d` and an infinitesimal `eps > 0`: `s_i + eps ds_i`, `mu_i + eps dmu_i`. Each
 //! wrench is then affine in `eps` (`p` and `f` are, and `u x u = 0` cancels the moment's square
 //! term), so each determinant is a cubic in `eps` whose sign just above zero is the sign of its
-//! first nonzero coefficient: exactly decidable, as [`Exact::det_sign`] decides it.
+//! first nonzero coefficient: exactly decidable. `crate::expansion` decides it for every move
+//! at once (each determinant expanded once in the moves' variables); `Exact` (for the tests)
+//! forms each move's cubic on its own, the reference it is checked against.
 //!
 //! The arithmetic is big-integer ([`num_bigint`]); it is reached only for determinants that the
 //! float evaluation cannot sign (see [`crate::hull`]).
 
-use crate::grasp::{Demand, Grasp, PlacedContact};
+#[cfg(test)]
+use crate::grasp::Demand;
+use crate::grasp::{Grasp, PlacedContact};
 use crate::ContactModel;
 use num_bigint::BigInt;
 use num_traits::Zero;
@@ -44,7 +48,7 @@ impl PartialEq for Dyadic {
 }
 
 impl Dyadic {
-    fn zero() -> Dyadic {
+    pub(crate) fn zero() -> Dyadic {
         Dyadic {
             m: BigInt::zero(),
             e: 0,
@@ -155,8 +159,10 @@ impl Dyadic {
 
 /// A polynomial in the infinitesimal `eps`, coefficients from the constant term up.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg(test)]
 pub(crate) struct Poly(Vec<Dyadic>);
 
+#[cfg(test)]
 impl Poly {
     fn constant(x: Dyadic) -> Poly {
         Poly(vec![x])
@@ -234,6 +240,7 @@ impl Poly {
 /// polynomial in the infinitesimal of a move. Each contact's wrenches are formed when a
 /// determinant first asks for one of them (a verdict usually needs a few).
 #[derive(Debug)]
+#[cfg(test)]
 pub(crate) struct Exact<'a> {
     grasp: &'a Grasp,
     ds: &'a [i8],
@@ -245,7 +252,7 @@ pub(crate) struct Exact<'a> {
 }
 
 /// The exact numbers of a contact's edge (start, end) and position `s`, or `None` for a non-finite one.
-fn contact_numbers(c: &PlacedContact) -> Option<[Dyadic; 5]> {
+pub(crate) fn contact_numbers(c: &PlacedContact) -> Option<[Dyadic; 5]> {
     Some([
         Dyadic::of(c.edge_start.x)?,
         Dyadic::of(c.edge_start.y)?,
@@ -256,6 +263,7 @@ fn contact_numbers(c: &PlacedContact) -> Option<[Dyadic; 5]> {
 }
 
 /// The exact wrenches of contact `c` moved by `ds` along its edge and `dmu` in `mu`.
+#[cfg(test)]
 fn contact_wrenches(c: &PlacedContact, ds: i8, dmu: i8) -> Option<Vec<[Poly; 3]>> {
     let [ax, ay, bx, by, s] = contact_numbers(c)?;
     let (ux, uy) = (bx.sub(&ax), by.sub(&ay));
@@ -283,6 +291,7 @@ fn contact_wrenches(c: &PlacedContact, ds: i8, dmu: i8) -> Option<Vec<[Poly; 3]>
     })
 }
 
+#[cfg(test)]
 impl<'a> Exact<'a> {
     /// The exact wrenches of `grasp` moved infinitesimally: contact `i` by `ds[i]` (-1, 0 or 1;
     /// 0 beyond the list) along its edge, every frictional `mu` by `dmu` (0 or 1).
@@ -657,7 +666,7 @@ impl ContactInput {
 /// The exact wrench of one ray of contact `c` at `mu` (`side` 0 for `n + mu u`, 1 for
 /// `n - mu u`; a frictionless contact's `n` whatever `side` and `mu`), its moment about the
 /// origin; `None` for a number that is not finite.
-fn ray_exactly(c: &ContactInput, side: usize, mu: f64) -> Option<[Dyadic; 3]> {
+pub(crate) fn ray_exactly(c: &ContactInput, side: usize, mu: f64) -> Option<[Dyadic; 3]> {
     let [fx, fy, ax, ay, ux, uy] = force_exactly(c, side, mu)?;
     let s = Dyadic::of(c.s)?;
     let (px, py) = (ax.add(&s.mul(&ux)), ay.add(&s.mul(&uy)));
@@ -1326,6 +1335,7 @@ impl<'a> DdWrenches<'a> {
 
 /// The demand's wrench, negated (the grasp must supply `-w`), its moment `m + c x f` about the
 /// origin from the moment `m` about the center `c`.
+#[cfg(test)]
 fn demand_wrench(d: &Demand, grasp: &Grasp) -> Option<[Poly; 3]> {
     let (fx, fy, mz) = (Dyadic::of(d.fx)?, Dyadic::of(d.fy)?, Dyadic::of(d.mz)?);
     let (cx, cy) = (Dyadic::of(grasp.center().x)?, Dyadic::of(grasp.center().y)?);

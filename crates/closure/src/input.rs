@@ -32,7 +32,9 @@
 //! always exactly true, with the move that shows it; a boundary point that only a move outside
 //! that set reaches is reported `no-closure`, which is also exactly true.
 
+#[cfg(test)]
 use crate::exact::Exact;
+use crate::expansion::{Expanded, Expansions};
 use crate::hull::Verdict;
 use crate::Grasp;
 use std::fmt;
@@ -223,13 +225,10 @@ fn moves(k: usize, frictional: bool) -> Vec<BoundaryMove> {
     }
     let push = |ds: Vec<i8>, out: &mut Vec<BoundaryMove>| {
         for &mu_rises in mus {
-            let m = BoundaryMove {
+            out.push(BoundaryMove {
                 ds: ds.clone(),
                 mu_rises,
-            };
-            if m.ds.iter().any(|&d| d != 0) && !out.contains(&m) {
-                out.push(m);
-            }
+            });
         }
     };
     for i in 0..k {
@@ -240,12 +239,15 @@ fn moves(k: usize, frictional: bool) -> Vec<BoundaryMove> {
         }
     }
     if k <= 3 {
-        // Every combination of -1, 0, 1.
+        // Every combination of -1, 0, 1 that moves two contacts or more (one is a single move,
+        // already in; none is `mu` alone, already in).
         for code in 0..3usize.pow(k as u32) {
-            let ds = (0..k)
+            let ds: Vec<i8> = (0..k)
                 .map(|i| (code / 3usize.pow(i as u32) % 3) as i8 - 1)
                 .collect();
-            push(ds, &mut out);
+            if ds.iter().filter(|&&d| d != 0).count() >= 2 {
+                push(ds, &mut out);
+            }
         }
     } else if k <= 8 {
         for corner in 0..1usize << k {
@@ -261,14 +263,16 @@ fn moves(k: usize, frictional: bool) -> Vec<BoundaryMove> {
 /// The exact analysis of a grasp: every determinant's exact sign (floats beyond the band,
 /// double-double within it, big integers where that cannot tell; zero without a look where two
 /// of its wrenches are one, as of two fingers at one point).
-struct Analysis {
+struct Analysis<'a> {
     signs: Signs,
     /// Per wrench, the first that is the same exact wrench ([`Grasp::repeated_wrenches`]).
     first: Vec<usize>,
+    /// The exact wrenches in the moves' variables, once a determinant or a move needs them.
+    expansions: std::cell::OnceCell<Expansions<'a>>,
 }
 
-impl Analysis {
-    fn of(grasp: &Grasp) -> Option<Analysis> {
+impl<'a> Analysis<'a> {
+    fn of(grasp: &'a Grasp) -> Option<Analysis<'a>> {
         let (origin, scale) = grasp.local_frame();
         let unit = grasp.unit_wrenches_about(&origin, scale);
         let unit = unit.as_slice();
@@ -277,7 +281,7 @@ impl Analysis {
         let first = grasp.repeated_wrenches();
         // The exact wrenches only if a determinant needs them (most full-path verdicts sign every
         // one in floats or double-double).
-        let exact = std::cell::OnceCell::new();
+        let expansions = std::cell::OnceCell::new();
         let mut sign = vec![0i8; c3(m)];
         for c in 2..m {
             for b in 1..c {
@@ -296,9 +300,9 @@ impl Analysis {
                     } else if let Some(sign) = crate::exact::det_sign_dd(grasp, a, b, c) {
                         sign
                     } else {
-                        exact
-                            .get_or_init(|| Exact::of(grasp, &[], 0))
-                            .det_sign(a, b, c)?
+                        expansions
+                            .get_or_init(|| Expansions::of(grasp))
+                            .sign(a, b, c)?
                     };
                 }
             }
@@ -306,11 +310,12 @@ impl Analysis {
         Some(Analysis {
             signs: Signs { m, sign },
             first,
+            expansions,
         })
     }
 
     /// A move that gives closure, if the grasp (without closure) is on the boundary.
-    fn boundary_move(&self, grasp: &Grasp) -> Option<BoundaryMove> {
+    fn boundary_move(&self, grasp: &'a Grasp) -> Option<BoundaryMove> {
         let zeros: Vec<usize> = (0..self.signs.sign.len())
             .filter(|&t| self.signs.sign[t] == 0)
             .collect();
@@ -322,19 +327,24 @@ impl Analysis {
         // Each wrench's contact (the demand's moves with none).
         let mut owner: Vec<Option<usize>> = grasp.wrench_owners().map(|(i, _)| Some(i)).collect();
         owner.resize(self.signs.m, None);
+        // Each zero determinant expanded once in the moves' variables, when a move first asks.
+        let expansions = self.expansions.get_or_init(|| Expansions::of(grasp));
+        let mut expanded: Vec<Option<Expanded>> = vec![None; zeros.len()];
         for mv in moves(grasp.contacts().len(), frictional) {
-            let moved = Exact::of(grasp, &mv.ds, i8::from(mv.mu_rises));
             let ds = |w: usize| owner[w].map_or(0, |i| mv.ds[i]);
             // Two equal wrenches stay equal when their fingers move alike (every `mu` rises
             // alike): the determinant stays exactly zero.
             let still = |a: usize, b: usize| self.first[a] == self.first[b] && ds(a) == ds(b);
             let mut signs = self.signs.clone();
-            for &t in &zeros {
+            for (z, &t) in zeros.iter().enumerate() {
                 let (a, b, c) = triples[t];
                 signs.sign[t] = if still(a, b) || still(b, c) || still(a, c) {
                     0
                 } else {
-                    moved.det_sign(a, b, c)?
+                    if expanded[z].is_none() {
+                        expanded[z] = Some(expansions.det(a, b, c)?);
+                    }
+                    expanded[z].as_ref()?.sign_under(&mv.ds, mv.mu_rises)
                 };
             }
             if signs.spans() {
@@ -411,6 +421,13 @@ pub fn boundary_move(grasp: &Grasp) -> Option<BoundaryMove> {
 /// again under it (no facet that rules the moves out, no shortcut for one edge).
 #[cfg(test)]
 pub(crate) fn by_definition(grasp: &Grasp) -> Verdict {
+    definition(grasp).0
+}
+
+/// [`by_definition`] with the first move of [`moves`] that spans, where one does: the move
+/// [`exact_verdict`] must report.
+#[cfg(test)]
+pub(crate) fn definition(grasp: &Grasp) -> (Verdict, Option<BoundaryMove>) {
     let m = grasp
         .contacts()
         .iter()
@@ -426,15 +443,15 @@ pub(crate) fn by_definition(grasp: &Grasp) -> Verdict {
             .collect(),
     };
     if signs(&Exact::of(grasp, &[], 0)).spans() {
-        return Verdict::Closure;
+        return (Verdict::Closure, None);
     }
     let frictional = grasp.contacts().iter().any(|c| c.model.is_frictional());
     for mv in moves(grasp.contacts().len(), frictional) {
         if signs(&Exact::of(grasp, &mv.ds, i8::from(mv.mu_rises))).spans() {
-            return Verdict::Boundary;
+            return (Verdict::Boundary, Some(mv));
         }
     }
-    Verdict::NoClosure
+    (Verdict::NoClosure, None)
 }
 
 #[cfg(test)]
@@ -482,6 +499,56 @@ mod tests {
             });
             assert_eq!(signs.spans_by_masks(), pairs, "{signs:?}");
         }
+    }
+
+    /// The moves tried, in their order, are the single moves and then every combination (every
+    /// corner beyond three contacts), each with and without the rise of `mu`, without a repeat:
+    /// the list as built with a look for repeats.
+    #[test]
+    fn the_moves_are_each_tried_once_in_their_order() {
+        for k in 1..=9 {
+            for frictional in [false, true] {
+                let mus: &[bool] = if frictional { &[false, true] } else { &[false] };
+                let mut want: Vec<BoundaryMove> = Vec::new();
+                if frictional {
+                    want.push(BoundaryMove {
+                        ds: vec![0; k],
+                        mu_rises: true,
+                    });
+                }
+                let push = |ds: Vec<i8>, want: &mut Vec<BoundaryMove>| {
+                    for &mu_rises in mus {
+                        let m = BoundaryMove {
+                            ds: ds.clone(),
+                            mu_rises,
+                        };
+                        if m.ds.iter().any(|&d| d != 0) && !want.contains(&m) {
+                            want.push(m);
+                        }
+                    }
+                };
+                for i in 0..k {
+                    for d in [-1, 1] {
+                        let mut ds = vec![0; k];
+                        ds[i] = d;
+                        push(ds, &mut want);
+                    }
+                }
+                if k <= 3 {
+                    for code in 0..3usize.pow(k as u32) {
+                        let ds = (0..k).map(|i| (code / 3usize.pow(i as u32) % 3) as i8 - 1);
+                        push(ds.collect(), &mut want);
+                    }
+                } else if k <= 8 {
+                    for corner in 0..1usize << k {
+                        let ds = (0..k).map(|i| if corner >> i & 1 == 1 { 1 } else { -1 });
+                        push(ds.collect(), &mut want);
+                    }
+                }
+                assert_eq!(moves(k, frictional), want, "{k} {frictional}");
+            }
+        }
+        assert_eq!(moves(3, true).len(), 53);
     }
 
     /// Fingers at one point (the same edge and `s`, often the same model), and every finger on
@@ -539,7 +606,10 @@ mod tests {
             }
             let g = Grasp::new(poly, None, &contacts).unwrap();
             let (verdict, mv) = exact_verdict(&g);
-            assert_eq!(verdict, by_definition(&g), "{contacts:?}");
+            // The same verdict, and the same move shown (the first of `moves` that spans: each
+            // determinant here expanded once in the moves' variables, there formed again for
+            // every move).
+            assert_eq!((verdict, mv.clone()), definition(&g), "{contacts:?}");
             *seen.entry(verdict).or_insert(0) += 1;
             let analysis = Analysis::of(&g).unwrap();
             let alone: Vec<usize> = (0..analysis.first.len()).collect();

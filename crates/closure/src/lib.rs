@@ -36,6 +36,7 @@ mod cubic_lanes;
 pub mod epsilon;
 mod error;
 mod exact;
+mod expansion;
 mod facets;
 pub mod forces;
 pub mod grasp;
