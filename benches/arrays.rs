@@ -204,21 +204,6 @@ fn bench(c: &mut Criterion) {
         s: &grid_s,
         ..hex_few
     };
-    for (name, critical_mu) in [
-        ("hexagon_grid_verdict_100k_one_thread", false),
-        ("hexagon_grid_critical_mu_100k_one_thread", true),
-    ] {
-        group.bench_function(name, |b| {
-            b.iter(|| {
-                let answers = Answers {
-                    status: &mut status[..few],
-                    epsilon: None,
-                    critical_mu: critical_mu.then_some(&mut critical[..]),
-                };
-                check_columns_on(&hexagon_part, black_box(&hex_grid), answers, Isa::Best).unwrap();
-            })
-        });
-    }
     // The unit square: sides exactly parallel or at right angles, so that at `mu*` the lines
     // of two facing fingers often coincide exactly, and three rays on opposite sides are
     // parallel at every `mu` (determinants exactly zero).
@@ -229,16 +214,6 @@ fn bench(c: &mut Criterion) {
         edges: &square_edges,
         ..hex_few
     };
-    group.bench_function("square_critical_mu_100k_one_thread", |b| {
-        b.iter(|| {
-            let answers = Answers {
-                status: &mut status[..few],
-                epsilon: None,
-                critical_mu: Some(&mut critical),
-            };
-            check_columns_on(&square_part, black_box(&square_columns), answers, Isa::Best).unwrap();
-        })
-    });
     // The grid with models mixed (each finger frictional with probability 0.6): one row in
     // fifteen or so puts a frictionless finger at a frictional one's point, three forces
     // through one point (a determinant exactly zero with no two columns equal).
@@ -247,27 +222,6 @@ fn bench(c: &mut Criterion) {
         frictional: Cells::each(&grid_frictional),
         ..hex_grid
     };
-    for (name, critical_mu) in [
-        ("hexagon_grid_mixed_verdict_100k_one_thread", false),
-        ("hexagon_grid_mixed_critical_mu_100k_one_thread", true),
-    ] {
-        group.bench_function(name, |b| {
-            b.iter(|| {
-                let answers = Answers {
-                    status: &mut status[..few],
-                    epsilon: None,
-                    critical_mu: critical_mu.then_some(&mut critical[..]),
-                };
-                check_columns_on(
-                    &hexagon_part,
-                    black_box(&hex_grid_mixed),
-                    answers,
-                    Isa::Best,
-                )
-                .unwrap();
-            })
-        });
-    }
     // The unit square on that grid, models mixed: rows exactly on the boundary of closure
     // (two frictionless fingers facing each other on one line, a finger's line of action
     // through another's point), which only the exact path's search of small moves tells from
@@ -278,23 +232,57 @@ fn bench(c: &mut Criterion) {
         ..hex_grid_mixed
     }
     .slice(0, square_few);
-    group.throughput(Throughput::Elements(square_few as u64));
-    group.bench_function("square_grid_mixed_verdict_20k_one_thread", |b| {
-        b.iter(|| {
-            let answers = Answers {
-                status: &mut status[..square_few],
-                epsilon: None,
-                critical_mu: None,
-            };
-            check_columns_on(
-                &square_part,
-                black_box(&square_grid_mixed),
-                answers,
-                Isa::Best,
-            )
-            .unwrap();
-        })
-    });
+    for (name, part, columns, critical_mu) in [
+        (
+            "hexagon_grid_verdict_100k_one_thread",
+            &hexagon_part,
+            &hex_grid,
+            false,
+        ),
+        (
+            "hexagon_grid_critical_mu_100k_one_thread",
+            &hexagon_part,
+            &hex_grid,
+            true,
+        ),
+        (
+            "square_critical_mu_100k_one_thread",
+            &square_part,
+            &square_columns,
+            true,
+        ),
+        (
+            "hexagon_grid_mixed_verdict_100k_one_thread",
+            &hexagon_part,
+            &hex_grid_mixed,
+            false,
+        ),
+        (
+            "hexagon_grid_mixed_critical_mu_100k_one_thread",
+            &hexagon_part,
+            &hex_grid_mixed,
+            true,
+        ),
+        (
+            "square_grid_mixed_verdict_20k_one_thread",
+            &square_part,
+            &square_grid_mixed,
+            false,
+        ),
+    ] {
+        let rows = columns.rows();
+        group.throughput(Throughput::Elements(rows as u64));
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                let answers = Answers {
+                    status: &mut status[..rows],
+                    epsilon: None,
+                    critical_mu: critical_mu.then_some(&mut critical[..rows]),
+                };
+                check_columns_on(part, black_box(columns), answers, Isa::Best).unwrap();
+            })
+        });
+    }
     group.throughput(Throughput::Elements(ROWS as u64));
     let with_epsilon = Wanted {
         epsilon: true,
