@@ -15,9 +15,9 @@
 //! variables, found exactly once ([`Expanded`]); under a move each monomial becomes its
 //! coefficient times `eps^degree` times a product of the move's `ds_i` and `dmu`, each -1, 0 or
 //! 1, so the move's cubic in `eps` is a signed sum of the coefficients, degree by degree
-//! ([`Expanded::sign_under`]). It is the polynomial [`crate::exact::Exact::det_sign`] forms for
-//! the move (exact arithmetic both ways: the same sign), at the cost of one such formation for
-//! all the moves together.
+//! ([`Expanded::sign_under`]). It is the polynomial that `exact::Exact` (the tests' reference)
+//! forms for each move on its own (exact arithmetic both ways: the same sign), at the cost of
+//! one such formation for all the moves together.
 
 use crate::exact::{contact_numbers, ray_exactly, ContactInput, Dyadic};
 use crate::grasp::{Grasp, PlacedContact};
@@ -87,7 +87,8 @@ impl Poly {
     }
 }
 
-/// The product of two monomials; `None` beyond degree 3 (which no determinant reaches).
+/// The product of two monomials; `None` beyond degree 3, which no determinant reaches (a
+/// moment is affine in the variables, a force affine in `y` alone: `tau (f x f)` is a cubic).
 fn times(m: &Monomial, n: &Monomial) -> Option<Monomial> {
     let mut out = ONE;
     for (at, &v) in m.iter().chain(n).filter(|&&v| v != NONE).enumerate() {

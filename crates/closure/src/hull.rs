@@ -828,8 +828,10 @@ mod tests {
     /// ([`crate::input::by_definition`], every move tried), both ways. Other fingers on a grid
     /// with `mu` 1/2 or 1 meet other zeros (lines of action through grid points), and the
     /// definition finds the boundary on some: the fast paths leave those to the exact path.
-    /// Fails when the zeros of three rays at one point are taken for any sign, or when every
-    /// zero is exempt.
+    /// Fails when rays on one edge at different `s` are taken for rays at one point, or when
+    /// the zeros of rays at one point are not exempt (or only where the models agree): too few
+    /// decided. (Taking those zeros for a sign instead gives the same verdicts: the identity
+    /// `w_0 = (w_+ + w_-) / 2` leaves a facet on the point's plane either way.)
     #[test]
     fn fingers_of_mixed_models_at_one_point_are_decided_as_the_definition() {
         use crate::{Contact, Grasp};
