@@ -754,9 +754,9 @@ impl ExactCubics {
 
     /// The exact sign of the determinant of rays `(j, k, l)` at `mu` that [`Self::sign_at`]
     /// could not tell, where a closed form of `zeros` gives it: three rays at one point (zero at
-    /// every `mu`) or parallel at every `mu` ([`Zeros::structural_sign`]), an aligned pair (as `sign_at`'s) whose lines of action
-    /// coincide exactly at `mu` (zero; asked once per pair and `mu`), three forces exactly
-    /// parallel at `mu` (zero). `None` where none does.
+    /// every `mu`) or parallel at every `mu` ([`Zeros::structural_sign`]), an aligned pair (as
+    /// `sign_at`'s) whose lines of action coincide exactly at `mu` (zero; asked once per pair
+    /// and `mu`), three forces exactly parallel at `mu` (zero). `None` where none does.
     #[cold]
     #[inline(never)]
     fn zero_at(

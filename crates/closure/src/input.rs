@@ -341,10 +341,11 @@ impl<'a> Analysis<'a> {
                 signs.sign[t] = if still(a, b) || still(b, c) || still(a, c) {
                     0
                 } else {
-                    if expanded[z].is_none() {
-                        expanded[z] = Some(expansions.det(a, b, c)?);
-                    }
-                    expanded[z].as_ref()?.sign_under(&mv.ds, mv.mu_rises)
+                    let det = match &mut expanded[z] {
+                        Some(det) => det,
+                        slot => slot.insert(expansions.det(a, b, c)?),
+                    };
+                    det.sign_under(&mv.ds, mv.mu_rises)
                 };
             }
             if signs.spans() {

@@ -254,10 +254,15 @@ impl Ray {
         self.mu == other.mu && self.plus == other.plus
     }
 
-    /// Whether `other` is the same exact wrench: the same ray of a contact at the same edge and
-    /// `s`, bit for bit (two fingers at one point).
+    /// Whether `other` is of a contact at this one's point: the same edge and `s`, bit for bit.
+    fn at_point_of(&self, other: &Ray) -> bool {
+        self.edge == other.edge && self.s.to_bits() == other.s.to_bits()
+    }
+
+    /// Whether `other` is the same exact wrench: the same ray of a contact at the same point
+    /// (two fingers at one point).
     fn same_as(&self, other: &Ray) -> bool {
-        self.parallel_to(other) && self.edge == other.edge && self.s.to_bits() == other.s.to_bits()
+        self.parallel_to(other) && self.at_point_of(other)
     }
 }
 
@@ -276,13 +281,12 @@ impl Ray {
 fn structural_zeros(rays: &[Ray]) -> u64 {
     let m = rays.len();
     let all = (1u64 << C3[m]) - 1;
-    let at = |x: &Ray, y: &Ray| x.edge == y.edge && x.s.to_bits() == y.s.to_bits();
     // Each contact has one `n + mu t` ray (a frictionless one's `n`): without two contacts at
     // one point there is nothing to find.
     let shared = rays
         .iter()
         .enumerate()
-        .any(|(j, x)| x.plus && rays[j + 1..].iter().any(|y| y.plus && at(x, y)));
+        .any(|(j, x)| x.plus && rays[j + 1..].iter().any(|y| y.plus && x.at_point_of(y)));
     if !shared {
         return 0;
     }
@@ -293,7 +297,7 @@ fn structural_zeros(rays: &[Ray]) -> u64 {
         }
         let mut group = 1u32 << j;
         for (k, y) in rays.iter().enumerate().skip(j + 1) {
-            group |= u32::from(at(x, y)) << k;
+            group |= u32::from(x.at_point_of(y)) << k;
         }
         grouped |= group;
         // (Bit tricks, not `count_ones`: no popcount instruction in the baseline.)
